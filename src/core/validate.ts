@@ -1,0 +1,71 @@
+/**
+ * Misuse checks. The core throws (rather than returning a failure value) only for misuse:
+ * a tuple of the wrong length, NaN or ±Infinity in an input, a negative radius. Every message
+ * names the function and the argument, so a course author sees at once what was wrong.
+ */
+import type { Vec, Vec3, Matrix } from './types';
+
+function describe(value: unknown): string {
+  if (Array.isArray(value)) return `[${value.map((x) => String(x)).join(', ')}]`;
+  if (typeof value === 'number') return String(value);
+  if (value === null) return 'null';
+  return typeof value;
+}
+
+/** Throws unless `x` is a finite number. */
+export function assertFinite(fn: string, name: string, x: unknown): asserts x is number {
+  if (typeof x !== 'number' || !Number.isFinite(x)) {
+    throw new TypeError(`${fn}: ${name} must be a finite number, got ${describe(x)}`);
+  }
+}
+
+/** Throws unless `v` is a tuple of finite numbers, of length `dim` when given. */
+export function assertVec(fn: string, name: string, v: unknown, dim?: number): asserts v is Vec {
+  if (!Array.isArray(v)) {
+    throw new TypeError(`${fn}: ${name} must be a tuple of numbers, got ${describe(v)}`);
+  }
+  if (dim !== undefined && v.length !== dim) {
+    throw new TypeError(`${fn}: ${name} must have ${dim} components, got ${v.length} (${describe(v)})`);
+  }
+  if (v.length === 0) throw new TypeError(`${fn}: ${name} must not be empty`);
+  for (let i = 0; i < v.length; i++) {
+    const x = v[i];
+    if (typeof x !== 'number' || !Number.isFinite(x)) {
+      throw new TypeError(`${fn}: ${name}[${i}] must be a finite number, got ${describe(x)} in ${describe(v)}`);
+    }
+  }
+}
+
+/** Throws unless `v` is a 3-tuple of finite numbers. */
+export function assertVec3(fn: string, name: string, v: unknown): asserts v is Vec3 {
+  assertVec(fn, name, v, 3);
+}
+
+/** Throws unless `a` and `b` are finite tuples of the same length. */
+export function assertSameDim(fn: string, nameA: string, a: unknown, nameB: string, b: unknown): void {
+  assertVec(fn, nameA, a);
+  assertVec(fn, nameB, b, (a as Vec).length);
+}
+
+/** Throws unless `m` is a non-empty rectangular matrix of finite numbers. */
+export function assertMatrix(fn: string, name: string, m: unknown): asserts m is Matrix {
+  if (!Array.isArray(m) || m.length === 0) {
+    throw new TypeError(`${fn}: ${name} must be a non-empty array of rows, got ${describe(m)}`);
+  }
+  const cols = Array.isArray(m[0]) ? m[0].length : -1;
+  for (let i = 0; i < m.length; i++) {
+    const row = m[i];
+    if (!Array.isArray(row) || row.length !== cols) {
+      throw new TypeError(`${fn}: ${name} must be rectangular: row ${i} has ${Array.isArray(row) ? row.length : 'no'} entries, row 0 has ${cols}`);
+    }
+    assertVec(fn, `${name}[${i}]`, row);
+  }
+}
+
+/** Throws unless `m` is a square matrix. */
+export function assertSquare(fn: string, name: string, m: unknown): asserts m is Matrix {
+  assertMatrix(fn, name, m);
+  if (m.length !== m[0].length) {
+    throw new TypeError(`${fn}: ${name} must be square, got ${m.length} × ${m[0].length}`);
+  }
+}

@@ -1,0 +1,229 @@
+/**
+ * Vector operations (SPEC topics 2, 4, 5, 6, 7, 17). Pure functions on readonly tuples; every
+ * one returns a new tuple and works in any dimension unless marked 3D. Inputs are checked
+ * (see `validate.ts`); degenerate cases that are not misuse (a zero vector to normalize or
+ * project onto) come back as a {@link Degenerate} value, never as NaN.
+ */
+import type { Vec, Vec3, Matrix, Built, Degenerate } from './types';
+import { assertSameDim, assertVec, assertVec3, assertFinite } from './validate';
+import { isNegligible } from './tolerance';
+
+/** @internal Builds a degenerate result. */
+export function degenerate<R extends string>(reason: R, message: string): Degenerate<R> {
+  return { kind: 'degenerate', reason, message };
+}
+
+/** @internal Unchecked dot product (callers have validated). */
+export function dotUnchecked(a: Vec, b: Vec): number {
+  let s = 0;
+  for (let i = 0; i < a.length; i++) s += a[i] * b[i];
+  return s;
+}
+
+/** @internal Unchecked 3D cross product. */
+export function crossUnchecked(a: Vec, b: Vec): Vec3 {
+  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
+
+/**
+ * Overflow-safe Euclidean length: scales by the largest component first, so
+ * `length([1e200, 1e200])` is `≈ 1.414e200`, not Infinity, and `length([1e-200, 0])` is not 0.
+ * @internal
+ */
+export function lengthUnchecked(v: Vec): number {
+  let max = 0;
+  for (let i = 0; i < v.length; i++) max = Math.max(max, Math.abs(v[i]));
+  if (max === 0) return 0;
+  if (max > 1e150 || max < 1e-150) {
+    let s = 0;
+    for (let i = 0; i < v.length; i++) {
+      const x = v[i] / max;
+      s += x * x;
+    }
+    return max * Math.sqrt(s);
+  }
+  return Math.sqrt(dotUnchecked(v, v));
+}
+
+/** `a + b`, coordinate by coordinate (SPEC topic 4): `<2, 4, −1> + <5, 1, 6> = <7, 5, 5>`. */
+export function add<V extends Vec>(a: V, b: V): V {
+  assertSameDim('add', 'a', a, 'b', b);
+  return a.map((x, i) => x + b[i]) as unknown as V;
+}
+
+/** `a − b`, coordinate by coordinate (SPEC topic 4). */
+export function sub<V extends Vec>(a: V, b: V): V {
+  assertSameDim('sub', 'a', a, 'b', b);
+  return a.map((x, i) => x - b[i]) as unknown as V;
+}
+
+/** `k · v` (SPEC topic 4): `<2, 5, 1> * 3 = <6, 15, 3>`. */
+export function scale<V extends Vec>(v: V, k: number): V {
+  assertVec('scale', 'v', v);
+  assertFinite('scale', 'k', k);
+  return v.map((x) => x * k) as unknown as V;
+}
+
+/**
+ * The vector from point `p` to point `q`: `q − p` (SPEC topic 2). From `(x1, y1)` to
+ * `(x2, y2)` it is `<x2 − x1, y2 − y1>`.
+ */
+export function vectorBetween<V extends Vec>(p: V, q: V): V {
+  assertSameDim('vectorBetween', 'p', p, 'q', q);
+  return q.map((x, i) => x - p[i]) as unknown as V;
+}
+
+/** `a • b = Σ aᵢ bᵢ` (SPEC topic 5): `<1, 2, 3> • <4, 5, 6> = 32`. */
+export function dot(a: Vec, b: Vec): number {
+  assertSameDim('dot', 'a', a, 'b', b);
+  return dotUnchecked(a, b);
+}
+
+/** `|v| = sqrt(v₁² + … + vₙ²)` (SPEC topic 2): `|<2, 3>| = sqrt(13)`. Overflow-safe. */
+export function length(v: Vec): number {
+  assertVec('length', 'v', v);
+  return lengthUnchecked(v);
+}
+
+/** `|v|²`, exact for integer inputs (no square root taken). */
+export function lengthSquared(v: Vec): number {
+  assertVec('lengthSquared', 'v', v);
+  return dotUnchecked(v, v);
+}
+
+/**
+ * The unit vector `v / |v|` (SPEC topic 2). The zero vector has no direction: reported as
+ * `{ kind: 'degenerate', reason: 'zero-vector' }`.
+ */
+export function normalize<V extends Vec>(v: V): Built<V, 'zero-vector'> {
+  assertVec('normalize', 'v', v);
+  const len = lengthUnchecked(v);
+  if (len === 0) return degenerate('zero-vector', 'the zero vector has no direction, so it has no unit vector');
+  return { kind: 'ok', value: v.map((x) => x / len) as unknown as V };
+}
+
+/**
+ * The angle θ in radians, `0 ≤ θ ≤ π`, between `a` and `b`, from `a • b = |a| |b| cos θ`
+ * (SPEC topic 5). Computed as `atan2(|a × b|, a • b)` in 3D (and its n-D analogue), which stays
+ * accurate for nearly parallel vectors where `acos` loses half the digits. A zero vector makes
+ * no angle: `reason: 'zero-vector'`.
+ */
+export function angleBetween(a: Vec, b: Vec): Built<number, 'zero-vector'> {
+  assertSameDim('angleBetween', 'a', a, 'b', b);
+  const sc = unitSinCos(a, b);
+  if (sc === null) return degenerate('zero-vector', 'a zero vector makes no angle with another vector');
+  return { kind: 'ok', value: Math.atan2(sc.sin, sc.cos) };
+}
+
+/**
+ * `sin θ` and `cos θ` of the angle between a and b, from their unit vectors, or null when
+ * either is zero. `sin θ` is the length of the rejection of û from v̂, which (unlike
+ * `sqrt(1 − cos²θ)`) keeps full relative accuracy for nearly parallel vectors.
+ * @internal
+ */
+export function unitSinCos(a: Vec, b: Vec): { sin: number; cos: number } | null {
+  const la = lengthUnchecked(a);
+  const lb = lengthUnchecked(b);
+  if (la === 0 || lb === 0) return null;
+  const ua = a.map((x) => x / la);
+  const ub = b.map((x) => x / lb);
+  const cos = dotUnchecked(ua, ub);
+  const sin = lengthUnchecked(ua.map((x, i) => x - cos * ub[i]));
+  return { sin, cos };
+}
+
+/**
+ * True when `a` and `b` are parallel: one is a scalar multiple of the other (SPEC topic 4),
+ * up to the relative tolerance. The zero vector is `0 ·` any vector, so it is parallel to
+ * every vector. Opposite directions count as parallel.
+ */
+export function isParallel(a: Vec, b: Vec): boolean {
+  assertSameDim('isParallel', 'a', a, 'b', b);
+  const sc = unitSinCos(a, b);
+  return sc === null || isNegligible(sc.sin, 1);
+}
+
+/**
+ * True when `a • b = 0` up to the relative tolerance (`|a • b| ≤ tol · |a| |b|`), SPEC topic 5.
+ * The zero vector is perpendicular to every vector.
+ */
+export function isPerpendicular(a: Vec, b: Vec): boolean {
+  assertSameDim('isPerpendicular', 'a', a, 'b', b);
+  const sc = unitSinCos(a, b);
+  return sc === null || isNegligible(sc.cos, 1);
+}
+
+/**
+ * The cross product (3D only, SPEC topic 7):
+ * `a × b = <a₂b₃ − a₃b₂, a₃b₁ − a₁b₃, a₁b₂ − a₂b₁>`. Orthogonal to a and b, length
+ * `|a| |b| sin θ`, direction by the right-hand rule in a right-handed frame.
+ */
+export function cross(a: Vec3, b: Vec3): Vec3 {
+  assertVec3('cross', 'a', a);
+  assertVec3('cross', 'b', b);
+  return crossUnchecked(a, b);
+}
+
+/**
+ * The skew matrix of `a` (3D, SPEC topic 7): `[[0, −a₃, a₂], [a₃, 0, −a₁], [−a₂, a₁, 0]]`, so that
+ * `a × b = crossMatrix(a) · b` with b as a column.
+ */
+export function crossMatrix(a: Vec3): Matrix {
+  assertVec3('crossMatrix', 'a', a);
+  return [
+    [0, -a[2], a[1]],
+    [a[2], 0, -a[0]],
+    [-a[1], a[0], 0],
+  ];
+}
+
+/**
+ * The projection of `b` onto `a`: `((a • b) / |a|²) a` (SPEC topic 6). Projecting onto the
+ * zero vector is undefined: `reason: 'zero-vector'`.
+ */
+export function projectOnto<V extends Vec>(b: V, a: V): Built<V, 'zero-vector'> {
+  assertSameDim('projectOnto', 'b', b, 'a', a);
+  const la = lengthUnchecked(a);
+  if (la === 0) return degenerate('zero-vector', 'cannot project onto the zero vector: A = 0 has no direction');
+  return { kind: 'ok', value: projectUnchecked(b, a, la) as unknown as V };
+}
+
+/**
+ * `((a • b) / |a|²) a` for a non-zero `a` of length `la`. In the ordinary range this is the
+ * notes' formula, exact for small integers; near overflow or underflow it goes through the
+ * unit vector instead, so `|a|²` cannot become Infinity or 0.
+ * @internal
+ */
+export function projectUnchecked(b: Vec, a: Vec, la: number): number[] {
+  if (la > 1e-140 && la < 1e140) {
+    const k = dotUnchecked(a, b) / dotUnchecked(a, a);
+    return a.map((x) => k * x);
+  }
+  const u = a.map((x) => x / la);
+  const k = dotUnchecked(b, u);
+  return u.map((x) => k * x);
+}
+
+/**
+ * The projection of `b` onto the plane through the origin with normal `n`:
+ * `b − ((b • n) / |n|²) n` (SPEC topic 6). With r the projection onto n, `p + r = b`.
+ * A zero normal defines no plane: `reason: 'zero-vector'`.
+ */
+export function projectOntoPlane<V extends Vec>(b: V, n: V): Built<V, 'zero-vector'> {
+  assertSameDim('projectOntoPlane', 'b', b, 'n', n);
+  const r = projectOnto(b, n);
+  if (r.kind !== 'ok') return degenerate('zero-vector', 'cannot project onto a plane whose normal N is the zero vector');
+  return { kind: 'ok', value: b.map((x, i) => x - r.value[i]) as unknown as V };
+}
+
+/**
+ * The reflection of `l` about the normal `n` (SPEC topic 17): `R = 2 ((n • l) / |n|²) n − l`.
+ * `l` points from the surface toward the light; `|R| = |l|` and R makes the same angle with n
+ * as l. n need not be a unit vector; a zero n is `reason: 'zero-vector'`.
+ */
+export function reflect<V extends Vec>(l: V, n: V): Built<V, 'zero-vector'> {
+  assertSameDim('reflect', 'l', l, 'n', n);
+  const p = projectOnto(l, n);
+  if (p.kind !== 'ok') return degenerate('zero-vector', 'cannot reflect about a zero normal N');
+  return { kind: 'ok', value: l.map((x, i) => 2 * p.value[i] - x) as unknown as V };
+}

@@ -1,0 +1,117 @@
+/**
+ * What a demo is: a declaration. The shell (src/ui, src/app) turns the declared inputs into
+ * draggable handles, lil-gui fields, URL state, keyboard nudging and undo — once, for every
+ * demo alike. A demo only says what it computes with the core, what it draws and what its
+ * formula panel shows. Everything here is pure (no three.js, no DOM), so demos are tested in
+ * Node too.
+ */
+import type { Vec } from '../core/types';
+import type { Drawable } from '../scene/drawables';
+
+/** The notes' four parts (SPEC.md): I definitions, II operations, III applications, IV ray intersections. */
+export type Part = 1 | 2 | 3 | 4;
+
+/** A value in a demo's state: plain JSON, so it round-trips through the URL hash. */
+export type StateValue = number | boolean | string | readonly number[];
+export type DemoState = Readonly<Record<string, StateValue>>;
+
+interface InputBase {
+  /** The key in the state, the label in the scene and the symbol in the formula: the notes' symbol ("P0", "v", "N"). */
+  readonly name: string;
+  /** What it is, in words ("ray origin"), for the lil-gui field and the screen reader. */
+  readonly description: string;
+}
+
+/** A draggable point; dimension = the demo's `dim`. */
+export interface PointInput extends InputBase {
+  readonly kind: 'point';
+  readonly default: Vec;
+  /** Colour of its handle and label; defaults to 'input'. */
+  readonly color?: import('../scene/drawables').ColorName;
+}
+
+/**
+ * A draggable vector: its handle sits at its tip, `from + vector`, where `from` is another
+ * point input's name, a fixed point, or the origin when omitted.
+ */
+export interface VectorInput extends InputBase {
+  readonly kind: 'vector';
+  readonly default: Vec;
+  readonly from?: string | Vec;
+  readonly color?: import('../scene/drawables').ColorName;
+}
+
+/** A number, with a slider range. */
+export interface ScalarInput extends InputBase {
+  readonly kind: 'scalar';
+  readonly default: number;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+}
+
+/** One of a few named options (a dropdown). */
+export interface ChoiceInput extends InputBase {
+  readonly kind: 'choice';
+  readonly default: string;
+  readonly options: readonly { readonly value: string; readonly label: string }[];
+}
+
+/** A yes/no switch (a checkbox). */
+export interface ToggleInput extends InputBase {
+  readonly kind: 'toggle';
+  readonly default: boolean;
+}
+
+export type InputSpec = PointInput | VectorInput | ScalarInput | ChoiceInput | ToggleInput;
+
+/** One row of the formula panel: the formula in symbols, with the live numbers, and the result (all TeX). */
+export interface FormulaLine {
+  readonly symbolic: string;
+  readonly substituted?: string;
+  readonly result?: string;
+}
+
+/** What the formula panel shows for the current state. */
+export interface FormulaView {
+  readonly lines: readonly FormulaLine[];
+  /** Plain-text message for a degenerate or missing result, e.g. "the ray is parallel to the plane: N • v = 0". */
+  readonly message?: string;
+  /** 'warn' for a degenerate state or a miss; 'ok' otherwise. */
+  readonly tone?: 'ok' | 'warn';
+}
+
+/** A readout value: a number, a tuple, or null when the quantity does not exist in this state. */
+export type Readout = number | readonly number[] | null;
+
+/**
+ * A demo: one topic of SPEC.md. `R` is whatever `compute` returns (usually core results).
+ */
+export interface DemoDefinition<R = unknown> {
+  /** URL id, e.g. 'ray-sphere'. */
+  readonly id: string;
+  readonly title: string;
+  readonly part: Part;
+  /** SPEC.md topic numbers this demo covers. */
+  readonly topics: readonly number[];
+  /** A short explanation in our own words (a few sentences, plain text). */
+  readonly explanation: string;
+  /** 2D demos use a top view and keep drags in the plane z = 0; their point/vector tuples have 2 entries. */
+  readonly dim: 2 | 3;
+  readonly inputs: readonly InputSpec[];
+  /** The notes' worked example, as a partial state (merged over the defaults). */
+  readonly preset?: { readonly label: string; readonly state: DemoState };
+  /** Pure: computes the topic's result from the state with `src/core`. Must not throw for any finite state. */
+  compute(state: DemoState): R;
+  /** Pure: the picture. */
+  draw(state: DemoState, result: R): readonly Drawable[];
+  /** Pure: the formula panel. */
+  formula(state: DemoState, result: R): FormulaView;
+  /** Pure: the panel's named values as numbers (keys are the notes' symbols). */
+  readouts(state: DemoState, result: R): Readonly<Record<string, Readout>>;
+}
+
+/** Identity helper that keeps `R` inferred: `export default defineDemo({ ... })`. */
+export function defineDemo<R>(demo: DemoDefinition<R>): DemoDefinition<R> {
+  return demo;
+}

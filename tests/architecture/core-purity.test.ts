@@ -1,0 +1,89 @@
+// The math core must stay usable from Node on its own: no three.js, no DOM. The layers of
+// src/ import only from the layers above them (core → scene → demos → ui/app).
+import { describe, expect, it } from 'vitest';
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+
+const root = resolve(import.meta.dirname, '..', '..');
+const src = join(root, 'src');
+
+function sourceFiles(dir: string): string[] {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    return statSync(path).isDirectory() ? sourceFiles(path) : /\.(ts|js)$/.test(path) ? [path] : [];
+  });
+}
+
+const importPattern = /(?:import|export)\s[^;]*?from\s+['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)|^\s*import\s+['"]([^'"]+)['"]/gm;
+const domGlobals = /\b(window|document|navigator|HTMLElement|HTMLCanvasElement|requestAnimationFrame|localStorage)\b/;
+
+function stripComments(text: string): string {
+  return text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
+}
+
+/** The layer (top folder of src/) an import lands in, or the package name for a bare import. */
+function importTargets(text: string, fileDir: string): { spec: string; layer: string }[] {
+  return [...stripComments(text).matchAll(importPattern)].map((m) => {
+    const spec = m[1] ?? m[2] ?? m[3];
+    if (!spec.startsWith('.')) return { spec, layer: `package:${spec}` };
+    return { spec, layer: relative(src, resolve(fileDir, spec)).split(/[\\/]/)[0] };
+  });
+}
+
+/** Why `text`, a file in `layer`, breaks the core rule (empty when it does not). */
+function coreViolations(text: string, fileDir: string): string[] {
+  const bad = importTargets(text, fileDir)
+    .filter((t) => t.layer !== 'core')
+    .map((t) => `imports ${t.spec}`);
+  const dom = stripComments(text).match(domGlobals);
+  if (dom) bad.push(`uses the DOM global ${dom[0]}`);
+  return bad;
+}
+
+describe('the core rule itself', () => {
+  const dir = join(src, 'core');
+  it('flags an import of three', () => {
+    expect(coreViolations("import * as THREE from 'three';", dir)).toEqual(['imports three']);
+  });
+  it('flags a dynamic import of three/addons', () => {
+    expect(coreViolations("const m = await import('three/addons/x.js');", dir)).toHaveLength(1);
+  });
+  it('flags an import from the scene layer', () => {
+    expect(coreViolations("import { x } from '../scene/drawables';", dir)).toHaveLength(1);
+  });
+  it('flags the DOM', () => {
+    expect(coreViolations('const c = document.createElement("canvas");', dir)).toEqual(['uses the DOM global document']);
+  });
+  it('accepts core-relative imports and comments that mention the DOM', () => {
+    expect(coreViolations("// no window here\nimport { dot } from './vectors';", dir)).toEqual([]);
+  });
+});
+
+describe('src/core purity', () => {
+  const coreFiles = sourceFiles(join(src, 'core'));
+  it('has source files to check', () => {
+    expect(coreFiles.length).toBeGreaterThan(5);
+  });
+  for (const file of coreFiles) {
+    it(`${relative(root, file)} imports neither three nor the DOM`, () => {
+      expect(coreViolations(readFileSync(file, 'utf8'), dirname(file))).toEqual([]);
+    });
+  }
+});
+
+describe('layering', () => {
+  const allowed: Record<string, string[]> = {
+    scene: ['core', 'scene', 'package:three'],
+    demos: ['core', 'scene', 'demos'],
+  };
+  for (const [layer, ok] of Object.entries(allowed)) {
+    for (const file of sourceFiles(join(src, layer))) {
+      it(`${relative(root, file)} imports only from ${ok.join(', ')}`, () => {
+        for (const t of importTargets(readFileSync(file, 'utf8'), dirname(file))) {
+          const layerOk = ok.includes(t.layer) || (t.layer.startsWith('package:three') && ok.includes('package:three'));
+          expect(layerOk, `${relative(root, file)} imports ${t.spec}`).toBe(true);
+        }
+      });
+    }
+  }
+});
