@@ -8,3 +8,23 @@ export {
   add, sub, scale, vectorBetween, dot, length, lengthSquared, normalize, angleBetween,
   isParallel, isPerpendicular, cross, crossMatrix, projectOnto, projectOntoPlane, reflect,
 } from './vectors';
+export { det, matMul, transpose, identity, applyTransform, compose, translation, scaling, rotationX, rotationY, rotationZ, shear, det3 } from './matrices';
+export type { ShearFactors } from './matrices';
+export * from './orientation';
+export * from './lines';
+export * from './planes';
+export { polygonNormal, edgeOutwardNormals, pointInConvexPolygon } from './polygons';
+export type { HalfSpaceTest, Containment } from './polygons';
+export { faceOutwardNormal, pointInConvexPolyhedron } from './polyhedra';
+export type { FacePlane } from './polyhedra';
+export * from './viewer';
+export * from './distances';
+export type { Hit, RayPoint } from './intersections/results';
+export { intersectRaySphere, intersectRaySphereGeometric } from './intersections/ray-sphere';
+export type { RaySphereHit, RaySphereMiss, RaySphereResult, GeometricSteps, RaySphereGeometricResult, GeometricOptions } from './intersections/ray-sphere';
+export * from './intersections/ray-ellipsoid';
+export { intersectRayPlane } from './intersections/ray-plane';
+export type { RayPlaneMiss, RayPlaneResult } from './intersections/ray-plane';
+export * from './intersections/ray-polygon';
+export * from './intersections/line-line';
+export * from './intersections/ray-polyhedron';

@@ -22,7 +22,26 @@ export function dotUnchecked(a: Vec, b: Vec): number {
 
 /** @internal Unchecked 3D cross product. */
 export function crossUnchecked(a: Vec, b: Vec): Vec3 {
-  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  // `+ 0` turns −0 into 0, so <0,1,0> × <1,0,1> prints as the notes' <1, 0, −1>, not <1, −0, −1>.
+  return [a[1] * b[2] - a[2] * b[1] + 0, a[2] * b[0] - a[0] * b[2] + 0, a[0] * b[1] - a[1] * b[0] + 0];
+}
+
+/**
+ * `a × b` for edges of lengths `la`, `lb`: the plain cross product whenever `la · lb` is
+ * comfortably inside the floating-point range (exact for small integers), otherwise the cross
+ * product of the unit edges, so that a normal never overflows to Infinity or underflows to 0.
+ * @internal
+ */
+export function crossOfEdges(a: Vec, b: Vec, la: number, lb: number): Vec3 {
+  const p = la * lb;
+  if (p > 1e-280 && p < 1e280) return crossUnchecked(a, b);
+  return crossUnchecked(a.map((x) => x / la), b.map((x) => x / lb));
+}
+
+/** The magnitude `crossOfEdges` would have for perpendicular edges (1 when it used unit edges). @internal */
+export function normalScale(la: number, lb: number): number {
+  const p = la * lb;
+  return p > 1e-280 && p < 1e280 ? p : 1;
 }
 
 /**

@@ -1,0 +1,218 @@
+/**
+ * Matrices and transformations (SPEC topics 3 and 8). A matrix is an array of rows. Points are
+ * **row vectors**: a transform T applies as `x T`, and "first T1, then T2" is
+ * `x T1 T2 = x (T1 T2)` — compose once, apply to every point.
+ */
+import type { Matrix, Vec, Vec3 } from './types';
+import { assertMatrix, assertSquare, assertVec, assertFinite } from './validate';
+
+/**
+ * The determinant of an n × n matrix (SPEC topic 3): `det [[a, b], [c, d]] = ad − bc`, larger
+ * ones by cofactor expansion along the top row, as in the notes (exact for small integer
+ * matrices). Above 4 × 4 it switches to Gaussian elimination with partial pivoting, O(n³).
+ */
+export function det(m: Matrix): number {
+  assertSquare('det', 'm', m);
+  return detUnchecked(m);
+}
+
+/** @internal */
+export function detUnchecked(m: Matrix): number {
+  const n = m.length;
+  if (n === 1) return m[0][0];
+  if (n === 2) return m[0][0] * m[1][1] - m[0][1] * m[1][0];
+  if (n === 3) {
+    return (
+      m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    );
+  }
+  if (n === 4) {
+    let sum = 0;
+    for (let j = 0; j < 4; j++) {
+      const minor = [1, 2, 3].map((i) => m[i].filter((_, k) => k !== j));
+      sum += (j % 2 === 0 ? 1 : -1) * m[0][j] * detUnchecked(minor);
+    }
+    return sum;
+  }
+  return detByElimination(m);
+}
+
+function detByElimination(m: Matrix): number {
+  const n = m.length;
+  const a = m.map((row) => row.slice());
+  let result = 1;
+  for (let col = 0; col < n; col++) {
+    let pivot = col;
+    for (let r = col + 1; r < n; r++) if (Math.abs(a[r][col]) > Math.abs(a[pivot][col])) pivot = r;
+    if (a[pivot][col] === 0) return 0;
+    if (pivot !== col) {
+      [a[pivot], a[col]] = [a[col], a[pivot]];
+      result = -result;
+    }
+    result *= a[col][col];
+    for (let r = col + 1; r < n; r++) {
+      const f = a[r][col] / a[col][col];
+      for (let c = col; c < n; c++) a[r][c] -= f * a[col][c];
+    }
+  }
+  return result;
+}
+
+/**
+ * The product `a b` of an (n × m) and an (m × p) matrix: (n × p), entry (i, j) = row i of a •
+ * column j of b (SPEC topic 8). Not commutative. Throws when the inner sizes differ.
+ */
+export function matMul(a: Matrix, b: Matrix): Matrix {
+  assertMatrix('matMul', 'a', a);
+  assertMatrix('matMul', 'b', b);
+  const n = a.length;
+  const m = b.length;
+  const p = b[0].length;
+  if (a[0].length !== m) {
+    throw new TypeError(
+      `matMul: cannot multiply a ${n} × ${a[0].length} matrix by a ${m} × ${p} matrix: ` +
+        `a needs as many columns (${a[0].length}) as b has rows (${m})`,
+    );
+  }
+  const out: number[][] = [];
+  for (let i = 0; i < n; i++) {
+    const row = new Array<number>(p).fill(0);
+    const ai = a[i];
+    for (let k = 0; k < m; k++) {
+      const aik = ai[k];
+      const bk = b[k];
+      for (let j = 0; j < p; j++) row[j] += aik * bk[j];
+    }
+    out.push(row);
+  }
+  return out;
+}
+
+/** The transpose: rows become columns. */
+export function transpose(m: Matrix): Matrix {
+  assertMatrix('transpose', 'm', m);
+  return m[0].map((_, j) => m.map((row) => row[j]));
+}
+
+/** The n × n identity matrix. */
+export function identity(n: number): Matrix {
+  if (!Number.isInteger(n) || n < 1) throw new TypeError(`identity: n must be a positive integer, got ${n}`);
+  return Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? 1 : 0)));
+}
+
+/**
+ * Applies T to the row vector x: `x T` (SPEC topic 8). When x has one entry fewer than T has
+ * rows, x is a point in homogeneous form: it is extended with w = 1, multiplied, and divided by
+ * the resulting w (1 for every affine preset here). Throws when the sizes do not fit, or when a
+ * projective T sends the point to infinity (w = 0).
+ */
+export function applyTransform<V extends Vec>(x: V, t: Matrix): V {
+  assertVec('applyTransform', 'x', x);
+  assertMatrix('applyTransform', 'T', t);
+  const rows = t.length;
+  if (x.length === rows) return matMul([x], t)[0] as unknown as V;
+  if (x.length + 1 === rows && t[0].length === rows) {
+    const y = matMul([[...x, 1]], t)[0];
+    const w = y[rows - 1];
+    if (w === 0) throw new RangeError('applyTransform: T sends x to infinity (homogeneous w = 0)');
+    return y.slice(0, -1).map((c) => (w === 1 ? c : c / w)) as unknown as V;
+  }
+  throw new TypeError(
+    `applyTransform: x has ${x.length} entries but T is ${rows} × ${t[0].length}; ` +
+      `x needs ${rows} entries (or ${rows - 1} for a homogeneous point)`,
+  );
+}
+
+/** `T1 T2`: the single matrix that applies T1 first, then T2, to row vectors (SPEC topic 8). */
+export function compose(t1: Matrix, t2: Matrix): Matrix {
+  return matMul(t1, t2);
+}
+
+/** Homogeneous 4 × 4 translation by `<tx, ty, tz>` (row-vector form: the offset is the last row). */
+export function translation(tx: number, ty: number, tz: number): Matrix {
+  [tx, ty, tz].forEach((v, i) => assertFinite('translation', ['tx', 'ty', 'tz'][i], v));
+  return [
+    [1, 0, 0, 0],
+    [0, 1, 0, 0],
+    [0, 0, 1, 0],
+    [tx, ty, tz, 1],
+  ];
+}
+
+/** Homogeneous 4 × 4 scaling by sx, sy, sz along the axes. */
+export function scaling(sx: number, sy: number, sz: number): Matrix {
+  [sx, sy, sz].forEach((v, i) => assertFinite('scaling', ['sx', 'sy', 'sz'][i], v));
+  return [
+    [sx, 0, 0, 0],
+    [0, sy, 0, 0],
+    [0, 0, sz, 0],
+    [0, 0, 0, 1],
+  ];
+}
+
+function rotation(fn: string, angle: number, a: number, b: number): Matrix {
+  assertFinite(fn, 'angle', angle);
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  const m = [
+    [1, 0, 0, 0],
+    [0, 1, 0, 0],
+    [0, 0, 1, 0],
+    [0, 0, 0, 1],
+  ];
+  // Row-vector form of the rotation taking axis a toward axis b: x'_a = x_a c − x_b s, x'_b = x_a s + x_b c.
+  m[a][a] = c;
+  m[a][b] = s;
+  m[b][a] = -s;
+  m[b][b] = c;
+  return m;
+}
+
+/**
+ * Homogeneous rotation by `angle` radians about the x axis, counter-clockwise seen from +x in
+ * a right-handed frame (y toward z). Row-vector form, so it is the transpose of the
+ * column-vector matrix found in most books.
+ */
+export function rotationX(angle: number): Matrix {
+  return rotation('rotationX', angle, 1, 2);
+}
+
+/** Homogeneous rotation by `angle` radians about the y axis (z toward x), row-vector form. */
+export function rotationY(angle: number): Matrix {
+  return rotation('rotationY', angle, 2, 0);
+}
+
+/** Homogeneous rotation by `angle` radians about the z axis (x toward y), row-vector form. */
+export function rotationZ(angle: number): Matrix {
+  return rotation('rotationZ', angle, 0, 1);
+}
+
+/** Shear factors: `xy` adds `xy · y` to x, and so on (x' = x + xy·y + xz·z, …). */
+export interface ShearFactors {
+  readonly xy?: number;
+  readonly xz?: number;
+  readonly yx?: number;
+  readonly yz?: number;
+  readonly zx?: number;
+  readonly zy?: number;
+}
+
+/** Homogeneous 4 × 4 shear, row-vector form: `x' = x + xy·y + xz·z`, `y' = y + yx·x + yz·z`, `z' = z + zx·x + zy·y`. */
+export function shear(f: ShearFactors): Matrix {
+  const { xy = 0, xz = 0, yx = 0, yz = 0, zx = 0, zy = 0 } = f;
+  Object.entries({ xy, xz, yx, yz, zx, zy }).forEach(([k, v]) => assertFinite('shear', k, v));
+  // Column j of the row-vector matrix holds the coefficients of output j.
+  return [
+    [1, yx, zx, 0],
+    [xy, 1, zy, 0],
+    [xz, yz, 1, 0],
+    [0, 0, 0, 1],
+  ];
+}
+
+/** `det [x; y; z]` with the three vectors as rows (the scalar triple product `x • (y × z)`). */
+export function det3(x: Vec3, y: Vec3, z: Vec3): number {
+  return detUnchecked([x, y, z]);
+}

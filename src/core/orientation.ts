@@ -1,0 +1,75 @@
+/**
+ * Handedness, signed areas and volumes from determinants (SPEC topics 1 and 3).
+ *
+ * Sign convention, written down first: `det [x; y; z] > 0` (the three axis vectors as rows) is
+ * a right-handed frame, `< 0` a left-handed one; `det [u; v] > 0` means v is counter-clockwise
+ * from u. "Zero" is judged relative to the product of the lengths (tolerance module).
+ */
+import type { Vec, Vec3, Degenerate } from './types';
+import { assertVec, assertVec3 } from './validate';
+import { isNegligible } from './tolerance';
+import { crossUnchecked, lengthUnchecked, degenerate } from './vectors';
+import { det3 } from './matrices';
+
+/** The handedness of three axis vectors, with the determinant that decided it. */
+export type Handedness =
+  | { readonly kind: 'right-handed'; readonly det: number }
+  | { readonly kind: 'left-handed'; readonly det: number }
+  | Degenerate<'coplanar'>;
+
+/**
+ * Whether the axes x, y, z form a right- or left-handed system (SPEC topic 1): the sign of
+ * `det [x; y; z]`. Rotations keep it; a mirror flips it. Coplanar axes (det ≈ 0 relative to
+ * `|x| |y| |z|`, including a zero axis) span no space: `reason: 'coplanar'`.
+ */
+export function handedness(x: Vec3, y: Vec3, z: Vec3): Handedness {
+  assertVec3('handedness', 'x', x);
+  assertVec3('handedness', 'y', y);
+  assertVec3('handedness', 'z', z);
+  const d = det3(x, y, z);
+  const scale = lengthUnchecked(x) * lengthUnchecked(y) * lengthUnchecked(z);
+  if (scale === 0 || isNegligible(d, scale)) {
+    return degenerate('coplanar', 'the three axes lie in one plane (det [x; y; z] = 0), so they have no handedness');
+  }
+  return d > 0 ? { kind: 'right-handed', det: d } : { kind: 'left-handed', det: d };
+}
+
+/**
+ * The signed area `det [u; v] = u₁v₂ − u₂v₁` of the parallelogram of 2D vectors u, v
+ * (SPEC topic 3): positive when v is counter-clockwise from u.
+ */
+export function signedParallelogramArea(u: Vec, v: Vec): number {
+  assertVec('signedParallelogramArea', 'u', u, 2);
+  assertVec('signedParallelogramArea', 'v', v, 2);
+  return u[0] * v[1] - u[1] * v[0];
+}
+
+/**
+ * The area of the parallelogram spanned by u and v (SPEC topics 3, 7): `|det [u; v]|` in 2D,
+ * `|u × v|` in 3D.
+ */
+export function parallelogramArea(u: Vec, v: Vec): number {
+  assertVec('parallelogramArea', 'u', u);
+  if (u.length !== 2 && u.length !== 3) {
+    throw new TypeError(`parallelogramArea: u must have 2 or 3 components, got ${u.length}`);
+  }
+  assertVec('parallelogramArea', 'v', v, u.length);
+  if (u.length === 2) return Math.abs(u[0] * v[1] - u[1] * v[0]);
+  return lengthUnchecked(crossUnchecked(u, v));
+}
+
+/**
+ * The signed volume `det [u; v; w] = u • (v × w)` of the parallelepiped of u, v, w
+ * (SPEC topic 3): positive when (u, v, w) is right-handed.
+ */
+export function signedParallelepipedVolume(u: Vec3, v: Vec3, w: Vec3): number {
+  assertVec3('signedParallelepipedVolume', 'u', u);
+  assertVec3('signedParallelepipedVolume', 'v', v);
+  assertVec3('signedParallelepipedVolume', 'w', w);
+  return det3(u, v, w);
+}
+
+/** The volume `|det [u; v; w]|` of the parallelepiped spanned by u, v, w (SPEC topic 3). */
+export function parallelepipedVolume(u: Vec3, v: Vec3, w: Vec3): number {
+  return Math.abs(signedParallelepipedVolume(u, v, w));
+}

@@ -1,0 +1,132 @@
+/**
+ * Convex polygons (SPEC topics 11 and 15). A polygon is its vertex list, counter-clockwise seen
+ * from the tip of its normal; 2D polygons lie in z = 0 and are seen from +z.
+ *
+ * Sign convention: the plane normal is the sum of the fan cross products
+ * `Σ (pᵢ − p₀) × (pᵢ₊₁ − p₀)` (twice the area vector). For a triangle this is exactly the notes'
+ * `e(0) × e(1)`; for more vertices it does not fail when three consecutive vertices happen to be
+ * collinear. Edge i's outward normal in the plane is `n(i) = e(i) × N`, `e(i) = p(i+1) − p(i)`.
+ */
+import type { Vec, Vec3, Polygon, Built, Degenerate } from './types';
+import { assertVec } from './validate';
+import { isAtMost, isNegligible } from './tolerance';
+import { crossUnchecked, degenerate, dotUnchecked, lengthUnchecked } from './vectors';
+
+/** @internal Lifts a 2D point to z = 0; leaves 3D points alone. */
+export function lift(p: Vec): Vec3 {
+  return p.length === 2 ? [p[0], p[1], 0] : (p as unknown as Vec3);
+}
+
+/** @internal Validates a polygon's vertices: at least 3, all 2D or all 3D, finite. */
+export function assertPolygon(fn: string, name: string, polygon: readonly Vec[]): void {
+  if (!Array.isArray(polygon)) throw new TypeError(`${fn}: ${name} must be an array of vertices`);
+  if (polygon.length === 0) throw new TypeError(`${fn}: ${name} has no vertices`);
+  const dim = Array.isArray(polygon[0]) ? polygon[0].length : 0;
+  if (dim !== 2 && dim !== 3) throw new TypeError(`${fn}: ${name}[0] must be a 2D or 3D point`);
+  polygon.forEach((p, i) => assertVec(fn, `${name}[${i}]`, p, dim));
+}
+
+/** @internal The fan-sum normal of lifted vertices, plus the scale a non-degenerate one would have. */
+export function polygonNormalUnchecked(pts: readonly Vec3[]): { normal: Vec3; scale: number } {
+  const p0 = pts[0];
+  let nx = 0, ny = 0, nz = 0, scale = 0;
+  // Work relative to p0 (translation-invariant rounding), and shrink huge coordinates first.
+  let ext = 0;
+  for (const p of pts) for (let k = 0; k < 3; k++) ext = Math.max(ext, Math.abs(p[k] - p0[k]));
+  const k = ext > 1e140 || (ext > 0 && ext < 1e-140) ? 1 / ext : 1;
+  for (let i = 1; i + 1 < pts.length; i++) {
+    const a: Vec3 = [(pts[i][0] - p0[0]) * k, (pts[i][1] - p0[1]) * k, (pts[i][2] - p0[2]) * k];
+    const b: Vec3 = [(pts[i + 1][0] - p0[0]) * k, (pts[i + 1][1] - p0[1]) * k, (pts[i + 1][2] - p0[2]) * k];
+    const c = crossUnchecked(a, b);
+    nx += c[0]; ny += c[1]; nz += c[2];
+    scale += lengthUnchecked(a) * lengthUnchecked(b);
+  }
+  return { normal: [nx, ny, nz], scale };
+}
+
+/**
+ * The normal of a planar polygon, counter-clockwise vertices seen from its tip (SPEC topic 15):
+ * `N = Σ (pᵢ − p₀) × (pᵢ₊₁ − p₀)`, which equals `e(0) × e(1)` for a triangle and has length twice
+ * the area. Fewer than 3 vertices: `reason: 'too-few-vertices'`; all on one line (zero area):
+ * `reason: 'collinear'`. Always 3D (a 2D polygon's normal is `<0, 0, 2·area>`).
+ */
+export function polygonNormal(polygon: Polygon<Vec>): Built<Vec3, 'too-few-vertices' | 'collinear'> {
+  assertPolygon('polygonNormal', 'polygon', polygon);
+  if (polygon.length < 3) return degenerate('too-few-vertices', 'a polygon needs at least 3 vertices');
+  const { normal, scale } = polygonNormalUnchecked(polygon.map(lift));
+  if (scale === 0 || isNegligible(lengthUnchecked(normal), scale)) {
+    return degenerate('collinear', 'the polygon has no area: its vertices lie on one line');
+  }
+  return { kind: 'ok', value: normal };
+}
+
+/**
+ * Each edge's outward normal in the polygon's plane (SPEC topic 11): `n(i) = (p(i+1) − p(i)) × N`
+ * for counter-clockwise vertices, N the polygon normal. Not normalized. For a 2D polygon the
+ * normals are 2D. Degenerate polygons as in {@link polygonNormal}.
+ */
+export function edgeOutwardNormals<V extends Vec>(polygon: Polygon<V>): Built<V[], 'too-few-vertices' | 'collinear'> {
+  const n = polygonNormal(polygon);
+  if (n.kind !== 'ok') return n;
+  const pts = polygon.map(lift);
+  const normals = pts.map((p, i) => {
+    const q = pts[(i + 1) % pts.length];
+    const e: Vec3 = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+    const m = crossUnchecked(e, n.value);
+    return (polygon[0].length === 2 ? [m[0], m[1]] : m) as unknown as V;
+  });
+  return { kind: 'ok', value: normals };
+}
+
+/** One half-plane test of {@link pointInConvexPolygon}: edge i passes when `n(i) • p ≤ n(i) • p(i)`. */
+export interface HalfSpaceTest {
+  readonly index: number;
+  /** The outward normal n(i). */
+  readonly normal: Vec3;
+  /** `n(i) • p`. */
+  readonly value: number;
+  /** `n(i) • p(i)`. */
+  readonly limit: number;
+  readonly passes: boolean;
+}
+
+/** Inside or outside, with every edge's (or face's) test, or why the shape is degenerate. */
+export type Containment<R extends string = 'too-few-vertices' | 'collinear'> =
+  | { readonly kind: 'inside' | 'outside'; readonly tests: readonly HalfSpaceTest[] }
+  | Degenerate<R>;
+
+/**
+ * Whether p lies inside a convex polygon (SPEC topic 15): inside iff `n(i) • p ≤ n(i) • p(i)` for
+ * every edge i, `n(i) = e(i) × N`. Points on an edge count as inside (≤, up to the tolerance
+ * relative to `|n(i)|` times the coordinates' size). A 3D point off the polygon's plane is judged
+ * by its projection onto the plane (the test is a prism). Degenerate polygons as in
+ * {@link polygonNormal}.
+ */
+export function pointInConvexPolygon(p: Vec, polygon: Polygon<Vec>): Containment {
+  assertPolygon('pointInConvexPolygon', 'polygon', polygon);
+  assertVec('pointInConvexPolygon', 'p', p, polygon[0].length);
+  const n = polygonNormal(polygon);
+  if (n.kind !== 'ok') return n;
+  const pts = polygon.map(lift);
+  const q = lift(p);
+  const tests = pts.map((pi, index) => {
+    const pj = pts[(index + 1) % pts.length];
+    const normal = crossUnchecked([pj[0] - pi[0], pj[1] - pi[1], pj[2] - pi[2]], n.value);
+    return halfSpaceTest(index, normal, q, pi);
+  });
+  return { kind: tests.every((t) => t.passes) ? 'inside' : 'outside', tests };
+}
+
+/** @internal The test `normal • p ≤ normal • onPlane`, computed as `normal • (p − onPlane) ≤ 0`. */
+export function halfSpaceTest(index: number, normal: Vec3, p: Vec3, onPlane: Vec3): HalfSpaceTest {
+  const rel: Vec3 = [p[0] - onPlane[0], p[1] - onPlane[1], p[2] - onPlane[2]];
+  const side = dotUnchecked(normal, rel);
+  const scale = lengthUnchecked(normal) * (lengthUnchecked(p) + lengthUnchecked(onPlane));
+  return {
+    index,
+    normal,
+    value: dotUnchecked(normal, p),
+    limit: dotUnchecked(normal, onPlane),
+    passes: isAtMost(side, 0, scale),
+  };
+}
