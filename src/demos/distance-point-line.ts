@@ -1,16 +1,118 @@
-// Placeholder: replaced by the real demo of SPEC topic 13.
+// SPEC topic 13: the distance from a point to a line, |v × w| / |v|.
+import { add, closestPointOnLine, cross, distancePointLine, length, lengthSquared, vectorBetween } from '../core';
+import type { Built, ClosestPoint, Vec3 } from '../core';
+import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
+import type { FormulaLine } from './types';
+import { num, numText, term, vec } from './format';
+import { arrowFrom, okView, sqrtTeX, v3, warnView } from './lib/apps-util';
 
-export default defineDemo({
+interface DistanceLineResult {
+  readonly w: Vec3;
+  readonly vxw: Vec3;
+  readonly lenV: number;
+  readonly dist: Built<number, 'zero-vector'>;
+  readonly foot: Built<ClosestPoint<Vec3>, 'zero-vector'>;
+}
+
+export default defineDemo<DistanceLineResult>({
   id: 'distance-point-line',
   title: 'Distance from a point to a line',
   part: 3,
   topics: [13],
-  explanation: 'Coming soon.',
+  explanation:
+    'Put w = p − P1, the arrow from a point of the line to p. The parallelogram spanned by v and w has area |v × w|; its base along the line is |v|, so its height — the distance from p to the line — is |v × w| / |v|. Dividing by |v| matters: v need not be a unit vector. The height lands at the foot of the perpendicular, the line’s point nearest p.',
   dim: 3,
-  inputs: [],
-  compute: () => null,
-  draw: () => [],
-  formula: () => ({ lines: [] }),
-  readouts: () => ({}),
+  inputs: [
+    { kind: 'point', name: 'P1', description: 'a point of the line', default: [-2, -1, 0], color: 'input' },
+    { kind: 'vector', name: 'v', description: 'the line direction', default: [2, 1, 1], from: 'P1', color: 'input' },
+    { kind: 'point', name: 'p', description: 'the point whose distance we want', default: [1, 2, 1], color: 'input2' },
+  ],
+  preset: {
+    label: 'Instructive: v = <2, 0, 0> is not a unit vector — |v × w| = 6 must be divided by |v| = 2, dist = 3',
+    state: { P1: [0, 0, 0], v: [2, 0, 0], p: [1, 3, 0] },
+  },
+
+  compute(state) {
+    const P1 = v3(state, 'P1');
+    const v = v3(state, 'v');
+    const p = v3(state, 'p');
+    const line = { origin: P1, direction: v };
+    const w = vectorBetween(P1, p);
+    return {
+      w,
+      vxw: cross(v, w),
+      lenV: length(v),
+      dist: distancePointLine(p, line),
+      foot: closestPointOnLine(p, line),
+    };
+  },
+
+  draw(state, r) {
+    const P1 = v3(state, 'P1');
+    const v = v3(state, 'v');
+    const p = v3(state, 'p');
+    const out: Drawable[] = [
+      { kind: 'point', key: 'P1', at: P1, color: 'input', label: 'P1' },
+      { kind: 'point', key: 'p', at: p, color: 'input2', label: 'p' },
+      ...arrowFrom(P1, r.w, { key: 'w', color: 'input2', dashed: true, label: 'w = p − P1' }),
+    ];
+    if (r.dist.kind !== 'ok' || r.foot.kind !== 'ok') return out;
+    const foot = r.foot.value.point;
+    const d = r.dist.value;
+    out.push(
+      { kind: 'line', key: 'line', origin: P1, direction: v, color: 'helper', label: 'x = P1 + t v' },
+      ...arrowFrom(P1, v, { key: 'v', color: 'input', label: 'v' }),
+      { kind: 'point', key: 'foot', at: foot, color: 'hit', label: 'foot of the perpendicular' },
+    );
+    if (d > 0 && length(vectorBetween(foot, p)) > 0) {
+      out.push(
+        { kind: 'polygon', key: 'parallelogram', vertices: [P1, add(P1, v), add(add(P1, v), r.w), add(P1, r.w)], color: 'surface', opacity: 0.35, label: `area |v × w| = ${numText(length(r.vxw))}` },
+        { kind: 'segment', key: 'dist', from: foot, to: p, color: 'result', label: `dist = ${numText(d)}` },
+        { kind: 'right-angle', key: 'perp', at: foot, u: v, v: vectorBetween(foot, p), size: 0.25, color: 'result' },
+      );
+    }
+    return out;
+  },
+
+  formula(state, r) {
+    const P1 = v3(state, 'P1');
+    const v = v3(state, 'v');
+    const p = v3(state, 'p');
+    const lines: FormulaLine[] = [
+      { symbolic: 'w = p - P_1', substituted: `${vec(p)} - ${vec(P1)}`, result: vec(r.w) },
+    ];
+    if (r.dist.kind !== 'ok' || r.foot.kind !== 'ok') {
+      const why = r.dist.kind !== 'ok' ? r.dist.message : 'there is no line';
+      return warnView(lines, `${why}: v = 0 gives no line, and |v × w| / |v| would divide 0 by 0.`);
+    }
+    const d = r.dist.value;
+    lines.push(
+      { symbolic: 'v \\times w', substituted: `${vec(v)} \\times ${vec(r.w)}`, result: vec(r.vxw) },
+      {
+        symbolic: '\\text{dist} = \\dfrac{|v \\times w|}{|v|}',
+        substituted: `\\dfrac{${sqrtTeX(lengthSquared(r.vxw))}}{${sqrtTeX(lengthSquared(v))}}`,
+        result: num(d),
+      },
+      {
+        symbolic: 't = \\dfrac{w \\bullet v}{|v|^2},\\; \\text{foot} = P_1 + t\\,v',
+        substituted: `t = ${term(r.foot.value.t)}`,
+        result: vec(r.foot.value.point),
+      },
+    );
+    return d === 0 ? okView(lines, 'p lies on the line: v × w = 0, so the distance is 0.') : okView(lines);
+  },
+
+  readouts(_state, r) {
+    const ok = r.dist.kind === 'ok' && r.foot.kind === 'ok';
+    return {
+      w: r.w,
+      'v × w': r.vxw,
+      '|v × w|': length(r.vxw),
+      '|v|': r.lenV,
+      dist: r.dist.kind === 'ok' ? r.dist.value : null,
+      t: ok && r.foot.kind === 'ok' ? r.foot.value.t : null,
+      foot: ok && r.foot.kind === 'ok' ? r.foot.value.point : null,
+    };
+  },
 });

@@ -1,16 +1,104 @@
-// Placeholder: replaced by the real demo of SPEC topic 5.
+// SPEC topic 5: the dot product, the angle it gives and what its sign says.
+import { angleBetween, dot, isPerpendicular, length, lengthSquared, projectOnto } from '../core';
+import type { Built, Vec3 } from '../core';
+import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
+import { deg, num, numText } from './format';
+import { isZero, productSum, snap, sqrtTex, text, vec3Of } from './lib/ops-util';
 
-export default defineDemo({
+type Kind = 'acute' | 'right' | 'obtuse';
+
+interface Result {
+  readonly u: Vec3;
+  readonly v: Vec3;
+  readonly dot: number;
+  readonly lenU: number;
+  readonly lenV: number;
+  readonly lenU2: number;
+  readonly lenV2: number;
+  readonly theta: Built<number, 'zero-vector'>;
+  /** Only when both vectors are non-zero. */
+  readonly kind: Kind | null;
+  /** The foot of v on the line of u (the shadow that gives the sign), when u ≠ 0. */
+  readonly foot: Vec3 | null;
+}
+
+const ADJ: Record<Kind, string> = { acute: 'acute (u • v > 0)', right: 'right angle (u • v = 0)', obtuse: 'obtuse (u • v < 0)' };
+
+export default defineDemo<Result>({
   id: 'dot-product',
   title: 'The dot product',
   part: 2,
   topics: [5],
-  explanation: 'Coming soon.',
+  explanation:
+    'Multiply matching coordinates and add: that is u • v. The same number equals |u| |v| cos θ, so dividing by ' +
+    'the two lengths gives the cosine of the angle between the vectors. Its sign is all you need to tell the ' +
+    'angle: positive means acute, zero means perpendicular, negative means obtuse. The dashed line drops v onto ' +
+    'the line of u, showing which way v leans. A zero vector makes no angle.',
   dim: 3,
-  inputs: [],
-  compute: () => null,
-  draw: () => [],
-  formula: () => ({ lines: [] }),
-  readouts: () => ({}),
+  inputs: [
+    { name: 'u', description: 'first vector', kind: 'vector', default: [3, 1, 0] },
+    { name: 'v', description: 'second vector', kind: 'vector', default: [1, 2, 2], color: 'input2' },
+  ],
+  preset: { label: "Notes' example: ⟨1, 2, 3⟩ • ⟨4, 5, 6⟩ = 32", state: { u: [1, 2, 3], v: [4, 5, 6] } },
+
+  compute(state): Result {
+    const u = vec3Of(state, 'u');
+    const v = vec3Of(state, 'v');
+    const theta = angleBetween(u, v);
+    let kind: Kind | null = null;
+    if (theta.kind === 'ok') kind = isPerpendicular(u, v) ? 'right' : theta.value < Math.PI / 2 ? 'acute' : 'obtuse';
+    const p = projectOnto(v, u);
+    return {
+      u, v, dot: dot(u, v), theta, kind,
+      lenU: length(u), lenV: length(v), lenU2: lengthSquared(u), lenV2: lengthSquared(v),
+      foot: p.kind === 'ok' ? p.value : null,
+    };
+  },
+
+  draw(_state, r): readonly Drawable[] {
+    const O: Vec3 = [0, 0, 0];
+    const out: Drawable[] = [];
+    if (!isZero(r.u)) out.push({ kind: 'arrow', key: 'u', from: O, to: r.u, color: 'input', label: 'u' });
+    if (!isZero(r.v)) out.push({ kind: 'arrow', key: 'v', from: O, to: r.v, color: 'input2', label: 'v' });
+    if (r.theta.kind === 'ok' && r.kind !== null) {
+      if (r.kind === 'right') out.push({ kind: 'right-angle', key: 'right', at: O, u: r.u, v: r.v, color: 'result' });
+      else out.push({ kind: 'angle', key: 'theta', at: O, u: r.u, v: r.v, color: r.kind === 'acute' ? 'ok' : 'bad', label: `θ = ${numText((r.theta.value * 180) / Math.PI)}°` });
+      out.push({ kind: 'line', key: 'u-line', origin: O, direction: r.u, color: 'helper', dashed: true, opacity: 0.5 });
+      if (r.foot) out.push({ kind: 'segment', key: 'drop', from: r.v, to: r.foot, color: 'helper', dashed: true });
+    }
+    return out;
+  },
+
+  formula(_state, r) {
+    const cosTheta = r.theta.kind === 'ok' ? snap(Math.cos(r.theta.value), 1) : null;
+    const lines = [
+      { symbolic: 'u \\bullet v = u_1 v_1 + u_2 v_2 + u_3 v_3', substituted: productSum(r.u, r.v), result: num(r.dot) },
+      cosTheta !== null
+        ? {
+            symbolic: '\\cos\\theta = \\dfrac{u \\bullet v}{|u|\\,|v|}',
+            substituted: `\\dfrac{${num(r.dot)}}{${sqrtTex(r.lenU2)} \\cdot ${sqrtTex(r.lenV2)}}`,
+            result: num(cosTheta),
+          }
+        : { symbolic: '\\cos\\theta = \\dfrac{u \\bullet v}{|u|\\,|v|}', substituted: `\\dfrac{${num(r.dot)}}{0}`, result: text('undefined') },
+    ];
+    if (r.theta.kind !== 'ok' || r.kind === null) {
+      const which = isZero(r.u) && isZero(r.v) ? 'u and v are both the zero vector' : `${isZero(r.u) ? 'u' : 'v'} is the zero vector`;
+      const why = r.theta.kind === 'ok' ? 'a zero vector makes no angle' : r.theta.message;
+      return { lines, tone: 'warn' as const, message: `${which}, so u • v = 0 but there is no angle θ: ${why}` };
+    }
+    lines.push({ symbolic: '\\theta = \\arccos(\\cos\\theta)', substituted: `\\arccos(${num(cosTheta!)})`, result: `${deg(r.theta.value)},\\; ${text(ADJ[r.kind])}` });
+    return { lines, tone: 'ok' as const };
+  },
+
+  readouts(_state, r) {
+    const theta = r.theta.kind === 'ok' ? r.theta.value : null;
+    return {
+      'u•v': r.dot,
+      '|u|': r.lenU,
+      '|v|': r.lenV,
+      cosθ: theta === null ? null : Math.cos(theta),
+      'θ°': theta === null ? null : (theta * 180) / Math.PI,
+    };
+  },
 });

@@ -1,16 +1,122 @@
-// Placeholder: replaced by the real demo of SPEC topic 21.
-import { defineDemo } from './types';
+// Ray–plane intersection (SPEC topic 21): plane N • P = D through Q, t = (D − N • P0) / (N • v).
+import {
+  add, dot, intersectRayPlane, planeFromPointNormal, scale, sub,
+  type Built, type Plane, type Ray, type RayPlaneResult,
+} from '../core';
+import type { Drawable } from '../scene/drawables';
+import { defineDemo, type FormulaLine, type FormulaView } from './types';
+import { num, numText, pt, term, vec } from './format';
+import { arrowIf, at, behindPoint, hitPoint, rayDrawables, v3, warn } from './lib/rays-common';
 
-export default defineDemo({
+export interface RayPlaneDemoResult {
+  readonly ray: Ray;
+  readonly plane: Built<Plane, 'zero-vector'>;
+  /** Null when the plane does not exist (N = 0). */
+  readonly result: RayPlaneResult | null;
+  /** N • P0 and N • v, from the core (for the panel). */
+  readonly NP0: number;
+  readonly Nv: number;
+}
+
+function lines(r: RayPlaneDemoResult, state: { Q: readonly number[]; N: readonly number[] }): FormulaLine[] {
+  const { ray, plane, result } = r;
+  if (plane.kind !== 'ok') {
+    return [{ symbolic: 'D = N \\cdot Q', substituted: `${vec(state.N)} \\cdot ${pt(state.Q)}`, result: '\\text{no plane: } N = 0' }];
+  }
+  const D = plane.value.d;
+  const out: FormulaLine[] = [
+    { symbolic: 'D = N \\cdot Q', substituted: `${vec(state.N)} \\cdot ${pt(state.Q)}`, result: `D = ${num(D)}` },
+  ];
+  if (!result || (result.kind === 'miss' && result.reason === 'degenerate')) return out;
+  const frac = `\\frac{${num(D)} - ${term(r.NP0)}}{${num(r.Nv)}}`;
+  if (result.kind === 'miss' && (result.reason === 'parallel' || result.reason === 'in-plane')) {
+    out.push({
+      symbolic: 't = \\frac{D - N \\cdot P_0}{N \\cdot v}',
+      substituted: `N \\cdot v = ${num(r.Nv)},\\ N \\cdot P_0 = ${num(r.NP0)}`,
+      result: result.reason === 'in-plane'
+        ? 'N \\cdot v = 0,\\ N \\cdot P_0 = D:\\ \\text{the ray lies in the plane}'
+        : 'N \\cdot v = 0,\\ N \\cdot P_0 \\ne D:\\ \\text{parallel, no hit}',
+    });
+    return out;
+  }
+  const t = result.kind === 'hit' ? result.t : result.reason === 'behind-origin' ? result.t : null;
+  if (t === null) return out;
+  out.push({
+    symbolic: 't = \\frac{D - N \\cdot P_0}{N \\cdot v}',
+    substituted: frac,
+    result: result.kind === 'hit' ? `t = ${num(t)}` : `t = ${num(t)} < 0:\\ \\text{behind } P_0`,
+  });
+  if (result.kind === 'hit') {
+    out.push({
+      symbolic: 'P = P_0 + t v',
+      substituted: `${pt(ray.origin)} + ${term(t)}\\, ${vec(ray.direction)}`,
+      result: `P = ${pt(result.point)}`,
+    });
+  }
+  return out;
+}
+
+export default defineDemo<RayPlaneDemoResult>({
   id: 'ray-plane',
   title: 'Ray–plane intersection',
   part: 4,
   topics: [21],
-  explanation: 'Coming soon.',
+  explanation:
+    'The plane through Q with normal N is N • P = D, D = N • Q. Putting the ray P0 + t v into it gives one linear equation, t = (D − N • P0) / (N • v). ' +
+    'When N • v = 0 the ray runs parallel to the plane: it either lies in it or never meets it. A negative t means the plane is behind the ray origin.',
   dim: 3,
-  inputs: [],
-  compute: () => null,
-  draw: () => [],
-  formula: () => ({ lines: [] }),
-  readouts: () => ({}),
+  inputs: [
+    { kind: 'point', name: 'P0', description: 'ray origin', default: [-2, -1, 4] },
+    { kind: 'vector', name: 'v', description: 'ray direction (any length)', default: [1, 0.5, -1], from: 'P0' },
+    { kind: 'point', name: 'Q', description: 'a point of the plane', default: [0, 0, 1], color: 'input2' },
+    { kind: 'vector', name: 'N', description: 'plane normal (any length)', default: [1, 0, 2], from: 'Q', color: 'input2' },
+  ],
+  preset: {
+    label: 'Instructive: the plane is behind the ray origin (t < 0)',
+    state: { P0: [-2, -1, 4], v: [-1, -0.5, 1], Q: [0, 0, 1], N: [1, 0, 2] },
+  },
+  compute(state) {
+    const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
+    const N = v3(state, 'N');
+    const plane = planeFromPointNormal(v3(state, 'Q'), N);
+    const result = plane.kind === 'ok' ? intersectRayPlane(ray, plane.value) : null;
+    return { ray, plane, result, NP0: dot(N, ray.origin), Nv: dot(N, ray.direction) };
+  },
+  draw(state, r) {
+    const Q = v3(state, 'Q');
+    const N = v3(state, 'N');
+    const res = r.result;
+    const out: Drawable[] = [];
+    const hitAt = res?.kind === 'hit' ? res.point : res?.kind === 'miss' && res.reason === 'behind-origin' ? at(r.ray, res.t) : null;
+    if (r.plane.kind === 'ok') {
+      // Centre the patch between Q and the (would-be) hit, so both are on it.
+      const center = hitAt ? add(Q, scale(sub(hitAt, Q), 0.5)) : Q;
+      out.push({ kind: 'plane', key: 'plane', normal: r.plane.value.normal, d: r.plane.value.d, center, size: 8, color: 'surface', opacity: 0.35 });
+    }
+    out.push({ kind: 'point', key: 'Q', at: Q, color: 'input2', label: 'Q' });
+    out.push(...arrowIf('N', Q, N, 'input2', 'N'));
+    const behind = res?.kind === 'miss' && res.reason === 'behind-origin';
+    out.push(...rayDrawables(r.ray.origin, r.ray.direction, { showBehind: behind }));
+    if (res?.kind === 'hit') out.push(hitPoint('hit', res.point, `hit P (t = ${numText(res.t)})`));
+    if (res?.kind === 'miss' && res.reason === 'behind-origin') {
+      out.push(behindPoint('behind', at(r.ray, res.t), res.t));
+    }
+    return out;
+  },
+  formula(state, r): FormulaView {
+    const l = lines(r, { Q: v3(state, 'Q'), N: v3(state, 'N') });
+    if (r.plane.kind !== 'ok') return warn(l, r.plane.message);
+    if (r.result && r.result.kind === 'miss') return warn(l, r.result.message);
+    return { lines: l, tone: 'ok' };
+  },
+  readouts(_state, r) {
+    const res = r.result;
+    return {
+      D: r.plane.kind === 'ok' ? r.plane.value.d : null,
+      'N•P0': r.NP0,
+      'N•v': r.Nv,
+      t: res?.kind === 'hit' ? res.t : res?.kind === 'miss' && res.reason === 'behind-origin' ? res.t : null,
+      P: res?.kind === 'hit' ? res.point : null,
+    };
+  },
 });

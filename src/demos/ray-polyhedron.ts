@@ -1,16 +1,161 @@
-// Placeholder: replaced by the real demo of SPEC topic 24.
-import { defineDemo } from './types';
+// Ray–convex polyhedron intersection (SPEC topic 24): cross every face plane, keep the points
+// inside the polyhedron (topic 16), the smallest t ≥ 0 wins; only front faces can be hit first.
+import {
+  intersectRayPolyhedron, length, pointAt, pointInConvexPolyhedron, sub,
+  type FaceCrossing, type Polyhedron, type Ray, type RayPolyhedronResult, type Vec3,
+} from '../core';
+import type { ColorName, Drawable } from '../scene/drawables';
+import { defineDemo, type FormulaLine, type FormulaView } from './types';
+import { num, numText, pt } from './format';
+import { hitPoint, rayDrawables, scalar, v3, warn } from './lib/rays-common';
+import { solidOf, solids } from './lib/rays-polyhedra';
 
-export default defineDemo({
+/** One face plane's crossing as a candidate hit. */
+interface Candidate {
+  readonly face: number;
+  readonly front: boolean;
+  readonly t: number;
+  readonly point: Vec3;
+  /** On the polyhedron (inside or on its boundary, core topic 16 test). */
+  readonly inside: boolean;
+}
+
+export interface RayPolyhedronDemoResult {
+  readonly ray: Ray;
+  readonly shape: string;
+  readonly center: Vec3;
+  readonly size: number;
+  readonly polyhedron: Polyhedron;
+  readonly result: RayPolyhedronResult;
+  readonly faces: readonly FaceCrossing[];
+  readonly candidates: readonly Candidate[];
+}
+
+function candidatesOf(ray: Ray, poly: Polyhedron, faces: readonly FaceCrossing[]): Candidate[] {
+  const out: Candidate[] = [];
+  for (const f of faces) {
+    // A non-finite t (a subnormal v can overflow it, see the report on the core) has no point.
+    if (f.t === undefined || !Number.isFinite(f.t)) continue;
+    const point = pointAt(ray, f.t);
+    if (!point.every(Number.isFinite)) continue;
+    const test = pointInConvexPolyhedron(point, poly);
+    out.push({ face: f.face, front: f.front, t: f.t, point, inside: test.kind === 'inside' });
+  }
+  return out;
+}
+
+function lines(r: RayPolyhedronDemoResult): FormulaLine[] {
+  const res = r.result;
+  if (res.kind === 'miss' && res.reason === 'degenerate') {
+    return [{ symbolic: 't_i = \\frac{n_i \\cdot p_i - n_i \\cdot P_0}{n_i \\cdot v}', result: '\\text{not computed}' }];
+  }
+  const crossing = r.faces.map((f) => (f.t === undefined ? `t_{${f.face}}: \\parallel` : `t_{${f.face}} = ${num(f.t)}${f.front ? '^{\\text{front}}' : ''}`));
+  const front = r.faces.filter((f) => f.front).map((f) => f.face);
+  const out: FormulaLine[] = [
+    {
+      symbolic: 't_i = \\frac{n_i \\cdot p_i - n_i \\cdot P_0}{n_i \\cdot v},\\quad \\text{front: } n_i \\cdot v < 0',
+      substituted: crossing.join(',\\ '),
+      result: `\\text{front faces: } ${front.length ? front.join(', ') : '\\text{none}'}`,
+    },
+  ];
+  const kept = r.candidates.filter((c) => c.inside);
+  out.push({
+    symbolic: '\\text{keep } P_i = P_0 + t_i v \\text{ with } n_j \\cdot P_i \\le n_j \\cdot p_j \\ \\forall j',
+    substituted: kept.length ? kept.map((c) => `t_{${c.face}} = ${num(c.t)}\\ \\checkmark`).join(',\\ ') : '\\text{no face point is inside}',
+    result: res.kind === 'hit'
+      ? `t \\in [${num(res.interval[0])}, ${num(res.interval[1])}]\\ \\text{inside}`
+      : '\\text{no candidate}',
+  });
+  if (res.kind === 'hit') {
+    out.push({
+      symbolic: 't = \\min \\{ t_i \\ge 0 : P_i \\text{ inside} \\}',
+      substituted: res.inside ? 'P_0 \\text{ is inside: the exit point}' : `\\text{entry through front face } ${res.face}`,
+      result: `t = ${num(res.t)},\\ P = ${pt(res.point)}\\ (\\text{face } ${res.face})`,
+    });
+  } else if (res.reason === 'behind-origin') {
+    out.push({ symbolic: 't = \\min \\{ t_i \\ge 0 : P_i \\text{ inside} \\}', result: '\\text{every inside } t_i < 0:\\ \\text{behind } P_0' });
+  }
+  return out;
+}
+
+function candidateDrawable(c: Candidate): Drawable {
+  const behind = c.t < 0;
+  const color: ColorName = c.inside ? 'ok' : 'bad';
+  const label = `face ${c.face}: t = ${numText(c.t)}${c.inside ? '' : ' (outside)'}`;
+  return { kind: 'point', key: `candidate-${c.face}`, at: c.point, color, label, size: 0.8, opacity: behind || !c.inside ? 0.45 : 0.9, dashed: behind };
+}
+
+export default defineDemo<RayPolyhedronDemoResult>({
   id: 'ray-polyhedron',
   title: 'Ray–convex polyhedron intersection',
   part: 4,
   topics: [24],
-  explanation: 'Coming soon.',
+  explanation:
+    "The ray meets the plane of every face somewhere; only the crossing points that also lie inside the polyhedron are on its surface, and the smallest such t ≥ 0 is the hit. " +
+    'A ray coming from outside can enter only through a front face, one whose outward normal points against the ray (n • v < 0). ' +
+    'When P0 is inside, the first surface point along the ray is where it leaves.',
   dim: 3,
-  inputs: [],
-  compute: () => null,
-  draw: () => [],
-  formula: () => ({ lines: [] }),
-  readouts: () => ({}),
+  inputs: [
+    { kind: 'choice', name: 'shape', description: 'the convex polyhedron', default: 'cube', options: solids },
+    { kind: 'point', name: 'C', description: 'centre of the polyhedron', default: [0, 0, 0], color: 'input2' },
+    { kind: 'scalar', name: 'size', description: 'size of the polyhedron', default: 1.5, min: 0.2, max: 4, step: 0.1 },
+    { kind: 'point', name: 'P0', description: 'ray origin', default: [-5, 1, 2] },
+    { kind: 'vector', name: 'v', description: 'ray direction (any length)', default: [2, -0.2, -0.6], from: 'P0' },
+  ],
+  preset: {
+    label: 'Instructive: the ray starts inside the cube — the hit is the exit point',
+    state: { shape: 'cube', C: [0, 0, 0], size: 1.5, P0: [0.5, 0.5, 0], v: [1, 0.5, 0.25] },
+  },
+  compute(state) {
+    const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
+    const center = v3(state, 'C');
+    const size = scalar(state, 'size');
+    const shape = solids.some((s) => s.value === state.shape) ? String(state.shape) : 'cube';
+    const polyhedron = solidOf(shape, center, size);
+    const result = intersectRayPolyhedron(ray, polyhedron);
+    const faces = 'faces' in result ? result.faces : [];
+    return { ray, shape, center, size, polyhedron, result, faces, candidates: candidatesOf(ray, polyhedron, faces) };
+  },
+  draw(_state, r) {
+    const res = r.result;
+    const out: Drawable[] = [];
+    if (r.size > 1e-9) {
+      const faceColors = r.polyhedron.faces.map((_, i): ColorName | undefined => {
+        if (res.kind === 'hit' && res.face === i) return 'result';
+        return r.faces.find((f) => f.face === i)?.front ? 'input3' : undefined;
+      });
+      out.push({ kind: 'polyhedron', key: 'polyhedron', vertices: r.polyhedron.vertices, faces: r.polyhedron.faces, faceColors, color: 'surface', opacity: 0.35, label: r.shape });
+    }
+    out.push({ kind: 'point', key: 'C', at: r.center, color: 'input2', label: 'C' });
+    const behind = res.kind === 'miss' && res.reason === 'behind-origin';
+    out.push(...rayDrawables(r.ray.origin, r.ray.direction, { showBehind: behind || (res.kind === 'hit' && res.inside) }));
+    // Candidates near the solid (a plane nearly parallel to the ray crosses it far away).
+    const reach = 20 + 4 * r.size;
+    for (const c of r.candidates) {
+      if (res.kind === 'hit' && c.face === res.face && c.inside) continue;
+      if (length(sub(c.point, r.center)) > reach) continue;
+      out.push(candidateDrawable(c));
+    }
+    if (res.kind === 'hit') {
+      out.push(hitPoint('hit', res.point, res.inside ? `exit t = ${numText(res.t)} (P0 inside, face ${res.face})` : `hit t = ${numText(res.t)} (face ${res.face})`));
+    }
+    return out;
+  },
+  formula(_state, r): FormulaView {
+    const l = lines(r);
+    if (r.result.kind === 'miss') return warn(l, r.result.message);
+    return { lines: l, tone: 'ok' };
+  },
+  readouts(_state, r) {
+    const res = r.result;
+    const hit = res.kind === 'hit' ? res : null;
+    return {
+      t: hit ? hit.t : null,
+      P: hit ? hit.point : null,
+      face: hit ? hit.face : null,
+      interval: hit ? hit.interval : null,
+      'front faces': r.faces.length ? r.faces.filter((f) => f.front).map((f) => f.face) : null,
+      'inside t_i': r.faces.length ? r.candidates.filter((c) => c.inside).map((c) => c.t) : null,
+    };
+  },
 });

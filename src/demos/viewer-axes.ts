@@ -1,16 +1,113 @@
-// Placeholder: replaced by the real demo of SPEC topic 12.
+// SPEC topic 12: the viewer's coordinate axes from eye, lookat and up.
+import { det3, viewerAxes } from '../core';
+import type { Built, Vec3, ViewerAxes } from '../core';
+import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
+import type { FormulaLine } from './types';
+import { num, vec } from './format';
+import { arrowFrom, okView, v3, warnView } from './lib/apps-util';
+import { placeSolid } from './lib/apps-solids';
 
-export default defineDemo({
+interface ViewerResult {
+  readonly axes: Built<ViewerAxes, 'coincident' | 'zero-vector' | 'parallel'>;
+  /** det[Vx; Vy; Vz], when the axes exist. */
+  readonly det: number | null;
+}
+
+/** The fixed scene the viewer looks at. */
+const cube = placeSolid('cube', [0, 0, -4], 0.7);
+const pyramid = placeSolid('tetrahedron', [2, 0, -5.5], 0.6);
+const ball = { center: [-2, 0.3, -5] as Vec3, radius: 0.7 };
+
+function sceneObjects(): Drawable[] {
+  return [
+    { kind: 'polyhedron', key: 'scene-cube', vertices: cube.vertices, faces: cube.faces, color: 'surface', label: 'cube' },
+    { kind: 'polyhedron', key: 'scene-tetra', vertices: pyramid.vertices, faces: pyramid.faces, color: 'input3', opacity: 0.8, label: 'tetrahedron' },
+    { kind: 'sphere', key: 'scene-ball', center: ball.center, radius: ball.radius, color: 'input2', opacity: 0.8, label: 'sphere' },
+  ];
+}
+
+export default defineDemo<ViewerResult>({
   id: 'viewer-axes',
   title: 'Viewer coordinate axes',
   part: 3,
   topics: [12],
-  explanation: 'Coming soon.',
+  explanation:
+    'A camera is placed by three things: where the eye is, the point it looks at, and a rough "up" direction. The view direction Vz = lookat − eye, the sideways axis Vx = Vz × up (to the viewer’s right), and the true up axis Vy = Vx × Vz follow from two cross products. The result is a left-handed frame at the eye; the inset shows what that camera sees.',
   dim: 3,
-  inputs: [],
-  compute: () => null,
-  draw: () => [],
-  formula: () => ({ lines: [] }),
-  readouts: () => ({}),
+  inputs: [
+    { kind: 'point', name: 'eye', description: 'where the viewer stands', default: [3, 2, 2], color: 'input' },
+    { kind: 'point', name: 'lookat', description: 'the point the viewer looks at', default: [0, 0, -4], color: 'input2' },
+    { kind: 'vector', name: 'up', description: 'the rough up direction (drawn at the eye)', default: [0, 1, 0], from: 'eye', color: 'input3' },
+  ],
+  preset: {
+    label: "Notes' check: eye (0,0,0), lookat (0,0,−1), up (0,1,0) → Vx <1,0,0>, Vy <0,1,0>, Vz <0,0,−1>",
+    state: { eye: [0, 0, 0], lookat: [0, 0, -1], up: [0, 1, 0] },
+  },
+
+  compute(state) {
+    const axes = viewerAxes(v3(state, 'eye'), v3(state, 'lookat'), v3(state, 'up'));
+    return { axes, det: axes.kind === 'ok' ? det3(axes.value.x, axes.value.y, axes.value.z) : null };
+  },
+
+  draw(state, r) {
+    const eye = v3(state, 'eye');
+    const lookat = v3(state, 'lookat');
+    const up = v3(state, 'up');
+    const out: Drawable[] = [
+      ...sceneObjects(),
+      { kind: 'point', key: 'eye', at: eye, color: 'input', label: 'eye' },
+      { kind: 'point', key: 'lookat', at: lookat, color: 'input2', label: 'lookat' },
+      ...arrowFrom(eye, up, { key: 'up', color: 'input3', label: 'up' }),
+    ];
+    if (r.axes.kind !== 'ok') return out;
+    const { unit } = r.axes.value;
+    out.push(
+      { kind: 'segment', key: 'sight', from: eye, to: lookat, color: 'helper', dashed: true, label: 'Vz = lookat − eye' },
+      { kind: 'axes', key: 'viewer', origin: eye, x: unit.x, y: unit.y, z: unit.z, labels: ['Vx', 'Vy', 'Vz'] },
+      { kind: 'inset-view', key: 'inset', eye, lookat, up },
+    );
+    return out;
+  },
+
+  formula(state, r) {
+    const eye = v3(state, 'eye');
+    const lookat = v3(state, 'lookat');
+    const up = v3(state, 'up');
+    if (r.axes.kind !== 'ok') {
+      return warnView(
+        [{ symbolic: 'V_z = \\text{lookat} - \\text{eye},\\; V_x = V_z \\times \\text{up},\\; V_y = V_x \\times V_z', substituted: `V_z = ${vec(lookat)} - ${vec(eye)}` }],
+        `${r.axes.message}. The viewer frame is undefined, so no axes and no view are drawn.`,
+      );
+    }
+    const { x, y, z, unit } = r.axes.value;
+    const lines: FormulaLine[] = [
+      { symbolic: 'V_z = \\text{lookat} - \\text{eye}', substituted: `${vec(lookat)} - ${vec(eye)}`, result: vec(z) },
+      { symbolic: 'V_x = V_z \\times \\text{up}', substituted: `${vec(z)} \\times ${vec(up)}`, result: vec(x) },
+      { symbolic: 'V_y = V_x \\times V_z', substituted: `${vec(x)} \\times ${vec(z)}`, result: vec(y) },
+      {
+        symbolic: '\\det[V_x;\\, V_y;\\, V_z]',
+        substituted: num(r.det ?? 0),
+        result: (r.det ?? 0) < 0 ? '< 0: \\text{ left-handed}' : '\\ge 0',
+      },
+      {
+        symbolic: '\\hat V_x,\\; \\hat V_y,\\; \\hat V_z',
+        result: `${vec(unit.x)},\\; ${vec(unit.y)},\\; ${vec(unit.z)}`,
+      },
+    ];
+    return okView(lines);
+  },
+
+  readouts(_state, r) {
+    const a = r.axes.kind === 'ok' ? r.axes.value : null;
+    return {
+      Vz: a ? a.z : null,
+      Vx: a ? a.x : null,
+      Vy: a ? a.y : null,
+      'det[Vx; Vy; Vz]': r.det,
+      'unit Vx': a ? a.unit.x : null,
+      'unit Vy': a ? a.unit.y : null,
+      'unit Vz': a ? a.unit.z : null,
+    };
+  },
 });
