@@ -4,7 +4,8 @@
  * `x T1 T2 = x (T1 T2)` — compose once, apply to every point.
  */
 import type { Matrix, Vec, Vec3 } from './types';
-import { assertMatrix, assertSquare, assertVec, assertFinite } from './validate';
+import { assertMatrix, assertSquare, assertVec, assertVec3, assertFinite } from './validate';
+import { dotSafe, maxAbs, productSafe } from './vectors';
 
 /**
  * The determinant of an n × n matrix (SPEC topic 3): `det [[a, b], [c, d]] = ad − bc`, larger
@@ -16,8 +17,24 @@ export function det(m: Matrix): number {
   return detUnchecked(m);
 }
 
-/** @internal */
+/**
+ * @internal The determinant of a validated square matrix. Fix: the cofactor and elimination
+ * formulas alone return NaN when products overflow (`det [[1e300, 1e300], [1e300, 1e300]]` was
+ * `Infinity − Infinity`, though the true 0 is representable). When the plain value is not finite,
+ * the determinant is recomputed from the rows scaled to unit max-norm (finite, by Hadamard's
+ * bound) and scaled back by the product of the row scales: finite when the true value is
+ * representable, ±Infinity when it is not. Ordinary matrices take the plain formulas unchanged.
+ */
 export function detUnchecked(m: Matrix): number {
+  const d = detPlain(m);
+  if (Number.isFinite(d)) return d;
+  const scales = m.map((row) => maxAbs(row));
+  if (scales.some((s) => s === 0)) return 0;
+  const ds = detPlain(m.map((row, i) => row.map((x) => x / scales[i])));
+  return productSafe(ds, ...scales);
+}
+
+function detPlain(m: Matrix): number {
   const n = m.length;
   if (n === 1) return m[0][0];
   if (n === 2) return m[0][0] * m[1][1] - m[0][1] * m[1][0];
@@ -32,7 +49,7 @@ export function detUnchecked(m: Matrix): number {
     let sum = 0;
     for (let j = 0; j < 4; j++) {
       const minor = [1, 2, 3].map((i) => m[i].filter((_, k) => k !== j));
-      sum += (j % 2 === 0 ? 1 : -1) * m[0][j] * detUnchecked(minor);
+      sum += (j % 2 === 0 ? 1 : -1) * m[0][j] * detPlain(minor);
     }
     return sum;
   }
@@ -65,15 +82,23 @@ function detByElimination(m: Matrix): number {
  * column j of b (SPEC topic 8). Not commutative. Throws when the inner sizes differ.
  */
 export function matMul(a: Matrix, b: Matrix): Matrix {
-  assertMatrix('matMul', 'a', a);
-  assertMatrix('matMul', 'b', b);
+  return multiply('matMul', 'a', a, 'b', b);
+}
+
+/**
+ * `a b`, validated under the caller's function and argument names (so that `compose` reports
+ * misuse as `compose: t1 …`, not as `matMul: a …`).
+ */
+function multiply(fn: string, nameA: string, a: Matrix, nameB: string, b: Matrix): Matrix {
+  assertMatrix(fn, nameA, a);
+  assertMatrix(fn, nameB, b);
   const n = a.length;
   const m = b.length;
   const p = b[0].length;
   if (a[0].length !== m) {
     throw new TypeError(
-      `matMul: cannot multiply a ${n} × ${a[0].length} matrix by a ${m} × ${p} matrix: ` +
-        `a needs as many columns (${a[0].length}) as b has rows (${m})`,
+      `${fn}: cannot multiply a ${n} × ${a[0].length} matrix by a ${m} × ${p} matrix: ` +
+        `${nameA} needs as many columns (${a[0].length}) as ${nameB} has rows (${m})`,
     );
   }
   const out: number[][] = [];
@@ -84,6 +109,11 @@ export function matMul(a: Matrix, b: Matrix): Matrix {
       const aik = ai[k];
       const bk = b[k];
       for (let j = 0; j < p; j++) row[j] += aik * bk[j];
+    }
+    // Fix: an entry whose products overflowed (possibly to Infinity − Infinity = NaN) is
+    // recomputed as an overflow-safe dot product of row i and column j.
+    for (let j = 0; j < p; j++) {
+      if (!Number.isFinite(row[j])) row[j] = dotSafe(ai, b.map((r) => r[j]));
     }
     out.push(row);
   }
@@ -112,12 +142,29 @@ export function applyTransform<V extends Vec>(x: V, t: Matrix): V {
   assertVec('applyTransform', 'x', x);
   assertMatrix('applyTransform', 'T', t);
   const rows = t.length;
-  if (x.length === rows) return matMul([x], t)[0] as unknown as V;
+  if (x.length === rows) return multiply('applyTransform', 'x', [x], 'T', t)[0] as unknown as V;
   if (x.length + 1 === rows && t[0].length === rows) {
-    const y = matMul([[...x, 1]], t)[0];
+    const h = [...x, 1];
+    const y = multiply('applyTransform', 'x', [h], 'T', t)[0];
     const w = y[rows - 1];
     if (w === 0) throw new RangeError('applyTransform: T sends x to infinity (homogeneous w = 0)');
-    return y.slice(0, -1).map((c) => (w === 1 ? c : c / w)) as unknown as V;
+    const out = y.slice(0, -1).map((c) => (w === 1 ? c : c / w));
+    // Fix: `c / w` was `Infinity / Infinity = NaN` when both homogeneous products overflowed,
+    // though their ratio may well be representable. Such an entry is recomputed from x and from
+    // its column and the w column of T, each scaled to unit max-norm (the ratio is unchanged
+    // by scaling the point, and is rescaled by the ratio of the column scales).
+    for (let i = 0; i < out.length; i++) {
+      if (!Number.isNaN(out[i])) continue;
+      const ci = t.map((r) => r[i]);
+      const cw = t.map((r) => r[rows - 1]);
+      const mi = maxAbs(ci);
+      const mw = maxAbs(cw);
+      const hu = h.map((c) => c / maxAbs(h));
+      const yi = dotSafe(hu, ci.map((c) => c / mi));
+      const wi = dotSafe(hu, cw.map((c) => c / mw));
+      out[i] = productSafe(yi / wi, mi, 1 / mw);
+    }
+    return out as unknown as V;
   }
   throw new TypeError(
     `applyTransform: x has ${x.length} entries but T is ${rows} × ${t[0].length}; ` +
@@ -127,7 +174,8 @@ export function applyTransform<V extends Vec>(x: V, t: Matrix): V {
 
 /** `T1 T2`: the single matrix that applies T1 first, then T2, to row vectors (SPEC topic 8). */
 export function compose(t1: Matrix, t2: Matrix): Matrix {
-  return matMul(t1, t2);
+  // Fix: misuse used to be reported as `matMul: a …`; it names compose and t1 / t2 now.
+  return multiply('compose', 't1', t1, 't2', t2);
 }
 
 /** Homogeneous 4 × 4 translation by `<tx, ty, tz>` (row-vector form: the offset is the last row). */
@@ -201,6 +249,8 @@ export interface ShearFactors {
 
 /** Homogeneous 4 × 4 shear, row-vector form: `x' = x + xy·y + xz·z`, `y' = y + yx·x + yz·z`, `z' = z + zx·x + zy·y`. */
 export function shear(f: ShearFactors): Matrix {
+  // Fix: shear(undefined) used to fail inside the destructuring with a message naming neither.
+  if (typeof f !== 'object' || f === null) throw new TypeError(`shear: f must be an object of shear factors, got ${f === null ? 'null' : typeof f}`);
   const { xy = 0, xz = 0, yx = 0, yz = 0, zx = 0, zy = 0 } = f;
   Object.entries({ xy, xz, yx, yz, zx, zy }).forEach(([k, v]) => assertFinite('shear', k, v));
   // Column j of the row-vector matrix holds the coefficients of output j.
@@ -214,5 +264,9 @@ export function shear(f: ShearFactors): Matrix {
 
 /** `det [x; y; z]` with the three vectors as rows (the scalar triple product `x • (y × z)`). */
 export function det3(x: Vec3, y: Vec3, z: Vec3): number {
+  // Fix: det3 is public but did not validate, so det3([1, 2], …) returned NaN instead of throwing.
+  assertVec3('det3', 'x', x);
+  assertVec3('det3', 'y', y);
+  assertVec3('det3', 'z', z);
   return detUnchecked([x, y, z]);
 }

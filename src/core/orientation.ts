@@ -8,8 +8,8 @@
 import type { Vec, Vec3, Degenerate } from './types';
 import { assertVec, assertVec3 } from './validate';
 import { isNegligible } from './tolerance';
-import { crossUnchecked, lengthUnchecked, degenerate } from './vectors';
-import { det3 } from './matrices';
+import { crossSafe, lengthUnchecked, degenerate, productSafe } from './vectors';
+import { detUnchecked } from './matrices';
 
 /** The handedness of three axis vectors, with the determinant that decided it. */
 export type Handedness =
@@ -26,12 +26,24 @@ export function handedness(x: Vec3, y: Vec3, z: Vec3): Handedness {
   assertVec3('handedness', 'x', x);
   assertVec3('handedness', 'y', y);
   assertVec3('handedness', 'z', z);
-  const d = det3(x, y, z);
-  const scale = lengthUnchecked(x) * lengthUnchecked(y) * lengthUnchecked(z);
-  if (scale === 0 || isNegligible(d, scale)) {
+  const lx = lengthUnchecked(x);
+  const ly = lengthUnchecked(y);
+  const lz = lengthUnchecked(z);
+  if (lx === 0 || ly === 0 || lz === 0) {
     return degenerate('coplanar', 'the three axes lie in one plane (det [x; y; z] = 0), so they have no handedness');
   }
-  return d > 0 ? { kind: 'right-handed', det: d } : { kind: 'left-handed', det: d };
+  // Fix: the decision used to compare det [x; y; z] with |x| |y| |z|, and that product
+  // overflows to Infinity for long axes (every frame of axes 1e200 long was "coplanar") and
+  // underflows to 0 for short ones (axes 1e-200 long, likewise). The determinant of the unit
+  // axes is the same ratio, and it is always in range.
+  const du = detUnchecked([x.map((c) => c / lx), y.map((c) => c / ly), z.map((c) => c / lz)]);
+  if (isNegligible(du, 1)) {
+    return degenerate('coplanar', 'the three axes lie in one plane (det [x; y; z] = 0), so they have no handedness');
+  }
+  // The reported det is the plain one (exact for small integers) unless it under- or overflowed.
+  const plain = detUnchecked([x, y, z]);
+  const d = Number.isFinite(plain) && plain !== 0 && Math.sign(plain) === Math.sign(du) ? plain : productSafe(du, lx, ly, lz);
+  return du > 0 ? { kind: 'right-handed', det: d } : { kind: 'left-handed', det: d };
 }
 
 /**
@@ -41,7 +53,9 @@ export function handedness(x: Vec3, y: Vec3, z: Vec3): Handedness {
 export function signedParallelogramArea(u: Vec, v: Vec): number {
   assertVec('signedParallelogramArea', 'u', u, 2);
   assertVec('signedParallelogramArea', 'v', v, 2);
-  return u[0] * v[1] - u[1] * v[0];
+  // Fix: the plain `u₁v₂ − u₂v₁` was NaN when both products overflowed; detUnchecked falls back
+  // to an overflow-safe evaluation (and is the same formula otherwise).
+  return detUnchecked([u, v]);
 }
 
 /**
@@ -54,8 +68,9 @@ export function parallelogramArea(u: Vec, v: Vec): number {
     throw new TypeError(`parallelogramArea: u must have 2 or 3 components, got ${u.length}`);
   }
   assertVec('parallelogramArea', 'v', v, u.length);
-  if (u.length === 2) return Math.abs(u[0] * v[1] - u[1] * v[0]);
-  return lengthUnchecked(crossUnchecked(u, v));
+  // Fix: overflow-safe forms (the plain ones gave NaN when products overflowed).
+  if (u.length === 2) return Math.abs(detUnchecked([u, v]));
+  return lengthUnchecked(crossSafe(u, v));
 }
 
 /**
@@ -66,10 +81,14 @@ export function signedParallelepipedVolume(u: Vec3, v: Vec3, w: Vec3): number {
   assertVec3('signedParallelepipedVolume', 'u', u);
   assertVec3('signedParallelepipedVolume', 'v', v);
   assertVec3('signedParallelepipedVolume', 'w', w);
-  return det3(u, v, w);
+  return detUnchecked([u, v, w]);
 }
 
 /** The volume `|det [u; v; w]|` of the parallelepiped spanned by u, v, w (SPEC topic 3). */
 export function parallelepipedVolume(u: Vec3, v: Vec3, w: Vec3): number {
-  return Math.abs(signedParallelepipedVolume(u, v, w));
+  // Fix: misuse used to be reported under signedParallelepipedVolume's name.
+  assertVec3('parallelepipedVolume', 'u', u);
+  assertVec3('parallelepipedVolume', 'v', v);
+  assertVec3('parallelepipedVolume', 'w', w);
+  return Math.abs(detUnchecked([u, v, w]));
 }

@@ -5,7 +5,7 @@
 import type { Plane, Vec3, Built } from './types';
 import { assertVec3 } from './validate';
 import { isNegligible } from './tolerance';
-import { degenerate, dotUnchecked, lengthUnchecked, crossOfEdges, normalScale } from './vectors';
+import { degenerate, dotSafe, lengthUnchecked, crossOfEdges, normalScale } from './vectors';
 
 /**
  * The plane with normal N through the point a: `N • P = N • a` (SPEC topic 10).
@@ -15,7 +15,8 @@ export function planeFromPointNormal(point: Vec3, normal: Vec3): Built<Plane, 'z
   assertVec3('planeFromPointNormal', 'point', point);
   assertVec3('planeFromPointNormal', 'normal', normal);
   if (lengthUnchecked(normal) === 0) return degenerate('zero-vector', 'the normal N is the zero vector, so it defines no plane');
-  return { kind: 'ok', value: { normal, d: dotUnchecked(normal, point) } };
+  // Fix: dotSafe, not the plain sum, which was NaN when N • a overflowed with mixed signs.
+  return { kind: 'ok', value: { normal, d: dotSafe(normal, point) } };
 }
 
 /**
@@ -42,5 +43,11 @@ export function planeFromPoints(a: Vec3, b: Vec3, c: Vec3): Built<Plane, 'coinci
   if (isNegligible(lengthUnchecked(normal), normalScale(lab, lac))) {
     return degenerate('collinear', 'the three points lie on one line (their edges are parallel), so they define no plane');
   }
-  return { kind: 'ok', value: { normal, d: dotUnchecked(normal, a) } };
+  // Fix: `N • a` could overflow (N up to 1e280 for edges in range, a up to the float limit), and
+  // came out NaN. When it does, the plane is stated with the unit normal, whose d is at most |a|.
+  const d = dotSafe(normal, a);
+  if (Number.isFinite(d)) return { kind: 'ok', value: { normal, d } };
+  const ln = lengthUnchecked(normal);
+  const unit: Vec3 = [normal[0] / ln, normal[1] / ln, normal[2] / ln];
+  return { kind: 'ok', value: { normal: unit, d: dotSafe(unit, a) } };
 }

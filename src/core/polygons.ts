@@ -10,7 +10,7 @@
 import type { Vec, Vec3, Polygon, Built, Degenerate } from './types';
 import { assertVec } from './validate';
 import { isAtMost, isNegligible } from './tolerance';
-import { crossUnchecked, degenerate, dotUnchecked, lengthUnchecked } from './vectors';
+import { crossSafe, crossUnchecked, degenerate, dotSafe, dotUnchecked, lengthUnchecked } from './vectors';
 
 /** @internal Lifts a 2D point to z = 0; leaves 3D points alone. */
 export function lift(p: Vec): Vec3 {
@@ -66,13 +66,16 @@ export function polygonNormal(polygon: Polygon<Vec>): Built<Vec3, 'too-few-verti
  * normals are 2D. Degenerate polygons as in {@link polygonNormal}.
  */
 export function edgeOutwardNormals<V extends Vec>(polygon: Polygon<V>): Built<V[], 'too-few-vertices' | 'collinear'> {
+  // Fix: misuse used to be reported under polygonNormal's name.
+  assertPolygon('edgeOutwardNormals', 'polygon', polygon);
   const n = polygonNormal(polygon);
   if (n.kind !== 'ok') return n;
   const pts = polygon.map(lift);
   const normals = pts.map((p, i) => {
     const q = pts[(i + 1) % pts.length];
     const e: Vec3 = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
-    const m = crossUnchecked(e, n.value);
+    // Fix: crossSafe (the plain cross product was NaN when e × N overflowed).
+    const m = crossSafe(e, n.value);
     return (polygon[0].length === 2 ? [m[0], m[1]] : m) as unknown as V;
   });
   return { kind: 'ok', value: normals };
@@ -109,24 +112,51 @@ export function pointInConvexPolygon(p: Vec, polygon: Polygon<Vec>): Containment
   if (n.kind !== 'ok') return n;
   const pts = polygon.map(lift);
   const q = lift(p);
+  const nUnit = unitOrZero(n.value);
   const tests = pts.map((pi, index) => {
     const pj = pts[(index + 1) % pts.length];
-    const normal = crossUnchecked([pj[0] - pi[0], pj[1] - pi[1], pj[2] - pi[2]], n.value);
-    return halfSpaceTest(index, normal, q, pi);
+    const e: Vec3 = [pj[0] - pi[0], pj[1] - pi[1], pj[2] - pi[2]];
+    // The decision uses the unit direction ê × N̂, which neither overflows nor underflows
+    // (e × N itself is of the order |e|³ and leaves the floating-point range for polygons
+    // about 1e77 or 1e-77 across). A zero-length edge (repeated vertex) constrains nothing.
+    const unit = unitOrZero(crossUnchecked(unitOrZero(e), nUnit));
+    // The reported n(i) is e(i) × N as in the notes; only if that overflows (a polygon beyond
+    // ~1e100 across) is it reported as the unit outward normal, so value and limit stay numbers.
+    const raw = crossSafe(e, n.value);
+    const normal = raw.every(Number.isFinite) ? raw : unit;
+    return halfSpaceTest(index, normal, q, pi, unit);
   });
   return { kind: tests.every((t) => t.passes) ? 'inside' : 'outside', tests };
 }
 
-/** @internal The test `normal • p ≤ normal • onPlane`, computed as `normal • (p − onPlane) ≤ 0`. */
-export function halfSpaceTest(index: number, normal: Vec3, p: Vec3, onPlane: Vec3): HalfSpaceTest {
+/** @internal `v / |v|`, or the zero vector for a zero v. */
+function unitOrZero(v: Vec3): Vec3 {
+  const l = lengthUnchecked(v);
+  return l === 0 ? [0, 0, 0] : [v[0] / l, v[1] / l, v[2] / l];
+}
+
+/**
+ * @internal The test `normal • p ≤ normal • onPlane`, decided as `n̂ • (p − onPlane) ≤ 0` up to
+ * the tolerance relative to `|p| + |onPlane|`, n̂ the unit normal (`unit`, or normal / |normal|).
+ *
+ * Fix: the decision used to be `normal • (p − onPlane) ≤ tol · |normal| (|p| + |onPlane|)` in raw
+ * units. That side value is of the order size³ for a polygon (size² for a polyhedron face normal
+ * times size), so for small shapes it underflowed to 0 and every point passed (a square 1e-90
+ * across, a cube 1e-110 across "contained" everything), and for large ones the tolerance
+ * overflowed to Infinity and again every point passed (square 1e90, cube 1e110), or the side
+ * became NaN and inside points failed (square 1e130). The unit form is the same inequality
+ * divided by |normal| > 0, and stays in range. `value` and `limit` are still `n • p` and
+ * `n • p(i)` with the given normal (overflow-safe: ±Infinity, never NaN, when not representable).
+ */
+export function halfSpaceTest(index: number, normal: Vec3, p: Vec3, onPlane: Vec3, unit: Vec3 = unitOrZero(normal)): HalfSpaceTest {
   const rel: Vec3 = [p[0] - onPlane[0], p[1] - onPlane[1], p[2] - onPlane[2]];
-  const side = dotUnchecked(normal, rel);
-  const scale = lengthUnchecked(normal) * (lengthUnchecked(p) + lengthUnchecked(onPlane));
+  const side = dotUnchecked(unit, rel);
+  const scale = lengthUnchecked(p) + lengthUnchecked(onPlane);
   return {
     index,
     normal,
-    value: dotUnchecked(normal, p),
-    limit: dotUnchecked(normal, onPlane),
+    value: dotSafe(normal, p),
+    limit: dotSafe(normal, onPlane),
     passes: isAtMost(side, 0, scale),
   };
 }

@@ -27,6 +27,72 @@ export function crossUnchecked(a: Vec, b: Vec): Vec3 {
 }
 
 /**
+ * `x · f₁ · f₂ · …` without a spurious intermediate overflow or underflow: while the running
+ * product is at least 1 it takes the smallest remaining factor, otherwise the largest, so a
+ * partial product leaves the floating-point range only when the final one must.
+ * @internal
+ */
+export function productSafe(x: number, ...factors: number[]): number {
+  if (x === 0) return 0;
+  const f = factors.slice().sort((p, q) => Math.abs(p) - Math.abs(q));
+  let acc = x;
+  let lo = 0;
+  let hi = f.length - 1;
+  while (lo <= hi) acc *= Math.abs(acc) >= 1 ? f[lo++] : f[hi--];
+  return acc;
+}
+
+/** @internal The largest |component| of v. */
+export function maxAbs(v: Vec): number {
+  let m = 0;
+  for (let i = 0; i < v.length; i++) m = Math.max(m, Math.abs(v[i]));
+  return m;
+}
+
+/**
+ * `a • b` that never returns NaN for finite inputs. The plain sum (exact for small integers)
+ * whenever it is finite; when a product overflowed (`1e300 · 1e300 − 1e300 · 1e300` is
+ * `Infinity − Infinity = NaN`, though the true value 0 is representable) it is recomputed from
+ * a and b scaled to unit max-norm, and scaled back: finite when the true value is representable,
+ * ±Infinity when it is not.
+ * @internal
+ */
+export function dotSafe(a: Vec, b: Vec): number {
+  const s = dotUnchecked(a, b);
+  if (Number.isFinite(s)) return s;
+  const ma = maxAbs(a);
+  const mb = maxAbs(b);
+  let t = 0;
+  for (let i = 0; i < a.length; i++) t += (a[i] / ma) * (b[i] / mb);
+  return productSafe(t, ma, mb);
+}
+
+/**
+ * `a × b` that never returns NaN for finite inputs: the plain formula whenever all three
+ * components are finite, otherwise the cross product of a and b scaled to unit max-norm,
+ * scaled back component by component (a zero component stays 0 instead of `0 · Infinity`).
+ * @internal
+ */
+export function crossSafe(a: Vec, b: Vec): Vec3 {
+  const c = crossUnchecked(a, b);
+  if (Number.isFinite(c[0]) && Number.isFinite(c[1]) && Number.isFinite(c[2])) return c;
+  const ma = maxAbs(a);
+  const mb = maxAbs(b);
+  const s = crossUnchecked(a.map((x) => x / ma), b.map((x) => x / mb));
+  return [productSafe(s[0], ma, mb) + 0, productSafe(s[1], ma, mb) + 0, productSafe(s[2], ma, mb) + 0];
+}
+
+/**
+ * True when a length is 0 or comfortably inside the floating-point range, so that the notes'
+ * formulas (`(a • b) / |a|²`, `|v × w| / |v|`, …) on vectors of such lengths neither overflow nor
+ * lose digits to underflow.
+ * @internal
+ */
+export function inSafeRange(len: number): boolean {
+  return len === 0 || (len > 1e-140 && len < 1e140);
+}
+
+/**
  * `a × b` for edges of lengths `la`, `lb`: the plain cross product whenever `la · lb` is
  * comfortably inside the floating-point range (exact for small integers), otherwise the cross
  * product of the unit edges, so that a normal never overflows to Infinity or underflows to 0.
@@ -53,6 +119,8 @@ export function lengthUnchecked(v: Vec): number {
   let max = 0;
   for (let i = 0; i < v.length; i++) max = Math.max(max, Math.abs(v[i]));
   if (max === 0) return 0;
+  // Fix: an overflowed intermediate (crossSafe's ±Infinity) has length Infinity, not ∞/∞ = NaN.
+  if (max === Infinity) return Infinity;
   if (max > 1e150 || max < 1e-150) {
     let s = 0;
     for (let i = 0; i < v.length; i++) {
@@ -95,7 +163,8 @@ export function vectorBetween<V extends Vec>(p: V, q: V): V {
 /** `a • b = Σ aᵢ bᵢ` (SPEC topic 5): `<1, 2, 3> • <4, 5, 6> = 32`. */
 export function dot(a: Vec, b: Vec): number {
   assertSameDim('dot', 'a', a, 'b', b);
-  return dotUnchecked(a, b);
+  // Fix: was dotUnchecked, which returns NaN when products of opposite signs overflow.
+  return dotSafe(a, b);
 }
 
 /** `|v| = sqrt(v₁² + … + vₙ²)` (SPEC topic 2): `|<2, 3>| = sqrt(13)`. Overflow-safe. */
@@ -180,7 +249,8 @@ export function isPerpendicular(a: Vec, b: Vec): boolean {
 export function cross(a: Vec3, b: Vec3): Vec3 {
   assertVec3('cross', 'a', a);
   assertVec3('cross', 'b', b);
-  return crossUnchecked(a, b);
+  // Fix: was crossUnchecked, which returns NaN for e.g. a × a with a = <1e300, 1e300, 0>.
+  return crossSafe(a, b);
 }
 
 /**
@@ -189,10 +259,12 @@ export function cross(a: Vec3, b: Vec3): Vec3 {
  */
 export function crossMatrix(a: Vec3): Matrix {
   assertVec3('crossMatrix', 'a', a);
+  // `+ 0` as in crossUnchecked: a zero component gives 0, not −0 (crossMatrix(<1, 0, 0>) used to
+  // print a −0 entry).
   return [
-    [0, -a[2], a[1]],
-    [a[2], 0, -a[0]],
-    [-a[1], a[0], 0],
+    [0, -a[2] + 0, a[1] + 0],
+    [a[2] + 0, 0, -a[0] + 0],
+    [-a[1] + 0, a[0] + 0, 0],
   ];
 }
 
@@ -214,7 +286,10 @@ export function projectOnto<V extends Vec>(b: V, a: V): Built<V, 'zero-vector'> 
  * @internal
  */
 export function projectUnchecked(b: Vec, a: Vec, la: number): number[] {
-  if (la > 1e-140 && la < 1e140) {
+  // Fix: the plain formula used to be taken whenever |a| was in range, whatever |b| was, so
+  // a • b overflowed for a huge b (NaN components) or underflowed for a tiny one (a zero
+  // projection). Both lengths must be in range now.
+  if (la > 1e-140 && la < 1e140 && inSafeRange(lengthUnchecked(b))) {
     const k = dotUnchecked(a, b) / dotUnchecked(a, a);
     return a.map((x) => k * x);
   }

@@ -5,7 +5,7 @@
 import type { Vec3, Built } from './types';
 import { assertVec3 } from './validate';
 import { isNegligible } from './tolerance';
-import { crossUnchecked, degenerate, lengthUnchecked } from './vectors';
+import { crossSafe, crossUnchecked, degenerate, lengthUnchecked, productSafe } from './vectors';
 
 /** The three viewer axes, as computed (not normalized) and as unit vectors. */
 export interface ViewerAxes {
@@ -39,10 +39,16 @@ export function viewerAxes(eye: Vec3, lookat: Vec3, up: Vec3): Built<ViewerAxes,
   if (isNegligible(lengthUnchecked(ux0), 1)) {
     return degenerate('parallel', 'up is parallel to the view direction (lookat − eye), so the sideways axis Vx = Vz × up is zero');
   }
-  const x = crossUnchecked(z, up);
-  const y = crossUnchecked(x, z);
   const lx = lengthUnchecked(ux0);
   const ux: Vec3 = [ux0[0] / lx, ux0[1] / lx, ux0[2] / lx];
   const uy = crossUnchecked(ux, uz);
+  // Fix: the raw products used to be plain cross products, NaN (Infinity − Infinity) for long
+  // inputs. crossSafe gives the plain value whenever it is finite, ±Infinity when |Vx| itself is
+  // beyond the floating-point range; Vy is then built from its unit vector and its length
+  // |Vx| |Vz| = sin θ |Vz|² |up|, component by component, so that no 0 · Infinity appears.
+  const x = crossSafe(z, up);
+  const y: Vec3 = x.every(Number.isFinite)
+    ? crossSafe(x, z)
+    : [0, 1, 2].map((i) => productSafe(uy[i], lx, lz, lz, lu) + 0) as unknown as Vec3;
   return { kind: 'ok', value: { x, y, z, unit: { x: ux, y: uy, z: uz } } };
 }
