@@ -30,13 +30,26 @@ export function assertPolygon(fn: string, name: string, polygon: readonly Vec[])
 export function polygonNormalUnchecked(pts: readonly Vec3[]): { normal: Vec3; scale: number } {
   const p0 = pts[0];
   let nx = 0, ny = 0, nz = 0, scale = 0;
-  // Work relative to p0 (translation-invariant rounding), and shrink huge coordinates first.
+  // Work relative to p0 (translation-invariant rounding). Far outside the ordinary range, rescale:
+  // huge coordinates by an exact power of two before subtracting (so p − p0 cannot overflow), tiny
+  // differences by a power of two after subtracting (so 1 / extent stays finite), then by 1 / extent.
   let ext = 0;
-  for (const p of pts) for (let k = 0; k < 3; k++) ext = Math.max(ext, Math.abs(p[k] - p0[k]));
-  const k = ext > 1e140 || (ext > 0 && ext < 1e-140) ? 1 / ext : 1;
+  for (const p of pts) for (let j = 0; j < 3; j++) ext = Math.max(ext, Math.abs(p[j] - p0[j]));
+  const pre = ext > 1e140 ? 2 ** -600 : 1;
+  const diff = (p: Vec3): Vec3 => [p[0] * pre - p0[0] * pre, p[1] * pre - p0[1] * pre, p[2] * pre - p0[2] * pre];
+  let ext1 = 0;
+  for (const p of pts) for (const x of diff(p)) ext1 = Math.max(ext1, Math.abs(x));
+  const boost = ext1 > 0 && ext1 < 1e-140 ? 2 ** 600 : 1;
+  const ext2 = ext1 * boost;
+  const post = ext2 > 1e140 || (ext2 > 0 && ext2 < 1e-140) ? 1 / ext2 : 1;
+  // (d · boost) · post, in that order: boost · post itself can overflow.
+  const rel = (p: Vec3): Vec3 => {
+    const d = diff(p);
+    return [d[0] * boost * post, d[1] * boost * post, d[2] * boost * post];
+  };
   for (let i = 1; i + 1 < pts.length; i++) {
-    const a: Vec3 = [(pts[i][0] - p0[0]) * k, (pts[i][1] - p0[1]) * k, (pts[i][2] - p0[2]) * k];
-    const b: Vec3 = [(pts[i + 1][0] - p0[0]) * k, (pts[i + 1][1] - p0[1]) * k, (pts[i + 1][2] - p0[2]) * k];
+    const a = rel(pts[i]);
+    const b = rel(pts[i + 1]);
     const c = crossUnchecked(a, b);
     nx += c[0]; ny += c[1]; nz += c[2];
     scale += lengthUnchecked(a) * lengthUnchecked(b);
@@ -55,7 +68,7 @@ export function polygonNormal(polygon: Polygon<Vec>): Built<Vec3, 'too-few-verti
   if (polygon.length < 3) return degenerate('too-few-vertices', 'a polygon needs at least 3 vertices');
   const { normal, scale } = polygonNormalUnchecked(polygon.map(lift));
   if (scale === 0 || isNegligible(lengthUnchecked(normal), scale)) {
-    return degenerate('collinear', 'the polygon has no area: its vertices lie on one line');
+    return degenerate('collinear', 'the polygon has no area: its vertices lie on one line (or its parts cancel out)');
   }
   return { kind: 'ok', value: normal };
 }

@@ -315,3 +315,28 @@ describe('extreme values: no NaN anywhere, finite where the true result is repre
     );
   });
 });
+
+describe('polygonNormal far outside the ordinary range', () => {
+  it('a square of side 1e-309 (subnormal) has a finite normal along +z', () => {
+    const s = 1e-309;
+    const n = polygonNormal([[0, 0, 0], [s, 0, 0], [s, s, 0], [0, s, 0]]);
+    if (n.kind !== 'ok') throw new Error(`expected a normal, got ${n.reason}`);
+    expect(n.value.every(Number.isFinite)).toBe(true);
+    expect(n.value[0]).toBe(0);
+    expect(n.value[1]).toBe(0);
+    expect(n.value[2]).toBeGreaterThan(0);
+  });
+  it('subnormal points on one line are collinear, not a NaN normal', () => {
+    expect(polygonNormal([[0, 0, 0], [0, 0, 0], [0, 0, 3e-324], [0, 0, 5e-324]]).kind).toBe('degenerate');
+  });
+  it('a sliver 1e-141 wide at z = 4e127 gives no NaN', () => {
+    const n = polygonNormal([[0, 0, 4e127], [2e-141, 0, 4e127], [2e-141, 2e-141, 4e127]]);
+    if (n.kind !== 'ok') throw new Error(`expected a normal, got ${n.reason}`);
+    expect(n.value.every(Number.isFinite)).toBe(true);
+  });
+  it('self-cancelling lobes are reported as having no area', () => {
+    const n = polygonNormal([[0, 0], [2, 2], [2, 0], [0, 2], [0, 1]]);
+    expect(n).toMatchObject({ kind: 'degenerate', reason: 'collinear' });
+    if (n.kind === 'degenerate') expect(n.message).toMatch(/cancel/);
+  });
+});

@@ -95,7 +95,7 @@ describe('ray-polygon demo', () => {
     it('no area: p0, p1, p3 on one line', () => {
       const out = run(demo, { p3: [6, -2, 1] });
       expect(out.formula.tone).toBe('warn');
-      expect(out.formula.message).toBe('the polygon has no area: its vertices lie on one line');
+      expect(out.formula.message).toContain('the polygon has no area: its vertices lie on one line');
       expect(out.readouts.N).toBeNull();
       expect(tex(out.formula)).toContain('\\text{no plane: the polygon has no area}');
       for (const key of ['polygon', 'N', 'hit']) expect(byKey(out.drawables, key)).toBeUndefined();
