@@ -22,9 +22,19 @@ export default defineConfig({
       {
         extends: true,
         test: {
+          // The shell's pure parts (drag math, display mapping, URL state, validation) in Node.
+          name: 'shell',
+          include: ['tests/scene/**/*.test.ts', 'tests/app/**/*.test.ts', 'tests/ui/**/*.test.ts'],
+          environment: 'node',
+        },
+      },
+      {
+        extends: true,
+        test: {
           name: 'e2e',
           include: ['tests/e2e/**/*.test.ts'],
           environment: 'node',
+          globalSetup: ['tests/e2e/global-setup.ts'],
           testTimeout: 120_000,
           hookTimeout: 180_000,
           fileParallelism: false,

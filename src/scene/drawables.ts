@@ -32,6 +32,7 @@ interface Base {
 
 export type Drawable =
   | (Base & { readonly kind: 'arrow'; readonly from: Vec; readonly to: Vec })
+  /** A dot; `size` scales the default dot (1 = default, 1.4 = 40 % larger). */
   | (Base & { readonly kind: 'point'; readonly at: Vec; readonly size?: number })
   | (Base & { readonly kind: 'segment'; readonly from: Vec; readonly to: Vec })
   /** An infinite line (or a ray when `ray`), drawn out to the edge of the view. */

@@ -7,7 +7,7 @@
  * Labels keep a constant size on screen (`sizeAttenuation: false`); {@link LabelCache.updateScales}
  * converts their CSS pixel size to sprite scale for the viewport being rendered.
  */
-import { CanvasTexture, LinearFilter, SRGBColorSpace, Sprite, SpriteMaterial, type Camera, type Object3D, type Vector3 } from 'three';
+import { CanvasTexture, LinearFilter, SRGBColorSpace, Sprite, SpriteMaterial, Vector3, type Camera, type Object3D } from 'three';
 
 const SCALE = 2; // canvas pixels per CSS pixel (crisp on 2× screens)
 const FONT_PX = 15;
@@ -83,6 +83,36 @@ export class LabelCache {
     }
   }
 
+  /**
+   * Moves labels that would overlap an earlier one on screen up or down by whole label heights
+   * (greedy, in insertion order; a few dozen labels at most). Call after updateScales, with the
+   * world matrices current.
+   */
+  layout(camera: Camera, widthCss: number, heightCss: number): void {
+    const placed = this.placed;
+    placed.length = 0;
+    for (const s of this.sprites) {
+      if (!s.visible || !s.parent?.visible) continue;
+      const d = s.userData as { width: number; height: number; cx: number; cy: number };
+      s.center.set(d.cx, d.cy);
+      this.v.setFromMatrixPosition(s.matrixWorld).project(camera);
+      if (this.v.z < -1 || this.v.z > 1) continue;
+      const x = ((this.v.x + 1) / 2) * widthCss - d.cx * d.width;
+      const y0 = ((1 - this.v.y) / 2) * heightCss + d.cy * d.height - d.height;
+      let y = y0;
+      const tries = [0, -1, 1, -2, 2];
+      for (const t of tries) {
+        y = y0 + t * d.height * 0.8;
+        if (!placed.some((r) => x < r[0] + r[2] && r[0] < x + d.width && y < r[1] + r[3] && r[1] < y + d.height)) break;
+      }
+      if (y !== y0) s.center.y = d.cy + (y - y0) / d.height;
+      placed.push([x + 2, y + 3, d.width - 4, d.height - 6]);
+    }
+  }
+
+  private readonly placed: [number, number, number, number][] = [];
+  private readonly v = new Vector3();
+
   private drop(key: string): void {
     const e = this.entries.get(key);
     this.unused.delete(key);
@@ -144,7 +174,8 @@ export class LabelSlot {
   private sprite: Sprite | null = null;
   private entry: LabelEntry | null = null;
 
-  constructor(private readonly cache: LabelCache, private readonly parent: Object3D) {}
+  /** `centred`: the text is centred on its anchor instead of sitting up and to the right of it. */
+  constructor(private readonly cache: LabelCache, private readonly parent: Object3D, private readonly centred = false) {}
 
   /** Shows `text` at `at` (math coordinates), or hides the label when text is empty. */
   set(text: string | undefined, css: string, at: Vector3, offsetPx = 6): void {
@@ -166,16 +197,14 @@ export class LabelSlot {
       this.sprite.material = next.material;
       this.sprite.userData.width = next.width;
       this.sprite.userData.height = next.height;
-      this.sprite.center.set(-offsetPx / next.width, -offsetPx * 0.5 / next.height);
+      if (this.centred) this.sprite.center.set(0.5, 0.5);
+      else this.sprite.center.set(-offsetPx / next.width, -offsetPx * 0.5 / next.height);
+      this.sprite.userData.cx = this.sprite.center.x;
+      this.sprite.userData.cy = this.sprite.center.y;
     }
     this.sprite!.position.copy(at);
     this.sprite!.visible = true;
     this.cache.sprites.add(this.sprite!);
-  }
-
-  /** Centres the label on its anchor instead of offsetting it. */
-  centre(): void {
-    this.sprite?.center.set(0.5, 0.5);
   }
 
   hide(): void {

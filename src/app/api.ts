@@ -1,0 +1,160 @@
+/**
+ * `window.vectorLab`: the automation API of the lab page, for browser tests and scripting.
+ * Everything returned is plain JSON-compatible data (copies), so `page.evaluate` can return it.
+ *
+ * @example
+ * ```ts
+ * await page.goto(`${base}/#demo=dot-product`);
+ * await page.evaluate(() => vectorLab.idle());
+ * const [u] = await page.evaluate(() => vectorLab.handles());
+ * await page.mouse.move(u.x, u.y); await page.mouse.down();
+ * await page.mouse.move(u.x + 40, u.y); await page.mouse.up();
+ * const r = await page.evaluate(() => vectorLab.readouts());
+ * ```
+ */
+import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/types';
+import type { Drawable } from '../scene/drawables';
+import type { WorldOptions } from '../scene/world';
+import type { ChangeEvent, Lab, SetStateResult } from './lab';
+
+/** One entry of {@link VectorLabApi.demos}. */
+export interface DemoSummary {
+  readonly id: string;
+  readonly title: string;
+  readonly part: Part;
+  readonly dim: 2 | 3;
+  readonly topics: readonly number[];
+}
+
+/** A handle on screen: CSS pixels relative to the browser viewport (use with `page.mouse`). */
+export interface HandleOnScreen {
+  /** The input's name (its state key), e.g. "P0". */
+  readonly name: string;
+  readonly x: number;
+  readonly y: number;
+  /** False when it is behind the camera or outside the canvas (then x / y are not clickable). */
+  readonly visible: boolean;
+}
+
+export interface VectorLabApi {
+  /** Every demo, in the notes' order: `{ id, title, part, dim, topics }`. */
+  readonly demos: readonly DemoSummary[];
+  /** The current demo's id, or null on the home page (a getter: always current). */
+  readonly demo: string | null;
+  /** Shows a demo (with an optional partial state, validated; replaces the history entry). False (and the home page with a notice) for an unknown id. */
+  show(id: string, state?: Record<string, unknown>): boolean;
+  /** Back to the home page (the picker). */
+  home(): void;
+  /** A copy of the full state of the current demo (defaults merged with changes), or null on the home page. */
+  getState(): Record<string, StateValue> | null;
+  /**
+   * Merges a partial state, each value validated against its input like the URL (type, tuple
+   * length, finite numbers; scalars clamped into [min, max]). Bad values are ignored and listed
+   * in `rejected`. Makes one undo entry. Runs the update synchronously.
+   */
+  setState(partial: Record<string, unknown>): SetStateResult;
+  /** Listens to every state change and demo switch; returns the unsubscribe function. */
+  on(event: 'change', fn: (e: ChangeEvent) => void): () => void;
+  /** The current demo's readouts as plain data (numbers, number arrays, null), or null on the home page. */
+  readouts(): Record<string, number | number[] | null> | null;
+  /** The current formula view (TeX lines, message, tone), or null. */
+  formula(): FormulaView | null;
+  /** The message the demo's formula panel shows (degenerate cases), or null. */
+  message(): string | null;
+  /** The error a throwing demo raised in its last update (shown in the panel), or null. */
+  error(): string | null;
+  /** The notice banner's text (bad link, refused values), or null when none is shown. */
+  notice(): string | null;
+  /** Every handle's screen position, in the order of the demo's inputs. */
+  handles(): HandleOnScreen[];
+  /** World display options: right- or left-handed, y or z up. */
+  getWorld(): WorldOptions;
+  setWorld(w: Partial<WorldOptions>): WorldOptions;
+  /** Undo / redo one step (a drag gesture, a field edit, a nudge, a setState). False when there is none. */
+  undo(): boolean;
+  redo(): boolean;
+  /** Frames every drawable and handle. */
+  fitView(): void;
+  /** Resolves when the scene has been rendered and the formula typeset for the current state. */
+  idle(): Promise<void>;
+  /** Test and diagnostics helpers. */
+  readonly debug: {
+    /** renderer.info.memory: live GPU geometries and textures (flat across demo switches). */
+    memory(): { geometries: number; textures: number } | null;
+    /** ms of each update (compute + draw + formula + readouts + scene sync), the last 500. KaTeX typesetting is excluded (it runs once per animation frame). */
+    updateTimes(): number[];
+    /** The last update split: the demo's compute + draw + formula + readouts, and the scene sync (ms). */
+    lastUpdate(): { demo: number; sync: number };
+    /** ms of each KaTeX typesetting pass (at most one per animation frame), the last 200. */
+    typesetTimes(): number[];
+    /** Frames rendered so far. */
+    renderCount(): number;
+    /** True while the WebGL context is lost. */
+    contextLost(): boolean;
+    /** The main camera (three.js coordinates): position, orbit target, up. */
+    camera(): { position: number[]; target: number[]; up: number[] } | null;
+    /** Objects the reconciler keeps for the current drawables. */
+    objectCount(): number;
+    /** The drawables of the last update. */
+    drawables(): readonly Drawable[];
+    /** The canvas as a PNG data URL (labels included). */
+    snapshot(): string | null;
+    /** The ARIA live region's last announcement. */
+    announcement(): string;
+    /** Messages under number fields that refused bad text (field → message). */
+    fieldErrors(): Record<string, string>;
+    /** Adds a demo at run time (tests). It appears in the picker and can be shown. */
+    registerDemo(demo: DemoDefinition<any>): void;
+  };
+}
+
+/** Builds the API object for one lab. */
+export function createApi(lab: Lab): VectorLabApi {
+  return {
+    get demos() {
+      return lab.demoList.map((d) => ({ id: d.id, title: d.title, part: d.part, dim: d.dim, topics: [...d.topics] }));
+    },
+    get demo() {
+      return lab.demoId;
+    },
+    // Scripted navigation replaces the history entry (a test may switch demos hundreds of times).
+    show: (id, state) => lab.show(String(id), { state }),
+    home: () => lab.home(),
+    getState: () => lab.getState(),
+    setState: (partial) => lab.setState(partial),
+    on: (event, fn) => lab.on(event, fn),
+    readouts: () => lab.readouts(),
+    formula: () => {
+      const f = lab.formula();
+      return f ? JSON.parse(JSON.stringify(f)) : null;
+    },
+    message: () => lab.formula()?.message ?? null,
+    error: () => lab.error(),
+    notice: () => lab.notice.message,
+    handles: () => lab.handleScreenPositions(),
+    getWorld: () => ({ ...lab.getWorld() }),
+    setWorld: (w) => ({ ...lab.setWorld(w) }),
+    undo: () => lab.undo(),
+    redo: () => lab.redo(),
+    fitView: () => lab.fitView(),
+    idle: () => lab.idle(),
+    debug: {
+      memory: () => lab.sceneView?.memory() ?? null,
+      updateTimes: () => [...lab.updateTimes],
+      typesetTimes: () => [...lab.typesetTimes],
+      lastUpdate: () => ({ ...lab.lastUpdate }),
+      renderCount: () => lab.sceneView?.renderCount ?? 0,
+      contextLost: () => lab.sceneView?.contextLost ?? false,
+      camera: () => {
+        const v = lab.sceneView;
+        return v ? { position: v.camera.position.toArray(), target: v.controls.target.toArray(), up: v.camera.up.toArray() } : null;
+      },
+      objectCount: () => lab.sceneView?.reconciler.size ?? 0,
+      drawables: () => JSON.parse(JSON.stringify(lab.drawables())),
+      snapshot: () => lab.sceneView?.toDataURL() ?? null,
+      announcement: () => lab.live.text,
+      fieldErrors: () => Object.fromEntries(lab.gui.errors),
+      registerDemo: (demo) => lab.registerDemo(demo),
+    },
+  };
+}

@@ -1,0 +1,319 @@
+/**
+ * Draggable handles: one small translucent sphere per point / vector input, kept a constant
+ * size on screen. Picking is done in screen space (the nearest handle within a few pixels of
+ * the pointer), so handles stay easy to grab at any zoom.
+ *
+ * Pointer events (mouse, pen, touch) are caught in the capture phase on the view's container,
+ * before OrbitControls sees them; the canvas captures the pointer for the rest of the drag and
+ * the controls are disabled until it ends. The drag constraint is described in drag.ts:
+ * the camera-facing plane by default, Shift = horizontal plane, X / Y / Z held (or the
+ * toolbar's mode) = along that axis. Escape cancels a drag.
+ */
+import { Mesh, MeshStandardMaterial, Ray, Vector3 } from 'three';
+import type { Vec } from '../core/types';
+import { constrainedPoint, snapPoint, type DragFrame, type DragMode } from './drag';
+import { LabelSlot } from './labels';
+import { lift } from './vec';
+import type { ClientPoint, SceneView } from './view';
+
+export interface HandleSpec {
+  readonly name: string;
+  /** Math coordinates (2 or 3 entries). */
+  readonly position: Vec;
+  readonly color: number;
+  /** Shown next to the handle on hover / focus, e.g. "P0 — ray origin". */
+  readonly title?: string;
+}
+
+export interface HandleCallbacks {
+  /** A drag of `name` began. */
+  start(name: string): void;
+  /** `name` was dragged to `position` (math coordinates, 3 entries; z = 0 in 2D). */
+  move(name: string, position: Vector3): void;
+  /** The drag ended; `cancelled` when Escape restored the start. */
+  end(name: string, cancelled: boolean): void;
+}
+
+export interface HandleOptions {
+  /** The toolbar's constraint when no key is held. */
+  mode(): DragMode;
+  /** Grid snapping step (0 = off). */
+  snap(): number;
+}
+
+const RADIUS_PX = 8;
+const PICK_PX = 18;
+
+interface Handle {
+  name: string;
+  mesh: Mesh;
+  material: MeshStandardMaterial;
+  position: Vector3;
+  valid: boolean;
+  title: string;
+}
+
+interface Drag {
+  handle: Handle;
+  pointerId: number;
+  mode: DragMode;
+  anchor: Vector3;
+  offset: Vector3;
+}
+
+export class HandleLayer {
+  private readonly handles: Handle[] = [];
+  private hovered: Handle | null = null;
+  private focused: Handle | null = null;
+  private drag: Drag | null = null;
+  private readonly keys = new Set<string>();
+  private shift = false;
+  private readonly ray = new Ray();
+  private readonly hit = new Vector3();
+  private readonly scratch: ClientPoint = { x: 0, y: 0, visible: false };
+  private readonly abort = new AbortController();
+  private readonly tip: LabelSlot;
+
+  constructor(private readonly view: SceneView, private readonly callbacks: HandleCallbacks, private readonly options: HandleOptions) {
+    const signal = this.abort.signal;
+    const host = view.canvas.parentElement!;
+    host.addEventListener('pointerdown', (e) => this.onDown(e), { capture: true, signal });
+    view.canvas.addEventListener('pointermove', (e) => this.onMove(e), { signal });
+    view.canvas.addEventListener('pointerup', (e) => this.onUp(e, false), { signal });
+    view.canvas.addEventListener('pointercancel', (e) => this.onUp(e, false), { signal });
+    view.canvas.addEventListener('lostpointercapture', (e) => this.onUp(e, false), { signal });
+    view.canvas.addEventListener('pointerleave', () => this.setHover(null), { signal });
+    window.addEventListener('keydown', (e) => this.onKey(e, true), { signal });
+    window.addEventListener('keyup', (e) => this.onKey(e, false), { signal });
+    window.addEventListener('blur', () => {
+      this.keys.clear();
+      this.shift = false;
+    }, { signal });
+    view.beforeRender.push(() => this.resize());
+    this.tip = new LabelSlot(view.labels, view.root);
+  }
+
+  /** Shows these handles (reusing meshes by position in the list). */
+  set(specs: readonly HandleSpec[]): void {
+    while (this.handles.length > specs.length) {
+      const h = this.handles.pop()!;
+      h.mesh.removeFromParent();
+      h.material.dispose();
+      if (this.hovered === h) this.hovered = null;
+      if (this.focused === h) this.focused = null;
+    }
+    for (let i = 0; i < specs.length; i++) {
+      let h = this.handles[i];
+      if (!h) {
+        const material = new MeshStandardMaterial({ transparent: true, opacity: 0.45, roughness: 0.35, depthWrite: false });
+        const mesh = new Mesh(this.view.resources.smallSphere, material);
+        mesh.renderOrder = 5;
+        mesh.frustumCulled = false;
+        this.view.root.add(mesh);
+        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '' };
+        this.handles.push(h);
+      }
+      h.name = specs[i].name;
+      h.title = specs[i].title ?? specs[i].name;
+      h.valid = lift(specs[i].position, h.position);
+      h.mesh.visible = h.valid;
+      h.mesh.position.copy(h.position);
+      if (h.material.color.getHex() !== specs[i].color) h.material.color.setHex(specs[i].color);
+      h.material.emissive.setHex(specs[i].color);
+    }
+    this.restyle();
+    this.view.requestRender();
+  }
+
+  /** Highlights a handle (keyboard focus) or none. */
+  focus(name: string | null): void {
+    this.focused = this.handles.find((h) => h.name === name) ?? null;
+    this.restyle();
+    this.view.requestRender();
+  }
+
+  /** The name of the handle being dragged, or null. */
+  get dragging(): string | null {
+    return this.drag?.handle.name ?? null;
+  }
+
+  /** Every handle's position on screen, in CSS pixels relative to the browser viewport. */
+  screenPositions(): { name: string; x: number; y: number; visible: boolean }[] {
+    return this.handles.map((h) => {
+      const p = this.view.toClient(h.position, { x: 0, y: 0, visible: false });
+      return { name: h.name, x: p.x, y: p.y, visible: h.valid && p.visible };
+    });
+  }
+
+  dispose(): void {
+    this.abort.abort();
+    this.set([]);
+    this.tip.dispose();
+  }
+
+  private frame(): DragFrame {
+    const m = this.view.mode;
+    return { dim: m.dim, upAxis: m.upAxis, viewDir: this.view.viewDirection() };
+  }
+
+  /** The mode in force now: a held X / Y / Z key, else Shift (horizontal), else the toolbar's. */
+  private currentMode(): DragMode {
+    for (const k of ['x', 'y', 'z'] as const) if (this.keys.has(k)) return k;
+    if (this.shift) return 'ground';
+    return this.options.mode();
+  }
+
+  private pick(clientX: number, clientY: number): Handle | null {
+    let best: Handle | null = null;
+    let bestD = PICK_PX * PICK_PX;
+    for (const h of this.handles) {
+      if (!h.valid) continue;
+      const p = this.view.toClient(h.position, this.scratch);
+      if (!p.visible) continue;
+      const d = (p.x - clientX) ** 2 + (p.y - clientY) ** 2;
+      if (d <= bestD) {
+        bestD = d;
+        best = h;
+      }
+    }
+    return best;
+  }
+
+  private onDown(e: PointerEvent): void {
+    if (this.drag || (e.pointerType === 'mouse' && e.button !== 0) || e.target !== this.view.canvas) return;
+    const h = this.pick(e.clientX, e.clientY);
+    if (!h) return;
+    e.preventDefault();
+    e.stopPropagation(); // OrbitControls never sees this gesture
+    this.shift = e.shiftKey;
+    const mode = this.currentMode();
+    const drag: Drag = { handle: h, pointerId: e.pointerId, mode, anchor: h.position.clone(), offset: new Vector3() };
+    this.rebase(drag, e.clientX, e.clientY);
+    this.drag = drag;
+    this.view.controls.enabled = false;
+    try {
+      this.view.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* synthetic events have no capturable pointer */
+    }
+    this.view.canvas.style.cursor = 'grabbing';
+    this.setHover(h);
+    this.callbacks.start(h.name);
+  }
+
+  /** Restarts the constraint at the handle's current position (the mode changed mid-drag). */
+  private rebase(drag: Drag, clientX: number, clientY: number): void {
+    drag.anchor.copy(drag.handle.position);
+    const hit = constrainedPoint(this.view.rayFromClient(clientX, clientY, this.ray), drag.mode, drag.anchor, this.frame(), this.hit);
+    drag.offset.set(0, 0, 0);
+    if (hit) drag.offset.subVectors(drag.anchor, hit);
+  }
+
+  private onMove(e: PointerEvent): void {
+    const drag = this.drag;
+    if (!drag) {
+      if (e.buttons === 0 || e.pointerType !== 'mouse') this.setHover(this.pick(e.clientX, e.clientY));
+      return;
+    }
+    if (e.pointerId !== drag.pointerId) return;
+    this.shift = e.shiftKey;
+    this.step(e.clientX, e.clientY);
+  }
+
+  private lastX = 0;
+  private lastY = 0;
+
+  private step(clientX: number, clientY: number): void {
+    const drag = this.drag!;
+    this.lastX = clientX;
+    this.lastY = clientY;
+    const mode = this.currentMode();
+    if (mode !== drag.mode) {
+      drag.mode = mode;
+      this.rebase(drag, clientX, clientY);
+    }
+    const frame = this.frame();
+    const p = constrainedPoint(this.view.rayFromClient(clientX, clientY, this.ray), mode, drag.anchor, frame, this.hit);
+    if (!p) return; // the pointer ray misses the constraint (grazing angle): keep the handle where it is
+    p.add(drag.offset);
+    snapPoint(p, mode, this.options.snap(), frame);
+    if (frame.dim === 2) p.z = 0;
+    if (p.equals(drag.handle.position)) return;
+    this.callbacks.move(drag.handle.name, p);
+  }
+
+  private onUp(e: PointerEvent, cancelled: boolean): void {
+    const drag = this.drag;
+    if (!drag || e.pointerId !== drag.pointerId) return;
+    this.finish(cancelled);
+  }
+
+  private finish(cancelled: boolean): void {
+    const drag = this.drag!;
+    this.drag = null;
+    try {
+      if (this.view.canvas.hasPointerCapture(drag.pointerId)) this.view.canvas.releasePointerCapture(drag.pointerId);
+    } catch {
+      /* already released */
+    }
+    this.view.controls.enabled = true;
+    this.view.canvas.style.cursor = this.hovered ? 'grab' : '';
+    this.callbacks.end(drag.handle.name, cancelled);
+    this.restyle();
+  }
+
+  private onKey(e: KeyboardEvent, down: boolean): void {
+    const t = e.target as HTMLElement | null;
+    const typing = t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable);
+    this.shift = e.shiftKey;
+    if (this.drag && down && e.key === 'Escape') {
+      e.preventDefault();
+      this.finish(true);
+      return;
+    }
+    const k = e.key.toLowerCase();
+    if ((k === 'x' || k === 'y' || k === 'z') && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      if (down && !typing) this.keys.add(k);
+      else this.keys.delete(k);
+    }
+    // A key pressed or released mid-drag changes the constraint at once.
+    if (this.drag && (k === 'x' || k === 'y' || k === 'z' || e.key === 'Shift')) this.step(this.lastX, this.lastY);
+  }
+
+  private setHover(h: Handle | null): void {
+    if (this.hovered === h) return;
+    this.hovered = h;
+    if (!this.drag) this.view.canvas.style.cursor = h ? 'grab' : '';
+    this.restyle();
+    this.view.requestRender();
+  }
+
+  private restyle(): void {
+    // The hot handle says what it is (and, while dragged, where it is).
+    const hot = this.drag?.handle ?? this.focused ?? this.hovered;
+    if (hot && hot.valid) {
+      const p = hot.position;
+      const where = this.view.mode.dim === 2 ? `(${fmt(p.x)}, ${fmt(p.y)})` : `(${fmt(p.x)}, ${fmt(p.y)}, ${fmt(p.z)})`;
+      this.tip.set(this.drag ? `${hot.name} ${where}` : hot.title, '#0f172a', p, 16);
+    } else this.tip.hide();
+    for (const h of this.handles) {
+      const hot = h === this.hovered || h === this.focused || h === this.drag?.handle;
+      h.material.opacity = hot ? 0.75 : 0.4;
+      h.material.emissiveIntensity = hot ? 0.45 : 0.12;
+      h.mesh.userData.hot = hot;
+    }
+  }
+
+  /** Keeps every handle RADIUS_PX pixels wide whatever the zoom (called before each frame). */
+  private resize(): void {
+    for (const h of this.handles) {
+      const r = this.view.pixelSize(h.position) * RADIUS_PX * (h.mesh.userData.hot ? 1.3 : 1);
+      h.mesh.scale.setScalar(r);
+    }
+  }
+}
+
+function fmt(x: number): string {
+  const s = (Math.round(x * 100) / 100).toFixed(2).replace(/\.?0+$/, '');
+  return s === '-0' ? '0' : s;
+}

@@ -1,0 +1,403 @@
+/**
+ * The 3D view of one lab: WebGLRenderer (antialiased, preserveDrawingBuffer so the canvas can be
+ * exported as PNG with its labels), a PerspectiveCamera with OrbitControls, a grid, world axes,
+ * lights, and a root group whose matrix is the display mapping (math → three.js coordinates,
+ * see world.ts). Everything a demo draws goes under the root, in math coordinates.
+ *
+ * Rendering is on demand only: {@link SceneView.requestRender} schedules one frame; the
+ * controls, a resize, a state change or a hover ask for it. There is no continuous loop.
+ */
+import {
+  Box3, Color, DirectionalLight, GridHelper, Group, HemisphereLight, Matrix4, PerspectiveCamera,
+  Ray, Raycaster, Scene, Sphere, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { drawableBounds } from './bounds';
+import type { Drawable } from './drawables';
+import { LabelCache } from './labels';
+import type { SceneContext } from './objects/types';
+import { Reconciler, type SyncReport } from './reconcile';
+import { SharedResources } from './resources';
+import { DEFAULT_WORLD, displayMatrix, upAxisIndex, type WorldOptions } from './world';
+import { WorldAxes } from './world-axes';
+
+const BACKGROUND = 0xf8fafc;
+const INSET_BORDER = 0x334155;
+/** The default direction from the target to the camera (three.js coordinates). */
+const VIEW_3D = new Vector3(0.58, 0.45, 0.68).normalize();
+const VIEW_2D = new Vector3(0, 0, 1);
+
+/** A screen position in CSS pixels relative to the browser viewport (what page.mouse uses). */
+export interface ClientPoint {
+  x: number;
+  y: number;
+  /** In front of the camera and inside the canvas. */
+  visible: boolean;
+}
+
+export class SceneView {
+  readonly canvas: HTMLCanvasElement;
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(42, 1, 0.05, 2000);
+  readonly controls: OrbitControls;
+  /** Math coordinates live under this group; its matrix is the display mapping. */
+  readonly root = new Group();
+  readonly resources = new SharedResources();
+  readonly labels = new LabelCache();
+  readonly ctx: SceneContext = { resources: this.resources, labels: this.labels, unit: 1, lineExtent: 25 };
+  readonly reconciler: Reconciler;
+  /** Called before each frame (e.g. to size handles to the zoom). */
+  readonly beforeRender: ((view: SceneView) => void)[] = [];
+  /** Called when the camera moved (orbit, pan, zoom, fit). */
+  readonly cameraListeners: (() => void)[] = [];
+  /** Frames rendered so far. */
+  renderCount = 0;
+  width = 0;
+  height = 0;
+  /** True while the WebGL context is lost (nothing can be drawn until it is restored). */
+  contextLost = false;
+
+  private dim: 2 | 3 = 3;
+  private world: WorldOptions = DEFAULT_WORLD;
+  private readonly inverse = new Matrix4();
+  private readonly raycaster = new Raycaster();
+  private readonly insetCamera = new PerspectiveCamera(50, 4 / 3, 0.05, 2000);
+  private readonly caption: HTMLElement;
+  private readonly axes: WorldAxes;
+  private grid: GridHelper | null = null;
+  private gridStep = 0;
+  private axisLabelAt = 10;
+  private frame = 0;
+  private idleWaiters: (() => void)[] = [];
+  private readonly resizeObserver: ResizeObserver;
+  private disposed = false;
+
+  constructor(private readonly container: HTMLElement) {
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'vgl-canvas';
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', '3D view of the demo');
+    container.appendChild(this.canvas);
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(BACKGROUND, 1);
+    this.scene.background = new Color(BACKGROUND);
+
+    this.root.matrixAutoUpdate = false;
+    this.scene.add(this.root);
+    this.scene.add(new HemisphereLight(0xffffff, 0xd9e2ec, 1.9));
+    const sun = new DirectionalLight(0xffffff, 1.7);
+    sun.position.set(2, 4, 3);
+    sun.target.position.set(0, 0, -1);
+    this.camera.add(sun, sun.target);
+    this.scene.add(this.camera);
+
+    this.axes = new WorldAxes(this.ctx);
+    this.root.add(this.axes.group);
+    this.reconciler = new Reconciler(this.root, this.ctx);
+
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => {
+      this.requestRender();
+      for (const f of this.cameraListeners) f();
+    });
+
+    this.caption = document.createElement('div');
+    this.caption.className = 'vgl-inset-caption';
+    this.caption.hidden = true;
+    container.appendChild(this.caption);
+
+    // A lost context (GPU reset, too many contexts) comes back by itself: three.js re-creates
+    // its GPU state on restore, we only need to draw again.
+    this.canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      this.contextLost = true;
+    });
+    this.canvas.addEventListener('webglcontextrestored', () => {
+      this.contextLost = false;
+      this.requestRender();
+    });
+
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
+    this.resize();
+    this.setMode(3, DEFAULT_WORLD);
+  }
+
+  /** The demo's dimension and the world display options. */
+  setMode(dim: 2 | 3, world: WorldOptions): void {
+    this.dim = dim;
+    this.world = world;
+    displayMatrix(world, dim, this.root.matrix);
+    this.root.matrixWorldNeedsUpdate = true;
+    this.root.updateMatrixWorld(true);
+    this.inverse.copy(this.root.matrix).invert();
+    const c = this.controls;
+    c.enableRotate = dim === 3;
+    c.mouseButtons = dim === 3
+      ? { LEFT: MOUSE.ROTATE, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN }
+      : { LEFT: MOUSE.PAN, MIDDLE: MOUSE.DOLLY, RIGHT: MOUSE.PAN };
+    c.touches = dim === 3 ? { ONE: TOUCH.ROTATE, TWO: TOUCH.DOLLY_PAN } : { ONE: TOUCH.PAN, TWO: TOUCH.DOLLY_PAN };
+    this.updateGrid();
+    this.requestRender();
+  }
+
+  get mode(): { dim: 2 | 3; world: WorldOptions; upAxis: 0 | 1 | 2 } {
+    return { dim: this.dim, world: this.world, upAxis: upAxisIndex(this.world, this.dim) };
+  }
+
+  /** Sets the length unit (arrowheads, markers, grid step) for the current demo. */
+  setUnit(unit: number): void {
+    this.ctx.unit = unit;
+    this.updateGrid();
+  }
+
+  /** Syncs the scene with the demo's drawables and schedules a frame. */
+  sync(drawables: readonly Drawable[]): SyncReport {
+    const report = this.reconciler.sync(drawables);
+    this.requestRender();
+    return report;
+  }
+
+  /** Disposes everything the current demo drew (demo switch). */
+  clear(): void {
+    this.reconciler.clear();
+    this.labels.purge();
+    this.requestRender();
+  }
+
+  /** Frames `drawables` (plus `extra` math points) keeping the current viewing direction. */
+  fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false): void {
+    const box = drawableBounds(drawables);
+    for (const p of extra) box.expandByPoint(p);
+    if (box.isEmpty()) box.setFromCenterAndSize(new Vector3(), new Vector3(4, 4, 4));
+    box.expandByPoint(new Vector3(0, 0, 0)); // keep the origin (and the axes) in view
+    box.applyMatrix4(this.root.matrix);
+    const sphere = box.getBoundingSphere(new Sphere());
+    const r = Math.max(sphere.radius, 1.5 * this.ctx.unit);
+    // The world axes are labelled near the edge of what is framed, so x, y, z stay in view.
+    const labelAt = Math.max(2 * this.ctx.unit, Math.ceil(r * 0.9));
+    if (labelAt !== this.axisLabelAt) {
+      this.axisLabelAt = labelAt;
+      this.updateGrid();
+    }
+    const dir = this.dim === 2 ? VIEW_2D.clone() : resetDirection ? VIEW_3D.clone()
+      : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
+    if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(this.dim === 2 ? VIEW_2D : VIEW_3D);
+    const vfov = (this.camera.fov * Math.PI) / 180;
+    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * Math.max(this.camera.aspect, 0.1));
+    const dist = (r / Math.sin(Math.min(vfov, hfov) / 2)) * 1.05;
+    this.controls.target.copy(sphere.center);
+    this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
+    this.camera.up.set(0, 1, 0);
+    this.camera.near = Math.max(dist / 500, 0.005);
+    this.camera.far = dist * 20 + this.ctx.lineExtent * 4;
+    this.camera.updateProjectionMatrix();
+    this.controls.minDistance = this.camera.near * 4;
+    this.controls.maxDistance = dist * 12;
+    this.controls.update();
+    this.requestRender();
+    for (const f of this.cameraListeners) f();
+  }
+
+  /** Schedules one frame (several requests before it collapse into one). */
+  requestRender(): void {
+    if (this.frame || this.disposed) return;
+    this.frame = requestAnimationFrame(() => this.render());
+  }
+
+  /** Resolves after the pending frame has been drawn (at once when none is pending). */
+  idle(): Promise<void> {
+    if (!this.frame) return Promise.resolve();
+    return new Promise((resolve) => this.idleWaiters.push(resolve));
+  }
+
+  /** Math point → CSS pixels relative to the browser viewport. */
+  toClient(math: Vector3, target: ClientPoint = { x: 0, y: 0, visible: false }): ClientPoint {
+    const rect = this.canvas.getBoundingClientRect();
+    this.camera.updateMatrixWorld();
+    const v = math.clone().applyMatrix4(this.root.matrix).project(this.camera);
+    target.x = rect.left + ((v.x + 1) / 2) * rect.width;
+    target.y = rect.top + ((1 - v.y) / 2) * rect.height;
+    target.visible = v.z > -1 && v.z < 1 && Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1;
+    return target;
+  }
+
+  /** The pointer ray through a client position, in math coordinates. */
+  rayFromClient(clientX: number, clientY: number, target = new Ray()): Ray {
+    const rect = this.canvas.getBoundingClientRect();
+    const ndc = new Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    this.camera.updateMatrixWorld();
+    this.raycaster.setFromCamera(ndc, this.camera);
+    target.copy(this.raycaster.ray).applyMatrix4(this.inverse);
+    target.direction.normalize();
+    return target;
+  }
+
+  /** The camera's viewing direction in math coordinates. */
+  viewDirection(target = new Vector3()): Vector3 {
+    this.camera.updateMatrixWorld();
+    return this.camera.getWorldDirection(target).transformDirection(this.inverse);
+  }
+
+  /** The size of one CSS pixel, in math units, at the math point `p`. */
+  pixelSize(p: Vector3): number {
+    const d = p.clone().applyMatrix4(this.root.matrix).distanceTo(this.camera.position);
+    return (2 * Math.tan((this.camera.fov * Math.PI) / 360) * d) / Math.max(1, this.height);
+  }
+
+  /** renderer.info.memory (geometries and textures on the GPU). */
+  memory(): { geometries: number; textures: number } {
+    const m = this.renderer.info.memory;
+    return { geometries: m.geometries, textures: m.textures };
+  }
+
+  /** The current picture as a PNG data URL (labels included). */
+  toDataURL(): string {
+    this.renderNow();
+    return this.canvas.toDataURL('image/png');
+  }
+
+  /** Draws a frame now (cancelling the scheduled one). */
+  renderNow(): void {
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.render();
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.resizeObserver.disconnect();
+    this.controls.dispose();
+    this.reconciler.clear();
+    this.axes.dispose();
+    this.grid?.geometry.dispose();
+    (this.grid?.material as { dispose(): void } | undefined)?.dispose();
+    this.labels.dispose();
+    this.resources.dispose();
+    this.renderer.dispose();
+    this.canvas.remove();
+    this.caption.remove();
+    for (const w of this.idleWaiters) w();
+  }
+
+  private resize(): void {
+    const w = this.container.clientWidth;
+    const h = this.container.clientHeight;
+    if (w === this.width && h === this.height) return;
+    this.width = w;
+    this.height = h;
+    if (w === 0 || h === 0) return;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    // setSize cleared the canvas: draw at once (ResizeObserver runs before paint, so no blank frame).
+    this.renderNow();
+    for (const f of this.cameraListeners) f();
+  }
+
+  private updateGrid(): void {
+    const u = this.ctx.unit;
+    const step = u < 0.75 ? 0.5 : u < 2 ? 1 : Math.pow(10, Math.round(Math.log10(u)));
+    const half = 10 * step;
+    this.ctx.lineExtent = Math.max(25 * u, half * 2.5);
+    if (step !== this.gridStep || !this.grid) {
+      if (this.grid) {
+        this.grid.removeFromParent();
+        this.grid.geometry.dispose();
+        (this.grid.material as { dispose(): void }).dispose();
+      }
+      this.grid = new GridHelper(half * 2, 20, 0xcbd5e1, 0xe2e8f0);
+      this.grid.renderOrder = -2;
+      this.scene.add(this.grid);
+      this.gridStep = step;
+    }
+    // The grid is the horizontal plane of the display (three.js xz), or z = 0 in 2D.
+    this.grid.rotation.set(this.dim === 2 ? Math.PI / 2 : 0, 0, 0);
+    this.axes.set(this.dim, half, u, this.axisLabelAt);
+    this.requestRender();
+  }
+
+  private render(): void {
+    this.frame = 0;
+    const { width: w, height: h, renderer: r } = this;
+    if (w > 0 && h > 0 && !this.disposed) {
+      for (const f of this.beforeRender) f(this);
+      this.labels.updateScales(this.camera, h);
+      this.scene.updateMatrixWorld();
+      this.camera.updateMatrixWorld();
+      this.labels.layout(this.camera, w, h);
+      this.resources.lineResolution.set(w, h);
+      r.setScissorTest(false);
+      r.setViewport(0, 0, w, h);
+      r.render(this.scene, this.camera);
+      this.renderInset(w, h);
+      this.renderCount++;
+    }
+    const waiters = this.idleWaiters;
+    this.idleWaiters = [];
+    for (const f of waiters) f();
+  }
+
+  private renderInset(w: number, h: number): void {
+    const inset = this.reconciler.insets[0];
+    if (!inset) {
+      this.caption.hidden = true;
+      return;
+    }
+    const iw = Math.round(Math.min(w * 0.36, 340));
+    const ih = Math.round(iw * 0.72);
+    const m = 12;
+    const x = w - iw - m;
+    const y = m;
+    this.caption.hidden = false;
+    this.caption.style.right = `${m}px`;
+    this.caption.style.bottom = `${m + ih + 2}px`;
+    this.caption.style.width = `${iw}px`;
+    this.caption.textContent = inset.valid
+      ? inset.label ?? 'The view from the eye'
+      : 'No view: the eye equals lookat, or up is parallel to the view direction';
+    const r = this.renderer;
+    r.setScissorTest(true);
+    r.setScissor(x - 2, y - 2, iw + 4, ih + 4);
+    r.setClearColor(INSET_BORDER, 1);
+    r.clear(true, true, false);
+    r.setClearColor(BACKGROUND, 1);
+    r.setScissor(x, y, iw, ih);
+    if (!inset.valid) {
+      r.setClearColor(0xe5e7eb, 1);
+      r.clear(true, true, false);
+      r.setClearColor(BACKGROUND, 1);
+      r.setScissorTest(false);
+      return;
+    }
+    const cam = this.insetCamera;
+    const M = this.root.matrix;
+    cam.position.copy(inset.eye).applyMatrix4(M);
+    cam.up.copy(inset.up).transformDirection(M);
+    cam.lookAt(inset.lookat.clone().applyMatrix4(M));
+    cam.aspect = iw / ih;
+    const reach = Math.max(inset.eye.distanceTo(inset.lookat), this.ctx.unit);
+    cam.near = Math.max(reach / 200, 0.01);
+    cam.far = reach * 50 + this.ctx.lineExtent * 4;
+    cam.updateProjectionMatrix();
+    cam.updateMatrixWorld();
+    r.setViewport(x, y, iw, ih);
+    this.labels.updateScales(cam, ih);
+    this.labels.layout(cam, iw, ih);
+    this.resources.lineResolution.set(iw, ih);
+    r.render(this.scene, cam);
+    r.setScissorTest(false);
+    r.setViewport(0, 0, w, h);
+    this.labels.updateScales(this.camera, h);
+    this.labels.layout(this.camera, w, h);
+    this.resources.lineResolution.set(w, h);
+  }
+}
+
+/** The box of some drawables in math coordinates (re-exported for the shell). */
+export function boundsOf(drawables: readonly Drawable[]): Box3 {
+  return drawableBounds(drawables);
+}

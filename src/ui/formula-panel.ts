@@ -1,0 +1,152 @@
+/**
+ * The formula panel: for each line of demo.formula(), the formula in symbols, with the numbers
+ * substituted, and the result, typeset with KaTeX; then the demo's message ('warn' styled).
+ *
+ * KaTeX (and its CSS + fonts, bundled by vite) is loaded lazily with a dynamic import, so the
+ * first page does not wait for it; until it arrives the TeX source is shown. Typesetting is
+ * throttled to one pass per animation frame (dragging calls show() far more often), and each
+ * distinct TeX string is typeset once and cached.
+ */
+import type { FormulaView } from '../demos/types';
+import { el } from './dom';
+
+type Katex = typeof import('katex').default;
+
+const CACHE_LIMIT = 600;
+
+/** Loads KaTeX once per page (shared by every mounted lab; it is a pure typesetter). */
+let katexPromise: Promise<Katex> | null = null;
+function loadKatex(): Promise<Katex> {
+  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => m.default);
+  return katexPromise;
+}
+
+const ROWS = [
+  ['symbolic', 'formula'],
+  ['substituted', 'numbers'],
+  ['result', 'result'],
+] as const;
+
+export class FormulaPanel {
+  readonly element: HTMLElement;
+  private readonly list: HTMLElement;
+  private readonly message: HTMLElement;
+  private katex: Katex | null = null;
+  private pending: FormulaView | null = null;
+  private frame = 0;
+  private readonly cache = new Map<string, string>();
+  private waiters: (() => void)[] = [];
+  /** Milliseconds of each typesetting pass (the last 200). */
+  readonly typesetTimes: number[] = [];
+
+  constructor(host: HTMLElement) {
+    this.list = el('ol', { class: 'vgl-formula-lines' });
+    this.message = el('p', { class: 'vgl-formula-message', hidden: true, role: 'status' });
+    this.element = el('div', { class: 'vgl-formula' }, [this.list, this.message]);
+    host.append(this.element);
+    loadKatex().then((k) => {
+      this.katex = k;
+      if (!this.pending && this.list.childElementCount) this.retypeset();
+    }, () => {
+      /* offline without the chunk: the TeX source stays visible */
+    });
+  }
+
+  /** Shows a formula view (null: nothing) at the next animation frame. */
+  show(view: FormulaView | null): void {
+    this.pending = view ?? { lines: [] };
+    if (!this.frame) this.frame = requestAnimationFrame(() => this.flush());
+  }
+
+  /** Resolves when the panel shows the last view given (typeset when KaTeX is loaded). */
+  async idle(): Promise<void> {
+    await loadKatex().catch(() => undefined);
+    if (!this.frame && this.katex && !this.pending) {
+      if (this.list.querySelector('code.vgl-tex-source')) this.retypeset();
+      return;
+    }
+    await new Promise<void>((resolve) => this.waiters.push(resolve));
+  }
+
+  dispose(): void {
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.element.remove();
+    for (const w of this.waiters) w();
+  }
+
+  private flush(): void {
+    this.frame = 0;
+    const view = this.pending;
+    this.pending = null;
+    if (view) {
+      const t0 = performance.now();
+      this.render(view);
+      this.typesetTimes.push(performance.now() - t0);
+      if (this.typesetTimes.length > 200) this.typesetTimes.shift();
+    }
+    if (this.katex) {
+      const w = this.waiters;
+      this.waiters = [];
+      for (const f of w) f();
+    }
+  }
+
+  private render(view: FormulaView): void {
+    const lines = view.lines ?? [];
+    while (this.list.childElementCount > lines.length) this.list.lastElementChild!.remove();
+    lines.forEach((line, i) => {
+      let li = this.list.children[i] as HTMLElement | undefined;
+      if (!li) {
+        li = el('li', { class: 'vgl-formula-line' });
+        for (const [key, caption] of ROWS) {
+          li.append(el('div', { class: `vgl-formula-row vgl-${key}`, 'data-row': key }, [
+            el('span', { class: 'vgl-formula-caption', text: caption, 'aria-hidden': 'true' }),
+            el('span', { class: 'vgl-formula-tex' }),
+          ]));
+        }
+        this.list.append(li);
+      }
+      for (const [key] of ROWS) {
+        const row = li.querySelector<HTMLElement>(`[data-row="${key}"]`)!;
+        const tex = line[key];
+        row.hidden = tex === undefined || tex === '';
+        if (!row.hidden) this.setTex(row.lastElementChild as HTMLElement, tex!);
+      }
+    });
+    const text = view.message ?? '';
+    this.message.hidden = text === '';
+    this.message.textContent = text;
+    this.message.classList.toggle('vgl-warn', view.tone === 'warn');
+    this.element.classList.toggle('vgl-warn', view.tone === 'warn');
+  }
+
+  private setTex(target: HTMLElement, tex: string): void {
+    const k = this.katex;
+    const key = (k ? 'k:' : 's:') + tex;
+    if (target.dataset.key === key) return;
+    target.dataset.key = key;
+    if (!k) {
+      target.replaceChildren(el('code', { class: 'vgl-tex-source', text: tex }));
+      return;
+    }
+    let html = this.cache.get(tex);
+    if (html === undefined) {
+      // TeX comes from the demo modules (never from the URL); KaTeX escapes text and trust is off.
+      html = k.renderToString(tex, { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' });
+      if (this.cache.size > CACHE_LIMIT) this.cache.delete(this.cache.keys().next().value as string);
+      this.cache.set(tex, html);
+    }
+    target.innerHTML = html;
+  }
+
+  private retypeset(): void {
+    for (const code of this.list.querySelectorAll<HTMLElement>('code.vgl-tex-source')) {
+      const target = code.parentElement as HTMLElement;
+      delete target.dataset.key;
+      this.setTex(target, code.textContent ?? '');
+    }
+    const w = this.waiters;
+    this.waiters = [];
+    for (const f of w) f();
+  }
+}

@@ -1,0 +1,162 @@
+/**
+ * The inputs panel, generated from the demo's inputs with lil-gui: point / vector → a folder with
+ * 2 or 3 number fields, scalar → slider, choice → dropdown, toggle → checkbox.
+ *
+ * lil-gui's number fields silently coerce text ("1abc" → 1, "abc" ignored without a word). Each
+ * field is guarded: a capture-phase listener on its text input runs before lil-gui's own and
+ * stops bad text from reaching it; on blur / Enter a visible message says what was refused
+ * and that the last good value was kept (lil-gui then redisplays that value).
+ */
+import GUI, { type Controller, type NumberController } from 'lil-gui';
+import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../demos/types';
+import { formatNumber } from '../app/format';
+import { el, uid } from './dom';
+import { parseNumberField } from './number-field';
+
+export interface GuiCallbacks {
+  /** A field changed. `continuous` while a slider / number drag is in progress (commit follows). */
+  edit(name: string, value: StateValue, continuous: boolean): void;
+  /** The continuous edit is finished (one undo entry). */
+  commit(): void;
+}
+
+const AXES = ['x', 'y', 'z'] as const;
+interface Bound {
+  readonly input: InputSpec;
+  readonly proxy: Record<string, number | string | boolean>;
+  readonly controllers: Controller[];
+}
+
+export class GuiPanel {
+  private gui: GUI | null = null;
+  private bound: Bound[] = [];
+  /** Guarded fields with a message up: the value kept, and how to clear the message. */
+  private readonly shown = new Map<string, { kept: number; good: () => number; clear: () => void }>();
+  /** Field messages currently shown (for tests / the API): controller label → message. */
+  readonly errors = new Map<string, string>();
+
+  constructor(private readonly host: HTMLElement, private readonly cb: GuiCallbacks) {}
+
+  build(demo: DemoDefinition<any>, state: DemoState): void {
+    this.destroy();
+    const gui = new GUI({ container: this.host, title: 'Inputs', autoPlace: false, width: undefined });
+    gui.domElement.classList.add('vgl-gui');
+    this.gui = gui;
+    if (demo.inputs.length === 0) {
+      gui.domElement.append(el('p', { class: 'vgl-muted vgl-gui-empty', text: 'This demo has no inputs.' }));
+    }
+    for (const input of demo.inputs) {
+      const proxy: Record<string, number | string | boolean> = {};
+      const controllers: Controller[] = [];
+      const label = `${input.name} — ${input.description}`;
+      if (input.kind === 'point' || input.kind === 'vector') {
+        const folder = gui.addFolder(label);
+        folder.domElement.classList.add('vgl-gui-tuple');
+        folder.domElement.dataset.input = input.name;
+        const n = demo.dim;
+        const tuple = state[input.name] as readonly number[];
+        for (let i = 0; i < n; i++) {
+          const axis = AXES[i];
+          proxy[axis] = tuple[i];
+          // An implicit step: arrow keys / drag-scrub move by 0.1, typed values are not rounded to it.
+          const c = (folder.add(proxy, axis) as unknown as NumberController).step(0.1, false) as unknown as Controller;
+          c.name(axis);
+          this.guard(c, `${input.name}.${axis}`, () => proxy[axis] as number);
+          c.onChange(() => this.cb.edit(input.name, AXES.slice(0, n).map((a) => proxy[a] as number), true));
+          c.onFinishChange(() => this.cb.commit());
+          controllers.push(c);
+        }
+      } else if (input.kind === 'scalar') {
+        proxy.value = state[input.name] as number;
+        const c = gui.add(proxy, 'value', input.min, input.max, input.step).name(label);
+        c.domElement.dataset.input = input.name;
+        this.guard(c, input.name, () => proxy.value as number);
+        c.onChange((v: number) => this.cb.edit(input.name, v, true));
+        c.onFinishChange(() => this.cb.commit());
+        controllers.push(c);
+      } else if (input.kind === 'choice') {
+        proxy.value = state[input.name] as string;
+        const options: Record<string, string> = {};
+        for (const o of input.options) options[o.label] = o.value;
+        const c = gui.add(proxy, 'value', options).name(label);
+        c.domElement.dataset.input = input.name;
+        c.onChange((v: string) => this.cb.edit(input.name, v, false));
+        controllers.push(c);
+      } else if (input.kind === 'toggle') {
+        proxy.value = state[input.name] as boolean;
+        const c = gui.add(proxy, 'value').name(label);
+        c.domElement.dataset.input = input.name;
+        c.onChange((v: boolean) => this.cb.edit(input.name, v, false));
+        controllers.push(c);
+      }
+      this.bound.push({ input, proxy, controllers });
+    }
+  }
+
+  /** Shows `state` in the fields (a field being typed in keeps its text). */
+  refresh(state: DemoState): void {
+    for (const b of this.bound) {
+      const v = state[b.input.name];
+      if (Array.isArray(v)) {
+        v.forEach((x, i) => (b.proxy[AXES[i]] = x));
+      } else if (v !== undefined) {
+        b.proxy.value = v as number | string | boolean;
+      }
+      for (const c of b.controllers) c.updateDisplay();
+    }
+    // A message about a refused text is stale once the value moved on (drag, undo…).
+    for (const [, m] of this.shown) if (m.good() !== m.kept) m.clear();
+  }
+
+  destroy(): void {
+    this.gui?.destroy();
+    this.gui = null;
+    this.bound = [];
+    this.errors.clear();
+    this.shown.clear();
+  }
+
+  /** Refuses bad text in a number controller's field, with a visible message. */
+  private guard(c: Controller, key: string, good: () => number): void {
+    const input = (c as unknown as { $input?: HTMLInputElement }).$input;
+    if (!input) return;
+    const msg = el('p', { class: 'vgl-field-error', id: uid('vgl-err'), role: 'alert', hidden: true });
+    c.domElement.after(msg);
+    input.setAttribute('inputmode', 'decimal');
+    input.setAttribute('aria-describedby', msg.id);
+    const show = (text: string | null) => {
+      if (text === null) {
+        msg.hidden = true;
+        msg.textContent = '';
+        input.removeAttribute('aria-invalid');
+        c.domElement.classList.remove('vgl-invalid');
+        this.errors.delete(key);
+        this.shown.delete(key);
+      } else {
+        msg.hidden = false;
+        msg.textContent = text;
+        input.setAttribute('aria-invalid', 'true');
+        c.domElement.classList.add('vgl-invalid');
+        this.errors.set(key, text);
+        this.shown.set(key, { kept: good(), good, clear: () => show(null) });
+      }
+    };
+    input.addEventListener('input', (e) => {
+      const r = parseNumberField(input.value);
+      if (r.ok) {
+        if (input.value.includes('\u2212')) input.value = input.value.replace(/\u2212/g, '-');
+        show(null);
+      } else {
+        e.stopImmediatePropagation(); // lil-gui never sees the bad text
+      }
+    }, { capture: true });
+    const check = () => {
+      const r = parseNumberField(input.value);
+      if (!r.ok) show(`${key}: ${r.reason} — kept ${formatNumber(good())}`);
+    };
+    input.addEventListener('blur', check, { capture: true });
+    input.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') check();
+    }, { capture: true });
+  }
+}

@@ -1,0 +1,70 @@
+/**
+ * Keyboard access to the handles: one button per handle, in Tab order, visually hidden until
+ * focused (then shown as a chip over the scene). Arrow keys nudge the focused handle in x / y,
+ * PageUp / PageDown in z (3D), by the step (Shift: ten steps).
+ */
+import type { Vec } from '../core/types';
+import { formatTuple } from '../app/format';
+import { el } from './dom';
+
+export interface HandleKeyItem {
+  readonly name: string;
+  readonly description: string;
+  readonly position: Vec | null;
+}
+
+export interface HandleKeyCallbacks {
+  nudge(name: string, axis: 0 | 1 | 2, steps: number): void;
+  focus(name: string | null): void;
+}
+
+export class HandleKeys {
+  readonly element: HTMLElement;
+  private buttons: HTMLButtonElement[] = [];
+  private dim: 2 | 3 = 3;
+
+  constructor(host: HTMLElement, private readonly cb: HandleKeyCallbacks) {
+    this.element = el('ul', { class: 'vgl-handle-keys', 'aria-label': 'Handles (arrow keys move the focused one)' });
+    host.append(this.element);
+  }
+
+  /** One button per handle; rebuilt when the demo changes, relabelled on every update. */
+  set(items: readonly HandleKeyItem[], dim: 2 | 3): void {
+    this.dim = dim;
+    if (this.buttons.length !== items.length || this.buttons.some((b, i) => b.dataset.handle !== items[i].name)) {
+      this.element.replaceChildren();
+      this.buttons = items.map((item) => {
+        const b = el('button', { type: 'button', class: 'vgl-handle-key', 'data-handle': item.name });
+        b.addEventListener('keydown', (e) => this.onKey(e, item.name));
+        b.addEventListener('focus', () => this.cb.focus(item.name));
+        b.addEventListener('blur', () => this.cb.focus(null));
+        this.element.append(el('li', {}, [b]));
+        return b;
+      });
+    }
+    items.forEach((item, i) => {
+      const pos = item.position ? formatTuple(item.position) : '(undefined)';
+      const keys = this.dim === 3 ? 'arrow keys: x and y, Page Up / Page Down: z' : 'arrow keys: x and y';
+      const text = `${item.name} — ${item.description} ${pos}`;
+      const b = this.buttons[i];
+      if (b.textContent !== text) b.textContent = text;
+      b.setAttribute('aria-label', `${item.name}, ${item.description}, at ${pos}. Move with the ${keys}.`);
+    });
+  }
+
+  private onKey(e: KeyboardEvent, name: string): void {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const k = e.key;
+    let axis: 0 | 1 | 2;
+    let dir: number;
+    if (k === 'ArrowLeft') [axis, dir] = [0, -1];
+    else if (k === 'ArrowRight') [axis, dir] = [0, 1];
+    else if (k === 'ArrowUp') [axis, dir] = [1, 1];
+    else if (k === 'ArrowDown') [axis, dir] = [1, -1];
+    else if (k === 'PageUp' && this.dim === 3) [axis, dir] = [2, 1];
+    else if (k === 'PageDown' && this.dim === 3) [axis, dir] = [2, -1];
+    else return;
+    e.preventDefault();
+    this.cb.nudge(name, axis, dir * (e.shiftKey ? 10 : 1));
+  }
+}

@@ -1,0 +1,57 @@
+/**
+ * Builds the app once (into tests/e2e/.artifacts/dist, git-ignored) and serves it with vite's
+ * preview() on a free port of 127.0.0.1 for every e2e test file; `inject('baseUrl')` gives the URL.
+ * Set E2E_SKIP_BUILD=1 to reuse the last build while iterating on tests.
+ */
+import { existsSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { resolve } from 'node:path';
+import { build, preview } from 'vite';
+import type { TestProject } from 'vitest/node';
+
+declare module 'vitest' {
+  export interface ProvidedContext {
+    baseUrl: string;
+  }
+}
+
+const root = resolve(import.meta.dirname, '..', '..');
+export const outDir = resolve(root, 'tests/e2e/.artifacts/dist');
+
+function freePort(): Promise<number> {
+  return new Promise((ok, fail) => {
+    const s = createServer();
+    s.unref();
+    s.on('error', fail);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address() as { port: number };
+      s.close(() => ok(port));
+    });
+  });
+}
+
+export default async function setup(project: TestProject): Promise<() => Promise<void>> {
+  const configFile = resolve(root, 'vite.config.ts');
+  if (!(process.env.E2E_SKIP_BUILD && existsSync(resolve(outDir, 'index.html')))) {
+    // vitest sets NODE_ENV=test, which would make vite build a development bundle.
+    const nodeEnv = process.env.NODE_ENV;
+    process.env.NODE_ENV = 'production';
+    try {
+      await build({ root, configFile, mode: 'production', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+    } finally {
+      process.env.NODE_ENV = nodeEnv;
+    }
+  }
+  const port = await freePort();
+  const server = await preview({
+    root,
+    configFile,
+    logLevel: 'warn',
+    build: { outDir },
+    preview: { host: '127.0.0.1', port, strictPort: true, open: false },
+  });
+  project.provide('baseUrl', `http://127.0.0.1:${port}/`);
+  return async () => {
+    await server.close();
+  };
+}
