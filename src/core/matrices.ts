@@ -102,18 +102,36 @@ function multiply(fn: string, nameA: string, a: Matrix, nameB: string, b: Matrix
     );
   }
   const out: number[][] = [];
+  // Performance: every entry is summed in the same order as before (0 + a[i][0] b[0][j] +
+  // a[i][1] b[1][j] + …), so the results are bit-for-bit the same, but the rows are built whole
+  // (`new Array(p).fill(0)` then `+=` re-allocated each row on its first double), and a product by
+  // a 4 × 4 matrix (the homogeneous transforms) is unrolled.
+  const by4 = m === 4 && p === 4;
   for (let i = 0; i < n; i++) {
-    const row = new Array<number>(p).fill(0);
     const ai = a[i];
-    for (let k = 0; k < m; k++) {
-      const aik = ai[k];
-      const bk = b[k];
-      for (let j = 0; j < p; j++) row[j] += aik * bk[j];
+    let row: number[];
+    if (by4) {
+      const b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+      const x0 = ai[0], x1 = ai[1], x2 = ai[2], x3 = ai[3];
+      row = [
+        0 + x0 * b0[0] + x1 * b1[0] + x2 * b2[0] + x3 * b3[0],
+        0 + x0 * b0[1] + x1 * b1[1] + x2 * b2[1] + x3 * b3[1],
+        0 + x0 * b0[2] + x1 * b1[2] + x2 * b2[2] + x3 * b3[2],
+        0 + x0 * b0[3] + x1 * b1[3] + x2 * b2[3] + x3 * b3[3],
+      ];
+    } else {
+      row = [];
+      for (let j = 0; j < p; j++) {
+        let sum = 0;
+        for (let k = 0; k < m; k++) sum += ai[k] * b[k][j];
+        row.push(sum);
+      }
     }
     // Fix: an entry whose products overflowed (possibly to Infinity − Infinity = NaN) is
     // recomputed as an overflow-safe dot product of row i and column j.
     for (let j = 0; j < p; j++) {
-      if (!Number.isFinite(row[j])) row[j] = dotSafe(ai, b.map((r) => r[j]));
+      const x = row[j];
+      if (x - x !== 0) row[j] = dotSafe(ai, b.map((r) => r[j])); // x − x ≠ 0: x is ±Infinity or NaN
     }
     out.push(row);
   }

@@ -36,9 +36,30 @@ export function assertVec(fn: string, name: string, v: unknown, dim?: number): a
   }
 }
 
+/**
+ * @internal True when v is an array of exactly 3 finite numbers, tested without a loop: the
+ * common case of the checks (performance). `x − x` is 0 for a finite number, NaN for ±Infinity
+ * and NaN.
+ */
+export function isFiniteVec3(v: unknown): v is Vec3 {
+  if (!Array.isArray(v) || v.length !== 3) return false;
+  const x: unknown = v[0], y: unknown = v[1], z: unknown = v[2];
+  return typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && x - x + (y - y) + (z - z) === 0;
+}
+
 /** Throws unless `v` is a 3-tuple of finite numbers. */
 export function assertVec3(fn: string, name: string, v: unknown): asserts v is Vec3 {
-  assertVec(fn, name, v, 3);
+  if (!isFiniteVec3(v)) assertVec(fn, name, v, 3); // performance: assertVec only to reject, with its message
+}
+
+/** True when `row` is a non-empty array of finite numbers (the fast check of assertMatrix). */
+function isFiniteRow(row: readonly unknown[]): boolean {
+  if (row.length === 0) return false;
+  for (let j = 0; j < row.length; j++) {
+    const x = row[j];
+    if (typeof x !== 'number' || x - x !== 0) return false;
+  }
+  return true;
 }
 
 /** Throws unless `a` and `b` are finite tuples of the same length. */
@@ -58,7 +79,8 @@ export function assertMatrix(fn: string, name: string, m: unknown): asserts m is
     if (!Array.isArray(row) || row.length !== cols) {
       throw new TypeError(`${fn}: ${name} must be rectangular: row ${i} has ${Array.isArray(row) ? row.length : 'no'} entries, row 0 has ${cols}`);
     }
-    assertVec(fn, `${name}[${i}]`, row);
+    // Performance: the argument's name `m[i]` is only built when the row is about to be rejected.
+    if (!isFiniteRow(row)) assertVec(fn, `${name}[${i}]`, row);
   }
 }
 

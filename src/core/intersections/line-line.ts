@@ -8,7 +8,7 @@ import { assertVec } from '../validate';
 import { isNegligible } from '../tolerance';
 import { crossUnchecked, dotUnchecked, lengthUnchecked } from '../vectors';
 import { lift } from '../polygons';
-import { miss, OVERFLOW_MESSAGE } from './results';
+import { isFinitePoint, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE } from './results';
 
 /** Where two lines meet: t on the first, s on the second, and the point. */
 export interface LinesHit<V extends Vec = Vec> {
@@ -67,7 +67,8 @@ export function intersectLines<V extends Vec>(first: Line<V>, second: Line<V>, o
   const un: Vec3 = [n[0] / ln, n[1] / ln, n[2] / ln];
   const gap = dotUnchecked(un, w);
   if (!isNegligible(gap, lw + lengthUnchecked(p0) + lengthUnchecked(p1))) {
-    return { ...miss('skew', 'the lines are skew: not in one plane, so they never meet'), distance: Math.abs(gap) };
+    // (Object literals, not `{ ...miss(…), extra }`: V8 builds such a spread ~100× slower.)
+    return { kind: 'miss', reason: 'skew', message: 'the lines are skew: not in one plane, so they never meet', distance: Math.abs(gap) };
   }
   const n1 = crossUnchecked(u1, un);
   const n0 = crossUnchecked(u0, un);
@@ -76,8 +77,10 @@ export function intersectLines<V extends Vec>(first: Line<V>, second: Line<V>, o
   if (!Number.isFinite(t) || !Number.isFinite(s)) return miss('degenerate', OVERFLOW_MESSAGE);
   if ((options.firstIsRay && t < 0) || (options.secondIsRay && s < 0)) {
     const which = options.firstIsRay && t < 0 ? 'first ray (t < 0)' : 'second ray (s < 0)';
-    return { ...miss('behind-origin', `the lines cross behind the origin of the ${which}`), t, s };
+    return { kind: 'miss', reason: 'behind-origin', message: `the lines cross behind the origin of the ${which}`, t, s };
   }
   const q = first.origin.map((x, i) => x + t * first.direction[i]) as unknown as V;
+  // Fix: finite t and s could still give an infinite point (inputs near ±1.8e308): report it.
+  if (!isFinitePoint(q)) return miss('degenerate', POINT_OVERFLOW_MESSAGE);
   return { kind: 'hit', t, s, point: q };
 }

@@ -75,12 +75,14 @@ export function intersectRayPolyhedron(ray: Ray, polyhedron: Polyhedron): RayPol
     } else if (t < exit) { exit = t; exitFace = face; }
   });
   if (outsideParallel || enter > exit || enterFace === -1 || exitFace === -1) {
-    return { ...miss('outside', 'the ray passes the polyhedron by: no face point is inside it'), faces };
+    // (Object literals, not `{ ...miss(…), faces }`: V8 builds such a spread ~100× slower.)
+    return { kind: 'miss', reason: 'outside', message: 'the ray passes the polyhedron by: no face point is inside it', faces };
   }
-  if (exit < 0) return { ...miss('behind-origin', 'the polyhedron is behind the ray origin (t < 0)'), faces };
+  if (exit < 0) return { kind: 'miss', reason: 'behind-origin', message: 'the polyhedron is behind the ray origin (t < 0)', faces };
   if (!Number.isFinite(enter) || !Number.isFinite(exit)) return miss('degenerate', OVERFLOW_MESSAGE);
   const inside = enter < 0;
-  const t = inside ? exit : enter;
+  // `+ 0`: P0 on a face gives a crossing at t = −0 (−0 / denom); a hit reports t = 0.
+  const t = (inside ? exit : enter) + 0;
   return {
     kind: 'hit',
     t,

@@ -10,8 +10,7 @@
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
 import { assertFinite, assertVec3 } from '../validate';
-import { lengthUnchecked } from '../vectors';
-import { assertRay, miss, powerOfTwoBelow, rayPoint, OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
+import { assertRay, isFinitePoint, length3, miss, rangeScale, rayPoint, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
 export interface RaySphereHit extends Hit {
@@ -42,8 +41,8 @@ export function sphereQuadraticRoots(a: Vec3, v: Vec3, r: number): [number, numb
   // Exact power-of-two scaling: A and r by ka, v by kv; then t = t_s · kv / ka.
   const ea = Math.max(Math.abs(a[0]), Math.abs(a[1]), Math.abs(a[2]), r);
   const ev = Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
-  const ka = ea === 0 ? 1 : 1 / powerOfTwoBelow(ea);
-  const kv = 1 / powerOfTwoBelow(ev);
+  const ka = rangeScale(ea);
+  const kv = rangeScale(ev);
   const ax = a[0] * ka, ay = a[1] * ka, az = a[2] * ka, rs = r * ka;
   const vx = v[0] * kv, vy = v[1] * kv, vz = v[2] * kv;
   const qa = vx * vx + vy * vy + vz * vz; // |v|²
@@ -64,8 +63,10 @@ export function sphereQuadraticRoots(a: Vec3, v: Vec3, r: number): [number, numb
     t0 = big / qa;
     t1 = qc / big;
   }
-  const s = kv / ka;
-  return t0 <= t1 ? [t0 * s, t1 * s] : [t1 * s, t0 * s];
+  // Undo the scaling one factor at a time (fix: the single factor kv / ka could overflow to
+  // Infinity, turning a root of 0 — P0 on the surface — into NaN).
+  const r0 = (t0 * kv) / ka, r1 = (t1 * kv) / ka;
+  return r0 <= r1 ? [r0, r1] : [r1, r0];
 }
 
 /** @internal Picks the smallest t ≥ 0 of two sorted roots and builds the result. */
@@ -75,9 +76,14 @@ export function rootsToResult(ray: Ray, roots: readonly [number, number] | null,
   if (t1 < 0) return miss('behind-origin', `the ${what} lies behind the ray's origin (both roots are negative)`);
   if (!Number.isFinite(t0) || !Number.isFinite(t1)) return miss('degenerate', OVERFLOW_MESSAGE);
   const inside = t0 < 0;
-  const t = inside ? t1 : t0;
-  const o = inside ? t0 : t1;
-  return { kind: 'hit', t, point: rayPoint(ray, t), other: { t: o, point: rayPoint(ray, o) }, inside };
+  // `+ 0` turns a root of −0 (P0 on the surface) into 0, so a hit never reports t = −0.
+  const t = (inside ? t1 : t0) + 0;
+  const o = (inside ? t0 : t1) + 0;
+  const point = rayPoint(ray, t);
+  const otherPoint = rayPoint(ray, o);
+  // Fix: finite roots could still give an infinite point (a sphere reaching past ±1.8e308).
+  if (!isFinitePoint(point) || !isFinitePoint(otherPoint)) return miss('degenerate', POINT_OVERFLOW_MESSAGE);
+  return { kind: 'hit', t, point, other: { t: o, point: otherPoint }, inside };
 }
 
 /**
@@ -138,7 +144,7 @@ export function intersectRaySphereGeometric(ray: Ray, sphere: Sphere, options: G
   assertRay('intersectRaySphereGeometric', ray);
   assertSphere('intersectRaySphereGeometric', sphere);
   const v = ray.direction;
-  const lv = lengthUnchecked(v);
+  const lv = length3(v);
   if (lv === 0) return miss('degenerate', 'the ray direction v is the zero vector');
   const o = ray.origin;
   const c = sphere.center;
@@ -148,20 +154,23 @@ export function intersectRaySphereGeometric(ray: Ray, sphere: Sphere, options: G
   const u: Vec3 = [v[0] / lv, v[1] / lv, v[2] / lv];
   const signedS = A[0] * u[0] + A[1] * u[1] + A[2] * u[2];
   const R: Vec3 = [signedS * u[0], signedS * u[1], signedS * u[2]];
-  const q = lengthUnchecked([A[0] - R[0], A[1] - R[1], A[2] - R[2]]);
+  const q = length3([A[0] - R[0], A[1] - R[1], A[2] - R[2]]);
   const s = options.signedProjection === false ? Math.abs(signedS) : signedS;
   if (q > r) {
     return { ...miss('no-real-roots', `the ray's line passes at distance q = ${q.toPrecision(4)} from the centre, more than r: no intersection`), steps: { A, R, s, q } };
   }
-  const h = Math.sqrt((r - q) * (r + q));
+  // Products below are taken on inputs scaled by an exact power of two k (|A|, r ≲ 1), so they
+  // cannot overflow, nor underflow while r is within ~1e-150 of the scene's size.
+  const e = Math.max(Math.abs(A[0]), Math.abs(A[1]), Math.abs(A[2]), r);
+  const k = rangeScale(e);
+  // Fix: h = sqrt((r − q)(r + q)) unscaled overflowed to Infinity for r ≳ 1e154 (a finite hit was
+  // reported as "t overflows") and underflowed to 0 for r ≲ 1e-154 (the chord collapsed).
+  const h = Math.sqrt((r * k - q * k) * (r * k + q * k)) / k;
   const steps: GeometricSteps = { A, R, s, q, h };
   // Distances along u: s − h and s + h. The one of larger magnitude is added without
-  // cancellation; the other comes from their product |A|² − r², computed on inputs scaled by an
-  // exact power of two so that the product cannot overflow.
-  const e = Math.max(Math.abs(A[0]), Math.abs(A[1]), Math.abs(A[2]), r);
-  const k = e === 0 ? 1 : 1 / powerOfTwoBelow(e);
+  // cancellation; the other comes from their product |A|² − r².
   const far = (s + (s >= 0 ? h : -h)) * k;
-  const la = lengthUnchecked(A) * k;
+  const la = length3(A) * k;
   const prod = (la - r * k) * (la + r * k);
   const near = far === 0 ? 0 : prod / far;
   const lo = Math.min(near, far) / k / lv;

@@ -4,6 +4,7 @@
  */
 import type { Miss, MissReason, Ray, Vec3 } from '../types';
 import { assertVec3 } from '../validate';
+import { lengthUnchecked } from '../vectors';
 
 /** A point of a ray at parameter t. */
 export interface RayPoint {
@@ -36,12 +37,47 @@ export function assertRay(fn: string, ray: Ray): void {
 }
 
 /**
- * @internal The largest power of two not above `x` (x > 0): scaling by it is exact, so it keeps
- * squares of huge or tiny inputs inside the floating-point range without adding rounding.
+ * @internal `|v|` of a 3-vector: bit-for-bit `lengthUnchecked(v)`, without its loops in the
+ * ordinary range (there both compute `sqrt(x² + y² + z²)` in the same order); outside it, the
+ * overflow-safe `lengthUnchecked` itself.
+ */
+export function length3(v: Vec3): number {
+  const s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  return s > 1e-290 && s < 1e290 ? Math.sqrt(s) : lengthUnchecked(v);
+}
+
+/**
+ * @internal The largest power of two not above `x` (x > 0) — or, when Math.log2 rounds up just
+ * below a power of two, that power (so `x / p` lies in [0.5, 2)): scaling by it is exact, so it
+ * keeps squares of huge or tiny inputs inside the floating-point range without adding rounding.
+ * The exponent is clamped to [−1000, 1000] so that `1 / powerOfTwoBelow(x)` is always a finite,
+ * normal number (fix: for x < 2^-1023, e.g. a subnormal `C − P0`, the reciprocal overflowed to
+ * Infinity and the scaled inputs became NaN). Below 2^-1000, `x / powerOfTwoBelow(x)` is < 1 but
+ * still ≥ 2^-74, far from underflow when squared.
  */
 export function powerOfTwoBelow(x: number): number {
-  return 2 ** Math.floor(Math.log2(x));
+  return 2 ** Math.min(1000, Math.max(-1000, Math.floor(Math.log2(x))));
+}
+
+/**
+ * @internal `1 / powerOfTwoBelow(x)`, the exact factor that brings x near 1 — or 1 when x already
+ * lies within 2^±100 of 1: there the squares and products the callers form cannot leave the
+ * floating-point range, and scaling by an exact power of two would change none of their results
+ * (it commutes with rounding). Skipping it saves Math.log2, the slowest step of a ray–sphere test.
+ * 0 gives 1.
+ */
+export function rangeScale(x: number): number {
+  return (x > 2 ** -100 && x < 2 ** 100) || x === 0 ? 1 : 1 / powerOfTwoBelow(x);
 }
 
 /** @internal A hit whose t overflowed the floating-point range is reported, not returned as Infinity. */
 export const OVERFLOW_MESSAGE = 'the intersection lies beyond the floating-point range (t overflows)';
+
+/** @internal Likewise for a finite t whose point `P0 + t v` overflows (inputs near ±1.8e308). */
+export const POINT_OVERFLOW_MESSAGE = 'the intersection point lies beyond the floating-point range (P0 + t v overflows)';
+
+/** @internal True when every coordinate of p is finite. */
+export function isFinitePoint(p: readonly number[]): boolean {
+  for (let i = 0; i < p.length; i++) if (!Number.isFinite(p[i])) return false;
+  return true;
+}

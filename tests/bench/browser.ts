@@ -1,0 +1,389 @@
+/**
+ * Bench sections measured on the built app:
+ *
+ * - "bundle": the production build's gzipped sizes (gzip -9 of each file) — the first page
+ *   (index.html's entry script, the chunks it imports statically and its stylesheets), then each
+ *   lazy chunk (the lab, KaTeX) and what a deep link (#demo=…) loads. Goal: first page < 200 KB.
+ * - "browser": in Chromium (Debian's, through playwright-core, the flags of tests/e2e/harness.ts),
+ *   per demo, the main-thread time of one drag update (compute + draw + formula + readouts +
+ *   scene sync, the lab's own performance.now() around Lab.update) over a real drag: page.mouse
+ *   down on the demo's first handle, MOVES pointer moves along an arc, up. Demos without a handle
+ *   get setState steps (one per animation frame). Also the whole pointermove handler (the update
+ *   plus the panels' DOM: readouts, fields, keys) and the KaTeX typesetting the drag caused (once
+ *   per animation frame, outside the update). Then the JS heap (after a forced GC, DevTools
+ *   protocol) and renderer.info.memory before and after 100 demo switches, and frames drawn
+ *   while idle (render on demand: 0).
+ *
+ * The page is served cross-origin isolated (COOP / COEP), so performance.now() has 5 µs
+ * resolution instead of 100 µs. Timings share 2 CPU cores with the software GPU (SwiftShader)
+ * and whatever else runs: compare figures within one run.
+ */
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { chromium, type Page } from 'playwright-core';
+import type { BenchSection } from './harness';
+import { printTable } from './harness';
+
+/** The update budget of issue 3 (ms, main thread, every demo). */
+export const UPDATE_BUDGET_MS = 1;
+export const FIRST_PAGE_GOAL_BYTES = 200 * 1024;
+const MOVES = 60;
+const WARMUP_MOVES = 12;
+const SWITCHES = 100;
+/** Same as tests/e2e/harness.ts (that module needs vitest's inject, so it is not imported here). */
+const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+];
+
+interface ManifestChunk {
+  file: string;
+  src?: string;
+  isEntry?: boolean;
+  isDynamicEntry?: boolean;
+  imports?: string[];
+  dynamicImports?: string[];
+  css?: string[];
+}
+type Manifest = Record<string, ManifestChunk>;
+
+const kb = (n: number) => `${(n / 1024).toFixed(1)} KB`;
+
+function outDir(root: string): string {
+  return join(root, 'node_modules', '.cache', 'vector-geometry-lab-bench', 'dist');
+}
+
+/** Builds the site (as `npm run build` does for the pages) into the bench's cache, once per run. */
+let built: Promise<string> | null = null;
+function buildSite(root: string): Promise<string> {
+  built ??= (async () => {
+    const { build } = await import('vite');
+    const dir = outDir(root);
+    const nodeEnv = process.env.NODE_ENV;
+    process.env.NODE_ENV = 'production';
+    try {
+      await build({
+        root, configFile: join(root, 'vite.config.ts'), mode: 'production', logLevel: 'warn',
+        build: { outDir: dir, emptyOutDir: true, manifest: 'manifest.json' },
+      });
+    } finally {
+      process.env.NODE_ENV = nodeEnv;
+    }
+    return dir;
+  })();
+  return built;
+}
+
+/** Files (relative to dist) of a chunk and everything it imports statically, CSS included. */
+function closure(m: Manifest, keys: readonly string[], into = new Set<string>(), seen = new Set<string>()): Set<string> {
+  for (const k of keys) {
+    if (seen.has(k) || !m[k]) continue;
+    seen.add(k);
+    into.add(m[k].file);
+    for (const c of m[k].css ?? []) into.add(c);
+    closure(m, m[k].imports ?? [], into, seen);
+  }
+  return into;
+}
+
+function gz(dir: string, file: string): { raw: number; gzip: number } {
+  const buf = readFileSync(join(dir, file));
+  return { raw: buf.length, gzip: gzipSync(buf, { level: 9 }).length };
+}
+
+function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number; js: number; css: number } {
+  let raw = 0, gzip = 0, js = 0, css = 0;
+  for (const f of files) {
+    const s = gz(dir, f);
+    raw += s.raw;
+    gzip += s.gzip;
+    if (f.endsWith('.css')) css += s.gzip;
+    else js += s.gzip;
+  }
+  return { raw, gzip, js, css };
+}
+
+export const bundleSection: BenchSection = {
+  name: 'bundle',
+  title: 'Bundle: the production build, gzip -9 per file (first page = index.html + its static imports + CSS)',
+  async run({ root }) {
+    const dir = await buildSite(root);
+    const m = JSON.parse(readFileSync(join(dir, 'manifest.json'), 'utf8')) as Manifest;
+    const rows: string[][] = [];
+    const pages = Object.keys(m).filter((k) => m[k].isEntry && k.endsWith('.html'));
+    for (const page of pages) {
+      const first = closure(m, [page]);
+      const s = sum(dir, first);
+      const html = gz(dir, page);
+      rows.push([`${page}: first page (JS + CSS)`, kb(s.raw), kb(s.gzip), `JS ${kb(s.js)} + CSS ${kb(s.css)}; HTML ${kb(html.gzip)}`]);
+      // Lazy chunks this page can load (dynamic imports, recursively), each with its own static imports.
+      const lazy = new Map<string, Set<string>>();
+      const visit = (keys: readonly string[], seen = new Set<string>()) => {
+        for (const k of keys) {
+          if (seen.has(k) || !m[k]) continue;
+          seen.add(k);
+          for (const d of m[k].dynamicImports ?? []) {
+            if (!lazy.has(d)) {
+              const files = closure(m, [d]);
+              for (const f of first) files.delete(f);
+              lazy.set(d, files);
+            }
+            visit([d], seen);
+          }
+          visit(m[k].imports ?? [], seen);
+        }
+      };
+      visit([page]);
+      const union = new Set(first);
+      for (const [k, files] of lazy) {
+        const ls = sum(dir, files);
+        for (const f of files) union.add(f);
+        rows.push([`  lazy: ${k}`, kb(ls.raw), kb(ls.gzip), [...files].join(', ')]);
+      }
+      const all = sum(dir, union);
+      rows.push([`  ${page}: everything it can load`, kb(all.raw), kb(all.gzip), '']);
+      if (page === 'index.html') {
+        console.log(`first page (the picker, ${page}): ${kb(s.gzip)} gzipped — goal < ${kb(FIRST_PAGE_GOAL_BYTES)}: ${s.gzip < FIRST_PAGE_GOAL_BYTES ? 'met' : 'NOT MET'}`);
+      }
+    }
+    printTable(['what', 'raw', 'gzip', 'files / split'], rows);
+    console.log('The lab page loads its lab chunk right after drawing the picker (in the background), and at once for a deep link; KaTeX loads when a formula is first shown.');
+  },
+};
+
+// ------------------------------------------------------------------ browser
+
+interface DemoTiming {
+  id: string;
+  how: string;
+  n: number;
+  update: number[];
+  demo: number[];
+  sync: number[];
+  handler: number[];
+  typeset: number[];
+  renders: number;
+}
+
+function q(xs: readonly number[], p: number): number {
+  if (xs.length === 0) return NaN;
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.max(0, Math.ceil(p * s.length) - 1))];
+}
+const ms = (x: number) => (Number.isFinite(x) ? x.toFixed(3) : '—');
+
+async function serve(dir: string): Promise<{ url: string; close(): Promise<void> }> {
+  const { preview } = await import('vite');
+  const server = await preview({
+    root: dir,
+    configFile: false,
+    logLevel: 'warn',
+    build: { outDir: dir },
+    preview: {
+      host: '127.0.0.1', port: 0, strictPort: false, open: false,
+      // Cross-origin isolation: performance.now() at 5 µs instead of 100 µs.
+      headers: { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' },
+    },
+  });
+  const url = server.resolvedUrls?.local[0];
+  if (!url) throw new Error('bench: vite preview did not report a URL');
+  return { url, close: () => server.close() };
+}
+
+/** Installs the per-update recorders (once per page). */
+async function instrument(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const w = window as unknown as Record<string, any>;
+    if (w.__bench) return;
+    const b = { on: false, update: [] as number[], demo: [] as number[], sync: [] as number[], handler: [] as number[], t: 0 };
+    w.__bench = b;
+    window.vectorLab.on('change', () => {
+      if (!b.on) return;
+      const u = window.vectorLab.debug.lastUpdate();
+      b.update.push(u.demo + u.sync);
+      b.demo.push(u.demo);
+      b.sync.push(u.sync);
+    });
+    // The whole pointermove dispatch: window capture (first) to window bubble (last).
+    window.addEventListener('pointermove', () => { b.t = performance.now(); }, { capture: true });
+    window.addEventListener('pointermove', () => {
+      if (b.on && b.t) b.handler.push(performance.now() - b.t);
+      b.t = 0;
+    });
+  });
+}
+
+async function record(page: Page, on: boolean): Promise<void> {
+  await page.evaluate((v) => {
+    const b = (window as unknown as Record<string, any>).__bench;
+    b.on = v;
+    if (v) b.update = [], b.demo = [], b.sync = [], b.handler = [];
+  }, on);
+}
+
+async function drag(page: Page, x: number, y: number, moves: number, radius = 36): Promise<void> {
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= moves; i++) {
+    const a = (i / moves) * Math.PI * 2;
+    await page.mouse.move(x + radius * Math.sin(a), y - radius * (1 - Math.cos(a)) * 0.6);
+  }
+  await page.mouse.up();
+}
+
+/** setState steps on the demo's first numeric input, one per animation frame. */
+async function steps(page: Page, n: number): Promise<string> {
+  return page.evaluate(async (count) => {
+    const api = window.vectorLab;
+    const s = api.getState()!;
+    const key = Object.keys(s).find((k) => typeof s[k] === 'number' || Array.isArray(s[k]));
+    if (!key) return 'no numeric input';
+    const v0 = s[key] as number | number[];
+    for (let i = 1; i <= count; i++) {
+      const d = Math.sin((i / count) * Math.PI * 2) * 15;
+      api.setState({ [key]: Array.isArray(v0) ? v0.map((x, j) => (j === 0 ? x + d / 10 : x)) : v0 + d });
+      await new Promise((r) => requestAnimationFrame(r));
+    }
+    return `setState ${key}`;
+  }, n);
+}
+
+async function measureDemo(page: Page, id: string): Promise<DemoTiming> {
+  await page.evaluate((i) => {
+    window.vectorLab.show(i);
+    return window.vectorLab.idle();
+  }, id);
+  const handles = await page.evaluate(() => window.vectorLab.handles());
+  const h = handles.find((x) => x.visible);
+  // Warm-up (JIT, label glyphs, shader programs), unrecorded, then back to the defaults.
+  if (h) await drag(page, h.x, h.y, WARMUP_MOVES, 20);
+  else await steps(page, WARMUP_MOVES);
+  await page.evaluate((i) => {
+    window.vectorLab.show(i);
+    return window.vectorLab.idle();
+  }, id);
+  const t0 = await page.evaluate(() => ({ typeset: window.vectorLab.debug.typesetTimes().length, renders: window.vectorLab.debug.renderCount() }));
+  await record(page, true);
+  let how: string;
+  if (h) {
+    await drag(page, h.x, h.y, MOVES);
+    how = `drag ${h.name}`;
+  } else how = await steps(page, MOVES);
+  await page.evaluate(() => window.vectorLab.idle());
+  await record(page, false);
+  const r = await page.evaluate((start) => {
+    const b = (window as unknown as Record<string, any>).__bench;
+    const ts = window.vectorLab.debug.typesetTimes();
+    // typesetTimes keeps the last 200: take what this drag added.
+    const added = Math.min(ts.length, Math.max(0, ts.length - start.typeset));
+    return {
+      update: b.update as number[], demo: b.demo as number[], sync: b.sync as number[], handler: b.handler as number[],
+      typeset: ts.slice(ts.length - added), renders: window.vectorLab.debug.renderCount() - start.renders,
+    };
+  }, t0);
+  return { id, how, n: r.update.length, ...r };
+}
+
+async function heapAfterGc(page: Page): Promise<number> {
+  const cdp = await page.context().newCDPSession(page);
+  try {
+    for (let i = 0; i < 3; i++) await cdp.send('HeapProfiler.collectGarbage');
+    return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+  } finally {
+    await cdp.detach();
+  }
+}
+
+export const browserSection: BenchSection = {
+  name: 'browser',
+  title: `Browser: one drag update per demo (ms of main thread; ${MOVES} pointer moves), heap over ${SWITCHES} demo switches`,
+  async run({ root }) {
+    const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+    if (!existsSync(executablePath)) {
+      console.log(`skipped: no Chromium at ${executablePath} (set CHROMIUM_PATH)`);
+      return;
+    }
+    const dir = await buildSite(root);
+    const server = await serve(dir);
+    const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+    try {
+      const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+      const page = await context.newPage();
+      const problems: string[] = [];
+      page.on('console', (m) => {
+        if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+      });
+      page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+      await page.goto(server.url);
+      await page.waitForFunction(() => typeof window.vectorLab === 'object');
+      await page.evaluate(() => window.vectorLab.idle());
+      const isolated = await page.evaluate(() => window.crossOriginIsolated);
+      await instrument(page);
+      const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+
+      const results: DemoTiming[] = [];
+      for (const id of ids) results.push(await measureDemo(page, id));
+      const rows = results.map((r) => [
+        r.id, r.how, String(r.n),
+        ms(q(r.update, 0.5)), ms(q(r.update, 0.95)), ms(Math.max(...r.update)),
+        ms(q(r.demo, 0.5)), ms(q(r.sync, 0.5)), ms(q(r.sync, 0.95)),
+        ms(q(r.handler, 0.5)), ms(q(r.handler, 0.95)),
+        ms(q(r.typeset, 0.5)), String(r.renders),
+        q(r.update, 0.5) <= UPDATE_BUDGET_MS ? 'ok' : 'OVER',
+      ]);
+      console.log(`timer: performance.now() ${isolated ? 'cross-origin isolated (5 µs)' : 'NOT isolated (100 µs steps)'}`);
+      printTable(
+        ['demo', 'how', 'n', 'update p50', 'p95', 'max', 'demo p50', 'sync p50', 'sync p95', 'handler p50', 'p95', 'typeset p50', 'frames', `p50 ≤ ${UPDATE_BUDGET_MS} ms`],
+        rows,
+      );
+      const all = results.flatMap((r) => r.update);
+      const worst = results.reduce((a, b) => (q(b.update, 0.5) > q(a.update, 0.5) ? b : a));
+      console.log(`all demos: update p50 ${ms(q(all, 0.5))} ms, p95 ${ms(q(all, 0.95))} ms, p99 ${ms(q(all, 0.99))} ms; worst p50 ${worst.id} ${ms(q(worst.update, 0.5))} ms; `
+        + `${results.filter((r) => q(r.update, 0.5) <= UPDATE_BUDGET_MS).length}/${results.length} demos within ${UPDATE_BUDGET_MS} ms at p50`);
+      console.log('update = compute + draw + formula + readouts (demo) + scene sync (reconcile, labels, handles); handler = the whole pointermove dispatch; typeset = KaTeX, once per frame, outside the update.');
+
+      // Render on demand: no frame while nothing changes.
+      await page.waitForTimeout(300);
+      const f0 = await page.evaluate(() => window.vectorLab.debug.renderCount());
+      await page.waitForTimeout(1000);
+      const f1 = await page.evaluate(() => window.vectorLab.debug.renderCount());
+      console.log(`render on demand: ${f1 - f0} frames drawn in 1 s of idle (expect 0)`);
+
+      // Heap and GPU objects over demo switches.
+      await page.evaluate(async (list) => {
+        for (const id of list) {
+          window.vectorLab.show(id);
+          await window.vectorLab.idle();
+        }
+        window.vectorLab.show(list[0]);
+        await window.vectorLab.idle();
+      }, ids);
+      const heap0 = await heapAfterGc(page);
+      const gpu0 = await page.evaluate(() => window.vectorLab.debug.memory());
+      const t = Date.now();
+      await page.evaluate(async ([list, n]) => {
+        for (let i = 1; i <= (n as number); i++) {
+          window.vectorLab.show((list as string[])[i % (list as string[]).length]);
+          await window.vectorLab.idle();
+        }
+        window.vectorLab.show((list as string[])[0]);
+        await window.vectorLab.idle();
+      }, [ids, SWITCHES] as const);
+      const switchMs = (Date.now() - t) / SWITCHES;
+      const heap1 = await heapAfterGc(page);
+      const gpu1 = await page.evaluate(() => window.vectorLab.debug.memory());
+      const mb = (n: number) => `${(n / 1048576).toFixed(2)} MB`;
+      printTable(['', 'JS heap after GC', 'GPU geometries', 'GPU textures'], [
+        ['after one pass over every demo', mb(heap0), String(gpu0?.geometries), String(gpu0?.textures)],
+        [`after ${SWITCHES} more switches`, mb(heap1), String(gpu1?.geometries), String(gpu1?.textures)],
+        ['change', `${(((heap1 - heap0) / heap0) * 100).toFixed(1)} %`, String((gpu1?.geometries ?? 0) - (gpu0?.geometries ?? 0)), String((gpu1?.textures ?? 0) - (gpu0?.textures ?? 0))],
+      ]);
+      console.log(`(${switchMs.toFixed(0)} ms per switch including its first frame)`);
+      if (problems.length) console.log(`console problems:\n  ${problems.join('\n  ')}`);
+    } finally {
+      await browser.close();
+      await server.close();
+    }
+  },
+};

@@ -1,0 +1,24 @@
+/**
+ * `npm run bench` (tests/bench/run.mjs bundles this file with esbuild and calls `main`).
+ * Sections print in order; append new ones (e.g. browser figures) to `sections`.
+ * `npm run bench -- speed size` runs only the named sections.
+ */
+import { accuracySection } from './accuracy';
+import { browserSection, bundleSection } from './browser';
+import { speedSection } from './core';
+import { checksum, type BenchContext, type BenchSection } from './harness';
+import { sizeSection } from './size';
+
+export const sections: BenchSection[] = [speedSection, accuracySection, sizeSection, bundleSection, browserSection];
+
+export async function main({ root, only }: BenchContext & { only: readonly string[] }): Promise<void> {
+  const unknown = only.filter((n) => !sections.some((s) => s.name === n));
+  if (unknown.length > 0) throw new Error(`unknown bench section(s): ${unknown.join(', ')}; known: ${sections.map((s) => s.name).join(', ')}`);
+  console.log(`Vector Geometry Lab bench — Node ${process.version}, ${process.arch}`);
+  for (const s of sections) {
+    if (only.length > 0 && !only.includes(s.name)) continue;
+    console.log(`\n## ${s.title}\n`);
+    await s.run({ root });
+  }
+  console.log(`\n(checksum of every benchmarked result, so none is dead code: ${checksum().toPrecision(6)})`);
+}
