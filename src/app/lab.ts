@@ -24,14 +24,18 @@ import { Notice } from '../ui/notice';
 import { buildPicker } from '../ui/picker';
 import { ReadoutsPanel } from '../ui/readouts-panel';
 import { Toolbar } from '../ui/toolbar';
+import { acceptDrops, pickFile } from '../ui/export';
+import { SharePanel } from '../ui/share';
 import '../ui/styles.css';
 import { formatNumber, formatTuple } from './format';
+import { embedCode, exportJson, exportPng, importStateFile, pagesFromLocation, shareLink, type LinkPages } from './lab-io';
+import { DEFAULT_LAYOUT, parseCamera, parseLink, type CameraView, type EmbedLayout } from './link-options';
 import {
-  copyState, copyValue, defaultState, handlePosition, sameState, validatePartial, valueForHandle,
+  copyState, copyValue, defaultState, describeRejections, handlePosition, sameState, validatePartial, valueForHandle,
   type MutableState, type Rejection,
 } from './state';
 import { UndoStack } from './undo';
-import { formatHash, parseHash } from './url-state';
+import { formatHash } from './url-state';
 
 export interface LabOptions {
   readonly demos: readonly DemoDefinition<any>[];
@@ -42,6 +46,22 @@ export interface LabOptions {
   readonly globalKeys?: boolean;
   /** Set document.title to the demo's title. Default: the value of urlSync. */
   readonly setTitle?: boolean;
+  /**
+   * 'page': the lab's own page (header, picker, full panel, share & export). 'embed': one demo
+   * inside another page or an iframe — the scene and, per `embed`, the formula panel. Default 'page'.
+   */
+  readonly layout?: 'page' | 'embed';
+  /** Layout options (panel, controls, readonly); they apply to either layout. */
+  readonly embed?: Partial<EmbedLayout>;
+  /** The lab fills the whole window (the lab page, embed.html). Default: layout === 'page'. */
+  readonly fill?: boolean;
+  /**
+   * The wheel and touch gestures zoom / orbit only after a click or focus inside the lab, so a
+   * page that embeds it keeps scrolling over it. Default: layout === 'embed'.
+   */
+  readonly activateOnClick?: boolean;
+  /** Where share links point (URLs of the lab page and of embed.html). Default: from `location`. */
+  readonly links?: { readonly lab: string; readonly embed: string };
 }
 
 /** What `on('change')` listeners receive. */
@@ -113,7 +133,18 @@ export class Lab {
   private view: SceneView | null = null;
   private handles: HandleLayer | null = null;
   private viewError: string | null = null;
+  /** The direction the camera looks from when the view is framed afresh (the demo's or its preset's `view`). */
+  private viewHint: readonly number[] | undefined;
   private readonly abort = new AbortController();
+  private readonly layout: 'page' | 'embed';
+  readonly options: EmbedLayout;
+  private readonly share: SharePanel | null = null;
+  private readonly links: LinkPages | null;
+  private readonly wheelHint: HTMLElement;
+  /** False while an embed waits for a click or focus before taking wheel / touch gestures. */
+  private active = true;
+  private hintTimer = 0;
+  private disposed = false;
 
   constructor(root: HTMLElement, options: LabOptions) {
     this.root = root;
@@ -121,8 +152,15 @@ export class Lab {
     this.partTitles = options.partTitles;
     this.urlSync = options.urlSync ?? true;
     this.setTitle = options.setTitle ?? this.urlSync;
+    this.layout = options.layout ?? 'page';
+    const embedded = this.layout === 'embed';
+    this.options = { ...DEFAULT_LAYOUT, ...options.embed };
+    this.links = options.links ?? null;
 
     root.classList.add('vgl');
+    root.classList.toggle('vgl-embedded', embedded);
+    root.classList.toggle('vgl-fill', options.fill ?? !embedded);
+    root.classList.toggle('vgl-readonly', this.options.readonly);
     root.replaceChildren();
     const brand = el('a', { class: 'vgl-brand', href: '#', text: 'Vector Geometry Lab' });
     brand.addEventListener('click', (e) => {
@@ -150,6 +188,8 @@ export class Lab {
       nudge: (name, axis, steps) => this.nudge(name, axis, steps),
       focus: (name) => this.handles?.focus(name),
     });
+    this.wheelHint = el('div', { class: 'vgl-wheel-hint', hidden: true, 'aria-hidden': 'true', text: 'Click the scene first to zoom with the wheel' });
+    this.stage.append(this.wheelHint);
 
     this.partEl = el('p', { class: 'vgl-part-label' });
     this.titleEl = el('h1', { class: 'vgl-title' });
@@ -168,20 +208,40 @@ export class Lab {
       el('div', { class: 'vgl-buttons' }, [this.presetButton, this.resetButton]),
       guiHost,
     ]);
+    inputSection.hidden = !this.options.controls || this.options.readonly;
     this.gui = new GuiPanel(guiHost, {
       edit: (name, value, continuous) => this.edit({ [name]: value }, continuous),
       commit: () => this.commit(),
     });
+    const intro = el('div', { class: 'vgl-intro' }, [this.partEl, this.titleEl, this.explanationEl]);
+    intro.hidden = embedded;
     const panel = el('aside', { class: 'vgl-panel', 'aria-label': 'Demo panel' }, [
-      el('div', { class: 'vgl-intro' }, [this.partEl, this.titleEl, this.explanationEl]),
+      intro,
       this.errorEl,
       formulaSection,
       readoutSection,
       inputSection,
     ]);
+    if (!embedded) {
+      const shareSection = el('section', { class: 'vgl-section', 'aria-label': 'Share and export' }, [el('h2', { text: 'Share & export' })]);
+      const pages = () => this.links ?? pagesFromLocation();
+      const share = new SharePanel(shareSection, {
+        link: () => shareLink(this, pages()),
+        embedCode: () => embedCode(this, pages()),
+        exportPng: () => void exportPng(this).then((t) => share.say(t)),
+        exportJson: () => share.say(exportJson(this)),
+        importFile: (f) => this.importFile(f),
+        pickFile: () => pickFile((f) => this.importFile(f)),
+      });
+      this.share = share;
+      panel.append(shareSection);
+    }
+    panel.hidden = !this.options.panel;
     this.demoView = el('section', { class: 'vgl-demo', hidden: true }, [this.stage, panel]);
+    this.demoView.classList.toggle('vgl-no-panel', !this.options.panel);
     const main = el('div', { class: 'vgl-main' }, [noticeHost, this.homeView, this.demoView]);
-    root.append(header, main);
+    if (embedded) root.append(main);
+    else root.append(header, main);
     this.live = new LiveRegion(root);
 
     const signal = this.abort.signal;
@@ -192,6 +252,8 @@ export class Lab {
       // hash), after the URL changed; Chrome fires popstate for a fragment navigation before.
       window.addEventListener('hashchange', () => this.followHash(), { signal });
     }
+    if (!embedded) acceptDrops(root, (f) => this.importFile(f), signal);
+    if (options.activateOnClick ?? embedded) this.watchActivation(signal);
     this.renderPicker();
   }
 
@@ -221,19 +283,21 @@ export class Lab {
    * Shows demo `id` with `state` (validated, merged over the defaults). Unknown id → the home
    * page with a notice, and false.
    */
-  show(id: string, opts: { state?: unknown; push?: boolean; notice?: string } = {}): boolean {
+  show(id: string, opts: { state?: unknown; push?: boolean; notice?: string; camera?: CameraView } = {}): boolean {
     const demo = this.demos.find((d) => d.id === id);
     if (!demo) {
-      this.home({ notice: `There is no demo called “${String(id).slice(0, 80)}”. Pick one below.` });
+      const pre = opts.notice ? `${opts.notice} ` : '';
+      this.home({ notice: `${pre}There is no demo called “${String(id).slice(0, 80)}”. Pick one below.` });
       return false;
     }
     this.commit(false);
     const state = defaultState(demo);
     const notes: string[] = opts.notice ? [opts.notice] : [];
     if (opts.state !== undefined) {
-      const { values, rejected } = validatePartial(demo, opts.state);
+      const { values, rejected, clamped } = validatePartial(demo, opts.state);
       Object.assign(state, values);
       if (rejected.length) notes.push(`Ignored ${describeRejections(rejected)}.`);
+      if (clamped.length) notes.push(`Clamped ${describeRejections(clamped, 'value')}.`);
     }
     const switching = this.current !== demo;
     this.current = demo;
@@ -257,14 +321,21 @@ export class Lab {
     this.presetButton.title = demo.preset ? `Load the notes' example: ${demo.preset.label}` : '';
     this.toolbar.setDim(demo.dim);
     this.toolbar.setWorld(this.world);
-    this.gui.build(demo, this.state);
+    if (this.options.controls && !this.options.readonly) this.gui.build(demo, this.state);
+    else this.gui.destroy();
 
     this.ensureView();
     if (this.view) {
       if (switching) this.view.clear();
       this.view.setMode(demo.dim, this.world);
     }
+    this.viewHint = demo.view;
     this.update({ fit: true });
+    if (opts.camera) this.setCamera(opts.camera);
+    if (this.layout === 'embed') {
+      this.root.setAttribute('role', 'region');
+      this.root.setAttribute('aria-label', `${demo.title} — Vector Geometry Lab`);
+    }
     this.writeUrl(opts.push ? 'push' : 'replace');
     return true;
   }
@@ -301,6 +372,44 @@ export class Lab {
     const { values, rejected } = validatePartial(this.current, partial);
     this.edit(values, false);
     return { applied: Object.keys(values), rejected };
+  }
+
+  /** Opens a state file (picked or dropped): see lab-io.ts. */
+  private importFile(file: File): void {
+    void importStateFile(this, file).then((t) => {
+      if (t) this.share?.say(t);
+    });
+  }
+
+  /** The camera: position and orbit target (display coordinates), or null without a view. */
+  getCamera(): CameraView | null {
+    const v = this.view;
+    if (!v || !this.current) return null;
+    const p = v.camera.position;
+    const t = v.controls.target;
+    return { position: [p.x, p.y, p.z], target: [t.x, t.y, t.z] };
+  }
+
+  /** Puts the camera at a saved view (validated; false when refused or without a view). */
+  setCamera(camera: unknown): boolean {
+    const v = this.view;
+    const c = parseCamera(camera);
+    if (!v || !this.current || !c.ok) return false;
+    const { position, target } = c.value;
+    v.controls.target.set(target[0], target[1], target[2]);
+    v.camera.position.set(position[0], position[1], position[2]);
+    v.camera.up.set(0, 1, 0);
+    const dist = v.camera.position.distanceTo(v.controls.target);
+    // The same clipping planes and zoom limits as SceneView.fit for this distance.
+    v.camera.near = Math.max(dist / 500, 0.005);
+    v.camera.far = dist * 20 + v.ctx.lineExtent * 4;
+    v.camera.updateProjectionMatrix();
+    v.controls.minDistance = Math.min(v.controls.minDistance, v.camera.near * 4);
+    v.controls.maxDistance = Math.max(v.controls.maxDistance, dist * 4);
+    v.controls.update();
+    v.requestRender();
+    for (const f of v.cameraListeners) f();
+    return true;
   }
 
   /**
@@ -364,12 +473,17 @@ export class Lab {
     const next = defaultState(demo);
     Object.assign(next, validatePartial(demo, demo.preset.state).values);
     this.edit(next, false);
+    // A preset is a new picture: frame it (its numbers may be far from the defaults).
+    this.viewHint = demo.preset.view ?? demo.view;
+    this.update({ fit: true });
     this.live.announce(`Loaded ${demo.preset.label}`);
   }
 
   reset(): void {
     if (!this.current) return;
     this.edit(defaultState(this.current), false);
+    this.viewHint = this.current.view;
+    this.update({ fit: true });
     this.live.announce('Reset to the defaults');
   }
 
@@ -388,7 +502,7 @@ export class Lab {
     this.toolbar.setWorld(next);
     if (this.current && this.view) {
       this.view.setMode(this.current.dim, next);
-      this.view.fit(this.outputs.drawables, this.handlePoints(), true);
+      this.view.fit(this.outputs.drawables, this.handlePoints(), true, this.viewHint);
     }
     this.writeUrl('replace');
     return next;
@@ -454,15 +568,33 @@ export class Lab {
     this.renderPicker();
   }
 
+  /** Frees everything: listeners, timers, the GPU resources and the WebGL context itself. */
   dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.commit(false);
     this.abort.abort();
     window.clearTimeout(this.urlTimer);
+    window.clearTimeout(this.hintTimer);
     this.handles?.dispose();
+    const renderer = this.view?.renderer;
     this.view?.dispose();
+    // dispose() frees three.js's GPU objects; the context itself is freed only when lost (else
+    // the browser keeps it until garbage collection, and ~16 live contexts evict the oldest).
+    renderer?.forceContextLoss();
+    this.view = null;
+    this.handles = null;
     this.gui.destroy();
     this.formulaPanel.dispose();
     this.root.replaceChildren();
+    this.root.classList.remove('vgl', 'vgl-embedded', 'vgl-fill', 'vgl-readonly', 'vgl-active', 'vgl-drop-target');
+    delete this.root.dataset.view;
+    delete this.root.dataset.demo;
     this.listeners.clear();
+  }
+
+  get isDisposed(): boolean {
+    return this.disposed;
   }
 
   // ---------------------------------------------------------------- update
@@ -476,6 +608,8 @@ export class Lab {
       this.canvasHost.append(el('p', { class: 'vgl-error vgl-no-webgl', text: this.viewError }));
       return;
     }
+    this.setActive(this.active);
+    if (this.options.readonly) return; // camera only: no handles to drag
     this.handles = new HandleLayer(this.view, {
       start: () => {
         this.commit();
@@ -508,8 +642,8 @@ export class Lab {
     if (view) {
       if (opts.fit) view.setUnit(unitFor(out.drawables, this.handlePoints()));
       view.sync(out.drawables);
-      this.handles!.set(this.handleSpecs());
-      if (opts.fit) view.fit(out.drawables, this.handlePoints(), true);
+      this.handles?.set(this.handleSpecs());
+      if (opts.fit) view.fit(out.drawables, this.handlePoints(), true, this.viewHint);
     }
     const t1 = performance.now();
     this.updateTimes.push(t1 - t0);
@@ -521,7 +655,7 @@ export class Lab {
     this.formulaPanel.show(out.formula);
     this.readoutsPanel.show(out.readouts);
     this.gui.refresh(this.state);
-    this.handleKeys.set(this.handleInputs().map((i) => ({
+    this.handleKeys.set(this.options.readonly ? [] : this.handleInputs().map((i) => ({
       name: i.name, description: i.description, position: handlePosition(demo, i, this.state),
     })), demo.dim);
     this.toolbar.setUndo(this.undoStack.canUndo || this.gestureStart !== null, this.undoStack.canRedo);
@@ -574,7 +708,15 @@ export class Lab {
   // ---------------------------------------------------------------- handles
 
   private handleInputs(): InputSpec[] {
-    return this.current ? this.current.inputs.filter((i) => i.kind === 'point' || i.kind === 'vector') : [];
+    const state = this.state as DemoState;
+    const inactive = (i: InputSpec) => {
+      try {
+        return i.inactive?.(state) === true;
+      } catch {
+        return false; // a throwing declaration keeps its handle
+      }
+    };
+    return this.current ? this.current.inputs.filter((i) => (i.kind === 'point' || i.kind === 'vector') && !inactive(i)) : [];
   }
 
   private handleSpecs(): { name: string; position: Vec; color: number; title: string }[] {
@@ -590,6 +732,7 @@ export class Lab {
   }
 
   private handlePoints(): Vector3[] {
+    if (this.options.readonly) return [];
     return this.handleSpecs().map((s) => new Vector3(s.position[0], s.position[1], s.position[2] ?? 0));
   }
 
@@ -628,7 +771,7 @@ export class Lab {
   // ---------------------------------------------------------------- keys
 
   private onKey(e: KeyboardEvent): void {
-    if (!this.current || e.defaultPrevented) return;
+    if (!this.current || e.defaultPrevented || this.options.readonly) return;
     const t = e.target as HTMLElement | null;
     if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
     if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
@@ -645,9 +788,10 @@ export class Lab {
   // ---------------------------------------------------------------- URL
 
   private applyHash(hash: string): void {
-    const p = parseHash(hash);
+    const p = parseLink(hash, 'lab');
     const notes: string[] = [];
-    if (p.worldErrors.length) notes.push(`Ignored ${p.worldErrors.join(', ')}.`);
+    const ignored = [...p.worldErrors, ...p.problems];
+    if (ignored.length) notes.push(`Ignored ${ignored.join(', ')}.`);
     this.world = { ...DEFAULT_WORLD, ...p.world };
     this.toolbar.setWorld(this.world);
     if (!p.demo) {
@@ -659,7 +803,7 @@ export class Lab {
       return;
     }
     if (p.stateError) notes.push(`The link's state could not be read (${p.stateError}); showing the default values.`);
-    this.show(p.demo, { state: p.stateError ? undefined : p.state, notice: notes.join(' ') || undefined });
+    this.show(p.demo, { state: p.stateError ? undefined : p.state, notice: notes.join(' ') || undefined, camera: p.camera });
   }
 
   private followHash(): void {
@@ -701,6 +845,44 @@ export class Lab {
     }
   }
 
+  // ---------------------------------------------------------------- activation
+
+  /**
+   * Embeds: until the user clicks or focuses inside, the wheel and one-finger touch scroll the
+   * page as if the lab were not there (OrbitControls only calls preventDefault when zoom is on).
+   */
+  private watchActivation(signal: AbortSignal): void {
+    this.active = false;
+    const root = this.root;
+    root.addEventListener('pointerdown', () => this.setActive(true), { capture: true, signal });
+    root.addEventListener('focusin', () => this.setActive(true), { signal });
+    root.addEventListener('focusout', (e) => {
+      const next = (e as FocusEvent).relatedTarget as Node | null;
+      if (!next || !root.contains(next)) this.setActive(false);
+    }, { signal });
+    document.addEventListener('pointerdown', (e) => {
+      if (!root.contains(e.target as Node)) this.setActive(false);
+    }, { capture: true, signal });
+    window.addEventListener('blur', () => this.setActive(false), { signal });
+    this.stage.addEventListener('wheel', () => {
+      if (this.active || !this.view) return;
+      this.wheelHint.hidden = false;
+      window.clearTimeout(this.hintTimer);
+      this.hintTimer = window.setTimeout(() => (this.wheelHint.hidden = true), 1400);
+    }, { passive: true, signal });
+  }
+
+  private setActive(on: boolean): void {
+    this.active = on;
+    this.root.classList.toggle('vgl-active', on);
+    if (on) this.wheelHint.hidden = true;
+    const v = this.view;
+    if (!v) return;
+    v.controls.enableZoom = on;
+    // While inactive a touch pans the page; the first tap activates (touch-action is read at touchstart).
+    v.canvas.style.touchAction = on ? 'none' : 'pan-x pan-y';
+  }
+
   // ---------------------------------------------------------------- misc
 
   private emit(): void {
@@ -733,12 +915,6 @@ function unitFor(drawables: readonly Drawable[], points: readonly Vector3[]): nu
   if (r < 2.5) return Math.max(0.3, r / 2.5);
   if (r <= 9) return 1;
   return r / 9;
-}
-
-function describeRejections(rejected: readonly Rejection[]): string {
-  const parts = rejected.slice(0, 4).map((r) => `${r.name.slice(0, 40)} (${r.reason})`);
-  if (rejected.length > 4) parts.push(`${rejected.length - 4} more`);
-  return `${rejected.length === 1 ? 'an invalid value' : `${rejected.length} invalid values`}: ${parts.join(', ')}`;
 }
 
 export { formatNumber };

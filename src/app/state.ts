@@ -47,12 +47,16 @@ export function tupleLength(demo: DemoDefinition<any>): number {
   return demo.dim;
 }
 
+/** The largest magnitude a number from outside may have: anything bigger is a broken or hostile link. */
+export const VALUE_LIMIT = 1e6;
+
 /**
- * Checks one value against its input. Scalars outside [min, max] are clamped into the range;
- * everything else of the wrong type, length or with a non-finite number is refused.
+ * Checks one value against its input. Scalars outside [min, max] are clamped into the range
+ * (`clamped` says so); everything else of the wrong type, length, with a non-finite number or
+ * one beyond ±{@link VALUE_LIMIT} is refused.
  */
 export function validateValue(demo: DemoDefinition<any>, input: InputSpec, value: unknown):
-  { ok: true; value: StateValue } | { ok: false; reason: string } {
+  { ok: true; value: StateValue; clamped?: boolean } | { ok: false; reason: string } {
   switch (input.kind) {
     case 'point':
     case 'vector': {
@@ -60,11 +64,14 @@ export function validateValue(demo: DemoDefinition<any>, input: InputSpec, value
       if (!Array.isArray(value)) return { ok: false, reason: `expected ${n} numbers` };
       if (value.length !== n) return { ok: false, reason: `expected ${n} numbers, got ${value.length}` };
       if (!value.every((x) => typeof x === 'number' && Number.isFinite(x))) return { ok: false, reason: 'expected finite numbers' };
+      if (!value.every((x: number) => Math.abs(x) <= VALUE_LIMIT)) return { ok: false, reason: `too large (beyond ±${VALUE_LIMIT})` };
       return { ok: true, value: value.map((x: number) => (x === 0 ? 0 : x)) };
     }
     case 'scalar': {
       if (typeof value !== 'number' || !Number.isFinite(value)) return { ok: false, reason: 'expected a finite number' };
-      return { ok: true, value: Math.min(input.max, Math.max(input.min, value)) };
+      if (Math.abs(value) > VALUE_LIMIT) return { ok: false, reason: `too large (beyond ±${VALUE_LIMIT})` };
+      const v = Math.min(input.max, Math.max(input.min, value));
+      return v === value ? { ok: true, value: v } : { ok: true, value: v, clamped: true };
     }
     case 'choice': {
       if (typeof value !== 'string' || !input.options.some((o) => o.value === value)) {
@@ -84,11 +91,12 @@ export function validateValue(demo: DemoDefinition<any>, input: InputSpec, value
  * Validates a partial state (anything: parsed JSON, an API argument). Returns the accepted
  * values and the reasons for the refused ones; unknown names are refused too.
  */
-export function validatePartial(demo: DemoDefinition<any>, partial: unknown): { values: MutableState; rejected: Rejection[] } {
+export function validatePartial(demo: DemoDefinition<any>, partial: unknown): { values: MutableState; rejected: Rejection[]; clamped: Rejection[] } {
   const values: MutableState = {};
   const rejected: Rejection[] = [];
+  const clamped: Rejection[] = [];
   if (partial === null || typeof partial !== 'object' || Array.isArray(partial)) {
-    return { values, rejected: [{ name: '(state)', reason: 'expected an object of input values' }] };
+    return { values, rejected: [{ name: '(state)', reason: 'expected an object of input values' }], clamped };
   }
   for (const [name, value] of Object.entries(partial as Record<string, unknown>)) {
     const input = demo.inputs.find((i) => i.name === name);
@@ -97,10 +105,12 @@ export function validatePartial(demo: DemoDefinition<any>, partial: unknown): { 
       continue;
     }
     const r = validateValue(demo, input, value);
-    if (r.ok) values[name] = r.value;
-    else rejected.push({ name, reason: r.reason });
+    if (r.ok) {
+      values[name] = r.value;
+      if (r.clamped && input.kind === 'scalar') clamped.push({ name, reason: `clamped to ${r.value}, its range is [${input.min}, ${input.max}]` });
+    } else rejected.push({ name, reason: r.reason });
   }
-  return { values, rejected };
+  return { values, rejected, clamped };
 }
 
 /** Where a vector input starts: its `from` point input's value, a fixed point, or the origin. */
@@ -130,4 +140,11 @@ export function valueForHandle(demo: DemoDefinition<any>, input: InputSpec, stat
   const out: number[] = [];
   for (let i = 0; i < demo.dim; i++) out.push(tidy(position[i] - (base[i] ?? 0)));
   return out;
+}
+
+/** "an invalid value: r (expected a finite number)" — at most four, for a notice. */
+export function describeRejections(rejected: readonly Rejection[], what = 'invalid value'): string {
+  const parts = rejected.slice(0, 4).map((r) => `${r.name.slice(0, 40)} (${r.reason})`);
+  if (rejected.length > 4) parts.push(`${rejected.length - 4} more`);
+  return `${rejected.length === 1 ? `${/^[aeiou]/.test(what) ? 'an' : 'a'} ${what}` : `${rejected.length} ${what}s`}: ${parts.join(', ')}`;
 }

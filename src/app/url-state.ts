@@ -25,8 +25,11 @@ function decode(s: string): string | null {
   }
 }
 
-/** Reads a location hash (with or without the leading '#'). */
-export function parseHash(hash: string): ParsedHash {
+/**
+ * The `key=value` pairs of a hash (URI-decoded; a key without `=` has the value ''), and the raw
+ * parts that could not be decoded. Never throws.
+ */
+export function hashParams(hash: string): { params: Map<string, string>; bad: string[] } {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
   const params = new Map<string, string>();
   const bad: string[] = [];
@@ -41,6 +44,12 @@ export function parseHash(hash: string): ParsedHash {
     }
     params.set(key, value);
   }
+  return { params, bad };
+}
+
+/** Reads a location hash (with or without the leading '#'). */
+export function parseHash(hash: string): ParsedHash {
+  const { params, bad } = hashParams(hash);
   const demo = params.get('demo') || null;
   const world: { handedness?: WorldOptions['handedness']; up?: WorldOptions['up'] } = {};
   const worldErrors: string[] = [];

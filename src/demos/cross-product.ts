@@ -40,7 +40,8 @@ export default defineDemo<Result>({
     { name: 'a', description: 'first vector', kind: 'vector', default: [2, 0, 1] },
     { name: 'b', description: 'second vector', kind: 'vector', default: [1, 1, -1], color: 'input2' },
   ],
-  preset: { label: "Notes' example (topic 10): ⟨0, 1, 0⟩ × ⟨1, 0, 1⟩ = ⟨1, 0, −1⟩", state: { a: [0, 1, 0], b: [1, 0, 1] } },
+  // The notes' a, b span the plane x = z, which the default view sees edge-on.
+  preset: { label: "Notes' example (topic 10): ⟨0, 1, 0⟩ × ⟨1, 0, 1⟩ = ⟨1, 0, −1⟩", state: { a: [0, 1, 0], b: [1, 0, 1] }, view: [-0.4, 0.5, 0.8] },
 
   compute(state): Result {
     const a = vec3Of(state, 'a');

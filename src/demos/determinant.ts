@@ -44,8 +44,13 @@ export default defineDemo<Result>({
     },
     { name: 'u', description: 'first row of the matrix', kind: 'vector', default: [3, 1, 0] },
     { name: 'v', description: 'second row of the matrix', kind: 'vector', default: [1, 2, 0], color: 'input2' },
-    { name: 'w', description: 'third row of the matrix (3D mode only)', kind: 'vector', default: [0.5, 0.5, 2], color: 'input3' },
+    {
+      name: 'w', description: 'third row of the matrix (3D mode only)', kind: 'vector', default: [0.5, 0.5, 2], color: 'input3',
+      inactive: (state) => state.mode !== '3D',
+    },
   ],
+  // Facing the plane z = 0 (the 2D mode's picture), a little from above and the right.
+  view: [0.35, 0.45, 1],
   preset: { label: 'Worked example (SPEC, 2D): det [[4, 2], [5, 3]] = 12 − 10 = 2', state: { mode: '2D', u: [4, 2, 0], v: [5, 3, 0] } },
 
   compute(state): Result {

@@ -28,9 +28,12 @@ export default defineDemo<DistanceLineResult>({
     { kind: 'vector', name: 'v', description: 'the line direction', default: [2, 1, 1], from: 'P1', color: 'input' },
     { kind: 'point', name: 'p', description: 'the point whose distance we want', default: [1, 2, 1], color: 'input2' },
   ],
+  // Across the default line (the default oblique view looks almost along v = <2, 1, 1>).
+  view: [-0.67, 0.33, 0.67],
   preset: {
     label: 'Instructive: v = <2, 0, 0> is not a unit vector — |v × w| = 6 must be divided by |v| = 2, dist = 3',
     state: { P1: [0, 0, 0], v: [2, 0, 0], p: [1, 3, 0] },
+    view: [0.3, 0.35, 1], // facing the plane z = 0 the example lies in
   },
 
   compute(state) {

@@ -36,13 +36,15 @@ export default defineDemo<DistancePlaneResult>({
     'A plane is fixed by one of its points a and a normal N, so its equation is N • P = D with D = N • a. Project the arrow p − a onto N: the length of that projection is how far p is from the plane, (N • p − D) / |N|. Keeping the sign tells which side p is on — positive on the side N points to.',
   dim: 3,
   inputs: [
-    { kind: 'point', name: 'a', description: 'a point of the plane', default: [0, 0, 1], color: 'input' },
-    { kind: 'vector', name: 'N', description: 'the plane normal (need not be a unit vector)', default: [1, 1, 2], from: 'a', color: 'input' },
-    { kind: 'point', name: 'p', description: 'the point whose distance we want', default: [2, 1, 3], color: 'input2' },
+    { kind: 'point', name: 'a', description: 'a point of the plane', default: [1, 0, 1], color: 'input' },
+    // Not along the default view (an N pointing at the camera hides the distance, measured along N).
+    { kind: 'vector', name: 'N', description: 'the plane normal (need not be a unit vector)', default: [1, 2, 0], from: 'a', color: 'input' },
+    { kind: 'point', name: 'p', description: 'the point whose distance we want', default: [2, 3, 2], color: 'input2' },
   ],
   preset: {
     label: 'Instructive: N = <1, 2, 2>, D = 1, p = (2, 3, 4): N • p − D = 15, but |N| = 3, so dist = 5',
     state: { a: [1, 0, 0], N: [1, 2, 2], p: [2, 3, 4] },
+    view: [-0.42, 0.34, 0.84], // N = <1, 2, 2> at 50° to the view: the plane and the distance along N both show
   },
 
   compute(state) {

@@ -40,7 +40,8 @@ export default defineDemo<Result>({
     { name: 'u', description: 'first vector', kind: 'vector', default: [3, 1, 0] },
     { name: 'v', description: 'second vector', kind: 'vector', default: [1, 2, 2], color: 'input2' },
   ],
-  preset: { label: "Notes' example: ⟨1, 2, 3⟩ • ⟨4, 5, 6⟩ = 32", state: { u: [1, 2, 3], v: [4, 5, 6] } },
+  // From the side: the default view looks almost along both of the notes' vectors.
+  preset: { label: "Notes' example: ⟨1, 2, 3⟩ • ⟨4, 5, 6⟩ = 32", state: { u: [1, 2, 3], v: [4, 5, 6] }, view: [-1, 0.6, 0.2] },
 
   compute(state): Result {
     const u = vec3Of(state, 'u');

@@ -11,9 +11,12 @@ import { deg, matrix, num } from './format';
 import { numOf, snapMatrix, snapVec, text } from './lib/ops-util';
 
 const E: readonly Vec3[] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-/** Where the two triads stand, side by side. */
-const FIXED_AT: Vec3 = [-2, 0, 0];
-const USER_AT: Vec3 = [2, 0, 0];
+/** Where the two triads stand, side by side — above the world's x axis, so their arrows are not drawn over it. */
+const FIXED_AT: Vec3 = [-2, 1.5, 0];
+const USER_AT: Vec3 = [2, 1.5, 0];
+/** Captions above the triads and the verdict below the user's, clear of any turned axis (length 1). */
+const CAPTION_DY = 1.55;
+const VERDICT_DY = -1.45;
 const RAD = Math.PI / 180;
 
 interface Result {
@@ -68,14 +71,16 @@ export default defineDemo<Result>({
   draw(_state, r): readonly Drawable[] {
     const [x, y, z] = r.axes;
     const out: Drawable[] = [
-      { kind: 'axes', key: 'fixed', origin: FIXED_AT, x: E[0], y: E[1], z: E[2], labels: ['x', 'y', 'z'], label: 'fixed: right-handed' },
+      { kind: 'axes', key: 'fixed', origin: FIXED_AT, x: E[0], y: E[1], z: E[2], labels: ['x', 'y', 'z'] },
+      { kind: 'label', key: 'fixed-caption', at: [FIXED_AT[0], FIXED_AT[1] + CAPTION_DY, 0], text: 'fixed: right-handed' },
       // The fixed frame's ghost at the user's triad: the target to turn onto.
       { kind: 'axes', key: 'target', origin: USER_AT, x: E[0], y: E[1], z: E[2], labels: ['', '', ''], opacity: 0.3, dashed: true },
-      { kind: 'axes', key: 'user', origin: USER_AT, x, y, z, labels: ["x'", "y'", "z'"], label: `yours: ${signWord(r.user)}` },
+      { kind: 'axes', key: 'user', origin: USER_AT, x, y, z, labels: ["x'", "y'", "z'"] },
+      { kind: 'label', key: 'user-caption', at: [USER_AT[0], USER_AT[1] + CAPTION_DY, 0], text: `yours: ${signWord(r.user)}` },
       {
         kind: 'label',
         key: 'verdict',
-        at: [USER_AT[0], -1.3, 0],
+        at: [USER_AT[0], USER_AT[1] + VERDICT_DY, 0],
         text: r.aligned ? 'aligned with the fixed frame' : r.alignable ? 'can be aligned (same hand)' : 'cannot be aligned (opposite hand)',
         color: r.alignable ? 'ok' : 'bad',
       },

@@ -66,8 +66,8 @@ function lines(r: LineLineDemoResult): FormulaLine[] {
   if (result.kind === 'miss' && result.reason === 'skew') {
     const nw = dot(N, sub(b.origin, a.origin));
     out.push({
-      symbolic: 'd = \\frac{|N \\cdot (P_1 - P_0)|}{|N|}',
-      substituted: `\\frac{|${num(nw)}|}{${num(length(N))}}`,
+      symbolic: 'd = \\dfrac{|N \\bullet (P_1 - P_0)|}{|N|}',
+      substituted: `\\dfrac{|${num(nw)}|}{${num(length(N))}}`,
       result: `d = ${num(result.distance)} \\ne 0:\\ \\text{skew, not in one plane}`,
     });
     return out;
@@ -76,13 +76,13 @@ function lines(r: LineLineDemoResult): FormulaLine[] {
   const s = result.kind === 'hit' || result.reason === 'behind-origin' ? result.s : null;
   if (t === null || s === null) return out;
   out.push({
-    symbolic: 't = \\frac{n_1 \\cdot P_1 - n_1 \\cdot P_0}{n_1 \\cdot v_0}',
-    substituted: `\\frac{${num(dot(n1, b.origin))} - ${term(dot(n1, a.origin))}}{${num(dot(n1, a.direction))}}`,
+    symbolic: 't = \\dfrac{n_1 \\bullet P_1 - n_1 \\bullet P_0}{n_1 \\bullet v_0}',
+    substituted: `\\dfrac{${num(dot(n1, b.origin))} - ${term(dot(n1, a.origin))}}{${num(dot(n1, a.direction))}}`,
     result: `t = ${num(t)}${r.firstIsRay && t < 0 ? ' < 0:\\ \\text{behind } P_0' : ''}`,
   });
   out.push({
-    symbolic: 's = \\frac{n_0 \\cdot P_0 - n_0 \\cdot P_1}{n_0 \\cdot v_1}',
-    substituted: `\\frac{${num(dot(n0, a.origin))} - ${term(dot(n0, b.origin))}}{${num(dot(n0, b.direction))}}`,
+    symbolic: 's = \\dfrac{n_0 \\bullet P_0 - n_0 \\bullet P_1}{n_0 \\bullet v_1}',
+    substituted: `\\dfrac{${num(dot(n0, a.origin))} - ${term(dot(n0, b.origin))}}{${num(dot(n0, b.direction))}}`,
     result: `s = ${num(s)}${r.secondIsRay && s < 0 ? ' < 0:\\ \\text{behind } P_1' : ''}`,
   });
   if (result.kind === 'hit') {
@@ -128,6 +128,9 @@ export default defineDemo<LineLineDemoResult>({
     'Two lines P0 + t v0 and P1 + s v1 have their own parameters. N = v0 × v1 is normal to the plane they share, so n1 = v1 × N lies in that plane and is perpendicular to the second line: ' +
     'dotting the first line with n1 removes s and leaves t. Parallel lines have N = 0; in space, lines that are not in one plane (skew) never meet, and a ray only counts its t ≥ 0 half.',
   dim: 3,
+  // At ~45° to the plane of the two lines, so both lines and N show (the default oblique view
+  // looks almost along v0).
+  view: [0.2, 0.5, 0.85],
   inputs: [
     { kind: 'point', name: 'P0', description: 'a point of the first line (the ray origin)', default: [-3, -1, -1.5] },
     { kind: 'vector', name: 'v0', description: 'direction of the first line', default: [2, 1, 1], from: 'P0' },
@@ -172,10 +175,10 @@ export default defineDemo<LineLineDemoResult>({
     const base = res.kind === 'hit' ? res.point : r.first.origin;
     const degenerate = res.kind === 'miss' && res.reason === 'degenerate';
     if (!degenerate && nUnit.kind === 'ok') {
-      out.push({ kind: 'arrow', key: 'N', from: base, to: add(base, scale(nUnit.value, 1.5)), color: 'result', label: 'N = v0 × v1 (direction)' });
+      out.push({ kind: 'arrow', key: 'N', from: base, to: add(base, scale(nUnit.value, 1.5)), color: 'result', label: 'N (direction)' });
       const n1Unit = normalize(r.n1);
       if (n1Unit.kind === 'ok') {
-        out.push({ kind: 'arrow', key: 'n1', from: r.second.origin, to: add(r.second.origin, scale(n1Unit.value, 1.5)), color: 'helper', label: 'n1 = v1 × N (direction)' });
+        out.push({ kind: 'arrow', key: 'n1', from: r.second.origin, to: add(r.second.origin, scale(n1Unit.value, 1.5)), color: 'helper', label: 'n1 (direction)' });
         out.push({ kind: 'right-angle', key: 'right-n1', at: r.second.origin, u: r.second.direction, v: n1Unit.value });
       }
     }

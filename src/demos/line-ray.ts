@@ -36,14 +36,15 @@ export default defineDemo<LineRayResult>({
     'Two points P and Q fix a line: start at P and walk along v = Q − P. Every value of t gives one point p = P + t v — t = 0 is P, t = 1 is Q, and negative t walks backwards. A ray keeps only t ≥ 0, so it starts at P and never goes behind it. Nothing requires v to have length 1.',
   dim: 3,
   inputs: [
-    { kind: 'point', name: 'P', description: 'first point (the start, t = 0)', default: [-2, -1, 0], color: 'input' },
-    { kind: 'point', name: 'Q', description: 'second point (reached at t = 1)', default: [1, 1, 1], color: 'input2' },
+    { kind: 'point', name: 'P', description: 'first point (the start, t = 0)', default: [-2, -1, 1], color: 'input' },
+    { kind: 'point', name: 'Q', description: 'second point (reached at t = 1)', default: [1, 1, -1], color: 'input2' },
     { kind: 'scalar', name: 't', description: 'parameter: how many steps of v from P', default: 1.5, min: -3, max: 3, step: 0.05 },
     { kind: 'toggle', name: 'ray', description: 'treat it as a ray (only t ≥ 0 counts)', default: false },
   ],
   preset: {
     label: "Notes' example: through <2,1,3> and <4,0,5>, t = 2 gives <6,−1,7> (the notes misprint <4,−1,7>)",
     state: { P: NOTES_P, Q: NOTES_Q, t: 2, ray: false },
+    view: [-0.3, 0.5, 0.55], // across the notes' line (the default view looks half along it)
   },
 
   compute(state) {
@@ -75,7 +76,8 @@ export default defineDemo<LineRayResult>({
       // The part of the full line behind P, where this point lies: not on the ray.
       out.push({ kind: 'segment', key: 'behind', from: P, to: r.p, color: 'bad', dashed: true, label: 't < 0: behind P' });
     } else {
-      out.push(...arrowFrom(P, r.tv, { key: 'tv', color: 'helper', dashed: true, label: `t v = ${vecText(r.tv)}` }));
+      // Short labels: their values are in the formula panel, and long ones run off the canvas.
+      out.push(...arrowFrom(P, r.tv, { key: 'tv', color: 'helper', dashed: true, label: 't v' }));
     }
     out.push({
       kind: 'point',

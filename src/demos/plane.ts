@@ -35,6 +35,8 @@ export default defineDemo<PlaneResult>({
     { kind: 'point', name: 'P2', description: 'second point of the plane', default: [0, 2, 0], color: 'input2' },
     { kind: 'point', name: 'P3', description: 'third point of the plane', default: [0, 0, 2], color: 'input3' },
   ],
+  // The default oblique view sees x + y + z = 2 face-on (N end-on) and the notes' x − z = 0 edge-on.
+  view: [-0.25, 0.45, 0.85],
   preset: {
     label: "Notes' example: (1,1,1), (1,0,1), (2,1,2) → <0,1,0> × <1,0,1> = <1,0,−1>, plane x − z = 0",
     state: { P1: [1, 1, 1], P2: [1, 0, 1], P3: [2, 1, 2] },
@@ -85,7 +87,7 @@ export default defineDemo<PlaneResult>({
       ...arrowFrom(P1, r.e2, { key: 'e2', color: 'helper', label: 'P3 − P1' }),
       ...(nLen <= MAX_ARROW
         ? arrowFrom(P1, normal, { key: 'N', color: 'result', label: `N = ${vecText(normal)}` })
-        : unitArrowFrom(P1, normal, MAX_ARROW, { key: 'N', color: 'result', label: `N (direction; |N| = ${numText(nLen)})` })),
+        : unitArrowFrom(P1, normal, MAX_ARROW, { key: 'N', color: 'result', label: 'N (direction)' })),
       { kind: 'right-angle', key: 'perp', at: P1, u: r.e1, v: normal, size: 0.25, color: 'helper' },
     );
     return out;
@@ -150,5 +152,5 @@ function factor(normal: Vec3, t: readonly [number, number, number, number]): num
 function planeEquationText(t: readonly [number, number, number, number]): string {
   // Plain-text version of the tidy equation for the scene label.
   const tex = planeEquationTeX([t[0], t[1], t[2]], t[3]);
-  return tex.replace(/\\times10\^\{(-?\d+)\}/g, 'e$1');
+  return tex.replace(/\\times10\^\{(-?\d+)\}/g, 'e$1').replace(/ - /g, ' − ').replace(/^-/, '−').replace(/= -/, '= −');
 }

@@ -39,7 +39,9 @@ export default defineDemo<Result>({
     { name: 'P', description: 'start point', kind: 'point', default: [1, -1], color: 'input2' },
     { name: 'Q', description: 'end point', kind: 'point', default: [4, 3], color: 'input3' },
   ],
-  preset: { label: "Notes' example: |⟨2, 3⟩| = √13 (P at the origin, Q = (2, 3))", state: { v: [2, 3], P: [0, 0], Q: [2, 3] } },
+  // Q − P = ⟨2, 3⟩ from P = (1, −1): the same vector as v, drawn from another start (at the origin
+  // it would hide v and its point (2, 3) under Q − P).
+  preset: { label: "Notes' example: |⟨2, 3⟩| = √13 (v, and Q − P from P = (1, −1) to Q = (3, 2))", state: { v: [2, 3], P: [1, -1], Q: [3, 2] } },
 
   compute(state): Result {
     const v = vecOf(state, 'v');

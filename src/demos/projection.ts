@@ -51,6 +51,8 @@ export default defineDemo<Result>({
     { name: 'B', description: 'the vector being projected', kind: 'vector', default: [1, 3, 3], color: 'input2' },
     { name: 'N', description: 'normal of the plane through the origin', kind: 'vector', default: [0, 2, 1], color: 'input3' },
   ],
+  // The default oblique view looks along the plane of A and B (edge-on): p, r and B fall on one line.
+  view: [-0.45, 0.25, 0.85],
   preset: {
     label: 'Instructive: B = ⟨1, 3, 3⟩ onto A = ⟨4, 0, 2⟩ gives p = ½ A = ⟨2, 0, 1⟩, r = ⟨−1, 3, 2⟩',
     state: { onto: 'A', A: [4, 0, 2], B: [1, 3, 3] },

@@ -76,19 +76,23 @@ function lines(r: RayEllipsoidDemoResult): FormulaLine[] {
   });
   if (result.kind === 'miss' && result.reason === 'degenerate') return out;
   out.push({
-    symbolic: '|v_1|^2 t^2 + 2 (P_1 \\cdot v_1)\\, t + |P_1|^2 - 1 = 0',
+    symbolic: '|v_1|^2 t^2 + 2 (P_1 \\bullet v_1)\\, t + |P_1|^2 - 1 = 0',
     substituted: `${num(k.a)}\\, t^2 + 2 \\cdot ${term(k.b)}\\, t + ${num(k.PP)} - 1 = 0`,
     result: `${num(k.a)}\\, t^2 ${signed(2 * k.b)}\\, t ${signed(k.c)} = 0`,
   });
   const noRoots = result.kind === 'miss' && result.reason === 'no-real-roots';
+  // The discriminant on its own line (as for the sphere): inside the root the whole formula is
+  // wider than the panel.
   out.push({
-    symbolic: 't = \\frac{-(P_1 \\cdot v_1) \\mp \\sqrt{(P_1 \\cdot v_1)^2 - |v_1|^2 (|P_1|^2 - 1)}}{|v_1|^2}',
-    substituted: noRoots
-      ? `(P_1 \\cdot v_1)^2 - |v_1|^2 (|P_1|^2 - 1) = ${num(k.disc)} < 0`
-      : `\\frac{${num(-k.b)} \\mp ${sqrtExact(Math.max(k.disc, 0))}}{${num(k.a)}}${roots ? ` = ${num(roots[0])},\\ ${num(roots[1])}` : ''}`,
-    result: noRoots
-      ? '\\text{no real roots: the ray misses}'
-      : result.kind === 'hit'
+    symbolic: '\\Delta = (P_1 \\bullet v_1)^2 - |v_1|^2 (|P_1|^2 - 1)',
+    substituted: `${term(k.b)}^2 - ${num(k.a)} \\cdot ${term(k.c)}`,
+    result: noRoots ? `\\Delta = ${num(k.disc)} < 0:\\ \\text{no real roots}` : `\\Delta = ${num(Math.max(k.disc, 0))}`,
+  });
+  if (noRoots) return out;
+  out.push({
+    symbolic: 't = \\dfrac{-(P_1 \\bullet v_1) \\mp \\sqrt{\\Delta}}{|v_1|^2}',
+    substituted: `\\dfrac{${num(-k.b)} \\mp ${sqrtExact(Math.max(k.disc, 0))}}{${num(k.a)}}${roots ? ` = ${num(roots[0])},\\ ${num(roots[1])}` : ''}`,
+    result: result.kind === 'hit'
         ? `t = ${num(result.t)},\\ P = P_0 + t v = ${pt(result.point)}${result.inside ? '\\ (P_0 \\text{ inside: the far root})' : ''}`
         : '\\text{both roots } t < 0:\\ \\text{no hit}',
   });
@@ -101,12 +105,12 @@ function scaledDrawables(r: RayEllipsoidDemoResult): Drawable[] {
   const scaledRay: Ray = { origin: k.P1, direction: k.v1 };
   const out: Drawable[] = [
     { kind: 'sphere', key: 'unit-sphere', center: [0, 0, 0], radius: 1, color: 'helper', opacity: 0.2, label: 'scaled space: unit sphere' },
-    { kind: 'point', key: 'P1', at: k.P1, color: 'input3', label: 'P1 = P0 M − C M' },
+    { kind: 'point', key: 'P1', at: k.P1, color: 'input3', label: 'P1' },
     { kind: 'line', key: 'scaled-ray', origin: k.P1, direction: k.v1, ray: true, color: 'input3', dashed: true },
-    { kind: 'arrow', key: 'v1', from: k.P1, to: pointAt(scaledRay, 1), color: 'input3', label: 'v1 = v M' },
+    { kind: 'arrow', key: 'v1', from: k.P1, to: pointAt(scaledRay, 1), color: 'input3', label: 'v1' },
   ];
   if (r.result.kind === 'hit') {
-    out.push({ kind: 'point', key: 'scaled-hit', at: pointAt(scaledRay, r.result.t), color: 'hit', opacity: 0.6, label: `P1 + t v1: the same t = ${numText(r.result.t)}` });
+    out.push({ kind: 'point', key: 'scaled-hit', at: pointAt(scaledRay, r.result.t), color: 'hit', opacity: 0.6, label: `same t = ${numText(r.result.t)}` });
   }
   return out;
 }

@@ -21,28 +21,28 @@ export interface RayPlaneDemoResult {
 function lines(r: RayPlaneDemoResult, state: { Q: readonly number[]; N: readonly number[] }): FormulaLine[] {
   const { ray, plane, result } = r;
   if (plane.kind !== 'ok') {
-    return [{ symbolic: 'D = N \\cdot Q', substituted: `${vec(state.N)} \\cdot ${pt(state.Q)}`, result: '\\text{no plane: } N = 0' }];
+    return [{ symbolic: 'D = N \\bullet Q', substituted: `${vec(state.N)} \\bullet ${pt(state.Q)}`, result: '\\text{no plane: } N = 0' }];
   }
   const D = plane.value.d;
   const out: FormulaLine[] = [
-    { symbolic: 'D = N \\cdot Q', substituted: `${vec(state.N)} \\cdot ${pt(state.Q)}`, result: `D = ${num(D)}` },
+    { symbolic: 'D = N \\bullet Q', substituted: `${vec(state.N)} \\bullet ${pt(state.Q)}`, result: `D = ${num(D)}` },
   ];
   if (!result || (result.kind === 'miss' && result.reason === 'degenerate')) return out;
-  const frac = `\\frac{${num(D)} - ${term(r.NP0)}}{${num(r.Nv)}}`;
+  const frac = `\\dfrac{${num(D)} - ${term(r.NP0)}}{${num(r.Nv)}}`;
   if (result.kind === 'miss' && (result.reason === 'parallel' || result.reason === 'in-plane')) {
     out.push({
-      symbolic: 't = \\frac{D - N \\cdot P_0}{N \\cdot v}',
-      substituted: `N \\cdot v = ${num(r.Nv)},\\ N \\cdot P_0 = ${num(r.NP0)}`,
+      symbolic: 't = \\dfrac{D - N \\bullet P_0}{N \\bullet v}',
+      substituted: `N \\bullet v = ${num(r.Nv)},\\ N \\bullet P_0 = ${num(r.NP0)}`,
       result: result.reason === 'in-plane'
-        ? 'N \\cdot v = 0,\\ N \\cdot P_0 = D:\\ \\text{the ray lies in the plane}'
-        : 'N \\cdot v = 0,\\ N \\cdot P_0 \\ne D:\\ \\text{parallel, no hit}',
+        ? 'N \\bullet v = 0,\\ N \\bullet P_0 = D:\\ \\text{the ray lies in the plane}'
+        : 'N \\bullet v = 0,\\ N \\bullet P_0 \\ne D:\\ \\text{parallel, no hit}',
     });
     return out;
   }
   const t = result.kind === 'hit' ? result.t : result.reason === 'behind-origin' ? result.t : null;
   if (t === null) return out;
   out.push({
-    symbolic: 't = \\frac{D - N \\cdot P_0}{N \\cdot v}',
+    symbolic: 't = \\dfrac{D - N \\bullet P_0}{N \\bullet v}',
     substituted: frac,
     result: result.kind === 'hit' ? `t = ${num(t)}` : `t = ${num(t)} < 0:\\ \\text{behind } P_0`,
   });

@@ -46,7 +46,7 @@ function testLine(r: RayPolygonDemoResult): FormulaLine | null {
   const parts = c.tests.map((t) => `${num(t.value)} \\le ${num(t.limit)}\\ ${t.passes ? '\\checkmark' : '\\times'}`);
   const bad = failing(c);
   return {
-    symbolic: 'n(i) \\cdot P \\le n(i) \\cdot p(i),\\quad n(i) = e(i) \\times N',
+    symbolic: 'n(i) \\bullet P \\le n(i) \\bullet p(i),\\quad n(i) = e(i) \\times N',
     substituted: parts.join(';\\ '),
     result: bad.length === 0 ? '\\text{inside every edge}' : `\\text{outside: edge${bad.length > 1 ? 's' : ''} } ${bad.join(', ')} \\text{ fail${bad.length > 1 ? '' : 's'}}`,
   };
@@ -58,7 +58,7 @@ function lines(r: RayPolygonDemoResult): FormulaLine[] {
   const c1 = cross(sub(p1, p0), sub(p2, p0));
   const c2 = cross(sub(p2, p0), sub(p3, p0));
   out.push({
-    symbolic: 'N = (p_1 - p_0) \\times (p_2 - p_0) + (p_2 - p_0) \\times (p_3 - p_0),\\ D = N \\cdot p_0',
+    symbolic: 'N = (p_1 - p_0) \\times (p_2 - p_0) + (p_2 - p_0) \\times (p_3 - p_0),\\ D = N \\bullet p_0',
     substituted: `${vec(c1)} + ${vec(c2)}`,
     result: r.N && r.D !== null ? `N = ${vec(r.N)},\\ D = ${num(r.D)}` : '\\text{no plane: the polygon has no area}',
   });
@@ -68,29 +68,29 @@ function lines(r: RayPolygonDemoResult): FormulaLine[] {
   const t = plane.kind === 'hit' ? plane.t : plane.reason === 'behind-origin' ? plane.t : null;
   if (t !== null) {
     out.push({
-      symbolic: 't = \\frac{D - N \\cdot P_0}{N \\cdot v},\\quad P = P_0 + t v',
-      substituted: `\\frac{${num(r.D)} - ${term(r.NP0)}}{${num(r.Nv)}}`,
+      symbolic: 't = \\dfrac{D - N \\bullet P_0}{N \\bullet v},\\quad P = P_0 + t v',
+      substituted: `\\dfrac{${num(r.D)} - ${term(r.NP0)}}{${num(r.Nv)}}`,
       result: plane.kind === 'hit' ? `t = ${num(t)},\\ P = ${pt(plane.point)}` : `t = ${num(t)} < 0:\\ \\text{behind } P_0`,
     });
   } else {
     out.push({
-      symbolic: 't = \\frac{D - N \\cdot P_0}{N \\cdot v}',
-      substituted: `N \\cdot v = ${num(r.Nv)},\\ N \\cdot P_0 = ${num(r.NP0)}`,
+      symbolic: 't = \\dfrac{D - N \\bullet P_0}{N \\bullet v}',
+      substituted: `N \\bullet v = ${num(r.Nv)},\\ N \\bullet P_0 = ${num(r.NP0)}`,
       result: plane.kind === 'miss' && plane.reason === 'in-plane'
-        ? 'N \\cdot v = 0,\\ N \\cdot P_0 = D:\\ \\text{the ray lies in the plane}'
-        : 'N \\cdot v = 0:\\ \\text{parallel, no hit}',
+        ? 'N \\bullet v = 0,\\ N \\bullet P_0 = D:\\ \\text{the ray lies in the plane}'
+        : 'N \\bullet v = 0:\\ \\text{parallel, no hit}',
     });
   }
   const res = r.result;
   if (res.kind === 'hit' && res.inPlane) {
     out.push({
-      symbolic: '\\text{in the plane: } P_0 + t v \\text{ against each edge } p(i) + u\\, e(i) \\text{ (topic 23)}',
+      symbolic: 'P_0 + t v \\text{ against each edge } p(i) + u\\, e(i)',
       substituted: res.t === 0 ? 'P_0 \\text{ is inside the polygon}' : '\\text{the smallest } t \\ge 0 \\text{ with } 0 \\le u \\le 1',
       result: `t = ${num(res.t)},\\ P = ${pt(res.point)}`,
     });
   } else if (res.kind === 'miss' && res.reason === 'outside' && plane.kind === 'miss' && plane.reason === 'in-plane') {
     out.push({
-      symbolic: '\\text{in the plane: } P_0 + t v \\text{ against each edge } p(i) + u\\, e(i) \\text{ (topic 23)}',
+      symbolic: 'P_0 + t v \\text{ against each edge } p(i) + u\\, e(i)',
       substituted: '\\text{no crossing with } t \\ge 0,\\ 0 \\le u \\le 1',
       result: '\\text{no hit}',
     });
@@ -168,7 +168,7 @@ export default defineDemo<RayPolygonDemoResult>({
     out.push(
       { kind: 'point', key: 'p0', at: p0, color: 'input2', label: 'p0' },
       { kind: 'point', key: 'p1', at: p1, color: 'input2', label: 'p1' },
-      { kind: 'point', key: 'p2', at: p2, color: 'helper', label: 'p2 = p0 + α(p1 − p0) + β(p3 − p0)' },
+      { kind: 'point', key: 'p2', at: p2, color: 'helper', label: 'p2 (from α, β)' },
       { kind: 'point', key: 'p3', at: p3, color: 'input2', label: 'p3' },
     );
     if (r.N) {

@@ -47,20 +47,20 @@ function candidatesOf(ray: Ray, poly: Polyhedron, faces: readonly FaceCrossing[]
 function lines(r: RayPolyhedronDemoResult): FormulaLine[] {
   const res = r.result;
   if (res.kind === 'miss' && res.reason === 'degenerate') {
-    return [{ symbolic: 't_i = \\frac{n_i \\cdot p_i - n_i \\cdot P_0}{n_i \\cdot v}', result: '\\text{not computed}' }];
+    return [{ symbolic: 't_i = \\dfrac{n_i \\bullet p_i - n_i \\bullet P_0}{n_i \\bullet v}', result: '\\text{not computed}' }];
   }
   const crossing = r.faces.map((f) => (f.t === undefined ? `t_{${f.face}}: \\parallel` : `t_{${f.face}} = ${num(f.t)}${f.front ? '^{\\text{front}}' : ''}`));
   const front = r.faces.filter((f) => f.front).map((f) => f.face);
   const out: FormulaLine[] = [
     {
-      symbolic: 't_i = \\frac{n_i \\cdot p_i - n_i \\cdot P_0}{n_i \\cdot v},\\quad \\text{front: } n_i \\cdot v < 0',
+      symbolic: 't_i = \\dfrac{n_i \\bullet p_i - n_i \\bullet P_0}{n_i \\bullet v},\\quad \\text{front: } n_i \\bullet v < 0',
       substituted: crossing.join(',\\ '),
       result: `\\text{front faces: } ${front.length ? front.join(', ') : '\\text{none}'}`,
     },
   ];
   const kept = r.candidates.filter((c) => c.inside);
   out.push({
-    symbolic: '\\text{keep } P_i = P_0 + t_i v \\text{ with } n_j \\cdot P_i \\le n_j \\cdot p_j \\ \\forall j',
+    symbolic: '\\text{keep } P_i = P_0 + t_i v \\text{ with } n_j \\bullet P_i \\le n_j \\bullet p_j \\ \\forall j',
     substituted: kept.length ? kept.map((c) => `t_{${c.face}} = ${num(c.t)}\\ \\checkmark`).join(',\\ ') : '\\text{no face point is inside}',
     result: res.kind === 'hit'
       ? `t \\in [${num(res.interval[0])}, ${num(res.interval[1])}]\\ \\text{inside}`
@@ -81,7 +81,8 @@ function lines(r: RayPolyhedronDemoResult): FormulaLine[] {
 function candidateDrawable(c: Candidate): Drawable {
   const behind = c.t < 0;
   const color: ColorName = c.inside ? 'ok' : 'bad';
-  const label = `face ${c.face}: t = ${numText(c.t)}${c.inside ? '' : ' (outside)'}`;
+  // Short (t_i as in the formula panel, ✓ on the solid, ✗ outside): several crowd the solid.
+  const label = `t${c.face} = ${numText(c.t)} ${c.inside ? '✓' : '✗'}`;
   return { kind: 'point', key: `candidate-${c.face}`, at: c.point, color, label, size: 0.8, opacity: behind || !c.inside ? 0.45 : 0.9, dashed: behind };
 }
 
@@ -124,20 +125,22 @@ export default defineDemo<RayPolyhedronDemoResult>({
         if (res.kind === 'hit' && res.face === i) return 'result';
         return r.faces.find((f) => f.face === i)?.front ? 'input3' : undefined;
       });
-      out.push({ kind: 'polyhedron', key: 'polyhedron', vertices: r.polyhedron.vertices, faces: r.polyhedron.faces, faceColors, color: 'surface', opacity: 0.35, label: r.shape });
+      // No label: its name is in the panel, and a label at its centre sits under the hit labels.
+      out.push({ kind: 'polyhedron', key: 'polyhedron', vertices: r.polyhedron.vertices, faces: r.polyhedron.faces, faceColors, color: 'surface', opacity: 0.35 });
     }
     out.push({ kind: 'point', key: 'C', at: r.center, color: 'input2', label: 'C' });
     const behind = res.kind === 'miss' && res.reason === 'behind-origin';
     out.push(...rayDrawables(r.ray.origin, r.ray.direction, { showBehind: behind || (res.kind === 'hit' && res.inside) }));
-    // Candidates near the solid (a plane nearly parallel to the ray crosses it far away).
-    const reach = 20 + 4 * r.size;
+    // Candidates near the solid only (a plane nearly parallel to the ray crosses it far away, and
+    // framing those would shrink the solid to a few pixels under a heap of labels).
+    const reach = 3 * Math.sqrt(3) * Math.abs(r.size);
     for (const c of r.candidates) {
       if (res.kind === 'hit' && c.face === res.face && c.inside) continue;
       if (length(sub(c.point, r.center)) > reach) continue;
       out.push(candidateDrawable(c));
     }
     if (res.kind === 'hit') {
-      out.push(hitPoint('hit', res.point, res.inside ? `exit t = ${numText(res.t)} (P0 inside, face ${res.face})` : `hit t = ${numText(res.t)} (face ${res.face})`));
+      out.push(hitPoint('hit', res.point, res.inside ? `exit t${res.face} = ${numText(res.t)} (P0 inside)` : `hit t${res.face} = ${numText(res.t)}`));
     }
     return out;
   },

@@ -57,14 +57,14 @@ function algebraicLines(r: RaySphereDemoResult): FormulaLine[] {
       result: `A = ${vec(k.A)}`,
     },
     {
-      symbolic: '|v|^2 t^2 - 2 (A \\cdot v)\\, t + (|A|^2 - r^2) = 0',
+      symbolic: '|v|^2 t^2 - 2 (A \\bullet v)\\, t + (|A|^2 - r^2) = 0',
       substituted: `${num(k.vv)}\\, t^2 - 2 \\cdot ${term(k.Av)}\\, t + ${term(k.c)} = 0`,
       result: `${num(k.vv)}\\, t^2 ${signed(-2 * k.Av)}\\, t ${signed(k.c)} = 0`,
     },
   ];
   if (result.kind === 'miss' && result.reason === 'degenerate') return lines;
   lines.push({
-    symbolic: '\\Delta = (A \\cdot v)^2 - |v|^2 (|A|^2 - r^2)',
+    symbolic: '\\Delta = (A \\bullet v)^2 - |v|^2 (|A|^2 - r^2)',
     substituted: `${term(k.Av)}^2 - ${num(k.vv)} \\cdot ${term(k.c)}`,
     result: result.kind === 'miss' && result.reason === 'no-real-roots'
       ? `\\Delta = ${num(k.disc)} < 0:\\ \\text{no real roots}`
@@ -72,8 +72,8 @@ function algebraicLines(r: RaySphereDemoResult): FormulaLine[] {
   });
   if (roots) {
     lines.push({
-      symbolic: 't = \\frac{(A \\cdot v) \\mp \\sqrt{\\Delta}}{|v|^2}',
-      substituted: `\\frac{${num(k.Av)} \\mp ${sqrtExact(Math.max(k.disc, 0))}}{${num(k.vv)}} = ${num(roots[0])},\\ ${num(roots[1])}`,
+      symbolic: 't = \\dfrac{(A \\bullet v) \\mp \\sqrt{\\Delta}}{|v|^2}',
+      substituted: `\\dfrac{${num(k.Av)} \\mp ${sqrtExact(Math.max(k.disc, 0))}}{${num(k.vv)}} = ${num(roots[0])},\\ ${num(roots[1])}`,
       result: hitResult(r),
     });
   }
@@ -101,13 +101,13 @@ function geometricLines(r: RaySphereDemoResult): FormulaLine[] {
   const exits = steps.h === undefined;
   const lines: FormulaLine[] = [
     {
-      symbolic: 'A = C - P_0,\\quad R = \\frac{A \\cdot v}{|v|^2}\\, v',
-      substituted: `A = ${pt(sphere.center)} - ${pt(ray.origin)},\\ R = \\frac{${num(Av)}}{${num(vv)}}\\, ${vec(v)}`,
+      symbolic: 'A = C - P_0,\\quad R = \\dfrac{A \\bullet v}{|v|^2}\\, v',
+      substituted: `A = ${pt(sphere.center)} - ${pt(ray.origin)},\\ R = \\dfrac{${num(Av)}}{${num(vv)}}\\, ${vec(v)}`,
       result: `A = ${vec(steps.A)},\\ R = ${vec(steps.R)}`,
     },
     {
-      symbolic: 's = \\frac{A \\cdot v}{|v|},\\quad q = \\sqrt{|A|^2 - |R|^2}',
-      substituted: `s = \\frac{${num(Av)}}{${num(lv)}},\\ q = \\sqrt{${num(lengthSquared(steps.A))} - ${num(lengthSquared(steps.R))}}`,
+      symbolic: 's = \\dfrac{A \\bullet v}{|v|},\\quad q = \\sqrt{|A|^2 - |R|^2}',
+      substituted: `s = \\dfrac{${num(Av)}}{${num(lv)}},\\ q = \\sqrt{${num(lengthSquared(steps.A))} - ${num(lengthSquared(steps.R))}}`,
       result: exits
         ? `s = ${num(steps.s)},\\ q = ${num(steps.q)} > r = ${num(rr)} \\Rightarrow \\text{stop: no intersection}`
         : `s = ${num(steps.s)},\\ q = ${num(steps.q)} \\le r = ${num(rr)}`,
@@ -120,10 +120,10 @@ function geometricLines(r: RaySphereDemoResult): FormulaLine[] {
     result: `h = ${num(steps.h)}`,
   });
   lines.push({
-    symbolic: 't = \\frac{s \\mp h}{|v|}',
+    symbolic: 't = \\dfrac{s \\mp h}{|v|}',
     substituted: roots
-      ? `\\frac{${num(steps.s)} \\mp ${num(steps.h)}}{${num(lv)}} = ${num(roots[0])},\\ ${num(roots[1])}`
-      : `\\frac{${num(steps.s)} \\mp ${num(steps.h)}}{${num(lv)}}`,
+      ? `\\dfrac{${num(steps.s)} \\mp ${num(steps.h)}}{${num(lv)}} = ${num(roots[0])},\\ ${num(roots[1])}`
+      : `\\dfrac{${num(steps.s)} \\mp ${num(steps.h)}}{${num(lv)}}`,
     result: hitResult(r),
   });
   return lines;
@@ -136,12 +136,12 @@ function pitfallLine(r: RaySphereDemoResult): FormulaLine | null {
   const { s, h } = p.steps;
   const substituted = h === undefined
     ? `s = |R| = ${num(s)}`
-    : `s = |R| = ${num(s)} \\Rightarrow t = \\frac{${num(s)} \\mp ${num(h)}}{${num(lv)}}`;
+    : `s = |R| = ${num(s)} \\Rightarrow t = \\dfrac{${num(s)} \\mp ${num(h)}}{${num(lv)}}`;
   let result: string;
   if (p.kind !== 'hit') result = '\\text{no hit either}';
-  else if (pitfallIsWrong(r) && r.result.kind === 'hit') result = `t = ${num(p.t)}:\\ \\text{wrong (the signed } s \\text{ gives } t = ${num(r.result.t)}),\\ A \\cdot v = ${num(r.quad.Av)} < 0`;
-  else if (pitfallIsWrong(r)) result = `t = ${num(p.t)}:\\ \\text{a false hit, since } A \\cdot v = ${num(r.quad.Av)} < 0`;
-  else result = `t = ${num(p.t)}\\ \\text{(the same here, since } A \\cdot v \\ge 0)`;
+  else if (pitfallIsWrong(r) && r.result.kind === 'hit') result = `t = ${num(p.t)}:\\ \\text{wrong (the signed } s \\text{ gives } t = ${num(r.result.t)}),\\ A \\bullet v = ${num(r.quad.Av)} < 0`;
+  else if (pitfallIsWrong(r)) result = `t = ${num(p.t)}:\\ \\text{a false hit, since } A \\bullet v = ${num(r.quad.Av)} < 0`;
+  else result = `t = ${num(p.t)}\\ \\text{(the same here, since } A \\bullet v \\ge 0)`;
   return { symbolic: '\\text{the notes: } s = |R|\\ \\text{(unsigned)}', substituted, result };
 }
 
@@ -179,8 +179,9 @@ function pitfallDrawables(r: RaySphereDemoResult): Drawable[] {
   const p = r.pitfall;
   if (!p || p.kind !== 'hit' || !pitfallIsWrong(r)) return [];
   return [
-    { kind: 'point', key: 'pitfall-hit', at: p.point, color: 'bad', size: 1.2, label: `notes' |R| "hit" t = ${numText(p.t)} (wrong)` },
-    { kind: 'point', key: 'pitfall-other', at: p.other.point, color: 'bad', opacity: 0.5, label: `notes' |R| t = ${numText(p.other.t)}` },
+    // Short labels: the construction's labels crowd this part of the picture.
+    { kind: 'point', key: 'pitfall-hit', at: p.point, color: 'bad', size: 1.2, label: `|R| "hit" t = ${numText(p.t)} ✗` },
+    { kind: 'point', key: 'pitfall-other', at: p.other.point, color: 'bad', opacity: 0.5, label: `|R| t = ${numText(p.other.t)}` },
   ];
 }
 
@@ -208,6 +209,8 @@ export default defineDemo<RaySphereDemoResult>({
     },
     { kind: 'toggle', name: 'pitfall', description: "also run the notes' geometric version with the unsigned |R| for s", default: false },
   ],
+  // The ray, C and the construction (A, R, q, h) lie in the plane z = 0: seen nearly face-on they spread out.
+  view: [0.3, 0.35, 1],
   preset: {
     label: "The notes' pitfall: a ray pointing away from the sphere, wrongly hit with s = |R|",
     state: { P0: [-4, 3, 0], v: [-2, 0, 0], C: [1, 0, 0], r: 5, method: 'geometric', pitfall: true },

@@ -1,5 +1,5 @@
 // SPEC topic 17: the reflection ray R = 2 p − L, p = proj_N L.
-import { angleBetween, dot, isNegligible, length, lengthSquared, projectOnto, reflect, sub, vectorBetween } from '../core';
+import { add, angleBetween, dot, isNegligible, length, lengthSquared, projectOnto, reflect, scale, sub, vectorBetween } from '../core';
 import type { Built, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
@@ -32,8 +32,9 @@ export default defineDemo<ReflectionResult>({
     { kind: 'vector', name: 'N', description: 'surface normal at the point (need not be a unit vector)', default: [0, 1.5, 0], color: 'input2' },
   ],
   preset: {
-    label: 'Instructive: tilted surface N = <1, 1, 0>, light straight above L = <0, 2, 0> → R = <2, 0, 0>, |R| = |L| = 2',
-    state: { L: [0, 2, 0], N: [1, 1, 0] },
+    // N is not a unit vector and longer than p, so N and p = proj_N L do not hide each other.
+    label: 'Instructive: tilted surface N = <2, 2, 0>, light straight above L = <0, 2, 0> → p = <1, 1, 0>, R = <2, 0, 0>, |R| = |L| = 2',
+    state: { L: [0, 2, 0], N: [2, 2, 0] },
   },
 
   compute(state) {
@@ -67,10 +68,17 @@ export default defineDemo<ReflectionResult>({
       { kind: 'plane', key: 'surface', normal: N, d: 0, center: O, size: 4, color: 'surface', opacity: 0.35, label: 'surface' },
       ...arrowFrom(O, N, { key: 'N', color: 'input2', label: 'N' }),
       ...arrowFrom(O, p, { key: 'p', color: 'helper', label: 'p = proj_N L' }),
-      ...arrowFrom(L, r.q, { key: 'q1', color: 'helper', dashed: true, label: 'q = p − L' }),
-      ...arrowFrom(p, r.q, { key: 'q2', color: 'helper', dashed: true, label: 'q' }),
-      ...arrowFrom(O, R, { key: 'R', color: 'result', label: `R = 2p − L (|R| = ${numText(length(R))})` }),
+      // q is labelled at its middle: its tips are where p and R are labelled.
+      ...arrowFrom(L, r.q, { key: 'q1', color: 'helper', dashed: true }),
+      ...arrowFrom(p, r.q, { key: 'q2', color: 'helper', dashed: true }),
+      ...arrowFrom(O, R, { key: 'R', color: 'result', label: 'R = 2p − L' }),
     );
+    if (length(r.q) > 0) {
+      out.push(
+        { kind: 'label', key: 'q1-label', at: add(L, scale(r.q, 0.5)), text: 'q = p − L' },
+        { kind: 'label', key: 'q2-label', at: add(p, scale(r.q, 0.5)), text: 'q' },
+      );
+    }
     if (length(p) > 0 && length(r.q) > 0) {
       out.push({ kind: 'right-angle', key: 'perp', at: p, u: vectorBetween(p, O), v: r.q, size: 0.2, color: 'helper' });
     }

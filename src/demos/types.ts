@@ -20,6 +20,11 @@ interface InputBase {
   readonly name: string;
   /** What it is, in words ("ray origin"), for the lil-gui field and the screen reader. */
   readonly description: string;
+  /**
+   * True in states where this input does not matter (e.g. w in the 2D mode of a demo): its
+   * handle is not shown (its field stays). Pure, like the rest of the declaration.
+   */
+  readonly inactive?: (state: DemoState) => boolean;
 }
 
 /** A draggable point; dimension = the demo's `dim`. */
@@ -99,8 +104,13 @@ export interface DemoDefinition<R = unknown> {
   /** 2D demos use a top view and keep drags in the plane z = 0; their point/vector tuples have 2 entries. */
   readonly dim: 2 | 3;
   readonly inputs: readonly InputSpec[];
-  /** The notes' worked example, as a partial state (merged over the defaults). */
-  readonly preset?: { readonly label: string; readonly state: DemoState };
+  /**
+   * 3D only: the direction from the scene toward the camera when the demo opens (math
+   * coordinates, any length), for a picture that is not seen edge-on. Default: a fixed oblique view.
+   */
+  readonly view?: Vec;
+  /** The notes' worked example, as a partial state (merged over the defaults); `view` as above, for it (default: the demo's). */
+  readonly preset?: { readonly label: string; readonly state: DemoState; readonly view?: Vec };
   /** Pure: computes the topic's result from the state with `src/core`. Must not throw for any finite state. */
   compute(state: DemoState): R;
   /** Pure: the picture. */

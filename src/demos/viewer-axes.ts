@@ -1,5 +1,5 @@
 // SPEC topic 12: the viewer's coordinate axes from eye, lookat and up.
-import { det3, viewerAxes } from '../core';
+import { det3, length, viewerAxes } from '../core';
 import type { Built, Vec3, ViewerAxes } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
@@ -63,9 +63,12 @@ export default defineDemo<ViewerResult>({
     if (r.axes.kind !== 'ok') return out;
     const { unit } = r.axes.value;
     out.push(
-      { kind: 'segment', key: 'sight', from: eye, to: lookat, color: 'helper', dashed: true, label: 'Vz = lookat − eye' },
+      // No label: the frame's Vz says what it is, and a label here would sit in the middle of the inset.
+      { kind: 'segment', key: 'sight', from: eye, to: lookat, color: 'helper', dashed: true },
       { kind: 'axes', key: 'viewer', origin: eye, x: unit.x, y: unit.y, z: unit.z, labels: ['Vx', 'Vy', 'Vz'] },
-      { kind: 'inset-view', key: 'inset', eye, lookat, up },
+      // The near plane just beyond the unit frame and the up arrow drawn at the eye, which would
+      // otherwise fill the inset (the arrowhead of Vz, seen from behind, covers its centre).
+      { kind: 'inset-view', key: 'inset', eye, lookat, up, near: Math.max(1.2, 1.1 * length(up)) },
     );
     return out;
   },

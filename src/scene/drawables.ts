@@ -67,5 +67,8 @@ export type Drawable =
       readonly z: Vec3;
       readonly labels?: readonly [string, string, string];
     })
-  /** A picture-in-picture view from a camera at `eye` looking at `lookat` with `up` (topic 12). */
-  | (Base & { readonly kind: 'inset-view'; readonly eye: Vec3; readonly lookat: Vec3; readonly up: Vec3 });
+  /**
+   * A picture-in-picture view from a camera at `eye` looking at `lookat` with `up` (topic 12).
+   * `near`: the camera's near plane (distance from the eye), e.g. to leave out a frame drawn at the eye.
+   */
+  | (Base & { readonly kind: 'inset-view'; readonly eye: Vec3; readonly lookat: Vec3; readonly up: Vec3; readonly near?: number });

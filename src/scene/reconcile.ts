@@ -1,8 +1,15 @@
 /**
  * The reconciler: takes the demo's `readonly Drawable[]` on every update and keeps one
  * three.js object per drawable, matched by key (`key`, or kind + index among drawables of that
- * kind). Matching objects are updated in place; new ones are created; objects whose key is gone
- * (or whose kind changed) are disposed with their geometries, materials and label textures.
+ * kind). Matching objects are updated in place; new ones are created; objects whose kind changed
+ * are disposed with their geometries, materials and labels.
+ *
+ * An object whose key is gone is not disposed at once: it is hidden and kept as a spare, because
+ * during a drag drawables come and go (a hit point appears, a test fails and its marker shows),
+ * and re-creating them — materials, geometries, label meshes — every time they reappear was the
+ * main cost of those updates. A spare comes back when its key does; spares unused for
+ * {@link SPARE_SYNCS} syncs, or beyond {@link MAX_SPARES}, are disposed, and {@link Reconciler.clear}
+ * (demo switch) disposes everything, so GPU memory stays flat.
  */
 import type { Object3D } from 'three';
 import type { Drawable } from './drawables';
@@ -20,6 +27,11 @@ import { LineObject, SegmentObject } from './objects/segment';
 import type { DrawableObject, SceneContext } from './objects/types';
 
 type Factory = (ctx: SceneContext) => DrawableObject<any>;
+
+/** Syncs a hidden spare object is kept before it is disposed. */
+export const SPARE_SYNCS = 600;
+/** At most this many spares are kept (the oldest go first). */
+export const MAX_SPARES = 64;
 
 const FACTORIES: Readonly<Record<Drawable['kind'], Factory>> = {
   arrow: (c) => new ArrowObject(c),
@@ -52,10 +64,15 @@ export interface SyncReport {
   /** Objects created and disposed in this sync (0 and 0 while dragging an unchanged scene). */
   readonly created: number;
   readonly disposed: number;
+  /** Objects set aside as spares (their key is gone) and taken back from the spares. */
+  readonly spared: number;
+  readonly reused: number;
 }
 
 export class Reconciler {
   private readonly live = new Map<string, Live>();
+  /** Hidden objects whose key is gone, by key, oldest first; `seen` is the sync that last showed them. */
+  private readonly spares = new Map<string, Live>();
   private readonly counters = new Map<string, number>();
   private frame = 0;
   /** The inset views of the last sync, in order. */
@@ -70,6 +87,8 @@ export class Reconciler {
     let hidden = 0;
     let created = 0;
     let disposed = 0;
+    let spared = 0;
+    let reused = 0;
     for (let i = 0; i < drawables.length; i++) {
       const d = drawables[i];
       const factory = d && FACTORIES[d.kind];
@@ -92,6 +111,20 @@ export class Reconciler {
         live = undefined;
       }
       if (!live) {
+        const spare = this.spares.get(key);
+        if (spare) {
+          this.spares.delete(key);
+          if (spare.kind === d.kind) {
+            live = spare;
+            this.live.set(key, live);
+            reused++;
+          } else {
+            this.dispose(spare);
+            disposed++;
+          }
+        }
+      }
+      if (!live) {
         live = { kind: d.kind, obj: factory(this.ctx), seen: frame };
         this.live.set(key, live);
         this.parent.add(live.obj.group);
@@ -110,26 +143,47 @@ export class Reconciler {
     }
     for (const [key, live] of this.live) {
       if (live.seen !== frame) {
-        this.remove(key, live);
-        disposed++;
+        // Gone from the picture: hidden, kept as a spare for when it comes back.
+        this.live.delete(key);
+        live.obj.group.visible = false;
+        this.spares.set(key, live);
+        spared++;
       }
     }
-    return { hidden, created, disposed };
+    for (const [key, spare] of this.spares) {
+      if (this.spares.size <= MAX_SPARES && frame - spare.seen <= SPARE_SYNCS) break; // oldest first
+      this.spares.delete(key);
+      this.dispose(spare);
+      disposed++;
+    }
+    return { hidden, created, disposed, spared, reused };
   }
 
-  /** Disposes every object (demo switch). */
+  /** Disposes every object, spares included (demo switch). */
   clear(): void {
     for (const [key, live] of this.live) this.remove(key, live);
+    for (const spare of this.spares.values()) this.dispose(spare);
+    this.spares.clear();
     this.insets.length = 0;
   }
 
+  /** Objects kept for the current drawables (spares not counted). */
   get size(): number {
     return this.live.size;
   }
 
+  /** Hidden objects kept for drawables that may come back. */
+  get spareCount(): number {
+    return this.spares.size;
+  }
+
   private remove(key: string, live: Live): void {
+    this.dispose(live);
+    this.live.delete(key);
+  }
+
+  private dispose(live: Live): void {
     live.obj.group.removeFromParent();
     live.obj.dispose();
-    this.live.delete(key);
   }
 }

@@ -2,11 +2,31 @@
  * Geometries shared by every object of one view (unit sphere, cone, cylinder, square…).
  * Objects scale and orient them with their matrices, so a drag allocates nothing; they are
  * disposed with the view, never by an object, so renderer.info.memory stays flat.
+ *
+ * Also the view's shader-program keepers: objects hand their materials to {@link retire}
+ * instead of disposing them. three.js deletes a shader program when the last material using it
+ * is disposed, so without keepers every demo switch recompiled the programs the next demo
+ * needs (~0.1–0.7 s per switch in software GL). One rendered material per kind of program is
+ * kept (a bounded set, at most {@link MAX_KEEPERS}); every other one is disposed at once.
  */
 import {
   BufferGeometry, ConeGeometry, CylinderGeometry, EdgesGeometry, Float32BufferAttribute,
-  PlaneGeometry, SphereGeometry, Vector2,
+  PlaneGeometry, SphereGeometry, Vector2, type Material,
 } from 'three';
+
+export const MAX_KEEPERS = 48;
+
+/** What decides a material's shader program among the materials the scene objects make. */
+function programKey(m: Material): string {
+  const x = m as Material & { vertexColors?: boolean; dashed?: boolean; worldUnits?: boolean; flatShading?: boolean };
+  return `${m.type}|${m.side}|${m.transparent}|${x.vertexColors ?? ''}|${x.dashed ?? ''}|${x.worldUnits ?? ''}|${x.flatShading ?? ''}|${m.alphaTest > 0}`;
+}
+
+/** True once a renderer has used the material (three.js then listens to its dispose event). */
+function rendered(m: Material): boolean {
+  const listeners = (m as unknown as { _listeners?: Record<string, unknown[] | undefined> })._listeners;
+  return (listeners?.dispose?.length ?? 0) > 0;
+}
 
 export class SharedResources {
   /** Unit sphere (radius 1). */
@@ -26,8 +46,28 @@ export class SharedResources {
   /** The size in device pixels that fat lines are drawn for (shared by every LineMaterial). */
   readonly lineResolution = new Vector2(1, 1);
 
+  private readonly keepers = new Map<string, Material>();
+
+  /**
+   * Disposes a material an object no longer needs — unless it is the first rendered one of its
+   * kind, which is kept (undisposed, unused) so its shader program stays compiled for the next
+   * object or demo that needs the same program.
+   */
+  retire(m: Material): void {
+    const key = programKey(m);
+    if (!this.keepers.has(key) && this.keepers.size < MAX_KEEPERS && rendered(m)) this.keepers.set(key, m);
+    else m.dispose();
+  }
+
+  /** How many materials are kept for their programs. */
+  get keptMaterials(): number {
+    return this.keepers.size;
+  }
+
   dispose(): void {
     for (const g of [this.sphere, this.smallSphere, this.sphereWire, this.cone, this.cylinder, this.square, this.squareEdges]) g.dispose();
+    for (const m of this.keepers.values()) m.dispose();
+    this.keepers.clear();
   }
 }
 

@@ -168,8 +168,11 @@ export class SceneView {
     this.requestRender();
   }
 
-  /** Frames `drawables` (plus `extra` math points) keeping the current viewing direction. */
-  fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false): void {
+  /**
+   * Frames `drawables` (plus `extra` math points) keeping the current viewing direction, or with
+   * `resetDirection` the default one — or `direction` (math coordinates, toward the camera) when given (3D).
+   */
+  fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false, direction?: readonly number[]): void {
     const box = drawableBounds(drawables);
     for (const p of extra) box.expandByPoint(p);
     if (box.isEmpty()) box.setFromCenterAndSize(new Vector3(), new Vector3(4, 4, 4));
@@ -183,12 +186,15 @@ export class SceneView {
       this.axisLabelAt = labelAt;
       this.updateGrid();
     }
-    const dir = this.dim === 2 ? VIEW_2D.clone() : resetDirection ? VIEW_3D.clone()
-      : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
+    const dir = this.dim === 2 ? VIEW_2D.clone()
+      : resetDirection
+        ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : VIEW_3D.clone()
+        : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
     if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(this.dim === 2 ? VIEW_2D : VIEW_3D);
     const vfov = (this.camera.fov * Math.PI) / 180;
     const hfov = 2 * Math.atan(Math.tan(vfov / 2) * Math.max(this.camera.aspect, 0.1));
-    const dist = (r / Math.sin(Math.min(vfov, hfov) / 2)) * 1.05;
+    // A margin for the labels, which extend to the right of the points they name.
+    const dist = (r / Math.sin(Math.min(vfov, hfov) / 2)) * 1.12;
     this.controls.target.copy(sphere.center);
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
     this.camera.up.set(0, 1, 0);
@@ -380,7 +386,7 @@ export class SceneView {
     cam.lookAt(inset.lookat.clone().applyMatrix4(M));
     cam.aspect = iw / ih;
     const reach = Math.max(inset.eye.distanceTo(inset.lookat), this.ctx.unit);
-    cam.near = Math.max(reach / 200, 0.01);
+    cam.near = Math.max(reach / 200, 0.01, inset.near);
     cam.far = reach * 50 + this.ctx.lineExtent * 4;
     cam.updateProjectionMatrix();
     cam.updateMatrixWorld();

@@ -67,12 +67,13 @@ export class Toolbar {
     this.up.append(el('option', { value: 'y', text: 'y up' }), el('option', { value: 'z', text: 'z up' }));
     this.handed.addEventListener('change', () => cb.world({ handedness: this.handed.value as WorldOptions['handedness'] }));
     this.up.addEventListener('change', () => cb.world({ up: this.up.value as WorldOptions['up'] }));
-    this.worldGroup = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'World' }, [this.handed, this.up]);
+    this.worldGroup = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'World', 'data-group': 'world' }, [this.handed, this.up]);
+    // data-group: embeds hide some groups by CSS (snap and world; drag and history when read-only).
     this.element = el('div', { class: 'vgl-toolbar', role: 'toolbar', 'aria-label': 'View tools' }, [
-      el('div', { class: 'vgl-toolgroup' }, [fit]),
-      el('div', { class: 'vgl-toolgroup' }, [el('span', { class: 'vgl-tool-label', text: 'Drag' }), modes]),
-      el('div', { class: 'vgl-toolgroup' }, [snap]),
-      el('div', { class: 'vgl-toolgroup' }, [this.undoButton, this.redoButton]),
+      el('div', { class: 'vgl-toolgroup', 'data-group': 'fit' }, [fit]),
+      el('div', { class: 'vgl-toolgroup', 'data-group': 'drag' }, [el('span', { class: 'vgl-tool-label', text: 'Drag' }), modes]),
+      el('div', { class: 'vgl-toolgroup', 'data-group': 'snap' }, [snap]),
+      el('div', { class: 'vgl-toolgroup', 'data-group': 'history' }, [this.undoButton, this.redoButton]),
       this.worldGroup,
     ]);
     this.help = el('div', { class: 'vgl-help' });

@@ -14,11 +14,15 @@
  *   protocol) and renderer.info.memory before and after 100 demo switches, and frames drawn
  *   while idle (render on demand: 0).
  *
+ * `BENCH_BASELINE_DIST=<a built dist/> npm run bench -- browser` also measures that build (say,
+ * the previous commit's) in the same run, demo by demo, and prints both side by side.
+ *
  * The page is served cross-origin isolated (COOP / COEP), so performance.now() has 5 µs
  * resolution instead of 100 µs. Timings share 2 CPU cores with the software GPU (SwiftShader)
  * and whatever else runs: compare figures within one run.
  */
 import { existsSync, readFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Page } from 'playwright-core';
@@ -141,8 +145,16 @@ export const bundleSection: BenchSection = {
         for (const f of files) union.add(f);
         rows.push([`  lazy: ${k}`, kb(ls.raw), kb(ls.gzip), [...files].join(', ')]);
       }
+      // Stylesheets imported dynamically (KaTeX's, with its formulas) are plain assets in the manifest.
+      for (const k of Object.keys(m)) {
+        const f = m[k].file;
+        if (!f.endsWith('.css') || union.has(f) || [...closure(m, Object.keys(m).filter((x) => m[x].file.endsWith('.js')))].includes(f)) continue;
+        const ls = sum(dir, [f]);
+        union.add(f);
+        rows.push([`  lazy: ${k}`, kb(ls.raw), kb(ls.gzip), f]);
+      }
       const all = sum(dir, union);
-      rows.push([`  ${page}: everything it can load`, kb(all.raw), kb(all.gzip), '']);
+      rows.push([`  ${page}: everything it can load (a deep link loads all of it)`, kb(all.raw), kb(all.gzip), '']);
       if (page === 'index.html') {
         console.log(`first page (the picker, ${page}): ${kb(s.gzip)} gzipped — goal < ${kb(FIRST_PAGE_GOAL_BYTES)}: ${s.gzip < FIRST_PAGE_GOAL_BYTES ? 'met' : 'NOT MET'}`);
       }
@@ -176,7 +188,7 @@ const ms = (x: number) => (Number.isFinite(x) ? x.toFixed(3) : '—');
 async function serve(dir: string): Promise<{ url: string; close(): Promise<void> }> {
   const { preview } = await import('vite');
   const server = await preview({
-    root: dir,
+    root: join(dir, '..'),
     configFile: false,
     logLevel: 'warn',
     build: { outDir: dir },
@@ -263,7 +275,7 @@ async function measureDemo(page: Page, id: string): Promise<DemoTiming> {
     window.vectorLab.show(i);
     return window.vectorLab.idle();
   }, id);
-  const t0 = await page.evaluate(() => ({ typeset: window.vectorLab.debug.typesetTimes().length, renders: window.vectorLab.debug.renderCount() }));
+  const t0 = await page.evaluate(() => ({ typeset: window.vectorLab.debug.typesetTimes(), renders: window.vectorLab.debug.renderCount() }));
   await record(page, true);
   let how: string;
   if (h) {
@@ -274,15 +286,27 @@ async function measureDemo(page: Page, id: string): Promise<DemoTiming> {
   await record(page, false);
   const r = await page.evaluate((start) => {
     const b = (window as unknown as Record<string, any>).__bench;
-    const ts = window.vectorLab.debug.typesetTimes();
-    // typesetTimes keeps the last 200: take what this drag added.
-    const added = Math.min(ts.length, Math.max(0, ts.length - start.typeset));
     return {
       update: b.update as number[], demo: b.demo as number[], sync: b.sync as number[], handler: b.handler as number[],
-      typeset: ts.slice(ts.length - added), renders: window.vectorLab.debug.renderCount() - start.renders,
+      typeset: window.vectorLab.debug.typesetTimes(), renders: window.vectorLab.debug.renderCount() - start.renders,
     };
   }, t0);
-  return { id, how, n: r.update.length, ...r };
+  return { id, how, n: r.update.length, ...r, typeset: appended(t0.typeset, r.typeset) };
+}
+
+/**
+ * What `after` has that `before` had not, for a list that keeps only its last entries (the
+ * lab's typesetTimes keeps 200): the shortest shift that lines the two up.
+ */
+export function appended(before: readonly number[], after: readonly number[]): number[] {
+  for (let shift = 0; shift <= before.length; shift++) {
+    const overlap = before.length - shift;
+    if (overlap > after.length) continue;
+    let same = true;
+    for (let i = 0; i < overlap && same; i++) same = before[shift + i] === after[i];
+    if (same) return after.slice(overlap);
+  }
+  return [...after];
 }
 
 async function heapAfterGc(page: Page): Promise<number> {
@@ -306,24 +330,40 @@ export const browserSection: BenchSection = {
     }
     const dir = await buildSite(root);
     const server = await serve(dir);
+    // Optional: a baseline build (a dist/ of another version) measured in the same run,
+    // demo by demo, alternating which goes first: BENCH_BASELINE_DIST=/path/to/dist.
+    const baseDir = process.env.BENCH_BASELINE_DIST;
+    const baseServer = baseDir ? await serve(baseDir) : null;
     const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
     try {
-      const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-      const page = await context.newPage();
       const problems: string[] = [];
-      page.on('console', (m) => {
-        if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
-      });
-      page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-      await page.goto(server.url);
-      await page.waitForFunction(() => typeof window.vectorLab === 'object');
-      await page.evaluate(() => window.vectorLab.idle());
+      const open = async (url: string, tag: string): Promise<Page> => {
+        const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+        const p = await context.newPage();
+        p.on('console', (m) => {
+          if (m.type() === 'error' || m.type() === 'warning') problems.push(`${tag} ${m.type()}: ${m.text()}`);
+        });
+        p.on('pageerror', (e) => problems.push(`${tag} pageerror: ${e.message}`));
+        await p.goto(url);
+        await p.waitForFunction(() => typeof window.vectorLab === 'object');
+        await p.evaluate(() => window.vectorLab.idle());
+        await instrument(p);
+        return p;
+      };
+      const page = await open(server.url, '');
+      const basePage = baseServer ? await open(baseServer.url, '[baseline]') : null;
       const isolated = await page.evaluate(() => window.crossOriginIsolated);
-      await instrument(page);
       const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
 
+      const fmtLoad = () => loadavg().map((x) => x.toFixed(1)).join(' / ');
+      const load0 = fmtLoad();
       const results: DemoTiming[] = [];
-      for (const id of ids) results.push(await measureDemo(page, id));
+      const baseline = new Map<string, DemoTiming>();
+      for (const [i, id] of ids.entries()) {
+        if (basePage && i % 2 === 1) baseline.set(id, await measureDemo(basePage, id));
+        results.push(await measureDemo(page, id));
+        if (basePage && i % 2 === 0) baseline.set(id, await measureDemo(basePage, id));
+      }
       const rows = results.map((r) => [
         r.id, r.how, String(r.n),
         ms(q(r.update, 0.5)), ms(q(r.update, 0.95)), ms(Math.max(...r.update)),
@@ -332,6 +372,7 @@ export const browserSection: BenchSection = {
         ms(q(r.typeset, 0.5)), String(r.renders),
         q(r.update, 0.5) <= UPDATE_BUDGET_MS ? 'ok' : 'OVER',
       ]);
+      console.log(`machine: ${cpus().length} CPUs; load average ${load0} before the drags, ${fmtLoad()} after (1 / 5 / 15 min)`);
       console.log(`timer: performance.now() ${isolated ? 'cross-origin isolated (5 µs)' : 'NOT isolated (100 µs steps)'}`);
       printTable(
         ['demo', 'how', 'n', 'update p50', 'p95', 'max', 'demo p50', 'sync p50', 'sync p95', 'handler p50', 'p95', 'typeset p50', 'frames', `p50 ≤ ${UPDATE_BUDGET_MS} ms`],
@@ -342,6 +383,19 @@ export const browserSection: BenchSection = {
       console.log(`all demos: update p50 ${ms(q(all, 0.5))} ms, p95 ${ms(q(all, 0.95))} ms, p99 ${ms(q(all, 0.99))} ms; worst p50 ${worst.id} ${ms(q(worst.update, 0.5))} ms; `
         + `${results.filter((r) => q(r.update, 0.5) <= UPDATE_BUDGET_MS).length}/${results.length} demos within ${UPDATE_BUDGET_MS} ms at p50`);
       console.log('update = compute + draw + formula + readouts (demo) + scene sync (reconcile, labels, handles); handler = the whole pointermove dispatch; typeset = KaTeX, once per frame, outside the update.');
+      if (basePage) {
+        console.log(`\nbaseline ${baseDir} vs this build, same run, demo by demo:`);
+        printTable(
+          ['demo', 'baseline p50', 'p95', 'sync p50', 'this p50', 'p95', 'sync p50'],
+          results.map((r) => {
+            const b = baseline.get(r.id)!;
+            return [r.id, ms(q(b.update, 0.5)), ms(q(b.update, 0.95)), ms(q(b.sync, 0.5)), ms(q(r.update, 0.5)), ms(q(r.update, 0.95)), ms(q(r.sync, 0.5))];
+          }),
+        );
+        const ball = [...baseline.values()].flatMap((r) => r.update);
+        console.log(`all demos: baseline p50 ${ms(q(ball, 0.5))} / p95 ${ms(q(ball, 0.95))} ms; this build p50 ${ms(q(all, 0.5))} / p95 ${ms(q(all, 0.95))} ms`);
+        await basePage.context().close();
+      }
 
       // Render on demand: no frame while nothing changes.
       await page.waitForTimeout(300);
@@ -384,6 +438,7 @@ export const browserSection: BenchSection = {
     } finally {
       await browser.close();
       await server.close();
+      await baseServer?.close();
     }
   },
 };

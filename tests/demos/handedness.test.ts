@@ -25,7 +25,7 @@ describe('handedness demo', () => {
     expect(allTex(out.formula)).toContain('-1 < 0 \\Rightarrow \\text{left-handed}');
     expect(allTex(out.formula)).toContain('opposite hands');
     expect(out.byKey('verdict')).toMatchObject({ color: 'bad', text: 'cannot be aligned (opposite hand)' });
-    expect(out.byKey('user')).toMatchObject({ label: 'yours: left-handed' });
+    expect(out.byKey('user-caption')).toMatchObject({ kind: 'label', text: 'yours: left-handed' });
   });
 
   it('half turns about all three axes bring the frame back onto the fixed one', () => {

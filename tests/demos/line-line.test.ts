@@ -14,7 +14,7 @@ describe('line-line demo', () => {
     const P = out.readouts.P as number[];
     [0.6, 0.8, 0.3].forEach((x, i) => expect(P[i]).toBeCloseTo(x, 12));
     const t = tex(out.formula);
-    expect(t).toContain('\\frac{12.5 - (-43.75)}{31.25} | t = 1.8');
+    expect(t).toContain('\\dfrac{12.5 - (-43.75)}{31.25} | t = 1.8');
     expect(t).toContain('s = 1.4');
     expect(t).toContain('P = (0.6, 0.8, 0.3)');
     expect(byKey(out.drawables, 'line-P0')).toMatchObject({ ray: true });
@@ -39,7 +39,7 @@ describe('line-line demo', () => {
     expect(out.formula.message).toBe('the lines are skew: not in one plane, so they never meet (their distance is 1.5)');
     expect(out.readouts.distance).toBe(1.5);
     expect(out.readouts.t).toBeNull();
-    expect(tex(out.formula)).toContain('\\frac{|7.5|}{5} | d = 1.5 \\ne 0');
+    expect(tex(out.formula)).toContain('\\dfrac{|7.5|}{5} | d = 1.5 \\ne 0');
     const seg = byKey(out.drawables, 'skew-distance');
     expect(seg?.kind).toBe('segment');
     if (seg?.kind !== 'segment') return;

@@ -20,7 +20,7 @@ describe('ray-ellipsoid demo', () => {
     expect(t).toContain('M = \\begin{bmatrix} 0.5 & 0 & 0 \\\\ 0 & 0.4 & 0 \\\\ 0 & 0 & 0.5 \\end{bmatrix}');
     expect(t).toContain('v_1 = \\langle 1.5, 0, 0 \\rangle,\\ P_1 = \\langle -2, 0.48, 0.36 \\rangle');
     expect(t).toContain('2.25\\, t^2 - 6\\, t + 3.36 = 0');
-    expect(t).toContain('\\frac{3 \\mp 1.2}{2.25} = 0.8,\\ 1.867');
+    expect(t).toContain('\\dfrac{3 \\mp 1.2}{2.25} = 0.8,\\ 1.867');
     expect(byKey(out.drawables, 'ellipsoid')).toMatchObject({ radii: [2, 2.5, 2] });
     expect(byKey(out.drawables, 'hit')?.label).toBe('hit t = 0.8');
     expect(byKey(out.drawables, 'unit-sphere')).toBeUndefined();
@@ -34,7 +34,7 @@ describe('ray-ellipsoid demo', () => {
     expect(scaledHit?.kind).toBe('point');
     if (scaledHit?.kind !== 'point') return;
     expect(length(scaledHit.at)).toBeCloseTo(1, 12);
-    expect(scaledHit.label).toBe('P1 + t v1: the same t = 0.8');
+    expect(scaledHit.label).toBe('same t = 0.8');
   });
 
   it('a ray starting inside: the far root is the exit', () => {

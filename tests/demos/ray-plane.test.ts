@@ -9,7 +9,7 @@ describe('ray-plane demo', () => {
     expect(out.formula.tone).toBe('ok');
     expect(out.readouts).toEqual({ D: 2, 'N•P0': 6, 'N•v': -1, t: 4, P: [2, 1, 0] });
     const t = tex(out.formula);
-    expect(t).toContain('\\frac{2 - 6}{-1} | t = 4');
+    expect(t).toContain('\\dfrac{2 - 6}{-1} | t = 4');
     expect(t).toContain('P = (2, 1, 0)');
     expect(byKey(out.drawables, 'hit')).toMatchObject({ at: [2, 1, 0], label: 'hit P (t = 4)' });
     expect(byKey(out.drawables, 'plane')).toMatchObject({ kind: 'plane', normal: [1, 0, 2], d: 2 });

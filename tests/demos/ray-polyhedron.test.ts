@@ -32,11 +32,14 @@ describe('ray-polyhedron demo', () => {
     expect(tex(out.formula)).toContain('\\text{front faces: } 0, 3, 5');
     const poly = byKey(out.drawables, 'polyhedron');
     expect(poly?.kind === 'polyhedron' && poly.faceColors).toEqual(['result', undefined, undefined, 'input3', undefined, 'input3']);
-    expect(byKey(out.drawables, 'candidate-1')).toMatchObject({ color: 'ok', label: 'face 1: t = 3.25' });
-    expect(byKey(out.drawables, 'candidate-5')).toMatchObject({ color: 'bad', label: 'face 5: t = 0.833 (outside)' });
-    expect(byKey(out.drawables, 'candidate-3')).toMatchObject({ color: 'bad', dashed: true });
+    expect(byKey(out.drawables, 'candidate-1')).toMatchObject({ color: 'ok', label: 't1 = 3.25 ✓' });
+    expect(byKey(out.drawables, 'candidate-5')).toMatchObject({ color: 'bad', label: 't5 = 0.833 ✗' });
+    expect(byKey(out.drawables, 'candidate-4')).toMatchObject({ color: 'bad', label: 't4 = 5.833 ✗' });
+    // Crossings far from the solid are left out: face 3 behind P0 (t = −2.5), face 2 at t = 12.5.
+    expect(byKey(out.drawables, 'candidate-3')).toBeUndefined();
+    expect(byKey(out.drawables, 'candidate-2')).toBeUndefined();
     expect(byKey(out.drawables, 'candidate-0')).toBeUndefined(); // the winner is drawn as the hit
-    expect(byKey(out.drawables, 'hit')?.label).toBe('hit t = 1.75 (face 0)');
+    expect(byKey(out.drawables, 'hit')?.label).toBe('hit t0 = 1.75');
   });
 
   it('preset: from inside the cube the hit is the exit point t = 1 through face 1', () => {
@@ -47,7 +50,7 @@ describe('ray-polyhedron demo', () => {
     expect(out.readouts.interval).toEqual([-2, 1]);
     expect(out.readouts.P).toEqual([1.5, 1, 0.25]);
     expect(tex(out.formula)).toContain('P_0 \\text{ is inside: the exit point}');
-    expect(byKey(out.drawables, 'hit')?.label).toBe('exit t = 1 (P0 inside, face 1)');
+    expect(byKey(out.drawables, 'hit')?.label).toBe('exit t1 = 1 (P0 inside)');
   });
 
   describe('degenerate and missing cases', () => {

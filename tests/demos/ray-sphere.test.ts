@@ -18,7 +18,7 @@ describe('ray-sphere demo', () => {
     const t = tex(out.formula);
     expect(t).toContain('4\\, t^2 - 20\\, t + 9 = 0');
     expect(t).toContain('\\Delta = 64');
-    expect(t).toContain('\\frac{10 \\mp 8}{4} = 0.5,\\ 4.5');
+    expect(t).toContain('\\dfrac{10 \\mp 8}{4} = 0.5,\\ 4.5');
     expect(byKey(out.drawables, 'hit')?.label).toBe('hit t = 0.5');
     expect(byKey(out.drawables, 'other')?.label).toBe('far root t = 4.5');
   });
@@ -34,7 +34,7 @@ describe('ray-sphere demo', () => {
     const t = tex(out.formula);
     expect(t).toContain('s = 5,\\ q = 3 \\le r = 5');
     expect(t).toContain('h = 4');
-    expect(t).toContain('\\frac{5 \\mp 4}{2} = 0.5,\\ 4.5');
+    expect(t).toContain('\\dfrac{5 \\mp 4}{2} = 0.5,\\ 4.5');
     expect(byKey(out.drawables, 'right-q')).toMatchObject({ kind: 'right-angle', at: [1, 3, 0] });
     expect(byKey(out.drawables, 'q')?.label).toBe('q = 3');
     expect(byKey(out.drawables, 'h')?.label).toBe('h = 4');
@@ -53,8 +53,8 @@ describe('ray-sphere demo', () => {
     expect(out.readouts['t (|R|)']).toBeCloseTo(0.5, 12);
     expect(out.readouts.t1).toBeCloseTo(-4.5, 12);
     expect(out.readouts.t2).toBeCloseTo(-0.5, 12);
-    expect(tex(out.formula)).toContain('s = |R| = 5 \\Rightarrow t = \\frac{5 \\mp 4}{2}');
-    expect(tex(out.formula)).toContain('\\text{a false hit, since } A \\cdot v = -10 < 0');
+    expect(tex(out.formula)).toContain('s = |R| = 5 \\Rightarrow t = \\dfrac{5 \\mp 4}{2}');
+    expect(tex(out.formula)).toContain('\\text{a false hit, since } A \\bullet v = -10 < 0');
     expect(byKey(out.drawables, 'hit')).toBeUndefined();
     expect(byKey(out.drawables, 'pitfall-hit')).toMatchObject({ color: 'bad', at: [-5, 3, 0] });
     expect(byKey(out.drawables, 'behind-2')).toMatchObject({ opacity: 0.4, label: 't = -0.5 (behind P0)' });

@@ -5,9 +5,9 @@ import type { Vec3 } from '../../src/core';
 import { drawable, run, runPreset } from './apps-helpers';
 
 describe('reflection demo', () => {
-  it('preset: N = <1,1,0>, L = <0,2,0> → p = <1,1,0>, q = <1,−1,0>, R = <2,0,0>, |R| = |L| = 2', () => {
+  it('preset: N = <2,2,0>, L = <0,2,0> → p = <1,1,0>, q = <1,−1,0>, R = <2,0,0>, |R| = |L| = 2', () => {
     const r = runPreset(demo);
-    expect(r.readouts['N•L']).toBe(2);
+    expect(r.readouts['N•L']).toBe(4);
     expect(r.readouts.p).toEqual([1, 1, 0]);
     expect(r.readouts.q).toEqual([1, -1, 0]);
     expect(r.readouts.R).toEqual([2, 0, 0]);

@@ -75,7 +75,7 @@ export class ArrowShape {
   }
 
   dispose(): void {
-    this.material.dispose();
+    this.ctx.resources.retire(this.material);
     this.dash?.dispose();
     this.label.dispose();
   }

@@ -19,7 +19,7 @@ export class FatLines {
   private distBuffer: InstancedInterleavedBuffer | null = null;
   private count = 0;
 
-  constructor(resources: SharedResources, width = 2.5) {
+  constructor(private readonly resources: SharedResources, width = 2.5) {
     this.material = new LineMaterial({ linewidth: width, dashSize: 0.16, gapSize: 0.11, worldUnits: false });
     // The line quads are built in screen space; under the mirrored (left-handed) root three.js
     // flips the front face of meshes, which would cull them. Lines have no back.
@@ -94,7 +94,7 @@ export class FatLines {
 
   dispose(): void {
     this.geometry.dispose();
-    this.material.dispose();
+    this.resources.retire(this.material);
   }
 
   private reserve(n: number): void {

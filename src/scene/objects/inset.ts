@@ -14,11 +14,14 @@ export class InsetObject implements DrawableObject<DrawableOf<'inset-view'>> {
   readonly lookat = new Vector3();
   readonly up = new Vector3();
   label: string | undefined;
+  /** The near plane's distance from the eye (0: the default). */
+  near = 0;
   /** False when eye = lookat or up ∥ the view direction (no camera frame). */
   valid = false;
 
   update(d: DrawableOf<'inset-view'>): boolean {
     this.label = d.label;
+    this.near = typeof d.near === 'number' && Number.isFinite(d.near) && d.near > 0 ? d.near : 0;
     this.valid = lift(d.eye, this.eye) && lift(d.lookat, this.lookat) && lift(d.up, this.up);
     if (this.valid) {
       dir.subVectors(this.lookat, this.eye);

@@ -64,7 +64,7 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
   private readonly material = new MeshBasicMaterial({ transparent: true, opacity: 0.16, side: DoubleSide, depthWrite: false });
   private readonly label: LabelSlot;
 
-  constructor(ctx: SceneContext) {
+  constructor(private readonly ctx: SceneContext) {
     this.arc = new FatLines(ctx.resources, 2);
     const mesh = new Mesh(this.sector.geometry, this.material);
     mesh.frustumCulled = false;
@@ -109,7 +109,7 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
   dispose(): void {
     this.arc.dispose();
     this.sector.dispose();
-    this.material.dispose();
+    this.ctx.resources.retire(this.material);
     this.label.dispose();
   }
 }

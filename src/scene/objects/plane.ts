@@ -27,7 +27,7 @@ export class PlaneObject implements DrawableObject<DrawableOf<'plane'>> {
   private readonly grid: FatLines;
   private readonly label: LabelSlot;
 
-  constructor(ctx: SceneContext) {
+  constructor(private readonly ctx: SceneContext) {
     this.material = surfaceMaterial(0, 0.3, undefined, true);
     this.mesh = new Mesh(ctx.resources.square, this.material);
     this.mesh.frustumCulled = false;
@@ -86,7 +86,7 @@ export class PlaneObject implements DrawableObject<DrawableOf<'plane'>> {
   }
 
   dispose(): void {
-    this.material.dispose();
+    this.ctx.resources.retire(this.material);
     this.outline.dispose();
     this.grid.dispose();
     this.label.dispose();

@@ -15,7 +15,7 @@ export class PointObject implements DrawableObject<DrawableOf<'point'>> {
   private readonly mesh: Mesh;
   private readonly label: LabelSlot;
 
-  constructor(ctx: SceneContext) {
+  constructor(private readonly ctx: SceneContext) {
     this.material = solidMaterial(0);
     this.mesh = new Mesh(ctx.resources.smallSphere, this.material);
     this.mesh.frustumCulled = false;
@@ -35,7 +35,7 @@ export class PointObject implements DrawableObject<DrawableOf<'point'>> {
   }
 
   dispose(): void {
-    this.material.dispose();
+    this.ctx.resources.retire(this.material);
     this.label.dispose();
   }
 }

@@ -41,6 +41,35 @@ export function newellNormal(pts: readonly Vector3[], count: number, target: Vec
   return target;
 }
 
+/**
+ * True when the polygon (2D, `count` vertices) is convex and simple: every turn the same way
+ * (straight ones allowed) and one full turn in all. Fan triangulation is then exact.
+ */
+export function convex(pts: readonly Vector2[], count: number): boolean {
+  if (count < 3) return false;
+  let sign = 0;
+  let turning = 0;
+  for (let i = 0; i < count; i++) {
+    const a = pts[(i + count - 1) % count];
+    const b = pts[i];
+    const c = pts[(i + 1) % count];
+    const ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+    const cr = ux * vy - uy * vx;
+    const dt = ux * vx + uy * vy;
+    if (ux * ux + uy * uy === 0 || vx * vx + vy * vy === 0) return false; // repeated vertex
+    const scale = Math.hypot(ux, uy) * Math.hypot(vx, vy);
+    if (Math.abs(cr) <= 1e-12 * scale) {
+      if (dt < 0) return false; // the boundary doubles back
+      continue;
+    }
+    const s = cr > 0 ? 1 : -1;
+    if (sign === 0) sign = s;
+    else if (s !== sign) return false;
+    turning += Math.atan2(cr, dt);
+  }
+  return sign !== 0 && Math.abs(Math.abs(turning) - 2 * Math.PI) < 1e-6;
+}
+
 export class PolygonObject implements DrawableObject<DrawableOf<'polygon'>> {
   readonly group = new Group();
   private readonly fill = new DynamicMesh();
@@ -51,7 +80,7 @@ export class PolygonObject implements DrawableObject<DrawableOf<'polygon'>> {
   private readonly pts: Vector3[] = [];
   private readonly flat: Vector2[] = [];
 
-  constructor(ctx: SceneContext) {
+  constructor(private readonly ctx: SceneContext) {
     this.material = surfaceMaterial(0, 0.25, undefined, false);
     this.mesh = new Mesh(this.fill.geometry, this.material);
     this.mesh.frustumCulled = false;
@@ -83,8 +112,13 @@ export class PolygonObject implements DrawableObject<DrawableOf<'polygon'>> {
       }
       this.flat.length = count;
       col.setHex(hex);
-      for (const [i, j, k] of ShapeUtils.triangulateShape(this.flat, [])) {
-        this.fill.triangle(this.pts[i], this.pts[j], this.pts[k], n, col);
+      if (convex(this.flat, count)) {
+        // The usual case (and every drag step of it): a fan, no allocation.
+        for (let k = 1; k + 1 < count; k++) this.fill.triangle(this.pts[0], this.pts[k], this.pts[k + 1], n, col);
+      } else {
+        for (const [i, j, k] of ShapeUtils.triangulateShape(this.flat, [])) {
+          this.fill.triangle(this.pts[i], this.pts[j], this.pts[k], n, col);
+        }
       }
     }
     this.fill.end();
@@ -98,7 +132,7 @@ export class PolygonObject implements DrawableObject<DrawableOf<'polygon'>> {
 
   dispose(): void {
     this.fill.dispose();
-    this.material.dispose();
+    this.ctx.resources.retire(this.material);
     this.outline.dispose();
     this.label.dispose();
   }

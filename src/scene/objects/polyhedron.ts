@@ -39,7 +39,7 @@ class SolidShape {
   private readonly edgeSeen = new Set<number>();
   private readonly facePts: Vector3[] = [];
 
-  constructor(ctx: SceneContext) {
+  constructor(private readonly ctx: SceneContext) {
     this.back = surfaceMaterial(0xffffff, 0.3, BackSide);
     this.front = surfaceMaterial(0xffffff, 0.3, FrontSide);
     this.back.vertexColors = this.front.vertexColors = true;
@@ -100,8 +100,8 @@ class SolidShape {
 
   dispose(): void {
     this.fill.dispose();
-    this.back.dispose();
-    this.front.dispose();
+    this.ctx.resources.retire(this.back);
+    this.ctx.resources.retire(this.front);
     this.edges.dispose();
     this.label.dispose();
   }

@@ -19,7 +19,7 @@ export class QuadricObject implements DrawableObject<DrawableOf<'sphere'> | Draw
   private readonly wireMaterial = new LineBasicMaterial({ transparent: true, opacity: 0.35, depthWrite: false });
   private readonly label: LabelSlot;
 
-  constructor(ctx: SceneContext) {
+  constructor(private readonly ctx: SceneContext) {
     this.back = surfaceMaterial(0, 0.3, BackSide);
     this.front = surfaceMaterial(0, 0.3, FrontSide);
     const backMesh = new Mesh(ctx.resources.sphere, this.back);
@@ -51,9 +51,9 @@ export class QuadricObject implements DrawableObject<DrawableOf<'sphere'> | Draw
   }
 
   dispose(): void {
-    this.back.dispose();
-    this.front.dispose();
-    this.wireMaterial.dispose();
+    this.ctx.resources.retire(this.back);
+    this.ctx.resources.retire(this.front);
+    this.ctx.resources.retire(this.wireMaterial);
     this.label.dispose();
   }
 }

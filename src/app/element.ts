@@ -1,0 +1,200 @@
+/**
+ * `<vector-lab demo="ray-sphere" state='{"r": 2}'></vector-lab>`: the custom element over
+ * {@link createLab}. Attributes: demo, state (JSON), panel="none", controls="none", readonly,
+ * camera="px,py,pz,tx,ty,tz", world="left", up="z". It follows attribute changes (several in
+ * one task are applied together): demo / state / camera / world / up re-show the demo, panel /
+ * controls / readonly rebuild it keeping the state and the view. It fires a `change` event
+ * (detail: { demo, state }) after every state change, and has the instance's methods
+ * (getState, setState, readouts, …). A bad attribute shows a notice; nothing ever throws.
+ * Light DOM (no shadow root): KaTeX's fonts must be declared in the document.
+ */
+import type { ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, VectorLabInstance } from '../lib/types';
+import type { Lab } from './lab';
+import { clip, parseCamera, parseLayout } from './link-options';
+import { createLab } from './mount';
+
+export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up'] as const;
+const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
+
+export interface ElementHooks {
+  /** Runs before each mount (the library injects its stylesheet here). */
+  readonly beforeMount?: (element: HTMLElement) => void;
+}
+
+/** The interface of a `<vector-lab>` element (besides HTMLElement's). */
+export interface VectorLabElementApi {
+  getState(): DemoStateJSON | null;
+  setState(partial: Record<string, unknown>): SetStateResult;
+  readouts(): Record<string, number | number[] | null> | null;
+  notice(): string | null;
+  getCamera(): PublicCamera | null;
+  setCamera(camera: PublicCamera | string): boolean;
+  toPNG(): Promise<Blob | null>;
+  exportState(): StateFileJSON | null;
+  importState(file: string | object): boolean;
+  idle(): Promise<void>;
+  /** The mounted instance (null while not connected). */
+  readonly instance: VectorLabInstance | null;
+}
+
+/** Defines `<name>` (default vector-lab) once per page; returns its class (undefined without custom elements). */
+export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks = {}): CustomElementConstructor | undefined {
+  if (typeof customElements === 'undefined' || typeof HTMLElement === 'undefined') return undefined;
+  const existing = customElements.get(name);
+  if (existing) return existing;
+
+  class VectorLabElement extends HTMLElement implements VectorLabElementApi {
+    static get observedAttributes(): readonly string[] {
+      return ELEMENT_ATTRIBUTES;
+    }
+
+    #instance: VectorLabInstance | null = null;
+    #lab: Lab | null = null;
+    #off: (() => void) | null = null;
+    #pending = new Set<string>();
+    #scheduled = false;
+
+    connectedCallback(): void {
+      this.#schedule();
+    }
+
+    disconnectedCallback(): void {
+      // Moving the element (remove + insert in one task) keeps it mounted.
+      queueMicrotask(() => {
+        if (!this.isConnected) this.#unmount();
+      });
+    }
+
+    attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+      if (old === value || !this.#instance) return;
+      this.#pending.add(name);
+      this.#schedule();
+    }
+
+    get instance(): VectorLabInstance | null {
+      return this.#instance;
+    }
+
+    getState() { return this.#instance?.getState() ?? null; }
+    setState(partial: Record<string, unknown>): SetStateResult {
+      return this.#instance?.setState(partial) ?? { applied: [], rejected: [{ name: '(state)', reason: 'the element is not connected' }] };
+    }
+    readouts() { return this.#instance?.readouts() ?? null; }
+    notice() { return this.#instance?.notice() ?? null; }
+    getCamera() { return this.#instance?.getCamera() ?? null; }
+    setCamera(c: PublicCamera | string) { return this.#instance?.setCamera(c) ?? false; }
+    toPNG() { return this.#instance?.toPNG() ?? Promise.resolve(null); }
+    exportState() { return this.#instance?.exportState() ?? null; }
+    importState(file: string | object) { return this.#instance?.importState(file) ?? false; }
+    idle() { return this.#instance?.idle() ?? Promise.resolve(); }
+
+    #schedule(): void {
+      if (this.#scheduled) return;
+      this.#scheduled = true;
+      queueMicrotask(() => {
+        this.#scheduled = false;
+        try {
+          this.#flush();
+        } catch (e) {
+          // Never let a page see an exception from an attribute; say it in the element instead.
+          this.#unmount();
+          const p = this.ownerDocument.createElement('p');
+          p.className = 'vgl-error';
+          p.textContent = `This demo could not start: ${clip(e instanceof Error ? e.message : String(e), 200)}`;
+          this.replaceChildren(p);
+        }
+      });
+    }
+
+    /** The mount options the attributes say, and what was ignored. */
+    #options(): { options: Record<string, unknown>; notes: string[] } {
+      const problems: string[] = [];
+      const layout = parseLayout((k) => this.getAttribute(k), problems);
+      const options: Record<string, unknown> = { demo: this.getAttribute('demo') ?? '', ...layout };
+      const state = this.getAttribute('state');
+      if (state !== null) options.state = state;
+      for (const key of ['camera', 'world', 'up'] as const) {
+        const v = this.getAttribute(key);
+        if (v !== null) options[key] = v;
+      }
+      if (options.demo === '') problems.push('an empty demo attribute (expected demo="<id>")');
+      return { options, notes: problems.length ? [`Ignored ${problems.join(', ')}.`] : [] };
+    }
+
+    #flush(): void {
+      if (!this.isConnected) return;
+      const pending = [...this.#pending];
+      this.#pending.clear();
+      if (!this.#instance) {
+        this.#mount();
+        return;
+      }
+      if (pending.some((k) => LAYOUT_ATTRIBUTES.includes(k))) {
+        // A new layout: rebuild, keeping what the reader did (the state and the view).
+        const keepState = pending.includes('demo') || pending.includes('state') ? undefined : this.#instance.getState();
+        const keepCamera = pending.includes('demo') || pending.includes('camera') ? undefined : this.#instance.getCamera();
+        this.#unmount();
+        this.#mount(keepState ?? undefined, keepCamera ?? undefined);
+        return;
+      }
+      const lab = this.#lab!;
+      const { options, notes } = this.#options();
+      if (pending.includes('world') || pending.includes('up')) {
+        const w = options.world;
+        const u = options.up;
+        const bad: string[] = [];
+        if (w !== undefined && w !== 'left' && w !== 'right') bad.push(`world=“${clip(String(w), 40)}” (expected left or right)`);
+        if (u !== undefined && u !== 'y' && u !== 'z') bad.push(`up=“${clip(String(u), 40)}” (expected y or z)`);
+        lab.setWorld({ handedness: (w as 'left' | 'right' | undefined) ?? 'right', up: (u as 'y' | 'z' | undefined) ?? 'y' });
+        if (bad.length) lab.notice.show(`Ignored ${bad.join(', ')}.`);
+      }
+      if (pending.includes('demo') || pending.includes('state') || pending.includes('camera')) {
+        let camera: PublicCamera | undefined;
+        const camText = options.camera;
+        const extra = [...notes];
+        if (typeof camText === 'string') {
+          const c = parseCamera(camText);
+          if (c.ok) camera = c.value;
+          else extra.push(`Ignored the camera (${c.reason}).`);
+        } else if (!pending.includes('demo')) {
+          camera = lab.getCamera() ?? undefined;
+        }
+        let state: unknown;
+        if (typeof options.state === 'string' && options.state.trim() !== '') {
+          try {
+            state = JSON.parse(options.state);
+          } catch {
+            extra.push('The state attribute could not be read (it is not valid JSON); showing the default values.');
+          }
+        }
+        const demo = String(options.demo);
+        if (demo) lab.show(demo, { state, camera, notice: extra.join(' ') || undefined });
+        else lab.home({ notice: extra.join(' ') || undefined });
+      }
+    }
+
+    #mount(state?: DemoStateJSON, camera?: PublicCamera): void {
+      hooks.beforeMount?.(this);
+      const { options, notes } = this.#options();
+      if (state) options.state = state;
+      if (camera) options.camera = camera;
+      const { lab, instance } = createLab(this, options, { notes });
+      this.#lab = lab;
+      this.#instance = instance;
+      this.#off = instance.on('change', (detail: ChangeDetail) => {
+        this.dispatchEvent(new CustomEvent<ChangeDetail>('change', { detail, bubbles: true }));
+      });
+    }
+
+    #unmount(): void {
+      this.#off?.();
+      this.#off = null;
+      this.#instance?.destroy();
+      this.#instance = null;
+      this.#lab = null;
+    }
+  }
+
+  customElements.define(name, VectorLabElement);
+  return VectorLabElement;
+}

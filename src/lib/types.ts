@@ -1,0 +1,94 @@
+/**
+ * The public types of the library build (dist/lib/index.js): what `mount()` takes and returns.
+ * Self-contained on purpose — the generated .d.ts of the library needs neither three.js nor
+ * any other package's types.
+ */
+
+/** A value of a demo's state: a number, a yes/no, a choice, or a point / vector (2 or 3 numbers). */
+export type StateValue = number | boolean | string | readonly number[];
+
+/** A demo's state: input name → value (the input names are the notes' symbols, e.g. "P0", "r"). */
+export type DemoStateJSON = Record<string, StateValue>;
+
+/** A saved view: camera position and orbit target, in the scene's display coordinates. */
+export interface CameraView {
+  readonly position: readonly [number, number, number];
+  readonly target: readonly [number, number, number];
+}
+
+export interface MountOptions {
+  /** The demo's id, e.g. "ray-sphere" (the `demo=` of the lab's links). */
+  demo: string;
+  /**
+   * Values to start from, over the demo's defaults: an object or its JSON text. Each value is
+   * validated against its input; bad ones are ignored with a visible notice.
+   */
+  state?: Record<string, unknown> | string;
+  /** The side panel with the formula and the values: shown (default) or 'none'. */
+  panel?: 'formula' | 'none' | boolean;
+  /** The input fields (lil-gui): shown (default) or 'none'. */
+  controls?: 'gui' | 'none' | boolean;
+  /** True: no dragging or editing by the reader, only the camera moves (setState still works). */
+  readonly?: boolean;
+  /** A saved view, `{ position, target }` or the link form "px,py,pz,tx,ty,tz". */
+  camera?: CameraView | string;
+  /** Show the world left- or right-handed (default right). */
+  world?: 'left' | 'right';
+  /** Which math axis points up on screen (default y). */
+  up?: 'y' | 'z';
+}
+
+/** What `on('change')` listeners receive. */
+export interface ChangeDetail {
+  /** The demo shown, or null when the given id did not exist (the demo list is shown then). */
+  readonly demo: string | null;
+  /** A copy of the full state, or null without a demo. */
+  readonly state: DemoStateJSON | null;
+}
+
+/** What setState did: the names it applied and the values it refused, with the reason. */
+export interface SetStateResult {
+  readonly applied: readonly string[];
+  readonly rejected: readonly { readonly name: string; readonly reason: string }[];
+}
+
+/** The state file that "Save state (JSON)" writes and `importState` reads. */
+export interface StateFileJSON {
+  readonly format: 'vector-geometry-lab-state';
+  readonly version: 1;
+  readonly demo: string;
+  readonly state: Readonly<Record<string, unknown>>;
+  readonly world?: { readonly handedness: 'left' | 'right'; readonly up: 'y' | 'z' };
+  readonly camera?: CameraView;
+}
+
+/** One mounted demo. Every method is safe to call after destroy() (it then does nothing). */
+export interface VectorLabInstance {
+  /** The element given to mount(). */
+  readonly element: HTMLElement;
+  /** The demo shown, or null. */
+  readonly demo: string | null;
+  /** A copy of the full state, or null. */
+  getState(): DemoStateJSON | null;
+  /** Merges values into the state (validated like a link: bad ones are refused, listed in `rejected`). */
+  setState(partial: Record<string, unknown>): SetStateResult;
+  /** Calls `fn` after every change of the state (drag, field, setState); returns the unsubscribe function. */
+  on(event: 'change', fn: (detail: ChangeDetail) => void): () => void;
+  /** Removes the demo: frees the WebGL context, every listener and timer, and empties the element. */
+  destroy(): void;
+  /** The demo's named values (numbers, tuples, null where undefined), or null. */
+  readouts(): Record<string, number | number[] | null> | null;
+  /** The notice shown (what was ignored), or null. */
+  notice(): string | null;
+  getCamera(): CameraView | null;
+  /** Moves the camera to a saved view; false when the view is refused. */
+  setCamera(camera: CameraView | string): boolean;
+  /** The scene as a PNG, labels included (null without WebGL). */
+  toPNG(): Promise<Blob | null>;
+  /** The state as a state file object (JSON.stringify it to save it). */
+  exportState(): StateFileJSON | null;
+  /** Restores a state file (its JSON text or the parsed object); false when refused (a notice says why). */
+  importState(file: string | object): boolean;
+  /** Resolves when the scene is drawn and the formula typeset for the current state. */
+  idle(): Promise<void>;
+}

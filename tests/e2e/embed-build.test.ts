@@ -1,0 +1,155 @@
+// The built dist/ (global-setup builds it like `npm run build`): relative URLs only, everything
+// inside dist/ (offline), the library's files and types, and the math core's bundle without
+// three.js — importable from Node on its own. Sizes are printed for the notes.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { describe, expect, it } from 'vitest';
+import { outDir } from './global-setup';
+
+const lib = join(outDir, 'lib');
+const repo = resolve(import.meta.dirname, '..', '..');
+
+/** A JS file and every file it imports statically or dynamically (relative specifiers), transitively. */
+function moduleGraph(entry: string, dynamic = true): string[] {
+  const seen = new Set<string>();
+  const todo = [entry];
+  while (todo.length) {
+    const f = todo.pop()!;
+    if (seen.has(f)) continue;
+    seen.add(f);
+    const text = readFileSync(f, 'utf8');
+    const pattern = dynamic
+      ? /(?:from\s*|import\s*\(?\s*)["'](\.{1,2}\/[^"']+\.js)["']/g
+      : /(?:from\s*|import\s*)["'](\.{1,2}\/[^"']+\.js)["']/g;
+    for (const m of text.matchAll(pattern)) todo.push(resolve(dirname(f), m[1]));
+  }
+  return [...seen];
+}
+
+function gz(files: string[]): { min: number; gzip: number } {
+  const buf = Buffer.concat(files.map((f) => readFileSync(f)));
+  return { min: buf.length, gzip: gzipSync(buf, { level: 9 }).length };
+}
+
+function allFiles(dir: string): string[] {
+  return readdirSync(dir).flatMap((n) => {
+    const p = join(dir, n);
+    return statSync(p).isDirectory() ? allFiles(p) : [p];
+  });
+}
+
+describe('the site build', () => {
+  it('has the lab, the embed page and the sample course page, with relative URLs only', () => {
+    for (const page of ['index.html', 'embed.html', 'examples/course-page.html']) {
+      const text = readFileSync(join(outDir, page), 'utf8');
+      const urls = [...text.matchAll(/\b(?:src|href)\s*=\s*"([^"]+)"/g)].map((m) => m[1]);
+      expect(urls.length, page).toBeGreaterThan(0);
+      for (const u of urls) {
+        expect(u, `${page}: ${u}`).not.toMatch(/^(\/|[a-z]+:\/\/)/i);
+        const path = u.split('#')[0];
+        if (path) expect(existsSync(resolve(dirname(join(outDir, page)), path)), `${page}: ${u} exists`).toBe(true);
+      }
+    }
+    for (const f of allFiles(outDir).filter((x) => /\.(js|css|html)$/.test(x))) {
+      const text = readFileSync(f, 'utf8');
+      expect(text, relative(outDir, f)).not.toMatch(/https?:\/\/(?!www\.w3\.org|127\.0\.0\.1)[a-z0-9.-]+\.[a-z]{2,}\/[^\s"'`)]*\.(js|css|woff2?|ttf)\b/i);
+    }
+  });
+
+  it('every url() of every stylesheet is relative and points into dist/', () => {
+    const sheets = allFiles(outDir).filter((f) => f.endsWith('.css'));
+    expect(sheets.map((f) => relative(outDir, f))).toEqual(expect.arrayContaining(['lib/style.css', 'lib/katex/katex.min.css']));
+    const fonts: Record<string, number> = {};
+    for (const sheet of sheets) {
+      for (const m of readFileSync(sheet, 'utf8').matchAll(/url\(\s*["']?([^"')]+)["']?\s*\)/g)) {
+        const u = m[1];
+        if (u.startsWith('data:')) continue;
+        expect(u, `${relative(outDir, sheet)}: ${u}`).not.toMatch(/^(\/|[a-z]+:)/i);
+        expect(existsSync(resolve(dirname(sheet), u.split(/[?#]/)[0])), `${relative(outDir, sheet)}: ${u}`).toBe(true);
+        if (/KaTeX_.*\.woff2$/.test(u)) fonts[relative(outDir, sheet)] = (fonts[relative(outDir, sheet)] ?? 0) + 1;
+      }
+    }
+    // The library's KaTeX sheet names its 20 faces as files next to it (the site's build inlines the smallest).
+    expect(fonts['lib/katex/katex.min.css']).toBe(20);
+  });
+});
+
+describe('the library build (dist/lib)', () => {
+  it('has the ES modules, the stylesheets and the types', () => {
+    for (const f of ['index.js', 'core.js', 'style.css', 'katex/katex.min.css', 'index.d.ts', 'core.d.ts']) {
+      expect(existsSync(join(lib, f)), f).toBe(true);
+    }
+    expect(readFileSync(join(lib, 'index.js'), 'utf8')).toMatch(/export\s*\{[^}]*\bmount\b/);
+  });
+
+  it('core.js and what it imports contain no three.js (nor any DOM code)', () => {
+    const graph = moduleGraph(join(lib, 'core.js'));
+    const text = graph.map((f) => readFileSync(f, 'utf8')).join('\n');
+    // Markers of three.js (REVISION global, class names in its warnings) and of the shell.
+    expect(text).not.toMatch(/__THREE__|THREE\.|WebGL|three\.module|lil-gui|katex/i);
+    expect(text).not.toMatch(/\bdocument\.|\bwindow\./);
+    // The markers are real: the full library has them.
+    expect(readFileSync(join(lib, 'index.js'), 'utf8')).toMatch(/__THREE__/);
+    expect(graph.map((f) => relative(lib, f))).not.toContain('index.js');
+    const size = gz(graph);
+    const index = gz([join(lib, 'index.js')]);
+    console.log(`dist/lib/core.js (+ ${graph.length - 1} chunk): ${(size.min / 1024).toFixed(1)} kB min, ${(size.gzip / 1024).toFixed(1)} kB min+gzip; `
+      + `dist/lib/index.js: ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
+    expect(size.gzip).toBeLessThan(40 * 1024);
+  });
+
+  it('core.js runs in Node on its own', async () => {
+    const core = await import(pathToFileURL(join(lib, 'core.js')).href);
+    expect(core.cross([1, 0, 0], [0, 1, 0])).toEqual([0, 0, 1]);
+    const hit = core.intersectRaySphere({ origin: [0, 0, 0], direction: [0, 0, 2] }, { center: [0, 0, 10], radius: 1 });
+    expect(hit.kind).toBe('hit');
+    expect(hit.t).toBeCloseTo(4.5, 12);
+  });
+
+  it('the .d.ts are self-contained (no three.js types) and type-check a consumer', () => {
+    const dts = allFiles(lib).filter((f) => f.endsWith('.d.ts'));
+    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'core.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts']));
+    for (const f of dts) expect(readFileSync(f, 'utf8'), relative(lib, f)).not.toMatch(/from\s+['"](three|lil-gui|katex)/);
+    const dir = join(outDir, '..', 'consumer');
+    rmSync(dir, { recursive: true, force: true });
+    mkdirSync(dir, { recursive: true });
+    const libPath = relative(dir, lib).split('\\').join('/');
+    writeFileSync(join(dir, 'consumer.ts'), `
+import { mount, demos, defineElement, type VectorLabInstance, type MountOptions, type ChangeDetail } from '${libPath}/index.js';
+import { cross, intersectRaySphere, type Vec3 } from '${libPath}/core.js';
+const options: MountOptions = { demo: 'ray-sphere', state: { r: 2 }, panel: 'none', controls: 'none', readonly: true, camera: '4,3,6,0,0,0' };
+const lab: VectorLabInstance = mount(document.body, options);
+const off: () => void = lab.on('change', (e: ChangeDetail) => { const s = e.state?.r; void s; });
+off();
+const r = lab.setState({ r: 3 });
+const names: readonly string[] = r.applied;
+const v: Vec3 = cross([1, 0, 0], [0, 1, 0]);
+const hit = intersectRaySphere({ origin: [0, 0, 0], direction: [0, 0, 1] }, { center: [0, 0, 5], radius: 1 });
+if (hit.kind === 'hit') { const t: number = hit.t; void t; }
+const ids: string[] = demos.map((d) => d.id);
+defineElement('my-lab');
+// @ts-expect-error: unknown option values are type errors
+mount(document.body, { demo: 'x', panel: 'sometimes' });
+lab.destroy();
+void names; void v; void ids;
+`);
+    writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({
+      compilerOptions: {
+        target: 'ES2022', module: 'ESNext', moduleResolution: 'bundler', lib: ['ES2022', 'DOM'], strict: true,
+        noEmit: true, skipLibCheck: false, types: [],
+      },
+      files: ['consumer.ts'],
+    }));
+    const tsc = join(repo, 'node_modules/typescript/bin/tsc');
+    let out = '';
+    try {
+      execFileSync(process.execPath, [tsc, '-p', join(dir, 'tsconfig.json')], { encoding: 'utf8', stdio: 'pipe' });
+    } catch (e) {
+      out = String((e as { stdout?: string }).stdout ?? e);
+    }
+    expect(out).toBe('');
+  });
+});

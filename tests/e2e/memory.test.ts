@@ -1,0 +1,191 @@
+// Resources over time, in Chromium: switching through every demo 100 times leaves the GPU
+// objects (renderer.info.memory) at their first-cycle counts and the JS heap (after a forced GC,
+// through the DevTools protocol) within 20 % of it; the scene renders on demand only (no frames
+// while nothing changes); and the home page works before and after the lazy lab chunk arrives.
+// Deterministic: counts and bounds, no timings.
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
+import type { Browser, CDPSession, Page } from 'playwright-core';
+import { baseUrl, launch, openLab, reload, type LabPage } from './harness';
+
+const CYCLES = 100;
+/** Bound on the JS heap growth from the first cycle to the last, after a forced GC. */
+const HEAP_GROWTH = 0.2;
+
+let browser: Browser;
+let lab: LabPage;
+let page: Page;
+let cdp: CDPSession;
+
+beforeAll(async () => {
+  browser = await launch();
+  lab = await openLab(browser, '', { width: 800, height: 600 });
+  page = lab.page;
+  cdp = await page.context().newCDPSession(page);
+});
+
+beforeEach(() => lab?.console.clear());
+
+afterAll(async () => {
+  await cdp?.detach().catch(() => undefined);
+  await lab?.context.close();
+  await browser?.close();
+});
+
+/** JS heap in use after a full garbage collection (bytes). */
+async function heapAfterGc(): Promise<number> {
+  for (let i = 0; i < 3; i++) await cdp.send('HeapProfiler.collectGarbage');
+  const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+  return usedSize;
+}
+
+/**
+ * Shows every demo once, in order, and then the first demo again; returns its GPU memory.
+ * `rendered`: a frame (and the formula) is drawn for each demo, so every geometry and texture
+ * reaches the GPU and renderer.info counts it. Otherwise the switches run back to back (the
+ * scene objects are still built, synced and disposed; no frame in between).
+ */
+async function cycle(ids: readonly string[], rendered: boolean, times = 1): Promise<{ geometries: number; textures: number }> {
+  return page.evaluate(async ([list, draw, n]) => {
+    const api = window.vectorLab;
+    for (let c = 0; c < (n as number); c++) {
+      for (const id of list as string[]) {
+        if (!api.show(id)) throw new Error(`show(${id}) failed`);
+        if (draw) await api.idle();
+      }
+      if (!draw) await new Promise((r) => setTimeout(r, 0));
+    }
+    api.show((list as string[])[0]);
+    await api.idle();
+    return api.debug.memory()!;
+  }, [ids, rendered, times] as const);
+}
+
+describe('memory across demo switches', () => {
+  it(`switching through every demo ${CYCLES} times leaves GPU objects flat and the JS heap bounded`, async () => {
+    const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+    expect(ids.length).toBeGreaterThanOrEqual(23);
+    // Cycle 1, every demo drawn: the reference.
+    const first = await cycle(ids, true);
+    const heapFirst = await heapAfterGc();
+    expect(first.geometries).toBeGreaterThan(0);
+    expect(first.textures).toBeGreaterThan(0);
+
+    // Cycles 2 … CYCLES − 1 back to back (drawing thousands of frames in software GL takes
+    // minutes), then the last cycle drawn again: whatever a drawn switch leaks shows up twice
+    // as often as in the reference, whatever any switch leaks shows up ~100 times.
+    await cycle(ids, false, CYCLES - 2);
+    const later = await cycle(ids, true);
+    const heapLast = await heapAfterGc();
+    expect(later).toEqual(first);
+    const growth = (heapLast - heapFirst) / heapFirst;
+    console.log(`memory: ${CYCLES} cycles × ${ids.length} demos; GPU ${JSON.stringify(first)} → ${JSON.stringify(later)}; `
+      + `JS heap after GC ${(heapFirst / 1048576).toFixed(2)} MB → ${(heapLast / 1048576).toFixed(2)} MB (${(growth * 100).toFixed(1)} %)`);
+    expect(growth).toBeLessThan(HEAP_GROWTH);
+
+    // The home page frees the demo's objects too.
+    const shown = await page.evaluate(async () => {
+      window.vectorLab.home();
+      await window.vectorLab.idle();
+      return window.vectorLab.debug.objectCount();
+    });
+    expect(shown).toBe(0);
+    expect(lab.console.problems()).toEqual([]);
+  }, 600_000);
+});
+
+describe('render on demand', () => {
+  it('draws no frame while nothing changes, one after a change', async () => {
+    const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+    for (const id of [ids[0], ids[ids.length - 1]]) {
+      await page.evaluate((i) => {
+        window.vectorLab.show(i);
+        return window.vectorLab.idle();
+      }, id);
+      // Let the formula typeset, fonts load and anything pending settle, then watch the counter.
+      await page.evaluate(() => document.fonts.ready.then(() => undefined));
+      await page.waitForTimeout(500);
+      const before = await page.evaluate(() => window.vectorLab.debug.renderCount());
+      await page.waitForTimeout(1000);
+      const after = await page.evaluate(() => window.vectorLab.debug.renderCount());
+      expect(after, `${id}: frames drawn while idle`).toBe(before);
+
+      // One state change → exactly one frame (several changes in one task still one frame).
+      const counted = await page.evaluate(async () => {
+        const api = window.vectorLab;
+        const s = api.getState()!;
+        const key = Object.keys(s).find((k) => Array.isArray(s[k]) || typeof s[k] === 'number');
+        if (!key) return null;
+        const v = s[key];
+        const r0 = api.debug.renderCount();
+        for (let i = 1; i <= 3; i++) {
+          api.setState({ [key]: Array.isArray(v) ? v.map((x, j) => (j === 0 ? x + 0.01 * i : x)) : (v as number) + 0.01 * i });
+        }
+        await api.idle();
+        return api.debug.renderCount() - r0;
+      });
+      if (counted !== null) expect(counted, `${id}: frames after three changes in one task`).toBe(1);
+      await page.waitForTimeout(500);
+      const settled = await page.evaluate(() => window.vectorLab.debug.renderCount());
+      await page.waitForTimeout(500);
+      expect(await page.evaluate(() => window.vectorLab.debug.renderCount()), `${id}: frames after the change settled`).toBe(settled);
+    }
+    expect(lab.console.problems()).toEqual([]);
+  });
+});
+
+describe('lazy lab chunk', () => {
+  it('the home page shows the picker, then the lab takes over; a deep link opens its demo', async () => {
+    await reload(page, '');
+    expect(await page.evaluate(() => window.vectorLab.demo)).toBeNull();
+    expect(await page.locator('.vgl-card').count()).toBeGreaterThanOrEqual(23);
+    // Exactly one header and one picker (the lab replaced the entry's, it did not add a second).
+    expect(await page.locator('.vgl-header').count()).toBe(1);
+    expect(await page.locator('.vgl-home').count()).toBe(1);
+
+    await reload(page, '#demo=cross-product');
+    expect(await page.evaluate(() => window.vectorLab.demo)).toBe('cross-product');
+    expect(await page.evaluate(() => window.vectorLab.debug.objectCount())).toBeGreaterThan(0);
+    expect(await page.evaluate(() => window.vectorLab.handles().length)).toBeGreaterThan(0);
+    expect(lab.console.problems()).toEqual([]);
+  });
+
+  it('a card clicked before the lab chunk has arrived still opens its demo', async () => {
+    // The scripts the home page itself names (its entry and what it preloads) pass at once;
+    // every other script — the lazy lab chunk — is held back until the card has been clicked.
+    const html = await (await fetch(baseUrl())).text();
+    const named = new Set([...html.matchAll(/(?:src|href)="\.\/([^"]+\.js)"/g)].map((m) => m[1]));
+    expect(named.size).toBeGreaterThan(0);
+    const context = page.context();
+    let release: () => void = () => undefined;
+    const gate = new Promise<void>((r) => (release = r));
+    let held = 0;
+    const hold = async (route: import('playwright-core').Route) => {
+      const path = new URL(route.request().url()).pathname.replace(/^\//, '');
+      if (!named.has(path)) {
+        held++;
+        await gate;
+      }
+      await route.continue();
+    };
+    await context.route(/\.js$/, hold);
+    try {
+      await page.goto('about:blank');
+      await page.goto(baseUrl());
+      await page.locator('.vgl-card').first().waitFor();
+      expect(await page.evaluate(() => typeof window.vectorLab)).toBe('undefined');
+      expect(held).toBeGreaterThan(0);
+      const card = page.locator('.vgl-card').nth(2);
+      const id = await card.getAttribute('data-demo');
+      await card.click();
+      expect(page.url()).toContain(`#demo=${id}`);
+      release();
+      await page.waitForFunction(() => typeof window.vectorLab === 'object');
+      await page.evaluate(() => window.vectorLab.idle());
+      expect(await page.evaluate(() => window.vectorLab.demo)).toBe(id);
+    } finally {
+      release();
+      await context.unroute(/\.js$/, hold);
+    }
+    expect(lab.console.problems()).toEqual([]);
+  });
+});
