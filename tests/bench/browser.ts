@@ -357,6 +357,8 @@ export const browserSection: BenchSection = {
 
       const fmtLoad = () => loadavg().map((x) => x.toFixed(1)).join(' / ');
       const load0 = fmtLoad();
+      // Warm-up: the first demos measured on a fresh page would pay for the JIT's first tiers.
+      for (const p of [page, basePage]) if (p) for (const id of ids.slice(0, 3)) await measureDemo(p, id);
       const results: DemoTiming[] = [];
       const baseline = new Map<string, DemoTiming>();
       for (const [i, id] of ids.entries()) {
