@@ -1,12 +1,49 @@
 /**
  * Number and TeX formatting for formula panels and labels: 3 decimals, exact where exact
- * (integers print without decimals, `−0` prints as 0). Shared by every demo.
+ * (integers print without decimals, `−0` prints as 0), no rounding noise (see
+ * {@link cleanNumber}), and a real minus sign (−, U+2212) in plain text. Shared by every demo
+ * and by the shell's readouts, so a number reads the same in the scene, the formula and the table.
  */
 import type { Vec } from '../core/types';
 
-/** A number to at most 3 decimals, trailing zeros dropped; integers exact; −0 → "0". */
-export function num(x: number): string {
+/**
+ * Rounding noise, relative to the magnitude of the quantities a value came from: about 70 000
+ * ulps of that magnitude. Far below anything a 3- or 4-decimal display shows, far above the
+ * error of the few dozen operations a demo's numbers go through (6.123e−17 for cos 90°).
+ */
+export const DISPLAY_NOISE = 2 ** -36;
+
+/**
+ * `x` as a person writes it: a value within {@link DISPLAY_NOISE} × `scale` of zero is 0, and a
+ * value within a few ulps of a number of 12 significant digits is that number
+ * (0.30000000000000004 → 0.3, 0.9999999999999999 → 1). `scale` is the magnitude of the inputs
+ * `x` was computed from (default 1, the lab's unit scenes); non-finite values pass through.
+ * Display only: readouts and results keep the raw doubles.
+ */
+export function cleanNumber(x: number, scale = 1): number {
+  if (!Number.isFinite(x)) return x;
+  const s = Number.isFinite(scale) ? Math.abs(scale) : 1;
+  if (Math.abs(x) <= DISPLAY_NOISE * s) return 0;
+  const round = Number(x.toPrecision(12));
+  return Math.abs(round - x) <= 8 * Number.EPSILON * Math.max(Math.abs(x), s) ? round + 0 : x;
+}
+
+/** The magnitude of a tuple (its largest |component|, at least `floor`), as a {@link cleanNumber} scale. */
+export function scaleOf(v: readonly number[], floor = 1): number {
+  let m = floor;
+  for (const x of v) if (Number.isFinite(x) && Math.abs(x) > m) m = Math.abs(x);
+  return m;
+}
+
+/** ASCII hyphen-minus → the typographic minus sign (−), for plain text shown to people. */
+export function minusSign(text: string): string {
+  return text.replace(/-/g, '\u2212');
+}
+
+/** A number to at most 3 decimals, trailing zeros dropped; integers exact; −0 → "0"; noise cleaned relative to `scale`. */
+export function num(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return x > 0 ? '\\infty' : x < 0 ? '-\\infty' : '\\text{NaN}';
+  x = cleanNumber(x, scale);
   if (Number.isInteger(x)) return String(x + 0);
   if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) {
     const [m, e] = x.toExponential(3).split('e');
@@ -16,39 +53,44 @@ export function num(x: number): string {
   return s === '-0' ? '0' : s;
 }
 
-/** Plain-text version of {@link num} (for labels and messages, not TeX). */
-export function numText(x: number): string {
-  if (!Number.isFinite(x)) return String(x);
-  if (Number.isInteger(x)) return String(x + 0);
-  if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) return x.toExponential(3);
+/** Plain-text version of {@link num} (for labels and messages, not TeX), with a real minus sign. */
+export function numText(x: number, scale = 1): string {
+  if (!Number.isFinite(x)) return Number.isNaN(x) ? 'NaN' : x > 0 ? '∞' : '−∞';
+  x = cleanNumber(x, scale);
+  if (Number.isInteger(x)) return minusSign(String(x + 0));
+  if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) return minusSign(x.toExponential(3));
   const s = x.toFixed(3).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s;
+  return s === '-0' ? '0' : minusSign(s);
 }
 
 /** A number for substitution into a formula: negative numbers in parentheses. */
-export function term(x: number): string {
-  const s = num(x);
+export function term(x: number, scale = 1): string {
+  const s = num(x, scale);
   return x < 0 && s !== '0' ? `(${s})` : s;
 }
 
 /** A vector in the notes' angle brackets: `\langle 2, -1, 2 \rangle`. */
 export function vec(v: Vec): string {
-  return `\\langle ${v.map(num).join(', ')} \\rangle`;
+  const s = scaleOf(v);
+  return `\\langle ${v.map((x) => num(x, s)).join(', ')} \\rangle`;
 }
 
 /** A point in parentheses: `(1, 1, 1)`. */
 export function pt(v: Vec): string {
-  return `(${v.map(num).join(', ')})`;
+  const s = scaleOf(v);
+  return `(${v.map((x) => num(x, s)).join(', ')})`;
 }
 
 /** Plain-text vector `<2, -1, 2>` (for labels). */
 export function vecText(v: Vec): string {
-  return `<${v.map(numText).join(', ')}>`;
+  const s = scaleOf(v);
+  return `<${v.map((x) => numText(x, s)).join(', ')}>`;
 }
 
 /** Plain-text point `(1, 1, 1)` (for labels). */
 export function ptText(v: Vec): string {
-  return `(${v.map(numText).join(', ')})`;
+  const s = scaleOf(v);
+  return `(${v.map((x) => numText(x, s)).join(', ')})`;
 }
 
 /**
@@ -64,7 +106,8 @@ export function sqrtExact(squared: number): string {
 
 /** A matrix as a TeX bmatrix. */
 export function matrix(m: readonly (readonly number[])[]): string {
-  return `\\begin{bmatrix} ${m.map((row) => row.map(num).join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
+  const s = Math.max(1, ...m.map((row) => scaleOf(row)));
+  return `\\begin{bmatrix} ${m.map((row) => row.map((x) => num(x, s)).join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
 }
 
 /** Degrees from radians, formatted: `45^\circ`. */

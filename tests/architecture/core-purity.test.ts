@@ -1,7 +1,10 @@
 // The math core must stay usable from Node on its own: no three.js, no DOM. The layers of
-// src/ import only from the layers above them (core → scene → demos → ui/app).
+// src/ import only from the layers above them:
+//   core (with core/exact, which the rest of core never imports)
+//   → trace (the ray tracer: core only) → scene (three.js) → demos (pure declarations)
+//   → tasks, lens (pure, over the demos) → ui → app.
 import { describe, expect, it } from 'vitest';
-import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..', '..');
@@ -73,10 +76,14 @@ describe('src/core purity', () => {
 
 describe('layering', () => {
   const allowed: Record<string, string[]> = {
+    trace: ['core', 'trace'],
     scene: ['core', 'scene', 'package:three'],
-    demos: ['core', 'scene', 'demos'],
+    demos: ['core', 'trace', 'scene', 'demos'],
+    tasks: ['core', 'demos', 'tasks'],
+    lens: ['core', 'demos', 'lens'],
   };
   for (const [layer, ok] of Object.entries(allowed)) {
+    if (!existsSync(join(src, layer))) continue; // a room not built yet
     for (const file of sourceFiles(join(src, layer))) {
       it(`${relative(root, file)} imports only from ${ok.join(', ')}`, () => {
         for (const t of importTargets(readFileSync(file, 'utf8'), dirname(file))) {

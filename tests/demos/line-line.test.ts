@@ -79,7 +79,7 @@ describe('line-line demo', () => {
       expect(out.readouts.s).toBeCloseTo(1.4, 12);
       expect(tex(out.formula)).toContain('< 0:\\ \\text{behind } P_0');
       expect(byKey(out.drawables, 'hit')).toBeUndefined();
-      expect(byKey(out.drawables, 'behind')).toMatchObject({ opacity: 0.4, label: 't = -0.2 (s = 1.4, behind P0)' });
+      expect(byKey(out.drawables, 'behind')).toMatchObject({ opacity: 0.4, label: 't = −0.2 (s = 1.4, behind P0)' });
     });
 
     it('behind the origin of the second ray: s < 0', () => {
@@ -87,7 +87,7 @@ describe('line-line demo', () => {
       expect(out.formula.tone).toBe('warn');
       expect(out.formula.message).toBe('the lines cross behind the origin of the second ray (s < 0)');
       expect(out.readouts.s).toBeCloseTo(-1.4, 12);
-      expect(byKey(out.drawables, 'behind')?.label).toBe('t = 1.8 (s = -1.4, behind P1)');
+      expect(byKey(out.drawables, 'behind')?.label).toBe('t = 1.8 (s = −1.4, behind P1)');
     });
 
     it('the same crossing counts when both are lines', () => {

@@ -82,7 +82,7 @@ describe('ray-ellipsoid demo', () => {
       expect(out.readouts.t1).toBeCloseTo(-28 / 15, 12);
       expect(out.readouts.t2).toBeCloseTo(-0.8, 12);
       expect(byKey(out.drawables, 'hit')).toBeUndefined();
-      expect(byKey(out.drawables, 'behind-2')?.label).toBe('t = -0.8 (behind P0)');
+      expect(byKey(out.drawables, 'behind-2')?.label).toBe('t = −0.8 (behind P0)');
     });
   });
 

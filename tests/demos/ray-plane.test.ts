@@ -24,7 +24,7 @@ describe('ray-plane demo', () => {
     expect(out.readouts.P).toBeNull();
     expect(tex(out.formula)).toContain('t = -4 < 0');
     expect(byKey(out.drawables, 'hit')).toBeUndefined();
-    expect(byKey(out.drawables, 'behind')).toMatchObject({ at: [2, 1, 0], opacity: 0.4, dashed: true, label: 't = -4 (behind P0)' });
+    expect(byKey(out.drawables, 'behind')).toMatchObject({ at: [2, 1, 0], opacity: 0.4, dashed: true, label: 't = −4 (behind P0)' });
     expect(byKey(out.drawables, 'ray-behind')).toMatchObject({ dashed: true });
   });
 

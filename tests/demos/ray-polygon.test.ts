@@ -88,7 +88,7 @@ describe('ray-polygon demo', () => {
       expect(out.formula.tone).toBe('warn');
       expect(out.formula.message).toBe("the polygon's plane is behind the ray origin (t < 0)");
       expect(out.readouts['t (plane)']).toBe(-2.1875);
-      expect(byKey(out.drawables, 'behind')).toMatchObject({ opacity: 0.4, label: 't = -2.188 (behind P0)' });
+      expect(byKey(out.drawables, 'behind')).toMatchObject({ opacity: 0.4, label: 't = −2.188 (behind P0)' });
       expect(byKey(out.drawables, 'hit')).toBeUndefined();
     });
 

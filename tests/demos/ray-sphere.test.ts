@@ -57,7 +57,7 @@ describe('ray-sphere demo', () => {
     expect(tex(out.formula)).toContain('\\text{a false hit, since } A \\bullet v = -10 < 0');
     expect(byKey(out.drawables, 'hit')).toBeUndefined();
     expect(byKey(out.drawables, 'pitfall-hit')).toMatchObject({ color: 'bad', at: [-5, 3, 0] });
-    expect(byKey(out.drawables, 'behind-2')).toMatchObject({ opacity: 0.4, label: 't = -0.5 (behind P0)' });
+    expect(byKey(out.drawables, 'behind-2')).toMatchObject({ opacity: 0.4, label: 't = −0.5 (behind P0)' });
   });
 
   it('pitfall toggle on a ray pointing at the sphere: both versions agree, nothing wrong is drawn', () => {
@@ -74,7 +74,7 @@ describe('ray-sphere demo', () => {
     expect(out.readouts.t1).toBe(-2.5);
     expect(tex(out.formula)).toContain('P_0 \\text{ inside: the far root}');
     expect(byKey(out.drawables, 'hit')?.label).toBe('exit t = 2.5 (P0 inside)');
-    expect(byKey(out.drawables, 'other')).toMatchObject({ opacity: 0.4, label: 't = -2.5 (behind P0)' });
+    expect(byKey(out.drawables, 'other')).toMatchObject({ opacity: 0.4, label: 't = −2.5 (behind P0)' });
   });
 
   it('pitfall from inside, pointing away from C: the notes give a wrong t, the correct exit stays', () => {
