@@ -1,11 +1,12 @@
 /**
- * Sharing, exporting and importing one {@link Lab}, over its public API: the share link and the
+ * Sharing, exporting and importing one lab (`LabCore`), over its public API: the share link and the
  * embed code (link-options.ts), the scene as a PNG and the state as a JSON file (ui/export.ts),
  * and restoring such a file — every value validated like a link's, a bad file only a notice.
  */
-import { canvasToPng, download, fileName, makeStateFile, parseStateFile, readFileText, type StateFile } from '../ui/export';
+import { canvasToPng, download, fileName, makeStateFile, parseStateFile, pickFile, readFileText, type StateFile } from '../ui/export';
+import type { ShareCallbacks } from '../ui/share';
 import type { WorldOptions } from '../scene/world';
-import type { Lab } from './lab';
+import type { LabCore } from './lab-types';
 import { clip, formatLink, iframeSnippet, linkUrl, parseCamera, type EmbedLayout } from './link-options';
 import { defaultState, describeRejections, validatePartial } from './state';
 
@@ -20,32 +21,32 @@ export function pagesFromLocation(): LinkPages {
   return { lab: here, embed: new URL('embed.html', here).href };
 }
 
-function linkHash(lab: Lab, layout?: Partial<EmbedLayout>): string | null {
+function linkHash(lab: LabCore, layout?: Partial<EmbedLayout>): string | null {
   const demo = lab.currentDemo;
   if (!demo) return null;
   return formatLink({ demo: demo.id, state: lab.getState(), world: lab.getWorld(), camera: lab.getCamera(), layout });
 }
 
 /** The URL of the lab page showing the current demo, state, world and camera. */
-export function shareLink(lab: Lab, pages: LinkPages = pagesFromLocation()): string {
+export function shareLink(lab: LabCore, pages: LinkPages = pagesFromLocation()): string {
   const hash = linkHash(lab);
   return hash ? linkUrl(pages.lab, hash) : pages.lab;
 }
 
 /** The URL of embed.html for the current demo, state, world and camera, with `layout`. */
-export function embedLink(lab: Lab, pages: LinkPages = pagesFromLocation(), layout: Partial<EmbedLayout> = {}): string {
+export function embedLink(lab: LabCore, pages: LinkPages = pagesFromLocation(), layout: Partial<EmbedLayout> = {}): string {
   const hash = linkHash(lab, layout);
   return hash ? linkUrl(pages.embed, hash) : pages.embed;
 }
 
 /** The iframe snippet that embeds the current demo in this state. */
-export function embedCode(lab: Lab, pages: LinkPages = pagesFromLocation()): string {
+export function embedCode(lab: LabCore, pages: LinkPages = pagesFromLocation()): string {
   const demo = lab.currentDemo;
   return iframeSnippet(embedLink(lab, pages), demo ? `${demo.title} — Vector Geometry Lab` : 'Vector Geometry Lab');
 }
 
 /** The scene as a PNG, exactly as drawn (labels included); null without a view. */
-export async function scenePng(lab: Lab): Promise<Blob | null> {
+export async function scenePng(lab: LabCore): Promise<Blob | null> {
   const v = lab.sceneView;
   if (!v || !lab.currentDemo) return null;
   v.renderNow();
@@ -53,7 +54,7 @@ export async function scenePng(lab: Lab): Promise<Blob | null> {
 }
 
 /** Saves the scene as `<demo>.png`; returns what to tell the user. */
-export async function exportPng(lab: Lab): Promise<string> {
+export async function exportPng(lab: LabCore): Promise<string> {
   const blob = await scenePng(lab);
   const demo = lab.currentDemo;
   if (!blob || !demo) return 'There is no picture to save (the 3D view is not available).';
@@ -63,7 +64,7 @@ export async function exportPng(lab: Lab): Promise<string> {
 }
 
 /** The state file of the current demo (demo id, state, world, camera), or null on the home page. */
-export function stateFile(lab: Lab): StateFile | null {
+export function stateFile(lab: LabCore): StateFile | null {
   const demo = lab.currentDemo;
   const state = lab.getState();
   if (!demo || !state) return null;
@@ -71,7 +72,7 @@ export function stateFile(lab: Lab): StateFile | null {
 }
 
 /** Saves the state as `<demo>-state.json`; returns what to tell the user. */
-export function exportJson(lab: Lab): string {
+export function exportJson(lab: LabCore): string {
   const file = stateFile(lab);
   if (!file) return '';
   const name = fileName(file.demo, '-state.json');
@@ -83,7 +84,7 @@ export function exportJson(lab: Lab): string {
  * Restores a state file's text: its demo, state, world and camera. Returns whether a state was
  * loaded (else the lab's notice says why).
  */
-export function importStateText(lab: Lab, text: string, name = 'the file'): boolean {
+export function importStateText(lab: LabCore, text: string, name = 'the file'): boolean {
   const label = clip(name, 60);
   const parsed = parseStateFile(text);
   if (!parsed.ok) {
@@ -119,7 +120,7 @@ export function importStateText(lab: Lab, text: string, name = 'the file'): bool
 }
 
 /** Reads a picked or dropped file and restores it; returns what to tell the user. */
-export async function importStateFile(lab: Lab, file: File): Promise<string> {
+export async function importStateFile(lab: LabCore, file: File): Promise<string> {
   const r = await readFileText(file);
   if (lab.isDisposed) return '';
   if (!r.ok) {
@@ -127,4 +128,22 @@ export async function importStateFile(lab: Lab, file: File): Promise<string> {
     return '';
   }
   return importStateText(lab, r.text, file.name) ? `Opened ${clip(file.name, 60)}.` : '';
+}
+
+/**
+ * The lab page's "Share & export" buttons over `lab`: links to `pages()`, files saved and
+ * opened; `say` shows the outcome in the panel.
+ */
+export function shareCallbacks(lab: LabCore, pages: () => LinkPages, say: (text: string) => void): ShareCallbacks {
+  const open = (f: File) => void importStateFile(lab, f).then((t) => {
+    if (t) say(t);
+  });
+  return {
+    link: () => shareLink(lab, pages()),
+    embedCode: () => embedCode(lab, pages()),
+    exportPng: () => void exportPng(lab).then(say),
+    exportJson: () => say(exportJson(lab)),
+    importFile: open,
+    pickFile: () => pickFile(open),
+  };
 }

@@ -9,13 +9,10 @@
  * notice ("Ignored …"), and the option keeps its default.
  */
 import type { WorldOptions } from '../scene/world';
+import type { CameraView } from '../ui/export';
 import { formatHash, hashParams, parseHash, type ParsedHash } from './url-state';
 
-/** A saved view: the camera position and its orbit target, in the scene's display coordinates. */
-export interface CameraView {
-  readonly position: readonly [number, number, number];
-  readonly target: readonly [number, number, number];
-}
+export type { CameraView };
 
 /** Layout options of an embedded demo. */
 export interface EmbedLayout {

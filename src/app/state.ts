@@ -148,3 +148,34 @@ export function describeRejections(rejected: readonly Rejection[], what = 'inval
   if (rejected.length > 4) parts.push(`${rejected.length - 4} more`);
   return `${rejected.length === 1 ? `${/^[aeiou]/.test(what) ? 'an' : 'a'} ${what}` : `${rejected.length} ${what}s`}: ${parts.join(', ')}`;
 }
+
+/** Whether `input` is held in the plane z = 0 in `state` (its `planar` declaration; a throwing one counts as false). */
+export function isPlanar(demo: DemoDefinition<any>, input: InputSpec, state: DemoState): boolean {
+  if (demo.dim !== 3 || (input.kind !== 'point' && input.kind !== 'vector') || !input.planar) return false;
+  try {
+    return input.planar(state) === true;
+  } catch {
+    return false;
+  }
+}
+
+/** `state` with the z of every planar input set to 0 (the same object when nothing had to change). */
+export function enforcePlanar(demo: DemoDefinition<any>, state: MutableState): MutableState {
+  let out = state;
+  for (const input of demo.inputs) {
+    const v = state[input.name];
+    if (!Array.isArray(v) || v.length < 3 || v[2] === 0 || !isPlanar(demo, input, state)) continue;
+    if (out === state) out = { ...state };
+    out[input.name] = [v[0], v[1], 0, ...v.slice(3)];
+  }
+  return out;
+}
+
+/** Whether an input is shown in this state (its `inactive` declaration; a throwing one keeps it). */
+export function isActive(input: InputSpec, state: DemoState): boolean {
+  try {
+    return input.inactive?.(state) !== true;
+  } catch {
+    return true;
+  }
+}

@@ -33,6 +33,12 @@ export interface PointInput extends InputBase {
   readonly default: Vec;
   /** Colour of its handle and label; defaults to 'input'. */
   readonly color?: import('../scene/drawables').ColorName;
+  /**
+   * 3D demos: true in states where this input stays in the plane z = 0 (e.g. a demo's 2D mode).
+   * The shell then keeps its z at 0: drags move in that plane, nudges along z are ignored, its
+   * z field is disabled, and a value set from outside (a link, setState) gets z = 0. Pure.
+   */
+  readonly planar?: (state: DemoState) => boolean;
 }
 
 /**
@@ -44,6 +50,12 @@ export interface VectorInput extends InputBase {
   readonly default: Vec;
   readonly from?: string | Vec;
   readonly color?: import('../scene/drawables').ColorName;
+  /**
+   * 3D demos: true in states where this input stays in the plane z = 0 (e.g. a demo's 2D mode).
+   * The shell then keeps its z at 0: drags move in that plane, nudges along z are ignored, its
+   * z field is disabled, and a value set from outside (a link, setState) gets z = 0. Pure.
+   */
+  readonly planar?: (state: DemoState) => boolean;
 }
 
 /** A number, with a slider range. */
@@ -119,6 +131,17 @@ export interface DemoDefinition<R = unknown> {
   formula(state: DemoState, result: R): FormulaView;
   /** Pure: the panel's named values as numbers (keys are the notes' symbols). */
   readouts(state: DemoState, result: R): Readonly<Record<string, Readout>>;
+  /**
+   * The readouts that are square matrices, given flat row by row (9 or 16 numbers): the panel
+   * shows them as rows (the readouts API keeps the flat numbers).
+   */
+  readonly matrixReadouts?: readonly string[];
+  /**
+   * Companion panels this demo asks for, by name (e.g. 'task'): the shell loads each one lazily
+   * and shows it as a section of the demo's panel, between the values and the inputs. The names
+   * are those of src/app/companions.ts; an unknown name is skipped.
+   */
+  readonly panels?: readonly string[];
 }
 
 /** Identity helper that keeps `R` inferred: `export default defineDemo({ ... })`. */

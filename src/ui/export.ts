@@ -5,9 +5,14 @@
  * parsed with JSON.parse and validated afterwards (the lab checks every value against the demo's
  * inputs); nothing is evaluated or inserted as HTML.
  */
-import type { CameraView } from '../app/link-options';
 import type { WorldOptions } from '../scene/world';
 import { el } from './dom';
+
+/** A saved view: the camera position and its orbit target, in the scene's display coordinates. */
+export interface CameraView {
+  readonly position: readonly [number, number, number];
+  readonly target: readonly [number, number, number];
+}
 
 /** The `format` field of a state file. */
 export const STATE_FILE_FORMAT = 'vector-geometry-lab-state';

@@ -9,7 +9,7 @@
  */
 import GUI, { type Controller, type NumberController } from 'lil-gui';
 import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../demos/types';
-import { formatNumber } from '../app/format';
+import { formatNumber } from './format';
 import { el, uid } from './dom';
 import { parseNumberField } from './number-field';
 

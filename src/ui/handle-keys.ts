@@ -4,7 +4,7 @@
  * PageUp / PageDown in z (3D), by the step (Shift: ten steps).
  */
 import type { Vec } from '../core/types';
-import { formatTuple } from '../app/format';
+import { formatTuple } from './format';
 import { el } from './dom';
 
 export interface HandleKeyItem {

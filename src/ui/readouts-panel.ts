@@ -1,6 +1,6 @@
 /** The readouts table: demo.readouts() as name → value rows (rows are reused between updates). */
 import type { Readout } from '../demos/types';
-import { formatReadout } from '../app/format';
+import { formatReadout } from './format';
 import { el } from './dom';
 
 export class ReadoutsPanel {

@@ -14,7 +14,7 @@ import { serveStatic } from './static-server';
 import { defaultState } from '../../src/app/state';
 import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
-import { formatReadout } from '../../src/app/format';
+import { formatReadout } from '../../src/ui/format';
 import { decodePng, pixelStats } from './png';
 import { embedFrame, hostPage, html, idleAll, openPage, PREFIX, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
 

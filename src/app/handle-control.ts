@@ -1,0 +1,188 @@
+/**
+ * Handles and drags: every active point / vector input of the open demo becomes a handle of the
+ * scene's {@link HandleLayer} and a keyboard button ({@link HandleKeys}); a drag or a nudge
+ * becomes an edit of the session (one undo entry per gesture), and the live region says the
+ * new value. Inputs declared `planar` stay in z = 0 here too: a drag goes to the point of that
+ * plane under the pointer, a nudge along z is ignored.
+ */
+import { Ray, Vector3 } from 'three';
+import type { Vec } from '../core/types';
+import type { InputSpec } from '../demos/types';
+import { tidy } from '../scene/drag';
+import { HandleLayer, type HandleSpec } from '../scene/handles';
+import { colorHex } from '../scene/palette';
+import type { SceneView } from '../scene/view';
+import { formatTuple } from '../ui/format';
+import { HandleKeys } from '../ui/handle-keys';
+import type { LiveRegion } from '../ui/live-region';
+import type { Toolbar } from '../ui/toolbar';
+import type { DemoSession } from './session';
+import { handlePosition, isActive, isPlanar, valueForHandle, type MutableState } from './state';
+import type { Stage } from './stage';
+
+export interface HandleControlHost {
+  readonly session: DemoSession;
+  readonly stage: Stage;
+  readonly toolbar: Toolbar;
+  readonly live: LiveRegion;
+  /** No dragging, no nudging (an embed's `readonly`). */
+  readonly readonly: boolean;
+  /** A user edit of the session (then the lab redraws). */
+  edit(values: MutableState, continuous: boolean): void;
+  /** Ends the continuous edit (one undo entry). */
+  commit(): void;
+  /** Redraws after the state was put back (a cancelled drag). */
+  refresh(): void;
+  /** A drag began or ended (the embed activation re-applies its rules after it). */
+  dragged?(phase: 'start' | 'end'): void;
+}
+
+export class HandleControl {
+  private layer: HandleLayer | null = null;
+  readonly keys: HandleKeys;
+
+  constructor(private readonly host: HandleControlHost, keysHost: HTMLElement) {
+    this.keys = new HandleKeys(keysHost, {
+      nudge: (name, axis, steps) => this.nudge(name, axis, steps),
+      focus: (name) => this.layer?.focus(name),
+    });
+    if (!host.readonly) host.stage.whenCreated((view) => this.attach(view));
+  }
+
+  /** The handle layer (null without a view or when read-only). */
+  get handles(): HandleLayer | null {
+    return this.layer;
+  }
+
+  private attach(view: SceneView): void {
+    const { session } = this.host;
+    this.layer = new HandleLayer(view, {
+      start: () => {
+        session.beginGesture();
+        this.host.dragged?.('start');
+      },
+      move: (name, p) => this.moveHandle(name, p),
+      end: (name, cancelled) => {
+        if (cancelled && session.cancelGesture()) {
+          this.host.refresh();
+          this.host.live.announce(`Drag of ${name} cancelled`);
+        } else {
+          this.host.commit();
+          this.announce(name);
+        }
+        this.host.dragged?.('end');
+      },
+    }, { mode: () => this.host.toolbar.mode, snap: () => this.host.toolbar.snap });
+  }
+
+  /** The inputs that have a handle in the current state (points and vectors that are not inactive). */
+  inputs(): InputSpec[] {
+    const demo = this.host.session.current;
+    const state = this.host.session.state;
+    return demo ? demo.inputs.filter((i) => (i.kind === 'point' || i.kind === 'vector') && isActive(i, state)) : [];
+  }
+
+  /** The handles of the current state (what the layer shows). */
+  specs(): HandleSpec[] {
+    const { session } = this.host;
+    const demo = session.current;
+    if (!demo || this.host.readonly) return [];
+    const specs: HandleSpec[] = [];
+    for (const i of this.inputs()) {
+      const p = handlePosition(demo, i, session.state);
+      if (!p) continue;
+      const color = i.kind === 'point' || i.kind === 'vector' ? i.color : undefined;
+      specs.push({ name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}` });
+    }
+    return specs;
+  }
+
+  /** The handles' positions, for framing (none when read-only). */
+  points(): Vector3[] {
+    return this.specs().map((s) => new Vector3(s.position[0], s.position[1], s.position[2] ?? 0));
+  }
+
+  /** Shows the handles of the current state, in the scene and as keyboard buttons. */
+  sync(): void {
+    const demo = this.host.session.current;
+    this.layer?.set(this.specs());
+    const state = this.host.session.state;
+    this.keys.set(!demo || this.host.readonly ? [] : this.inputs().map((i) => ({
+      name: i.name, description: i.description, position: handlePosition(demo, i, state),
+    })), demo?.dim ?? 3);
+  }
+
+  /** Every handle's screen position (CSS pixels, relative to the viewport). */
+  screenPositions(): { name: string; x: number; y: number; visible: boolean }[] {
+    return this.layer?.screenPositions() ?? [];
+  }
+
+  private moveHandle(name: string, p: Vector3): void {
+    const { session } = this.host;
+    const demo = session.current;
+    const input = demo?.inputs.find((i) => i.name === name);
+    if (!demo || !input) return;
+    let target: Vec = [p.x, p.y, p.z];
+    if (isPlanar(demo, input, session.state)) target = this.ontoGround(p);
+    this.host.edit({ [name]: valueForHandle(demo, input, session.state, target, tidy) }, true);
+  }
+
+  /**
+   * The point of the plane z = 0 that is seen where `p` is (through the eye), so a planar
+   * handle stays under the pointer; `p` with z = 0 when that plane is seen edge-on.
+   */
+  private ontoGround(p: Vector3): Vec {
+    if (p.z === 0) return [p.x, p.y, 0];
+    const view = this.host.stage.view;
+    if (view) {
+      const screen = view.toClient(p);
+      const ray = view.rayFromClient(screen.x, screen.y, new Ray());
+      const dz = ray.direction.z;
+      if (Math.abs(dz) > 1e-3) {
+        const t = -ray.origin.z / dz;
+        if (t > 0 && Number.isFinite(t)) {
+          const q = ray.at(t, new Vector3());
+          return [q.x, q.y, 0];
+        }
+      }
+    }
+    return [p.x, p.y, 0];
+  }
+
+  private nudge(name: string, axis: 0 | 1 | 2, steps: number): void {
+    const { session } = this.host;
+    const demo = session.current;
+    const input = demo?.inputs.find((i) => i.name === name);
+    if (!demo || !input || axis >= demo.dim) return;
+    if (axis === 2 && isPlanar(demo, input, session.state)) {
+      this.host.live.announce(`${name} stays in the plane z = 0`);
+      return;
+    }
+    const v = session.state[name];
+    if (!Array.isArray(v)) return;
+    const step = this.host.toolbar.snap > 0 ? this.host.toolbar.snap : 0.1;
+    const next = [...v];
+    next[axis] = tidy(next[axis] + steps * step);
+    this.host.edit({ [name]: next }, false);
+    this.announce(name);
+  }
+
+  /** Says the value of `name` (and a vector's tip) in the live region. */
+  announce(name: string): void {
+    const { session } = this.host;
+    const demo = session.current;
+    const input = demo?.inputs.find((i) => i.name === name);
+    if (!demo || !input) return;
+    const v = session.state[name];
+    const pos = handlePosition(demo, input, session.state);
+    const what = Array.isArray(v) ? formatTuple(v) : String(v);
+    const tip = input.kind === 'vector' && pos ? `, tip at ${formatTuple(pos)}` : '';
+    this.host.live.announce(`${name} (${input.description}) = ${what}${tip}`);
+  }
+
+  /** Removes the handles from the scene and their listeners. */
+  dispose(): void {
+    this.layer?.dispose();
+    this.layer = null;
+  }
+}

@@ -1,0 +1,109 @@
+// The import graph of src/: no cycles anywhere (type-only imports included: a cycle of types is
+// still two modules that cannot be understood one without the other), and the shell's two
+// layers in order — src/ui imports nothing from src/app.
+import { describe, expect, it } from 'vitest';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+
+const root = resolve(import.meta.dirname, '..', '..');
+const src = join(root, 'src');
+
+function sourceFiles(dir: string): string[] {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    return statSync(path).isDirectory() ? sourceFiles(path) : /\.ts$/.test(path) && !path.endsWith('.d.ts') ? [path] : [];
+  });
+}
+
+const importPattern = /(?:^|[;\s])(?:import|export)\s[^;]*?from\s+['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)|^\s*import\s+['"]([^'"]+)['"]/gm;
+
+function stripComments(text: string): string {
+  return text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/(^|[^:])\/\/.*$/gm, '$1');
+}
+
+/** The src/ files a module imports (relative specifiers resolved like TypeScript: .ts, /index.ts). */
+export function localImports(text: string, file: string): string[] {
+  const out: string[] = [];
+  for (const m of stripComments(text).matchAll(importPattern)) {
+    const spec = m[1] ?? m[2] ?? m[3];
+    if (!spec.startsWith('.')) continue;
+    const base = resolve(dirname(file), spec.replace(/\.js$/, ''));
+    const hit = [`${base}.ts`, join(base, 'index.ts'), base].find((p) => existsSync(p) && statSync(p).isFile());
+    if (hit && hit.endsWith('.ts')) out.push(hit);
+  }
+  return out;
+}
+
+/** Every cycle of the graph, as one strongly connected component (of more than one module, or a self-import) each. */
+export function cycles(graph: ReadonlyMap<string, readonly string[]>): string[][] {
+  // Tarjan's strongly connected components, iterative enough for a few hundred modules.
+  let index = 0;
+  const idx = new Map<string, number>();
+  const low = new Map<string, number>();
+  const stack: string[] = [];
+  const on = new Set<string>();
+  const found: string[][] = [];
+  const visit = (v: string) => {
+    idx.set(v, index);
+    low.set(v, index);
+    index++;
+    stack.push(v);
+    on.add(v);
+    for (const w of graph.get(v) ?? []) {
+      if (!idx.has(w)) {
+        visit(w);
+        low.set(v, Math.min(low.get(v)!, low.get(w)!));
+      } else if (on.has(w)) low.set(v, Math.min(low.get(v)!, idx.get(w)!));
+    }
+    if (low.get(v) === idx.get(v)) {
+      const comp: string[] = [];
+      let w: string;
+      do {
+        w = stack.pop()!;
+        on.delete(w);
+        comp.push(w);
+      } while (w !== v);
+      if (comp.length > 1 || (graph.get(v) ?? []).includes(v)) found.push(comp.sort());
+    }
+  };
+  for (const v of graph.keys()) if (!idx.has(v)) visit(v);
+  return found;
+}
+
+describe('the cycle finder itself', () => {
+  it('finds a two-module cycle and a self-import, not a diamond', () => {
+    const g = new Map<string, string[]>([
+      ['a', ['b']], ['b', ['a']], ['c', ['c']], ['d', ['e', 'f']], ['e', ['g']], ['f', ['g']], ['g', []],
+    ]);
+    expect(cycles(g)).toEqual([['a', 'b'], ['c']]);
+  });
+  it('reads type-only, re-export and dynamic imports', () => {
+    const file = join(src, 'app', 'x.ts');
+    const text = "import type { Lab } from './lab';\nexport { a } from './state';\nconst m = import('./api');\n// import { no } from './mount';";
+    expect(localImports(text, file).map((f) => relative(src, f))).toEqual(['app/lab.ts', 'app/state.ts', 'app/api.ts']);
+  });
+});
+
+describe('the import graph of src/', () => {
+  const files = sourceFiles(src);
+  const graph = new Map(files.map((f) => [f, localImports(readFileSync(f, 'utf8'), f)]));
+
+  it('has the shell in it', () => {
+    expect(files.some((f) => f.endsWith(join('app', 'lab.ts')))).toBe(true);
+    expect([...graph.values()].flat().length).toBeGreaterThan(100);
+  });
+
+  it('has no import cycle', () => {
+    const found = cycles(graph).map((c) => c.map((f) => relative(root, f)).join(' ⇄ '));
+    expect(found).toEqual([]);
+  });
+
+  it('src/ui imports nothing from src/app', () => {
+    const bad: string[] = [];
+    for (const [file, deps] of graph) {
+      if (!relative(src, file).startsWith(`ui`)) continue;
+      for (const d of deps) if (relative(src, d).startsWith('app')) bad.push(`${relative(root, file)} imports ${relative(root, d)}`);
+    }
+    expect(bad).toEqual([]);
+  });
+});
