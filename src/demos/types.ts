@@ -7,6 +7,7 @@
  */
 import type { Vec } from '../core/types';
 import type { Drawable } from '../scene/drawables';
+import type { TaskSpec } from './task-spec';
 
 /** The notes' four parts (SPEC.md): I definitions, II operations, III applications, IV ray intersections. */
 export type Part = 1 | 2 | 3 | 4;
@@ -111,6 +112,12 @@ export interface DemoDefinition<R = unknown> {
   readonly view?: Vec;
   /** The notes' worked example, as a partial state (merged over the defaults); `view` as above, for it (default: the demo's). */
   readonly preset?: { readonly label: string; readonly state: DemoState; readonly view?: Vec };
+  /**
+   * Built-in tasks (issue 10; at least two per demo, ids unique): what a course page can ask the
+   * student to do with this demo, in the notes' terms, checked against the readouts below. See
+   * task-spec.ts; src/tasks validates and checks them.
+   */
+  readonly tasks?: readonly TaskSpec[];
   /** Pure: computes the topic's result from the state with `src/core`. Must not throw for any finite state. */
   compute(state: DemoState): R;
   /** Pure: the picture. */

@@ -1,0 +1,199 @@
+/**
+ * A task being worked on: a pure state machine the Task panel renders and the embedding API
+ * drives (issue 10). Every transition returns a new session; nothing here touches the page.
+ *
+ *   open ──check, all goals hold──▶ solved ──tryAgain──▶ open
+ *   open ──check, a goal fails, no checks left──▶ out-of-attempts   (only resetTaskSession leaves it)
+ *   open ──showSolution──▶ revealed ──tryAgain──▶ open
+ *
+ * Hints are shown one at a time in any status. `tryAgain` keeps the checks used, the hints shown
+ * and the fact that the solution was seen (so attempts cannot be renewed by trying again);
+ * `resetTaskSession` starts over completely (H5P's resetTask). Scores follow H5P: `getScore` is
+ * the last check's score (0 before any), `getMaxScore` is 1. A session is plain JSON, so it can
+ * be saved (persist=) and restored with {@link restoreTaskSession}.
+ */
+import type { MutableState } from '../demos/state';
+import type { TaskSpec } from '../demos/task-spec';
+import type { DemoDefinition } from '../demos/types';
+import { evaluateTask, requireDemo, resolveTask, taskSolutionState, taskStartState, type TaskResult } from './check';
+
+export type TaskStatus = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
+
+export interface TaskSession {
+  /** The demo's id. */
+  readonly demo: string;
+  readonly spec: TaskSpec;
+  readonly status: TaskStatus;
+  /** Checks made. */
+  readonly attempts: number;
+  /** Hints shown so far (the first `hintsShown` of `spec.hints`). */
+  readonly hintsShown: number;
+  /** The solution has been shown at some point (kept by tryAgain, reported in every later result). */
+  readonly solutionShown: boolean;
+  /** The last check's score (0 before any check): H5P's getScore(). */
+  readonly score: number;
+  /** The last check's result, null before the first (and after a restore). */
+  readonly last: TaskResult | null;
+}
+
+/** Why a check was refused. */
+export type RefusalReason = 'solved' | 'no-attempts-left' | 'solution-shown';
+
+export type SessionCheck =
+  | { readonly kind: 'checked'; readonly session: TaskSession; readonly result: TaskResult }
+  | { readonly kind: 'refused'; readonly session: TaskSession; readonly reason: RefusalReason; readonly message: string };
+
+function demoOf(session: TaskSession): DemoDefinition<any> {
+  return requireDemo('task session', session.demo);
+}
+
+/**
+ * A new session for a task of a demo (a spec from parseTaskSpec, any spec object, or a built-in
+ * task id). Throws on misuse (unknown demo or task, invalid spec), naming the argument.
+ */
+export function startTaskSession(spec: TaskSpec | string, demoId: string): TaskSession {
+  const demo = requireDemo('startTaskSession', demoId);
+  return { demo: demo.id, spec: resolveTask('startTaskSession', spec, demo), status: 'open', attempts: 0, hintsShown: 0, solutionShown: false, score: 0, last: null };
+}
+
+/** Checks left (null: unlimited). */
+export function attemptsLeft(session: TaskSession): number | null {
+  return session.spec.attempts === undefined ? null : Math.max(0, session.spec.attempts - session.attempts);
+}
+
+/** Whether Check is available now. */
+export function canCheck(session: TaskSession): boolean {
+  return session.status === 'open';
+}
+
+function refusal(session: TaskSession): SessionCheck | null {
+  switch (session.status) {
+    case 'solved':
+      return { kind: 'refused', session, reason: 'solved', message: 'Solved already: Try again to start over.' };
+    case 'revealed':
+      return { kind: 'refused', session, reason: 'solution-shown', message: 'The solution is shown: Try again to solve it yourself.' };
+    case 'out-of-attempts':
+      return { kind: 'refused', session, reason: 'no-attempts-left', message: `No checks left (all ${session.spec.attempts} used).` };
+    default:
+      return null;
+  }
+}
+
+/** Check: counts the attempt and evaluates `state` (refused, unchanged, when the session is not open). */
+export function checkSession(session: TaskSession, state: unknown): SessionCheck {
+  const refused = refusal(session);
+  if (refused) return refused;
+  const attempts = session.attempts + 1;
+  const result = evaluateTask(session.spec, demoOf(session), state, { attempt: attempts, hintsShown: session.hintsShown, solutionShown: session.solutionShown });
+  const status: TaskStatus = result.passed ? 'solved' : result.attemptsLeft === 0 ? 'out-of-attempts' : 'open';
+  return { kind: 'checked', session: { ...session, attempts, status, score: result.score, last: result }, result };
+}
+
+/** The hints shown so far, in order. */
+export function shownHints(session: TaskSession): readonly string[] {
+  return (session.spec.hints ?? []).slice(0, session.hintsShown);
+}
+
+/** Whether another hint can be shown. */
+export function hasMoreHints(session: TaskSession): boolean {
+  return session.hintsShown < (session.spec.hints?.length ?? 0);
+}
+
+/** Shows the next hint (the same session when there is none left). */
+export function showNextHint(session: TaskSession): TaskSession {
+  return hasMoreHints(session) ? { ...session, hintsShown: session.hintsShown + 1 } : session;
+}
+
+/**
+ * Show solution: the session becomes 'revealed' (checks refused until tryAgain) and `state` is
+ * the full state to move the figure to (the solution over the task's start). Tasks without a
+ * solution: the same session and a null state. An exhausted or solved session may still look.
+ */
+export function showSolution(session: TaskSession): { session: TaskSession; state: MutableState | null } {
+  const state = taskSolutionState(session.spec, demoOf(session));
+  if (!state) return { session, state: null };
+  const status: TaskStatus = session.status === 'open' ? 'revealed' : session.status;
+  return { session: { ...session, status, solutionShown: true }, state };
+}
+
+/**
+ * Try again: back to 'open' from 'solved' or 'revealed' (the figure goes back to
+ * {@link sessionStartState}); checks used, hints and `solutionShown` are kept. Out of attempts
+ * stays out of attempts.
+ */
+export function tryAgain(session: TaskSession): TaskSession {
+  if (session.status === 'out-of-attempts') return session;
+  return { ...session, status: attemptsLeft(session) === 0 ? 'out-of-attempts' : 'open' };
+}
+
+/** Starts the same task over: no checks, no hints, nothing shown (H5P's resetTask). */
+export function resetTaskSession(session: TaskSession): TaskSession {
+  return { ...session, status: 'open', attempts: 0, hintsShown: 0, solutionShown: false, score: 0, last: null };
+}
+
+/** The state the figure starts (and restarts) in: the task's start over the demo's defaults. */
+export function sessionStartState(session: TaskSession): MutableState {
+  return taskStartState(session.spec, demoOf(session));
+}
+
+/** H5P's getScore(): the last check's score, 0 before any check. */
+export function getScore(session: TaskSession): number {
+  return session.score;
+}
+
+/** H5P's getMaxScore(): 1 (a task is solved or not). */
+export function getMaxScore(_session: TaskSession): number {
+  return 1;
+}
+
+/** "2 of 3 checks left" / "unlimited checks", for the panel. */
+export function attemptsText(session: TaskSession): string {
+  const left = attemptsLeft(session);
+  if (left === null) return 'unlimited checks';
+  return `${left} of ${session.spec.attempts} ${session.spec.attempts === 1 ? 'check' : 'checks'} left`;
+}
+
+const STATUSES: readonly TaskStatus[] = ['open', 'solved', 'out-of-attempts', 'revealed'];
+
+function count(v: unknown, max: number): number | null {
+  return typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= max ? v : null;
+}
+
+/**
+ * A saved session (e.g. from localStorage, for persist=) restored for this task: its counters and
+ * status are taken when they are plausible for the task, otherwise the session starts fresh. The
+ * last result is not restored (the next check recomputes it from the restored state); the score is. Never
+ * throws for bad saved data; throws like {@link startTaskSession} for a bad task or demo.
+ */
+export function restoreTaskSession(saved: unknown, spec: TaskSpec | string, demoId: string): TaskSession {
+  const fresh = startTaskSession(spec, demoId);
+  if (saved === null || typeof saved !== 'object' || Array.isArray(saved)) return fresh;
+  const s = saved as Record<string, unknown>;
+  if (s.demo !== fresh.demo || s.taskId !== fresh.spec.id) return fresh;
+  const attempts = count(s.attempts, fresh.spec.attempts ?? Number.MAX_SAFE_INTEGER);
+  const hintsShown = count(s.hintsShown, fresh.spec.hints?.length ?? 0);
+  const status = STATUSES.find((x) => x === s.status);
+  if (attempts === null || hintsShown === null || !status || typeof s.solutionShown !== 'boolean') return fresh;
+  const left = fresh.spec.attempts === undefined ? null : fresh.spec.attempts - attempts;
+  const score = s.score === 1 && status === 'solved' ? 1 : 0;
+  const consistent = (status !== 'out-of-attempts' || left === 0) && (status !== 'solved' || attempts > 0) && (status !== 'revealed' || s.solutionShown);
+  if (!consistent) return fresh;
+  return { ...fresh, attempts, hintsShown, status: left === 0 && status === 'open' ? 'out-of-attempts' : status, solutionShown: s.solutionShown, score };
+}
+
+/** What {@link saveTaskSession} writes and {@link restoreTaskSession} reads back (plain JSON). */
+export interface SavedTaskSession {
+  readonly demo: string;
+  readonly taskId: string;
+  readonly status: TaskStatus;
+  readonly attempts: number;
+  readonly hintsShown: number;
+  readonly solutionShown: boolean;
+  readonly score: number;
+}
+
+/** The session's ids, counters, status and score, for localStorage (persist=); the state is saved by the caller. */
+export function saveTaskSession(session: TaskSession): SavedTaskSession {
+  const { demo, status, attempts, hintsShown, solutionShown, score } = session;
+  return { demo, taskId: session.spec.id, status, attempts, hintsShown, solutionShown, score };
+}
