@@ -64,6 +64,24 @@ export default defineDemo<Result>({
     { name: 'k', description: 'how many copies of B (any real number)', kind: 'scalar', default: 2, min: -4, max: 4, step: 0.5 },
   ],
   preset: { label: "Notes' example: ⟨2, 4, −1⟩ + ⟨5, 1, 6⟩ = ⟨7, 5, 5⟩ (k = 1)", state: { A: [2, 4, -1], B: [5, 1, 6], k: 1 } },
+  tasks: [
+    {
+      id: 'reach',
+      prompt: 'Choose k so that the chain A + kB ends at (5, 5.5, 3).',
+      goals: [{ readout: 'A + kB', equals: [5, 5.5, 3], tol: 0.05, feedback: { off: 'A + kB does not end at (5, 5.5, 3) yet' } }],
+      lock: ['A', 'B'],
+      hints: ['A + kB walks A, then k copies of B, tip to tail.', 'The x coordinate alone gives k: 2 + k · 1 = 5.'],
+      solution: { k: 3 },
+    },
+    {
+      id: 'parallel',
+      prompt: 'Drag A until it is parallel to B and twice as long, pointing the same way: A = 2B.',
+      goals: [{ readout: 'c', equals: 2, tol: 0.02, feedback: { missing: 'A is not parallel to B: no number c gives A = cB', low: 'A = cB with c below 2', high: 'A = cB with c above 2' } }],
+      lock: ['B', 'k'],
+      hints: ['Two vectors are parallel when one is a scalar multiple of the other.', 'Multiply every coordinate of B by 2.'],
+      solution: { A: [2, 3, 2] },
+    },
+  ],
 
   compute(state): Result {
     const A = vec3Of(state, 'A');

@@ -42,6 +42,23 @@ export default defineDemo<Result>({
   ],
   // The notes' a, b span the plane x = z, which the default view sees edge-on.
   preset: { label: "Notes' example (topic 10): ⟨0, 1, 0⟩ × ⟨1, 0, 1⟩ = ⟨1, 0, −1⟩", state: { a: [0, 1, 0], b: [1, 0, 1] }, view: [-0.4, 0.5, 0.8] },
+  tasks: [
+    {
+      id: 'parallel',
+      prompt: 'Drag b until a × b is the zero vector.',
+      goals: [{ readout: '|a × b|', equals: 0, tol: 0.05, feedback: { off: 'the parallelogram of a and b still has an area' } }],
+      lock: ['a'],
+      hints: ['|a × b| = |a| |b| sin θ is the area of the parallelogram of a and b.', 'It is 0 when a and b are parallel.'],
+      solution: { b: [4, 0, 2] },
+    },
+    {
+      id: 'i-cross-j',
+      prompt: 'Set a and b so that a × b = <0, 0, 1>, as i × j = k.',
+      goals: [{ readout: 'a × b', equals: [0, 0, 1], tol: 0.05, feedback: { off: 'a × b is not <0, 0, 1> yet' } }],
+      hints: ['a × b is perpendicular to both a and b: put them in the plane z = 0.', 'Right-hand rule: from a to b counter-clockwise seen from +z, with a parallelogram of area 1.'],
+      solution: { a: [1, 0, 0], b: [0, 1, 0] },
+    },
+  ],
 
   compute(state): Result {
     const a = vec3Of(state, 'a');

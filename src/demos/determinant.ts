@@ -52,6 +52,32 @@ export default defineDemo<Result>({
   // Facing the plane z = 0 (the 2D mode's picture), a little from above and the right.
   view: [0.35, 0.45, 1],
   preset: { label: 'Worked example (SPEC, 2D): det [[4, 2], [5, 3]] = 12 − 10 = 2', state: { mode: '2D', u: [4, 2, 0], v: [5, 3, 0] } },
+  tasks: [
+    {
+      id: 'flip',
+      prompt: 'Keep the area of the parallelogram but reverse its orientation: make det[u; v] = −5.',
+      goals: [{ readout: 'det[u;v]', equals: -5, tol: 0.1, feedback: { high: 'v is still counter-clockwise from u, or the area is less than 5', low: 'the area is more than 5' } }],
+      lock: ['mode', 'w'],
+      hints: ['The sign of det[u; v] is the orientation: positive when v is counter-clockwise from u.', 'Swapping the two rows of a matrix changes the sign of its determinant.'],
+      solution: { u: [1, 2, 0], v: [3, 1, 0] },
+    },
+    {
+      id: 'flat',
+      prompt: 'Drag v until the parallelogram of u and v collapses: det[u; v] = 0.',
+      goals: [{ readout: 'det[u;v]', equals: 0, tol: 0.05, feedback: { off: 'the parallelogram still has an area' } }],
+      lock: ['mode', 'u', 'w'],
+      hints: ['|det[u; v]| is the area of the parallelogram: it is 0 when u and v are parallel.'],
+      solution: { v: [1.5, 0.5, 0] },
+    },
+    {
+      id: 'flat-box',
+      prompt: 'In 3D, drag w until the parallelepiped of u, v and w is flat: det[u; v; w] = 0.',
+      goals: [{ readout: 'det[u;v;w]', equals: 0, tol: 0.05, feedback: { off: 'the parallelepiped still has a volume', missing: 'switch the mode to 3D: in 2D there is no w' } }],
+      lock: ['u', 'v'],
+      hints: ['|det[u; v; w]| is the volume: it is 0 when w lies in the plane of u and v.', 'u and v lie in the plane z = 0.'],
+      solution: { mode: '3D', w: [1, 1, 0] },
+    },
+  ],
 
   compute(state): Result {
     const u3 = vec3Of(state, 'u');

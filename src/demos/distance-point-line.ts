@@ -35,6 +35,32 @@ export default defineDemo<DistanceLineResult>({
     state: { P1: [0, 0, 0], v: [2, 0, 0], p: [1, 3, 0] },
     view: [0.3, 0.35, 1], // facing the plane z = 0 the example lies in
   },
+  tasks: [
+    {
+      id: 'on-line',
+      prompt: 'Drag p onto the line.',
+      goals: [{ readout: 'dist', equals: 0, tol: 0.05, feedback: { off: 'p is not on the line yet' } }],
+      lock: ['P1', 'v'],
+      hints: ['dist = |v × w| / |v| with w = p − P1: it is 0 when w is parallel to v.', 'P1 + 2v is on the line.'],
+      solution: { p: [2, 1, 2] },
+    },
+    {
+      id: 'distance-two',
+      prompt: 'Put p at distance 2 from the line.',
+      goals: [{ readout: 'dist', equals: 2, tol: 0.05, feedback: { low: 'p is too close to the line', high: 'p is too far from the line' } }],
+      lock: ['P1', 'v'],
+      hints: ['dist = |v × w| / |v|: only the part of w = p − P1 perpendicular to v counts.', 'Move p away from its foot on the line, at a right angle to v.'],
+      solution: { p: [0, 1.414214, -0.414214] },
+    },
+    {
+      id: 'foot-at-p1',
+      prompt: 'Move p so that the foot of the perpendicular from p is P1 itself (t = 0).',
+      goals: [{ readout: 't', equals: 0, tol: 0.02, feedback: { low: 'the foot is behind P1 (t < 0)', high: 'the foot is ahead of P1 (t > 0)' } }],
+      lock: ['P1', 'v'],
+      hints: ['The foot is P1 + t v with t = (w • v) / |v|²: t = 0 when w = p − P1 is perpendicular to v.'],
+      solution: { p: [-2, 0, -1] },
+    },
+  ],
 
   compute(state) {
     const P1 = v3(state, 'P1');

@@ -46,6 +46,32 @@ export default defineDemo<DistancePlaneResult>({
     state: { a: [1, 0, 0], N: [1, 2, 2], p: [2, 3, 4] },
     view: [-0.42, 0.34, 0.84], // N = <1, 2, 2> at 50° to the view: the plane and the distance along N both show
   },
+  tasks: [
+    {
+      id: 'distance-two',
+      prompt: 'Put p at distance 2 from the plane.',
+      goals: [{ readout: 'dist', equals: 2, tol: 0.05, feedback: { low: 'p is too close to the plane', high: 'p is too far from the plane' } }],
+      lock: ['a', 'N'],
+      hints: ['dist = |N • p − D| / |N|: the length of the projection of p − a onto N.', 'Move p along N: sliding it parallel to the plane does not change the distance.'],
+      solution: { p: [1.4944, 1.9889, 2] },
+    },
+    {
+      id: 'other-side',
+      prompt: 'Move p to the other side of the plane, the side N points away from.',
+      goals: [{ readout: 'signed dist', max: -0.5, feedback: { high: 'p is still on the side N points to, or too close to the plane' } }],
+      lock: ['a', 'N'],
+      hints: ['The signed distance (N • p − D) / |N| is positive on the side N points to.'],
+      solution: { p: [0, -1, 2] },
+    },
+    {
+      id: 'in-plane',
+      prompt: 'Drag p into the plane.',
+      goals: [{ readout: 'dist', equals: 0, tol: 0.05, feedback: { off: 'p is not in the plane yet' } }],
+      lock: ['a', 'N'],
+      hints: ['p is in the plane when N • p = D.', 'The foot of the perpendicular from p is in the plane.'],
+      solution: { p: [0.6, 0.2, 2] },
+    },
+  ],
 
   compute(state) {
     const a = v3(state, 'a');

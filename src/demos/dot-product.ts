@@ -42,6 +42,32 @@ export default defineDemo<Result>({
   ],
   // From the side: the default view looks almost along both of the notes' vectors.
   preset: { label: "Notes' example: ⟨1, 2, 3⟩ • ⟨4, 5, 6⟩ = 32", state: { u: [1, 2, 3], v: [4, 5, 6] }, view: [-1, 0.6, 0.2] },
+  tasks: [
+    {
+      id: 'perpendicular',
+      prompt: 'Drag v until u and v are perpendicular.',
+      goals: [{ readout: 'u•v', equals: 0, tol: 0.1, feedback: { high: 'the angle is still acute', low: 'the angle is now obtuse' } }],
+      lock: ['u'],
+      hints: ['u and v are perpendicular exactly when u • v = 0.', 'u • v = u1 v1 + u2 v2 + u3 v3; with u = <3, 1, 0>, v3 does not matter.'],
+      solution: { v: [-1, 3, 2] },
+    },
+    {
+      id: 'obtuse',
+      prompt: 'Drag v so that the angle between u and v is obtuse.',
+      goals: [{ readout: 'u•v', max: -0.5, feedback: { high: 'the angle is still at most 90°' } }],
+      lock: ['u'],
+      hints: ['u • v = |u| |v| cos θ: its sign is the sign of cos θ, negative beyond 90°.'],
+      solution: { v: [-1, -2, 2] },
+    },
+    {
+      id: 'sixty',
+      prompt: 'Drag v until the angle between u and v is θ = 60°.',
+      goals: [{ readout: 'θ°', equals: 60, tol: 1, feedback: { low: 'the angle is below 60°', high: 'the angle is above 60°' } }],
+      lock: ['u'],
+      hints: ['cos 60° = 1/2: you need u • v = |u| |v| / 2.', 'Try v = <3, 1, z> and raise z: the angle grows from 0.'],
+      solution: { v: [3, 1, 5.4772] },
+    },
+  ],
 
   compute(state): Result {
     const u = vec3Of(state, 'u');

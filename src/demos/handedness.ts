@@ -56,6 +56,26 @@ export default defineDemo<Result>({
     label: 'Instructive: a mirrored frame — no yaw, pitch or roll brings it onto the right-handed one',
     state: { yaw: 0, pitch: 0, roll: 0, mirror: true },
   },
+  tasks: [
+    {
+      id: 'left-handed',
+      prompt: "Make the frame x', y', z' left-handed: det[x'; y'; z'] = −1.",
+      goals: [{ readout: "det[x';y';z']", equals: -1, tol: 0.01, feedback: { high: 'the frame is still right-handed (det = +1)' } }],
+      hints: ['Turning the frame never changes its handedness: the determinant stays +1 whatever yaw, pitch and roll say.', 'A mirror does: it flips one axis (z → −z).'],
+      solution: { mirror: true },
+    },
+    {
+      id: 'align',
+      prompt: "Turn the frame back onto the world axes: x' along x and y' along y.",
+      goals: [
+        { readout: "x'", equals: [1, 0, 0], tol: 0.02, feedback: { off: "x' does not point along the world x axis yet" } },
+        { readout: "y'", equals: [0, 1, 0], tol: 0.02, feedback: { off: "y' does not point along the world y axis yet" } },
+      ],
+      lock: ['mirror'],
+      hints: ['Each angle turns the frame about one axis: undo them one at a time.', 'All three angles at 0 give the world frame back.'],
+      solution: { yaw: 0, pitch: 0, roll: 0 },
+    },
+  ],
 
   compute(state: DemoState): Result {
     const M = state.mirror ? scaling(1, 1, -1) : identity(4);

@@ -150,6 +150,32 @@ export default defineDemo<LineLineDemoResult>({
     label: 'Instructive: skew lines — not in one plane, 1.5 apart',
     state: { P0: [-3, -1, 0], v0: [2, 1, 0], P1: [2, -2, 1.5], v1: [-1, 2, 0], firstIsRay: false, secondIsRay: false, space: '3d' },
   },
+  tasks: [
+    {
+      id: 'parallel',
+      prompt: 'Turn v1 until the two lines are parallel.',
+      goals: [{ readout: 'N', of: 'length', equals: 0, tol: 0.05, feedback: { off: 'N = v0 × v1 is not zero: the directions differ' } }],
+      lock: ['P0', 'v0', 'P1'],
+      hints: ['The lines are parallel when N = v0 × v1 = 0.'],
+      solution: { v1: [-2, -1, -1] },
+    },
+    {
+      id: 'skew',
+      prompt: 'Lift P1 so that the lines no longer meet: they become skew.',
+      goals: [{ readout: 'distance', min: 0.5, feedback: { missing: 'the lines still meet (or are parallel)', low: 'the lines are skew, but still closer than 0.5' } }],
+      lock: ['P0', 'v0', 'v1', 'space'],
+      hints: ['In 3D two lines that are not parallel meet only when they lie in one plane.'],
+      solution: { P1: [2, -2, 2] },
+    },
+    {
+      id: 'behind',
+      prompt: 'Move the ray origin P0 along the ray past the crossing, so that the lines meet behind it (t < 0).',
+      goals: [{ readout: 't', max: -0.1, feedback: { high: 'the crossing is still on the ray (t ≥ 0)', missing: 'the lines do not meet' } }],
+      lock: ['v0', 'P1', 'v1', 'firstIsRay', 'space'],
+      hints: ['t = (n1 • P1 − n1 • P0) / (n1 • v0) counts steps of v0 from P0 to the crossing.'],
+      solution: { P0: [3, 2, 1.5] },
+    },
+  ],
   compute(state) {
     const flat = state.space === 'z0';
     const first: Line<Vec3> = { origin: flatten(v3(state, 'P0'), flat), direction: flatten(v3(state, 'v0'), flat) };

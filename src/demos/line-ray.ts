@@ -46,6 +46,26 @@ export default defineDemo<LineRayResult>({
     state: { P: NOTES_P, Q: NOTES_Q, t: 2, ray: false },
     view: [-0.3, 0.5, 0.55], // across the notes' line (the default view looks half along it)
   },
+  tasks: [
+    {
+      id: 'midpoint',
+      prompt: 'Choose t so that p = P + t v lies halfway between P and Q.',
+      goals: [{ readout: 'p', equals: [-0.5, 0, 0], tol: 0.05, feedback: { off: 'p is not halfway between P and Q' } }],
+      lock: ['P', 'Q', 'ray'],
+      hints: ['v = Q − P, so t = 0 gives P and t = 1 gives Q.'],
+      solution: { t: 0.5 },
+    },
+    {
+      id: 'notes-example',
+      prompt: "Set up the notes' example: the line through (2, 1, 3) and (4, 0, 5), walked to t = 2.",
+      goals: [
+        { readout: 'v', equals: [2, -1, 2], tol: 0.01, feedback: { off: 'v = Q − P is not <2, −1, 2>: check P and Q' } },
+        { readout: 'p', equals: [6, -1, 7], tol: 0.01, feedback: { off: 'p is not the point at t = 2 yet' } },
+      ],
+      hints: ['P = (2, 1, 3), Q = (4, 0, 5): v = Q − P.', 'The notes print <4, −1, 7> for the point at t = 2, but x = 2 + 2t gives 6.'],
+      solution: { P: [2, 1, 3], Q: [4, 0, 5], t: 2 },
+    },
+  ],
 
   compute(state) {
     const P = v3(state, 'P');

@@ -96,6 +96,24 @@ export default defineDemo<Result>({
     label: 'Instructive: two quarter turns, about x and then about y, do not commute',
     state: { T1: 'rotateX', a1: 1, T2: 'rotateY', a2: 1 },
   },
+  tasks: [
+    {
+      id: 'to-origin',
+      prompt: 'Where must x start so that x T1 T2 (first the quarter turn, then the translation) ends at the origin?',
+      goals: [{ readout: 'x T1 T2', equals: [0, 0, 0], tol: 0.05, feedback: { off: 'x T1 T2 is not the origin yet' } }],
+      lock: ['T1', 'a1', 'T2', 'a2'],
+      hints: ['Undo the steps in reverse order: first undo the translation, then the turn.', 'x T1 must be (−2, 0, 0); a quarter turn about z takes (x, y) to (−y, x).'],
+      solution: { x: [0, 2, 0] },
+    },
+    {
+      id: 'double-volume',
+      prompt: 'Choose T1 so that the composed matrix T1 T2 doubles every volume: det(T1 T2) = 2.',
+      goals: [{ readout: 'det(T1T2)', equals: 2, tol: 0.01, feedback: { low: 'det(T1 T2) is below 2', high: 'det(T1 T2) is above 2' } }],
+      lock: ['T2', 'a2', 'x'],
+      hints: ['det(T1 T2) = det(T1) det(T2); a rotation or a translation has determinant 1.', 'Stretching x by a factor multiplies volumes by that factor.'],
+      solution: { T1: 'scaleX', a1: 2 },
+    },
+  ],
 
   compute(state: DemoState): Result {
     const t1 = transform(state.T1 as string, numOf(state, 'a1'));

@@ -89,6 +89,27 @@ export default defineDemo<OutwardResult>({
     label: 'Instructive: V3 dragged below the base — the tetrahedron turns inside out and every face normal points inward',
     state: { show: 'polyhedron', V3: [-2, -0.3, -1.5] },
   },
+  tasks: [
+    {
+      id: 'inside-out',
+      prompt: 'Drag the apex V3 through the base so that the “outward” normals of the tetrahedron point inward.',
+      goals: [{ readout: 'det', max: -0.5, feedback: { high: 'det[V1 − V0; V2 − V0; V3 − V0] is not negative: the faces still run counter-clockwise seen from outside' } }],
+      lock: ['V0', 'V1', 'V2'],
+      hints: ['The face normals (p1 − p0) × (p2 − p1) point outward only while the vertices run counter-clockwise seen from outside.', 'The base V0 V1 V2 lies in the plane z = 0.'],
+      solution: { V3: [-2, -0.3, -1.5] },
+    },
+    {
+      id: 'flat-polygon',
+      prompt: 'Move p1 and p2 so that the polygon lies flat in the plane z = 0: its normal N along z.',
+      goals: [
+        { readout: 'N', of: 'x', equals: 0, tol: 0.05, feedback: { off: 'the polygon still tilts: N has an x part' } },
+        { readout: 'N', of: 'y', equals: 0, tol: 0.05, feedback: { off: 'the polygon still tilts: N has a y part' } },
+      ],
+      lock: ['V0', 'V1', 'V2', 'V3', 'p0', 'p3'],
+      hints: ['N = e(0) × e(1) with e(i) = p(i+1) − p(i).', 'p0 and p3 are at height 0.'],
+      solution: { p1: [3, -1, 0], p2: [3, 1, 0] },
+    },
+  ],
 
   compute(state) {
     const V = TETRA_NAMES.map((k) => v3(state, k));

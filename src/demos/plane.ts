@@ -41,6 +41,27 @@ export default defineDemo<PlaneResult>({
     label: "Notes' example: (1,1,1), (1,0,1), (2,1,2) → <0,1,0> × <1,0,1> = <1,0,−1>, plane x − z = 0",
     state: { P1: [1, 1, 1], P2: [1, 0, 1], P3: [2, 1, 2] },
   },
+  tasks: [
+    {
+      id: 'horizontal',
+      prompt: 'Move P3 so that the plane through the three points is horizontal: its normal N points along z.',
+      goals: [
+        { readout: 'N', of: 'x', equals: 0, tol: 0.05, feedback: { off: 'the plane still tilts: N has an x part', missing: 'the points are collinear: they define no plane' } },
+        { readout: 'N', of: 'y', equals: 0, tol: 0.05, feedback: { off: 'the plane still tilts: N has a y part', missing: 'the points are collinear: they define no plane' } },
+      ],
+      lock: ['P1', 'P2'],
+      hints: ['N = (P2 − P1) × (P3 − P1).', 'P1 and P2 lie at height z = 0: put P3 there too (but not on their line).'],
+      solution: { P3: [0, 0, 0] },
+    },
+    {
+      id: 'through-origin',
+      prompt: 'Move P1 so that the plane passes through the origin: D = 0 in N • P = D.',
+      goals: [{ readout: 'D', equals: 0, tol: 0.05, feedback: { off: 'the origin is not on the plane yet', missing: 'the points are collinear: they define no plane' } }],
+      lock: ['P2', 'P3'],
+      hints: ['D = N • P1: the origin satisfies N • P = D only when D = 0.', 'P2 and P3 both have x = 0.'],
+      solution: { P1: [0, -1, 1] },
+    },
+  ],
 
   compute(state) {
     const P1 = v3(state, 'P1');

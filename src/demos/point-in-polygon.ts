@@ -100,6 +100,24 @@ export default defineDemo<PolygonResult>({
     label: 'Instructive: p just outside one edge of the pentagon — only the test of edge 0 fails',
     state: { P0: [2, -2], P1: [3, 1], P2: [0, 3], P3: [-3, 1], P4: [-2, -2], p: [3, -1] },
   },
+  tasks: [
+    {
+      id: 'one-edge',
+      prompt: 'Drag p out of the polygon across one edge, so that exactly one edge test fails.',
+      goals: [{ readout: 'failing', equals: 1, feedback: { low: 'every test n(i) • p ≤ n(i) • p(i) holds: p is still inside', high: 'more than one edge test fails' } }],
+      lock: ['P0', 'P1', 'P2', 'P3', 'P4'],
+      hints: ['p is inside when n(i) • p ≤ n(i) • p(i) for every edge i.', 'Crossing one edge breaks only that edge’s test.'],
+      solution: { p: [3, -1] },
+    },
+    {
+      id: 'two-edges',
+      prompt: 'Put p beyond a corner of the polygon, where two edge tests fail at once.',
+      goals: [{ readout: 'failing', equals: 2, feedback: { low: 'fewer than two edge tests fail', high: 'more than two edge tests fail' } }],
+      lock: ['P0', 'P1', 'P2', 'P3', 'P4'],
+      hints: ['Near a corner p(i), both edges that meet there can see p on their outer side.'],
+      solution: { p: [5, 2] },
+    },
+  ],
 
   compute(state) {
     const P = NAMES.map((k) => v2(state, k));

@@ -41,6 +41,32 @@ export default defineDemo<PolyhedronResult>({
     label: 'Instructive: p beyond a corner of the cube fails three faces at once (x, y and z = +1.5)',
     state: { solid: 'cube', C: [0, 0, 0], s: 1.5, p: [2, 2, 2] },
   },
+  tasks: [
+    {
+      id: 'inside',
+      prompt: 'Move p into the cube.',
+      goals: [{ readout: 'failing', equals: 0, feedback: { high: 'at least one face test n(i) • p ≤ n(i) • p(i) fails: p is outside' } }],
+      lock: ['solid', 'C', 's'],
+      hints: ['p is inside when n(i) • p ≤ n(i) • p(i) for every face i.', 'The cube spans s = 1.5 on each side of C.'],
+      solution: { p: [1, 0.5, 0.3] },
+    },
+    {
+      id: 'corner',
+      prompt: 'Put p beyond a corner of the cube, where three face tests fail.',
+      goals: [{ readout: 'failing', equals: 3, feedback: { low: 'fewer than three face tests fail', high: 'more than three face tests fail' } }],
+      lock: ['solid', 'C', 's'],
+      hints: ['Each coordinate beyond ±s breaks the test of one face.'],
+      solution: { p: [2, 2, 2] },
+    },
+    {
+      id: 'grow',
+      prompt: 'Without moving p, grow the cube until p is inside.',
+      goals: [{ readout: 'failing', equals: 0, feedback: { high: 'a face test still fails: the cube is too small' } }],
+      lock: ['solid', 'C', 'p'],
+      hints: ['s is half the edge of the cube: every coordinate of p − C must be at most s.'],
+      solution: { s: 2.3 },
+    },
+  ],
 
   compute(state) {
     const solid = placeSolid(solidOf(state.solid), v3(state, 'C'), scalar(state, 's'));

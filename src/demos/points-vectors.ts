@@ -42,6 +42,32 @@ export default defineDemo<Result>({
   // Q − P = ⟨2, 3⟩ from P = (1, −1): the same vector as v, drawn from another start (at the origin
   // it would hide v and its point (2, 3) under Q − P).
   preset: { label: "Notes' example: |⟨2, 3⟩| = √13 (v, and Q − P from P = (1, −1) to Q = (3, 2))", state: { v: [2, 3], P: [1, -1], Q: [3, 2] } },
+  tasks: [
+    {
+      id: 'same-vector',
+      prompt: 'Move Q so that the vector from P to Q is the vector v = <2, 3>.',
+      goals: [{ readout: 'Q − P', equals: [2, 3], tol: 0.05, feedback: { off: 'Q − P is not <2, 3> yet' } }],
+      lock: ['v', 'P'],
+      hints: ['The vector from (x1, y1) to (x2, y2) is <x2 − x1, y2 − y1>.', 'Walk from P two to the right and three up.'],
+      solution: { Q: [3, 2] },
+    },
+    {
+      id: 'unit-x',
+      prompt: 'Move Q so that the unit vector u of Q − P is i = <1, 0>.',
+      goals: [{ readout: 'u', equals: [1, 0], tol: 0.02, feedback: { off: 'u does not point along the x axis yet' } }],
+      lock: ['v', 'P'],
+      hints: ['u = (Q − P) / |Q − P| keeps only the direction: any Q straight to the right of P will do.'],
+      solution: { Q: [4, -1] },
+    },
+    {
+      id: 'length-five',
+      prompt: 'Drag v until its length is |v| = 5.',
+      goals: [{ readout: '|v|', equals: 5, tol: 0.05, feedback: { low: 'v is too short', high: 'v is too long' } }],
+      lock: ['P', 'Q'],
+      hints: ['|v| = sqrt(v1² + v2²).', 'A 3–4–5 right triangle: <3, 4> has length 5.'],
+      solution: { v: [3, 4] },
+    },
+  ],
 
   compute(state): Result {
     const v = vecOf(state, 'v');

@@ -57,6 +57,32 @@ export default defineDemo<Result>({
     label: 'Instructive: B = ⟨1, 3, 3⟩ onto A = ⟨4, 0, 2⟩ gives p = ½ A = ⟨2, 0, 1⟩, r = ⟨−1, 3, 2⟩',
     state: { onto: 'A', A: [4, 0, 2], B: [1, 3, 3] },
   },
+  tasks: [
+    {
+      id: 'no-shadow',
+      prompt: 'Drag B until its projection p onto A vanishes.',
+      goals: [{ readout: 'p', of: 'length', equals: 0, tol: 0.05, feedback: { off: 'B still has a component along A' } }],
+      lock: ['onto', 'A'],
+      hints: ['p = ((A • B) / |A|²) A is zero exactly when A • B = 0.'],
+      solution: { B: [1, 3, -2] },
+    },
+    {
+      id: 'along',
+      prompt: 'Drag B until it lies along A: its projection p is B itself and r = B − p vanishes.',
+      goals: [{ readout: 'r', of: 'length', equals: 0, tol: 0.05, feedback: { off: 'B still has a part r perpendicular to A' } }],
+      lock: ['onto', 'A'],
+      hints: ['p + r = B, and r is perpendicular to A.', 'Any multiple of A = <4, 0, 2> will do.'],
+      solution: { B: [2, 0, 1] },
+    },
+    {
+      id: 'in-plane',
+      prompt: 'Project onto the plane with normal N, and drag B into that plane: its projection is then B itself.',
+      goals: [{ readout: 'B•N', equals: 0, tol: 0.05, feedback: { off: 'B still sticks out of the plane', missing: 'switch to the projection onto the plane (onto N)' } }],
+      lock: ['A', 'N'],
+      hints: ['B − ((B • N) / |N|²) N is B itself exactly when B • N = 0.'],
+      solution: { onto: 'N', B: [1, 1, -2] },
+    },
+  ],
 
   compute(state): Result {
     const mode: Mode = state.onto === 'N' ? 'N' : 'A';

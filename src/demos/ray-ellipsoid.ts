@@ -138,6 +138,27 @@ export default defineDemo<RayEllipsoidDemoResult>({
     label: 'Instructive: the scaled space shown — the unit sphere is hit at the same t',
     state: { P0: [-3, 1.2, 0.72], v: [3, 0, 0], C: [1, 0, 0], a: 2, b: 2.5, c: 2, scaled: true },
   },
+  tasks: [
+    {
+      id: 'graze',
+      prompt: 'Change the half-axis b until the ray just touches the ellipsoid.',
+      goals: [
+        { readout: 'Δ', equals: 0, tol: 0.05, feedback: { high: 'the ray still cuts the ellipsoid twice', low: 'the ray misses the ellipsoid' } },
+        { readout: 't', min: 0, feedback: { missing: 'no hit ahead of P0' } },
+      ],
+      lock: ['P0', 'v', 'C', 'a', 'c'],
+      hints: ['In the scaled space the ellipsoid is the unit sphere: the ray touches it when Δ = (P1 • v1)² − |v1|² (|P1|² − 1) = 0.', 'A smaller b squeezes the ellipsoid toward the x axis.'],
+      solution: { b: 1.3 },
+    },
+    {
+      id: 'miss',
+      prompt: 'Shrink the half-axis c until the ray misses the ellipsoid.',
+      goals: [{ readout: 'Δ', max: -0.1, feedback: { high: 'the ray still meets the ellipsoid' } }],
+      lock: ['P0', 'v', 'C', 'a', 'b'],
+      hints: ['The ray runs at height z = 0.72: a flatter ellipsoid passes under it.'],
+      solution: { c: 0.7 },
+    },
+  ],
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
     const ellipsoid: Ellipsoid = { center: v3(state, 'C'), radii: [scalar(state, 'a'), scalar(state, 'b'), scalar(state, 'c')] };

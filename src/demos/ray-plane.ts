@@ -75,6 +75,32 @@ export default defineDemo<RayPlaneDemoResult>({
     label: 'Instructive: the plane is behind the ray origin (t < 0)',
     state: { P0: [-2, -1, 4], v: [-1, -0.5, 1], Q: [0, 0, 1], N: [1, 0, 2] },
   },
+  tasks: [
+    {
+      id: 'parallel',
+      prompt: 'Tilt v until the ray is parallel to the plane.',
+      goals: [{ readout: 'N•v', equals: 0, tol: 0.02, feedback: { off: 'the ray still crosses the plane somewhere' } }],
+      lock: ['P0', 'Q', 'N'],
+      hints: ['t = (D − N • P0) / (N • v) has no value when N • v = 0.'],
+      solution: { v: [2, 0.5, -1] },
+    },
+    {
+      id: 'hit-q',
+      prompt: 'Aim the ray so that it hits the plane exactly at Q.',
+      goals: [{ readout: 'P', equals: [0, 0, 1], tol: 0.05, feedback: { off: 'the ray hits the plane elsewhere', missing: 'the ray does not hit the plane' } }],
+      lock: ['P0', 'Q', 'N'],
+      hints: ['The ray P0 + t v passes through Q when v points from P0 to Q.'],
+      solution: { v: [2, 1, -3] },
+    },
+    {
+      id: 'behind',
+      prompt: 'Turn the ray away, so that the plane is behind P0 (t < 0).',
+      goals: [{ readout: 't', max: -0.5, feedback: { high: 'the ray still reaches the plane ahead of P0', missing: 'the ray is parallel to the plane: there is no t at all' } }],
+      lock: ['P0', 'Q', 'N'],
+      hints: ['t < 0 means that the plane is met only by the line behind the ray origin.'],
+      solution: { v: [-1, -0.5, 1] },
+    },
+  ],
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
     const N = v3(state, 'N');

@@ -137,6 +137,27 @@ export default defineDemo<RayPolygonDemoResult>({
     label: "Instructive: a ray lying in the polygon's plane — the edge-crossing method",
     state: { P0: [-5, 0.5, 0], v: [2, 0.5, 0], p0: [-2, -2, 0], p1: [2, -2, 0], p3: [-2, 2, 0], α: 1.2, β: 1, reportInPlane: false },
   },
+  tasks: [
+    {
+      id: 'miss',
+      prompt: "Aim the ray so that it crosses the polygon's plane outside the polygon.",
+      goals: [
+        { readout: 't (plane)', min: 0, feedback: { missing: 'the ray does not cross the plane ahead of P0' } },
+        { readout: 't', exists: false, feedback: { off: 'the ray still hits the polygon' } },
+      ],
+      lock: ['p0', 'p1', 'p3', 'α', 'β', 'P0'],
+      hints: ['First intersect with the plane, then test the point against every edge (topic 15).'],
+      solution: { v: [2, 0.5, -2] },
+    },
+    {
+      id: 'aim',
+      prompt: 'Aim the ray so that it hits the polygon at the point above the origin, (0, 0, 0.5).',
+      goals: [{ readout: 'P', equals: [0, 0, 0.5], tol: 0.05, feedback: { off: 'the ray hits the polygon elsewhere', missing: 'the ray misses the polygon' } }],
+      lock: ['p0', 'p1', 'p3', 'α', 'β', 'P0'],
+      hints: ['The hit point is P0 + t v: point v from P0 toward the target.'],
+      solution: { v: [-0.5, -0.5, -4.5] },
+    },
+  ],
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
     const vertices = polygonOf(state);

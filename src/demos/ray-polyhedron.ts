@@ -107,6 +107,32 @@ export default defineDemo<RayPolyhedronDemoResult>({
     label: 'Instructive: the ray starts inside the cube — the hit is the exit point',
     state: { shape: 'cube', C: [0, 0, 0], size: 1.5, P0: [0.5, 0.5, 0], v: [1, 0.5, 0.25] },
   },
+  tasks: [
+    {
+      id: 'miss',
+      prompt: 'Aim the ray so that it misses the cube.',
+      goals: [{ readout: 't', exists: false, feedback: { off: 'the ray still hits the cube' } }],
+      lock: ['shape', 'C', 'size', 'P0'],
+      hints: ['Only front faces (N • v < 0) can be hit first: turn v until no face plane crossing lies on the cube.'],
+      solution: { v: [2, 2, 0] },
+    },
+    {
+      id: 'face-centre',
+      prompt: 'Aim the ray at the centre of the cube’s left face, (−1.5, 0, 0).',
+      goals: [{ readout: 'P', equals: [-1.5, 0, 0], tol: 0.05, feedback: { off: 'the ray hits the cube elsewhere', missing: 'the ray misses the cube' } }],
+      lock: ['shape', 'C', 'size', 'P0'],
+      hints: ['The hit point is P0 + t v: point v from P0 toward the target.'],
+      solution: { v: [3.5, -1, -2] },
+    },
+    {
+      id: 'top',
+      prompt: 'Aim the ray so that it enters the cube through its top face (the face with outward normal +z).',
+      goals: [{ readout: 'face', equals: 5, feedback: { off: 'the ray enters through another face', missing: 'the ray misses the cube' } }],
+      lock: ['shape', 'C', 'size', 'P0'],
+      hints: ['P0 is above the top face (z = 2 > 1.5): the ray has to come down onto it, slowly.'],
+      solution: { v: [2, 0, -0.2] },
+    },
+  ],
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
     const center = v3(state, 'C');

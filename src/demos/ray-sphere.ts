@@ -215,6 +215,36 @@ export default defineDemo<RaySphereDemoResult>({
     label: "The notes' pitfall: a ray pointing away from the sphere, wrongly hit with s = |R|",
     state: { P0: [-4, 3, 0], v: [-2, 0, 0], C: [1, 0, 0], r: 5, method: 'geometric', pitfall: true },
   },
+  tasks: [
+    {
+      id: 'graze',
+      prompt: 'Drag v until the ray just grazes the sphere: it touches it at a single point ahead of P0.',
+      goals: [
+        { readout: 'Δ', equals: 0, tol: 0.5, feedback: { high: 'the ray still cuts the sphere twice', low: 'the line misses the sphere' } },
+        { readout: 't', min: 0, feedback: { missing: 'no hit ahead of P0: the ray must touch the sphere, not point away from it' } },
+      ],
+      lock: ['P0', 'C', 'r'],
+      hints: ['Δ = (A • v)² − |v|² (|A|² − r²): Δ < 0 is a miss, Δ > 0 two hits, Δ = 0 a single touching point.', 'C is 5 to the right of P0 and r = 5: try a ray straight up or down.'],
+      solution: { v: [0, -2, 0] },
+      attempts: 3,
+    },
+    {
+      id: 'miss',
+      prompt: 'Drag v so that the ray misses the sphere: no real root.',
+      goals: [{ readout: 'Δ', max: -1, feedback: { high: 'the line of the ray still meets the sphere' } }],
+      lock: ['P0', 'C', 'r'],
+      hints: ['A negative discriminant Δ means no intersection.', 'The line must pass farther than r from C.'],
+      solution: { v: [1, 2, 0] },
+    },
+    {
+      id: 'inside',
+      prompt: 'Grow the sphere until the ray starts inside it: the hit is then the far root.',
+      goals: [{ readout: '|A|²−r²', max: -0.5, feedback: { high: 'P0 is still outside the sphere (or on it)' } }],
+      lock: ['P0', 'v', 'C'],
+      hints: ['P0 is inside when its distance |A| = |C − P0| from the centre is less than r.'],
+      solution: { r: 6 },
+    },
+  ],
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
     const sphere: Sphere = { center: v3(state, 'C'), radius: scalar(state, 'r') };

@@ -36,6 +36,24 @@ export default defineDemo<ReflectionResult>({
     label: 'Instructive: tilted surface N = <2, 2, 0>, light straight above L = <0, 2, 0> → p = <1, 1, 0>, R = <2, 0, 0>, |R| = |L| = 2',
     state: { L: [0, 2, 0], N: [2, 2, 0] },
   },
+  tasks: [
+    {
+      id: 'back-to-light',
+      prompt: 'Tilt N so that the reflected ray R goes straight back toward the light: R = L.',
+      goals: [{ readout: 'R', equals: [-2, 2, 1], tol: 0.05, feedback: { off: 'R is not L yet' } }],
+      lock: ['L'],
+      hints: ['R = 2 ((N • L) / |N|²) N − L: R = L when the projection of L onto N is L itself.', 'Point N along L.'],
+      solution: { N: [-2, 2, 1] },
+    },
+    {
+      id: 'along-x',
+      prompt: 'Tilt N so that the reflected ray R leaves along the x axis: R = <3, 0, 0>.',
+      goals: [{ readout: 'R', equals: [3, 0, 0], tol: 0.05, feedback: { off: 'R does not point along x yet' } }],
+      lock: ['L'],
+      hints: ['|R| = |L| = 3 always; the angles of L and R to N are equal.', 'N halves the angle between L and R: try N along L + R.'],
+      solution: { N: [1, 2, 1] },
+    },
+  ],
 
   compute(state) {
     const L = v3(state, 'L');

@@ -44,6 +44,32 @@ export default defineDemo<ViewerResult>({
     label: "Notes' check: eye (0,0,0), lookat (0,0,−1), up (0,1,0) → Vx <1,0,0>, Vy <0,1,0>, Vz <0,0,−1>",
     state: { eye: [0, 0, 0], lookat: [0, 0, -1], up: [0, 1, 0] },
   },
+  tasks: [
+    {
+      id: 'look-down-z',
+      prompt: 'Move lookat so that the viewer looks straight down the −z direction.',
+      goals: [{ readout: 'unit Vz', equals: [0, 0, -1], tol: 0.02, feedback: { off: 'Vz = lookat − eye does not point along −z yet', missing: 'lookat equals eye, or up is along the view: no frame' } }],
+      lock: ['eye', 'up'],
+      hints: ['Vz = lookat − eye.', 'Put lookat straight below the eye in z: same x and y.'],
+      solution: { lookat: [3, 2, -4] },
+    },
+    {
+      id: 'level',
+      prompt: 'Move the eye so that the viewer looks horizontally and its Vy is exactly the world’s up, y.',
+      goals: [{ readout: 'unit Vy', equals: [0, 1, 0], tol: 0.02, feedback: { off: 'Vy still leans: the viewer looks up or down', missing: 'no frame: lookat equals eye, or up is along the view' } }],
+      lock: ['lookat', 'up'],
+      hints: ['Vy = Vx × Vz leans with the viewer: it is the world’s up only when Vz is horizontal.', 'Give the eye the height of lookat (y = 0).'],
+      solution: { eye: [3, 0, 2] },
+    },
+    {
+      id: 'degenerate',
+      prompt: 'Tilt up until it is parallel to the view direction: the frame breaks down.',
+      goals: [{ readout: 'Vx', exists: false, feedback: { off: 'Vx = Vz × up still exists: up is not along the view' } }],
+      lock: ['eye', 'lookat'],
+      hints: ['Vx = Vz × up is the zero vector when up is parallel to Vz = lookat − eye.'],
+      solution: { up: [-3, -2, -6] },
+    },
+  ],
 
   compute(state) {
     const axes = viewerAxes(v3(state, 'eye'), v3(state, 'lookat'), v3(state, 'up'));

@@ -56,10 +56,14 @@ export function equalsTolerance(goal: EqualsGoal): number {
   return Math.max(goal.tol ?? 0, (goal.relTol ?? 0) * size);
 }
 
-/** What the goal wants, in words: "0 ± 0.5", "at least 2", "between 1 and 3", "to exist". */
+/** What the goal wants, in words: "0 ± 0.5", "5" (default tolerance), "at least 2", "between 1 and 3", "to exist". */
 export function goalWants(goal: TaskGoal): string {
   if ('exists' in goal) return goal.exists ? 'to exist' : 'not to exist';
-  if ('equals' in goal && goal.equals !== undefined) return `${valueText(goal.equals)} ± ${numText(equalsTolerance(goal as EqualsGoal))}`;
+  if ('equals' in goal && goal.equals !== undefined) {
+    const g = goal as EqualsGoal;
+    // Without tol / relTol the tolerance is the panel's own precision: the target alone says it.
+    return g.tol === undefined && g.relTol === undefined ? valueText(g.equals) : `${valueText(g.equals)} ± ${numText(equalsTolerance(g))}`;
+  }
   const { min, max } = goal as RangeGoal;
   if (min !== undefined && max !== undefined) return `between ${numText(min)} and ${numText(max)}`;
   return min !== undefined ? `at least ${numText(min)}` : `at most ${numText(max ?? 0)}`;
