@@ -13,8 +13,9 @@ const root = import.meta.dirname;
  * 1. the site (default mode): the lab (index.html) and the embed page (embed.html), plus public/
  *    (the sample course page in examples/);
  * 2. `--mode lib`: the library in dist/lib/ — index.js (mount, <vector-lab>), core.js (the math
- *    core alone, no three.js), style.css (the shell's and KaTeX's CSS; index.js links it, and
- *    its fonts in lib/assets/ resolve next to it) and the .d.ts types (tsc, see libTypes()).
+ *    core and the task checker, no three.js: src/lib/core.ts), style.css (the shell's and
+ *    KaTeX's CSS; index.js links it, and its fonts in lib/assets/ resolve next to it) and the
+ *    .d.ts types (tsc, see libTypes()).
  */
 export default defineConfig(({ mode }) => (mode === 'lib' ? libConfig() : appConfig));
 
@@ -77,7 +78,7 @@ function libConfig(): UserConfig {
       // One stylesheet (shell + KaTeX, fonts as files next to it) that index.js links.
       cssCodeSplit: false,
       lib: {
-        entry: { index: resolve(root, 'src/lib/index.ts'), core: resolve(root, 'src/core/index.ts') },
+        entry: { index: resolve(root, 'src/lib/index.ts'), core: resolve(root, 'src/lib/core.ts') },
         formats: ['es'],
         fileName: (_format: string, entry: string) => `${entry}.js`,
         cssFileName: 'style',
@@ -142,12 +143,12 @@ function libTypes(): Plugin {
       rmSync(typesDir, { recursive: true, force: true });
       const tsc = resolve(root, 'node_modules/typescript/bin/tsc');
       execFileSync(process.execPath, [tsc, '-p', resolve(root, 'src/lib/tsconfig.json'), '--outDir', typesDir], { stdio: 'inherit' });
-      const entries = [join(typesDir, 'lib/index.d.ts'), join(typesDir, 'core/index.d.ts')];
+      const entries = [join(typesDir, 'lib/index.d.ts'), join(typesDir, 'lib/core.d.ts')];
       const keep = reachable(entries);
       for (const file of listFiles(typesDir)) if (!keep.has(file)) rmSync(file);
       removeEmptyDirs(typesDir);
       writeFileSync(join(outDir, 'index.d.ts'), "export * from './types/lib/index.js';\n");
-      writeFileSync(join(outDir, 'core.d.ts'), "export * from './types/core/index.js';\n");
+      writeFileSync(join(outDir, 'core.d.ts'), "export * from './types/lib/core.js';\n");
     },
   };
 }

@@ -98,7 +98,10 @@ describe('the library build (dist/lib)', () => {
     const index = gz([join(lib, 'index.js')]);
     console.log(`dist/lib/core.js (+ ${graph.length - 1} chunk): ${(size.min / 1024).toFixed(1)} kB min, ${(size.gzip / 1024).toFixed(1)} kB min+gzip; `
       + `dist/lib/index.js: ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
-    expect(size.gzip).toBeLessThan(40 * 1024);
+    // core.js also carries the task checker (issue 10), hence every demo's declaration (a demo is
+    // one object: its draw and formula code come along with compute and readouts): about 52 kB.
+    // The math core alone stays at about 10 kB (npm run bench, section "size").
+    expect(size.gzip).toBeLessThan(64 * 1024);
   });
 
   it('core.js runs in Node on its own', async () => {
@@ -107,6 +110,10 @@ describe('the library build (dist/lib)', () => {
     const hit = core.intersectRaySphere({ origin: [0, 0, 0], direction: [0, 0, 2] }, { center: [0, 0, 10], radius: 1 });
     expect(hit.kind).toBe('hit');
     expect(hit.t).toBeCloseTo(4.5, 12);
+    // The task checker (issue 10), for a server re-checking a submitted state.
+    expect(core.checkTask('graze', 'ray-sphere', { v: [0, -2, 0] })).toMatchObject({ passed: true, score: 1, maxScore: 1 });
+    expect(core.checkTask('graze', 'ray-sphere', { v: [2, 0, 0] }).passed).toBe(false);
+    expect(core.parseTaskSpec({ id: 'x', prompt: 'p', goals: [{ readout: 'nope', min: 0 }] }, 'ray-sphere').kind).toBe('invalid');
   });
 
   it('the .d.ts are self-contained (no three.js types) and type-check a consumer', () => {
@@ -119,7 +126,7 @@ describe('the library build (dist/lib)', () => {
     const libPath = relative(dir, lib).split('\\').join('/');
     writeFileSync(join(dir, 'consumer.ts'), `
 import { mount, demos, defineElement, type VectorLabInstance, type MountOptions, type ChangeDetail } from '${libPath}/index.js';
-import { cross, intersectRaySphere, type Vec3 } from '${libPath}/core.js';
+import { checkTask, cross, intersectRaySphere, type TaskResult, type TaskSpec, type Vec3 } from '${libPath}/core.js';
 const options: MountOptions = { demo: 'ray-sphere', state: { r: 2 }, panel: 'none', controls: 'none', readonly: true, camera: '4,3,6,0,0,0' };
 const lab: VectorLabInstance = mount(document.body, options);
 const off: () => void = lab.on('change', (e: ChangeDetail) => { const s = e.state?.r; void s; });
@@ -134,7 +141,10 @@ defineElement('my-lab');
 // @ts-expect-error: unknown option values are type errors
 mount(document.body, { demo: 'x', panel: 'sometimes' });
 lab.destroy();
-void names; void v; void ids;
+const spec: TaskSpec = { id: 'graze', prompt: 'Graze the sphere.', goals: [{ readout: 'Δ', equals: 0, tol: 0.5 }], lock: ['P0'] };
+const checked: TaskResult = checkTask(spec, 'ray-sphere', { v: [0, -2, 0] });
+const passed: boolean = checked.passed && checked.goals.every((g) => g.passed);
+void names; void v; void ids; void passed;
 `);
     writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({
       compilerOptions: {

@@ -1,0 +1,17 @@
+/**
+ * The library's math-only entry (dist/lib/core.js): the core (src/core, pure math) plus the
+ * pure task checker (src/tasks, issue 10) — no three.js, no DOM, so it runs in Node. A server
+ * (an LMS, a STACK question) re-checks a student's submitted state with the page's own verdict:
+ *
+ * ```js
+ * import { checkTask } from './vector-lab/lib/core.js';
+ * const result = checkTask('graze', 'ray-sphere', submittedState); // or a JSON spec instead of 'graze'
+ * if (result.passed) { ... }  // result.score, result.goals[i].message ...
+ * ```
+ */
+export * from '../core/index';
+export { buildXapiStatement, builtInTasks, checkTask, parseTaskSpec } from '../tasks/index';
+export type {
+  CheckOptions, EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, GoalResult, ParsedTaskSpec, RangeGoal, TaskGoal, TaskResult,
+  TaskSpec, XapiOptions, XapiStatement,
+} from '../tasks/index';
