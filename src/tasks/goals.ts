@@ -3,6 +3,7 @@
  * feedback in words ("Δ = 1.3: the ray still cuts the sphere twice"). Pure: readouts in, a
  * verdict and a message out; numbers are shown with the lab's one display rule (src/demos/format.ts).
  */
+import { isAtMost } from '../core/tolerance';
 import { numText, vecText } from '../demos/format';
 import type { EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
 import type { Readout } from '../demos/types';
@@ -101,6 +102,19 @@ function evaluateExists(goal: ExistsGoal, value: number | readonly number[] | nu
     : fail(goal.readout, null, `${goalLabel(goal)} does not exist in this state: ${fb.missing ?? fb.off ?? 'the goal needs it'}`);
 }
 
+/**
+ * |a − b| ≤ tol, forgiving the rounding of the subtraction itself (1.3 − 1 is 0.30000000000000004):
+ * a value on the boundary holds.
+ */
+function within(a: number, b: number, tol: number): boolean {
+  return isAtMost(Math.abs(a - b), tol, Math.max(1, Math.abs(a), Math.abs(b)));
+}
+
+/** `value` is below `limit` by more than rounding noise. */
+function below(value: number, limit: number): boolean {
+  return !isAtMost(limit, value, Math.max(1, Math.abs(value), Math.abs(limit)));
+}
+
 /** The largest difference of two tuples of the same length, and where. */
 function worstComponent(value: readonly number[], target: readonly number[]): { i: number; diff: number } {
   let worst = { i: 0, diff: -1 };
@@ -119,7 +133,7 @@ function evaluateEquals(goal: EqualsGoal, value: number | readonly number[], fb:
   if (typeof target === 'number') {
     if (typeof value !== 'number') return fail(goal.readout, value, `${head}: a tuple, but the goal compares a number (${goalWants(goal)})`);
     const diff = value - target;
-    if (Math.abs(diff) <= tol) return pass(goal, value, fb);
+    if (within(value, target, tol)) return pass(goal, value, fb);
     const words = diff < 0 ? fb.low ?? fb.off : fb.high ?? fb.off;
     return fail(goal.readout, value, `${head}: ${words ?? `too ${diff < 0 ? 'low' : 'high'}; the goal is ${goalWants(goal)}`}`);
   }
@@ -128,7 +142,7 @@ function evaluateEquals(goal: EqualsGoal, value: number | readonly number[], fb:
     return fail(goal.readout, value, `${head}: ${what}, but the goal compares ${target.length} entries (${goalWants(goal)})`);
   }
   const worst = worstComponent(value, target);
-  if (worst.diff <= tol) return pass(goal, value, fb);
+  if (value.every((x, i) => within(x, target[i], tol))) return pass(goal, value, fb);
   const where = target.length <= COMPONENT_NAMES.length ? COMPONENT_NAMES[worst.i] : `entry ${worst.i + 1}`;
   return fail(goal.readout, value, `${head}: ${fb.off ?? `not yet ${goalWants(goal)} (${where} is off by ${numText(worst.diff)})`}`);
 }
@@ -136,8 +150,8 @@ function evaluateEquals(goal: EqualsGoal, value: number | readonly number[], fb:
 function evaluateRange(goal: RangeGoal, value: number | readonly number[], fb: GoalFeedback): GoalResult {
   const head = `${goalLabel(goal)} = ${valueText(value)}`;
   if (typeof value !== 'number') return fail(goal.readout, value, `${head}: a tuple, but the goal compares a number (${goalWants(goal)})`);
-  const low = goal.min !== undefined && value < goal.min;
-  const high = goal.max !== undefined && value > goal.max;
+  const low = goal.min !== undefined && below(value, goal.min);
+  const high = goal.max !== undefined && below(goal.max, value);
   if (!low && !high) return pass(goal, value, fb);
   const words = low ? fb.low ?? fb.off : fb.high ?? fb.off;
   return fail(goal.readout, value, `${head}: ${words ?? `too ${low ? 'low' : 'high'}; the goal is ${goalWants(goal)}`}`);

@@ -41,6 +41,7 @@ function quote(text: string, max = 40): string {
 }
 
 function describe(v: unknown): string {
+  if (v === undefined) return 'nothing';
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'a list';
   if (typeof v === 'string') return `the text ${quote(v, 20)}`;
@@ -66,8 +67,9 @@ function own(obj: Record<string, unknown>, key: string): unknown {
   return Object.prototype.hasOwnProperty.call(obj, key) ? obj[key] : undefined;
 }
 
+/** An own key with a value (a script's `{ ...spec, attempts: undefined }` leaves the field out, as JSON would). */
 function has(obj: Record<string, unknown>, key: string): boolean {
-  return Object.prototype.hasOwnProperty.call(obj, key);
+  return Object.prototype.hasOwnProperty.call(obj, key) && obj[key] !== undefined;
 }
 
 /** Refuses prototype keys and keys outside `allowed`; true when every key is fine. */
