@@ -5,6 +5,7 @@
  */
 import type { DemoDefinition, DemoState, InputSpec, StateValue } from './types';
 
+/** A full state being built or edited (the shell's working copy). */
 export type MutableState = Record<string, StateValue>;
 
 /** Why a value was refused. */
@@ -20,6 +21,7 @@ export function defaultState(demo: DemoDefinition<any>): MutableState {
   return s;
 }
 
+/** A copy of one state value (tuples are copied). */
 export function copyValue(v: StateValue): StateValue {
   return Array.isArray(v) ? [...v] : v;
 }
@@ -31,11 +33,13 @@ export function copyState(s: DemoState): MutableState {
   return out;
 }
 
+/** Two state values are equal (tuples entry by entry). */
 export function sameValue(a: StateValue | undefined, b: StateValue | undefined): boolean {
   if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => Object.is(x, b[i]) || x === b[i]);
   return a === b;
 }
 
+/** Two states have the same inputs with equal values. */
 export function sameState(a: DemoState, b: DemoState): boolean {
   const ka = Object.keys(a);
   if (ka.length !== Object.keys(b).length) return false;

@@ -30,8 +30,12 @@ export interface GoalsResult {
   readonly goals: readonly GoalResult[];
 }
 
-const COMPONENTS: Readonly<Record<Exclude<GoalOf, 'length'>, number>> = { x: 0, y: 1, z: 2 };
 const COMPONENT_NAMES = ['x', 'y', 'z', 'w'];
+
+/** The entry a coordinate `of` picks (x → 0, y → 1, z → 2); −1 for "length". */
+export function coordinateIndex(of: GoalOf): number {
+  return of === 'length' ? -1 : COMPONENT_NAMES.indexOf(of);
+}
 
 /** A readout's name as an operand: "Δ", "P" — or "(A + kB)" when it is an expression. */
 function operand(name: string): string {
@@ -75,7 +79,7 @@ function compared(goal: EqualsGoal | RangeGoal, value: number | readonly number[
   if (goal.of === undefined) return { ok: true, value };
   if (typeof value === 'number') return { ok: false, why: `${goal.readout} is a number, not a tuple with ${goal.of === 'length' ? 'a length' : `a ${goal.of}`}` };
   if (goal.of === 'length') return { ok: true, value: Math.hypot(...value) };
-  const i = COMPONENTS[goal.of];
+  const i = coordinateIndex(goal.of);
   if (i >= value.length) return { ok: false, why: `${goal.readout} has no ${goal.of} (it has ${value.length} entries)` };
   return { ok: true, value: value[i] };
 }

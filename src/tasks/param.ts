@@ -9,6 +9,7 @@ import { findBuiltInTask } from './builtins';
 import { MAX_SPEC_TEXT } from './limits';
 import { parseTaskSpec } from './spec';
 
+/** The outcome of {@link parseTaskParam}: the spec (validated, frozen) and whether it was a built-in id, or the problems. */
 export type ParsedTaskParam =
   | { readonly kind: 'ok'; readonly spec: TaskSpec; /** It named one of the demo's built-in tasks. */ readonly builtIn: boolean }
   | { readonly kind: 'invalid'; readonly errors: readonly string[] };

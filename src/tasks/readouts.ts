@@ -5,6 +5,7 @@
 import { defaultState, validatePartial, type MutableState } from '../demos/state';
 import type { DemoDefinition, DemoState, Readout } from '../demos/types';
 
+/** A demo's named readouts (its `readouts()` result). */
 export type Readouts = Readonly<Record<string, Readout>>;
 
 /** The demo's readouts in `state` (a full, valid state), or null when the demo fails on it. */

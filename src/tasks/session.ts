@@ -17,8 +17,10 @@ import type { TaskSpec } from '../demos/task-spec';
 import type { DemoDefinition } from '../demos/types';
 import { evaluateTask, requireDemo, resolveTask, taskSolutionState, taskStartState, type TaskResult } from './check';
 
+/** Where a session stands (see the diagram above). */
 export type TaskStatus = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
 
+/** A task being worked on (plain data; every transition returns a new one). */
 export interface TaskSession {
   /** The demo's id. */
   readonly demo: string;
@@ -39,6 +41,7 @@ export interface TaskSession {
 /** Why a check was refused. */
 export type RefusalReason = 'solved' | 'no-attempts-left' | 'solution-shown';
 
+/** The outcome of {@link checkSession}: the check's result and the new session, or why it was refused (session unchanged). */
 export type SessionCheck =
   | { readonly kind: 'checked'; readonly session: TaskSession; readonly result: TaskResult }
   | { readonly kind: 'refused'; readonly session: TaskSession; readonly reason: RefusalReason; readonly message: string };

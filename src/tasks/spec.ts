@@ -10,7 +10,7 @@ import { findDemo } from '../demos/registry';
 import { sameValue, validateValue, type MutableState } from '../demos/state';
 import type { EqualsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
 import type { DemoDefinition, DemoState } from '../demos/types';
-import { evaluateGoals } from './goals';
+import { coordinateIndex, evaluateGoals } from './goals';
 import {
   FORBIDDEN_KEYS, MAX_ATTEMPTS, MAX_ERRORS, MAX_GOALS, MAX_HINTS, MAX_NAME, MAX_PROMPT, MAX_TEXT, MAX_TUPLE, NUMBER_LIMIT,
 } from './limits';
@@ -259,6 +259,10 @@ function checkReadouts(goals: readonly TaskGoal[], shapes: ReadonlyMap<string, R
     const tupleOnly = !shape.number && shape.lengths.size > 0;
     const numberOnly = shape.number && shape.lengths.size === 0;
     if (g.of && numberOnly) p.add(`goals[${i}].of`, `${g.readout} is a number, not a tuple`);
+    const index = g.of ? coordinateIndex(g.of) : -1;
+    if (tupleOnly && index >= 0 && [...shape.lengths].every((n) => n <= index)) {
+      p.add(`goals[${i}].of`, `${g.readout} has no ${g.of} (it has ${[...shape.lengths].join(' or ')} entries)`);
+    }
     const equals = 'equals' in g ? (g as EqualsGoal).equals : undefined;
     if (!g.of && tupleOnly && (equals === undefined || typeof equals === 'number')) {
       p.add(`goals[${i}]`, `${g.readout} is a tuple: compare it with a tuple ("equals": [...]) or add "of": "length" (or "x", "y", "z")`);

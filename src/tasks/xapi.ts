@@ -19,6 +19,7 @@ export const XAPI_EXTENSIONS = {
   goals: 'urn:vector-lab:xapi:goals',
 } as const;
 
+/** What the host adds to or overrides in the statement. */
 export interface XapiOptions {
   /** The demo's id (default: the result's). */
   readonly demo?: string;

@@ -154,6 +154,8 @@ describe('refused after checking against the demo (the demo runs only on its own
     expect(errs({ readout: '|v|', equals: [2, 3] })).toEqual(['goals[0].equals: |v| is a number, not a tuple']);
     expect(errs({ readout: '|v|', of: 'length', equals: 2 })).toEqual(['goals[0].of: |v| is a number, not a tuple']);
     expect(errs({ readout: 'v', equals: [2, 3, 0] })).toEqual(['goals[0].equals: v has 2 entries, not 3']);
+    expect(errs({ readout: 'v', of: 'z', min: 0 })).toEqual(['goals[0].of: v has no z (it has 2 entries)']);
+    expect(errs({ readout: 'v', of: 'y', min: 0 })).toEqual([]);
     expect(errs({ readout: 'v', equals: [2, 3] })).toEqual([]);
   });
   it('a solution that does not solve the task, or changes a locked input', () => {
