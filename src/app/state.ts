@@ -4,7 +4,7 @@
  */
 import type { Vec } from '../core/types';
 import type { DemoDefinition, DemoState, InputSpec } from '../demos/types';
-import type { Rejection } from '../demos/state';
+import type { MutableState, Rejection } from '../demos/state';
 
 // The pure part (defaults and validation) lives with the demos, so that src/tasks can check
 // states in Node without the shell; re-exported here for the shell's modules.

@@ -12,7 +12,7 @@
  *   "solution": { "v": [0, -2, 0] }, "attempts": 3 }
  * ```
  */
-import type { DemoState } from './types';
+import type { DemoState } from './state-value';
 
 /**
  * Which number of a tuple readout a goal compares, instead of the whole tuple: its length

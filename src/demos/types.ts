@@ -12,9 +12,8 @@ import type { TaskSpec } from './task-spec';
 /** The notes' four parts (SPEC.md): I definitions, II operations, III applications, IV ray intersections. */
 export type Part = 1 | 2 | 3 | 4;
 
-/** A value in a demo's state: plain JSON, so it round-trips through the URL hash. */
-export type StateValue = number | boolean | string | readonly number[];
-export type DemoState = Readonly<Record<string, StateValue>>;
+export type { DemoState, StateValue } from './state-value';
+import type { DemoState } from './state-value';
 
 interface InputBase {
   /** The key in the state, the label in the scene and the symbol in the formula: the notes' symbol ("P0", "v", "N"). */
