@@ -1,244 +1,125 @@
 /**
- * Text labels drawn into the WebGL canvas (so a PNG export includes them), built from a glyph
- * atlas: every character is rasterized once (fill and white halo, at 2× for crisp text) into one
- * shared CanvasTexture, and a label is a handful of quads over it. Changing a label's text — a
- * live number during a drag — rewrites one small vertex buffer: no canvas drawing, no new
- * texture, no texture upload, no new material. Spacing comes from measureText of character pairs
- * (so kerning is kept), cached.
+ * Text labels drawn into the WebGL canvas (so a PNG export includes them), built from the glyph
+ * atlas (glyph-atlas.ts): a label is a handful of quads over the shared atlas texture. Changing a
+ * label's text — a live number during a drag — rewrites one small vertex buffer: no canvas
+ * drawing, no new texture, no texture upload, no new material.
  *
  * Labels keep a constant size on screen: the vertex shader offsets each quad from its anchor in
- * CSS pixels of the viewport being rendered (see {@link LabelCache.layout}, which also nudges
- * labels that would overlap an earlier one).
+ * CSS pixels of the viewport being rendered. Before each render {@link LabelCache.layout} places
+ * every label in screen space (label-layout.ts): no two overlap, none covers a handle or an
+ * occluded rectangle, all stay inside the canvas (shifted inward, or wrapped when too wide), and a
+ * label moved far from its anchor gets a thin leader line back to it. A label whose anchor is off
+ * screen or behind the camera is not drawn.
  *
  * Resources: one atlas texture per view (re-uploaded only when a character is seen for the first
  * time); one geometry and one material per {@link LabelSlot}, reused for every text it shows and
  * disposed with it.
  */
 import {
-  BufferAttribute, BufferGeometry, CanvasTexture, Color, DoubleSide, LinearFilter, Mesh,
-  NoColorSpace, ShaderMaterial, Vector2, Vector3, type Camera, type Object3D,
+  BufferAttribute, BufferGeometry, CanvasTexture, Color, DoubleSide, Mesh, ShaderMaterial, Vector2,
+  Vector3, Vector4, type Camera, type Object3D,
 } from 'three';
+import { GlyphAtlas, layoutText, SCALE, wrapText, type TextLayout } from './glyph-atlas';
+import { alignedBox, LabelPlacer, NEAR_PX, type LabelRequest, type Placement } from './label-layout';
 
-const SCALE = 2; // atlas pixels per CSS pixel (crisp on 2× screens)
-const FONT_PX = 15;
-const SUB_PX = Math.round(FONT_PX * 0.72 * SCALE) / SCALE;
-const FONT_FAMILY = 'ui-sans-serif, system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, sans-serif';
-/** The halo (white outline) line width, atlas pixels. */
-const HALO = 4 * SCALE;
-/** Margin around a glyph's ink box in its atlas cell: half the halo plus antialiasing. */
-const CELL_PAD = HALO / 2 + 2;
-/** Label padding (CSS px) around the text, as the label's box for placement. */
-const PAD = 4;
-const ATLAS_WIDTH = 1024;
-const ATLAS_HEIGHT = 512;
-const ATLAS_MAX_HEIGHT = 4096;
 const LAYOUT_CACHE = 256;
-/** Characters rasterized up front, so a drag that shows new digits never re-uploads the atlas. */
-const PRELOAD = ' !"#$%&\'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~'
-  + '°±·×÷θφαβγλμπ−–—′″•→←⊥∥≈≠≤≥∞√∑∫✓✗';
-const PRELOAD_SUB = '0123456789ijkn';
+/** The collision box is the drawn box minus this much halo padding (CSS px) left/right and top/bottom. */
+const INSET_X = 2;
+const INSET_Y = 4;
+/** Collision boxes stay this far inside the canvas (CSS px). */
+const MARGIN = 2;
+/** Handles are kept this clear (radius, CSS px): a highlighted handle is 8 × 1.3 px in radius. */
+export const HANDLE_CLEAR_PX = 11;
+/** A label wider than this share of the canvas is wrapped (so it can still sit beside its anchor). */
+const WRAP_SHARE = 0.7;
+/** ... but never to less than this width (CSS px). */
+const WRAP_MIN_PX = 160;
+/** A leader line starts this far from its anchor (CSS px), so it does not cover the point it names. */
+const LEADER_GAP = 3;
 
-const CODE_POINTS = 0x110000;
-const FONTS = [`600 ${FONT_PX * SCALE}px ${FONT_FAMILY}`, `600 ${SUB_PX * SCALE}px ${FONT_FAMILY}`] as const;
-type FontIndex = 0 | 1;
+/** Which viewport a layout is for: the main view or the picture-in-picture inset. */
+export type LabelPass = 0 | 1;
 
-/** One character of one font in the atlas (atlas pixels). */
-interface Glyph {
-  /** Ink box relative to the pen position on the baseline, grown by CELL_PAD (x right, y down). */
-  readonly left: number;
-  readonly top: number;
-  readonly width: number;
-  readonly height: number;
-  /** Top-left of the fill cell; the halo cell is `width` to its right. */
+/** Placement order: the hot handle's tip first, then the demo's labels, then the world axes. */
+export type LabelPriority = 0 | 1 | 2;
+
+/** A label as laid out in the last main-view frame (CSS px, canvas coordinates, y down). */
+export interface LabelBox {
+  readonly text: string;
+  /** The label's box (the text with a thin margin), as used for collisions. */
   readonly x: number;
   readonly y: number;
-  /** False for blank characters (space): advance only. */
-  readonly ink: boolean;
-}
-
-/** A laid-out text: glyphs at pen positions, in atlas pixels of a box `width × height` (CSS px). */
-interface TextLayout {
-  readonly glyphs: Glyph[];
-  /** Pen x and baseline y of each glyph (atlas px, from the box's top-left). */
-  readonly pos: number[];
   readonly width: number;
   readonly height: number;
-  /** The atlas generation the glyphs belong to. */
-  readonly generation: number;
-}
-
-/** Splits "P0" into "P" + subscript "0" (the notes' symbols), other text stays whole. */
-function splitSubscript(text: string): [string, string] {
-  const m = /^([A-Za-z]+'*)(\d+|[ijk])$/.exec(text);
-  return m && m[1].length <= 3 && /\d/.test(m[2]) ? [m[1], m[2]] : [text, ''];
+  /** The point it names. */
+  readonly ax: number;
+  readonly ay: number;
+  /** A leader line joins the box to its anchor. */
+  readonly leader: boolean;
+  /** Not drawn: its anchor is off screen or behind the camera. */
+  readonly hidden: boolean;
+  /** Characters that drew nothing (0 when every glyph shows). */
+  readonly missingGlyphs: number;
 }
 
 const VERTEX = /* glsl */ `
 uniform vec2 resolution;
 uniform vec2 shift;
+uniform vec4 leader;
 varying vec2 vUv;
-varying float vHalo;
+varying float vKind;
 void main() {
   vUv = uv;
-  vHalo = position.z;
+  vKind = position.z;
   vec4 clip = projectionMatrix * modelViewMatrix * vec4(0.0, 0.0, 0.0, 1.0);
-  clip.xy += (position.xy + shift) * (2.0 / resolution) * clip.w;
+  vec2 px = position.xy + shift;
+  if (position.z > 1.5) {
+    // The leader line: a 1.5 px wide quad from leader.xy to leader.zw.
+    vec2 d = leader.zw - leader.xy;
+    float l = length(d);
+    vec2 n = l > 0.0 ? vec2(-d.y, d.x) / l : vec2(0.0);
+    px = mix(leader.xy, leader.zw, position.x) + n * position.y * 0.75;
+  }
+  clip.xy += px * (2.0 / resolution) * clip.w;
   gl_Position = clip;
 }`;
 
 const FRAGMENT = /* glsl */ `
 uniform sampler2D map;
 uniform vec3 color;
+uniform float alpha;
 varying vec2 vUv;
-varying float vHalo;
+varying float vKind;
 void main() {
-  float a = texture2D(map, vUv).a;
-  if (a < 0.004) discard;
-  gl_FragColor = vHalo > 0.5 ? vec4(1.0, 1.0, 1.0, 0.92 * a) : vec4(color, a);
+  if (alpha < 0.004) discard;
+  if (vKind > 1.5) {
+    gl_FragColor = vec4(color, 0.7 * alpha);
+  } else {
+    float a = texture2D(map, vUv).a * alpha;
+    if (a < 0.004) discard;
+    gl_FragColor = vKind > 0.5 ? vec4(1.0, 1.0, 1.0, 0.92 * a) : vec4(color, a);
+  }
   #include <colorspace_fragment>
 }`;
 
-/** The glyph atlas: one canvas, one texture, grown (taller) when full. */
-class GlyphAtlas {
-  canvas = document.createElement('canvas');
-  texture: CanvasTexture;
-  /** Bumped when the atlas grows (UVs of every label change). */
-  generation = 0;
-  private ctx: CanvasRenderingContext2D;
-  private readonly glyphs = new Map<number, Glyph>();
-  private readonly advances = new Map<number, number>();
-  private readonly measure: CanvasRenderingContext2D[];
-  private cursorX = 0;
-  private cursorY = 0;
-  private rowHeight = 0;
-  private dirty = false;
-
-  constructor() {
-    this.canvas.width = ATLAS_WIDTH;
-    this.canvas.height = ATLAS_HEIGHT;
-    this.ctx = this.context(this.canvas);
-    this.texture = this.makeTexture();
-    // One measuring context per font, so the font string is parsed once.
-    this.measure = FONTS.map((f) => {
-      const c = document.createElement('canvas').getContext('2d')!;
-      c.font = f;
-      return c;
-    });
-    for (const ch of PRELOAD) this.glyph(ch.codePointAt(0)!, 0);
-    for (const ch of PRELOAD_SUB) this.glyph(ch.codePointAt(0)!, 1);
-  }
-
-  /** The glyph of the code point `cp` in font `f`, rasterized on first use. */
-  glyph(cp: number, f: FontIndex): Glyph {
-    const key = f * CODE_POINTS + cp;
-    let g = this.glyphs.get(key);
-    if (!g) {
-      g = this.rasterize(String.fromCodePoint(cp), f);
-      this.glyphs.set(key, g);
-    }
-    return g;
-  }
-
-  /** The pen advance of code point `a` followed by `b` (−1: nothing), kerning included, atlas pixels. */
-  advance(a: number, b: number, f: FontIndex): number {
-    const key = (f * CODE_POINTS + a) * (CODE_POINTS + 1) + (b + 1); // < 2^53: a number, no string
-    let w = this.advances.get(key);
-    if (w === undefined) {
-      const m = this.measure[f];
-      const sa = String.fromCodePoint(a);
-      if (b < 0) w = m.measureText(sa).width;
-      else {
-        const sb = String.fromCodePoint(b);
-        w = m.measureText(sa + sb).width - m.measureText(sb).width;
-      }
-      this.advances.set(key, w);
-    }
-    return w;
-  }
-
-  /** Marks the texture for upload when glyphs were added since the last call. */
-  flush(): void {
-    if (!this.dirty) return;
-    this.dirty = false;
-    this.texture.needsUpdate = true;
-  }
-
-  dispose(): void {
-    this.texture.dispose();
-  }
-
-  private context(c: HTMLCanvasElement): CanvasRenderingContext2D {
-    const ctx = c.getContext('2d')!;
-    ctx.lineJoin = 'round';
-    ctx.lineWidth = HALO;
-    ctx.fillStyle = '#fff';
-    ctx.strokeStyle = '#fff';
-    return ctx;
-  }
-
-  private makeTexture(): CanvasTexture {
-    const t = new CanvasTexture(this.canvas);
-    t.colorSpace = NoColorSpace; // only alpha (coverage) is read
-    t.minFilter = LinearFilter;
-    t.magFilter = LinearFilter;
-    t.generateMipmaps = false;
-    return t;
-  }
-
-  private rasterize(ch: string, f: FontIndex): Glyph {
-    const m = this.measure[f].measureText(ch);
-    const inkW = m.actualBoundingBoxLeft + m.actualBoundingBoxRight;
-    const inkH = m.actualBoundingBoxAscent + m.actualBoundingBoxDescent;
-    if (!(inkW > 0 && inkH > 0)) return { left: 0, top: 0, width: 0, height: 0, x: 0, y: 0, ink: false };
-    const width = Math.ceil(inkW + 2 * CELL_PAD);
-    const height = Math.ceil(inkH + 2 * CELL_PAD);
-    if (this.cursorX + 2 * width > ATLAS_WIDTH) {
-      this.cursorX = 0;
-      this.cursorY += this.rowHeight;
-      this.rowHeight = 0;
-    }
-    if (this.cursorY + height > this.canvas.height) this.grow(this.cursorY + height);
-    const x = this.cursorX;
-    const y = this.cursorY;
-    this.cursorX += 2 * width;
-    this.rowHeight = Math.max(this.rowHeight, height);
-    // The pen position inside the cell (glyph origin on the baseline).
-    const ox = CELL_PAD + m.actualBoundingBoxLeft;
-    const oy = CELL_PAD + m.actualBoundingBoxAscent;
-    const ctx = this.ctx;
-    ctx.font = FONTS[f];
-    ctx.fillText(ch, x + ox, y + oy);
-    ctx.strokeText(ch, x + width + ox, y + oy);
-    ctx.fillText(ch, x + width + ox, y + oy);
-    this.dirty = true;
-    return { left: -ox, top: -oy, width, height, x, y, ink: true };
-  }
-
-  /** Doubles the canvas height (keeping what is drawn) and replaces the texture. */
-  private grow(needed: number): void {
-    let h = this.canvas.height;
-    while (h < needed && h < ATLAS_MAX_HEIGHT) h *= 2;
-    if (h === this.canvas.height) {
-      // Full at the maximum size (thousands of distinct characters): start over.
-      this.ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
-      this.glyphs.clear();
-      this.cursorX = this.cursorY = this.rowHeight = 0;
-    } else {
-      const next = document.createElement('canvas');
-      next.width = ATLAS_WIDTH;
-      next.height = h;
-      const ctx = this.context(next);
-      ctx.drawImage(this.canvas, 0, 0);
-      this.canvas = next;
-      this.ctx = ctx;
-      const old = this.texture;
-      this.texture = this.makeTexture();
-      old.dispose();
-    }
-    this.generation++;
-  }
+/** What a slot shows in one pass: the uniforms' values. */
+interface PassState {
+  shiftX: number;
+  shiftY: number;
+  leader: [number, number, number, number];
+  alpha: number;
+  /** The candidate taken last time (for stability), −1 before the first layout. */
+  prev: number;
 }
 
+const newPass = (): PassState => ({ shiftX: 0, shiftY: 0, leader: [0, 0, 0, 0], alpha: 1, prev: -1 });
+
+let sequence = 0;
+
+/**
+ * The labels of one view: the glyph atlas, the cached text layouts, and every slot showing a
+ * label, which {@link layout} places on screen before each render (main view and inset apart).
+ */
 export class LabelCache {
   readonly atlas = new GlyphAtlas();
   /** Shared by every label material: the atlas and the viewport size (CSS px) being rendered. */
@@ -246,9 +127,21 @@ export class LabelCache {
   readonly resolutionUniform = { value: new Vector2(1, 1) };
   /** Every slot currently showing a label (placed before each render). */
   readonly slots = new Set<LabelSlot>();
+  /** The last main-view layout, in placement order. */
+  readonly boxes: LabelBox[] = [];
   private readonly layouts = new Map<string, TextLayout>();
-  private readonly placed: number[] = [];
   private readonly v = new Vector3();
+  private readonly w = new Vector3();
+  private readonly corner = { x: 0, y: 0 };
+  private readonly placer = new LabelPlacer();
+  private ordered: LabelSlot[] = [];
+  private orderDirty = false;
+  private readonly requests: LabelRequest[] = [];
+  private readonly placements: Placement[] = [];
+  private readonly shown: LabelSlot[] = [];
+  private readonly discs: number[] = [];
+  private discObjects: readonly Object3D[] = [];
+  private occluded: readonly number[] = [];
 
   /** The layout of `text` (cached, least recently used first out). */
   layoutOf(text: string): TextLayout {
@@ -258,21 +151,43 @@ export class LabelCache {
       this.layouts.set(text, l);
       return l;
     }
-    l = this.build(text);
+    l = layoutText(this.atlas, text);
     this.layouts.set(text, l);
     if (this.layouts.size > LAYOUT_CACHE) this.layouts.delete(this.layouts.keys().next().value as string);
     return l;
   }
 
+  /** `text` wrapped at spaces to `maxWidth` CSS px (padding included). */
+  wrap(text: string, maxWidth: number): string {
+    return wrapText(this.atlas, text, maxWidth);
+  }
+
+  /** The handles labels keep clear of (their world positions are read at each layout). */
+  setDiscs(objects: readonly Object3D[]): void {
+    this.discObjects = objects;
+  }
+
+  /** Rectangles of the main view that labels avoid: flat (x, y, w, h), CSS px, canvas coordinates. */
+  setOccluded(rects: readonly number[]): void {
+    this.occluded = rects;
+  }
+
   /** Forgets cached layouts (demo switch). The atlas stays: its glyphs serve every demo. */
   purge(): void {
     this.layouts.clear();
+    this.forget();
+  }
+
+  /** Forgets where labels were (a new picture: the next layout starts from the preferred places). */
+  forget(): void {
+    for (const s of this.slots) s.forget();
   }
 
   dispose(): void {
     this.atlas.dispose();
     this.layouts.clear();
     this.slots.clear();
+    this.ordered = [];
   }
 
   /** Kept for the view: the label size is set by {@link layout} (it needs both dimensions). */
@@ -280,81 +195,111 @@ export class LabelCache {
     this.resolutionUniform.value.y = Math.max(1, heightCss);
   }
 
+  /** @internal a slot started or stopped showing. */
+  changed(slot: LabelSlot, showing: boolean): void {
+    if (showing === this.slots.has(slot)) return;
+    if (showing) this.slots.add(slot);
+    else this.slots.delete(slot);
+    this.orderDirty = true;
+  }
+
   /**
-   * Sets the viewport size the labels are drawn for and moves labels that would overlap an
-   * earlier one on screen up or down by whole label heights (greedy, in insertion order; a few
-   * dozen labels at most). Call with the world matrices current, before each render.
+   * Sets the viewport size (CSS px) the labels are drawn for and places every label for this
+   * camera. Call with the world matrices current, before each render. The main view (pass 0)
+   * avoids the handles and the occluded rectangles; the inset (pass 1) only keeps its labels apart.
    */
-  layout(camera: Camera, widthCss: number, heightCss: number): void {
-    this.resolutionUniform.value.set(Math.max(1, widthCss), Math.max(1, heightCss));
-    const placed = this.placed;
-    placed.length = 0;
-    for (const s of this.slots) {
-      s.refresh();
-      const mesh = s.mesh;
-      if (!mesh || !showing(mesh)) continue;
-      const w = s.width;
-      const h = s.height;
-      s.shift.set(s.baseX, s.baseY);
-      this.v.setFromMatrixPosition(mesh.matrixWorld).project(camera);
-      if (this.v.z < -1 || this.v.z > 1) continue;
-      // The label's box on screen (CSS px, y down).
-      const x = ((this.v.x + 1) / 2) * widthCss + s.baseX;
-      const y0 = ((1 - this.v.y) / 2) * heightCss - s.baseY - h;
-      let y = y0;
-      for (const t of TRIES) {
-        y = y0 + t * h * 0.8;
-        if (!overlaps(placed, x, y, w, h)) break;
-      }
-      if (y !== y0) s.shift.y = s.baseY - (y - y0);
-      placed.push(x + 2, y + 3, w - 4, h - 6);
+  layout(camera: Camera, widthCss: number, heightCss: number, pass: LabelPass = 0): void {
+    const W = Math.max(1, widthCss);
+    const H = Math.max(1, heightCss);
+    this.resolutionUniform.value.set(W, H);
+    if (this.orderDirty) {
+      this.ordered = [...this.slots].sort((a, b) => a.priority - b.priority || a.seq - b.seq);
+      this.orderDirty = false;
     }
+    const main = pass === 0;
+    if (main) this.boxes.length = 0;
+    const v = this.v;
+    const discs = this.discs;
+    discs.length = 0;
+    if (main) {
+      for (const o of this.discObjects) {
+        if (!visibleInScene(o)) continue;
+        v.setFromMatrixPosition(o.matrixWorld).project(camera);
+        if (v.z < -1 || v.z > 1) continue;
+        discs.push(((v.x + 1) / 2) * W, ((1 - v.y) / 2) * H, HANDLE_CLEAR_PX);
+      }
+    }
+    const shown = this.shown;
+    shown.length = 0;
+    const requests = this.requests;
+    const maxWidth = Math.min(W - 2 * MARGIN + 2 * INSET_X, Math.max(WRAP_MIN_PX, WRAP_SHARE * W));
+    for (const s of this.ordered) {
+      const mesh = s.mesh;
+      if (!mesh || !visibleInScene(mesh)) continue;
+      if (main) s.fitWidth(maxWidth);
+      s.refresh();
+      v.setFromMatrixPosition(mesh.matrixWorld).project(camera);
+      const ax = ((v.x + 1) / 2) * W;
+      const ay = ((1 - v.y) / 2) * H;
+      const off = !(v.z >= -1 && v.z <= 1 && ax >= 0 && ax <= W && ay >= 0 && ay <= H);
+      if (off) {
+        s.hideIn(pass);
+        if (main) this.boxes.push({ text: s.shown, x: ax, y: ay, width: 0, height: 0, ax, ay, leader: false, hidden: true, missingGlyphs: s.missing });
+        continue;
+      }
+      const r = requests[shown.length] ?? (requests[shown.length] = { ax: 0, ay: 0, w: 0, h: 0, px: 0, py: 0, onAnchor: false, prev: -1 });
+      r.ax = ax;
+      r.ay = ay;
+      r.w = s.width - 2 * INSET_X;
+      r.h = s.height - 2 * INSET_Y;
+      r.px = s.baseX + INSET_X;
+      r.py = -s.baseY - s.height + INSET_Y;
+      if (s.away && mesh.parent) {
+        // Preferably beyond the anchor, away from `away` (an arrow's tail: off its head).
+        this.w.copy(s.away).applyMatrix4(mesh.parent.matrixWorld).project(camera);
+        const ux = ax - ((this.w.x + 1) / 2) * W;
+        const uy = ay - ((1 - this.w.y) / 2) * H;
+        const len = Math.hypot(ux, uy);
+        if (len > 4 && this.w.z >= -1 && this.w.z <= 1) {
+          alignedBox(ax, ay, r.w, r.h, ux / len, uy / len, NEAR_PX, this.corner);
+          r.px = this.corner.x - ax;
+          r.py = this.corner.y - ay;
+        }
+      }
+      r.onAnchor = s.centred;
+      r.prev = s.prevIn(pass);
+      shown.push(s);
+    }
+    const placed = this.placer.place(requests, shown.length, {
+      width: W, height: H, margin: MARGIN, discs, rects: main ? this.occluded : [],
+    }, this.placements);
+    for (let i = 0; i < shown.length; i++) {
+      const s = shown[i];
+      const r = requests[i];
+      const p = placed[i];
+      s.placeIn(pass, r, p);
+      if (main) {
+        this.boxes.push({
+          text: s.shown, x: p.x, y: p.y, width: r.w, height: r.h, ax: r.ax, ay: r.ay,
+          leader: p.leader, hidden: false, missingGlyphs: s.missing,
+        });
+      }
+    }
+    for (const s of this.ordered) s.apply(pass);
     // Glyphs seen for the first time (in updates or just above) go up with this frame.
     this.atlas.flush();
     if (this.mapUniform.value !== this.atlas.texture) this.mapUniform.value = this.atlas.texture;
   }
 
-  private build(text: string): TextLayout {
-    const a = this.atlas;
-    const [main, sub] = splitSubscript(text);
-    const pad = PAD * SCALE;
-    const base = pad + FONT_PX * SCALE * 0.95;
-    const glyphs: Glyph[] = [];
-    const pos: number[] = [];
-    let x = pad;
-    const run = (str: string, f: FontIndex, y: number) => {
-      for (let i = 0; i < str.length;) {
-        const cp = str.codePointAt(i)!;
-        i += cp > 0xffff ? 2 : 1;
-        const next = i < str.length ? str.codePointAt(i)! : -1;
-        glyphs.push(a.glyph(cp, f));
-        pos.push(x, y);
-        x += a.advance(cp, next, f);
-      }
-    };
-    run(main, 0, base);
-    if (sub) {
-      x += 1 * SCALE;
-      run(sub, 1, base + FONT_PX * SCALE * 0.22);
-    }
-    const w = Math.ceil(x + pad);
-    const h = Math.ceil(FONT_PX * SCALE * 1.25 + 2 * pad);
-    return { glyphs, pos, width: w / SCALE, height: h / SCALE, generation: a.generation };
+  /** Puts back the uniforms of an earlier layout of `pass` (after the inset was drawn). */
+  restore(pass: LabelPass, widthCss: number, heightCss: number): void {
+    this.resolutionUniform.value.set(Math.max(1, widthCss), Math.max(1, heightCss));
+    for (const s of this.ordered) s.apply(pass);
   }
-}
-
-const TRIES = [0, -1, 1, -2, 2];
-
-/** Whether the box (x, y, w, h) overlaps one of `placed` (flat x, y, w, h quadruples). */
-function overlaps(placed: readonly number[], x: number, y: number, w: number, h: number): boolean {
-  for (let i = 0; i < placed.length; i += 4) {
-    if (x < placed[i] + placed[i + 2] && placed[i] < x + w && y < placed[i + 1] + placed[i + 3] && placed[i + 1] < y + h) return true;
-  }
-  return false;
 }
 
 /** Visible with every ancestor. */
-function showing(o: Object3D): boolean {
+export function visibleInScene(o: Object3D): boolean {
   for (let p: Object3D | null = o; p; p = p.parent) if (!p.visible) return false;
   return true;
 }
@@ -362,33 +307,61 @@ function showing(o: Object3D): boolean {
 const noRaycast = () => {};
 
 /**
- * One label attached to a drawable: placed at an anchor point, offset up and to the right by a
- * few pixels (or centred on it). A text change rewrites the slot's vertex buffer in place.
+ * One label attached to a drawable: placed at an anchor point, preferably up and to the right of
+ * it by a few pixels (or centred on it); the layout moves it when that place is taken. A text
+ * change rewrites the slot's vertex buffer in place.
  */
 export class LabelSlot {
   mesh: Mesh | null = null;
-  /** Size of the label box (CSS px). */
+  /** Size of the drawn label box (CSS px). */
   width = 0;
   height = 0;
-  /** The offset (CSS px, y up) of the box's bottom-left from the anchor, before overlap nudging. */
+  /** The preferred offset (CSS px, y up) of the box's bottom-left from the anchor. */
   baseX = 0;
   baseY = 0;
-  /** What the shader adds to every vertex (CSS px): the base offset plus the layout's nudge. */
-  readonly shift = new Vector2();
+  /** Creation order: labels of equal priority are placed in this order. */
+  readonly seq = sequence++;
+  /** Non-space characters of the text that drew nothing. */
+  missing = 0;
+  /** A point (same coordinates as the anchor) the label prefers to sit away from, or null. */
+  away: Vector3 | null = null;
+  private readonly shift = new Vector2();
+  private readonly leader = new Vector4();
+  private readonly alpha = { value: 1 };
+  private readonly passes: [PassState, PassState] = [newPass(), newPass()];
   private geometry: BufferGeometry | null = null;
   private material: ShaderMaterial | null = null;
   private readonly color = new Color();
   private text = '';
+  /** The text as drawn: `text`, or `text` wrapped to {@link wrapWidth}. */
+  private drawn = '';
+  private wrapWidth = Infinity;
   private css = '';
   private offsetPx = NaN;
+  /** The offset the vertices were last written for. */
+  private written = NaN;
   private generation = -1;
   private capacity = 0; // quads
 
-  /** `centred`: the text is centred on its anchor instead of sitting up and to the right of it. */
-  constructor(private readonly cache: LabelCache, private readonly parent: Object3D, private readonly centred = false) {}
+  /**
+   * `centred`: the text is centred on its anchor instead of sitting up and to the right of it.
+   * `priority`: placement order (0: the dragged handle's tip; 2: the world axes).
+   */
+  constructor(
+    private readonly cache: LabelCache, private readonly parent: Object3D,
+    readonly centred = false, readonly priority: LabelPriority = 1,
+  ) {}
 
-  /** Shows `text` at `at` (math coordinates), or hides the label when text is empty. */
-  set(text: string | undefined, css: string, at: Vector3, offsetPx = 6): void {
+  /** The text shown (as given, before wrapping). */
+  get shown(): string {
+    return this.text;
+  }
+
+  /**
+   * Shows `text` at `at` (math coordinates), or hides the label when text is empty. With `away`
+   * (e.g. an arrow's tail) the label prefers the side of `at` facing away from that point.
+   */
+  set(text: string | undefined, css: string, at: Vector3, offsetPx = 6, away?: Vector3): void {
     if (!text) {
       this.hide();
       return;
@@ -398,30 +371,87 @@ export class LabelSlot {
       this.css = css;
       this.color.setStyle(css);
     }
-    if (text !== this.text || offsetPx !== this.offsetPx || this.generation !== this.cache.atlas.generation) {
+    if (text !== this.text) {
       this.text = text;
-      this.offsetPx = offsetPx;
-      this.write();
+      this.wrapWidth = Infinity;
     }
+    if (offsetPx !== this.offsetPx) this.offsetPx = offsetPx;
+    this.write();
     this.mesh!.position.copy(at);
+    if (away) (this.away ??= new Vector3()).copy(away);
+    else this.away = null;
     this.mesh!.visible = true;
-    this.cache.slots.add(this);
+    this.cache.changed(this, true);
   }
 
   hide(): void {
     if (this.mesh) {
       this.mesh.visible = false;
-      this.cache.slots.delete(this);
+      this.cache.changed(this, false);
     }
   }
 
   /** Rewrites the vertices if the atlas grew since they were written (called by the cache). */
   refresh(): void {
-    if (this.mesh && this.text && this.generation !== this.cache.atlas.generation) this.write();
+    if (this.mesh && this.text && this.generation !== this.cache.atlas.generation) this.write(true);
+  }
+
+  /** Wraps the text when its one-line box is wider than `maxWidth` CSS px (called by the cache). */
+  fitWidth(maxWidth: number): void {
+    const w = Math.floor(maxWidth);
+    if (w === this.wrapWidth || (this.wrapWidth === Infinity && this.width <= maxWidth)) return;
+    this.wrapWidth = this.cache.layoutOf(this.text).width > maxWidth ? w : Infinity;
+    this.write(true);
+  }
+
+  /** @internal the candidate taken in the last layout of `pass`. */
+  prevIn(pass: LabelPass): number {
+    return this.passes[pass].prev;
+  }
+
+  /** @internal not drawn in `pass` (anchor off screen). */
+  hideIn(pass: LabelPass): void {
+    const st = this.passes[pass];
+    st.alpha = 0;
+    st.prev = -1;
+  }
+
+  /** @internal stores where the layout of `pass` put the label: the shift and the leader line. */
+  placeIn(pass: LabelPass, r: LabelRequest, p: Placement): void {
+    const st = this.passes[pass];
+    st.alpha = 1;
+    st.prev = p.candidate;
+    // Collision box top-left (y down) → drawn box bottom-left relative to the anchor (y up).
+    st.shiftX = p.x - INSET_X - r.ax;
+    st.shiftY = r.ay - (p.y - INSET_Y + this.height);
+    const l = st.leader;
+    if (p.leader) {
+      // From near the anchor to the nearest point of the box.
+      const nx = Math.max(p.x, Math.min(r.ax, p.x + r.w)) - r.ax;
+      const ny = Math.max(p.y, Math.min(r.ay, p.y + r.h)) - r.ay;
+      const len = Math.hypot(nx, ny) || 1;
+      l[0] = (nx / len) * LEADER_GAP;
+      l[1] = -(ny / len) * LEADER_GAP;
+      l[2] = nx;
+      l[3] = -ny;
+    } else l.fill(0);
+  }
+
+  /** @internal sets the uniforms from the layout of `pass`. */
+  apply(pass: LabelPass): void {
+    const st = this.passes[pass];
+    this.shift.set(st.shiftX, st.shiftY);
+    this.leader.set(st.leader[0], st.leader[1], st.leader[2], st.leader[3]);
+    this.alpha.value = st.alpha;
+  }
+
+  /** @internal forgets earlier placements. */
+  forget(): void {
+    for (const st of this.passes) st.prev = -1;
   }
 
   dispose(): void {
-    this.cache.slots.delete(this);
+    this.cache.changed(this, false);
     if (this.mesh) {
       this.mesh.removeFromParent();
       this.mesh = null;
@@ -440,6 +470,8 @@ export class LabelSlot {
         resolution: this.cache.resolutionUniform,
         color: { value: this.color },
         shift: { value: this.shift },
+        leader: { value: this.leader },
+        alpha: this.alpha,
       },
       vertexShader: VERTEX,
       fragmentShader: FRAGMENT,
@@ -456,23 +488,34 @@ export class LabelSlot {
     this.parent.add(this.mesh);
   }
 
+  /** A geometry for `quads` quads; quad 0 is the leader line (placed by the shader). */
   private allocate(quads: number): BufferGeometry {
     const g = new BufferGeometry();
-    g.setAttribute('position', new BufferAttribute(new Float32Array(quads * 18), 3));
-    g.setAttribute('uv', new BufferAttribute(new Float32Array(quads * 12), 2));
+    const P = new Float32Array(quads * 18);
+    const U = new Float32Array(quads * 12);
+    quad(P, U, 0, 0, -1, 1, 1, 0, 0, 0, 0, 2);
+    g.setAttribute('position', new BufferAttribute(P, 3));
+    g.setAttribute('uv', new BufferAttribute(U, 2));
     g.setDrawRange(0, 0);
     this.capacity = quads;
     return g;
   }
 
-  /** Writes the quads of the current text: every halo first, then every fill. */
-  private write(): void {
-    const layout = this.cache.layoutOf(this.text);
+  /**
+   * Writes the quads of the current text (every halo first, then every fill) when the text, its
+   * wrapping, the offset or the atlas changed since the last write — or always with `force`.
+   */
+  private write(force = false): void {
     const atlas = this.cache.atlas;
+    const drawn = this.wrapWidth === Infinity ? this.text : this.cache.wrap(this.text, this.wrapWidth);
+    if (!force && drawn === this.drawn && this.generation === atlas.generation && this.offsetPx === this.written) return;
+    this.drawn = drawn;
+    this.written = this.offsetPx;
+    const layout = this.cache.layoutOf(drawn);
     this.generation = atlas.generation;
     let inked = 0;
     for (const g of layout.glyphs) if (g.ink) inked++;
-    const quads = inked * 2;
+    const quads = 1 + inked * 2;
     if (quads > this.capacity) {
       let cap = this.capacity;
       while (cap < quads) cap *= 2;
@@ -489,7 +532,7 @@ export class LabelSlot {
     const iw = 1 / atlas.canvas.width;
     const ih = 1 / atlas.canvas.height;
     const H = layout.height;
-    let q = 0;
+    let q = 1;
     for (let pass = 1; pass >= 0; pass--) {
       for (let i = 0; i < layout.glyphs.length; i++) {
         const gl = layout.glyphs[i];
@@ -516,6 +559,7 @@ export class LabelSlot {
     g.setDrawRange(0, q * 6);
     this.width = layout.width;
     this.height = layout.height;
+    this.missing = layout.missing;
     if (this.centred) {
       this.baseX = -layout.width / 2;
       this.baseY = -layout.height / 2;
@@ -523,24 +567,23 @@ export class LabelSlot {
       this.baseX = this.offsetPx;
       this.baseY = this.offsetPx * 0.5;
     }
-    this.shift.set(this.baseX, this.baseY);
   }
 }
 
-/** Two triangles (6 vertices) of quad `q`: position (x, y, halo flag) and uv. */
+/** Two triangles (6 vertices) of quad `q`: position (x, y, kind: 0 fill, 1 halo, 2 leader) and uv. */
 function quad(
   P: Float32Array, U: Float32Array, q: number,
-  x0: number, y0: number, x1: number, y1: number, u0: number, v0: number, u1: number, v1: number, halo: number,
+  x0: number, y0: number, x1: number, y1: number, u0: number, v0: number, u1: number, v1: number, kind: number,
 ): void {
   const p = q * 18;
   const u = q * 12;
   // (x0, y0) (x1, y0) (x1, y1) / (x0, y0) (x1, y1) (x0, y1)
-  P[p] = x0; P[p + 1] = y0; P[p + 2] = halo;
-  P[p + 3] = x1; P[p + 4] = y0; P[p + 5] = halo;
-  P[p + 6] = x1; P[p + 7] = y1; P[p + 8] = halo;
-  P[p + 9] = x0; P[p + 10] = y0; P[p + 11] = halo;
-  P[p + 12] = x1; P[p + 13] = y1; P[p + 14] = halo;
-  P[p + 15] = x0; P[p + 16] = y1; P[p + 17] = halo;
+  P[p] = x0; P[p + 1] = y0; P[p + 2] = kind;
+  P[p + 3] = x1; P[p + 4] = y0; P[p + 5] = kind;
+  P[p + 6] = x1; P[p + 7] = y1; P[p + 8] = kind;
+  P[p + 9] = x0; P[p + 10] = y0; P[p + 11] = kind;
+  P[p + 12] = x1; P[p + 13] = y1; P[p + 14] = kind;
+  P[p + 15] = x0; P[p + 16] = y1; P[p + 17] = kind;
   U[u] = u0; U[u + 1] = v0;
   U[u + 2] = u1; U[u + 3] = v0;
   U[u + 4] = u1; U[u + 5] = v1;

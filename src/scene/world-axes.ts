@@ -20,11 +20,11 @@ export class WorldAxes {
       l.object.renderOrder = -1;
       this.group.add(l.object);
     }
-    this.labels = NAMES.map(() => new LabelSlot(ctx.labels, this.group));
+    this.labels = NAMES.map(() => new LabelSlot(ctx.labels, this.group, false, 2));
   }
 
-  /** Shows the axes of a `dim`-D world, `length` long each way, labelled at `labelAt` (≤ length). */
-  set(dim: 2 | 3, length: number, unit: number, labelAt = length): void {
+  /** Shows the axes of a `dim`-D world, `length` long each way, axis i labelled at `labelAt[i]` (≤ length). */
+  set(dim: 2 | 3, length: number, unit: number, labelAt: readonly number[] = [length, length, length]): void {
     const a = new Vector3();
     const b = new Vector3();
     for (let i = 0; i < 3; i++) {
@@ -46,8 +46,8 @@ export class WorldAxes {
       this.neg[i].begin();
       this.neg[i].push(a, b);
       this.neg[i].end();
-      b.setComponent(i, Math.min(length, labelAt));
-      this.labels[i].set(NAMES[i], textCss(NAMES[i], NAMES[i]), b, 4);
+      b.setComponent(i, Math.min(length, labelAt[i] ?? length));
+      this.labels[i].set(NAMES[i], textCss(NAMES[i], NAMES[i]), b, 4, a.set(0, 0, 0));
     }
   }
 

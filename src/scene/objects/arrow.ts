@@ -39,7 +39,8 @@ export class ArrowShape {
     dir.subVectors(to, from);
     const len = dir.length();
     restyle(this.material, hex, opts.opacity ?? 1);
-    if (len < 1e-9) {
+    const point = len < 1e-9;
+    if (point) {
       this.shaft.visible = this.head.visible = false;
       if (this.dash) this.dash.object.visible = false;
     } else {
@@ -71,7 +72,7 @@ export class ArrowShape {
         this.shaft.scale.set(shaftR, shaftLen, shaftR);
       }
     }
-    this.label.set(opts.label, opts.labelCss ?? '#000', to);
+    this.label.set(opts.label, opts.labelCss ?? '#000', to, 6, point ? undefined : from);
   }
 
   dispose(): void {
