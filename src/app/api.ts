@@ -14,6 +14,7 @@
  */
 import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
+import type { LabelOnScreen } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import type { ChangeEvent, Lab, SetStateResult } from './lab';
 
@@ -103,6 +104,10 @@ export interface VectorLabApi {
     announcement(): string;
     /** Messages under number fields that refused bad text (field → message). */
     fieldErrors(): Record<string, string>;
+    /** Every label of the main view as last drawn: text, box and anchor (CSS px, viewport coordinates), leader line, hidden (anchor off screen), glyphs missing. */
+    labelRects(): LabelOnScreen[];
+    /** Whether the current drawables are all framed in the canvas (false: a fit would move the camera). */
+    contentInView(): boolean;
     /** Adds a demo at run time (tests). It appears in the picker and can be shown. */
     registerDemo(demo: DemoDefinition<any>): void;
   };
@@ -154,6 +159,8 @@ export function createApi(lab: Lab): VectorLabApi {
       snapshot: () => lab.sceneView?.toDataURL() ?? null,
       announcement: () => lab.live.text,
       fieldErrors: () => Object.fromEntries(lab.gui.errors),
+      labelRects: () => lab.sceneView?.labelRects() ?? [],
+      contentInView: () => lab.sceneView?.contentInView(lab.drawables()) ?? true,
       registerDemo: (demo) => lab.registerDemo(demo),
     },
   };

@@ -23,6 +23,11 @@ export interface HandleSpec {
   readonly color: number;
   /** Shown next to the handle on hover / focus, e.g. "P0 — ray origin". */
   readonly title?: string;
+  /**
+   * The vector's value when this handle is the tip of a vector input (drawn from a point or from
+   * the origin): the drag label then shows "v = ⟨…⟩" instead of the tip's position.
+   */
+  readonly vector?: Vec;
 }
 
 export interface HandleCallbacks {
@@ -51,6 +56,7 @@ interface Handle {
   position: Vector3;
   valid: boolean;
   title: string;
+  vector: Vec | undefined;
 }
 
 interface Drag {
@@ -73,6 +79,8 @@ export class HandleLayer {
   private readonly scratch: ClientPoint = { x: 0, y: 0, visible: false };
   private readonly abort = new AbortController();
   private readonly tip: LabelSlot;
+  /** The handle meshes, which labels keep clear of. */
+  private readonly meshes: Mesh[] = [];
 
   constructor(private readonly view: SceneView, private readonly callbacks: HandleCallbacks, private readonly options: HandleOptions) {
     const signal = this.abort.signal;
@@ -90,7 +98,8 @@ export class HandleLayer {
       this.shift = false;
     }, { signal });
     view.beforeRender.push(() => this.resize());
-    this.tip = new LabelSlot(view.labels, view.root);
+    this.tip = new LabelSlot(view.labels, view.root, false, 0);
+    view.labels.setDiscs(this.meshes);
   }
 
   /** Shows these handles (reusing meshes by position in the list). */
@@ -110,17 +119,20 @@ export class HandleLayer {
         mesh.renderOrder = 5;
         mesh.frustumCulled = false;
         this.view.root.add(mesh);
-        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '' };
+        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '', vector: undefined };
         this.handles.push(h);
       }
       h.name = specs[i].name;
       h.title = specs[i].title ?? specs[i].name;
+      h.vector = specs[i].vector;
       h.valid = lift(specs[i].position, h.position);
       h.mesh.visible = h.valid;
       h.mesh.position.copy(h.position);
       if (h.material.color.getHex() !== specs[i].color) h.material.color.setHex(specs[i].color);
       h.material.emissive.setHex(specs[i].color);
     }
+    this.meshes.length = 0;
+    for (const h of this.handles) this.meshes.push(h.mesh);
     this.restyle();
     this.view.requestRender();
   }
@@ -149,6 +161,7 @@ export class HandleLayer {
     this.abort.abort();
     this.set([]);
     this.tip.dispose();
+    this.view.labels.setDiscs([]);
   }
 
   private frame(): DragFrame {
@@ -292,9 +305,7 @@ export class HandleLayer {
     // The hot handle says what it is (and, while dragged, where it is).
     const hot = this.drag?.handle ?? this.focused ?? this.hovered;
     if (hot && hot.valid) {
-      const p = hot.position;
-      const where = this.view.mode.dim === 2 ? `(${fmt(p.x)}, ${fmt(p.y)})` : `(${fmt(p.x)}, ${fmt(p.y)}, ${fmt(p.z)})`;
-      this.tip.set(this.drag ? `${hot.name} ${where}` : hot.title, '#0f172a', p, 16);
+      this.tip.set(this.drag ? dragText(hot, this.view.mode.dim) : hot.title, '#0f172a', hot.position, 16);
     } else this.tip.hide();
     for (const h of this.handles) {
       const hot = h === this.hovered || h === this.focused || h === this.drag?.handle;
@@ -313,7 +324,15 @@ export class HandleLayer {
   }
 }
 
+/** A coordinate for the drag label: at most 2 decimals, no "−0", a real minus sign (U+2212). */
 function fmt(x: number): string {
   const s = (Math.round(x * 100) / 100).toFixed(2).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s;
+  return s === '-0' ? '0' : s.replace('-', '\u2212');
+}
+
+/** What a dragged handle's label says: "v = ⟨1, −2, 0.5⟩" for a vector's tip, "P0 (1, 2, 3)" for a point. */
+export function dragText(h: { name: string; position: Vector3; vector?: Vec }, dim: 2 | 3): string {
+  const p = h.position;
+  if (h.vector) return `${h.name} = ⟨${h.vector.slice(0, dim).map(fmt).join(', ')}⟩`;
+  return dim === 2 ? `${h.name} (${fmt(p.x)}, ${fmt(p.y)})` : `${h.name} (${fmt(p.x)}, ${fmt(p.y)}, ${fmt(p.z)})`;
 }

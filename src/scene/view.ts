@@ -14,7 +14,8 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { drawableBounds } from './bounds';
 import type { Drawable } from './drawables';
-import { LabelCache } from './labels';
+import { defaultViewDirection, fitDistance, freeRect, type ScreenRect } from './framing';
+import { LabelCache, visibleInScene } from './labels';
 import type { SceneContext } from './objects/types';
 import { Reconciler, type SyncReport } from './reconcile';
 import { SharedResources } from './resources';
@@ -23,9 +24,30 @@ import { WorldAxes } from './world-axes';
 
 const BACKGROUND = 0xf8fafc;
 const INSET_BORDER = 0x334155;
-/** The default direction from the target to the camera (three.js coordinates). */
-const VIEW_3D = new Vector3(0.58, 0.45, 0.68).normalize();
-const VIEW_2D = new Vector3(0, 0, 1);
+/** Margin (CSS px) of the inset view from the canvas corner. */
+const INSET_MARGIN = 12;
+/** The inset caption's height until it has been measured (CSS px). */
+const CAPTION_PX = 20;
+
+/** A rectangle in CSS pixels relative to the browser viewport (what getBoundingClientRect gives). */
+export interface ClientRect {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+/** A label as last drawn (CSS pixels, viewport coordinates): see {@link SceneView.labelRects}. */
+export interface LabelOnScreen extends ClientRect {
+  readonly text: string;
+  readonly anchor: { readonly x: number; readonly y: number };
+  /** A leader line joins the label to its anchor. */
+  readonly leader: boolean;
+  /** Not drawn: its anchor is off screen or behind the camera. */
+  readonly hidden: boolean;
+  /** Characters of the text that drew nothing (0 when every glyph shows). */
+  readonly missingGlyphs: number;
+}
 
 /** A screen position in CSS pixels relative to the browser viewport (what page.mouse uses). */
 export interface ClientPoint {
@@ -67,10 +89,18 @@ export class SceneView {
   private readonly axes: WorldAxes;
   private grid: GridHelper | null = null;
   private gridStep = 0;
-  private axisLabelAt = 10;
+  /** Where each world axis is labelled (math units from the origin). */
+  private axisLabelAt: readonly number[] = [10, 10, 10];
   private frame = 0;
   private idleWaiters: (() => void)[] = [];
   private readonly resizeObserver: ResizeObserver;
+  /** What covers the canvas (set by the shell), and their rectangles in canvas CSS px (flat x, y, w, h). */
+  private occluders: readonly (Element | ClientRect)[] = [];
+  private occluderRects: number[] = [];
+  /** The occluders plus the inset view, for the label layout. */
+  private readonly labelOccluded: number[] = [];
+  private captionHeight = CAPTION_PX;
+  private captionText = '';
   private disposed = false;
 
   constructor(private readonly container: HTMLElement) {
@@ -120,7 +150,13 @@ export class SceneView {
       this.requestRender();
     });
 
-    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver = new ResizeObserver(() => {
+      this.resize();
+      if (this.occluders.length) {
+        this.measureOccluders();
+        this.requestRender();
+      }
+    });
     this.resizeObserver.observe(container);
     this.resize();
     this.setMode(3, DEFAULT_WORLD);
@@ -169,43 +205,153 @@ export class SceneView {
   }
 
   /**
-   * Frames `drawables` (plus `extra` math points) keeping the current viewing direction, or with
-   * `resetDirection` the default one — or `direction` (math coordinates, toward the camera) when given (3D).
+   * Frames `drawables` (plus `extra` math points, and the anchors of the demo's labels) keeping
+   * the current viewing direction, or with `resetDirection` the default one — or `direction`
+   * (math coordinates, toward the camera) when given (3D). The content fits the canvas at any
+   * aspect with room for labels around it, beside the occluders along the canvas edges (see
+   * {@link setOccluders}); a left-handed world is seen from the mirrored default direction.
    */
   fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false, direction?: readonly number[]): void {
-    const box = drawableBounds(drawables);
-    for (const p of extra) box.expandByPoint(p);
-    if (box.isEmpty()) box.setFromCenterAndSize(new Vector3(), new Vector3(4, 4, 4));
-    box.expandByPoint(new Vector3(0, 0, 0)); // keep the origin (and the axes) in view
-    box.applyMatrix4(this.root.matrix);
+    this.measureOccluders();
+    const box = this.contentBox(drawables, extra);
     const sphere = box.getBoundingSphere(new Sphere());
     const r = Math.max(sphere.radius, 1.5 * this.ctx.unit);
-    // The world axes are labelled near the edge of what is framed, so x, y, z stay in view.
-    const labelAt = Math.max(2 * this.ctx.unit, Math.ceil(r * 0.9));
-    if (labelAt !== this.axisLabelAt) {
+    // The world axes are labelled near the edge of what is framed, so x, y, z stay in view:
+    // at 90 % of the way from the origin to where each axis leaves the framed sphere.
+    const labelAt = [0, 1, 2].map((i) => {
+      const e = new Vector3().setComponent(i, 1).transformDirection(this.root.matrix);
+      const ec = e.dot(sphere.center);
+      const exit = ec + Math.sqrt(Math.max(0, ec * ec - sphere.center.lengthSq() + r * r));
+      return Math.max(0.6 * this.ctx.unit, 0.9 * exit);
+    });
+    if (labelAt.some((t, i) => t !== this.axisLabelAt[i])) {
       this.axisLabelAt = labelAt;
       this.updateGrid();
     }
-    const dir = this.dim === 2 ? VIEW_2D.clone()
+    const fallback = defaultViewDirection(this.world, this.dim);
+    const dir = this.dim === 2 ? fallback.clone()
       : resetDirection
-        ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : VIEW_3D.clone()
+        ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : fallback.clone()
         : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
-    if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(this.dim === 2 ? VIEW_2D : VIEW_3D);
+    if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(fallback);
     const vfov = (this.camera.fov * Math.PI) / 180;
-    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * Math.max(this.camera.aspect, 0.1));
-    // A margin for the labels, which extend to the right of the points they name.
-    const dist = (r / Math.sin(Math.min(vfov, hfov) / 2)) * 1.12;
+    const W = Math.max(1, this.width);
+    const H = Math.max(1, this.height);
+    const free = this.free();
+    const dist = fitDistance(r, vfov, W, H, free);
     this.controls.target.copy(sphere.center);
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
     this.camera.up.set(0, 1, 0);
+    this.camera.lookAt(sphere.center);
+    this.camera.updateMatrixWorld();
+    // Centre the content in the free part of the canvas: move camera and target sideways.
+    const px = (2 * Math.tan(vfov / 2) * dist) / H; // world units per CSS px at the content's depth
+    const dx = (free.x + free.w / 2 - W / 2) * px;
+    const dy = (H / 2 - (free.y + free.h / 2)) * px;
+    const side = new Vector3().setFromMatrixColumn(this.camera.matrixWorld, 0).multiplyScalar(-dx)
+      .addScaledVector(new Vector3().setFromMatrixColumn(this.camera.matrixWorld, 1), -dy);
+    this.controls.target.add(side);
+    this.camera.position.add(side);
     this.camera.near = Math.max(dist / 500, 0.005);
     this.camera.far = dist * 20 + this.ctx.lineExtent * 4;
     this.camera.updateProjectionMatrix();
     this.controls.minDistance = this.camera.near * 4;
     this.controls.maxDistance = dist * 12;
     this.controls.update();
+    // A new picture: labels start again from their preferred places.
+    this.labels.forget();
     this.requestRender();
     for (const f of this.cameraListeners) f();
+  }
+
+  /**
+   * True when everything {@link fit} would frame for these drawables and points is in front of
+   * the camera and inside the free part of the canvas — false when a state set from outside
+   * (setState, a link, an embed message) put content out of view, so the shell can fit again.
+   */
+  contentInView(drawables: readonly Drawable[], extra: readonly Vector3[] = []): boolean {
+    if (this.width === 0 || this.height === 0) return true;
+    const box = this.contentBox(drawables, extra);
+    const free = this.free();
+    const tol = 2;
+    this.camera.updateMatrixWorld();
+    const v = new Vector3();
+    for (let i = 0; i < 8; i++) {
+      v.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).project(this.camera);
+      const x = ((v.x + 1) / 2) * this.width;
+      const y = ((1 - v.y) / 2) * this.height;
+      if (!(v.z > -1 && v.z < 1)) return false;
+      if (x < free.x - tol || x > free.x + free.w + tol || y < free.y - tol || y > free.y + free.h + tol) return false;
+    }
+    return true;
+  }
+
+  /**
+   * Parts of the canvas covered by the page (the toolbar, a help box), as elements or as
+   * rectangles in viewport CSS px: labels keep out of them, and {@link fit} frames the content
+   * beside those that lie along an edge. Elements are measured again when they or the canvas
+   * resize, and at each fit.
+   */
+  setOccluders(items: readonly (Element | ClientRect)[]): void {
+    for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.unobserve(o);
+    this.occluders = [...items];
+    for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.observe(o);
+    this.measureOccluders();
+    this.requestRender();
+  }
+
+  /** Every label of the last frame (main view): text, box and anchor in viewport CSS px. */
+  labelRects(): LabelOnScreen[] {
+    const r = this.canvas.getBoundingClientRect();
+    return this.labels.boxes.map((b) => ({
+      text: b.text, x: b.x + r.left, y: b.y + r.top, width: b.width, height: b.height,
+      anchor: { x: b.ax + r.left, y: b.ay + r.top }, leader: b.leader, hidden: b.hidden, missingGlyphs: b.missingGlyphs,
+    }));
+  }
+
+  /** The box (three.js coordinates) fit() frames: drawables, extra points, the origin and the demo's label anchors. */
+  private contentBox(drawables: readonly Drawable[], extra: readonly Vector3[]): Box3 {
+    const box = drawableBounds(drawables);
+    for (const p of extra) box.expandByPoint(p);
+    if (box.isEmpty()) box.setFromCenterAndSize(new Vector3(), new Vector3(4, 4, 4));
+    box.expandByPoint(new Vector3(0, 0, 0)); // keep the origin (and the axes) in view
+    box.applyMatrix4(this.root.matrix);
+    this.root.updateMatrixWorld();
+    const p = new Vector3();
+    for (const s of this.labels.slots) {
+      if (s.priority !== 1 || !s.mesh || !visibleInScene(s.mesh)) continue;
+      p.setFromMatrixPosition(s.mesh.matrixWorld);
+      if (Number.isFinite(p.x + p.y + p.z)) box.expandByPoint(p);
+    }
+    return box;
+  }
+
+  /** The part of the canvas not covered along its edges (CSS px, canvas coordinates). */
+  private free(): ScreenRect {
+    return freeRect(this.width, this.height, this.occluderRects);
+  }
+
+  /** Measures the occluders into canvas coordinates. */
+  private measureOccluders(): void {
+    const out: number[] = [];
+    if (this.occluders.length) {
+      const c = this.canvas.getBoundingClientRect();
+      for (const o of this.occluders) {
+        const r = o instanceof Element ? o.getBoundingClientRect() : o;
+        if (!(r.width > 0 && r.height > 0)) continue; // hidden
+        out.push(r.x - c.left, r.y - c.top, r.width, r.height);
+      }
+    }
+    this.occluderRects = out;
+  }
+
+  /** The inset view's rectangle with its caption (CSS px, canvas coordinates), or null without one. */
+  private insetRect(w: number, h: number): ScreenRect | null {
+    if (!this.reconciler.insets[0]) return null;
+    const iw = Math.round(Math.min(w * 0.36, 340));
+    const ih = Math.round(iw * 0.72);
+    const top = h - INSET_MARGIN - ih - 2 - this.captionHeight;
+    return { x: w - iw - INSET_MARGIN - 2, y: top, w: iw + 4, h: h - top - INSET_MARGIN + 2 };
   }
 
   /** Schedules one frame (several requests before it collapse into one). */
@@ -334,7 +480,13 @@ export class SceneView {
       this.labels.updateScales(this.camera, h);
       this.scene.updateMatrixWorld();
       this.camera.updateMatrixWorld();
-      this.labels.layout(this.camera, w, h);
+      const occluded = this.labelOccluded;
+      occluded.length = 0;
+      occluded.push(...this.occluderRects);
+      const inset = this.insetRect(w, h);
+      if (inset) occluded.push(inset.x, inset.y, inset.w, inset.h);
+      this.labels.setOccluded(occluded);
+      this.labels.layout(this.camera, w, h, 0);
       this.resources.lineResolution.set(w, h);
       r.setScissorTest(false);
       r.setViewport(0, 0, w, h);
@@ -355,7 +507,7 @@ export class SceneView {
     }
     const iw = Math.round(Math.min(w * 0.36, 340));
     const ih = Math.round(iw * 0.72);
-    const m = 12;
+    const m = INSET_MARGIN;
     const x = w - iw - m;
     const y = m;
     this.caption.hidden = false;
@@ -365,6 +517,10 @@ export class SceneView {
     this.caption.textContent = inset.valid
       ? inset.label ?? 'The view from the eye'
       : 'No view: the eye equals lookat, or up is parallel to the view direction';
+    if (this.caption.textContent !== this.captionText) {
+      this.captionText = this.caption.textContent;
+      this.captionHeight = this.caption.offsetHeight || CAPTION_PX;
+    }
     const r = this.renderer;
     r.setScissorTest(true);
     r.setScissor(x - 2, y - 2, iw + 4, ih + 4);
@@ -392,13 +548,12 @@ export class SceneView {
     cam.updateMatrixWorld();
     r.setViewport(x, y, iw, ih);
     this.labels.updateScales(cam, ih);
-    this.labels.layout(cam, iw, ih);
+    this.labels.layout(cam, iw, ih, 1);
     this.resources.lineResolution.set(iw, ih);
     r.render(this.scene, cam);
     r.setScissorTest(false);
     r.setViewport(0, 0, w, h);
-    this.labels.updateScales(this.camera, h);
-    this.labels.layout(this.camera, w, h);
+    this.labels.restore(0, w, h);
     this.resources.lineResolution.set(w, h);
   }
 }

@@ -1,0 +1,256 @@
+// Scene labels in Chromium, for every demo of the registry, in its default and preset states, on a
+// 1280×800 desktop and on a 390×844 phone (touch): no two label boxes overlap, no label covers a
+// handle's centre, every label lies inside the canvas with its anchor on screen, and every
+// character of a label has a glyph (the minus sign U+2212 included). States are set through
+// window.vectorLab (no reloads). Then: a real pointer drag of a vector drawn from a point shows
+// the vector's value (v = ⟨…⟩) in its drag label, gone once the drag ends; switching
+// cross-product to left-handed keeps the plane of a and b facing the viewer; the 2D demos keep
+// every drag in their plane.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { cross, dot, length } from '../../src/core';
+import { demos } from '../../src/demos/registry';
+import { baseUrl, ConsoleCollector, launch, screenshot, type LabPage } from './harness';
+
+interface Box { x: number; y: number; width: number; height: number }
+interface LabelRect extends Box { text: string; anchor: { x: number; y: number }; hidden?: boolean; missingGlyphs?: number }
+interface ScreenHandle { name: string; x: number; y: number; visible: boolean }
+
+/** Overlap allowed between two label boxes (px): rounding of the layout's positions. */
+const OVERLAP_PX = 1.5;
+/** The part of a handle no label may cover (px around its centre; handles are drawn 8 px wide). */
+const HANDLE_PX = 6;
+const SIZES = [
+  { name: 'desktop', viewport: { width: 1280, height: 800 }, touch: false },
+  { name: 'phone', viewport: { width: 390, height: 844 }, touch: true },
+] as const;
+/** Demos whose screenshots are saved (the ones that had crowded labels). */
+const SHOTS = new Set(['ray-sphere', 'ray-polyhedron', 'determinant', 'outward-normals', 'viewer-axes', 'point-in-polygon', 'cross-product']);
+
+let browser: Browser;
+const labs: LabPage[] = [];
+
+beforeAll(async () => {
+  browser = await launch();
+});
+
+afterAll(async () => {
+  for (const l of labs) await l.context.close();
+  await browser?.close();
+});
+
+/** A page of the lab at `size` (a phone: touch, mobile viewport). */
+async function openAt(size: (typeof SIZES)[number]): Promise<LabPage> {
+  const context = await browser.newContext({ viewport: size.viewport, deviceScaleFactor: 1, hasTouch: size.touch, isMobile: size.touch });
+  const page = await context.newPage();
+  const lab = { context, page, console: new ConsoleCollector(page) };
+  labs.push(lab);
+  await page.goto(`${baseUrl()}#demo=dot-product`);
+  await page.waitForFunction(() => typeof window.vectorLab === 'object');
+  await page.evaluate(() => window.vectorLab.idle());
+  return lab;
+}
+
+/** What is wrong with the labels now (empty when nothing is). */
+async function labelProblems(page: Page): Promise<string[]> {
+  const { rects, handles, canvas } = await page.evaluate(() => {
+    const c = document.querySelector('canvas.vgl-canvas')!.getBoundingClientRect();
+    return {
+      rects: window.vectorLab.debug.labelRects() as LabelRect[],
+      handles: window.vectorLab.handles() as ScreenHandle[],
+      canvas: { x: c.left, y: c.top, width: c.width, height: c.height },
+    };
+  });
+  const out: string[] = [];
+  const name = (r: LabelRect) => `“${r.text}”`;
+  for (const r of rects) {
+    if (r.hidden) {
+      out.push(`${name(r)} is not shown (its anchor ${pt(r.anchor)} is off screen)`);
+      continue;
+    }
+    if (r.missingGlyphs) out.push(`${name(r)} has ${r.missingGlyphs} character(s) without a glyph`);
+    if (r.x < canvas.x - 0.5 || r.y < canvas.y - 0.5 || r.x + r.width > canvas.x + canvas.width + 0.5 || r.y + r.height > canvas.y + canvas.height + 0.5) {
+      out.push(`${name(r)} ${box(r)} leaves the canvas ${box(canvas)}`);
+    }
+  }
+  const shown = rects.filter((r) => !r.hidden);
+  for (let i = 0; i < shown.length; i++) {
+    for (let j = i + 1; j < shown.length; j++) {
+      const a = shown[i];
+      const b = shown[j];
+      const ox = Math.min(a.x + a.width, b.x + b.width) - Math.max(a.x, b.x);
+      const oy = Math.min(a.y + a.height, b.y + b.height) - Math.max(a.y, b.y);
+      if (ox > OVERLAP_PX && oy > OVERLAP_PX) out.push(`${name(a)} and ${name(b)} overlap by ${ox.toFixed(1)} × ${oy.toFixed(1)} px`);
+    }
+    for (const h of handles) {
+      if (!h.visible) continue;
+      const r = shown[i];
+      const dx = Math.max(r.x - h.x, 0, h.x - (r.x + r.width));
+      const dy = Math.max(r.y - h.y, 0, h.y - (r.y + r.height));
+      if (dx * dx + dy * dy < HANDLE_PX * HANDLE_PX) out.push(`${name(r)} covers the handle ${h.name} at ${pt(h)}`);
+    }
+  }
+  return out;
+}
+
+const pt = (p: { x: number; y: number }) => `(${Math.round(p.x)}, ${Math.round(p.y)})`;
+const box = (b: Box) => `[${Math.round(b.x)}, ${Math.round(b.y)} ${Math.round(b.width)}×${Math.round(b.height)}]`;
+
+async function showDemo(page: Page, id: string, preset: boolean): Promise<boolean> {
+  await page.evaluate((i) => window.vectorLab.show(i), id);
+  if (preset) {
+    const has = await page.evaluate(() => {
+      const b = document.querySelector<HTMLButtonElement>('.vgl-demo [data-action="preset"]');
+      if (!b || b.hidden) return false;
+      b.click();
+      return true;
+    });
+    if (!has) return false;
+  }
+  await page.evaluate(() => window.vectorLab.idle());
+  return true;
+}
+
+for (const size of SIZES) {
+  describe(`labels at ${size.viewport.width}×${size.viewport.height} (${size.name})`, () => {
+    let lab: LabPage;
+    beforeAll(async () => {
+      lab = await openAt(size);
+    });
+
+    for (const demo of demos) {
+      it(`${demo.id}: default${demo.preset ? ' and preset' : ''} labels are apart, off the handles and inside the canvas`, async () => {
+        const page = lab.page;
+        const problems: string[] = [];
+        for (const preset of [false, true]) {
+          if (!(await showDemo(page, demo.id, preset))) continue;
+          const count = (await page.evaluate(() => window.vectorLab.debug.labelRects().length));
+          expect(count, `${demo.id}${preset ? ' preset' : ''} shows labels`).toBeGreaterThan(0);
+          for (const p of await labelProblems(page)) problems.push(`${preset ? 'preset' : 'default'}: ${p}`);
+          if (SHOTS.has(demo.id)) await screenshot(page, `labels-${demo.id}${preset ? '-preset' : ''}-${size.viewport.width}`);
+        }
+        expect(problems).toEqual([]);
+        expect(lab.console.problems()).toEqual([]);
+      });
+    }
+  });
+}
+
+describe('labels while dragging and in other worlds', () => {
+  let lab: LabPage;
+  beforeAll(async () => {
+    lab = labs[0] ?? (await openAt(SIZES[0]));
+  });
+
+  it('the drag label of a vector drawn from a point shows the vector, and goes away after the drag', async () => {
+    const page = lab.page;
+    await showDemo(page, 'distance-point-line', false);
+    const v = (await page.evaluate(() => window.vectorLab.handles())).find((h) => h.name === 'v')!;
+    expect(v.visible).toBe(true);
+    await page.mouse.move(v.x, v.y);
+    await page.mouse.down();
+    const seen: string[] = [];
+    for (let i = 1; i <= 4; i++) {
+      await page.mouse.move(v.x + 12 * i, v.y - 6 * i, { steps: 2 });
+      await page.evaluate(() => window.vectorLab.idle());
+      const state = (await page.evaluate(() => window.vectorLab.getState()))!;
+      const texts = (await page.evaluate(() => window.vectorLab.debug.labelRects())).map((r) => r.text);
+      const drag = texts.find((t) => t.startsWith('v = ⟨'));
+      expect(drag, `a label "v = ⟨…⟩" among ${JSON.stringify(texts)}`).toBeDefined();
+      const shown = drag!.slice(5, -1).split(', ').map((s) => Number(s.replace('−', '-')));
+      const value = state.v as number[];
+      expect(shown).toHaveLength(3);
+      shown.forEach((x, k) => expect(x).toBeCloseTo(value[k], 1));
+      expect(drag).not.toContain('-'); // a real minus sign
+      seen.push(drag!);
+    }
+    expect(new Set(seen).size).toBeGreaterThan(1); // it follows the drag
+    await page.mouse.up();
+    await page.mouse.move(5, 400);
+    await page.evaluate(() => window.vectorLab.idle());
+    const after = (await page.evaluate(() => window.vectorLab.debug.labelRects())).map((r) => r.text);
+    expect(after.filter((t) => t.startsWith('v = ') || t.startsWith('v — '))).toEqual([]);
+    expect(lab.console.problems()).toEqual([]);
+  });
+
+  it('left-handed cross-product: the plane of a and b still faces the viewer, from the same side', async () => {
+    const page = lab.page;
+    await showDemo(page, 'cross-product', false);
+    const view = async () => {
+      const { camera, world } = await page.evaluate(() => ({ camera: window.vectorLab.debug.camera()!, world: window.vectorLab.getWorld() }));
+      const d = camera.position.map((x, i) => x - camera.target[i]);
+      // three.js → math coordinates (y up): left-handed mirrors z.
+      return world.handedness === 'left' ? [d[0], d[1], -d[2]] : d;
+    };
+    const state = (await page.evaluate(() => window.vectorLab.getState()))!;
+    const n = cross(state.a as [number, number, number], state.b as [number, number, number]);
+    const facing = (d: number[]) => dot(d as [number, number, number], n) / (length(d as [number, number, number]) * length(n));
+    const right = facing(await view());
+    await page.evaluate(() => window.vectorLab.setWorld({ handedness: 'left' }));
+    await page.evaluate(() => window.vectorLab.idle());
+    const left = facing(await view());
+    await screenshot(page, 'labels-cross-product-left-1280');
+    // The view direction is at more than 20° from the plane of a and b, on the same side as right-handed.
+    expect(Math.abs(left)).toBeGreaterThan(Math.sin((20 * Math.PI) / 180));
+    expect(Math.sign(left)).toBe(Math.sign(right));
+    expect(await labelProblems(page)).toEqual([]);
+    await page.evaluate(() => window.vectorLab.setWorld({ handedness: 'right' }));
+  });
+
+  it('a label wider than the phone canvas wraps inside it', async () => {
+    const phone = labs[1] ?? (await openAt(SIZES[1]));
+    const page = phone.page;
+    await page.evaluate(() => window.vectorLab.debug.registerDemo({
+      id: 'long-label', title: 'A long label (test demo)', part: 1, topics: [0], explanation: 'One label longer than a phone is wide.', dim: 3, inputs: [],
+      compute: () => null,
+      draw: () => [
+        { kind: 'point' as const, at: [1, 1, 0], label: 'a point whose label goes on and on, longer than any phone is wide, so it must wrap' },
+        { kind: 'label' as const, at: [-1, 0, 0], text: 'short' },
+      ],
+      formula: () => ({ lines: [] }),
+      readouts: () => ({}),
+    }));
+    await showDemo(page, 'long-label', false);
+    const one = (await page.evaluate(() => window.vectorLab.debug.labelRects())).find((r) => r.text === 'short')!;
+    const long = (await page.evaluate(() => window.vectorLab.debug.labelRects())).find((r) => r.text.startsWith('a point'))!;
+    expect(long.height).toBeGreaterThan(1.8 * one.height); // two lines or more
+    expect(await labelProblems(page)).toEqual([]);
+    await screenshot(page, 'labels-long-label-390');
+  });
+
+  it('says when content left the view (a state set from outside), and not after a fit', async () => {
+    const page = lab.page;
+    await showDemo(page, 'dot-product', false);
+    expect(await page.evaluate(() => window.vectorLab.debug.contentInView())).toBe(true);
+    await page.evaluate(() => window.vectorLab.setState({ u: [60, 0, 0] }));
+    await page.evaluate(() => window.vectorLab.idle());
+    expect(await page.evaluate(() => window.vectorLab.debug.contentInView())).toBe(false);
+    await page.evaluate(() => window.vectorLab.fitView());
+    await page.evaluate(() => window.vectorLab.idle());
+    expect(await page.evaluate(() => window.vectorLab.debug.contentInView())).toBe(true);
+    expect(await labelProblems(page)).toEqual([]);
+  });
+
+  it('2D demos keep every drag in their plane', async () => {
+    const page = lab.page;
+    for (const demo of demos.filter((d) => d.dim === 2)) {
+      await showDemo(page, demo.id, false);
+      for (const h of (await page.evaluate(() => window.vectorLab.handles())).filter((x) => x.visible)) {
+        await page.mouse.move(h.x, h.y);
+        await page.mouse.down();
+        await page.keyboard.down('Shift'); // the horizontal plane of a 3D world: still z = 0 in 2D
+        await page.mouse.move(h.x + 25, h.y - 20, { steps: 3 });
+        await page.keyboard.up('Shift');
+        await page.mouse.move(h.x + 35, h.y + 10, { steps: 2 });
+        await page.mouse.up();
+        const value = (await page.evaluate(() => window.vectorLab.getState()))![h.name] as number[];
+        expect(value, `${demo.id} ${h.name}`).toHaveLength(2);
+        expect(value.every(Number.isFinite)).toBe(true);
+      }
+      const drawn = await page.evaluate(() => window.vectorLab.debug.drawables());
+      const zs = JSON.stringify(drawn).match(/\[-?[\d.e]+,-?[\d.e]+,(-?[\d.e]+)\]/g) ?? [];
+      expect(zs.filter((t) => !/,0\]$/.test(t)), `${demo.id}: 3D points off z = 0`).toEqual([]);
+    }
+    expect(lab.console.problems()).toEqual([]);
+  });
+});
