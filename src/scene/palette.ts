@@ -1,6 +1,10 @@
 /**
  * The lab's palette: one hex colour per {@link ColorName}, the same meaning in every demo.
  * `textColor` is a darker variant used for labels so light colours stay readable on white.
+ *
+ * The world-axis colours follow the x red, y green, z blue convention in shades of their own
+ * (crimson, lime, navy), so that an axis is never mistaken for an input, a result or a hit:
+ * each differs from every other palette colour by ΔE (CIE76) ≥ 30 (tests/scene/palette.test.ts).
  */
 import type { ColorName } from './drawables';
 
@@ -13,9 +17,9 @@ export const PALETTE: Readonly<Record<ColorName, number>> = {
   hit: 0xdc2626,
   ok: 0x16a34a,
   bad: 0xdc2626,
-  x: 0xe11d48,
-  y: 0x16a34a,
-  z: 0x2563eb,
+  x: 0x9f1239,
+  y: 0x84cc16,
+  z: 0x1e3a8a,
   surface: 0x7dd3fc,
 };
 
@@ -24,6 +28,7 @@ const TEXT: Partial<Record<ColorName, number>> = {
   helper: 0x4b5563,
   result: 0x15803d,
   ok: 0x15803d,
+  y: 0x65800a,
 };
 
 /** The hex colour of `name`, or of `fallback` when `name` is missing or unknown. */
