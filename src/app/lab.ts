@@ -10,7 +10,7 @@ import type { Vec } from '../core/types';
 import type { DemoDefinition, DemoState, FormulaView, InputSpec, Part, Readout, StateValue } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import { tidy } from '../scene/drag';
-import { HandleLayer } from '../scene/handles';
+import { HandleLayer, type HandleSpec } from '../scene/handles';
 import { colorHex } from '../scene/palette';
 import { SceneView } from '../scene/view';
 import { drawableBounds } from '../scene/bounds';
@@ -719,14 +719,15 @@ export class Lab {
     return this.current ? this.current.inputs.filter((i) => (i.kind === 'point' || i.kind === 'vector') && !inactive(i)) : [];
   }
 
-  private handleSpecs(): { name: string; position: Vec; color: number; title: string }[] {
+  private handleSpecs(): HandleSpec[] {
     const demo = this.current!;
-    const specs: { name: string; position: Vec; color: number; title: string }[] = [];
+    const specs: HandleSpec[] = [];
     for (const i of this.handleInputs()) {
       const p = handlePosition(demo, i, this.state);
       if (!p) continue;
       const color = i.kind === 'point' || i.kind === 'vector' ? i.color : undefined;
-      specs.push({ name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}` });
+      const vector = i.kind === 'vector' && Array.isArray(this.state[i.name]) ? this.state[i.name] as Vec : undefined;
+      specs.push({ name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}`, vector });
     }
     return specs;
   }

@@ -1,5 +1,6 @@
 // Where a dragged handle goes: the constraint planes and lines, snapping, tidying.
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import { Ray, Vector3 } from 'three';
 import { constrainedPoint, LIMIT, snapPoint, tidy, type DragFrame } from '../../src/scene/drag';
 
@@ -38,6 +39,20 @@ describe('constrainedPoint', () => {
       const p = constrainedPoint(ray([2, 3, 10], [0, 0, -1]), mode, new Vector3(0, 0, 0), f, new Vector3());
       expect(p?.toArray()).toEqual([2, 3, 0]);
     }
+  });
+
+  it('property: a 2D drag stays in z = 0 in every mode, from any pointer ray, snapped or not', () => {
+    const f: DragFrame = { dim: 2, upAxis: 2, viewDir: new Vector3(0.3, -0.2, -1).normalize() };
+    const coord = fc.double({ min: -50, max: 50, noNaN: true });
+    fc.assert(
+      fc.property(coord, coord, coord, coord, coord, fc.double({ min: 0.5, max: 60, noNaN: true }), fc.constantFrom('view', 'ground', 'x', 'y', 'z'), fc.constantFrom(0, 0.5, 1),
+        (ax, ay, ox, oy, dx, oz, mode, step) => {
+          const r = new Ray(new Vector3(ox, oy, oz), new Vector3(dx, 1 - Math.abs(dx) / 50, -oz).normalize());
+          const p = constrainedPoint(r, mode, new Vector3(ax, ay, 0), f, new Vector3());
+          if (p) expect(snapPoint(p, mode, step, f).z).toBe(0);
+        }),
+      { seed: 2, numRuns: 400 },
+    );
   });
 
   it('clamps grazing drags to ±LIMIT', () => {
