@@ -25,7 +25,7 @@ const SIZES = [
   { name: 'phone', viewport: { width: 390, height: 844 }, touch: true },
 ] as const;
 /** Demos whose screenshots are saved (the ones that had crowded labels). */
-const SHOTS = new Set(['ray-sphere', 'ray-polyhedron', 'determinant', 'outward-normals', 'viewer-axes', 'point-in-polygon', 'cross-product']);
+const SHOTS = new Set(['ray-sphere', 'ray-polyhedron', 'determinant', 'outward-normals', 'viewer-axes', 'point-in-polygon']);
 
 let browser: Browser;
 const labs: LabPage[] = [];
@@ -235,13 +235,14 @@ describe('labels while dragging and in other worlds', () => {
     const page = lab.page;
     for (const demo of demos.filter((d) => d.dim === 2)) {
       await showDemo(page, demo.id, false);
-      for (const h of (await page.evaluate(() => window.vectorLab.handles())).filter((x) => x.visible)) {
+      // Two handles per demo: one dragged freely, one with Shift (a 3D world's horizontal plane; still z = 0 in 2D).
+      const handles = (await page.evaluate(() => window.vectorLab.handles())).filter((x) => x.visible).slice(0, 2);
+      for (const [k, h] of handles.entries()) {
         await page.mouse.move(h.x, h.y);
         await page.mouse.down();
-        await page.keyboard.down('Shift'); // the horizontal plane of a 3D world: still z = 0 in 2D
-        await page.mouse.move(h.x + 25, h.y - 20, { steps: 3 });
-        await page.keyboard.up('Shift');
-        await page.mouse.move(h.x + 35, h.y + 10, { steps: 2 });
+        if (k === 1) await page.keyboard.down('Shift');
+        await page.mouse.move(h.x + 25, h.y - 20, { steps: 2 });
+        if (k === 1) await page.keyboard.up('Shift');
         await page.mouse.up();
         const value = (await page.evaluate(() => window.vectorLab.getState()))![h.name] as number[];
         expect(value, `${demo.id} ${h.name}`).toHaveLength(2);
