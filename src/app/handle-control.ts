@@ -92,7 +92,10 @@ export class HandleControl {
       const p = handlePosition(demo, i, session.state);
       if (!p) continue;
       const color = i.kind === 'point' || i.kind === 'vector' ? i.color : undefined;
-      specs.push({ name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}` });
+      const value = session.state[i.name];
+      // A vector's drag label shows its value (v = ⟨…⟩), not its tip's position.
+      const vector = i.kind === 'vector' && Array.isArray(value) ? (value as Vec) : undefined;
+      specs.push({ name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}`, vector });
     }
     return specs;
   }
