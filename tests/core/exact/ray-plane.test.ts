@@ -74,7 +74,7 @@ describe('exactRayPlane: properties', () => {
 });
 
 describe('exactRayPlane against the core on well-conditioned scenes', () => {
-  it('the core is within 1 ulp in 75% of hits and never beyond 5', () => {
+  it('the core is within 1 ulp in 75% of hits, 4 ulps in 95%, never beyond 16 (it rounds ~15 times)', () => {
     const rand = lcg(11);
     const u = () => (rand() * 2 - 1) * 10;
     const ulps: number[] = [];
@@ -91,6 +91,7 @@ describe('exactRayPlane against the core on well-conditioned scenes', () => {
       ulps.push(ulpsBetween(k.t, e.t));
     }
     expect(ulps.filter((x) => x <= 1).length / ulps.length).toBeGreaterThan(0.75);
-    expect(Math.max(...ulps)).toBeLessThanOrEqual(5);
+    expect(ulps.filter((x) => x <= 4).length / ulps.length).toBeGreaterThan(0.95);
+    expect(Math.max(...ulps)).toBeLessThanOrEqual(16);
   });
 });

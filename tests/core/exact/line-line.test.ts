@@ -1,0 +1,88 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { intersectLines, type Vec3 } from '../../../src/core';
+import {
+  exactClosestPoints, qDot, qSign, qToDouble, qVec3, qVSub, surdSign, surdToDouble, ulpsBetween, type ExactLinesResult,
+} from '../../../src/core/exact';
+import { expectMisuse } from '../helpers';
+import { lcg, point3, seeded } from './support';
+
+function closest(r: ExactLinesResult) {
+  if (!('t' in r)) throw new Error(`expected closest points, got ${r.kind}`);
+  return r;
+}
+
+describe('exactClosestPoints (SPEC topic 23): hand-checked cases', () => {
+  it('the x and y axes shifted: P0 (−1, 0, 0) + t <1, 0, 0>, P1 (0, −2, 0) + s <0, 2, 0> meet at t = 1, s = 1', () => {
+    const r = closest(exactClosestPoints({ origin: [-1, 0, 0], direction: [1, 0, 0] }, { origin: [0, -2, 0], direction: [0, 2, 0] }));
+    expect(r.kind).toBe('hit');
+    expect([qToDouble(r.t), qToDouble(r.s)]).toEqual([1, 1]);
+    expect(surdSign(r.distance)).toBe(0);
+  });
+  it("the demo's preset: skew lines 1.5 apart, with their closest points", () => {
+    const r = closest(exactClosestPoints({ origin: [-3, -1, 0], direction: [2, 1, 0] }, { origin: [2, -2, 1.5], direction: [-1, 2, 0] }));
+    expect(r.kind).toBe('skew');
+    expect(surdToDouble(r.distance)).toBe(1.5);
+    expect(r.point1.map(qToDouble)[2] - r.point0.map(qToDouble)[2]).toBe(1.5);
+  });
+  it('parallel, coincident, degenerate; 2D lines', () => {
+    expect(exactClosestPoints({ origin: [0, 0], direction: [1, 1] }, { origin: [0, 1], direction: [2, 2] })).toMatchObject({ kind: 'parallel' });
+    expect(surdToDouble((exactClosestPoints({ origin: [0, 0], direction: [1, 0] }, { origin: [0, 3], direction: [2, 0] }) as { distance: never }).distance)).toBe(3);
+    expect(exactClosestPoints({ origin: [0, 0], direction: [1, 1] }, { origin: [3, 3], direction: [-2, -2] })).toMatchObject({ kind: 'coincident' });
+    expect(exactClosestPoints({ origin: [0, 0], direction: [0, 0] }, { origin: [3, 3], direction: [1, 0] })).toMatchObject({ kind: 'degenerate' });
+    const r = closest(exactClosestPoints({ origin: [0, 0], direction: [1, 0] }, { origin: [1 / 3, 5], direction: [0, -1] }));
+    expect([qToDouble(r.t), qToDouble(r.s)]).toEqual([1 / 3, 5]);
+  });
+  it('rays: a crossing at t < 0 on the first ray is behind its origin', () => {
+    const r = exactClosestPoints({ origin: [1, 0], direction: [1, 0] }, { origin: [0, -1], direction: [0, 1] }, { firstIsRay: true });
+    expect(r).toMatchObject({ kind: 'miss', reason: 'behind-origin' });
+    expect(qToDouble(closest(r).t)).toBe(-1);
+  });
+  it('misuse names the argument', () => {
+    expectMisuse(() => exactClosestPoints({ origin: [0, 0], direction: [1, NaN] }, { origin: [0, 0], direction: [1, 0] }), 'exactClosestPoints', 'first.direction');
+  });
+});
+
+describe('exactClosestPoints: properties', () => {
+  const lines = fc.record({ p0: point3(), v0: point3(), p1: point3(), v1: point3() });
+  it('the closest points differ by a vector exactly perpendicular to both directions', () => {
+    fc.assert(fc.property(lines, ({ p0, v0, p1, v1 }) => {
+      const r = exactClosestPoints({ origin: p0, direction: v0 }, { origin: p1, direction: v1 });
+      if (!('t' in r)) return;
+      const d = qVSub(r.point1, r.point0);
+      expect(qSign(qDot(d, qVec3(v0)))).toBe(0);
+      expect(qSign(qDot(d, qVec3(v1)))).toBe(0);
+    }), seeded(701));
+  });
+  it('swapping the lines swaps t and s', () => {
+    fc.assert(fc.property(lines, ({ p0, v0, p1, v1 }) => {
+      const a = exactClosestPoints({ origin: p0, direction: v0 }, { origin: p1, direction: v1 });
+      const b = exactClosestPoints({ origin: p1, direction: v1 }, { origin: p0, direction: v0 });
+      if (!('t' in a) || !('t' in b)) return;
+      expect([qToDouble(a.t), qToDouble(a.s)]).toEqual([qToDouble(b.s), qToDouble(b.t)]);
+    }), seeded(702));
+  });
+});
+
+describe('exactClosestPoints against the core on well-conditioned 2D crossings', () => {
+  it('t and s within 1 ulp in 75% of crossings, 4 ulps in 90%', () => {
+    const rand = lcg(13);
+    const u = () => (rand() * 2 - 1) * 10;
+    const ulps: number[] = [];
+    while (ulps.length < 800) {
+      const a = { origin: [u(), u(), 0] as Vec3, direction: [u(), u(), 0] as Vec3 };
+      const b = { origin: [u(), u(), 0] as Vec3, direction: [u(), u(), 0] as Vec3 };
+      const cross = a.direction[0] * b.direction[1] - a.direction[1] * b.direction[0];
+      if (Math.abs(cross) < 0.3 * Math.hypot(...a.direction) * Math.hypot(...b.direction)) continue;
+      const k = intersectLines(a, b);
+      const e = exactClosestPoints(a, b);
+      if (k.kind !== 'hit' || e.kind !== 'hit') continue;
+      // Well-conditioned parameters only: a crossing near an origin has a tiny t (or s) that no
+      // formula gets to a few ulps of itself.
+      if (Math.abs(k.t) > 0.5) ulps.push(ulpsBetween(k.t, e.t));
+      if (Math.abs(k.s) > 0.5) ulps.push(ulpsBetween(k.s, e.s));
+    }
+    expect(ulps.filter((x) => x <= 1).length / ulps.length).toBeGreaterThan(0.75);
+    expect(ulps.filter((x) => x <= 4).length / ulps.length).toBeGreaterThan(0.9);
+  });
+});
