@@ -13,7 +13,7 @@ const root = import.meta.dirname;
  * 1. the site (default mode): the lab (index.html) and the embed page (embed.html), plus public/
  *    (the sample course page in examples/);
  * 2. `--mode lib`: the library in dist/lib/ — index.js (mount, <vector-lab>), core.js (the math
- *    core alone, no three.js), style.css (the shell's and KaTeX's CSS; index.js links it, and
+ *    core alone, no three.js), exact.js (the exact BigInt reference, src/core/exact), style.css (the shell's and KaTeX's CSS; index.js links it, and
  *    its fonts in lib/assets/ resolve next to it) and the .d.ts types (tsc, see libTypes()).
  */
 export default defineConfig(({ mode }) => (mode === 'lib' ? libConfig() : appConfig));
@@ -35,7 +35,7 @@ const appConfig: ViteUserConfig = {
         extends: true,
         test: {
           name: 'core',
-          include: ['tests/core/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
+          include: ['tests/core/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
           environment: 'node',
         },
       },
@@ -77,7 +77,7 @@ function libConfig(): UserConfig {
       // One stylesheet (shell + KaTeX, fonts as files next to it) that index.js links.
       cssCodeSplit: false,
       lib: {
-        entry: { index: resolve(root, 'src/lib/index.ts'), core: resolve(root, 'src/core/index.ts') },
+        entry: { index: resolve(root, 'src/lib/index.ts'), core: resolve(root, 'src/core/index.ts'), exact: resolve(root, 'src/core/exact/index.ts') },
         formats: ['es'],
         fileName: (_format: string, entry: string) => `${entry}.js`,
         cssFileName: 'style',
@@ -126,8 +126,8 @@ function libKatexCss(): Plugin {
 
 /**
  * Writes the library's .d.ts after the lib build: `tsc -p src/lib/tsconfig.json` (declarations
- * only) into <outDir>/types, keeps only the files reachable from the two entries (the public
- * types are self-contained: no three.js), and adds index.d.ts / core.d.ts next to the modules.
+ * only) into <outDir>/types, keeps only the files reachable from the three entries (the public
+ * types are self-contained: no three.js), and adds index.d.ts / core.d.ts / exact.d.ts next to the modules.
  */
 function libTypes(): Plugin {
   let outDir = '';
@@ -142,12 +142,13 @@ function libTypes(): Plugin {
       rmSync(typesDir, { recursive: true, force: true });
       const tsc = resolve(root, 'node_modules/typescript/bin/tsc');
       execFileSync(process.execPath, [tsc, '-p', resolve(root, 'src/lib/tsconfig.json'), '--outDir', typesDir], { stdio: 'inherit' });
-      const entries = [join(typesDir, 'lib/index.d.ts'), join(typesDir, 'core/index.d.ts')];
+      const entries = [join(typesDir, 'lib/index.d.ts'), join(typesDir, 'core/index.d.ts'), join(typesDir, 'core/exact/index.d.ts')];
       const keep = reachable(entries);
       for (const file of listFiles(typesDir)) if (!keep.has(file)) rmSync(file);
       removeEmptyDirs(typesDir);
       writeFileSync(join(outDir, 'index.d.ts'), "export * from './types/lib/index.js';\n");
       writeFileSync(join(outDir, 'core.d.ts'), "export * from './types/core/index.js';\n");
+      writeFileSync(join(outDir, 'exact.d.ts'), "export * from './types/core/exact/index.js';\n");
     },
   };
 }
