@@ -40,8 +40,17 @@ function minusDouble(x: ExactReal, y: number): ExactReal {
  * the largest float).
  */
 export function ulpsBetween(x: number, exact: ExactReal, format: FloatFormat = FLOAT64): number {
+  return ulpsFromRounded(x, exactRound(exact, format), format);
+}
+
+/**
+ * {@link ulpsBetween} when the exact value is already rounded to the format (`rounded`), for a
+ * caller that measures several results against one exact value (rounding a surd costs a square
+ * root to 100+ bits).
+ */
+export function ulpsFromRounded(x: number, rounded: number, format: FloatFormat = FLOAT64): number {
   if (Number.isNaN(x)) return Infinity;
-  const d = floatOrdinal(x, format) - floatOrdinal(exactRound(exact, format), format);
+  const d = floatOrdinal(x, format) - floatOrdinal(rounded, format);
   return Number(d < 0n ? -d : d);
 }
 

@@ -27,7 +27,8 @@ describe('exactClosestPoints (SPEC topic 23): hand-checked cases', () => {
   });
   it('parallel, coincident, degenerate; 2D lines', () => {
     expect(exactClosestPoints({ origin: [0, 0], direction: [1, 1] }, { origin: [0, 1], direction: [2, 2] })).toMatchObject({ kind: 'parallel' });
-    expect(surdToDouble((exactClosestPoints({ origin: [0, 0], direction: [1, 0] }, { origin: [0, 3], direction: [2, 0] }) as { distance: never }).distance)).toBe(3);
+    const apart = exactClosestPoints({ origin: [0, 0], direction: [1, 0] }, { origin: [0, 3], direction: [2, 0] });
+    expect(apart.kind === 'parallel' && surdToDouble(apart.distance)).toBe(3);
     expect(exactClosestPoints({ origin: [0, 0], direction: [1, 1] }, { origin: [3, 3], direction: [-2, -2] })).toMatchObject({ kind: 'coincident' });
     expect(exactClosestPoints({ origin: [0, 0], direction: [0, 0] }, { origin: [3, 3], direction: [1, 0] })).toMatchObject({ kind: 'degenerate' });
     const r = closest(exactClosestPoints({ origin: [0, 0], direction: [1, 0] }, { origin: [1 / 3, 5], direction: [0, -1] }));

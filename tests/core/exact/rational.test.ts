@@ -113,6 +113,15 @@ describe('normalisation and helpers', () => {
     expect(qFloorLog2(qDiv(Q_ONE, qFromInteger(3)))).toBe(-2);
     expect(qFloorLog2(qFromDouble(5e-324))).toBe(-1074);
   });
+  it('bitLength counts the binary digits of any bigint', () => {
+    fc.assert(fc.property(fc.bigInt({ min: -(2n ** 3000n), max: 2n ** 3000n }), (n) => {
+      expect(bitLength(n)).toBe(n === 0n ? 0 : (n < 0n ? -n : n).toString(2).length);
+    }), seeded(107));
+    for (let k = 1; k < 1100; k += 7) {
+      const p = 1n << BigInt(k);
+      expect([bitLength(p - 1n), bitLength(p), bitLength(p + 1n)]).toEqual([k, k + 1, k + 1]);
+    }
+  });
   it('bitLength and qMulPow2', () => {
     expect(bitLength(0n)).toBe(0);
     expect(bitLength(255n)).toBe(8);
