@@ -6,10 +6,11 @@
 import { accuracySection } from './accuracy';
 import { browserSection, bundleSection } from './browser';
 import { speedSection } from './core';
+import { exactSection } from './exact';
 import { checksum, type BenchContext, type BenchSection } from './harness';
 import { sizeSection } from './size';
 
-export const sections: BenchSection[] = [speedSection, accuracySection, sizeSection, bundleSection, browserSection];
+export const sections: BenchSection[] = [speedSection, accuracySection, exactSection, sizeSection, bundleSection, browserSection];
 
 export async function main({ root, only }: BenchContext & { only: readonly string[] }): Promise<void> {
   const unknown = only.filter((n) => !sections.some((s) => s.name === n));
