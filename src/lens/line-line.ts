@@ -13,7 +13,7 @@ import lineLineDemo from '../demos/line-line';
 import { numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
 import { addScaled3, cross3, dot3, F32, F64, load, type Arith } from './arith';
-import { exactView, report, who, type MethodFinding } from './measure';
+import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import type { LensReport, LensVerdict, MethodId } from './types';
 
 /** A method's answer: t, s and the point (also behind an origin; the textbook's also for skew lines), or why not. */
@@ -116,15 +116,8 @@ function describe(m: LinesOutcome): string {
 }
 
 function finding(method: MethodId, m: LinesOutcome, exact: ExactLinesResult, exactPoint: QVec3 | null): MethodFinding {
-  const crossing = m.kind === 'hit' || m.kind === 'behind-origin';
-  return {
-    method,
-    answer: describe(m),
-    value: crossing ? m.t : null,
-    point: crossing ? m.point : null,
-    pointDistance: crossing && exactPoint && m.point.every(Number.isFinite) ? surdToDouble(qDistance(qVec3(m.point), exactPoint)) : null,
-    verdict: linesVerdict(method, m, exact),
-  };
+  const distance = (p: Vec3) => (exactPoint ? surdToDouble(qDistance(qVec3(p), exactPoint)) : null);
+  return findingOf(method, describe(m), m.kind === 'hit' || m.kind === 'behind-origin' ? m : null, distance, linesVerdict(method, m, exact));
 }
 
 /** The lens of the line-line demo for a state (its flattening and ray toggles included). */

@@ -45,6 +45,24 @@ export function exactTarget(exact: ExactReal): ExactTarget {
   };
 }
 
+/**
+ * A method's finding from its answer: `at` (its t and point, or null when it has none), the
+ * point's distance from the true object by `distance` (when the point is finite), and its verdict.
+ */
+export function findingOf(
+  method: MethodId, answer: string, at: { readonly t: number; readonly point: Vec3 } | null,
+  distance: (p: Vec3) => number | null, verdict: LensVerdict | null,
+): MethodFinding {
+  return {
+    method,
+    answer,
+    value: at ? at.t : null,
+    point: at ? at.point : null,
+    pointDistance: at && at.point.every(Number.isFinite) ? distance(at.point) : null,
+    verdict,
+  };
+}
+
 /** A method's finding measured against the exact main result (null when there is none). */
 export function measureMethod(f: MethodFinding, exact: ExactTarget | null): LensMethod {
   const format = f.method === 'float32' ? FLOAT32 : FLOAT64;

@@ -14,8 +14,8 @@ import {
 import rayPlaneDemo from '../demos/ray-plane';
 import { numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
-import { addScaled3, dot3, F32, F64, load, sub3, type Arith } from './arith';
-import { exactView, report, who, type MethodFinding } from './measure';
+import { addScaled3, dot3, F32, F64, load, type Arith } from './arith';
+import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import type { LensReport, LensVerdict, MethodId } from './types';
 
 /** A method's answer to "where does the ray meet the plane": t (also when negative) or why not. */
@@ -119,16 +119,18 @@ export function exactPlaneAnswer(exact: ExactRayPlaneResult, what: string): stri
   return exact.reason === 'in-plane' ? `the ray lies in ${what} (exactly)` : exact.message;
 }
 
+/** Distance from the plane's exact plane, for a finding. */
+export function planeDistance(plane: ExactPlane | null): (p: Vec3) => number | null {
+  return (p) => (plane ? surdToDouble(exactPlaneDistance(p, plane)) : null);
+}
+
+/** The t and point of a plane outcome that crosses the plane (in front or behind), or null. */
+export function crossingOf(m: PlaneOutcome): { readonly t: number; readonly point: Vec3 } | null {
+  return m.kind === 'hit' || m.kind === 'behind-origin' ? m : null;
+}
+
 function finding(method: MethodId, m: PlaneOutcome, exact: ExactRayPlaneResult, plane: ExactPlane, tolerance: boolean): MethodFinding {
-  const has = m.kind === 'hit' || m.kind === 'behind-origin';
-  return {
-    method,
-    answer: describe(m),
-    value: has ? m.t : null,
-    point: has ? m.point : null,
-    pointDistance: has && m.point.every(Number.isFinite) ? surdToDouble(exactPlaneDistance(m.point, plane)) : null,
-    verdict: planeVerdict(method, m, exact, 'the plane', tolerance),
-  };
+  return findingOf(method, describe(m), crossingOf(m), planeDistance(plane), planeVerdict(method, m, exact, 'the plane', tolerance));
 }
 
 /** The lens of the ray-plane demo for a state. */

@@ -7,16 +7,16 @@
  */
 import type { Ray, Vec3 } from '../core/types';
 import {
-  exactDecimal, exactFanNormal, exactPlaneDistance, exactRayPolygon, qDot, qToDouble, qVec3, qVIsZero, surdToDouble,
+  exactDecimal, exactFanNormal, exactRayPolygon, qDot, qToDouble, qVec3, qVIsZero,
   type ExactContainment, type ExactPlane, type ExactRayPolygonResult,
 } from '../core/exact';
 import rayPolygonDemo from '../demos/ray-polygon';
 import { numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
 import { dot3, F32, F64, load, type Arith } from './arith';
-import { exactView, report, who, type MethodFinding } from './measure';
+import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import { edgeName, edgeTable, fanNormal, firstWrongEdge, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
-import { exactPlaneAnswer, planeOutcomeOf, planeVerdict, textbookRayPlane, withinParallelTolerance, type PlaneOutcome } from './ray-plane';
+import { crossingOf, exactPlaneAnswer, planeDistance, planeOutcomeOf, planeVerdict, textbookRayPlane, withinParallelTolerance, type PlaneOutcome } from './ray-plane';
 import type { LensReport, LensVerdict, MethodId } from './types';
 
 /** A method's answer: its plane step, and (when the plane is hit) its edge tests. */
@@ -88,16 +88,8 @@ function describe(m: PolygonOutcome): string {
 }
 
 function finding(method: MethodId, m: PolygonOutcome, exact: ExactRayPolygonResult, ray: Ray, vertices: readonly Vec3[], plane: ExactPlane | null): MethodFinding {
-  const p = m.plane;
-  const at = m.inPlaneHit ?? (p.kind === 'hit' || p.kind === 'behind-origin' ? p : null);
-  return {
-    method,
-    answer: describe(m),
-    value: at ? at.t : null,
-    point: at ? at.point : null,
-    pointDistance: at && plane && at.point.every(Number.isFinite) ? surdToDouble(exactPlaneDistance(at.point, plane)) : null,
-    verdict: polygonVerdict(method, m, exact, ray, vertices, plane),
-  };
+  const at = m.inPlaneHit ?? crossingOf(m.plane);
+  return findingOf(method, describe(m), at, planeDistance(plane), polygonVerdict(method, m, exact, ray, vertices, plane));
 }
 
 /** The polygon's exact plane: the fan-sum N through p₀, or null when N = 0 exactly. */

@@ -15,7 +15,7 @@ import raySphereDemo from '../demos/ray-sphere';
 import { numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
 import { addScaled3, dot3, F32, F64, load, scale3, sub3, type Arith } from './arith';
-import { exactView, report, who, type MethodFinding } from './measure';
+import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import type { LensReport, LensVerdict, MethodId } from './types';
 
 /** A method's answer: the smallest root t ≥ 0 (and which root it is), or why it has none. */
@@ -107,15 +107,8 @@ function describe(m: SphereOutcome): string {
 }
 
 function finding(method: MethodId, m: SphereOutcome, exact: ExactRaySphereResult, sphere: Sphere): MethodFinding {
-  const hit = m.kind === 'hit';
-  return {
-    method,
-    answer: describe(m),
-    value: hit ? m.t : null,
-    point: hit ? m.point : null,
-    pointDistance: hit && m.point.every(Number.isFinite) ? surdToDouble(exactSphereSurfaceDistance(m.point, sphere)) : null,
-    verdict: sphereVerdict(method, m, exact),
-  };
+  const distance = (p: Vec3) => surdToDouble(exactSphereSurfaceDistance(p, sphere));
+  return findingOf(method, describe(m), m.kind === 'hit' ? m : null, distance, sphereVerdict(method, m, exact));
 }
 
 /** The lens of the ray-sphere demo for a state (the demo's own inputs and method choice). */

@@ -56,11 +56,11 @@ export type ExactRaySphereMiss = Miss<'no-real-roots' | 'behind-origin' | 'degen
 
 export type ExactRaySphereResult = ExactRaySphereHit | ExactRaySphereMiss;
 
+/** Throws (naming `fn` and the field) unless the sphere has a finite centre and a finite radius ≥ 0. */
 function assertSphere(fn: string, sphere: Sphere): void {
-  if (!sphere || typeof sphere !== 'object') throw new TypeError(`${fn}: sphere must be { center, radius }`);
-  assertVec3(fn, 'sphere.center', sphere.center);
+  assertVec3(fn, 'sphere.center', sphere?.center);
   assertFinite(fn, 'sphere.radius', sphere.radius);
-  if (sphere.radius < 0) throw new RangeError(`${fn}: sphere.radius must be ≥ 0, got ${sphere.radius}`);
+  if (!(sphere.radius >= 0)) throw new RangeError(`${fn}: sphere.radius must be ≥ 0, got ${sphere.radius}`);
 }
 
 /** The exact coefficients of the ray–sphere quadratic (SPEC topic 18). */

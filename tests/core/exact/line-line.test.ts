@@ -5,7 +5,7 @@ import {
   exactClosestPoints, qDot, qSign, qToDouble, qVec3, qVSub, surdSign, surdToDouble, ulpsBetween, type ExactLinesResult,
 } from '../../../src/core/exact';
 import { expectMisuse } from '../helpers';
-import { lcg, point3, seeded } from './support';
+import { agreement, point3, seeded } from './support';
 
 function closest(r: ExactLinesResult) {
   if (!('t' in r)) throw new Error(`expected closest points, got ${r.kind}`);
@@ -67,23 +67,20 @@ describe('exactClosestPoints: properties', () => {
 
 describe('exactClosestPoints against the core on well-conditioned 2D crossings', () => {
   it('t and s within 1 ulp in 75% of crossings, 4 ulps in 90%', () => {
-    const rand = lcg(13);
-    const u = () => (rand() * 2 - 1) * 10;
-    const ulps: number[] = [];
-    while (ulps.length < 800) {
-      const a = { origin: [u(), u(), 0] as Vec3, direction: [u(), u(), 0] as Vec3 };
-      const b = { origin: [u(), u(), 0] as Vec3, direction: [u(), u(), 0] as Vec3 };
-      const cross = a.direction[0] * b.direction[1] - a.direction[1] * b.direction[0];
-      if (Math.abs(cross) < 0.3 * Math.hypot(...a.direction) * Math.hypot(...b.direction)) continue;
-      const k = intersectLines(a, b);
-      const e = exactClosestPoints(a, b);
-      if (k.kind !== 'hit' || e.kind !== 'hit') continue;
+    const a = agreement(13, 800, (rand) => {
+      const u = () => (rand() * 2 - 1) * 10;
+      const l0 = { origin: [u(), u(), 0] as Vec3, direction: [u(), u(), 0] as Vec3 };
+      const l1 = { origin: [u(), u(), 0] as Vec3, direction: [u(), u(), 0] as Vec3 };
+      const cross = l0.direction[0] * l1.direction[1] - l0.direction[1] * l1.direction[0];
+      if (Math.abs(cross) < 0.3 * Math.hypot(...l0.direction) * Math.hypot(...l1.direction)) return null;
+      const k = intersectLines(l0, l1);
+      const e = exactClosestPoints(l0, l1);
+      if (k.kind !== 'hit' || e.kind !== 'hit') return null;
       // Well-conditioned parameters only: a crossing near an origin has a tiny t (or s) that no
       // formula gets to a few ulps of itself.
-      if (Math.abs(k.t) > 0.5) ulps.push(ulpsBetween(k.t, e.t));
-      if (Math.abs(k.s) > 0.5) ulps.push(ulpsBetween(k.s, e.s));
-    }
-    expect(ulps.filter((x) => x <= 1).length / ulps.length).toBeGreaterThan(0.75);
-    expect(ulps.filter((x) => x <= 4).length / ulps.length).toBeGreaterThan(0.9);
+      return [...(Math.abs(k.t) > 0.5 ? [ulpsBetween(k.t, e.t)] : []), ...(Math.abs(k.s) > 0.5 ? [ulpsBetween(k.s, e.s)] : [])];
+    });
+    expect(a.within1).toBeGreaterThan(0.75);
+    expect(a.within4).toBeGreaterThan(0.9);
   });
 });

@@ -37,7 +37,7 @@ describe('2D orientation, exactly', () => {
     }), seeded(301));
   });
   it('the filtered sign equals the sign of the exact value (near-collinear points included)', () => {
-    const nearLine = fc.tuple(ordinary, ordinary, fc.integer({ min: -4, max: 4 }), fc.integer({ min: -4, max: 4 })).map(([x, k, i, j]) => {
+    const nearLine = fc.tuple(ordinary, fc.integer({ min: -4, max: 4 }), fc.integer({ min: -4, max: 4 })).map(([x, i, j]) => {
       const y = x * 0.75 + 1; // near the line through (0, 1) with slope 3/4
       return [[0, 1], [4, 4], [stepFloat(x, i), stepFloat(y, j)]] as const;
     });

@@ -5,7 +5,7 @@ import {
   exactPlaneDistance, exactPlaneThrough, exactRayPlane, qDot, qSign, qSub, qToDouble, qVec3, surdSign, surdToDouble, ulpsBetween,
 } from '../../../src/core/exact';
 import { expectMisuse } from '../helpers';
-import { lcg, point3, seeded } from './support';
+import { agreement, point3, seeded } from './support';
 
 describe('exactRayPlane: hand-checked cases', () => {
   it('the ray-plane demo default: P0 (−2, −1, 4), v <1, 0.5, −1>, plane through (0, 0, 1) with N <1, 0, 2> → t = 4', () => {
@@ -75,23 +75,20 @@ describe('exactRayPlane: properties', () => {
 
 describe('exactRayPlane against the core on well-conditioned scenes', () => {
   it('the core is within 1 ulp in 75% of hits, 4 ulps in 95%, never beyond 16 (it rounds ~15 times)', () => {
-    const rand = lcg(11);
-    const u = () => (rand() * 2 - 1) * 10;
-    const ulps: number[] = [];
-    while (ulps.length < 400) {
+    const a = agreement(11, 400, (rand) => {
+      const u = () => (rand() * 2 - 1) * 10;
       const o: Vec3 = [u(), u(), u()], v: Vec3 = [u(), u(), u()], n: Vec3 = [u(), u(), u()];
       const d = u();
       const np0 = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
       const nv = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
       // No cancellation in D − N • P0, and a clear angle between the ray and the plane.
-      if (Math.abs(d - np0) < 0.5 * (Math.abs(d) + Math.abs(np0)) || Math.abs(nv) < 0.3 * Math.hypot(...n) * Math.hypot(...v)) continue;
+      if (Math.abs(d - np0) < 0.5 * (Math.abs(d) + Math.abs(np0)) || Math.abs(nv) < 0.3 * Math.hypot(...n) * Math.hypot(...v)) return null;
       const k = intersectRayPlane({ origin: o, direction: v }, { normal: n, d });
       const e = exactRayPlane({ origin: o, direction: v }, { normal: n, d });
-      if (k.kind !== 'hit' || e.kind !== 'hit') continue;
-      ulps.push(ulpsBetween(k.t, e.t));
-    }
-    expect(ulps.filter((x) => x <= 1).length / ulps.length).toBeGreaterThan(0.75);
-    expect(ulps.filter((x) => x <= 4).length / ulps.length).toBeGreaterThan(0.95);
-    expect(Math.max(...ulps)).toBeLessThanOrEqual(16);
+      return k.kind === 'hit' && e.kind === 'hit' ? [ulpsBetween(k.t, e.t)] : null;
+    });
+    expect(a.within1).toBeGreaterThan(0.75);
+    expect(a.within4).toBeGreaterThan(0.95);
+    expect(a.max).toBeLessThanOrEqual(16);
   });
 });

@@ -6,7 +6,7 @@ import {
   Q_ZERO, type ExactRaySphereResult, type Surd,
 } from '../../../src/core/exact';
 import { expectMisuse } from '../helpers';
-import { lcg, point3, seeded, small, uniform } from './support';
+import { agreement, point3, seeded, small, uniform } from './support';
 
 function hit(r: ExactRaySphereResult) {
   if (r.kind !== 'hit') throw new Error(`expected a hit, got ${r.kind} ${r.reason}`);
@@ -118,23 +118,20 @@ describe('exactRaySphere: properties', () => {
 });
 
 describe('exactRaySphere against the core (stable forms) on ordinary scenes', () => {
-  it('integer scenes: the core is within 1 ulp in 95% of hits and never beyond 4', () => {
-    const rand = lcg(7);
-    const int = () => Math.round((rand() * 2 - 1) * 10);
-    const ulps: number[] = [];
-    while (ulps.length < 400) {
+  it('integer scenes: the core is within 1 ulp in 80% of hits and never beyond 4', () => {
+    const a = agreement(7, 400, (u) => {
+      const int = () => Math.round((u() * 2 - 1) * 10);
       const o: Vec3 = [int(), int(), int()], c: Vec3 = [int(), int(), int()];
       const r = 0.5 + Math.abs(int()) / 4;
       const A = [c[0] - o[0], c[1] - o[1], c[2] - o[2]];
-      if (Math.hypot(...A) < 2 * r) continue; // P0 well outside: the near root is well-conditioned
+      if (Math.hypot(...A) < 2 * r) return null; // P0 well outside: the near root is well-conditioned
       const v: Vec3 = [A[0] + int() / 20, A[1] + int() / 20, A[2] + int() / 20];
       const k = intersectRaySphere({ origin: o, direction: v }, { center: c, radius: r });
       const e = exactRaySphere({ origin: o, direction: v }, { center: c, radius: r });
-      if (k.kind !== 'hit' || e.kind !== 'hit') continue;
-      ulps.push(ulpsBetween(k.t, e.t));
-    }
-    expect(ulps.filter((u) => u <= 1).length / ulps.length).toBeGreaterThan(0.8);
-    expect(Math.max(...ulps)).toBeLessThanOrEqual(4);
+      return k.kind === 'hit' && e.kind === 'hit' ? [ulpsBetween(k.t, e.t)] : null;
+    });
+    expect(a.within1).toBeGreaterThan(0.8);
+    expect(a.max).toBeLessThanOrEqual(4);
   });
   it('small-integer axis-aligned scenes are exact in both (0 ulps)', () => {
     fc.assert(fc.property(small, small, fc.integer({ min: 1, max: 9 }), (z0, zc, r) => {

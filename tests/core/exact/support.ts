@@ -39,3 +39,16 @@ export function lcg(seed: number): () => number {
     return s / 2 ** 32;
   };
 }
+
+/**
+ * Ulps of the core against the exact reference on random scenes: `scene(u)` draws one scene from
+ * the uniform source u ∈ [0, 1) and returns its ulps (one or more), or null to skip it, until
+ * `count` are collected. Returns the share within 1 and within 4 ulps, and the largest.
+ */
+export function agreement(seed: number, count: number, scene: (u: () => number) => number[] | null): { within1: number; within4: number; max: number } {
+  const u = lcg(seed);
+  const ulps: number[] = [];
+  while (ulps.length < count) ulps.push(...(scene(u) ?? []));
+  const share = (limit: number) => ulps.filter((x) => x <= limit).length / ulps.length;
+  return { within1: share(1), within4: share(4), max: Math.max(...ulps) };
+}
