@@ -8,5 +8,6 @@
 export * from './types';
 export { lensReport, hasLens, LENS_DEMOS } from './report';
 export { fartherState, fartherSeries, FARTHER_STEPS, type FartherSeries, type PerMethod } from './farther';
-export { ulpMap, ulpMapCell, type UlpMap, type UlpMapInput, type UlpGrid, type OrientationMapInput, type HalfPlaneMapInput } from './ulp-map';
+export { ulpMap, ulpMapCell, edgeMapCentre, type UlpMap, type UlpMapInput, type UlpGrid, type OrientationMapInput, type HalfPlaneMapInput } from './ulp-map';
+export { pointInPolygonUlpMap, type PolygonUlpMapOptions } from './point-in-polygon';
 export { METHOD_LABELS } from './measure';

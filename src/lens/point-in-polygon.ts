@@ -15,6 +15,7 @@ import { F32, F64, load, type Arith } from './arith';
 import { exactView, report, who, type MethodFinding } from './measure';
 import { edgeTable, fanNormal, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
 import type { LensReport, LensVerdict, MethodId } from './types';
+import { edgeMapCentre, ulpMap, type UlpMap } from './ulp-map';
 
 /** The notes' tests of p against the polygon (SPEC topic 15) in the format of `ar`. */
 export function textbookPointInPolygon(ar: Arith, p: Vec2, polygon: readonly Vec2[]): FloatEdgeTest[] {
@@ -55,7 +56,7 @@ export function pointVerdict(
     const i = Math.max(0, wrong);
     const e = exact.tests[i];
     const tolerance = method === 'stable' && withinEdgeTolerance(e, lift(p), lift(polygon[i]));
-    const says = inside ? 'inside' : `outside (edge ${i}'s test fails)`;
+    const says = inside ? `inside (edge ${i}'s test passes)` : `outside (edge ${i}'s test fails)`;
     const within = tolerance ? ` — within its tolerance (1e−12 relative) of edge ${i}` : '';
     return {
       method, kind: 'wrong-side', cause: tolerance ? 'tolerance' : 'rounding',
@@ -121,4 +122,32 @@ export function pointInPolygonLens(state: DemoState): LensReport {
     ],
     exact.tests[k].side,
   );
+}
+
+/** Options of {@link pointInPolygonUlpMap}. */
+export interface PolygonUlpMapOptions {
+  /** The edge (default: the one nearest p, as the lens's main result). */
+  readonly edge?: number;
+  /** The notes' half-plane test (default) or Kettner's orientation test with the edge's ends. */
+  readonly test?: 'half-plane' | 'orientation';
+  /** Cells per side (default 256). */
+  readonly size?: number;
+}
+
+/**
+ * The ulp map of the point-in-polygon demo: the grid of adjacent doubles around the point of an
+ * edge nearest p, each cell's naive and exact sign (see ulpMap). Null when the polygon has no area.
+ */
+export function pointInPolygonUlpMap(state: DemoState, options: PolygonUlpMapOptions = {}): (UlpMap & { readonly edge: number }) | null {
+  const P = pointInPolygonDemo.compute(state).P;
+  const p = state.p as unknown as Vec2;
+  const exact = exactHalfSpaceSigns(p, P);
+  if (exact.kind === 'degenerate') return null;
+  const edge = options.edge ?? decisiveEdge(exact.tests);
+  const a = P[edge], b = P[(edge + 1) % P.length];
+  const centre = edgeMapCentre(a, b, p);
+  const map = options.test === 'orientation'
+    ? ulpMap({ test: 'orientation', q: a, r: b, centre, size: options.size })
+    : ulpMap({ test: 'half-plane', polygon: P, edge, centre, size: options.size });
+  return { ...map, edge };
 }

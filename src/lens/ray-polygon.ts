@@ -13,7 +13,7 @@ import {
 import rayPolygonDemo from '../demos/ray-polygon';
 import { numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
-import { dot3, F32, F64, load, type Arith } from './arith';
+import { dot3, F32, F64, load, sign, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import { edgeName, edgeTable, fanNormal, firstWrongEdge, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
 import { crossingOf, exactPlaneAnswer, planeDistance, planeOutcomeOf, planeVerdict, textbookRayPlane, withinParallelTolerance, type PlaneOutcome } from './ray-plane';
@@ -43,7 +43,8 @@ export function textbookRayPolygon(ar: Arith, ray: Ray, vertices: readonly Vec3[
 function stableOutcome(d: ReturnType<typeof rayPolygonDemo.compute>): PolygonOutcome {
   const plane: PlaneOutcome = d.plane ? planeOutcomeOf(d.plane, d.ray) : { kind: 'degenerate', why: d.result.kind === 'miss' ? d.result.message : 'no plane' };
   const tests = d.tests && d.tests.kind !== 'degenerate' && plane.kind === 'hit'
-    ? d.tests.tests.map((t) => ({ value: t.value, limit: t.limit, sign: (t.passes ? -1 : 1) as -1 | 1, passes: t.passes }))
+    // The core reports n(i) • P and n(i) • p(i) as the notes write them; it decides with `passes`.
+    ? d.tests.tests.map((t) => ({ value: t.value, limit: t.limit, sign: sign(t.value - t.limit), passes: t.passes }))
     : null;
   const res = d.result;
   const inPlaneHit = res.kind === 'hit' && res.inPlane ? { t: res.t, point: res.point } : undefined;

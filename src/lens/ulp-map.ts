@@ -45,6 +45,7 @@ export interface UlpGrid {
   readonly offset?: number;
 }
 
+/** What {@link ulpMap} maps: a test and its grid. */
 export type UlpMapInput = (OrientationMapInput | HalfPlaneMapInput) & UlpGrid;
 
 /** The map: cell (i, j) is the point (xs[i], ys[j]), stored at index j · size + i (row 0 is the lowest y). */
@@ -173,4 +174,17 @@ export function ulpMap(input: UlpMapInput): UlpMap {
 /** The point of cell (i, j): where a click on the map moves the demo's point. */
 export function ulpMapCell(map: UlpMap, i: number, j: number): Vec2 {
   return [map.xs[i], map.ys[j]];
+}
+
+/**
+ * A grid centre on the segment a → b: the point of the segment nearest `near` (its midpoint
+ * when `near` is omitted or the segment has no length), rounded to doubles — so within an ulp of
+ * the edge's line, where the naive tests go wrong.
+ */
+export function edgeMapCentre(a: Vec2, b: Vec2, near?: Vec2): Vec2 {
+  const ex = b[0] - a[0], ey = b[1] - a[1];
+  const ee = ex * ex + ey * ey;
+  let t = 0.5;
+  if (near && ee > 0) t = Math.min(1, Math.max(0, ((near[0] - a[0]) * ex + (near[1] - a[1]) * ey) / ee));
+  return [a[0] + t * ex, a[1] + t * ey];
 }

@@ -47,7 +47,7 @@ describe('point-in-polygon lens', () => {
   }
 
   it('a wrong sign: at a cell the ulp map marks, the lens says the textbook gets the edge wrong', () => {
-    const s = stateFor('point-in-polygon', { P0: [0.1, -0.2], P1: [3.3, 1.1] });
+    const s = stateFor('point-in-polygon', { P0: [0.1, -0.2], P1: [3.3, 1.1], P4: [-2, -0.5] });
     const P = polygonOf(s);
     const map = ulpMap({ test: 'half-plane', polygon: P, edge: 0, centre: [(0.1 + 3.3) / 2, (-0.2 + 1.1) / 2], size: 64 });
     const c = map.differs.indexOf(1);

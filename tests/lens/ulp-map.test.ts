@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec2 } from '../../src/core';
 import { exactHalfSpaceSigns, orient2dSign, stepFloat } from '../../src/core/exact';
-import { ulpMap, ulpMapCell } from '../../src/lens';
+import { edgeMapCentre, pointInPolygonUlpMap, ulpMap, ulpMapCell } from '../../src/lens';
+import { stateFor } from './support';
 import { lcg } from '../core/exact/support';
 
 /** Kettner et al.'s naive orientation, p first. */
@@ -48,7 +49,7 @@ describe('the ulp map of the orientation test (Kettner et al.\'s classroom examp
 });
 
 describe('the ulp map of the notes\' half-plane test (SPEC topic 15)', () => {
-  const polygon: Vec2[] = [[0.1, -0.2], [3.3, 1.1], [0, 3], [-3, 1], [-2, -2]];
+  const polygon: Vec2[] = [[0.1, -0.2], [3.3, 1.1], [0, 3], [-3, 1], [-2, -0.5]];
   const centre: Vec2 = [(0.1 + 3.3) / 2, (-0.2 + 1.1) / 2];
   const map = ulpMap({ test: 'half-plane', polygon, edge: 0, centre, size: 48 });
   it('exact signs are the exact module\'s; some cells near the edge are wrong', () => {
@@ -64,5 +65,21 @@ describe('the ulp map of the notes\' half-plane test (SPEC topic 15)', () => {
   it('misuse: a bad size or edge index', () => {
     expect(() => ulpMap({ test: 'half-plane', polygon, edge: 5, centre })).toThrow(/ulpMap: edge/);
     expect(() => ulpMap({ test: 'orientation', q: [0, 0], r: [1, 1], centre, size: 0 })).toThrow(/ulpMap: size/);
+  });
+});
+
+describe('the point-in-polygon demo\'s ulp map', () => {
+  const state = stateFor('point-in-polygon', { P0: [0.1, -0.2], P1: [3.3, 1.1], P4: [-2, -0.5], p: [1.7, 0.45] }); // convex, p on edge 0
+  it('is centred on the edge nearest p, within an ulp of its line; both tests are available', () => {
+    const map = pointInPolygonUlpMap(state, { size: 32 })!;
+    expect(map.edge).toBe(0);
+    const [cx, cy] = ulpMapCell(map, 16, 16);
+    expect(edgeMapCentre([0.1, -0.2], [3.3, 1.1], [1.7, 0.45])).toEqual([cx, cy]);
+    // (cx, cy) is within a few ulps of the line through P0 and P1.
+    const off = ((3.3 - 0.1) * (cy + 0.2) - (1.1 + 0.2) * (cx - 0.1)) / Math.hypot(3.2, 1.3);
+    expect(Math.abs(off)).toBeLessThan(1e-15);
+    const orient = pointInPolygonUlpMap(state, { size: 32, test: 'orientation' })!;
+    expect(orient.exact[16 * 32 + 16]).toBe(orient2dSign([cx, cy], [0.1, -0.2], [3.3, 1.1]));
+    expect(pointInPolygonUlpMap(stateFor('point-in-polygon', { P0: [0, 0], P1: [1, 1], P2: [2, 2], P3: [3, 3], P4: [4, 4] }))).toBeNull();
   });
 });

@@ -27,6 +27,7 @@ export interface ExactClosestPoints<K extends string> {
   readonly distance: Surd;
 }
 
+/** The exact answer of {@link exactClosestPoints}: closest points (hit, skew, behind an origin), or why there are none. */
 export type ExactLinesResult =
   | ExactClosestPoints<'hit' | 'skew'>
   | (ExactClosestPoints<'miss'> & { readonly reason: 'behind-origin'; readonly message: string })

@@ -27,6 +27,7 @@ export interface ExactRayPlaneCrossing<K extends 'hit' | 'miss'> {
   readonly gap: Rational;
 }
 
+/** The exact answer of {@link exactRayPlane}: a crossing (in front of P0, or behind it with t < 0), or why there is none. */
 export type ExactRayPlaneResult =
   | ExactRayPlaneCrossing<'hit'>
   | (ExactRayPlaneCrossing<'miss'> & { readonly reason: 'behind-origin'; readonly message: string })

@@ -54,6 +54,7 @@ export type ExactRaySphereMiss = Miss<'no-real-roots' | 'behind-origin' | 'degen
   readonly roots: ExactSphereRoots | null;
 };
 
+/** The exact answer of {@link exactRaySphere}. */
 export type ExactRaySphereResult = ExactRaySphereHit | ExactRaySphereMiss;
 
 /** Throws (naming `fn` and the field) unless the sphere has a finite centre and a finite radius ≥ 0. */
