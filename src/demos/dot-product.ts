@@ -23,7 +23,12 @@ interface Result {
   readonly foot: Vec3 | null;
 }
 
-const ADJ: Record<Kind, string> = { acute: 'acute (u • v > 0)', right: 'right angle (u • v = 0)', obtuse: 'obtuse (u • v < 0)' };
+/** The verdict in TeX: the word as text, the inequality as math (a • inside \\text is not LaTeX). */
+const ADJ: Record<Kind, string> = {
+  acute: '\\text{acute } (u \\bullet v > 0)',
+  right: '\\text{right angle } (u \\bullet v = 0)',
+  obtuse: '\\text{obtuse } (u \\bullet v < 0)',
+};
 
 export default defineDemo<Result>({
   id: 'dot-product',
@@ -88,7 +93,7 @@ export default defineDemo<Result>({
       const why = r.theta.kind === 'ok' ? 'a zero vector makes no angle' : r.theta.message;
       return { lines, tone: 'warn' as const, message: `${which}, so u • v = 0 but there is no angle θ: ${why}` };
     }
-    lines.push({ symbolic: '\\theta = \\arccos(\\cos\\theta)', substituted: `\\arccos(${num(cosTheta!)})`, result: `${deg(r.theta.value)},\\; ${text(ADJ[r.kind])}` });
+    lines.push({ symbolic: '\\theta = \\arccos(\\cos\\theta)', substituted: `\\arccos(${num(cosTheta!)})`, result: `${deg(r.theta.value)},\\; ${ADJ[r.kind]}` });
     return { lines, tone: 'ok' as const };
   },
 

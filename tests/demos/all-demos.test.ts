@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { demos } from '../../src/demos/registry';
-import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../../src/demos/types';
+import type { DemoDefinition, DemoState } from '../../src/demos/types';
+import { arbitraryState, defaults } from './arbitraries';
 
 const ids = [
   'handedness', 'points-vectors', 'determinant', 'add-scale', 'dot-product', 'projection',
@@ -12,35 +13,6 @@ const ids = [
   'distance-point-line', 'distance-point-plane', 'point-in-polygon', 'point-in-polyhedron',
   'reflection', 'ray-sphere', 'ray-ellipsoid', 'ray-plane', 'ray-polygon', 'line-line', 'ray-polyhedron',
 ];
-
-export function defaults(demo: DemoDefinition<unknown>): Record<string, StateValue> {
-  return Object.fromEntries(demo.inputs.map((i) => [i.name, i.default]));
-}
-
-/** Coordinates a drag can produce: small integers (hits degenerate cases often) and reals. */
-const coord = fc.oneof(fc.integer({ min: -4, max: 4 }), fc.double({ min: -8, max: 8, noNaN: true }));
-
-function arbitraryValue(input: InputSpec, dim: number): fc.Arbitrary<StateValue> {
-  switch (input.kind) {
-    case 'point':
-    case 'vector':
-      return fc.oneof(
-        { weight: 6, arbitrary: fc.array(coord, { minLength: dim, maxLength: dim }) },
-        { weight: 1, arbitrary: fc.constant(new Array(dim).fill(0)) },
-        { weight: 1, arbitrary: fc.constant(input.default as number[]) },
-      );
-    case 'scalar':
-      return fc.oneof(fc.double({ min: input.min, max: input.max, noNaN: true }), fc.constant(input.min), fc.constant(0));
-    case 'choice':
-      return fc.constantFrom(...input.options.map((o) => o.value));
-    case 'toggle':
-      return fc.boolean();
-  }
-}
-
-function arbitraryState(demo: DemoDefinition<unknown>): fc.Arbitrary<DemoState> {
-  return fc.record(Object.fromEntries(demo.inputs.map((i) => [i.name, arbitraryValue(i, demo.dim)])));
-}
 
 function findNaN(value: unknown, path = ''): string | null {
   if (typeof value === 'number') return Number.isNaN(value) ? path || '(root)' : null;
