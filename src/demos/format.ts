@@ -81,10 +81,13 @@ export function pt(v: Vec): string {
   return `(${v.map((x) => num(x, s)).join(', ')})`;
 }
 
-/** Plain-text vector `<2, -1, 2>` (for labels). */
+/**
+ * Plain-text vector `⟨2, −1, 2⟩` (for labels, messages and descriptions), in the angle brackets
+ * of the TeX (a screen reader would read `<` as "less than").
+ */
 export function vecText(v: Vec): string {
   const s = scaleOf(v);
-  return `<${v.map((x) => numText(x, s)).join(', ')}>`;
+  return `⟨${v.map((x) => numText(x, s)).join(', ')}⟩`;
 }
 
 /** Plain-text point `(1, 1, 1)` (for labels). */

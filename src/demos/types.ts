@@ -119,6 +119,14 @@ export interface DemoDefinition<R = unknown> {
   formula(state: DemoState, result: R): FormulaView;
   /** Pure: the panel's named values as numbers (keys are the notes' symbols). */
   readouts(state: DemoState, result: R): Readonly<Record<string, Readout>>;
+  /**
+   * Pure: the picture in words, for the current state — the scene's text alternative for a
+   * reader who cannot see the canvas (issue 11). One to three plain-text sentences in the demo's
+   * own words, e.g. "The ray from P0 (−4, 3, 0) along v = ⟨2, 0, 0⟩ enters the sphere at t = 0.5,
+   * P = (−3, 3, 0), and leaves at t = 4.5."; numbers through `numText` / `ptText` / `vecText`
+   * (format.ts); a degenerate state is explained as in the formula's message.
+   */
+  describe?(state: DemoState, result: R): string;
 }
 
 /** Identity helper that keeps `R` inferred: `export default defineDemo({ ... })`. */

@@ -38,7 +38,7 @@ describe('formatting uses it everywhere', () => {
   });
   it('plain text uses the minus sign U+2212', () => {
     expect(numText(-2.5)).toBe('−2.5');
-    expect(vecText([-1, 2, -0])).toBe('<−1, 2, 0>');
+    expect(vecText([-1, 2, -0])).toBe('⟨−1, 2, 0⟩');
     expect(minusSign('a-b')).toBe('a−b');
   });
   it('readouts: no noise, minus signs, a tuple cleaned by its own magnitude', () => {
