@@ -1,11 +1,11 @@
 // SPEC topic 3: determinants as signed area (2D) and signed volume (3D). The demo's state is
 // 3D (dim is fixed per demo); in '2D' mode only the x and y components of u and v are used
 // and everything is drawn in the plane z = 0.
-import { add, det, isNegligible, length, parallelepipedVolume, parallelogramArea, signedParallelepipedVolume, signedParallelogramArea } from '../core';
+import { add, det, isNegligible, length, lengthSquared, parallelepipedVolume, parallelogramArea, signedParallelepipedVolume, signedParallelogramArea } from '../core';
 import type { Vec, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
-import { matrix, num, numText, term } from './format';
+import { matrix, num, numText, term, vecText } from './format';
 import { isZero, text, vec3Of } from './lib/ops-util';
 
 type Result =
@@ -25,6 +25,8 @@ type Result =
     };
 
 const lift = (p: Vec): Vec3 => [p[0], p[1], 0];
+/** A parallelogram whose area is below this fraction of its longer side squared is thin (a sliver). */
+const THIN = 0.25;
 
 export default defineDemo<Result>({
   id: 'determinant',
@@ -83,7 +85,12 @@ export default defineDemo<Result>({
       arrow('u', u, 'input');
       arrow('v', v, 'input2');
       if (!r.flat) {
-        out.push({ kind: 'polygon', key: 'parallelogram', vertices: [O, u, add(u, v), v], color: 'surface', label: `area ${numText(r.area)}` });
+        // A thin parallelogram's centre lies between the tips of u and v, where their labels are:
+        // its area is then written at its far corner u + v instead.
+        const thin = r.area < THIN * Math.max(lengthSquared(r.u), lengthSquared(r.v));
+        const area = `area ${numText(r.area)}`;
+        out.push({ kind: 'polygon', key: 'parallelogram', vertices: [O, u, add(u, v), v], color: 'surface', ...(thin ? {} : { label: area }) });
+        if (thin) out.push({ kind: 'label', key: 'area', at: add(u, v), text: area });
         out.push({ kind: 'angle', key: 'turn', at: O, u, v, color: r.signed > 0 ? 'ok' : 'bad', label: r.signed > 0 ? 'counter-clockwise' : 'clockwise' });
       }
       return out;
@@ -150,5 +157,18 @@ export default defineDemo<Result>({
       'det[u;v;w]': r.mode === '3D' ? r.det : null,
       volume: r.mode === '3D' ? r.volume : null,
     };
+  },
+
+  describe(_state, r) {
+    if (r.mode === '2D') {
+      const uv = `u = ${vecText(r.u)} and v = ${vecText(r.v)}`;
+      if (r.flat) return `In the plane, ${uv} are parallel (or one is zero), so det [u; v] = 0: they span no parallelogram, its area is 0.`;
+      const turn = r.signed > 0 ? 'positive: v turns counter-clockwise from u' : 'negative: v turns clockwise from u';
+      return `In the plane, ${uv} span a parallelogram of area ${numText(r.area)}. det [u; v] = ${numText(r.det)} is ${turn}.`;
+    }
+    const uvw = `u = ${vecText(r.u)}, v = ${vecText(r.v)} and w = ${vecText(r.w)}`;
+    if (r.flat) return `In space, ${uvw} lie in one plane (or one is zero), so det [u; v; w] = 0: they span no solid, its volume is 0.`;
+    const hand = r.signed > 0 ? 'positive: u, v, w are right-handed' : 'negative: u, v, w are left-handed';
+    return `In space, ${uvw} span a parallelepiped of volume ${numText(r.volume)}. det [u; v; w] = ${numText(r.det)} is ${hand}.`;
   },
 });

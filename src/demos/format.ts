@@ -107,6 +107,14 @@ export function sqrtExact(squared: number): string {
   return num(root);
 }
 
+/** Plain-text version of {@link sqrtExact}: `sqrtText(13)` → `√13 ≈ 3.606`; `sqrtText(16)` → `4`. */
+export function sqrtText(squared: number): string {
+  const root = Math.sqrt(squared);
+  if (Number.isInteger(root)) return numText(root);
+  if (Number.isInteger(squared) && squared > 0 && squared < 1e9) return `√${squared} ≈ ${numText(root)}`;
+  return numText(root);
+}
+
 /** A matrix as a TeX bmatrix. */
 export function matrix(m: readonly (readonly number[])[]): string {
   const s = Math.max(1, ...m.map((row) => scaleOf(row)));

@@ -4,7 +4,7 @@ import { add, length, lengthSquared, normalize, vectorBetween } from '../core';
 import type { Built, Vec } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
-import { num, ptText, sqrtExact, term, vec } from './format';
+import { num, ptText, sqrtExact, sqrtText, term, vec, vecText } from './format';
 import { isZero, squareSum, sqrtTex, vecOf } from './lib/ops-util';
 
 /** Other start points the same vector v is drawn from. */
@@ -103,5 +103,16 @@ export default defineDemo<Result>({
       '|Q − P|': r.lenW,
       u: r.unit.kind === 'ok' ? r.unit.value : null,
     };
+  },
+
+  describe(_state, r) {
+    const v = isZero(r.v)
+      ? 'The vector v is the zero vector: it has no direction, so it is drawn nowhere.'
+      : `The point ${ptText(r.v)} is shown with the vector v = ${vecText(r.v)} of length ${sqrtText(r.lenV2)}, drawn from the origin and from three other start points.`;
+    if (r.unit.kind !== 'ok') {
+      return `${v} P and Q coincide at ${ptText(r.P)}, so Q − P is the zero vector: it has length 0 and no unit vector.`;
+    }
+    const same = r.w.every((x, i) => x === r.v[i]) ? ', the same vector as v,' : '';
+    return `${v} The vector from P ${ptText(r.P)} to Q ${ptText(r.Q)} is Q − P = ${vecText(r.w)}${same} of length ${sqrtText(r.lenW2)}; its unit vector is u = ${vecText(r.unit.value)}.`;
   },
 });

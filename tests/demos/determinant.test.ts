@@ -18,6 +18,14 @@ describe('determinant demo', () => {
     expect(out.byKey('turn')).toMatchObject({ label: 'counter-clockwise' });
   });
 
+  it('preset: the thin parallelogram has its area written at its far corner u + v, not between the tips of u and v', () => {
+    const out = run(demo, presetState(demo));
+    expect(out.byKey('parallelogram')).not.toHaveProperty('label');
+    expect(out.byKey('area')).toMatchObject({ kind: 'label', at: [9, 5, 0], text: 'area 2' });
+    // The default's wide parallelogram keeps the label at its centre.
+    expect(run(demo, stateOf(demo)).byKey('parallelogram')).toMatchObject({ label: 'area 5' });
+  });
+
   it('2D mode uses only x and y and draws in the plane z = 0', () => {
     const out = run(demo, stateOf(demo, { mode: '2D', u: [4, 2, 7], v: [5, 3, -1] }));
     expect(out.readouts['det[u;v]']).toBe(2);
