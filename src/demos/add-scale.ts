@@ -4,7 +4,7 @@ import { add, angleBetween, isParallel, length, scale } from '../core';
 import type { Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
-import { num, numText, vec } from './format';
+import { num, numText, vec, vecText } from './format';
 import { isZero, numOf, text, vec3Of } from './lib/ops-util';
 
 interface Step {
@@ -131,5 +131,22 @@ export default defineDemo<Result>({
 
   readouts(_state, r) {
     return { kB: r.kB, 'A + kB': r.sum, 'A + B': r.AB, c: r.c };
+  },
+
+  describe(_state, r) {
+    const k = Math.abs(r.k);
+    const times = k === 1 ? 'once' : `${numText(k)} times`;
+    const parallel = !r.parallel
+      ? 'A and B are not parallel: no number c gives A = cB.'
+      : r.c !== null
+        ? `A and B are parallel: A = ${numText(r.c)}B.`
+        : 'A and B are parallel, since one of them is the zero vector.';
+    if (r.k === 0 || isZero(r.B)) {
+      return `A = ${vecText(r.A)} plus k = ${numText(r.k)} times B = ${vecText(r.B)} adds nothing: kB = 0, so A + kB = A. ${parallel}`;
+    }
+    const walk = `Walking A = ${vecText(r.A)} and then B = ${vecText(r.B)} ${r.k < 0 ? 'backwards ' : ''}${times}, tip to tail,`;
+    const end = isZero(r.sum) ? 'ends back at the origin: A + kB = 0' : `ends at ${sumLabel(r.k)} = ${vecText(r.sum)}`;
+    const kB = k === 1 ? '' : `, with ${multiple(r.k)} = ${vecText(r.kB)}`;
+    return `${walk} ${end}${kB}. ${parallel}`;
   },
 });

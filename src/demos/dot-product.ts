@@ -1,9 +1,9 @@
 // SPEC topic 5: the dot product, the angle it gives and what its sign says.
-import { angleBetween, dot, isPerpendicular, length, lengthSquared, projectOnto } from '../core';
+import { angleBetween, dot, isParallel, isPerpendicular, length, lengthSquared, projectOnto } from '../core';
 import type { Built, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
-import { deg, num, numText } from './format';
+import { deg, num, numText, vecText } from './format';
 import { isZero, productSum, snap, sqrtTex, text, vec3Of } from './lib/ops-util';
 
 type Kind = 'acute' | 'right' | 'obtuse';
@@ -69,7 +69,7 @@ export default defineDemo<Result>({
     if (!isZero(r.v)) out.push({ kind: 'arrow', key: 'v', from: O, to: r.v, color: 'input2', label: 'v' });
     if (r.theta.kind === 'ok' && r.kind !== null) {
       if (r.kind === 'right') out.push({ kind: 'right-angle', key: 'right', at: O, u: r.u, v: r.v, color: 'result' });
-      else out.push({ kind: 'angle', key: 'theta', at: O, u: r.u, v: r.v, color: r.kind === 'acute' ? 'ok' : 'bad', label: `θ = ${numText((r.theta.value * 180) / Math.PI)}°` });
+      else out.push({ kind: 'angle', key: 'theta', at: O, u: r.u, v: r.v, color: r.kind === 'acute' ? 'ok' : 'bad', label: `θ = ${numText((r.theta.value * 180) / Math.PI)}° (${r.kind})` });
       out.push({ kind: 'line', key: 'u-line', origin: O, direction: r.u, color: 'helper', dashed: true, opacity: 0.5 });
       if (r.foot) out.push({ kind: 'segment', key: 'drop', from: r.v, to: r.foot, color: 'helper', dashed: true });
     }
@@ -106,5 +106,22 @@ export default defineDemo<Result>({
       cosθ: theta === null ? null : Math.cos(theta),
       'θ°': theta === null ? null : (theta * 180) / Math.PI,
     };
+  },
+
+  describe(_state, r) {
+    const uv = `u = ${vecText(r.u)} and v = ${vecText(r.v)}`;
+    if (r.theta.kind !== 'ok' || r.kind === null) {
+      const which = isZero(r.u) && isZero(r.v) ? 'both are the zero vector' : `${isZero(r.u) ? 'u' : 'v'} is the zero vector`;
+      return `${uv} have u • v = 0, but ${which}, so there is no angle between them.`;
+    }
+    const theta = `θ = ${numText((r.theta.value * 180) / Math.PI)}° (cos θ = ${numText(Math.cos(r.theta.value))})`;
+    if (isParallel(r.u, r.v)) {
+      const way = r.dot > 0 ? 'the same way: u • v = |u| |v|' : 'opposite ways: u • v = −|u| |v|';
+      return `${uv} are parallel and point ${way} = ${numText(r.dot)}, ${theta}.`;
+    }
+    const sign = r.kind === 'acute' ? `u • v = ${numText(r.dot)} > 0: the angle between them is acute`
+      : r.kind === 'obtuse' ? `u • v = ${numText(r.dot)} < 0: the angle between them is obtuse`
+        : 'u • v = 0: they are perpendicular';
+    return `${uv} have ${sign}, ${theta}.`;
   },
 });

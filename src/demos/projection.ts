@@ -4,7 +4,7 @@ import { add, dot, length, lengthSquared, projectOnto, projectOntoPlane, sub } f
 import type { Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
-import { num, vec } from './format';
+import { num, numText, vec, vecText } from './format';
 import { isZero, snap, snapVec, text, vec3Of } from './lib/ops-util';
 
 type Mode = 'A' | 'N';
@@ -53,9 +53,12 @@ export default defineDemo<Result>({
   ],
   // The default oblique view looks along the plane of A and B (edge-on): p, r and B fall on one line.
   view: [-0.45, 0.25, 0.85],
+  // The defaults are already a worked example (p = ½ A); the preset shows what they do not: a
+  // negative projection onto a vector that is not a unit vector.
   preset: {
-    label: 'Instructive: B = ⟨1, 3, 3⟩ onto A = ⟨4, 0, 2⟩ gives p = ½ A = ⟨2, 0, 1⟩, r = ⟨−1, 3, 2⟩',
-    state: { onto: 'A', A: [4, 0, 2], B: [1, 3, 3] },
+    label: 'Instructive: B = ⟨−3, 1, −2⟩ leans away from A = ⟨2, 1, 0⟩ (|A|² = 5, not a unit vector): A • B = −5, so p = (−5 / 5) A = −A points against A; r = ⟨−1, 2, −2⟩',
+    state: { onto: 'A', A: [2, 1, 0], B: [-3, 1, -2] },
+    view: [-0.2, 0.45, 0.9], // near the normal A × B = ⟨−2, 4, 5⟩ of the plane of A and B
   },
 
   compute(state): Result {
@@ -155,5 +158,20 @@ export default defineDemo<Result>({
       'B•N': r.mode === 'N' ? r.dot : null,
       '|N|²': r.mode === 'N' ? r.len2 : null,
     };
+  },
+
+  describe(_state, r) {
+    const B = `B = ${vecText(r.B)}`;
+    if (r.split.kind !== 'ok') {
+      const why = r.mode === 'A' ? 'A is the zero vector, so it has no direction to project onto' : 'N is the zero vector, so it fixes no plane to project onto';
+      return `${B} has no projection: ${why}. There is no p and no r.`;
+    }
+    const { p, r: rest } = r.split;
+    const k = r.dot / r.len2;
+    if (r.mode === 'A') {
+      const lean = r.dot < 0 ? `; A • B = ${numText(r.dot)} < 0, so p points against A` : r.dot === 0 ? '; A • B = 0, so B is perpendicular to A and p = 0' : '';
+      return `${B} projected onto A = ${vecText(r.A)} is p = ${numText(k)} A = ${vecText(p)}${lean}. The rest, r = B − p = ${vecText(rest)}, is at right angles to A, and p + r = B.`;
+    }
+    return `${B} projected onto the plane through the origin with normal N = ${vecText(r.N)} is p = ${vecText(p)}, in the plane. The part along N, r = ${numText(k)} N = ${vecText(rest)}, is what was taken away, and p + r = B.`;
   },
 });

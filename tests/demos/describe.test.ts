@@ -23,6 +23,18 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'In the plane, u = ⟨3, 1⟩ and v = ⟨1, 2⟩ span a parallelogram of area 5. det [u; v] = 5 is positive: v turns counter-clockwise from u.',
     preset: 'In the plane, u = ⟨4, 2⟩ and v = ⟨5, 3⟩ span a parallelogram of area 2. det [u; v] = 2 is positive: v turns counter-clockwise from u.',
   },
+  'add-scale': {
+    default: 'Walking A = ⟨2, 1, 0⟩ and then B = ⟨1, 1.5, 1⟩ 2 times, tip to tail, ends at A + 2B = ⟨4, 4, 2⟩, with 2B = ⟨2, 3, 2⟩. A and B are not parallel: no number c gives A = cB.',
+    preset: 'Walking A = ⟨2, 4, −1⟩ and then B = ⟨5, 1, 6⟩ once, tip to tail, ends at A + B = ⟨7, 5, 5⟩. A and B are not parallel: no number c gives A = cB.',
+  },
+  'dot-product': {
+    default: 'u = ⟨3, 1, 0⟩ and v = ⟨1, 2, 2⟩ have u • v = 5 > 0: the angle between them is acute, θ = 58.194° (cos θ = 0.527).',
+    preset: 'u = ⟨1, 2, 3⟩ and v = ⟨4, 5, 6⟩ have u • v = 32 > 0: the angle between them is acute, θ = 12.933° (cos θ = 0.975).',
+  },
+  projection: {
+    default: 'B = ⟨1, 3, 3⟩ projected onto A = ⟨4, 0, 2⟩ is p = 0.5 A = ⟨2, 0, 1⟩. The rest, r = B − p = ⟨−1, 3, 2⟩, is at right angles to A, and p + r = B.',
+    preset: 'B = ⟨−3, 1, −2⟩ projected onto A = ⟨2, 1, 0⟩ is p = −1 A = ⟨−2, −1, 0⟩; A • B = −5 < 0, so p points against A. The rest, r = B − p = ⟨−1, 2, −2⟩, is at right angles to A, and p + r = B.',
+  },
 };
 
 describe('describe(): the picture in words', () => {

@@ -59,4 +59,18 @@ describe('dot-product demo', () => {
     expect(out.readouts['θ°']).toBe((theta.value * 180) / Math.PI);
     expect(out.readouts.cosθ).toBeCloseTo(dot(u, v) / (length(u) * length(v)), 14);
   });
+
+  it('the angle arc says acute or obtuse in words, not by its colour alone', () => {
+    expect(run(demo, stateOf(demo)).byKey('theta')).toMatchObject({ color: 'ok', label: 'θ = 58.194° (acute)' });
+    expect(run(demo, stateOf(demo, { u: [1, 0, 0], v: [-1, 1, 0] })).byKey('theta')).toMatchObject({ color: 'bad', label: 'θ = 135° (obtuse)' });
+  });
+
+  it('parallel vectors: no rounding noise in θ (7.1e−15°) in the panel or the description', () => {
+    const state = stateOf(demo, { u: [0.1, 0.2, 0.3], v: [0.3, 0.6, 0.9] });
+    const out = run(demo, state);
+    const tex = out.formula.lines.map((l) => `${l.symbolic} ${l.substituted ?? ''} ${l.result ?? ''}`).join(' ');
+    expect(tex).not.toMatch(/10\^\{-\d+\}/);
+    expect(tex).toContain('0^\\circ');
+    expect(demo.describe!(state, out.result)).toBe('u = ⟨0.1, 0.2, 0.3⟩ and v = ⟨0.3, 0.6, 0.9⟩ are parallel and point the same way: u • v = |u| |v| = 0.42, θ = 0° (cos θ = 1).');
+  });
 });

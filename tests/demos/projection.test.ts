@@ -5,8 +5,8 @@ import type { Vec3 } from '../../src/core';
 import { allTex, presetState, run, stateOf } from './lib/ops-run';
 
 describe('projection demo', () => {
-  it('preset: B = <1, 3, 3> onto A = <4, 0, 2>: p = (10 / 20) A = <2, 0, 1>, r = <−1, 3, 2>, p + r = B', () => {
-    const out = run(demo, presetState(demo));
+  it('default: B = <1, 3, 3> onto A = <4, 0, 2>: p = (10 / 20) A = <2, 0, 1>, r = <−1, 3, 2>, p + r = B', () => {
+    const out = run(demo, stateOf(demo));
     expect(out.readouts.p).toEqual([2, 0, 1]);
     expect(out.readouts.r).toEqual([-1, 3, 2]);
     expect(out.readouts['p + r']).toEqual([1, 3, 3]);
@@ -16,6 +16,23 @@ describe('projection demo', () => {
     expect(out.formula.lines[0].result).toBe('\\langle 2, 0, 1 \\rangle');
     expect(out.byKey('right')).toMatchObject({ kind: 'right-angle', at: [2, 0, 1] });
     expect(out.byKey('p')).toMatchObject({ label: 'p = proj_A B' });
+  });
+
+  it('preset: something the defaults do not show — a negative projection onto a vector that is not a unit vector', () => {
+    const preset = presetState(demo);
+    expect(preset).not.toEqual(stateOf(demo));
+    const out = run(demo, preset);
+    expect(out.readouts['A•B']).toBe(-5);
+    expect(out.readouts['|A|²']).toBe(5);
+    expect(out.readouts.p).toEqual([-2, -1, -0]);
+    expect(out.readouts.r).toEqual([-1, 2, -2]);
+    expect(out.formula.lines[0].substituted).toBe('\\dfrac{-5}{5}\\, \\langle 2, 1, 0 \\rangle');
+    expect(out.formula.lines[0].result).toBe('\\langle -2, -1, 0 \\rangle');
+    expect(out.byKey('right')).toMatchObject({ kind: 'right-angle', at: [-2, -1, -0] });
+    // Its view looks across the plane of A and B (not edge-on): within 30° of its normal A × B.
+    const v = demo.preset!.view as Vec3;
+    const n: Vec3 = [-2, 4, 5];
+    expect(dot(v, n) / Math.hypot(...v) / Math.hypot(...n)).toBeGreaterThan(Math.cos(Math.PI / 6));
   });
 
   it('plane mode: p = B − proj_N B lies in the plane, r = proj_N B, p + r = B', () => {
