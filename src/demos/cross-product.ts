@@ -4,7 +4,7 @@ import { add, angleBetween, cross, crossMatrix, dot, isParallel, length, lengthS
 import type { Built, Matrix, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
-import { deg, matrix, numText, sqrtExact, term, vec } from './format';
+import { deg, matrix, numText, sqrtExact, sqrtText, term, vec, vecText } from './format';
 import { isZero, num0, sqrtTex, text, vec3Of } from './lib/ops-util';
 
 interface Result {
@@ -118,5 +118,14 @@ export default defineDemo<Result>({
       'a•(a×b)': r.ac,
       'b•(a×b)': r.bc,
     };
+  },
+
+  describe(_state, r) {
+    const ab = `a = ${vecText(r.a)} and b = ${vecText(r.b)}`;
+    if (r.parallel) {
+      const why = isZero(r.a) || isZero(r.b) ? `${isZero(r.a) ? 'a' : 'b'} is the zero vector` : 'they are parallel (one is a multiple of the other)';
+      return `For ${ab}, ${why}, so a × b = 0: they span no parallelogram (area 0) and give no normal direction.`;
+    }
+    return `For ${ab}, a × b = ${vecText(r.c)}: at right angles to both, pointing by the right-hand rule from a to b. Its length ${sqrtText(r.c2)} is the area of the parallelogram of a and b.`;
   },
 });

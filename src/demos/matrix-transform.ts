@@ -21,18 +21,19 @@ const OPTIONS: ChoiceInput['options'] = [
   { value: 'translate', label: 'translate x by the amount' },
 ];
 
-/** A transform preset: its matrix and its name in TeX. */
-function transform(kind: string, a: number): { M: Matrix; tex: string } {
+/** A transform preset: its matrix, its name in TeX and in words. */
+function transform(kind: string, a: number): { M: Matrix; tex: string; words: string } {
   const angle = (a * Math.PI) / 2;
+  const turn = `${numText(a * 90)}°`;
   switch (kind as Kind) {
-    case 'rotateX': return { M: rotationX(angle), tex: `R_x(${deg(angle)})` };
-    case 'rotateY': return { M: rotationY(angle), tex: `R_y(${deg(angle)})` };
-    case 'rotateZ': return { M: rotationZ(angle), tex: `R_z(${deg(angle)})` };
-    case 'scale': return { M: scaling(a, a, a), tex: `S(${num(a)})` };
-    case 'scaleX': return { M: scaling(a, 1, 1), tex: `S_x(${num(a)})` };
-    case 'shear': return { M: shear({ xy: a }), tex: `H_{xy}(${num(a)})` };
+    case 'rotateX': return { M: rotationX(angle), tex: `R_x(${deg(angle)})`, words: `a turn of ${turn} about x` };
+    case 'rotateY': return { M: rotationY(angle), tex: `R_y(${deg(angle)})`, words: `a turn of ${turn} about y` };
+    case 'rotateZ': return { M: rotationZ(angle), tex: `R_z(${deg(angle)})`, words: `a turn of ${turn} about z` };
+    case 'scale': return { M: scaling(a, a, a), tex: `S(${num(a)})`, words: `a scaling by ${numText(a)}` };
+    case 'scaleX': return { M: scaling(a, 1, 1), tex: `S_x(${num(a)})`, words: `a stretch of x by ${numText(a)}` };
+    case 'shear': return { M: shear({ xy: a }), tex: `H_{xy}(${num(a)})`, words: `a shear x += ${numText(a)} y` };
     case 'translate':
-    default: return { M: translation(a, 0, 0), tex: `\\operatorname{Tr}_x(${num(a)})` };
+    default: return { M: translation(a, 0, 0), tex: `\\operatorname{Tr}_x(${num(a)})`, words: `a translation by ${numText(a)} along x` };
   }
 }
 
@@ -57,6 +58,8 @@ interface Result {
   readonly T2: Matrix;
   readonly tex1: string;
   readonly tex2: string;
+  readonly words1: string;
+  readonly words2: string;
   readonly T12: Matrix;
   readonly T21: Matrix;
   readonly det12: number;
@@ -106,7 +109,7 @@ export default defineDemo<Result>({
     const bound = T12.slice(0, 3).reduce((s, row) => s * length(row.slice(0, 3)), 1);
     const x = vec3Of(state, 'x');
     return {
-      T1: t1.M, T2: t2.M, tex1: t1.tex, tex2: t2.tex, T12, T21, det12,
+      T1: t1.M, T2: t2.M, tex1: t1.tex, tex2: t2.tex, words1: t1.words, words2: t2.words, T12, T21, det12,
       singular: isNegligible(det12, bound),
       commute: sameMatrix(T12, T21),
       x, x12: applyTransform(x, T12), x21: applyTransform(x, T21),
@@ -159,5 +162,14 @@ export default defineDemo<Result>({
       'x T1 T2': r.x12,
       'x T2 T1': r.x21,
     };
+  },
+
+  describe(_state, r) {
+    const order = `First T1, ${r.words1}, then T2, ${r.words2}: the point x ${ptText(r.x)} goes to x T1 T2 = ${ptText(snapVec(r.x12))}`;
+    const other = r.commute
+      ? `, and the other order gives the same point: these two commute (T1 T2 = T2 T1).`
+      : `, while the other order gives x T2 T1 = ${ptText(snapVec(r.x21))}: T1 T2 ≠ T2 T1, the order matters.`;
+    const flat = r.singular ? ` T1 T2 is singular (det = ${numText(r.det12)}): the F is squashed flat.` : '';
+    return `${order}${other}${flat}`;
   },
 });

@@ -35,6 +35,14 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'B = ⟨1, 3, 3⟩ projected onto A = ⟨4, 0, 2⟩ is p = 0.5 A = ⟨2, 0, 1⟩. The rest, r = B − p = ⟨−1, 3, 2⟩, is at right angles to A, and p + r = B.',
     preset: 'B = ⟨−3, 1, −2⟩ projected onto A = ⟨2, 1, 0⟩ is p = −1 A = ⟨−2, −1, 0⟩; A • B = −5 < 0, so p points against A. The rest, r = B − p = ⟨−1, 2, −2⟩, is at right angles to A, and p + r = B.',
   },
+  'cross-product': {
+    default: 'For a = ⟨2, 0, 1⟩ and b = ⟨1, 1, −1⟩, a × b = ⟨−1, 3, 2⟩: at right angles to both, pointing by the right-hand rule from a to b. Its length √14 ≈ 3.742 is the area of the parallelogram of a and b.',
+    preset: 'For a = ⟨0, 1, 0⟩ and b = ⟨1, 0, 1⟩, a × b = ⟨1, 0, −1⟩: at right angles to both, pointing by the right-hand rule from a to b. Its length √2 ≈ 1.414 is the area of the parallelogram of a and b.',
+  },
+  'matrix-transform': {
+    default: 'First T1, a turn of 90° about z, then T2, a translation by 2 along x: the point x (1.6, 2.5, 0) goes to x T1 T2 = (−0.5, 1.6, 0), while the other order gives x T2 T1 = (−2.5, 3.6, 0): T1 T2 ≠ T2 T1, the order matters.',
+    preset: 'First T1, a turn of 90° about x, then T2, a turn of 90° about y: the point x (1.6, 2.5, 0) goes to x T1 T2 = (2.5, 0, −1.6), while the other order gives x T2 T1 = (0, 1.6, 2.5): T1 T2 ≠ T2 T1, the order matters.',
+  },
 };
 
 describe('describe(): the picture in words', () => {
