@@ -4,7 +4,7 @@ import type { Built, Line, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { DemoState, FormulaLine } from './types';
-import { num, numText, term, vec, vecText } from './format';
+import { num, numText, ptText, term, vec, vecText } from './format';
 import { arrowFrom, linearTeX, okView, scalar, v3, warnView } from './lib/apps-util';
 
 interface LineRayResult {
@@ -136,7 +136,7 @@ export default defineDemo<LineRayResult>({
     if (notes) {
       return okView(
         lines,
-        "Notes' example: <2, 1, 3> + 2 <2, −1, 2> = <2, 1, 3> + <4, −2, 4> = <6, −1, 7>. The notes misprint this sum as <4, −1, 7>; their own equation x = 2 + 2t gives x = 6 at t = 2.",
+        "Notes' example: ⟨2, 1, 3⟩ + 2 ⟨2, −1, 2⟩ = ⟨2, 1, 3⟩ + ⟨4, −2, 4⟩ = ⟨6, −1, 7⟩. The notes misprint this sum as ⟨4, −1, 7⟩; their own equation x = 2 + 2t gives x = 6 at t = 2.",
       );
     }
     return okView(lines);
@@ -149,5 +149,20 @@ export default defineDemo<LineRayResult>({
       'tv': r.p === null ? null : r.tv,
       p: r.p,
     };
+  },
+
+  describe(state, r) {
+    const P = v3(state, 'P');
+    const Q = v3(state, 'Q');
+    const t = scalar(state, 't');
+    if (r.line.kind !== 'ok' || r.p === null) {
+      return `P and Q coincide at ${ptText(P)}, so v = Q − P is the zero vector: it has no direction, and there is no line through them.`;
+    }
+    const asRay = state.ray === true;
+    const what = asRay ? `The ray from P ${ptText(P)} through Q ${ptText(Q)}` : `The line through P ${ptText(P)} and Q ${ptText(Q)}`;
+    const head = `${what} runs along v = Q − P = ${vecText(r.v)}${asRay ? ', for t ≥ 0 only' : ''}.`;
+    if (asRay && t < 0) return `${head} At t = ${numText(t)} the point P + t v = ${ptText(r.p)} is on the line but behind P, so it is not on the ray.`;
+    const notes = isNotesExample(state) ? ' (the notes misprint it as ⟨4, −1, 7⟩)' : '';
+    return `${head} At t = ${numText(t)} it reaches p = P + t v = ${ptText(r.p)}${notes}.`;
   },
 });

@@ -1,13 +1,13 @@
 // SPEC topic 11: outward-pointing normals of a polyhedron's faces and of a polygon's edges.
 import {
-  edgeOutwardNormals, faceOutwardNormal, handedness, isNegligible, length, planeFromPointNormal,
-  polygonNormal, signedDistancePointPlane, signedParallelepipedVolume, vectorBetween,
+  add, edgeOutwardNormals, faceOutwardNormal, handedness, isNegligible, length, planeFromPointNormal,
+  polygonNormal, scale, signedDistancePointPlane, signedParallelepipedVolume, vectorBetween,
 } from '../core';
 import type { Built, Handedness, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { num, numText, vec } from './format';
+import { num, numText, vec, vecText } from './format';
 import { arrowFrom, centroid, okView, texTable, unitArrowFrom, v3, warnView } from './lib/apps-util';
 
 /** Faces of the tetrahedron V0…V3, counter-clockwise seen from outside when det[V1−V0; V2−V0; V3−V0] > 0. */
@@ -21,6 +21,8 @@ export const TETRA_FACES: readonly (readonly [number, number, number])[] = [
 const POLY_NAMES = ['p0', 'p1', 'p2', 'p3'] as const;
 const TETRA_NAMES = ['V0', 'V1', 'V2', 'V3'] as const;
 const ARROW = 1; // display length of every normal (directions matter; values are in the readouts)
+/** Where along edge e(i) its name is written (a fraction of the edge). */
+const EDGE_LABEL_AT = 0.3;
 
 interface OutwardResult {
   readonly V: readonly Vec3[];
@@ -154,10 +156,14 @@ export default defineDemo<OutwardResult>({
       out.push(...unitArrowFrom(centroid(r.p), r.N.value, ARROW, { key: 'poly-N', color: 'input3', label: 'N' }));
       r.p.forEach((q, i) => {
         const next = r.p[(i + 1) % r.p.length];
+        const e = vectorBetween(q, next);
+        // e(i) is named a third of the way along it: its tip is where the next vertex is named,
+        // and its middle is where n(i) starts. Short labels: n(i) = e(i) × N is in the panel.
         out.push(
-          ...arrowFrom(q, vectorBetween(q, next), { key: `e${i}`, color: 'helper', label: `e(${i})` }),
-          ...unitArrowFrom(centroid([q, next]), normals[i], ARROW, { key: `n${i}`, color: 'result', label: `n(${i}) = e(${i}) × N` }),
+          ...arrowFrom(q, e, { key: `e${i}`, color: 'helper' }),
+          ...unitArrowFrom(centroid([q, next]), normals[i], ARROW, { key: `n${i}`, color: 'result', label: `n(${i})` }),
         );
+        if (length(e) > 0) out.push({ kind: 'label', key: `e${i}-label`, at: add(q, scale(e, EDGE_LABEL_AT)), text: `e(${i})` });
       });
     }
     return out;
@@ -218,5 +224,23 @@ export default defineDemo<OutwardResult>({
     out.N = r.N.kind === 'ok' ? r.N.value : null;
     for (let i = 0; i < 4; i++) out[`n(${i})`] = r.n.kind === 'ok' ? r.n.value[i] : null;
     return out;
+  },
+
+  describe(state, r) {
+    const out: string[] = [];
+    if (showPolyhedron(state.show)) {
+      const det = `det[V1 − V0; V2 − V0; V3 − V0] = ${numText(r.det)}`;
+      if (r.orientation.kind === 'degenerate') out.push(`The tetrahedron V0…V3 is flat (${det}), so its faces have no outside.`);
+      else if (r.orientation.kind === 'left-handed') out.push(`The tetrahedron V0…V3 is turned inside out (${det} < 0): its faces run clockwise seen from outside, so all four face normals (p1 − p0) × (p2 − p1) point inward.`);
+      else out.push(`The tetrahedron V0…V3 has ${det} > 0: its faces run counter-clockwise seen from outside, so all four face normals (p1 − p0) × (p2 − p1) point outward.`);
+    }
+    if (showPolygon(state.show)) {
+      if (r.N.kind !== 'ok' || r.n.kind !== 'ok') out.push('The polygon p0…p3 has no area, so it has no normal N and no edge normals.');
+      else {
+        const flat = r.offPlane ? ` It is not flat: ${POLY_NAMES[r.offPlane.index]} is ${numText(Math.abs(r.offPlane.distance))} off its plane, so the n(i) only roughly lie in it.` : '';
+        out.push(`The polygon p0…p3 has the normal N = ${vecText(r.N.value)}; each edge normal n(i) = e(i) × N lies in its plane and points away from it.${flat}`);
+      }
+    }
+    return out.join(' ');
   },
 });

@@ -4,7 +4,7 @@ import type { Built, Plane, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { numText, term, vec, vecText } from './format';
+import { numText, ptText, term, vec, vecText } from './format';
 import { arrowFrom, centroid, linearTeX, okView, planeEquationTeX, tidyPlane, unitArrowFrom, v3, warnView } from './lib/apps-util';
 
 interface PlaneResult {
@@ -18,6 +18,9 @@ interface PlaneResult {
   /** The equation rescaled to read simply, [A, B, C, D]. */
   readonly tidy: readonly [number, number, number, number] | null;
 }
+
+/** The notes' worked example (SPEC topic 10): the preset's three points. */
+const NOTES_POINTS: readonly Vec3[] = [[1, 1, 1], [1, 0, 1], [2, 1, 2]];
 
 /** Longest display length of the normal arrow; a longer N is drawn at this length (direction only). */
 const MAX_ARROW = 3;
@@ -140,6 +143,16 @@ export default defineDemo<PlaneResult>({
       'N (notes)': ok ? r.notesN : null,
       'A, B, C, D': r.tidy,
     };
+  },
+
+  describe(state, r) {
+    const pts = `P1 ${ptText(v3(state, 'P1'))}, P2 ${ptText(v3(state, 'P2'))} and P3 ${ptText(v3(state, 'P3'))}`;
+    if (r.plane.kind !== 'ok' || r.tidy === null) {
+      return `The points ${pts} lie on one line (or coincide), so (P2 − P1) × (P3 − P1) = 0: they fix no plane, and there is no normal and no equation.`;
+    }
+    const isNotes = ['P1', 'P2', 'P3'].every((k, i) => v3(state, k).every((x, j) => x === NOTES_POINTS[i][j]));
+    const notes = isNotes ? ` (the notes cross (P1 − P2) × (P3 − P1) = ${vecText(r.notesN)}, which is −N: the same plane)` : '';
+    return `The plane through ${pts} has the normal N = (P2 − P1) × (P3 − P1) = ${vecText(r.plane.value.normal)}${notes} and the equation ${planeEquationText(r.tidy)}.`;
   },
 });
 

@@ -4,7 +4,7 @@ import type { Built, Vec3, ViewerAxes } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { num, vec } from './format';
+import { num, numText, ptText, vec, vecText } from './format';
 import { arrowFrom, okView, v3, warnView } from './lib/apps-util';
 import { placeSolid } from './lib/apps-solids';
 
@@ -16,12 +16,15 @@ interface ViewerResult {
 
 /** The fixed scene the viewer looks at. */
 const cube = placeSolid('cube', [0, 0, -4], 0.7);
+const CUBE_LABEL_AT: Vec3 = [0, 1.05, -4];
 const pyramid = placeSolid('tetrahedron', [2, 0, -5.5], 0.6);
 const ball = { center: [-2, 0.3, -5] as Vec3, radius: 0.7 };
 
 function sceneObjects(): Drawable[] {
   return [
-    { kind: 'polyhedron', key: 'scene-cube', vertices: cube.vertices, faces: cube.faces, color: 'surface', label: 'cube' },
+    // Named above its top (its centre is the default lookat, named there).
+    { kind: 'polyhedron', key: 'scene-cube', vertices: cube.vertices, faces: cube.faces, color: 'surface' },
+    { kind: 'label', key: 'scene-cube-label', at: CUBE_LABEL_AT, text: 'cube' },
     { kind: 'polyhedron', key: 'scene-tetra', vertices: pyramid.vertices, faces: pyramid.faces, color: 'input3', opacity: 0.8, label: 'tetrahedron' },
     { kind: 'sphere', key: 'scene-ball', center: ball.center, radius: ball.radius, color: 'input2', opacity: 0.8, label: 'sphere' },
   ];
@@ -112,5 +115,14 @@ export default defineDemo<ViewerResult>({
       'unit Vy': a ? a.unit.y : null,
       'unit Vz': a ? a.unit.z : null,
     };
+  },
+
+  describe(state, r) {
+    const eye = ptText(v3(state, 'eye'));
+    const lookat = ptText(v3(state, 'lookat'));
+    if (r.axes.kind !== 'ok') return `The viewer at the eye ${eye} looking at ${lookat} has no frame: ${r.axes.message}. No axes and no view are drawn.`;
+    const { x, y, z } = r.axes.value;
+    const hand = r.det !== null && r.det < 0 ? `left-handed (det[Vx; Vy; Vz] = ${numText(r.det)} < 0)` : `not left-handed (det[Vx; Vy; Vz] = ${numText(r.det ?? 0)})`;
+    return `The viewer at the eye ${eye} looks at ${lookat}: Vz = lookat − eye = ${vecText(z)}, Vx = Vz × up = ${vecText(x)} to the viewer's right, and Vy = Vx × Vz = ${vecText(y)} the viewer's up. The frame is ${hand}; the inset shows what this camera sees of the cube, the tetrahedron and the sphere.`;
   },
 });

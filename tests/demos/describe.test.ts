@@ -43,6 +43,22 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'First T1, a turn of 90° about z, then T2, a translation by 2 along x: the point x (1.6, 2.5, 0) goes to x T1 T2 = (−0.5, 1.6, 0), while the other order gives x T2 T1 = (−2.5, 3.6, 0): T1 T2 ≠ T2 T1, the order matters.',
     preset: 'First T1, a turn of 90° about x, then T2, a turn of 90° about y: the point x (1.6, 2.5, 0) goes to x T1 T2 = (2.5, 0, −1.6), while the other order gives x T2 T1 = (0, 1.6, 2.5): T1 T2 ≠ T2 T1, the order matters.',
   },
+  'line-ray': {
+    default: 'The line through P (−2, −1, 1) and Q (1, 1, −1) runs along v = Q − P = ⟨3, 2, −2⟩. At t = 1.5 it reaches p = P + t v = (2.5, 2, −2).',
+    preset: 'The line through P (2, 1, 3) and Q (4, 0, 5) runs along v = Q − P = ⟨2, −1, 2⟩. At t = 2 it reaches p = P + t v = (6, −1, 7) (the notes misprint it as ⟨4, −1, 7⟩).',
+  },
+  plane: {
+    default: 'The plane through P1 (2, 0, 0), P2 (0, 2, 0) and P3 (0, 0, 2) has the normal N = (P2 − P1) × (P3 − P1) = ⟨4, 4, 4⟩ and the equation x + y + z = 2.',
+    preset: "The plane through P1 (1, 1, 1), P2 (1, 0, 1) and P3 (2, 1, 2) has the normal N = (P2 − P1) × (P3 − P1) = ⟨−1, 0, 1⟩ (the notes cross (P1 − P2) × (P3 − P1) = ⟨1, 0, −1⟩, which is −N: the same plane) and the equation x − z = 0.",
+  },
+  'outward-normals': {
+    default: 'The tetrahedron V0…V3 has det[V1 − V0; V2 − V0; V3 − V0] = 8 > 0: its faces run counter-clockwise seen from outside, so all four face normals (p1 − p0) × (p2 − p1) point outward. The polygon p0…p3 has the normal N = ⟨−5, 0, 10⟩; each edge normal n(i) = e(i) × N lies in its plane and points away from it.',
+    preset: 'The tetrahedron V0…V3 is turned inside out (det[V1 − V0; V2 − V0; V3 − V0] = −6 < 0): its faces run clockwise seen from outside, so all four face normals (p1 − p0) × (p2 − p1) point inward.',
+  },
+  'viewer-axes': {
+    default: "The viewer at the eye (3, 2, 2) looks at (0, 0, −4): Vz = lookat − eye = ⟨−3, −2, −6⟩, Vx = Vz × up = ⟨6, 0, −3⟩ to the viewer's right, and Vy = Vx × Vz = ⟨−6, 45, −12⟩ the viewer's up. The frame is left-handed (det[Vx; Vy; Vz] = −2205 < 0); the inset shows what this camera sees of the cube, the tetrahedron and the sphere.",
+    preset: "The viewer at the eye (0, 0, 0) looks at (0, 0, −1): Vz = lookat − eye = ⟨0, 0, −1⟩, Vx = Vz × up = ⟨1, 0, 0⟩ to the viewer's right, and Vy = Vx × Vz = ⟨0, 1, 0⟩ the viewer's up. The frame is left-handed (det[Vx; Vy; Vz] = −1 < 0); the inset shows what this camera sees of the cube, the tetrahedron and the sphere.",
+  },
 };
 
 describe('describe(): the picture in words', () => {

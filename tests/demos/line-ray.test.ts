@@ -19,8 +19,8 @@ describe('line-ray demo', () => {
 
   it('preset: points out that the notes misprint the sum as <4, −1, 7>', () => {
     const r = runPreset(demo);
-    expect(r.formula.message).toContain('<4, −1, 7>');
-    expect(r.formula.message).toContain('<6, −1, 7>');
+    expect(r.formula.message).toContain('⟨4, −1, 7⟩');
+    expect(r.formula.message).toContain('⟨6, −1, 7⟩');
     expect(r.formula.message).toMatch(/misprint/);
     expect(r.tex).toContain('\\langle 4, -1, 7 \\rangle');
     // …only for the notes' example

@@ -3,6 +3,7 @@ import demo, { TETRA_FACES } from '../../src/demos/outward-normals';
 import { dot, edgeOutwardNormals, faceOutwardNormal, polygonNormal, signedParallelepipedVolume, sub, vectorBetween } from '../../src/core';
 import type { Vec3 } from '../../src/core';
 import { drawable, run, runPreset } from './apps-helpers';
+import { labelAnchors } from './label-anchors';
 
 const names = ['V0', 'V1', 'V2', 'V3'] as const;
 
@@ -36,6 +37,16 @@ describe('outward-normals demo', () => {
       for (let j = 0; j < 4; j++) if (j !== i && j !== (i + 1) % 4) expect(dot(n, sub(p[j], p[i]))).toBeLessThan(0);
     }
     expect(r.readouts['n(0)']).toEqual([0, -25, 0]);
+  });
+
+  it('default: no label shares its anchor with another (e(i) is named along its edge, not at the next vertex), and the normals have short names', () => {
+    const r = run(demo);
+    const anchors = labelAnchors(r.drawables);
+    const at = new Map<string, string[]>();
+    for (const a of anchors) at.set(a.at.join(','), [...(at.get(a.at.join(',')) ?? []), a.text]);
+    expect([...at.values()].filter((texts) => texts.length > 1)).toEqual([]);
+    expect(drawable(r, 'e0-label')).toMatchObject({ kind: 'label', text: 'e(0)', at: [1.6, -1, 0.3] });
+    expect(drawable(r, 'n0')).toMatchObject({ label: 'n(0)' });
   });
 
   it('preset / inside out: a vertex dragged through the opposite face flips every normal inward, and says so', () => {

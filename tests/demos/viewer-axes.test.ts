@@ -66,4 +66,11 @@ describe('viewer-axes demo', () => {
     expect(r.readouts['det[Vx; Vy; Vz]']).toBe(det3(a.value.x, a.value.y, a.value.z));
     expect(r.readouts['det[Vx; Vy; Vz]'] as number).toBeLessThan(0);
   });
+
+  it('default: the cube is named above its top, not at its centre where the lookat is named', () => {
+    const r = run(demo);
+    expect(drawable(r, 'scene-cube')).not.toHaveProperty('label');
+    expect(drawable(r, 'scene-cube-label')).toMatchObject({ kind: 'label', text: 'cube', at: [0, 1.05, -4] });
+    expect(drawable(r, 'lookat')).toMatchObject({ at: [0, 0, -4], label: 'lookat' });
+  });
 });
