@@ -4,7 +4,7 @@ import type { Built, ClosestPoint, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { num, numText, term, vec } from './format';
+import { num, numText, ptText, sqrtText, term, vec, vecText } from './format';
 import { arrowFrom, okView, sqrtTeX, v3, warnView } from './lib/apps-util';
 
 interface DistanceLineResult {
@@ -117,5 +117,18 @@ export default defineDemo<DistanceLineResult>({
       t: ok && r.foot.kind === 'ok' ? r.foot.value.t : null,
       foot: ok && r.foot.kind === 'ok' ? r.foot.value.point : null,
     };
+  },
+
+  describe(state, r) {
+    const P1 = v3(state, 'P1');
+    const v = v3(state, 'v');
+    const p = `The point p ${ptText(v3(state, 'p'))}`;
+    if (r.dist.kind !== 'ok' || r.foot.kind !== 'ok') {
+      return `${p} has no distance to a line here: v is the zero vector, so P1 ${ptText(P1)} + t v is no line, and |v × w| / |v| would divide 0 by 0.`;
+    }
+    const line = `the line through P1 ${ptText(P1)} along v = ${vecText(v)}`;
+    const foot = `(${ptText(r.foot.value.point)}, t = ${numText(r.foot.value.t)})`;
+    if (r.dist.value === 0) return `${p} lies on ${line}: v × w = 0, so its distance is 0 ${foot}.`;
+    return `${p} is ${numText(r.dist.value)} from ${line}: the parallelogram of v and w = p − P1 = ${vecText(r.w)} has area |v × w| = ${sqrtText(lengthSquared(r.vxw))}, and dividing by its base |v| = ${sqrtText(lengthSquared(v))} gives that height. The foot of the perpendicular is ${ptText(r.foot.value.point)}, at t = ${numText(r.foot.value.t)}.`;
   },
 });

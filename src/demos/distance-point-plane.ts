@@ -7,8 +7,8 @@ import type { Built, Plane, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { num, numText, term, vec } from './format';
-import { arrowFrom, okView, planeEquationTeX, sqrtTeX, v3, warnView } from './lib/apps-util';
+import { num, numText, ptText, sqrtText, term, vec, vecText } from './format';
+import { arrowFrom, okView, planeEquationTeX, planeEquationText, sqrtTeX, v3, warnView } from './lib/apps-util';
 
 interface DistancePlaneResult {
   readonly plane: Built<Plane, 'zero-vector'>;
@@ -136,5 +136,20 @@ export default defineDemo<DistancePlaneResult>({
       dist: r.dist,
       foot: r.foot,
     };
+  },
+
+  describe(state, r) {
+    const a = v3(state, 'a');
+    const N = v3(state, 'N');
+    const p = `The point p ${ptText(v3(state, 'p'))}`;
+    if (r.plane.kind !== 'ok' || r.signed === null || r.dist === null) {
+      return `${p} has no distance to a plane here: N is the zero vector, so there is no plane, no side and no distance (|N| = 0 in the denominator).`;
+    }
+    const D = r.plane.value.d;
+    const plane = `the plane ${planeEquationText(N, D)} (through a ${ptText(a)}, normal N = ${vecText(N)})`;
+    if (r.signed === 0) return `${p} lies in ${plane}: N • p − D = 0, so its distance is 0.`;
+    const side = r.signed > 0 ? 'on the side N points to' : 'on the side opposite to N';
+    const foot = r.foot ? ` Its nearest point of the plane is ${ptText(r.foot)}.` : '';
+    return `${p} is ${numText(r.dist)} from ${plane}, ${side}: (N • p − D) / |N| = ${numText(dot(N, v3(state, 'p')) - D)} / ${sqrtText(lengthSquared(N), false)} = ${numText(r.signed)}.${foot}`;
   },
 });

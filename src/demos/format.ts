@@ -107,11 +107,14 @@ export function sqrtExact(squared: number): string {
   return num(root);
 }
 
-/** Plain-text version of {@link sqrtExact}: `sqrtText(13)` → `√13 ≈ 3.606`; `sqrtText(16)` → `4`. */
-export function sqrtText(squared: number): string {
+/**
+ * Plain-text version of {@link sqrtExact}: `sqrtText(13)` → `√13 ≈ 3.606`; `sqrtText(16)` → `4`;
+ * `sqrtText(13, false)` → `√13` (inside a larger expression).
+ */
+export function sqrtText(squared: number, approx = true): string {
   const root = Math.sqrt(squared);
   if (Number.isInteger(root)) return numText(root);
-  if (Number.isInteger(squared) && squared > 0 && squared < 1e9) return `√${squared} ≈ ${numText(root)}`;
+  if (Number.isInteger(squared) && squared > 0 && squared < 1e9) return approx ? `√${squared} ≈ ${numText(root)}` : `√${squared}`;
   return numText(root);
 }
 

@@ -5,7 +5,7 @@ import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
 import { numText, ptText, term, vec, vecText } from './format';
-import { arrowFrom, centroid, linearTeX, okView, planeEquationTeX, tidyPlane, unitArrowFrom, v3, warnView } from './lib/apps-util';
+import { arrowFrom, centroid, linearTeX, okView, planeEquationTeX, planeEquationText, tidyPlane, unitArrowFrom, v3, warnView } from './lib/apps-util';
 
 interface PlaneResult {
   /** P2 − P1 and P3 − P1, the edges the core crosses. */
@@ -84,7 +84,7 @@ export default defineDemo<PlaneResult>({
     const span = Math.max(length(r.e1), length(r.e2), length(vectorBetween(P2, P3)));
     const nLen = length(normal);
     out.push(
-      { kind: 'plane', key: 'plane', normal, d, center: c, size: Math.max(2, 2 * span), color: 'surface', opacity: 0.25, label: planeEquationText(r.tidy) },
+      { kind: 'plane', key: 'plane', normal, d, center: c, size: Math.max(2, 2 * span), color: 'surface', opacity: 0.25, label: planeEquationText([r.tidy[0], r.tidy[1], r.tidy[2]], r.tidy[3]) },
       { kind: 'polygon', key: 'triangle', vertices: [P1, P2, P3], color: 'surface', opacity: 0.5 },
       ...arrowFrom(P1, r.e1, { key: 'e1', color: 'helper', label: 'P2 − P1' }),
       ...arrowFrom(P1, r.e2, { key: 'e2', color: 'helper', label: 'P3 − P1' }),
@@ -152,7 +152,7 @@ export default defineDemo<PlaneResult>({
     }
     const isNotes = ['P1', 'P2', 'P3'].every((k, i) => v3(state, k).every((x, j) => x === NOTES_POINTS[i][j]));
     const notes = isNotes ? ` (the notes cross (P1 − P2) × (P3 − P1) = ${vecText(r.notesN)}, which is −N: the same plane)` : '';
-    return `The plane through ${pts} has the normal N = (P2 − P1) × (P3 − P1) = ${vecText(r.plane.value.normal)}${notes} and the equation ${planeEquationText(r.tidy)}.`;
+    return `The plane through ${pts} has the normal N = (P2 − P1) × (P3 − P1) = ${vecText(r.plane.value.normal)}${notes} and the equation ${planeEquationText([r.tidy[0], r.tidy[1], r.tidy[2]], r.tidy[3])}.`;
   },
 });
 
@@ -160,10 +160,4 @@ export default defineDemo<PlaneResult>({
 function factor(normal: Vec3, t: readonly [number, number, number, number]): number {
   const i = t.findIndex((x, j) => j < 3 && x !== 0);
   return i < 0 ? 1 : normal[i] / t[i];
-}
-
-function planeEquationText(t: readonly [number, number, number, number]): string {
-  // Plain-text version of the tidy equation for the scene label.
-  const tex = planeEquationTeX([t[0], t[1], t[2]], t[3]);
-  return tex.replace(/\\times10\^\{(-?\d+)\}/g, 'e$1').replace(/ - /g, ' − ').replace(/^-/, '−').replace(/= -/, '= −');
 }

@@ -59,6 +59,14 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: "The viewer at the eye (3, 2, 2) looks at (0, 0, −4): Vz = lookat − eye = ⟨−3, −2, −6⟩, Vx = Vz × up = ⟨6, 0, −3⟩ to the viewer's right, and Vy = Vx × Vz = ⟨−6, 45, −12⟩ the viewer's up. The frame is left-handed (det[Vx; Vy; Vz] = −2205 < 0); the inset shows what this camera sees of the cube, the tetrahedron and the sphere.",
     preset: "The viewer at the eye (0, 0, 0) looks at (0, 0, −1): Vz = lookat − eye = ⟨0, 0, −1⟩, Vx = Vz × up = ⟨1, 0, 0⟩ to the viewer's right, and Vy = Vx × Vz = ⟨0, 1, 0⟩ the viewer's up. The frame is left-handed (det[Vx; Vy; Vz] = −1 < 0); the inset shows what this camera sees of the cube, the tetrahedron and the sphere.",
   },
+  'distance-point-line': {
+    default: 'The point p (1, 2, 1) is 1.528 from the line through P1 (−2, −1, 0) along v = ⟨2, 1, 1⟩: the parallelogram of v and w = p − P1 = ⟨3, 3, 1⟩ has area |v × w| = √14 ≈ 3.742, and dividing by its base |v| = √6 ≈ 2.449 gives that height. The foot of the perpendicular is (1.333, 0.667, 1.667), at t = 1.667.',
+    preset: 'The point p (1, 3, 0) is 3 from the line through P1 (0, 0, 0) along v = ⟨2, 0, 0⟩: the parallelogram of v and w = p − P1 = ⟨1, 3, 0⟩ has area |v × w| = 6, and dividing by its base |v| = 2 gives that height. The foot of the perpendicular is (1, 0, 0), at t = 0.5.',
+  },
+  'distance-point-plane': {
+    default: 'The point p (2, 3, 2) is 3.13 from the plane x + 2y = 1 (through a (1, 0, 1), normal N = ⟨1, 2, 0⟩), on the side N points to: (N • p − D) / |N| = 7 / √5 = 3.13. Its nearest point of the plane is (0.6, 0.2, 2).',
+    preset: 'The point p (2, 3, 4) is 5 from the plane x + 2y + 2z = 1 (through a (1, 0, 0), normal N = ⟨1, 2, 2⟩), on the side N points to: (N • p − D) / |N| = 15 / 3 = 5. Its nearest point of the plane is (0.333, −0.333, 0.667).',
+  },
 };
 
 describe('describe(): the picture in words', () => {

@@ -117,6 +117,12 @@ export function planeEquationTeX(normal: Vec3, d: number): string {
   return `${linearTeX([[normal[0], 'x'], [normal[1], 'y'], [normal[2], 'z']])} = ${num(d)}`;
 }
 
+/** Plain-text version of {@link planeEquationTeX}, for labels and descriptions ("x − z = 0", real minus signs). */
+export function planeEquationText(normal: Vec3, d: number): string {
+  const tex = planeEquationTeX(normal, d);
+  return tex.replace(/\\times10\^\{(-?\d+)\}/g, 'e$1').replace(/-/g, '−');
+}
+
 /** A TeX array (a small table) with a header row. */
 export function texTable(align: string, header: readonly string[], rows: readonly (readonly string[])[]): string {
   const body = rows.map((r) => r.join(' & ')).join(' \\\\ ');
