@@ -1,13 +1,13 @@
 // SPEC topic 15: is a point inside a convex polygon? One half-plane test per edge.
 import {
-  add, normalize, scale, angleBetween, edgeOutwardNormals, isNegligible, length, pointInConvexPolygon, polygonNormal,
-  signedParallelogramArea, vectorBetween,
+  add, normalize, scale, angleBetween, cross, dot, edgeOutwardNormals, isAtMost, isNegligible, length, pointInConvexPolygon,
+  polygonNormal, signedParallelogramArea, vectorBetween,
 } from '../core';
-import type { Built, Containment, Vec2, Vec3 } from '../core';
+import type { Built, Containment, HalfSpaceTest, Vec2, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { num, vec, vecText } from './format';
+import { num, numText, ptText, vec, vecText } from './format';
 import { centroid, okView, texTable, unitArrowFrom, v2, warnView } from './lib/apps-util';
 
 const NAMES = ['P0', 'P1', 'P2', 'P3', 'P4'] as const;
@@ -26,12 +26,53 @@ export interface PolygonShape {
   readonly zeroEdges: readonly number[];
 }
 
+/** How N is found: the notes' e(0) × e(1), or the fan sum over every vertex (Newell's normal). */
+type NormalMode = 'notes' | 'fan';
+
 interface PolygonResult {
+  readonly mode: NormalMode;
   readonly P: readonly Vec2[];
   readonly N: Built<Vec3, 'too-few-vertices' | 'collinear'>;
   readonly n: Built<Vec2[], 'too-few-vertices' | 'collinear'>;
   readonly test: Containment;
+  /** The vertex order's own shape, from the fan-sum normal (null when the polygon has no area). */
   readonly shape: PolygonShape | null;
+  /** Notes mode: e(0) × e(1) points against the fan-sum normal (a reflex corner at P1), so every n(i) points inward. */
+  readonly flipped: boolean;
+}
+
+const lift = (v: Vec2): Vec3 => [v[0], v[1], 0];
+
+/** Why e(0) × e(1) vanishes: a zero edge, or P0, P1, P2 on one line. */
+function notesNormalProblem(P: readonly Vec2[]): string {
+  if (length(vectorBetween(P[0], P[1])) === 0) return 'P0 and P1 coincide, so e(0) = 0';
+  if (length(vectorBetween(P[1], P[2])) === 0) return 'P1 and P2 coincide, so e(1) = 0';
+  return 'P0, P1 and P2 lie on one line, so e(0) and e(1) are parallel';
+}
+
+/**
+ * The notes' test (SPEC topic 15) with their normal: N = e(0) × e(1), n(i) = e(i) × N, p inside
+ * iff n(i) • p ≤ n(i) • P(i) for every edge (up to the core tolerance), all with core cross and dot.
+ */
+function notesTest(P: readonly Vec2[], p: Vec2): Pick<PolygonResult, 'N' | 'n' | 'test'> {
+  const e = P.map((q, i) => lift(vectorBetween(q, P[(i + 1) % P.length])));
+  const N = cross(e[0], e[1]);
+  if (isNegligible(length(N), length(e[0]) * length(e[1])) || length(N) === 0) {
+    const none = { kind: 'degenerate', reason: 'collinear', message: `${notesNormalProblem(P)}, and the notes' normal N = e(0) × e(1) is the zero vector` } as const;
+    return { N: none, n: none, test: none };
+  }
+  const normals = e.map((ei) => cross(ei, N));
+  const tests: HalfSpaceTest[] = normals.map((normal, index) => {
+    const value = dot(normal, lift(p));
+    const limit = dot(normal, lift(P[index]));
+    const size = length(normal) * (length(p) + length(P[index]));
+    return { index, normal, value, limit, passes: isAtMost(value, limit, size) };
+  });
+  return {
+    N: { kind: 'ok', value: N },
+    n: { kind: 'ok', value: normals.map((m): Vec2 => [m[0], m[1]]) },
+    test: { kind: tests.every((t) => t.passes) ? 'inside' : 'outside', tests },
+  };
 }
 
 /** Orientation, reflex corners and winding of the vertex order, from core signed areas and angles. */
@@ -65,13 +106,16 @@ function shapeWarnings(r: PolygonResult): string[] {
   const s = r.shape;
   if (!s || r.N.kind !== 'ok') return [];
   const out: string[] = [];
+  if (r.flipped) {
+    out.push(`the corner at P1 bends inward, so N = e(0) × e(1) = ${vecText(r.N.value)} points against the turn of the other corners: every n(i) = e(i) × N points inward and the test is turned inside out. The fan-sum normal (choice N) uses every vertex and does not flip`);
+  }
   if (s.winding > 1) {
     out.push(`the edges cross each other (the boundary winds around ${s.winding} times): this is not a simple convex polygon, so the test's answer means little`);
-  } else if (s.reflex.length > 0) {
+  } else if (s.reflex.length > 0 && !(r.flipped && s.reflex.length === 1 && s.reflex[0] === 1)) {
     const at = s.reflex.map((i) => NAMES[i]).join(', ');
     out.push(`the corner at ${at} bends inward, so the polygon is not convex. The test assumes a convex polygon: it finds the points on the inner side of every edge line, which here is smaller than the polygon, so some inside points are reported outside`);
   }
-  if (s.orientation === 'cw') {
+  if (s.orientation === 'cw' && !r.flipped) {
     out.push(`the vertices run clockwise, while the test assumes counter-clockwise order: N = ${vecText(r.N.value)} points down (−z) instead of up. Because n(i) = e(i) × N flips with N, the edge normals still point outward and the test still works`);
   }
   for (const i of s.zeroEdges) {
@@ -79,6 +123,22 @@ function shapeWarnings(r: PolygonResult): string[] {
   }
   return out;
 }
+
+function capitalized(text: string): string {
+  return `${text[0].toUpperCase()}${text.slice(1)}`;
+}
+
+/** Why there is no normal, in words (the notes' normal says which edges; the fan sum, the core's reason). */
+function zeroNormalWhy(r: PolygonResult): string {
+  if (r.N.kind === 'ok') return r.test.kind === 'degenerate' ? r.test.message : 'the polygon has no normal';
+  return r.mode === 'notes' ? r.N.message : `${r.N.message}, so the polygon normal N is the zero vector`;
+}
+
+/** The panel's words for the fan-sum option. */
+const FAN_NOTE =
+  'N here is the fan sum Σ (Pi − P0) × (Pi+1 − P0) over every vertex (Newell\'s normal), not the notes\' e(0) × e(1): ' +
+  'for a convex counter-clockwise polygon both point the same way, so each n(i) is the notes\' one times a positive ' +
+  'number and every test gives the same answer; the sum also works when P0, P1 and P2 happen to lie on one line.';
 
 export default defineDemo<PolygonResult>({
   id: 'point-in-polygon',
@@ -95,6 +155,13 @@ export default defineDemo<PolygonResult>({
     { kind: 'point', name: 'P3', description: 'polygon vertex 3', default: [-3, 1], color: 'input' },
     { kind: 'point', name: 'P4', description: 'polygon vertex 4', default: [-2, -2], color: 'input' },
     { kind: 'point', name: 'p', description: 'the test point', default: [0.5, 0.5], color: 'input2' },
+    {
+      kind: 'choice', name: 'N', description: "how the polygon normal N is found", default: 'notes',
+      options: [
+        { value: 'notes', label: "e(0) × e(1), the notes' normal" },
+        { value: 'fan', label: 'the fan sum over every vertex (Newell)' },
+      ],
+    },
   ],
   preset: {
     label: 'Instructive: p just outside one edge of the pentagon — only the test of edge 0 fails',
@@ -104,14 +171,14 @@ export default defineDemo<PolygonResult>({
   compute(state) {
     const P = NAMES.map((k) => v2(state, k));
     const p = v2(state, 'p');
-    const N = polygonNormal(P);
-    return {
-      P,
-      N,
-      n: edgeOutwardNormals(P),
-      test: pointInConvexPolygon(p, P),
-      shape: N.kind === 'ok' ? polygonShape(P, N.value[2]) : null,
-    };
+    const fan = polygonNormal(P);
+    const shape = fan.kind === 'ok' ? polygonShape(P, fan.value[2]) : null;
+    if (state.N === 'fan') {
+      return { mode: 'fan', P, N: fan, n: edgeOutwardNormals(P), test: pointInConvexPolygon(p, P), shape, flipped: false };
+    }
+    const notes = notesTest(P, p);
+    const flipped = notes.N.kind === 'ok' && fan.kind === 'ok' && Math.sign(notes.N.value[2]) !== Math.sign(fan.value[2]);
+    return { mode: 'notes', P, ...notes, shape, flipped };
   },
 
   draw(state, r) {
@@ -148,18 +215,19 @@ export default defineDemo<PolygonResult>({
   formula(state, r) {
     const p = v2(state, 'p');
     const lines: FormulaLine[] = [];
+    const e0 = lift(vectorBetween(r.P[0], r.P[1]));
+    const e1 = lift(vectorBetween(r.P[1], r.P[2]));
+    const normalLine = r.mode === 'notes'
+      ? { symbolic: 'N = e(0) \\times e(1)', substituted: `${vec(e0)} \\times ${vec(e1)}` }
+      : { symbolic: 'N = \\textstyle\\sum_i (P_i - P_0) \\times (P_{i+1} - P_0) \\;\\parallel\\; e(0) \\times e(1)' };
     if (r.N.kind !== 'ok' || r.test.kind === 'degenerate' || r.n.kind !== 'ok') {
-      const why = r.test.kind === 'degenerate' ? r.test.message : r.N.kind !== 'ok' ? r.N.message : 'no polygon';
-      lines.push({ symbolic: 'N = \\textstyle\\sum_i (P_i - P_0) \\times (P_{i+1} - P_0)', result: '\\text{no normal (zero area)}' });
-      return warnView(lines, `${why}: the polygon normal N is zero, so there are no edge normals and no inside to test.`);
+      lines.push({ ...normalLine, result: r.mode === 'notes' ? '0' : '\\text{no normal (zero area)}' });
+      const fix = r.mode === 'notes' && r.shape ? ' The fan-sum normal (choice N) uses every vertex and still finds one.' : '';
+      return warnView(lines, `${capitalized(zeroNormalWhy(r))}: there are no edge normals and no inside to test.${fix}`);
     }
     const tests = r.test.tests;
-    const e0 = vectorBetween(r.P[0], r.P[1]);
     lines.push(
-      {
-        symbolic: 'N = \\textstyle\\sum_i (P_i - P_0) \\times (P_{i+1} - P_0) \\;\\parallel\\; e(0) \\times e(1)',
-        result: vec(r.N.value),
-      },
+      { ...normalLine, result: vec(r.N.value) },
       {
         symbolic: 'n(i) = e(i) \\times N',
         substituted: `n(0) = ${vec([e0[0], e0[1], 0])} \\times ${vec(r.N.value)}`,
@@ -181,7 +249,8 @@ export default defineDemo<PolygonResult>({
       },
     );
     const warnings = shapeWarnings(r);
-    return warnings.length > 0 ? warnView(lines, warnings.map((w) => `${w[0].toUpperCase()}${w.slice(1)}.`).join(' ')) : okView(lines);
+    if (warnings.length > 0) return warnView(lines, warnings.map((w) => `${capitalized(w)}.`).join(' '));
+    return r.mode === 'fan' ? okView(lines, FAN_NOTE) : okView(lines);
   },
 
   readouts(_state, r) {
@@ -196,5 +265,26 @@ export default defineDemo<PolygonResult>({
     });
     out.failing = tests ? tests.filter((t) => !t.passes).length : null;
     return out;
+  },
+
+  describe(state, r) {
+    const p = `The point p ${ptText(v2(state, 'p'))}`;
+    if (r.N.kind !== 'ok' || r.test.kind === 'degenerate') {
+      return `${p} cannot be tested: ${zeroNormalWhy(r)}, so there are no edge normals and no inside.`;
+    }
+    const how = r.mode === 'notes' ? `N = e(0) × e(1) = ${vecText(r.N.value)}` : `N the fan sum ${vecText(r.N.value)}`;
+    const caveat = shapeWarnings(r).length > 0 && (r.flipped || (r.shape?.reflex.length ?? 0) > 0 || (r.shape?.winding ?? 1) > 1)
+      ? ' The polygon is not a convex counter-clockwise one, so this answer may be wrong.'
+      : '';
+    const tests = r.test.tests;
+    if (r.test.kind === 'inside') {
+      return `${p} is inside the pentagon P0…P4: it is on the inner side of all five edges, n(i) • p ≤ n(i) • P(i) with n(i) = e(i) × N and ${how}.${caveat}`;
+    }
+    const bad = tests.filter((t) => !t.passes);
+    const first = bad[0];
+    const fails = bad.length === 1
+      ? `it fails the test of edge ${first.index} (n(${first.index}) • p = ${numText(first.value)} > n(${first.index}) • P${first.index} = ${numText(first.limit)}) and passes the other four`
+      : `it fails the tests of edges ${bad.map((t) => t.index).join(', ')}`;
+    return `${p} is outside the pentagon P0…P4: ${fails}, with n(i) = e(i) × N and ${how}.${caveat}`;
   },
 });

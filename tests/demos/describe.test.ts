@@ -67,6 +67,10 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'The point p (2, 3, 2) is 3.13 from the plane x + 2y = 1 (through a (1, 0, 1), normal N = ⟨1, 2, 0⟩), on the side N points to: (N • p − D) / |N| = 7 / √5 = 3.13. Its nearest point of the plane is (0.6, 0.2, 2).',
     preset: 'The point p (2, 3, 4) is 5 from the plane x + 2y + 2z = 1 (through a (1, 0, 0), normal N = ⟨1, 2, 2⟩), on the side N points to: (N • p − D) / |N| = 15 / 3 = 5. Its nearest point of the plane is (0.333, −0.333, 0.667).',
   },
+  'point-in-polygon': {
+    default: 'The point p (0.5, 0.5) is inside the pentagon P0…P4: it is on the inner side of all five edges, n(i) • p ≤ n(i) • P(i) with n(i) = e(i) × N and N = e(0) × e(1) = ⟨0, 0, 11⟩.',
+    preset: 'The point p (3, −1) is outside the pentagon P0…P4: it fails the test of edge 0 (n(0) • p = 110 > n(0) • P0 = 88) and passes the other four, with n(i) = e(i) × N and N = e(0) × e(1) = ⟨0, 0, 11⟩.',
+  },
 };
 
 describe('describe(): the picture in words', () => {
