@@ -4,7 +4,7 @@ import type { Containment, Polyhedron, Vec3 } from '../core';
 import type { ColorName, Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { num, numText, vec } from './format';
+import { num, numText, ptText, vec } from './format';
 import { centroid, okView, scalar, texTable, unitArrowFrom, v3, warnView } from './lib/apps-util';
 import { placeSolid, solidNames } from './lib/apps-solids';
 import type { SolidName } from './lib/apps-solids';
@@ -40,6 +40,9 @@ export default defineDemo<PolyhedronResult>({
   preset: {
     label: 'Instructive: p beyond a corner of the cube fails three faces at once (x, y and z = +1.5)',
     state: { solid: 'cube', C: [0, 0, 0], s: 1.5, p: [2, 2, 2] },
+    // Well off the cube's diagonal (along which p would sit in front of the cube's middle and
+    // look inside): p shows beyond the corner, and the three failing faces stay in sight.
+    view: [-0.5, 0.5, 1],
   },
 
   compute(state) {
@@ -115,5 +118,23 @@ export default defineDemo<PolyhedronResult>({
     });
     out.failing = tests ? tests.filter((t) => !t.passes).length : null;
     return out;
+  },
+
+  describe(state, r) {
+    const p = `The point p ${ptText(v3(state, 'p'))}`;
+    const name = solidOf(state.solid);
+    const size = numText(scalar(state, 's'));
+    if (r.test === null) return `${p} has no solid to be in: the size s = ${size} is not positive.`;
+    if (r.test.kind === 'degenerate') return `${p} has no solid to be in: ${r.test.message}.`;
+    const solid = `the ${name} (centre C ${ptText(v3(state, 'C'))}, scaled by s = ${size})`;
+    const tests = r.test.tests;
+    const count = ['no', 'one', 'two', 'three', 'four', 'five', 'six', 'seven', 'eight'];
+    if (r.test.kind === 'inside') return `${p} is inside ${solid}: it is on the inner side of all ${count[tests.length] ?? tests.length} face planes, n(i) • p ≤ n(i) • p(i).`;
+    const bad = tests.filter((t) => !t.passes);
+    const first = bad[0];
+    const fails = bad.length === 1
+      ? `the test of face ${first.index} (n(${first.index}) • p = ${numText(first.value)} > n(${first.index}) • p(${first.index}) = ${numText(first.limit)})`
+      : `the tests of faces ${bad.map((t) => t.index).join(', ')}`;
+    return `${p} is outside ${solid}: it fails ${fails} and passes the other ${count[tests.length - bad.length] ?? tests.length - bad.length}.`;
   },
 });

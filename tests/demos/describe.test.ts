@@ -71,6 +71,10 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'The point p (0.5, 0.5) is inside the pentagon P0…P4: it is on the inner side of all five edges, n(i) • p ≤ n(i) • P(i) with n(i) = e(i) × N and N = e(0) × e(1) = ⟨0, 0, 11⟩.',
     preset: 'The point p (3, −1) is outside the pentagon P0…P4: it fails the test of edge 0 (n(0) • p = 110 > n(0) • P0 = 88) and passes the other four, with n(i) = e(i) × N and N = e(0) × e(1) = ⟨0, 0, 11⟩.',
   },
+  'point-in-polyhedron': {
+    default: 'The point p (2.2, 0.5, 0.3) is outside the cube (centre C (0, 0, 0), scaled by s = 1.5): it fails the test of face 1 (n(1) • p = 39.6 > n(1) • p(1) = 27) and passes the other five.',
+    preset: 'The point p (2, 2, 2) is outside the cube (centre C (0, 0, 0), scaled by s = 1.5): it fails the tests of faces 1, 3, 5 and passes the other three.',
+  },
 };
 
 describe('describe(): the picture in words', () => {
