@@ -1,13 +1,18 @@
 // SPEC topic 17: the reflection ray R = 2 p − L, p = proj_N L.
-import { add, angleBetween, dot, isNegligible, length, lengthSquared, projectOnto, reflect, scale, sub, vectorBetween } from '../core';
+import { add, angleBetween, dot, isNegligible, isPerpendicular, length, lengthSquared, projectOnto, reflect, scale, sub, vectorBetween } from '../core';
 import type { Built, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { deg, num, numText, sqrtExact, vec } from './format';
+import { deg, num, numText, sqrtExact, sqrtText, vec, vecText } from './format';
 import { arrowFrom, okView, v3, warnView } from './lib/apps-util';
 
 const O: Vec3 = [0, 0, 0];
+
+/** L lies in the surface (N • L = 0 up to the core tolerance, L and N not zero): the light only grazes it. */
+function grazes(L: Vec3, N: Vec3): boolean {
+  return length(L) > 0 && length(N) > 0 && isPerpendicular(L, N);
+}
 
 interface ReflectionResult {
   readonly p: Built<Vec3, 'zero-vector'>;
@@ -57,9 +62,10 @@ export default defineDemo<ReflectionResult>({
   draw(state, r) {
     const L = v3(state, 'L');
     const N = v3(state, 'N');
+    const grazing = grazes(L, N);
     const out: Drawable[] = [
       { kind: 'point', key: 'O', at: O, color: 'helper', label: 'surface point' },
-      ...arrowFrom(O, L, { key: 'L', color: 'input', label: 'L' }),
+      ...arrowFrom(O, L, { key: 'L', color: 'input', label: grazing ? 'L (in the surface)' : 'L' }),
     ];
     if (r.p.kind !== 'ok' || r.R.kind !== 'ok' || r.q === null) return out;
     const p = r.p.value;
@@ -71,7 +77,7 @@ export default defineDemo<ReflectionResult>({
       // q is labelled at its middle: its tips are where p and R are labelled.
       ...arrowFrom(L, r.q, { key: 'q1', color: 'helper', dashed: true }),
       ...arrowFrom(p, r.q, { key: 'q2', color: 'helper', dashed: true }),
-      ...arrowFrom(O, R, { key: 'R', color: 'result', label: 'R = 2p − L' }),
+      ...arrowFrom(O, R, { key: 'R', color: 'result', label: grazing ? 'R = −L (in the surface)' : 'R = 2p − L' }),
     );
     if (length(r.q) > 0) {
       out.push(
@@ -122,10 +128,13 @@ export default defineDemo<ReflectionResult>({
     if (r.inAngle !== null && r.outAngle !== null) {
       lines.push({ symbolic: '\\angle(L, N) = \\angle(R, N)', substituted: `${deg(r.inAngle)} = ${deg(r.outAngle)}` });
     }
+    if (length(L) === 0) return warnView(lines, 'L is the zero vector: there is no light direction, so R = 0 and there are no angles.');
+    if (grazes(L, N)) {
+      return warnView(lines, 'N • L = 0: L lies in the surface, so the light only grazes it. Its projection on N is p = 0, and R = 2p − L = −L runs along the surface the other way: both make 90° with N.');
+    }
     if (r.NL < 0) {
       return warnView(lines, `N • L = ${numText(r.NL)} < 0: L points below the surface, so the light is behind it and nothing reflects off this side (R = 2p − L is still defined, and points below too).`);
     }
-    if (length(L) === 0) return warnView(lines, 'L is the zero vector: there is no light direction, so R = 0 and there are no angles.');
     return okView(lines);
   },
 
@@ -141,5 +150,18 @@ export default defineDemo<ReflectionResult>({
       'θL°': r.inAngle === null ? null : (r.inAngle * 180) / Math.PI,
       'θR°': r.outAngle === null ? null : (r.outAngle * 180) / Math.PI,
     };
+  },
+
+  describe(state, r) {
+    const L = v3(state, 'L');
+    const N = v3(state, 'N');
+    const LN = `The light direction L = ${vecText(L)} at a surface with normal N = ${vecText(N)}`;
+    if (r.p.kind !== 'ok' || r.R.kind !== 'ok' || r.q === null) return `${LN} has no reflection: N = 0 has no direction, so there is no surface to reflect off.`;
+    if (length(L) === 0) return `${LN} has no reflection: L is the zero vector, so R = 0 and there are no angles.`;
+    const R = r.R.value;
+    if (grazes(L, N)) return `${LN} lies in the surface (N • L = 0): the light only grazes it, p = 0, and R = −L = ${vecText(R)} runs along the surface the other way.`;
+    const angle = r.inAngle === null ? '' : `, at ${numText((r.inAngle * 180) / Math.PI)}° to N on either side`;
+    const behind = r.NL < 0 ? ' L points below the surface (N • L < 0), so the light is behind it and nothing reflects off this side.' : '';
+    return `${LN} reflects to R = 2p − L = ${vecText(R)}, with p = proj_N L = ${vecText(r.p.value)}. R has the length of L, ${sqrtText(lengthSquared(L))}${angle}.${behind}`;
   },
 });

@@ -75,6 +75,10 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'The point p (2.2, 0.5, 0.3) is outside the cube (centre C (0, 0, 0), scaled by s = 1.5): it fails the test of face 1 (n(1) • p = 39.6 > n(1) • p(1) = 27) and passes the other five.',
     preset: 'The point p (2, 2, 2) is outside the cube (centre C (0, 0, 0), scaled by s = 1.5): it fails the tests of faces 1, 3, 5 and passes the other three.',
   },
+  reflection: {
+    default: 'The light direction L = ⟨−2, 2, 1⟩ at a surface with normal N = ⟨0, 1.5, 0⟩ reflects to R = 2p − L = ⟨2, 2, −1⟩, with p = proj_N L = ⟨0, 2, 0⟩. R has the length of L, 3, at 48.19° to N on either side.',
+    preset: 'The light direction L = ⟨0, 2, 0⟩ at a surface with normal N = ⟨2, 2, 0⟩ reflects to R = 2p − L = ⟨2, 0, 0⟩, with p = proj_N L = ⟨1, 1, 0⟩. R has the length of L, 2, at 45° to N on either side.',
+  },
 };
 
 describe('describe(): the picture in words', () => {

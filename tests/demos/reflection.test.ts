@@ -56,6 +56,20 @@ describe('reflection demo', () => {
     expect((r.readouts.R as number[]).map((x) => x + 0)).toEqual([-1, -2, 0]);
   });
 
+  it('L lying in the surface (N • L = 0): named in the panel and on L and R — the light only grazes, R = −L', () => {
+    const r = run(demo, { L: [2, 0, 1], N: [0, 1.5, 0] });
+    expect(r.formula.tone).toBe('warn');
+    expect(r.formula.message).toMatch(/^N • L = 0: L lies in the surface, so the light only grazes it/);
+    expect(r.readouts.R).toEqual([-2, 0, -1]);
+    expect(drawable(r, 'L')).toMatchObject({ label: 'L (in the surface)' });
+    expect(drawable(r, 'R')).toMatchObject({ label: 'R = −L (in the surface)' });
+    // Up to the core's tolerance: a rounding error off the surface is still in it.
+    const near = run(demo, { L: [0.1 * 3, 0.1 + 0.2 - 0.3, 0.7], N: [0, 1, 0] });
+    expect(near.formula.message).toMatch(/L lies in the surface/);
+    // A visible tilt is not.
+    expect(run(demo, { L: [2, 0.01, 1], N: [0, 1.5, 0] }).formula.tone).toBe('ok');
+  });
+
   it('L along N reflects onto itself; no angle arcs for a zero angle', () => {
     const r = run(demo, { L: [0, 3, 0], N: [0, 1, 0] });
     expect(r.readouts.R).toEqual([0, 3, 0]);
