@@ -1,14 +1,15 @@
 // Ray–ellipsoid intersection (SPEC topic 20): scale space by M = diag(1/a, 1/b, 1/c) so the
 // ellipsoid becomes the unit sphere, solve there, and keep t.
 import {
-  add, applyTransform, dot, intersectRayEllipsoid, lengthSquared, pointAt, sub,
+  add, applyTransform, distancePointLine, dot, intersectRayEllipsoid, lengthSquared, pointAt, sub,
   type Ellipsoid, type Matrix, type Ray, type RayEllipsoidResult, type Vec3,
 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type FormulaLine, type FormulaView } from './types';
-import { matrix, num, numText, pt, sqrtExact, term, vec } from './format';
+import { matrix, num, numText, pt, ptText, sqrtExact, term, vec } from './format';
 import {
-  allFinite, isZero, quadricHitDrawables, rayDrawables, scalar, segmentIf, signed, sortedRoots, v3, warn,
+  allFinite, describeQuadricHit, isZero, quadricHitDrawables, rayDrawables, scalar, segmentIf, signed, sortedRoots,
+  tangentMessage, tangentOf, v3, warn, type Tangent,
 } from './lib/rays-common';
 
 /** The scaled problem, from core transforms and dot products (for the panel and the scaled view). */
@@ -36,6 +37,8 @@ export interface RayEllipsoidDemoResult {
   readonly scaled: Scaled | null;
   readonly roots: readonly [number, number] | null;
   readonly showScaled: boolean;
+  /** Δ = 0 within the core tolerance: the ray's line touches the ellipsoid (the double root). */
+  readonly tangent: Tangent | null;
 }
 
 function scaledProblem(ray: Ray, e: Ellipsoid): Scaled | null {
@@ -86,7 +89,9 @@ function lines(r: RayEllipsoidDemoResult): FormulaLine[] {
   out.push({
     symbolic: '\\Delta = (P_1 \\bullet v_1)^2 - |v_1|^2 (|P_1|^2 - 1)',
     substituted: `${term(k.b)}^2 - ${num(k.a)} \\cdot ${term(k.c)}`,
-    result: noRoots ? `\\Delta = ${num(k.disc)} < 0:\\ \\text{no real roots}` : `\\Delta = ${num(Math.max(k.disc, 0))}`,
+    result: r.tangent
+      ? '\\Delta = 0:\\ \\text{one double root, the ray grazes the ellipsoid}'
+      : noRoots ? `\\Delta = ${num(k.disc)} < 0:\\ \\text{no real roots}` : `\\Delta = ${num(Math.max(k.disc, 0))}`,
   });
   if (noRoots) return out;
   out.push({
@@ -144,7 +149,10 @@ export default defineDemo<RayEllipsoidDemoResult>({
     const result = intersectRayEllipsoid(ray, ellipsoid);
     const scaled = scaledProblem(ray, ellipsoid);
     const roots = sortedRoots(ray, result, (back) => intersectRayEllipsoid(back, ellipsoid));
-    return { ray, ellipsoid, result, scaled, roots, showScaled: state.scaled === true };
+    // Δ's terms are at most |v1|² (|P1|² + 1): the size its rounding error is relative to.
+    const solvable = scaled !== null && scaled.a > 0 && !(result.kind === 'miss' && result.reason === 'degenerate');
+    const tangent = solvable ? tangentOf(ray, scaled.disc, scaled.a * (scaled.PP + 1), -scaled.b / scaled.a) : null;
+    return { ray, ellipsoid, result, scaled, roots, showScaled: state.scaled === true, tangent };
   },
   draw(_state, r) {
     const { center: C, radii } = r.ellipsoid;
@@ -158,11 +166,15 @@ export default defineDemo<RayEllipsoidDemoResult>({
     });
     const behind = r.result.kind === 'miss' && r.result.reason === 'behind-origin';
     out.push(...rayDrawables(r.ray.origin, r.ray.direction, { showBehind: behind }));
-    out.push(...quadricHitDrawables(r.ray, r.result, r.roots), ...scaledDrawables(r));
+    out.push(...quadricHitDrawables(r.ray, r.result, r.roots, r.tangent), ...scaledDrawables(r));
     return out;
   },
   formula(_state, r): FormulaView {
     const l = lines(r);
+    if (r.tangent) {
+      const m = tangentMessage(r.tangent, 'ellipsoid', r.result);
+      return r.result.kind === 'hit' ? { lines: l, tone: 'ok', message: m } : warn(l, m);
+    }
     if (r.result.kind === 'miss') return warn(l, r.result.message);
     return { lines: l, tone: 'ok' };
   },
@@ -181,5 +193,18 @@ export default defineDemo<RayEllipsoidDemoResult>({
       t1: r.roots ? r.roots[0] : null,
       t2: r.roots ? r.roots[1] : null,
     };
+  },
+  describe(_state, r) {
+    const { center, radii } = r.ellipsoid;
+    const what = `the ellipsoid of centre C ${ptText(center)} and half-axes a = ${numText(radii[0])}, b = ${numText(radii[1])}, c = ${numText(radii[2])}`;
+    const k = r.scaled;
+    const d = k ? distancePointLine([0, 0, 0], { origin: k.P1, direction: k.v1 }) : null;
+    const passBy = d && d.kind === 'ok'
+      ? `at distance ${numText(d.value)} from the centre of the unit sphere once scaled by M = diag(1/a, 1/b, 1/c), more than its radius 1`
+      : 'outside it';
+    const text = describeQuadricHit(r.ray, what, r.result, r.roots, r.tangent, passBy);
+    return r.showScaled && k && r.result.kind === 'hit'
+      ? `${text} Scaled by M = diag(1/a, 1/b, 1/c), the ray P1 + t v1 from P1 ${ptText(k.P1)} meets the unit sphere at the same t.`
+      : text;
   },
 });

@@ -1,13 +1,16 @@
 // Ray–sphere intersection, algebraic (SPEC topic 18) and geometric (SPEC topic 19), with the
 // notes' pitfall (the unsigned |R|) side by side.
 import {
-  add, dot, intersectRaySphere, intersectRaySphereGeometric, length, lengthSquared, normalize, scale, sub,
+  add, distancePointLine, dot, intersectRaySphere, intersectRaySphereGeometric, length, lengthSquared, normalize, scale, sub,
   type Ray, type RaySphereGeometricResult, type RaySphereResult, type Sphere, type Vec3,
 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type FormulaLine, type FormulaView } from './types';
-import { num, numText, pt, sqrtExact, term, vec } from './format';
-import { arrowIf, quadricHitDrawables, rayDrawables, sameT, scalar, segmentIf, signed, sortedRoots, v3, warn } from './lib/rays-common';
+import { num, numText, pt, ptText, sqrtExact, term, vec } from './format';
+import {
+  arrowIf, describeQuadricHit, isZero, quadricHitDrawables, rayDrawables, sameT, scalar, segmentIf, signed, sortedRoots, tangentMessage, tangentOf, v3, warn,
+  type Tangent,
+} from './lib/rays-common';
 
 type Method = 'algebraic' | 'geometric';
 
@@ -35,6 +38,8 @@ export interface RaySphereDemoResult {
   readonly roots: readonly [number, number] | null;
   /** The notes' version (s = |R|, unsigned), when the pitfall toggle is on. */
   readonly pitfall: RaySphereGeometricResult | null;
+  /** Δ = 0 within the core tolerance: the ray's line touches the sphere (the double root). */
+  readonly tangent: Tangent | null;
 }
 
 function stepsOf(r: RaySphereResult | RaySphereGeometricResult) {
@@ -66,9 +71,11 @@ function algebraicLines(r: RaySphereDemoResult): FormulaLine[] {
   lines.push({
     symbolic: '\\Delta = (A \\bullet v)^2 - |v|^2 (|A|^2 - r^2)',
     substituted: `${term(k.Av)}^2 - ${num(k.vv)} \\cdot ${term(k.c)}`,
-    result: result.kind === 'miss' && result.reason === 'no-real-roots'
-      ? `\\Delta = ${num(k.disc)} < 0:\\ \\text{no real roots}`
-      : `\\Delta = ${num(Math.max(k.disc, 0))}`,
+    result: r.tangent
+      ? '\\Delta = 0:\\ \\text{one double root, the ray grazes the sphere}'
+      : result.kind === 'miss' && result.reason === 'no-real-roots'
+        ? `\\Delta = ${num(k.disc)} < 0:\\ \\text{no real roots}`
+        : `\\Delta = ${num(Math.max(k.disc, 0))}`,
   });
   if (roots) {
     lines.push({
@@ -117,7 +124,7 @@ function geometricLines(r: RaySphereDemoResult): FormulaLine[] {
   lines.push({
     symbolic: 'h = \\sqrt{r^2 - q^2}',
     substituted: `\\sqrt{${num(rr * rr)} - ${num(steps.q * steps.q)}}`,
-    result: `h = ${num(steps.h)}`,
+    result: r.tangent ? 'h = 0:\\ q = r,\\ \\text{the ray grazes the sphere}' : `h = ${num(steps.h)}`,
   });
   lines.push({
     symbolic: 't = \\dfrac{s \\mp h}{|v|}',
@@ -152,9 +159,11 @@ function constructionDrawables(r: RaySphereDemoResult): Drawable[] {
   const p0 = ray.origin, v = ray.direction, c = sphere.center;
   const foot = add(p0, steps.R);
   const toC = sub(c, foot);
+  // A is named at its middle: its tip is C, named there. Short names (the formulas are in the panel).
   const out: Drawable[] = [
-    ...arrowIf('A', p0, steps.A, 'helper', 'A = C − P0'),
-    ...arrowIf('R', p0, steps.R, 'result', 'R = proj_v A'),
+    ...arrowIf('A', p0, steps.A, 'helper', ''),
+    ...(isZero(steps.A) ? [] : [{ kind: 'label', key: 'A-label', at: add(p0, scale(steps.A, 0.5)), text: 'A' } as const]),
+    ...arrowIf('R', p0, steps.R, 'result', 'R'),
     ...segmentIf('q', foot, c, 'helper', steps.h === undefined ? `q = ${numText(steps.q)} > r: stop` : `q = ${numText(steps.q)}`, { dashed: true }),
   ];
   if (steps.q > 1e-9 * (1 + length(steps.A))) out.push({ kind: 'right-angle', key: 'right-q', at: foot, u: v, v: toC });
@@ -168,7 +177,7 @@ function constructionDrawables(r: RaySphereDemoResult): Drawable[] {
 }
 
 function hitDrawables(r: RaySphereDemoResult): Drawable[] {
-  const out = quadricHitDrawables(r.ray, r.result, r.roots);
+  const out = quadricHitDrawables(r.ray, r.result, r.roots, r.tangent);
   if (r.method === 'algebraic' && r.result.kind === 'hit' && !r.result.inside) {
     out.push(...segmentIf('radius', r.sphere.center, r.result.point, 'helper', `r = ${numText(r.sphere.radius)}`, { dashed: true }));
   }
@@ -178,11 +187,9 @@ function hitDrawables(r: RaySphereDemoResult): Drawable[] {
 function pitfallDrawables(r: RaySphereDemoResult): Drawable[] {
   const p = r.pitfall;
   if (!p || p.kind !== 'hit' || !pitfallIsWrong(r)) return [];
-  return [
-    // Short labels: the construction's labels crowd this part of the picture.
-    { kind: 'point', key: 'pitfall-hit', at: p.point, color: 'bad', size: 1.2, label: `|R| "hit" t = ${numText(p.t)} ✗` },
-    { kind: 'point', key: 'pitfall-other', at: p.other.point, color: 'bad', opacity: 0.5, label: `|R| t = ${numText(p.other.t)}` },
-  ];
+  // Only the false hit: the version's far root lies farther out still (it is in the panel), and
+  // drawing it would crowd the labels along the ray and push the sphere to a corner of the view.
+  return [{ kind: 'point', key: 'pitfall-hit', at: p.point, color: 'bad', size: 1.2, label: `✗ false hit t = ${numText(p.t)}` }];
 }
 
 export default defineDemo<RaySphereDemoResult>({
@@ -213,7 +220,8 @@ export default defineDemo<RaySphereDemoResult>({
   view: [0.3, 0.35, 1],
   preset: {
     label: "The notes' pitfall: a ray pointing away from the sphere, wrongly hit with s = |R|",
-    state: { P0: [-4, 3, 0], v: [-2, 0, 0], C: [1, 0, 0], r: 5, method: 'geometric', pitfall: true },
+    // P0 well away from the sphere, so the false hit, P0 and the true (negative) roots are spread along the ray.
+    state: { P0: [-6, 3, 0], v: [-1, 0, 0], C: [1, 0, 0], r: 5, method: 'geometric', pitfall: true },
   },
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
@@ -227,7 +235,9 @@ export default defineDemo<RaySphereDemoResult>({
     const result = method === 'geometric' ? intersectRaySphereGeometric(ray, sphere) : intersectRaySphere(ray, sphere);
     const roots = sortedRoots(ray, result, (back) => intersectRaySphere(back, sphere));
     const pitfall = state.pitfall === true ? intersectRaySphereGeometric(ray, sphere, { signedProjection: false }) : null;
-    return { ray, sphere, method, result, quad, roots, pitfall };
+    // Δ's terms are at most |v|² (|A|² + r²): the size its rounding error is relative to.
+    const tangent = vv > 0 ? tangentOf(ray, quad.disc, vv * (lengthSquared(A) + sphere.radius * sphere.radius), Av / vv) : null;
+    return { ray, sphere, method, result, quad, roots, pitfall, tangent };
   },
   draw(_state, r) {
     const out: Drawable[] = [];
@@ -242,12 +252,14 @@ export default defineDemo<RaySphereDemoResult>({
     const lines = r.method === 'geometric' ? geometricLines(r) : algebraicLines(r);
     const p = pitfallLine(r);
     if (p) lines.push(p);
-    if (r.result.kind === 'miss') {
-      const wrong = pitfallIsWrong(r) && r.pitfall?.kind === 'hit'
-        ? `; the notes' version with the unsigned |R| wrongly reports a hit at t = ${numText(r.pitfall.t)}`
-        : '';
-      return warn(lines, r.result.message + wrong);
+    const wrong = pitfallIsWrong(r) && r.pitfall?.kind === 'hit'
+      ? `; the notes' version with the unsigned |R| wrongly reports a hit at t = ${numText(r.pitfall.t)}`
+      : '';
+    if (r.tangent) {
+      const m = tangentMessage(r.tangent, 'sphere', r.result);
+      return r.result.kind === 'hit' ? { lines, tone: 'ok', message: m } : warn(lines, m + wrong);
     }
+    if (r.result.kind === 'miss') return warn(lines, r.result.message + wrong);
     return { lines, tone: 'ok' };
   },
   readouts(_state, r) {
@@ -271,5 +283,16 @@ export default defineDemo<RaySphereDemoResult>({
       's (|R|)': p?.steps ? p.steps.s : null,
       't (|R|)': p && p.kind === 'hit' ? p.t : null,
     };
+  },
+  describe(_state, r) {
+    const { center, radius } = r.sphere;
+    const what = `the sphere of centre C ${ptText(center)} and radius ${numText(radius)}`;
+    const q = distancePointLine(center, { origin: r.ray.origin, direction: r.ray.direction });
+    const passBy = q.kind === 'ok' ? `at distance ${numText(q.value)} from C, more than r = ${numText(radius)}` : 'nowhere near it';
+    const text = describeQuadricHit(r.ray, what, r.result, r.roots, r.tangent, passBy);
+    const wrong = pitfallIsWrong(r) && r.pitfall?.kind === 'hit'
+      ? ` The notes' version with the unsigned |R| wrongly reports a hit at t = ${numText(r.pitfall.t)}.`
+      : '';
+    return text + wrong;
   },
 });

@@ -79,6 +79,14 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'The light direction L = ⟨−2, 2, 1⟩ at a surface with normal N = ⟨0, 1.5, 0⟩ reflects to R = 2p − L = ⟨2, 2, −1⟩, with p = proj_N L = ⟨0, 2, 0⟩. R has the length of L, 3, at 48.19° to N on either side.',
     preset: 'The light direction L = ⟨0, 2, 0⟩ at a surface with normal N = ⟨2, 2, 0⟩ reflects to R = 2p − L = ⟨2, 0, 0⟩, with p = proj_N L = ⟨1, 1, 0⟩. R has the length of L, 2, at 45° to N on either side.',
   },
+  'ray-sphere': {
+    default: 'The ray from P0 (−4, 3, 0) along v = ⟨2, 0, 0⟩ enters the sphere of centre C (1, 0, 0) and radius 5 at t = 0.5, P = (−3, 3, 0), and leaves at t = 4.5.',
+    preset: "The sphere of centre C (1, 0, 0) and radius 5 lies behind the ray from P0 (−6, 3, 0) along v = ⟨−1, 0, 0⟩: both roots, t = −11 and t = −3, are negative, so there is no hit. The notes' version with the unsigned |R| wrongly reports a hit at t = 3.",
+  },
+  'ray-ellipsoid': {
+    default: 'The ray from P0 (−3, 1.2, 0.72) along v = ⟨3, 0, 0⟩ enters the ellipsoid of centre C (1, 0, 0) and half-axes a = 2, b = 2.5, c = 2 at t = 0.8, P = (−0.6, 1.2, 0.72), and leaves at t = 1.867.',
+    preset: 'The ray from P0 (−3, 1.2, 0.72) along v = ⟨3, 0, 0⟩ enters the ellipsoid of centre C (1, 0, 0) and half-axes a = 2, b = 2.5, c = 2 at t = 0.8, P = (−0.6, 1.2, 0.72), and leaves at t = 1.867. Scaled by M = diag(1/a, 1/b, 1/c), the ray P1 + t v1 from P1 (−2, 0.48, 0.36) meets the unit sphere at the same t.',
+  },
 };
 
 describe('describe(): the picture in words', () => {

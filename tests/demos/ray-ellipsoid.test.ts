@@ -44,6 +44,18 @@ describe('ray-ellipsoid demo', () => {
     expect(byKey(out.drawables, 'hit')?.label).toBe('exit t = 0.667 (P0 inside)');
   });
 
+  it('a tangent ray (Δ = 0): the ray grazes the ellipsoid at the tip of its half-axis b — one touching point, named', () => {
+    const out = run(demo, { P0: [-3, 2.5, 0] });
+    expect(out.formula.tone).toBe('ok');
+    expect(out.formula.message).toBe('The ray grazes the ellipsoid: Δ = 0, so the two roots coincide at t = 1.333 and the ray touches the ellipsoid at the single point P = (1, 2.5, 0).');
+    expect(tex(out.formula)).toContain('\\Delta = 0:\\ \\text{one double root, the ray grazes the ellipsoid}');
+    expect(byKey(out.drawables, 'hit')).toMatchObject({ label: 'grazes: touches at t = 1.333' });
+    expect(byKey(out.drawables, 'other')).toBeUndefined();
+    const behind = run(demo, { P0: [-3, 2.5, 0], v: [-3, 0, 0] });
+    expect(behind.formula.message).toMatch(/grazes the ellipsoid behind P0/);
+    expect(run(demo, { P0: [-3, 2.49, 0] }).formula.message).toBeUndefined();
+  });
+
   describe('degenerate and missing cases', () => {
     it('a zero half-axis: M does not exist, the flat ellipsoid is not drawn, no hit', () => {
       const out = run(demo, { b: 0, scaled: true });

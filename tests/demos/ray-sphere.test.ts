@@ -38,26 +38,40 @@ describe('ray-sphere demo', () => {
     expect(byKey(out.drawables, 'right-q')).toMatchObject({ kind: 'right-angle', at: [1, 3, 0] });
     expect(byKey(out.drawables, 'q')?.label).toBe('q = 3');
     expect(byKey(out.drawables, 'h')?.label).toBe('h = 4');
-    expect(byKey(out.drawables, 'R')?.label).toBe('R = proj_v A');
+    expect(byKey(out.drawables, 'R')?.label).toBe('R');
+    // A is named at its middle (its tip is C, named there).
+    expect(byKey(out.drawables, 'A')).not.toHaveProperty('label');
+    expect(byKey(out.drawables, 'A-label')).toMatchObject({ kind: 'label', text: 'A', at: [-1.5, 1.5, 0] });
   });
 
-  it("preset (the notes' pitfall): the signed s = −5 misses behind P0, the unsigned |R| = 5 reports a false hit at t = 0.5", () => {
+  it("preset (the notes' pitfall): the signed s = −7 misses behind P0, the unsigned |R| = 7 reports a false hit at t = 3", () => {
     const out = run(demo, demo.preset!.state);
     expect(out.formula.tone).toBe('warn');
     expect(out.formula.message).toBe(
-      "the sphere lies behind the ray's origin (both roots are negative); the notes' version with the unsigned |R| wrongly reports a hit at t = 0.5",
+      "the sphere lies behind the ray's origin (both roots are negative); the notes' version with the unsigned |R| wrongly reports a hit at t = 3",
     );
-    expect(out.readouts.s).toBe(-5);
-    expect(out.readouts['s (|R|)']).toBe(5);
+    expect(out.readouts.s).toBe(-7);
+    expect(out.readouts['s (|R|)']).toBe(7);
     expect(out.readouts.t).toBeNull();
-    expect(out.readouts['t (|R|)']).toBeCloseTo(0.5, 12);
-    expect(out.readouts.t1).toBeCloseTo(-4.5, 12);
-    expect(out.readouts.t2).toBeCloseTo(-0.5, 12);
-    expect(tex(out.formula)).toContain('s = |R| = 5 \\Rightarrow t = \\dfrac{5 \\mp 4}{2}');
-    expect(tex(out.formula)).toContain('\\text{a false hit, since } A \\bullet v = -10 < 0');
+    expect(out.readouts['t (|R|)']).toBeCloseTo(3, 12);
+    expect(out.readouts.t1).toBeCloseTo(-11, 12);
+    expect(out.readouts.t2).toBeCloseTo(-3, 12);
+    expect(tex(out.formula)).toContain('s = |R| = 7 \\Rightarrow t = \\dfrac{7 \\mp 4}{1}');
+    expect(tex(out.formula)).toContain('\\text{a false hit, since } A \\bullet v = -7 < 0');
     expect(byKey(out.drawables, 'hit')).toBeUndefined();
-    expect(byKey(out.drawables, 'pitfall-hit')).toMatchObject({ color: 'bad', at: [-5, 3, 0] });
-    expect(byKey(out.drawables, 'behind-2')).toMatchObject({ opacity: 0.4, label: 't = −0.5 (behind P0)' });
+    expect(byKey(out.drawables, 'pitfall-hit')).toMatchObject({ color: 'bad', at: [-9, 3, 0], label: '✗ false hit t = 3' });
+    expect(byKey(out.drawables, 'behind-2')).toMatchObject({ opacity: 0.4, label: 't = −3 (behind P0)' });
+  });
+
+  it('pitfall preset: P0, the false hit and the true roots are spread along the ray, not piled up; the far false root is not drawn', () => {
+    const out = run(demo, demo.preset!.state);
+    const xs = ['P0', 'pitfall-hit', 'behind-1', 'behind-2'].map((k) => {
+      const d = byKey(out.drawables, k);
+      return d?.kind === 'point' ? d.at[0] : NaN;
+    });
+    const sorted = [...xs].sort((a, b) => a - b);
+    for (let i = 1; i < sorted.length; i++) expect(sorted[i] - sorted[i - 1]).toBeGreaterThanOrEqual(3);
+    expect(byKey(out.drawables, 'pitfall-other')).toBeUndefined();
   });
 
   it('pitfall toggle on a ray pointing at the sphere: both versions agree, nothing wrong is drawn', () => {
@@ -111,6 +125,35 @@ describe('ray-sphere demo', () => {
       expect(byKey(out.drawables, 'q')?.label).toBe('q = 6 > r: stop');
       expect(byKey(out.drawables, 'h')).toBeUndefined();
       expect(byKey(out.drawables, 'hit')).toBeUndefined();
+    });
+
+    describe('a tangent ray (Δ = 0): the ray grazes the sphere', () => {
+      const graze = { P0: [-4, 5, 0] };
+      for (const method of ['algebraic', 'geometric']) {
+        it(`${method}: one touching point, named in the panel and on the point`, () => {
+          const out = run(demo, { ...graze, method });
+          expect(out.formula.tone).toBe('ok');
+          expect(out.formula.message).toBe('The ray grazes the sphere: Δ = 0, so the two roots coincide at t = 2.5 and the ray touches the sphere at the single point P = (1, 5, 0).');
+          expect(out.readouts.t).toBe(2.5);
+          expect(byKey(out.drawables, 'hit')).toMatchObject({ at: [1, 5, 0], label: 'grazes: touches at t = 2.5' });
+          expect(byKey(out.drawables, 'other')).toBeUndefined();
+          expect(tex(out.formula)).toContain(method === 'algebraic' ? '\\Delta = 0:\\ \\text{one double root, the ray grazes the sphere}' : 'h = 0:\\ q = r');
+        });
+      }
+
+      it('within the core tolerance: a tangent reached through rounding still grazes', () => {
+        const out = run(demo, { P0: [-4, 0.1 + 0.2 + 4.7, 0], v: [0.1 * 3, 0, 0] });
+        expect(out.formula.message).toMatch(/grazes the sphere/);
+        expect(run(demo, { P0: [-4, 4.999, 0] }).formula.message).toBeUndefined(); // a visible chord is two points
+      });
+
+      it('behind P0: the line grazes behind the origin, no hit, one dimmed point', () => {
+        const out = run(demo, { ...graze, v: [-2, 0, 0] });
+        expect(out.formula.tone).toBe('warn');
+        expect(out.formula.message).toBe("The ray's line grazes the sphere behind P0: Δ = 0 and the double root t = −2.5 is negative, so there is no hit.");
+        expect(byKey(out.drawables, 'behind-1')).toMatchObject({ label: 't = −2.5 (grazes, behind P0)' });
+        expect(byKey(out.drawables, 'behind-2')).toBeUndefined();
+      });
     });
 
     it('behind the origin: both roots negative, drawn dimmed, no hit', () => {
