@@ -40,11 +40,14 @@ export function minusSign(text: string): string {
   return text.replace(/-/g, '\u2212');
 }
 
+/** Integers below this are written out in full; larger ones (1.8e308 is an integer too) in powers of ten. */
+const EXACT_INTEGERS = 1e15;
+
 /** A number to at most 3 decimals, trailing zeros dropped; integers exact; −0 → "0"; noise cleaned relative to `scale`. */
 export function num(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return x > 0 ? '\\infty' : x < 0 ? '-\\infty' : '\\text{NaN}';
   x = cleanNumber(x, scale);
-  if (Number.isInteger(x)) return String(x + 0);
+  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return String(x + 0);
   if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) {
     const [m, e] = x.toExponential(3).split('e');
     return `${String(Number(m))}\\times10^{${Number(e)}}`;
@@ -57,7 +60,7 @@ export function num(x: number, scale = 1): string {
 export function numText(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return Number.isNaN(x) ? 'NaN' : x > 0 ? '∞' : '−∞';
   x = cleanNumber(x, scale);
-  if (Number.isInteger(x)) return minusSign(String(x + 0));
+  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return minusSign(String(x + 0));
   if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) return minusSign(x.toExponential(3));
   const s = x.toFixed(3).replace(/\.?0+$/, '');
   return s === '-0' ? '0' : minusSign(s);

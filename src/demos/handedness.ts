@@ -193,7 +193,7 @@ export default defineDemo<Result>({
 
   describe(_state, r) {
     const f = r.frame;
-    if (!f) return `The turned frame is undefined: ${r.why}. The fixed frame x, y, z is right-handed.`;
+    if (!f) return `There is no turned frame: ${r.why}. The fixed frame x, y, z is right-handed.`;
     const axes = `x′ = ${vecText(f.x)}, y′ = ${vecText(f.y)}, z′ = ${vecText(f.z)}`;
     const det = f.handedness.kind === 'degenerate' ? '0' : numText(f.handedness.det);
     const hand = `${r.mirror ? 'mirrored and ' : ''}${signWord(f.handedness)} (det = ${det})`;

@@ -6,7 +6,7 @@ import {
 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type DemoState, type FormulaLine, type FormulaView } from './types';
-import { num, numText, pt, term, vec } from './format';
+import { num, numText, pt, ptText, term, vec, vecText } from './format';
 import { arrowIf, behindPoint, hitPoint, isZero, segmentIf, v3, warn } from './lib/rays-common';
 
 /** The common perpendicular of two skew lines: its feet on line 0 and line 1. */
@@ -217,5 +217,23 @@ export default defineDemo<LineLineDemoResult>({
       P: res.kind === 'hit' ? res.point : null,
       distance: res.kind === 'miss' && res.reason === 'skew' ? res.distance : null,
     };
+  },
+  describe(_state, r) {
+    const name = (isRay: boolean, p: string, d: string, k: string) => `the ${isRay ? 'ray' : 'line'} ${p} + ${k} ${d}`;
+    const first = `${name(r.firstIsRay, 'P0', 'v0', 't')} from ${ptText(r.first.origin)} along ${vecText(r.first.direction)}`;
+    const second = `${name(r.secondIsRay, 'P1', 'v1', 's')} from ${ptText(r.second.origin)} along ${vecText(r.second.direction)}`;
+    const both = `${first[0].toUpperCase()}${first.slice(1)} and ${second}${r.flat ? ' (dropped onto z = 0)' : ''}`;
+    const res = r.result;
+    if (res.kind === 'hit') return `${both} meet at P = ${ptText(res.point)}, where t = ${numText(res.t)} and s = ${numText(res.s)}.`;
+    switch (res.reason) {
+      case 'skew': return `${both} are skew: not in one plane, so they never meet; they pass ${numText(res.distance)} apart.`;
+      case 'parallel': return `${both} are parallel (N = v0 × v1 = 0) and distinct, so they never meet.`;
+      case 'coincident': return `${both} are the same line: every point is common.`;
+      case 'behind-origin': {
+        const where = r.firstIsRay && res.t < 0 ? 'P0' : 'P1';
+        return `${both} would meet at t = ${numText(res.t)}, s = ${numText(res.s)}, but that is behind ${where}, off the ray: no hit.`;
+      }
+      default: return `${both} cannot be intersected: ${res.message}.`;
+    }
   },
 });

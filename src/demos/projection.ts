@@ -31,6 +31,11 @@ interface Result {
 
 const O: Vec3 = [0, 0, 0];
 
+/** "0.5 A = " — or nothing when the coefficient is not a number (|A|² underflowed to 0). */
+function times(k: number, name: string): string {
+  return Number.isFinite(k) ? `${numText(k)} ${name} = ` : '';
+}
+
 export default defineDemo<Result>({
   id: 'projection',
   title: 'Projections',
@@ -170,8 +175,8 @@ export default defineDemo<Result>({
     const k = r.dot / r.len2;
     if (r.mode === 'A') {
       const lean = r.dot < 0 ? `; A • B = ${numText(r.dot)} < 0, so p points against A` : r.dot === 0 ? '; A • B = 0, so B is perpendicular to A and p = 0' : '';
-      return `${B} projected onto A = ${vecText(r.A)} is p = ${numText(k)} A = ${vecText(p)}${lean}. The rest, r = B − p = ${vecText(rest)}, is at right angles to A, and p + r = B.`;
+      return `${B} projected onto A = ${vecText(r.A)} is p = ${times(k, 'A')}${vecText(p)}${lean}. The rest, r = B − p = ${vecText(rest)}, is at right angles to A, and p + r = B.`;
     }
-    return `${B} projected onto the plane through the origin with normal N = ${vecText(r.N)} is p = ${vecText(p)}, in the plane. The part along N, r = ${numText(k)} N = ${vecText(rest)}, is what was taken away, and p + r = B.`;
+    return `${B} projected onto the plane through the origin with normal N = ${vecText(r.N)} is p = ${vecText(p)}, in the plane. The part along N, r = ${times(k, 'N')}${vecText(rest)}, is what was taken away, and p + r = B.`;
   },
 });

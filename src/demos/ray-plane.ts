@@ -5,7 +5,8 @@ import {
 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type FormulaLine, type FormulaView } from './types';
-import { num, numText, pt, term, vec } from './format';
+import { num, numText, pt, ptText, term, vec, vecText } from './format';
+import { planeEquationText } from './lib/apps-util';
 import { arrowIf, at, behindPoint, hitPoint, rayDrawables, v3, warn } from './lib/rays-common';
 
 export interface RayPlaneDemoResult {
@@ -118,5 +119,20 @@ export default defineDemo<RayPlaneDemoResult>({
       t: res?.kind === 'hit' ? res.t : res?.kind === 'miss' && res.reason === 'behind-origin' ? res.t : null,
       P: res?.kind === 'hit' ? res.point : null,
     };
+  },
+  describe(state, r) {
+    const ray = `the ray from P0 ${ptText(r.ray.origin)} along v = ${vecText(r.ray.direction)}`;
+    const Ray = `T${ray.slice(1)}`;
+    if (r.plane.kind !== 'ok' || !r.result) return `${Ray} has no plane to meet: N is the zero vector, so N • P = D is no plane.`;
+    const { normal, d } = r.plane.value;
+    const plane = `the plane ${planeEquationText(normal, d)} (through Q ${ptText(v3(state, 'Q'))}, normal N = ${vecText(normal)})`;
+    const res = r.result;
+    if (res.kind === 'hit') return `${Ray} meets ${plane} at t = (D − N • P0) / (N • v) = ${numText(res.t)}, P = ${ptText(res.point)}.`;
+    if (res.reason === 'in-plane') return `${Ray} lies in ${plane}: N • v = 0 and N • P0 = D, so every point of it is on the plane.`;
+    if (res.reason === 'parallel') return `${Ray} runs parallel to ${plane} and never meets it: N • v = 0 and N • P0 ≠ D.`;
+    if (res.reason === 'behind-origin') {
+      return `${plane[0].toUpperCase()}${plane.slice(1)} lies behind ${ray}: t = (D − N • P0) / (N • v) = ${numText(res.t)} < 0, so there is no hit; the ray's line crosses it at ${ptText(at(r.ray, res.t))}.`;
+    }
+    return `${Ray} meets nothing: ${res.message}.`;
   },
 });

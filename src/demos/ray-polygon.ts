@@ -11,7 +11,7 @@ import {
 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type DemoState, type FormulaLine, type FormulaView } from './types';
-import { num, numText, pt, term, vec } from './format';
+import { num, numText, pt, ptText, term, vec, vecText } from './format';
 import { at, behindPoint, hitPoint, rayDrawables, scalar, v3, warn } from './lib/rays-common';
 
 export interface RayPolygonDemoResult {
@@ -107,7 +107,7 @@ function edgeDrawables(r: RayPolygonDemoResult): Drawable[] {
     const q = r.vertices[(i + 1) % n];
     const test = c && c.kind !== 'degenerate' ? c.tests[i] : null;
     const d: Drawable = test
-      ? { kind: 'segment', key: `edge-${i}`, from: p, to: q, color: test.passes ? 'ok' : 'bad', label: `e(${i}) ${test.passes ? '✓' : '✗'}` }
+      ? { kind: 'segment', key: `edge-${i}`, from: p, to: q, color: test.passes ? 'ok' : 'bad', label: `e(${i}) ${test.passes ? '✓ inside' : '✗ outside'}` }
       : { kind: 'segment', key: `edge-${i}`, from: p, to: q, color: 'helper' };
     return d;
   });
@@ -185,7 +185,7 @@ export default defineDemo<RayPolygonDemoResult>({
     if (res.kind === 'hit') {
       out.push(hitPoint('hit', res.point, res.inPlane ? `hit t = ${numText(res.t)} (in plane: edge method)` : `hit t = ${numText(res.t)}`));
     } else if (plane?.kind === 'hit') {
-      out.push({ kind: 'point', key: 'plane-point', at: plane.point, color: 'bad', label: `plane point t = ${numText(plane.t)}: outside` });
+      out.push({ kind: 'point', key: 'plane-point', at: plane.point, color: 'bad', label: `✗ plane point t = ${numText(plane.t)}: outside` });
     } else if (plane?.kind === 'miss' && plane.reason === 'behind-origin') {
       out.push(behindPoint('behind', at(r.ray, plane.t), plane.t));
     }
@@ -216,5 +216,23 @@ export default defineDemo<RayPolygonDemoResult>({
       t: res.kind === 'hit' ? res.t : null,
       P: res.kind === 'hit' ? res.point : null,
     };
+  },
+  describe(_state, r) {
+    const ray = `The ray from P0 ${ptText(r.ray.origin)} along v = ${vecText(r.ray.direction)}`;
+    const res = r.result;
+    const plane = r.plane;
+    if (!r.N || !plane) return `${ray} has no polygon to meet: the quadrilateral p0 p1 p2 p3 has no area, so it has no plane.`;
+    if (res.kind === 'hit' && res.inPlane) {
+      return `${ray} lies in the plane of the quadrilateral p0 p1 p2 p3 (N • v = 0, N • P0 = D), so it is crossed with each edge instead: ${res.t === 0 ? 'P0 is already inside, t = 0' : `it first reaches the polygon at t = ${numText(res.t)}, P = ${ptText(res.point)}`}.`;
+    }
+    if (res.kind === 'hit') return `${ray} meets the plane of the quadrilateral p0 p1 p2 p3 at t = ${numText(res.t)}, P = ${ptText(res.point)}, which is on the inner side of all four edges: a hit.`;
+    if (plane.kind === 'hit') {
+      const bad = failing(r.tests);
+      return `${ray} meets the plane of the quadrilateral p0 p1 p2 p3 at t = ${numText(plane.t)}, P = ${ptText(plane.point)}, but that point is outside edge${bad.length > 1 ? 's' : ''} ${bad.join(', ')}: no hit.`;
+    }
+    if (plane.kind === 'miss' && plane.reason === 'behind-origin') {
+      return `${ray} points away from the quadrilateral p0 p1 p2 p3: its line meets the plane at t = ${numText(plane.t)} < 0, behind P0, so there is no hit.`;
+    }
+    return `${ray} misses the quadrilateral p0 p1 p2 p3: ${res.kind === 'miss' ? res.message : 'no hit'}.`;
   },
 });

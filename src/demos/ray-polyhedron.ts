@@ -6,7 +6,7 @@ import {
 } from '../core';
 import type { ColorName, Drawable } from '../scene/drawables';
 import { defineDemo, type FormulaLine, type FormulaView } from './types';
-import { num, numText, pt } from './format';
+import { num, numText, pt, ptText, vecText } from './format';
 import { hitPoint, rayDrawables, scalar, v3, warn } from './lib/rays-common';
 import { solidOf, solids } from './lib/rays-polyhedra';
 
@@ -61,7 +61,10 @@ function lines(r: RayPolyhedronDemoResult): FormulaLine[] {
   const kept = r.candidates.filter((c) => c.inside);
   out.push({
     symbolic: '\\text{keep } P_i = P_0 + t_i v \\text{ with } n_j \\bullet P_i \\le n_j \\bullet p_j \\ \\forall j',
-    substituted: kept.length ? kept.map((c) => `t_{${c.face}} = ${num(c.t)}\\ \\checkmark`).join(',\\ ') : '\\text{no face point is inside}',
+    // A ✓ marks a point on the solid the ray reaches; one behind P0 (t < 0) is on the solid but no hit.
+    substituted: kept.length
+      ? kept.map((c) => `t_{${c.face}} = ${num(c.t)}\\ ${c.t < 0 ? '(\\text{behind } P_0)' : '\\checkmark'}`).join(',\\ ')
+      : '\\text{no face point is inside}',
     result: res.kind === 'hit'
       ? `t \\in [${num(res.interval[0])}, ${num(res.interval[1])}]\\ \\text{inside}`
       : '\\text{no candidate}',
@@ -78,11 +81,17 @@ function lines(r: RayPolyhedronDemoResult): FormulaLine[] {
   return out;
 }
 
+/**
+ * A face plane's crossing: its t (as in the formula panel), whether the face is a front or a
+ * back face, and ✓ when the point is on the solid, ✗ when not — in words and marks, not colour
+ * alone. A crossing behind P0 is never ticked: it is on the ray's line, not on the ray.
+ */
 function candidateDrawable(c: Candidate): Drawable {
   const behind = c.t < 0;
   const color: ColorName = c.inside ? 'ok' : 'bad';
-  // Short (t_i as in the formula panel, ✓ on the solid, ✗ outside): several crowd the solid.
-  const label = `t${c.face} = ${numText(c.t)} ${c.inside ? '✓' : '✗'}`;
+  const label = behind
+    ? `t${c.face} = ${numText(c.t)} (behind P0)`
+    : `t${c.face} = ${numText(c.t)} ${c.front ? 'front' : 'back'} ${c.inside ? '✓' : '✗'}`;
   return { kind: 'point', key: `candidate-${c.face}`, at: c.point, color, label, size: 0.8, opacity: behind || !c.inside ? 0.45 : 0.9, dashed: behind };
 }
 
@@ -104,8 +113,9 @@ export default defineDemo<RayPolyhedronDemoResult>({
     { kind: 'vector', name: 'v', description: 'ray direction (any length)', default: [2, -0.2, -0.6], from: 'P0' },
   ],
   preset: {
-    label: 'Instructive: the ray starts inside the cube — the hit is the exit point',
-    state: { shape: 'cube', C: [0, 0, 0], size: 1.5, P0: [0.5, 0.5, 0], v: [1, 0.5, 0.25] },
+    label: 'Instructive: the ray starts inside the cube — the hit is the exit point t = 2; the entry t = −4 lies behind P0',
+    // v ends inside the cube, short of the exit point (so their labels do not sit on each other).
+    state: { shape: 'cube', C: [0, 0, 0], size: 1.5, P0: [0.5, 0.5, 0], v: [0.5, 0.25, 0.125] },
   },
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };
@@ -132,10 +142,13 @@ export default defineDemo<RayPolyhedronDemoResult>({
     const behind = res.kind === 'miss' && res.reason === 'behind-origin';
     out.push(...rayDrawables(r.ray.origin, r.ray.direction, { showBehind: behind || (res.kind === 'hit' && res.inside) }));
     // Candidates near the solid only (a plane nearly parallel to the ray crosses it far away, and
-    // framing those would shrink the solid to a few pixels under a heap of labels).
-    const reach = 3 * Math.sqrt(3) * Math.abs(r.size);
+    // framing those would shrink the solid to a few pixels under a heap of labels: within twice
+    // the solid's circumscribed radius), and behind P0 only those on the solid (the rest are
+    // neither on the ray nor on the solid; they are in the panel).
+    const reach = 2 * Math.sqrt(3) * Math.abs(r.size);
     for (const c of r.candidates) {
       if (res.kind === 'hit' && c.face === res.face && c.inside) continue;
+      if (c.t < 0 && !c.inside) continue;
       if (length(sub(c.point, r.center)) > reach) continue;
       out.push(candidateDrawable(c));
     }
@@ -160,5 +173,20 @@ export default defineDemo<RayPolyhedronDemoResult>({
       'front faces': r.faces.length ? r.faces.filter((f) => f.front).map((f) => f.face) : null,
       'inside t_i': r.faces.length ? r.candidates.filter((c) => c.inside).map((c) => c.t) : null,
     };
+  },
+  describe(_state, r) {
+    const ray = `the ray from P0 ${ptText(r.ray.origin)} along v = ${vecText(r.ray.direction)}`;
+    const Ray = `T${ray.slice(1)}`;
+    const solid = `the ${r.shape} (centre C ${ptText(r.center)}, size ${numText(r.size)})`;
+    const res = r.result;
+    if (res.kind === 'hit' && res.inside) {
+      return `${Ray} starts inside ${solid} and leaves it through face ${res.face} at t = ${numText(res.t)}, P = ${ptText(res.point)}; the face plane where its line enters lies behind P0, at t = ${numText(res.interval[0])}.`;
+    }
+    if (res.kind === 'hit') {
+      return `${Ray} enters ${solid} through the front face ${res.face} at t = ${numText(res.t)}, P = ${ptText(res.point)}, and leaves it at t = ${numText(res.interval[1])}.`;
+    }
+    if (res.reason === 'behind-origin') return `${solid[0].toUpperCase()}${solid.slice(1)} lies behind ${ray}: every face point on it has t < 0, so there is no hit.`;
+    if (res.reason === 'outside') return `${Ray} passes ${solid} by: it crosses every face plane outside the solid, so there is no hit.`;
+    return `${Ray} meets nothing: ${res.message}.`;
   },
 });

@@ -126,7 +126,7 @@ export interface DemoDefinition<R = unknown> {
    * P = (−3, 3, 0), and leaves at t = 4.5."; numbers through `numText` / `ptText` / `vecText`
    * (format.ts); a degenerate state is explained as in the formula's message.
    */
-  describe?(state: DemoState, result: R): string;
+  describe(state: DemoState, result: R): string;
 }
 
 /** Identity helper that keeps `R` inferred: `export default defineDemo({ ... })`. */

@@ -122,7 +122,8 @@ export default defineDemo<ViewerResult>({
     const lookat = ptText(v3(state, 'lookat'));
     if (r.axes.kind !== 'ok') return `The viewer at the eye ${eye} looking at ${lookat} has no frame: ${r.axes.message}. No axes and no view are drawn.`;
     const { x, y, z } = r.axes.value;
-    const hand = r.det !== null && r.det < 0 ? `left-handed (det[Vx; Vy; Vz] = ${numText(r.det)} < 0)` : `not left-handed (det[Vx; Vy; Vz] = ${numText(r.det ?? 0)})`;
+    const det = r.det ?? 0;
+    const hand = det < 0 ? `left-handed (det[Vx; Vy; Vz]${numText(det) === '0' ? '' : ` = ${numText(det)}`} < 0)` : `not left-handed (det[Vx; Vy; Vz] = ${numText(det)})`;
     return `The viewer at the eye ${eye} looks at ${lookat}: Vz = lookat − eye = ${vecText(z)}, Vx = Vz × up = ${vecText(x)} to the viewer's right, and Vy = Vx × Vz = ${vecText(y)} the viewer's up. The frame is ${hand}; the inset shows what this camera sees of the cube, the tetrahedron and the sphere.`;
   },
 });

@@ -134,7 +134,7 @@ describe('values from outside', () => {
       { kind: 'point', name: 'A', description: 'a', default: [1, 2] },
       { kind: 'scalar', name: 'k', description: 'k', default: 1, min: 0, max: 2, step: 0.1 },
     ],
-    compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}),
+    compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}), describe: () => 'a test demo',
   };
   it('refuses huge numbers and reports clamped scalars', () => {
     const r = validatePartial(demo, { A: [1e7, 0], k: 1e300 });

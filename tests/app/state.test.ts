@@ -14,7 +14,7 @@ const demo: DemoDefinition<null> = {
     { kind: 'choice', name: 'm', description: 'm', default: 'a', options: [{ value: 'a', label: 'A' }, { value: 'b', label: 'B' }] },
     { kind: 'toggle', name: 'on', description: 'on', default: false },
   ],
-  compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}),
+  compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}), describe: () => 'a test demo',
 };
 
 describe('validatePartial', () => {

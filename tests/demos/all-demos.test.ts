@@ -38,7 +38,23 @@ function run(demo: DemoDefinition<unknown>, state: DemoState) {
     drawables: demo.draw(state, result),
     formula: demo.formula(state, result),
     readouts: demo.readouts(state, result),
+    text: demo.describe(state, result),
   };
+}
+
+/** What must never reach a person in the text alternative: broken values, and raw doubles (17 digits). */
+const BROKEN = /NaN|undefined|null|Infinity|\[object|\d\.\d{4,}e/;
+/** Rounding noise: a tiny power of ten (6.123e−17) — unless the state itself holds tiny numbers. */
+const NOISE = /e[-−]1\d/;
+
+function hasTinyInput(state: DemoState): boolean {
+  return Object.values(state).some((v) => (Array.isArray(v) ? v : [v]).some((x) => typeof x === 'number' && x !== 0 && Math.abs(x) < 1e-6));
+}
+
+function checkText(text: string, state: DemoState): void {
+  if (typeof text !== 'string' || text.trim().length === 0) throw new Error(`empty description for ${JSON.stringify(state)}`);
+  const bad = BROKEN.exec(text) ?? (hasTinyInput(state) ? null : NOISE.exec(text));
+  if (bad) throw new Error(`"${bad[0]}" in the description "${text}" for ${JSON.stringify(state)}`);
 }
 
 describe('the registry', () => {
@@ -69,6 +85,10 @@ for (const demo of demos) {
       expect(demo.explanation.length).toBeGreaterThan(40);
     });
 
+    it('describes its default and preset states in plain words, without noise', () => {
+      for (const state of [defaults(demo), { ...defaults(demo), ...(demo.preset?.state ?? {}) }]) checkText(run(demo, state).text, state);
+    });
+
     it('renders its default state without a warning', () => {
       const out = run(demo, defaults(demo));
       expect(out.drawables.length).toBeGreaterThan(0);
@@ -90,6 +110,7 @@ for (const demo of demos) {
           const nan = findNaN(out);
           if (nan) throw new Error(`NaN at ${nan} for state ${JSON.stringify(state)}`);
           if (out.formula.tone === 'warn') expect(out.formula.message?.length ?? 0).toBeGreaterThan(0);
+          checkText(out.text, state);
         }),
         { numRuns: 300, seed: 2024 },
       );

@@ -2,7 +2,7 @@
 // are written by hand from the notes' numbers — they are the spec. The generic properties (never
 // throws, no noise) are in all-demos.test.ts.
 import { describe, expect, it } from 'vitest';
-import { findDemo } from '../../src/demos/registry';
+import { demos, findDemo } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf } from './arbitraries';
 
@@ -87,9 +87,29 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'The ray from P0 (−3, 1.2, 0.72) along v = ⟨3, 0, 0⟩ enters the ellipsoid of centre C (1, 0, 0) and half-axes a = 2, b = 2.5, c = 2 at t = 0.8, P = (−0.6, 1.2, 0.72), and leaves at t = 1.867.',
     preset: 'The ray from P0 (−3, 1.2, 0.72) along v = ⟨3, 0, 0⟩ enters the ellipsoid of centre C (1, 0, 0) and half-axes a = 2, b = 2.5, c = 2 at t = 0.8, P = (−0.6, 1.2, 0.72), and leaves at t = 1.867. Scaled by M = diag(1/a, 1/b, 1/c), the ray P1 + t v1 from P1 (−2, 0.48, 0.36) meets the unit sphere at the same t.',
   },
+  'ray-plane': {
+    default: 'The ray from P0 (−2, −1, 4) along v = ⟨1, 0.5, −1⟩ meets the plane x + 2z = 2 (through Q (0, 0, 1), normal N = ⟨1, 0, 2⟩) at t = (D − N • P0) / (N • v) = 4, P = (2, 1, 0).',
+    preset: "The plane x + 2z = 2 (through Q (0, 0, 1), normal N = ⟨1, 0, 2⟩) lies behind the ray from P0 (−2, −1, 4) along v = ⟨−1, −0.5, 1⟩: t = (D − N • P0) / (N • v) = −4 < 0, so there is no hit; the ray's line crosses it at (2, 1, 0).",
+  },
+  'ray-polygon': {
+    default: 'The ray from P0 (0.5, 0.5, 5) along v = ⟨−0.25, 0.25, −2⟩ meets the plane of the quadrilateral p0 p1 p2 p3 at t = 2.188, P = (−0.047, 1.047, 0.625), which is on the inner side of all four edges: a hit.',
+    preset: 'The ray from P0 (−5, 0.5, 0) along v = ⟨2, 0.5, 0⟩ lies in the plane of the quadrilateral p0 p1 p2 p3 (N • v = 0, N • P0 = D), so it is crossed with each edge instead: it first reaches the polygon at t = 1.5, P = (−2, 1.25, 0).',
+  },
+  'line-line': {
+    default: 'The ray P0 + t v0 from (−3, −1, −1.5) along ⟨2, 1, 1⟩ and the line P1 + s v1 from (2, −2, 1) along ⟨−1, 2, −0.5⟩ meet at P = (0.6, 0.8, 0.3), where t = 1.8 and s = 1.4.',
+    preset: 'The line P0 + t v0 from (−3, −1, 0) along ⟨2, 1, 0⟩ and the line P1 + s v1 from (2, −2, 1.5) along ⟨−1, 2, 0⟩ are skew: not in one plane, so they never meet; they pass 1.5 apart.',
+  },
+  'ray-polyhedron': {
+    default: 'The ray from P0 (−5, 1, 2) along v = ⟨2, −0.2, −0.6⟩ enters the cube (centre C (0, 0, 0), size 1.5) through the front face 0 at t = 1.75, P = (−1.5, 0.65, 0.95), and leaves it at t = 3.25.',
+    preset: 'The ray from P0 (0.5, 0.5, 0) along v = ⟨0.5, 0.25, 0.125⟩ starts inside the cube (centre C (0, 0, 0), size 1.5) and leaves it through face 1 at t = 2, P = (1.5, 1, 0.25); the face plane where its line enters lies behind P0, at t = −4.',
+  },
 };
 
 describe('describe(): the picture in words', () => {
+  it('has a default and a preset sentence for every demo of the registry', () => {
+    expect(Object.keys(SENTENCES).sort()).toEqual(demos.map((d) => d.id).sort());
+  });
+
   for (const [id, s] of Object.entries(SENTENCES)) {
     const demo = findDemo(id)!;
     it(`${id}: default`, () => expect(describeState(demo, defaults(demo))).toBe(s.default));

@@ -36,6 +36,11 @@ describe('formatting uses it everywhere', () => {
     expect(vec([Math.sin(Math.PI), 2])).toBe('\\langle 0, 2 \\rangle');
     expect(num(7.1e-15)).toBe('0');
   });
+  it('a huge integer (1.8e308 is one) is written as a power of ten, not in 17 digits', () => {
+    expect(num(1.7974840128779562e308)).toBe('1.797\\times10^{308}');
+    expect(numText(-1.7974840128779562e308)).toBe('−1.797e+308');
+    expect(numText(123456789)).toBe('123456789');
+  });
   it('plain text uses the minus sign U+2212', () => {
     expect(numText(-2.5)).toBe('−2.5');
     expect(vecText([-1, 2, -0])).toBe('⟨−1, 2, 0⟩');

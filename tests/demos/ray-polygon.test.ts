@@ -12,7 +12,7 @@ describe('ray-polygon demo', () => {
     expect(out.readouts['t (plane)']).toBe(2.1875);
     expect(out.readouts.P).toEqual([-0.046875, 1.046875, 0.625]);
     expect(tex(out.formula)).toContain('\\text{inside every edge}');
-    for (let i = 0; i < 4; i++) expect(byKey(out.drawables, `edge-${i}`)).toMatchObject({ color: 'ok', label: `e(${i}) ✓` });
+    for (let i = 0; i < 4; i++) expect(byKey(out.drawables, `edge-${i}`)).toMatchObject({ color: 'ok', label: `e(${i}) ✓ inside` });
     expect(byKey(out.drawables, 'hit')?.label).toBe('hit t = 2.188');
   });
 
@@ -68,7 +68,8 @@ describe('ray-polygon demo', () => {
       expect(out.formula.message).toBe("the ray meets the polygon's plane outside the polygon (it fails the test of edge 1)");
       expect(out.readouts.t).toBeNull();
       expect(out.readouts['t (plane)']).toBe(1.90625);
-      expect(byKey(out.drawables, 'edge-1')).toMatchObject({ color: 'bad', label: 'e(1) ✗' });
+      expect(byKey(out.drawables, 'edge-1')).toMatchObject({ color: 'bad', label: 'e(1) ✗ outside' });
+      expect(byKey(out.drawables, 'plane-point')?.label).toMatch(/^✗ plane point t = .*: outside$/);
       expect(byKey(out.drawables, 'edge-0')?.color).toBe('ok');
       expect(byKey(out.drawables, 'plane-point')).toMatchObject({ color: 'bad' });
       expect(byKey(out.drawables, 'hit')).toBeUndefined();

@@ -32,25 +32,42 @@ describe('ray-polyhedron demo', () => {
     expect(tex(out.formula)).toContain('\\text{front faces: } 0, 3, 5');
     const poly = byKey(out.drawables, 'polyhedron');
     expect(poly?.kind === 'polyhedron' && poly.faceColors).toEqual(['result', undefined, undefined, 'input3', undefined, 'input3']);
-    expect(byKey(out.drawables, 'candidate-1')).toMatchObject({ color: 'ok', label: 't1 = 3.25 ✓' });
-    expect(byKey(out.drawables, 'candidate-5')).toMatchObject({ color: 'bad', label: 't5 = 0.833 ✗' });
-    expect(byKey(out.drawables, 'candidate-4')).toMatchObject({ color: 'bad', label: 't4 = 5.833 ✗' });
-    // Crossings far from the solid are left out: face 3 behind P0 (t = −2.5), face 2 at t = 12.5.
+    // Each candidate says front or back face and ✓ (on the solid) or ✗ in words and marks.
+    expect(byKey(out.drawables, 'candidate-1')).toMatchObject({ color: 'ok', label: 't1 = 3.25 back ✓' });
+    expect(byKey(out.drawables, 'candidate-5')).toMatchObject({ color: 'bad', label: 't5 = 0.833 front ✗' });
+    // Crossings far from the solid are left out (face 4 at t = 5.833, face 2 at t = 12.5), and so
+    // are those behind P0 off the solid (face 3, t = −2.5).
+    expect(byKey(out.drawables, 'candidate-4')).toBeUndefined();
     expect(byKey(out.drawables, 'candidate-3')).toBeUndefined();
     expect(byKey(out.drawables, 'candidate-2')).toBeUndefined();
     expect(byKey(out.drawables, 'candidate-0')).toBeUndefined(); // the winner is drawn as the hit
     expect(byKey(out.drawables, 'hit')?.label).toBe('hit t0 = 1.75');
   });
 
-  it('preset: from inside the cube the hit is the exit point t = 1 through face 1', () => {
+  it('preset: from inside the cube the hit is the exit point t = 2 through face 1; the entry t0 = −4 is behind P0, not ticked', () => {
     const out = run(demo, demo.preset!.state);
     expect(out.formula.tone).toBe('ok');
-    expect(out.readouts.t).toBe(1);
+    expect(out.readouts.t).toBe(2);
     expect(out.readouts.face).toBe(1);
-    expect(out.readouts.interval).toEqual([-2, 1]);
+    expect(out.readouts.interval).toEqual([-4, 2]);
     expect(out.readouts.P).toEqual([1.5, 1, 0.25]);
     expect(tex(out.formula)).toContain('P_0 \\text{ is inside: the exit point}');
-    expect(byKey(out.drawables, 'hit')?.label).toBe('exit t1 = 1 (P0 inside)');
+    expect(tex(out.formula)).toContain('t_{0} = -4\\ (\\text{behind } P_0),\\ t_{1} = 2\\ \\checkmark');
+    expect(byKey(out.drawables, 'hit')?.label).toBe('exit t1 = 2 (P0 inside)');
+    expect(byKey(out.drawables, 'candidate-0')).toMatchObject({ color: 'ok', dashed: true, label: 't0 = −4 (behind P0)' });
+    // v ends short of the exit point: their labels are apart.
+    const v = byKey(out.drawables, 'v');
+    expect(v?.kind === 'arrow' && Math.hypot(...v.to.map((x, i) => x - [1.5, 1, 0.25][i]))).toBeGreaterThan(0.5);
+  });
+
+  it('a ✓ never marks a negative t, in the picture or in the panel', () => {
+    for (const state of [demo.preset!.state, { P0: [0, 0, 0] }, { P0: [3, 0, 0], v: [1, 0, 0] }, { P0: [1, 1, 1], v: [-1, -0.5, 0.2] }]) {
+      const out = run(demo, state);
+      for (const d of out.drawables) {
+        if (d.label?.includes('✓')) expect(Number(d.label.match(/= (−?[\d.]+)/)![1].replace('−', '-')), d.label).toBeGreaterThanOrEqual(0);
+      }
+      for (const m of tex(out.formula).matchAll(/t_\{\d\} = (-?[\d.]+)\\ \\checkmark/g)) expect(Number(m[1])).toBeGreaterThanOrEqual(0);
+    }
   });
 
   describe('degenerate and missing cases', () => {

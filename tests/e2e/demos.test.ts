@@ -286,7 +286,7 @@ it('the registry in Node and vectorLab.demos list the same 23 demos; an empty de
     await page.evaluate((d) => {
       window.vectorLab.debug.registerDemo({
         id: `empty-${d}d`, title: 'Nothing drawn (test demo)', part: 1, topics: [0], explanation: 'No drawables.', dim: d, inputs: [],
-        compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}),
+        compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}), describe: () => 'Nothing is drawn.',
       });
       window.vectorLab.show(`empty-${d}d`);
     }, dim);

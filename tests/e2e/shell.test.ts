@@ -405,6 +405,7 @@ describe('handles, drags and undo', () => {
       ]),
       formula: () => ({ lines: [] }),
       readouts: () => ({}),
+      describe: () => 'Ten lines.',
     }));
     await show('lines-only');
     const inked = async () => page.evaluate(async () => {
