@@ -66,10 +66,10 @@ export function numText(x: number, scale = 1): string {
   return s === '-0' ? '0' : minusSign(s);
 }
 
-/** A number for substitution into a formula: negative numbers in parentheses. */
+/** A number for substitution into a formula: negative numbers and powers of ten (`2\times10^{7}`) in parentheses, so a following `^2` or product reads right. */
 export function term(x: number, scale = 1): string {
   const s = num(x, scale);
-  return x < 0 && s !== '0' ? `(${s})` : s;
+  return (x < 0 && s !== '0') || s.includes('\\times') ? `(${s})` : s;
 }
 
 /** A vector in the notes' angle brackets: `\langle 2, -1, 2 \rangle`. */

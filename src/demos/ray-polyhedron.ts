@@ -49,7 +49,7 @@ function lines(r: RayPolyhedronDemoResult): FormulaLine[] {
   if (res.kind === 'miss' && res.reason === 'degenerate') {
     return [{ symbolic: 't_i = \\dfrac{n_i \\bullet p_i - n_i \\bullet P_0}{n_i \\bullet v}', result: '\\text{not computed}' }];
   }
-  const crossing = r.faces.map((f) => (f.t === undefined ? `t_{${f.face}}: \\parallel` : `t_{${f.face}} = ${num(f.t)}${f.front ? '^{\\text{front}}' : ''}`));
+  const crossing = r.faces.map((f) => (f.t === undefined ? `t_{${f.face}}: \\parallel` : `t_{${f.face}} = {${num(f.t)}}${f.front ? '^{\\text{front}}' : ''}`));
   const front = r.faces.filter((f) => f.front).map((f) => f.face);
   const out: FormulaLine[] = [
     {
