@@ -183,7 +183,7 @@ export default defineDemo<RayPolygonDemoResult>({
     out.push(...rayDrawables(r.ray.origin, r.ray.direction, { showBehind: behind }));
     const res = r.result;
     if (res.kind === 'hit') {
-      out.push(hitPoint('hit', res.point, res.inPlane ? `hit t = ${numText(res.t)} (in plane: edge method)` : `hit t = ${numText(res.t)}`));
+      out.push(hitPoint('hit', res.point, res.inPlane ? `hit t = ${numText(res.t)} (in plane)` : `hit t = ${numText(res.t)}`));
     } else if (plane?.kind === 'hit') {
       out.push({ kind: 'point', key: 'plane-point', at: plane.point, color: 'bad', label: `✗ plane point t = ${numText(plane.t)}: outside` });
     } else if (plane?.kind === 'miss' && plane.reason === 'behind-origin') {

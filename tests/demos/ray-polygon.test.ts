@@ -37,7 +37,7 @@ describe('ray-polygon demo', () => {
     const t = tex(out.formula);
     expect(t).toContain('\\text{the ray lies in the plane}');
     expect(t).toContain('against each edge');
-    expect(byKey(out.drawables, 'hit')?.label).toBe('hit t = 1.5 (in plane: edge method)');
+    expect(byKey(out.drawables, 'hit')?.label).toBe('hit t = 1.5 (in plane)');
   });
 
   it('in the plane with P0 inside the polygon: t = 0', () => {
