@@ -91,7 +91,7 @@ export default defineDemo<Result>({
   dim: 3,
   inputs: [
     { name: "x'", description: "the turned frame's x axis: drag its tip (it is scaled to length 1)", kind: 'vector', default: [0.8, 0, -0.6], from: USER_AT, color: 'x' },
-    { name: "y'", description: "the turned frame's y axis: drag its tip (it is made perpendicular to x′, length 1)", kind: 'vector', default: [0.36, 0.8, 0.48], from: USER_AT, color: 'y' },
+    { name: "y'", description: "the turned frame's y axis: drag its tip (it is made perpendicular to x′, length 1)", kind: 'vector', default: [0.168, 0.96, 0.224], from: USER_AT, color: 'y' },
     { name: 'mirror', description: 'mirror the frame: z′ = −x′ × y′ instead of x′ × y′', kind: 'toggle', default: false },
   ],
   preset: {

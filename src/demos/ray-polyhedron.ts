@@ -116,6 +116,7 @@ export default defineDemo<RayPolyhedronDemoResult>({
     label: 'Instructive: the ray starts inside the cube — the hit is the exit point t = 2; the entry t = −4 lies behind P0',
     // v ends inside the cube, short of the exit point (so their labels do not sit on each other).
     state: { shape: 'cube', C: [0, 0, 0], size: 1.5, P0: [0.5, 0.5, 0], v: [0.5, 0.25, 0.125] },
+    view: [-0.3, 0.5, 1], // across the ray (the default view looks 30° off along it: P0, v and the exit crowd)
   },
   compute(state) {
     const ray: Ray = { origin: v3(state, 'P0'), direction: v3(state, 'v') };

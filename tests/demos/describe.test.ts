@@ -12,7 +12,7 @@ function describeState(demo: DemoDefinition<unknown>, state: DemoState): string 
 
 const SENTENCES: Readonly<Record<string, { readonly default: string; readonly preset: string }>> = {
   handedness: {
-    default: 'Your frame x′ = ⟨0.8, 0, −0.6⟩, y′ = ⟨0.36, 0.8, 0.48⟩, z′ = ⟨0.48, −0.6, 0.64⟩ is right-handed (det = 1), like the fixed frame x, y, z, so a turn can lay it onto the fixed one.',
+    default: 'Your frame x′ = ⟨0.8, 0, −0.6⟩, y′ = ⟨0.168, 0.96, 0.224⟩, z′ = ⟨0.576, −0.28, 0.768⟩ is right-handed (det = 1), like the fixed frame x, y, z, so a turn can lay it onto the fixed one.',
     preset: 'Your frame x′ = ⟨1, 0, 0⟩, y′ = ⟨0, 1, 0⟩, z′ = ⟨0, 0, −1⟩ is mirrored and left-handed (det = −1), while the fixed frame x, y, z is right-handed: no turn can lay one onto the other, only a mirror.',
   },
   'points-vectors': {

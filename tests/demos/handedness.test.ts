@@ -12,7 +12,7 @@ describe('handedness demo', () => {
     const out = run(demo, stateOf(demo));
     expect(out.readouts['det[x;y;z]']).toBe(1);
     expect(out.readouts["det[x';y';z']"]).toBeCloseTo(1, 12);
-    close(out.readouts["z'"] as number[], [0.48, -0.6, 0.64]);
+    close(out.readouts["z'"] as number[], [0.576, -0.28, 0.768]);
     expect(out.formula.tone).toBe('ok');
     expect(allTex(out.formula)).toContain('same hand');
     expect(out.byKey('verdict')).toMatchObject({ kind: 'label', color: 'ok', text: 'can be aligned (same hand)' });
