@@ -40,11 +40,14 @@ export function minusSign(text: string): string {
   return text.replace(/-/g, '\u2212');
 }
 
+/** Integers below this are written out in full; larger ones (1.8e308 is an integer too) in powers of ten. */
+const EXACT_INTEGERS = 1e15;
+
 /** A number to at most 3 decimals, trailing zeros dropped; integers exact; −0 → "0"; noise cleaned relative to `scale`. */
 export function num(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return x > 0 ? '\\infty' : x < 0 ? '-\\infty' : '\\text{NaN}';
   x = cleanNumber(x, scale);
-  if (Number.isInteger(x)) return String(x + 0);
+  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return String(x + 0);
   if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) {
     const [m, e] = x.toExponential(3).split('e');
     return `${String(Number(m))}\\times10^{${Number(e)}}`;
@@ -57,16 +60,16 @@ export function num(x: number, scale = 1): string {
 export function numText(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return Number.isNaN(x) ? 'NaN' : x > 0 ? '∞' : '−∞';
   x = cleanNumber(x, scale);
-  if (Number.isInteger(x)) return minusSign(String(x + 0));
+  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return minusSign(String(x + 0));
   if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) return minusSign(x.toExponential(3));
   const s = x.toFixed(3).replace(/\.?0+$/, '');
   return s === '-0' ? '0' : minusSign(s);
 }
 
-/** A number for substitution into a formula: negative numbers in parentheses. */
+/** A number for substitution into a formula: negative numbers and powers of ten (`2\times10^{7}`) in parentheses, so a following `^2` or product reads right. */
 export function term(x: number, scale = 1): string {
   const s = num(x, scale);
-  return x < 0 && s !== '0' ? `(${s})` : s;
+  return (x < 0 && s !== '0') || s.includes('\\times') ? `(${s})` : s;
 }
 
 /** A vector in the notes' angle brackets: `\langle 2, -1, 2 \rangle`. */
@@ -81,10 +84,13 @@ export function pt(v: Vec): string {
   return `(${v.map((x) => num(x, s)).join(', ')})`;
 }
 
-/** Plain-text vector `<2, -1, 2>` (for labels). */
+/**
+ * Plain-text vector `⟨2, −1, 2⟩` (for labels, messages and descriptions), in the angle brackets
+ * of the TeX (a screen reader would read `<` as "less than").
+ */
 export function vecText(v: Vec): string {
   const s = scaleOf(v);
-  return `<${v.map((x) => numText(x, s)).join(', ')}>`;
+  return `⟨${v.map((x) => numText(x, s)).join(', ')}⟩`;
 }
 
 /** Plain-text point `(1, 1, 1)` (for labels). */
@@ -102,6 +108,17 @@ export function sqrtExact(squared: number): string {
   if (Number.isInteger(root)) return num(root);
   if (Number.isInteger(squared) && squared > 0 && squared < 1e9) return `\\sqrt{${squared}} \\approx ${num(root)}`;
   return num(root);
+}
+
+/**
+ * Plain-text version of {@link sqrtExact}: `sqrtText(13)` → `√13 ≈ 3.606`; `sqrtText(16)` → `4`;
+ * `sqrtText(13, false)` → `√13` (inside a larger expression).
+ */
+export function sqrtText(squared: number, approx = true): string {
+  const root = Math.sqrt(squared);
+  if (Number.isInteger(root)) return numText(root);
+  if (Number.isInteger(squared) && squared > 0 && squared < 1e9) return approx ? `√${squared} ≈ ${numText(root)}` : `√${squared}`;
+  return numText(root);
 }
 
 /** A matrix as a TeX bmatrix. */

@@ -4,8 +4,8 @@ import type { Built, Plane, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
-import { numText, term, vec, vecText } from './format';
-import { arrowFrom, centroid, linearTeX, okView, planeEquationTeX, tidyPlane, unitArrowFrom, v3, warnView } from './lib/apps-util';
+import { numText, ptText, term, vec, vecText } from './format';
+import { arrowFrom, centroid, linearTeX, okView, planeEquationTeX, planeEquationText, tidyPlane, unitArrowFrom, v3, warnView } from './lib/apps-util';
 
 interface PlaneResult {
   /** P2 − P1 and P3 − P1, the edges the core crosses. */
@@ -18,6 +18,9 @@ interface PlaneResult {
   /** The equation rescaled to read simply, [A, B, C, D]. */
   readonly tidy: readonly [number, number, number, number] | null;
 }
+
+/** The notes' worked example (SPEC topic 10): the preset's three points. */
+const NOTES_POINTS: readonly Vec3[] = [[1, 1, 1], [1, 0, 1], [2, 1, 2]];
 
 /** Longest display length of the normal arrow; a longer N is drawn at this length (direction only). */
 const MAX_ARROW = 3;
@@ -102,7 +105,7 @@ export default defineDemo<PlaneResult>({
     const span = Math.max(length(r.e1), length(r.e2), length(vectorBetween(P2, P3)));
     const nLen = length(normal);
     out.push(
-      { kind: 'plane', key: 'plane', normal, d, center: c, size: Math.max(2, 2 * span), color: 'surface', opacity: 0.25, label: planeEquationText(r.tidy) },
+      { kind: 'plane', key: 'plane', normal, d, center: c, size: Math.max(2, 2 * span), color: 'surface', opacity: 0.25, label: planeEquationText([r.tidy[0], r.tidy[1], r.tidy[2]], r.tidy[3]) },
       { kind: 'polygon', key: 'triangle', vertices: [P1, P2, P3], color: 'surface', opacity: 0.5 },
       ...arrowFrom(P1, r.e1, { key: 'e1', color: 'helper', label: 'P2 − P1' }),
       ...arrowFrom(P1, r.e2, { key: 'e2', color: 'helper', label: 'P3 − P1' }),
@@ -162,16 +165,20 @@ export default defineDemo<PlaneResult>({
       'A, B, C, D': r.tidy,
     };
   },
+
+  describe(state, r) {
+    const pts = `P1 ${ptText(v3(state, 'P1'))}, P2 ${ptText(v3(state, 'P2'))} and P3 ${ptText(v3(state, 'P3'))}`;
+    if (r.plane.kind !== 'ok' || r.tidy === null) {
+      return `The points ${pts} lie on one line (or coincide), so (P2 − P1) × (P3 − P1) = 0: they fix no plane, and there is no normal and no equation.`;
+    }
+    const isNotes = ['P1', 'P2', 'P3'].every((k, i) => v3(state, k).every((x, j) => x === NOTES_POINTS[i][j]));
+    const notes = isNotes ? ` (the notes cross (P1 − P2) × (P3 − P1) = ${vecText(r.notesN)}, which is −N: the same plane)` : '';
+    return `The plane through ${pts} has the normal N = (P2 − P1) × (P3 − P1) = ${vecText(r.plane.value.normal)}${notes} and the equation ${planeEquationText([r.tidy[0], r.tidy[1], r.tidy[2]], r.tidy[3])}.`;
+  },
 });
 
 /** The factor k with N = k <A, B, C> (the tidy equation is N • P = D divided by k). */
 function factor(normal: Vec3, t: readonly [number, number, number, number]): number {
   const i = t.findIndex((x, j) => j < 3 && x !== 0);
   return i < 0 ? 1 : normal[i] / t[i];
-}
-
-function planeEquationText(t: readonly [number, number, number, number]): string {
-  // Plain-text version of the tidy equation for the scene label.
-  const tex = planeEquationTeX([t[0], t[1], t[2]], t[3]);
-  return tex.replace(/\\times10\^\{(-?\d+)\}/g, 'e$1').replace(/ - /g, ' − ').replace(/^-/, '−').replace(/= -/, '= −');
 }

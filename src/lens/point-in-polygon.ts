@@ -7,20 +7,28 @@
  */
 import type { Vec2, Vec3 } from '../core/types';
 import { dot, sub } from '../core/vectors';
-import { exactDecimal, exactHalfSpaceSigns, qToDouble, type ExactContainment, type ExactHalfSpaceTest } from '../core/exact';
+import { exactDecimal, exactHalfSpaceSigns, qToDouble, type ExactContainment, type ExactHalfSpaceTest, type ExactNormalRule } from '../core/exact';
 import pointInPolygonDemo from '../demos/point-in-polygon';
 import { numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
 import { F32, F64, load, type Arith } from './arith';
 import { exactView, report, who, type MethodFinding } from './measure';
-import { edgeTable, fanNormal, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
+import { edgeTable, fanNormal, firstEdgesNormal, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
 import type { LensReport, LensVerdict, MethodId } from './types';
 import { edgeMapCentre, ulpMap, type UlpMap } from './ulp-map';
 
-/** The notes' tests of p against the polygon (SPEC topic 15) in the format of `ar`. */
-export function textbookPointInPolygon(ar: Arith, p: Vec2, polygon: readonly Vec2[]): FloatEdgeTest[] {
+/**
+ * The notes' tests of p against the polygon (SPEC topic 15) in the format of `ar`, with the
+ * demo's choice of N: `'first-edges'` the notes' e(0) × e(1) (the demo's default), `'fan'` the fan sum.
+ */
+export function textbookPointInPolygon(ar: Arith, p: Vec2, polygon: readonly Vec2[], normal: ExactNormalRule = 'first-edges'): FloatEdgeTest[] {
   const pts = polygon.map((q) => load(ar, q));
-  return floatEdgeTests(ar, load(ar, p), pts, fanNormal(ar, pts));
+  return floatEdgeTests(ar, load(ar, p), pts, normal === 'fan' ? fanNormal(ar, pts) : firstEdgesNormal(ar, pts));
+}
+
+/** The normal rule the demo's state asks for (its choice `N`: 'notes' or 'fan'). */
+function normalRule(state: DemoState): ExactNormalRule {
+  return state.N === 'fan' ? 'fan' : 'first-edges';
 }
 
 /** The edge whose line p is nearest on the inner side, or farthest outside: max of `side / |n(i)|` (exact, rounded for the choice). */
@@ -78,7 +86,8 @@ export function pointInPolygonLens(state: DemoState): LensReport {
   const d = pointInPolygonDemo.compute(state);
   const p = state.p as unknown as Vec2;
   const P = d.P;
-  const exact = exactHalfSpaceSigns(p, P);
+  const rule = normalRule(state);
+  const exact = exactHalfSpaceSigns(p, P, { normal: rule });
   const quantityOf = (k: number | string) => `n(${k}) • p − n(${k}) • P${k}, the half-plane test of edge ${k}, the edge nearest p (> 0: outside it)`;
   const quantity = quantityOf('k');
   if (exact.kind === 'degenerate' || d.test.kind === 'degenerate' || d.n.kind !== 'ok') {
@@ -86,8 +95,8 @@ export function pointInPolygonLens(state: DemoState): LensReport {
     return report({ demo: 'point-in-polygon', quantity, pointDistanceLabel: null, exact: exactView(exact.kind === 'degenerate' ? exact.message : 'no polygon', null, null) }, [none('textbook'), none('float32'), none('stable')], null);
   }
   const k = decisiveEdge(exact.tests);
-  const tb64 = textbookPointInPolygon(F64, p, P);
-  const tb32 = textbookPointInPolygon(F32, p, P);
+  const tb64 = textbookPointInPolygon(F64, p, P, rule);
+  const tb32 = textbookPointInPolygon(F32, p, P, rule);
   const core = d.test.tests;
   const normals = d.n.value;
   const stableSide = dot(normals[k], sub(p, P[k]));
@@ -141,13 +150,14 @@ export interface PolygonUlpMapOptions {
 export function pointInPolygonUlpMap(state: DemoState, options: PolygonUlpMapOptions = {}): (UlpMap & { readonly edge: number }) | null {
   const P = pointInPolygonDemo.compute(state).P;
   const p = state.p as unknown as Vec2;
-  const exact = exactHalfSpaceSigns(p, P);
+  const rule = normalRule(state);
+  const exact = exactHalfSpaceSigns(p, P, { normal: rule });
   if (exact.kind === 'degenerate') return null;
   const edge = options.edge ?? decisiveEdge(exact.tests);
   const a = P[edge], b = P[(edge + 1) % P.length];
   const centre = edgeMapCentre(a, b, p);
   const map = options.test === 'orientation'
     ? ulpMap({ test: 'orientation', q: a, r: b, centre, size: options.size })
-    : ulpMap({ test: 'half-plane', polygon: P, edge, centre, size: options.size });
+    : ulpMap({ test: 'half-plane', polygon: P, edge, centre, size: options.size, normal: rule });
   return { ...map, edge };
 }

@@ -31,6 +31,11 @@ export function fanNormal(ar: Arith, pts: readonly Vec3[]): Vec3 {
   return n;
 }
 
+/** The notes' normal N = e(0) × e(1), e(i) = p(i+1) − p(i), of (already loaded) vertices, in the format of `ar`. */
+export function firstEdgesNormal(ar: Arith, pts: readonly Vec3[]): Vec3 {
+  return cross3(ar, sub3(ar, pts[1], pts[0]), sub3(ar, pts[2], pts[1]));
+}
+
 /** The notes' tests of the point p against (loaded) vertices with normal N, in the format of `ar`. */
 export function floatEdgeTests(ar: Arith, p: Vec3, pts: readonly Vec3[], N: Vec3): FloatEdgeTest[] {
   return pts.map((pi, i) => {

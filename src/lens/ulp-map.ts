@@ -17,10 +17,10 @@
  */
 import type { Vec2 } from '../core/types';
 import {
-  exactFanNormal, qAdd, qCompare, qCross, qDot, qFromDouble, qMul, qNeg, qSign, qSub, qVec3, qVSub, stepFloat, type Rational,
+  exactFanNormal, type ExactNormalRule, qAdd, qCompare, qCross, qDot, qFromDouble, qMul, qNeg, qSign, qSub, qVec3, qVSub, stepFloat, type Rational,
 } from '../core/exact';
 import { cross3, dot3, F64, sign } from './arith';
-import { fanNormal } from './polygon-tests';
+import { fanNormal, firstEdgesNormal } from './polygon-tests';
 
 /** Kettner's naive orientation test (the point p first). */
 export interface OrientationMapInput {
@@ -34,6 +34,8 @@ export interface HalfPlaneMapInput {
   readonly test: 'half-plane';
   readonly polygon: readonly Vec2[];
   readonly edge: number;
+  /** Which N: the notes' e(0) × e(1) (`'first-edges'`, default, the demo's default) or the fan sum. */
+  readonly normal?: ExactNormalRule;
 }
 
 /** Where the grid lies: `centre` is the double at cell (offset, offset); cells are adjacent doubles. */
@@ -84,18 +86,19 @@ function orientationTest(q: Vec2, r: Vec2): Test {
   };
 }
 
-function halfPlaneTest(polygon: readonly Vec2[], edge: number): Test {
+function halfPlaneTest(polygon: readonly Vec2[], edge: number, rule: ExactNormalRule): Test {
   const k = polygon.length;
   if (!Number.isInteger(edge) || edge < 0 || edge >= k) throw new RangeError(`ulpMap: edge must be an index of the polygon (0 … ${k - 1}), got ${edge}`);
   // In doubles, as the notes' formula computes it.
   const pts = polygon.map((p) => [p[0], p[1], 0] as const);
-  const N = fanNormal(F64, pts);
+  const N = rule === 'fan' ? fanNormal(F64, pts) : firstEdgesNormal(F64, pts);
   const a = pts[edge], b = pts[(edge + 1) % k];
   const n = cross3(F64, [b[0] - a[0], b[1] - a[1], 0], N);
   const limit = dot3(F64, n, a);
   // Exactly: side = n(i) • (p − p(i)) with the exact n(i).
   const qp = polygon.map((p) => qVec3(p));
-  const en = qCross(qVSub(qp[(edge + 1) % k], qp[edge]), exactFanNormal(qp));
+  const eN = rule === 'fan' ? exactFanNormal(qp) : qCross(qVSub(qp[1], qp[0]), qVSub(qp[2], qp[1]));
+  const en = qCross(qVSub(qp[(edge + 1) % k], qp[edge]), eN);
   return {
     naive: (x, y) => (n[0] * x + n[1] * y + n[2] * 0) - limit,
     alpha: qNeg(qDot(en, qp[edge])),
@@ -145,7 +148,7 @@ export function ulpMap(input: UlpMapInput): UlpMap {
   const size = input.size ?? 256;
   if (!Number.isInteger(size) || size < 1 || size > 1024) throw new RangeError(`ulpMap: size must be an integer in 1 … 1024, got ${size}`);
   const offset = input.offset ?? Math.floor(size / 2);
-  const test = input.test === 'orientation' ? orientationTest(input.q, input.r) : halfPlaneTest(input.polygon, input.edge);
+  const test = input.test === 'orientation' ? orientationTest(input.q, input.r) : halfPlaneTest(input.polygon, input.edge, input.normal ?? 'first-edges');
   const xs = adjacent(input.centre[0], size, offset);
   const ys = adjacent(input.centre[1], size, offset);
   // Exact: sign(col[i] + row[j]) with col[i] = β x_i (monotone in i) and row[j] = α + γ y_j.

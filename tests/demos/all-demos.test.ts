@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { demos } from '../../src/demos/registry';
-import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../../src/demos/types';
+import type { DemoDefinition, DemoState } from '../../src/demos/types';
+import { arbitraryState, defaults } from './arbitraries';
 
 const ids = [
   'handedness', 'points-vectors', 'determinant', 'add-scale', 'dot-product', 'projection',
@@ -12,35 +13,6 @@ const ids = [
   'distance-point-line', 'distance-point-plane', 'point-in-polygon', 'point-in-polyhedron',
   'reflection', 'ray-sphere', 'ray-ellipsoid', 'ray-plane', 'ray-polygon', 'line-line', 'ray-polyhedron',
 ];
-
-export function defaults(demo: DemoDefinition<unknown>): Record<string, StateValue> {
-  return Object.fromEntries(demo.inputs.map((i) => [i.name, i.default]));
-}
-
-/** Coordinates a drag can produce: small integers (hits degenerate cases often) and reals. */
-const coord = fc.oneof(fc.integer({ min: -4, max: 4 }), fc.double({ min: -8, max: 8, noNaN: true }));
-
-function arbitraryValue(input: InputSpec, dim: number): fc.Arbitrary<StateValue> {
-  switch (input.kind) {
-    case 'point':
-    case 'vector':
-      return fc.oneof(
-        { weight: 6, arbitrary: fc.array(coord, { minLength: dim, maxLength: dim }) },
-        { weight: 1, arbitrary: fc.constant(new Array(dim).fill(0)) },
-        { weight: 1, arbitrary: fc.constant(input.default as number[]) },
-      );
-    case 'scalar':
-      return fc.oneof(fc.double({ min: input.min, max: input.max, noNaN: true }), fc.constant(input.min), fc.constant(0));
-    case 'choice':
-      return fc.constantFrom(...input.options.map((o) => o.value));
-    case 'toggle':
-      return fc.boolean();
-  }
-}
-
-function arbitraryState(demo: DemoDefinition<unknown>): fc.Arbitrary<DemoState> {
-  return fc.record(Object.fromEntries(demo.inputs.map((i) => [i.name, arbitraryValue(i, demo.dim)])));
-}
 
 function findNaN(value: unknown, path = ''): string | null {
   if (typeof value === 'number') return Number.isNaN(value) ? path || '(root)' : null;
@@ -66,7 +38,23 @@ function run(demo: DemoDefinition<unknown>, state: DemoState) {
     drawables: demo.draw(state, result),
     formula: demo.formula(state, result),
     readouts: demo.readouts(state, result),
+    text: demo.describe(state, result),
   };
+}
+
+/** What must never reach a person in the text alternative: broken values, and raw doubles (17 digits). */
+const BROKEN = /NaN|undefined|null|Infinity|\[object|\d\.\d{4,}e/;
+/** Rounding noise: a tiny power of ten (6.123e−17) — unless the state itself holds tiny numbers. */
+const NOISE = /e[-−]1\d/;
+
+function hasTinyInput(state: DemoState): boolean {
+  return Object.values(state).some((v) => (Array.isArray(v) ? v : [v]).some((x) => typeof x === 'number' && x !== 0 && Math.abs(x) < 1e-6));
+}
+
+function checkText(text: string, state: DemoState): void {
+  if (typeof text !== 'string' || text.trim().length === 0) throw new Error(`empty description for ${JSON.stringify(state)}`);
+  const bad = BROKEN.exec(text) ?? (hasTinyInput(state) ? null : NOISE.exec(text));
+  if (bad) throw new Error(`"${bad[0]}" in the description "${text}" for ${JSON.stringify(state)}`);
 }
 
 describe('the registry', () => {
@@ -97,6 +85,10 @@ for (const demo of demos) {
       expect(demo.explanation.length).toBeGreaterThan(40);
     });
 
+    it('describes its default and preset states in plain words, without noise', () => {
+      for (const state of [defaults(demo), { ...defaults(demo), ...(demo.preset?.state ?? {}) }]) checkText(run(demo, state).text, state);
+    });
+
     it('renders its default state without a warning', () => {
       const out = run(demo, defaults(demo));
       expect(out.drawables.length).toBeGreaterThan(0);
@@ -118,6 +110,7 @@ for (const demo of demos) {
           const nan = findNaN(out);
           if (nan) throw new Error(`NaN at ${nan} for state ${JSON.stringify(state)}`);
           if (out.formula.tone === 'warn') expect(out.formula.message?.length ?? 0).toBeGreaterThan(0);
+          checkText(out.text, state);
         }),
         { numRuns: 300, seed: 2024 },
       );

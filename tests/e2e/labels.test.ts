@@ -208,6 +208,7 @@ describe('labels while dragging and in other worlds', () => {
         { kind: 'label' as const, at: [-1, 0, 0], text: 'short' },
       ],
       formula: () => ({ lines: [] }),
+      describe: () => 'A point with a long label, and a short label.',
       readouts: () => ({}),
     }));
     await showDemo(page, 'long-label', false);

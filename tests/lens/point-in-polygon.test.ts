@@ -1,15 +1,15 @@
 import { describe, expect, it } from 'vitest';
-import { edgeOutwardNormals, pointInConvexPolygon, type Vec2 } from '../../src/core';
+import type { Vec2 } from '../../src/core';
+import pointInPolygonDemo from '../../src/demos/point-in-polygon';
 import { exactHalfSpaceSigns, qToDouble, ulpsBetween } from '../../src/core/exact';
 import { lensReport, ulpMap, ulpMapCell } from '../../src/lens';
 import { stateFor } from './support';
 
 const NAMES = ['P0', 'P1', 'P2', 'P3', 'P4'];
 
-/** The notes' test of edge i verbatim in doubles: n(i) • p − n(i) • P(i), n(i) = e(i) × N, N the fan sum. */
+/** The notes' test of edge i verbatim in doubles: n(i) • p − n(i) • P(i), n(i) = e(i) × N, N = e(0) × e(1) (the demo's default). */
 function plainSide(P: readonly Vec2[], p: Vec2, i: number): number {
-  let Nz = 0;
-  for (let k = 1; k + 1 < P.length; k++) Nz += (P[k][0] - P[0][0]) * (P[k + 1][1] - P[0][1]) - (P[k][1] - P[0][1]) * (P[k + 1][0] - P[0][0]);
+  const Nz = (P[1][0] - P[0][0]) * (P[2][1] - P[1][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[1][0]);
   const a = P[i], b = P[(i + 1) % P.length];
   const n = [(b[1] - a[1]) * Nz, -((b[0] - a[0]) * Nz)];
   return (n[0] * p[0] + n[1] * p[1]) - (n[0] * a[0] + n[1] * a[1]);
@@ -29,18 +29,18 @@ describe('point-in-polygon lens', () => {
     it(`state ${i}: the decisive edge's test value is the exact module's, the notes' and the core's`, () => {
       const P = polygonOf(s), p = s.p as unknown as Vec2;
       const rep = lensReport('point-in-polygon', s);
-      const exact = exactHalfSpaceSigns(p, P);
+      const exact = exactHalfSpaceSigns(p, P, { normal: 'first-edges' });
       if (exact.kind === 'degenerate') throw new Error('a real polygon');
       const k = Number(/edge (\d)/.exec(rep.quantity)![1]);
       expect(rep.exact.value).toBe(qToDouble(exact.tests[k].side));
       expect(rep.methods[0].value).toBe(plainSide(P, p, k));
-      const n = edgeOutwardNormals(P);
+      const n = pointInPolygonDemo.compute(s).n;
       const coreSide = n.kind === 'ok' ? n.value[k][0] * (p[0] - P[k][0]) + n.value[k][1] * (p[1] - P[k][1]) : NaN;
       expect(rep.methods[2].value).toBe(coreSide);
       expect(rep.methods[0].ulps).toBe(ulpsBetween(rep.methods[0].value!, exact.tests[k].side));
       expect(rep.edges!.map((e) => e.exactSign)).toEqual(exact.tests.map((t) => t.sign));
       expect(rep.edges!.map((e) => e.textbookSign)).toEqual(P.map((_, j) => Math.sign(plainSide(P, p, j)) + 0));
-      const core = pointInConvexPolygon(p, P);
+      const core = pointInPolygonDemo.compute(s).test;
       expect(rep.edges!.map((e) => e.stablePasses)).toEqual(core.kind !== 'degenerate' ? core.tests.map((t) => t.passes) : []);
       expect(rep.methods[2].answer.startsWith(core.kind)).toBe(true);
     });
@@ -58,7 +58,7 @@ describe('point-in-polygon lens', () => {
     expect(v?.kind === 'wrong-sign' || v?.kind === 'wrong-side').toBe(true);
     expect(v!.message).toMatch(/edge 0|edge 0's/);
     expect(Math.sign(plainSide(P, p, 0))).toBe(map.naive[c]);
-    const exact = exactHalfSpaceSigns(p, P);
+    const exact = exactHalfSpaceSigns(p, P, { normal: 'first-edges' });
     expect(exact.kind !== 'degenerate' && exact.tests[0].sign).toBe(map.exact[c]);
   });
 

@@ -76,8 +76,8 @@ describe('tuples', () => {
     expect(check({ readout: 'P', equals: [1.05, 2, 2], relTol: 0.02 }).passed).toBe(false);
   });
   it('the default message names the worst coordinate', () => {
-    expect(check({ readout: 'P', equals: [1, 2.5, 2], tol: 0.05 }).message).toBe('P = <1, 2, 2>: not yet <1, 2.5, 2> ± 0.05 (y is off by 0.5)');
-    expect(check({ readout: 'P', equals: [1, 2.5, 2], tol: 0.05, feedback: { off: 'P is elsewhere' } }).message).toBe('P = <1, 2, 2>: P is elsewhere');
+    expect(check({ readout: 'P', equals: [1, 2.5, 2], tol: 0.05 }).message).toBe('P = ⟨1, 2, 2⟩: not yet ⟨1, 2.5, 2⟩ ± 0.05 (y is off by 0.5)');
+    expect(check({ readout: 'P', equals: [1, 2.5, 2], tol: 0.05, feedback: { off: 'P is elsewhere' } }).message).toBe('P = ⟨1, 2, 2⟩: P is elsewhere');
   });
   it('a tuple of another length, or a number for a tuple goal, fails with a message', () => {
     const r = check({ readout: 'u', equals: [0.6, 0.8, 0], tol: 0.05 });
@@ -120,7 +120,7 @@ describe('readouts that do not exist', () => {
     expect(check({ readout: 't', exists: false })).toMatchObject({ passed: true, value: null, message: 't does not exist in this state, as asked (not to exist)' });
     expect(check({ readout: 't', exists: true, feedback: { missing: 'no hit' } })).toMatchObject({ passed: false, message: 't does not exist in this state: no hit' });
     expect(check({ readout: 'Δ', exists: true }).passed).toBe(true);
-    expect(check({ readout: 'P', exists: false, feedback: { off: 'the ray still hits' } })).toMatchObject({ passed: false, value: [1, 2, 2], message: 'P = <1, 2, 2>: the ray still hits' });
+    expect(check({ readout: 'P', exists: false, feedback: { off: 'the ray still hits' } })).toMatchObject({ passed: false, value: [1, 2, 2], message: 'P = ⟨1, 2, 2⟩: the ray still hits' });
   });
 });
 
@@ -139,7 +139,7 @@ describe('labels and wants', () => {
     expect(goalLabel({ readout: 'v', of: 'length', min: 1 })).toBe('|v|');
     expect(goalLabel({ readout: 'unit Vz', of: 'z', min: 1 })).toBe('(unit Vz).z');
     expect(goalWants({ readout: 'x', equals: 5 })).toBe('5');
-    expect(goalWants({ readout: 'x', equals: [1, -2], tol: 0.1 })).toBe('<1, −2> ± 0.1');
+    expect(goalWants({ readout: 'x', equals: [1, -2], tol: 0.1 })).toBe('⟨1, −2⟩ ± 0.1');
     expect(goalWants({ readout: 'x', exists: true })).toBe('to exist');
   });
 });

@@ -60,9 +60,17 @@ function halfSpaceTests(q: QVec3, pts: readonly QVec3[], N: QVec3): ExactHalfSpa
   });
 }
 
-function containment(q: QVec3, pts: readonly QVec3[], fn: string): ExactContainment {
+/**
+ * Which polygon normal N the half-space tests use: `'fan'`, the fan sum over every vertex
+ * (Newell's normal, the core's), or `'first-edges'`, the notes' N = e(0) × e(1) with
+ * e(i) = p(i+1) − p(i). For a convex counter-clockwise polygon both point the same way, so the
+ * signs agree; the test values differ by a positive factor.
+ */
+export type ExactNormalRule = 'fan' | 'first-edges';
+
+function containment(q: QVec3, pts: readonly QVec3[], fn: string, rule: ExactNormalRule = 'fan'): ExactContainment {
   if (pts.length < 3) return { kind: 'degenerate', reason: 'too-few-vertices', message: 'a polygon needs at least 3 vertices' };
-  const normal = exactFanNormal(pts);
+  const normal = rule === 'fan' ? exactFanNormal(pts) : qCross(qVSub(pts[1], pts[0]), qVSub(pts[2], pts[1]));
   if (qVIsZero(normal)) return { kind: 'degenerate', reason: 'collinear', message: `${fn}: the polygon has no area: N = 0 exactly (its vertices lie on one line)` };
   const tests = halfSpaceTests(q, pts, normal);
   const inside = tests.every((t) => t.passes);
@@ -72,13 +80,13 @@ function containment(q: QVec3, pts: readonly QVec3[], fn: string): ExactContainm
 /**
  * The exact half-space signs of p against a convex polygon (SPEC topic 15): for each edge, the
  * sign of `n(i) • (p − p(i))` with `n(i) = e(i) × N` (see the module comment). A 3D point off the
- * polygon's plane is judged by its projection (the prism test, as in the core). Degenerate:
- * fewer than 3 vertices, or N = 0 exactly.
+ * polygon's plane is judged by its projection (the prism test, as in the core). `normal` picks N
+ * (see {@link ExactNormalRule}; default the fan sum). Degenerate: fewer than 3 vertices, or N = 0 exactly.
  */
-export function exactHalfSpaceSigns(p: Vec, polygon: Polygon<Vec>): ExactContainment {
+export function exactHalfSpaceSigns(p: Vec, polygon: Polygon<Vec>, options: { readonly normal?: ExactNormalRule } = {}): ExactContainment {
   assertPolygon('exactHalfSpaceSigns', polygon);
   assertVec('exactHalfSpaceSigns', 'p', p, polygon[0].length);
-  return containment(qVec3(p), polygon.map((v) => qVec3(v)), 'exactHalfSpaceSigns');
+  return containment(qVec3(p), polygon.map((v) => qVec3(v)), 'exactHalfSpaceSigns', options.normal ?? 'fan');
 }
 
 /** The ray–polygon result, exactly: a hit (t, point, the point's tests) or a miss with the plane step. */
