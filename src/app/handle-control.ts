@@ -17,7 +17,8 @@ import { HandleKeys } from '../ui/handle-keys';
 import type { LiveRegion } from '../ui/live-region';
 import type { Toolbar } from '../ui/toolbar';
 import type { DemoSession } from './session';
-import { handlePosition, isActive, isPlanar, valueForHandle, type MutableState } from './state';
+import { isActive, isPlanar } from '../ui/inputs';
+import { handlePosition, valueForHandle, type MutableState } from './state';
 import type { Stage } from './stage';
 
 export interface HandleControlHost {

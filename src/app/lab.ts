@@ -196,6 +196,11 @@ export class Lab implements LabCore {
     this.toolbar.setDim(demo.dim);
     this.toolbar.setWorld(this.stage.world);
     this.panels.open(demo, this.session.state);
+    if (switching) {
+      // A new demo starts at the top of its panel (and, on a phone, of the page).
+      this.panels.element.scrollTop = 0;
+      this.dom.main.scrollTop = 0;
+    }
     this.stage.open(demo.dim, switching, demo.view);
     this.update({ fit: true });
     if (opts.camera) this.setCamera(opts.camera);

@@ -8,6 +8,7 @@
  */
 import type { DemoDefinition, DemoState, Part } from '../demos/types';
 import { el } from '../ui/dom';
+import { stateScale } from '../ui/format';
 import { FormulaPanel } from '../ui/formula-panel';
 import { GuiPanel } from '../ui/gui-panel';
 import type { PanelContext, PanelSection, PanelUpdate } from '../ui/panel-section';
@@ -71,7 +72,10 @@ export class Panels {
 
     const valuesEl = section('Values', 'Values');
     const readouts = new ReadoutsPanel(valuesEl);
-    this.sections.push({ element: valuesEl, update: (u) => readouts.show(u.readouts) });
+    this.sections.push({
+      element: valuesEl,
+      update: (u) => readouts.show({ readouts: u.readouts, scale: stateScale(u.state), matrices: u.demo.matrixReadouts }),
+    });
 
     this.companionSlot = el('div', { class: 'vgl-companions' });
     this.sections.push({ element: this.companionSlot });

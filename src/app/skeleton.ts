@@ -7,6 +7,8 @@ import { el } from '../ui/dom';
 
 export interface Skeleton {
   readonly crumb: HTMLElement;
+  /** Below the header: the home or the demo view (on a phone it scrolls, scene and panel together). */
+  readonly main: HTMLElement;
   readonly noticeHost: HTMLElement;
   readonly homeView: HTMLElement;
   readonly demoView: HTMLElement;
@@ -35,7 +37,7 @@ export function buildSkeleton(root: HTMLElement, embedded: boolean, onHome: () =
   const main = el('div', { class: 'vgl-main' }, [noticeHost, homeView, demoView]);
   if (embedded) root.append(main);
   else root.append(header, main);
-  return { crumb, noticeHost, homeView, demoView, stage, canvasHost };
+  return { crumb, main, noticeHost, homeView, demoView, stage, canvasHost };
 }
 
 /** Undo / redo keys (Ctrl / ⌘ + Z, Ctrl + Shift + Z, Ctrl + Y) on `target`, except while typing. */

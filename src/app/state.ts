@@ -4,6 +4,7 @@
  */
 import type { Vec } from '../core/types';
 import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../demos/types';
+import { isPlanar } from '../ui/inputs';
 
 export type MutableState = Record<string, StateValue>;
 
@@ -149,16 +150,6 @@ export function describeRejections(rejected: readonly Rejection[], what = 'inval
   return `${rejected.length === 1 ? `${/^[aeiou]/.test(what) ? 'an' : 'a'} ${what}` : `${rejected.length} ${what}s`}: ${parts.join(', ')}`;
 }
 
-/** Whether `input` is held in the plane z = 0 in `state` (its `planar` declaration; a throwing one counts as false). */
-export function isPlanar(demo: DemoDefinition<any>, input: InputSpec, state: DemoState): boolean {
-  if (demo.dim !== 3 || (input.kind !== 'point' && input.kind !== 'vector') || !input.planar) return false;
-  try {
-    return input.planar(state) === true;
-  } catch {
-    return false;
-  }
-}
-
 /** `state` with the z of every planar input set to 0 (the same object when nothing had to change). */
 export function enforcePlanar(demo: DemoDefinition<any>, state: MutableState): MutableState {
   let out = state;
@@ -171,11 +162,3 @@ export function enforcePlanar(demo: DemoDefinition<any>, state: MutableState): M
   return out;
 }
 
-/** Whether an input is shown in this state (its `inactive` declaration; a throwing one keeps it). */
-export function isActive(input: InputSpec, state: DemoState): boolean {
-  try {
-    return input.inactive?.(state) !== true;
-  } catch {
-    return true;
-  }
-}

@@ -137,7 +137,7 @@ export default defineDemo<Result>({
       {
         symbolic: 'x\\,T_1 T_2 \\;\\text{vs}\\; x\\,T_2 T_1',
         substituted: `${pt(snapVec(r.x12))} \\;\\text{vs}\\; ${pt(snapVec(r.x21))}`,
-        result: r.commute ? text('T1 T2 = T2 T1: these two commute') : text('T1 T2 ≠ T2 T1: the order matters'),
+        result: r.commute ? text('T1 T2 = T2 T1: these two commute') : `T_1 T_2 \\ne T_2 T_1,\\; ${text('the order matters')}`,
       },
     ];
     if (r.singular) {
@@ -149,6 +149,7 @@ export default defineDemo<Result>({
     return { lines, tone: 'ok' as const };
   },
 
+  matrixReadouts: ['T1', 'T2', 'T1T2', 'T2T1'],
   readouts(_state, r) {
     return {
       T1: flatten(r.T1),

@@ -6,6 +6,10 @@
  * first page does not wait for it; until it arrives the TeX source is shown. Typesetting is
  * throttled to one pass per animation frame (dragging calls show() far more often), and each
  * distinct TeX string is typeset once and cached.
+ *
+ * Inline math wraps at its relations and operators, and \text{…} wraps at its spaces (styles.css);
+ * what still cannot fit (a wide matrix, a table) scrolls sideways in a region that is then
+ * keyboard-focusable and labelled, so it can be scrolled without a mouse.
  */
 import type { FormulaView } from '../demos/types';
 import { el } from './dom';
@@ -36,6 +40,7 @@ export class FormulaPanel {
   private frame = 0;
   private readonly cache = new Map<string, string>();
   private waiters: (() => void)[] = [];
+  private readonly resizeObserver: ResizeObserver | null;
   /** Milliseconds of each typesetting pass (the last 200). */
   readonly typesetTimes: number[] = [];
 
@@ -44,6 +49,9 @@ export class FormulaPanel {
     this.message = el('p', { class: 'vgl-formula-message', hidden: true, role: 'status' });
     this.element = el('div', { class: 'vgl-formula' }, [this.list, this.message]);
     host.append(this.element);
+    this.resizeObserver = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.markScrollable());
+    this.resizeObserver?.observe(this.list);
+    document.fonts?.ready.then(() => this.markScrollable(), () => undefined);
     loadKatex().then((k) => {
       this.katex = k;
       if (!this.pending && this.list.childElementCount) this.retypeset();
@@ -70,6 +78,7 @@ export class FormulaPanel {
 
   dispose(): void {
     if (this.frame) cancelAnimationFrame(this.frame);
+    this.resizeObserver?.disconnect();
     this.element.remove();
     for (const w of this.waiters) w();
   }
@@ -99,7 +108,7 @@ export class FormulaPanel {
       if (!li) {
         li = el('li', { class: 'vgl-formula-line' });
         for (const [key, caption] of ROWS) {
-          li.append(el('div', { class: `vgl-formula-row vgl-${key}`, 'data-row': key }, [
+          li.append(el('div', { class: `vgl-formula-row vgl-${key}`, 'data-row': key, 'data-caption': caption }, [
             el('span', { class: 'vgl-formula-caption', text: caption, 'aria-hidden': 'true' }),
             el('span', { class: 'vgl-formula-tex' }),
           ]));
@@ -113,6 +122,7 @@ export class FormulaPanel {
         if (!row.hidden) this.setTex(row.lastElementChild as HTMLElement, tex!);
       }
     });
+    this.markScrollable();
     const text = view.message ?? '';
     this.message.hidden = text === '';
     this.message.textContent = text;
@@ -139,12 +149,33 @@ export class FormulaPanel {
     target.innerHTML = html;
   }
 
+  /** Makes each formula row that overflows a focusable, labelled scrolling region (and only those). */
+  private markScrollable(): void {
+    this.list.querySelectorAll<HTMLElement>('.vgl-formula-line').forEach((li, i) => {
+      for (const row of li.querySelectorAll<HTMLElement>('.vgl-formula-row')) {
+        const cell = row.lastElementChild as HTMLElement;
+        const scrolls = !row.hidden && cell.scrollWidth > cell.clientWidth + 1;
+        if (scrolls === (cell.getAttribute('role') === 'region')) continue;
+        if (scrolls) {
+          cell.tabIndex = 0;
+          cell.setAttribute('role', 'region');
+          cell.setAttribute('aria-label', `Line ${i + 1}, ${row.dataset.caption ?? 'formula'} (scrolls sideways)`);
+        } else {
+          cell.removeAttribute('tabindex');
+          cell.removeAttribute('role');
+          cell.removeAttribute('aria-label');
+        }
+      }
+    });
+  }
+
   private retypeset(): void {
     for (const code of this.list.querySelectorAll<HTMLElement>('code.vgl-tex-source')) {
       const target = code.parentElement as HTMLElement;
       delete target.dataset.key;
       this.setTex(target, code.textContent ?? '');
     }
+    this.markScrollable();
     const w = this.waiters;
     this.waiters = [];
     for (const f of w) f();

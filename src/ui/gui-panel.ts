@@ -1,6 +1,10 @@
 /**
  * The inputs panel, generated from the demo's inputs with lil-gui: point / vector → a folder with
- * 2 or 3 number fields, scalar → slider, choice → dropdown, toggle → checkbox.
+ * 2 or 3 number fields, scalar → slider, choice → dropdown, toggle → checkbox. Each field is
+ * labelled with the input's short name (the notes' symbol: "r", "k", "mode"), so the widget keeps
+ * its width in a narrow panel; the description follows on a line of its own under the field
+ * (and is the field's tooltip and accessible description). A planar input's z field is disabled
+ * while it stays in z = 0.
  *
  * lil-gui's number fields silently coerce text ("1abc" → 1, "abc" ignored without a word). Each
  * field is guarded: a capture-phase listener on its text input runs before lil-gui's own and
@@ -11,6 +15,7 @@ import GUI, { type Controller, type NumberController } from 'lil-gui';
 import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../demos/types';
 import { formatNumber } from './format';
 import { el, uid } from './dom';
+import { isPlanar } from './inputs';
 import { parseNumberField } from './number-field';
 
 export interface GuiCallbacks {
@@ -29,6 +34,7 @@ interface Bound {
 
 export class GuiPanel {
   private gui: GUI | null = null;
+  private demo: DemoDefinition<any> | null = null;
   private bound: Bound[] = [];
   /** Guarded fields with a message up: the value kept, and how to clear the message. */
   private readonly shown = new Map<string, { kept: number; good: () => number; clear: () => void }>();
@@ -39,6 +45,7 @@ export class GuiPanel {
 
   build(demo: DemoDefinition<any>, state: DemoState): void {
     this.destroy();
+    this.demo = demo;
     const gui = new GUI({ container: this.host, title: 'Inputs', autoPlace: false, width: undefined });
     gui.domElement.classList.add('vgl-gui');
     this.gui = gui;
@@ -48,9 +55,8 @@ export class GuiPanel {
     for (const input of demo.inputs) {
       const proxy: Record<string, number | string | boolean> = {};
       const controllers: Controller[] = [];
-      const label = `${input.name} — ${input.description}`;
       if (input.kind === 'point' || input.kind === 'vector') {
-        const folder = gui.addFolder(label);
+        const folder = gui.addFolder(`${input.name} — ${input.description}`);
         folder.domElement.classList.add('vgl-gui-tuple');
         folder.domElement.dataset.input = input.name;
         const n = demo.dim;
@@ -66,39 +72,57 @@ export class GuiPanel {
           c.onFinishChange(() => this.cb.commit());
           controllers.push(c);
         }
-      } else if (input.kind === 'scalar') {
-        proxy.value = state[input.name] as number;
-        const c = gui.add(proxy, 'value', input.min, input.max, input.step).name(label);
-        c.domElement.dataset.input = input.name;
-        this.guard(c, input.name, () => proxy.value as number);
-        c.onChange((v: number) => this.cb.edit(input.name, v, true));
-        c.onFinishChange(() => this.cb.commit());
-        controllers.push(c);
-      } else if (input.kind === 'choice') {
-        proxy.value = state[input.name] as string;
-        const options: Record<string, string> = {};
-        for (const o of input.options) options[o.label] = o.value;
-        const c = gui.add(proxy, 'value', options).name(label);
-        c.domElement.dataset.input = input.name;
-        c.onChange((v: string) => this.cb.edit(input.name, v, false));
-        controllers.push(c);
-      } else if (input.kind === 'toggle') {
-        proxy.value = state[input.name] as boolean;
-        const c = gui.add(proxy, 'value').name(label);
-        c.domElement.dataset.input = input.name;
-        c.onChange((v: boolean) => this.cb.edit(input.name, v, false));
+      } else {
+        let c: Controller;
+        if (input.kind === 'scalar') {
+          proxy.value = state[input.name] as number;
+          c = gui.add(proxy, 'value', input.min, input.max, input.step);
+          c.onChange((v: number) => this.cb.edit(input.name, v, true));
+          c.onFinishChange(() => this.cb.commit());
+        } else if (input.kind === 'choice') {
+          proxy.value = state[input.name] as string;
+          const options: Record<string, string> = {};
+          for (const o of input.options) options[o.label] = o.value;
+          c = gui.add(proxy, 'value', options);
+          c.onChange((v: string) => this.cb.edit(input.name, v, false));
+        } else {
+          proxy.value = state[input.name] as boolean;
+          c = gui.add(proxy, 'value');
+          c.onChange((v: boolean) => this.cb.edit(input.name, v, false));
+        }
+        this.label(c, input);
+        if (input.kind === 'scalar') this.guard(c, input.name, () => proxy.value as number);
         controllers.push(c);
       }
       this.bound.push({ input, proxy, controllers });
     }
+    this.refresh(state);
   }
 
-  /** Shows `state` in the fields (a field being typed in keeps its text). */
+  /** Names a scalar / choice / toggle field by its symbol, with its description under it. */
+  private label(c: Controller, input: InputSpec): void {
+    c.name(input.name);
+    c.domElement.dataset.input = input.name;
+    c.domElement.title = input.description;
+    const desc = el('div', { class: 'vgl-gui-desc', id: uid('vgl-desc'), text: input.description });
+    c.domElement.after(desc);
+    const widget = (c as unknown as { $input?: HTMLElement; $select?: HTMLElement }).$select
+      ?? (c as unknown as { $input?: HTMLElement }).$input;
+    widget?.setAttribute('aria-describedby', desc.id);
+  }
+
+  /** Shows `state` in the fields (a field being typed in keeps its text); a planar input's z is disabled. */
   refresh(state: DemoState): void {
     for (const b of this.bound) {
       const v = state[b.input.name];
       if (Array.isArray(v)) {
         v.forEach((x, i) => (b.proxy[AXES[i]] = x));
+        const z = b.controllers[2];
+        if (z && this.demo) {
+          const planar = isPlanar(this.demo, b.input, state);
+          if (z._disabled !== planar) z.disable(planar);
+          z.domElement.title = planar ? `${b.input.name} stays in the plane z = 0 here` : '';
+        }
       } else if (v !== undefined) {
         b.proxy.value = v as number | string | boolean;
       }
@@ -111,6 +135,7 @@ export class GuiPanel {
   destroy(): void {
     this.gui?.destroy();
     this.gui = null;
+    this.demo = null;
     this.bound = [];
     this.errors.clear();
     this.shown.clear();
@@ -123,7 +148,7 @@ export class GuiPanel {
     const msg = el('p', { class: 'vgl-field-error', id: uid('vgl-err'), role: 'alert', hidden: true });
     c.domElement.after(msg);
     input.setAttribute('inputmode', 'decimal');
-    input.setAttribute('aria-describedby', msg.id);
+    input.setAttribute('aria-describedby', [input.getAttribute('aria-describedby'), msg.id].filter(Boolean).join(' '));
     const show = (text: string | null) => {
       if (text === null) {
         msg.hidden = true;

@@ -1,7 +1,19 @@
-/** The readouts table: demo.readouts() as name → value rows (rows are reused between updates). */
+/**
+ * The readouts table: demo.readouts() as name → value rows (rows are reused between updates).
+ * Numbers are cleaned relative to the state's magnitude, tuples relative to their own
+ * (format.ts); readouts the demo declares as matrices (`matrixReadouts`) are shown as rows.
+ */
 import type { Readout } from '../demos/types';
-import { formatReadout } from './format';
 import { el } from './dom';
+import { formatReadout, matrixRows } from './format';
+
+export interface ReadoutsView {
+  readonly readouts: Readonly<Record<string, Readout>>;
+  /** The magnitude of the state the readouts came from (see format.ts's stateScale). */
+  readonly scale?: number;
+  /** Names of readouts that are square matrices given flat, row by row. */
+  readonly matrices?: readonly string[];
+}
 
 export class ReadoutsPanel {
   readonly element: HTMLElement;
@@ -18,7 +30,8 @@ export class ReadoutsPanel {
     host.append(this.element);
   }
 
-  show(readouts: Readonly<Record<string, Readout>>): void {
+  show(view: ReadoutsView): void {
+    const { readouts, scale = 1, matrices = [] } = view;
     const names = Object.keys(readouts);
     for (const [name, r] of this.rows) {
       if (!(name in readouts)) {
@@ -35,13 +48,23 @@ export class ReadoutsPanel {
         this.rows.set(name, r);
       }
       if (this.body.children[i] !== r.row) this.body.insertBefore(r.row, this.body.children[i] ?? null);
-      const text = formatReadout(readouts[name]);
+      const value = readouts[name];
+      const rows = matrices.includes(name) ? matrixRows(value) : null;
+      const text = rows ? rows.map((row) => row.join('\t')).join('\n') : formatReadout(value, scale);
       if (text !== r.text) {
         r.text = text;
-        r.value.textContent = text;
-        r.value.classList.toggle('vgl-undefined', readouts[name] === null);
+        if (rows) r.value.replaceChildren(matrixTable(rows));
+        else r.value.textContent = text;
+        r.value.classList.toggle('vgl-undefined', value === null);
       }
     });
     this.element.hidden = names.length === 0;
   }
+}
+
+/** A matrix as a small table in brackets, one row per matrix row. */
+function matrixTable(rows: readonly (readonly string[])[]): HTMLElement {
+  return el('table', { class: 'vgl-matrix' }, [
+    el('tbody', {}, rows.map((row) => el('tr', {}, row.map((x) => el('td', { text: x }))))),
+  ]);
 }
