@@ -153,7 +153,7 @@ export function createApi(lab: Lab): VectorLabApi {
       drawables: () => JSON.parse(JSON.stringify(lab.drawables())),
       snapshot: () => lab.sceneView?.toDataURL() ?? null,
       announcement: () => lab.live.text,
-      fieldErrors: () => Object.fromEntries(lab.gui.errors),
+      fieldErrors: () => Object.fromEntries(lab.fieldErrors()),
       registerDemo: (demo) => lab.registerDemo(demo),
     },
   };

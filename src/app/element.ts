@@ -11,7 +11,8 @@
 import type { ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, VectorLabInstance } from '../lib/types';
 import type { Lab } from './lab';
 import { clip, parseCamera, parseLayout } from './link-options';
-import { createLab } from './mount';
+import { createLab } from './create-lab';
+import { registryCatalogue } from './mount';
 
 export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up'] as const;
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
@@ -178,7 +179,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       const { options, notes } = this.#options();
       if (state) options.state = state;
       if (camera) options.camera = camera;
-      const { lab, instance } = createLab(this, options, { notes });
+      const { lab, instance } = createLab(this, options, { notes, catalogue: registryCatalogue });
       this.#lab = lab;
       this.#instance = instance;
       this.#off = instance.on('change', (detail: ChangeDetail) => {

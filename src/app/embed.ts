@@ -4,16 +4,23 @@
  * (see link-options.ts) — talking to the parent page through postMessage (messages.ts), and
  * exposing the same `window.vectorLab` automation API as the lab page. A new hash (the parent
  * changed the iframe's src fragment) rebuilds it.
+ *
+ * It loads only the linked demo's module before drawing it (catalogue.ts); the other demos
+ * follow after the first frame (for the demo list, shown when the link names no known demo).
  */
 import { createApi } from './api';
+import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
+import { createLab } from './create-lab';
 import { parseLink } from './link-options';
 import { connectParent } from './messages';
-import { createLab } from './mount';
+import { afterNextFrame } from '../ui/dom';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
 let stop: (() => void) | null = null;
+let generation = 0;
 
-function start(): void {
+async function start(): Promise<void> {
+  const run = ++generation;
   const link = parseLink(location.hash, 'embed');
   const ignored = [...link.worldErrors, ...link.problems];
   const notes: string[] = [];
@@ -30,7 +37,12 @@ function start(): void {
   if (!link.stateError && link.state !== undefined) options.state = link.state;
   if (link.camera) options.camera = link.camera;
   if (!link.demo) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
-  const { lab, instance } = createLab(host, options, { notes, fill: true });
+  const demo = link.demo ? await loadDemo(link.demo) : null;
+  if (run !== generation) return; // the hash changed while the demo was loading
+  const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : await loadCatalogue();
+  if (run !== generation) return;
+  const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
+  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete });
   window.vectorLab = createApi(lab);
   const disconnect = connectParent(instance, { window, origin: link.origin });
   stop = () => {
@@ -39,8 +51,14 @@ function start(): void {
   };
 }
 
-window.addEventListener('hashchange', () => {
+function restart(): void {
   stop?.();
-  start();
-});
-start();
+  stop = null;
+  start().catch((e: unknown) => {
+    console.error('Vector Geometry Lab: the demo could not be loaded', e);
+    host.textContent = 'This demo could not be loaded (a network problem?). Reload the page to try again.';
+  });
+}
+
+window.addEventListener('hashchange', restart);
+restart();

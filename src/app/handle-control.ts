@@ -93,7 +93,13 @@ export class HandleControl {
       const p = handlePosition(demo, i, session.state);
       if (!p) continue;
       const color = i.kind === 'point' || i.kind === 'vector' ? i.color : undefined;
-      specs.push({ name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}` });
+      const value = session.state[i.name];
+      // A vector's handle is its tip; newer scenes show the vector's own value while it is dragged.
+      const spec: HandleSpec & { vector?: Vec } = {
+        name: i.name, position: p, color: colorHex(color, 'input'), title: `${i.name} — ${i.description}`,
+        vector: i.kind === 'vector' && Array.isArray(value) ? value : undefined,
+      };
+      specs.push(spec);
     }
     return specs;
   }
@@ -103,14 +109,16 @@ export class HandleControl {
     return this.specs().map((s) => new Vector3(s.position[0], s.position[1], s.position[2] ?? 0));
   }
 
-  /** Shows the handles of the current state, in the scene and as keyboard buttons. */
-  sync(): void {
+  /** Shows the handles of the current state, in the scene and as keyboard buttons; returns how many there are. */
+  sync(): number {
     const demo = this.host.session.current;
-    this.layer?.set(this.specs());
+    const specs = this.specs();
+    this.layer?.set(specs);
     const state = this.host.session.state;
     this.keys.set(!demo || this.host.readonly ? [] : this.inputs().map((i) => ({
       name: i.name, description: i.description, position: handlePosition(demo, i, state),
     })), demo?.dim ?? 3);
+    return specs.length;
   }
 
   /** Every handle's screen position (CSS pixels, relative to the viewport). */

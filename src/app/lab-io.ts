@@ -110,6 +110,7 @@ export function importStateText(lab: LabCore, text: string, name = 'the file'): 
     if (clamped.length) notes.unshift(`Clamped ${describeRejections(clamped, 'value')}.`);
     if (rejected.length) notes.unshift(`Ignored ${describeRejections(rejected)}.`);
     if (cam?.ok) lab.setCamera(cam.value);
+    else lab.frameIfOutOfView();
     if (notes.length) lab.notice.show(`Opened ${label}. ${notes.join(' ')}`);
     else lab.notice.clear();
   } else {

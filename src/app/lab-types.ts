@@ -12,7 +12,8 @@ import type { MutableState, Rejection } from './state';
 
 export interface LabOptions {
   readonly demos: readonly DemoDefinition<any>[];
-  readonly partTitles: Readonly<Record<Part, string>>;
+  /** The titles of the notes' parts (missing ones: the breadcrumb shows the demo's title alone). */
+  readonly partTitles: Readonly<Partial<Record<Part, string>>>;
   /** Keep `location.hash` in sync and follow it (the lab's own page). Default true. */
   readonly urlSync?: boolean;
   /** Undo / redo keys anywhere on the page, not only inside the root element. Default true. */
@@ -72,5 +73,7 @@ export interface LabCore {
   getCamera(): CameraView | null;
   setCamera(camera: unknown): boolean;
   edit(values: MutableState, continuous: boolean): void;
+  /** Frames the picture again when a state from outside moved it out of view. */
+  frameIfOutOfView(): void;
   show(id: string, opts?: ShowOptions): boolean;
 }

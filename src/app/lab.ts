@@ -25,6 +25,7 @@ import '../ui/styles.css';
 import { Activation } from './activation';
 import { HandleControl } from './handle-control';
 import { pagesFromLocation, shareCallbacks, type LinkPages } from './lab-io';
+import type { Catalogue } from './catalogue';
 import type { ChangeEvent, LabCore, LabOptions, SetStateResult, ShowOptions } from './lab-types';
 import { DEFAULT_LAYOUT, type CameraView, type EmbedLayout } from './link-options';
 import { Panels } from './panels';
@@ -48,7 +49,11 @@ export class Lab implements LabCore {
   lastUpdate = { demo: 0, sync: 0 };
 
   private demos: DemoDefinition<any>[];
-  private readonly partTitles: Readonly<Record<Part, string>>;
+  private partTitles: Readonly<Partial<Record<Part, string>>>;
+  /** Demos added at run time (registerDemo): kept when the catalogue is replaced. */
+  private readonly added: DemoDefinition<any>[] = [];
+  /** The rest of the catalogue, while it is still loading after a deep link. */
+  private pendingCatalogue: Promise<void> | null = null;
   private readonly setTitle: boolean;
   private readonly layout: 'page' | 'embed';
   private readonly links: LinkPages | null;
@@ -103,14 +108,21 @@ export class Lab implements LabCore {
       commit: () => this.commit(),
       refresh: () => this.update(),
     }, this.dom.stage);
-    this.activation = new Activation(root, this.dom.stage, options.activateOnClick ?? embedded, signal);
-    this.stage.whenCreated((view) => this.activation.attach(view));
+    this.activation = new Activation(root, this.dom.stage, options.activateOnClick ?? embedded, {
+      handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null,
+    }, signal);
+    this.stage.whenCreated((view) => {
+      this.activation.attach(view);
+      // The scene keeps its labels clear of what covers the canvas (a method of newer scenes).
+      const scene = view as SceneView & { setOccluders?: (items: readonly Element[]) => void };
+      scene.setOccluders?.([...this.toolbar.occluders, this.activation.doneButton, this.notice.element]);
+    });
 
     const share = embedded ? undefined : shareCallbacks(this, () => this.links ?? pagesFromLocation(), (t) => this.panels.share?.say(t));
     this.panels = new Panels({
       layout: this.layout,
       options: this.options,
-      partTitles: this.partTitles,
+      partTitle: (part) => this.partTitles[part] ?? '',
       context: {
         layout: this.layout,
         setState: (partial) => void this.setState(partial),
@@ -167,6 +179,11 @@ export class Lab implements LabCore {
    */
   show(id: string, opts: ShowOptions = {}): boolean {
     const demo = this.demos.find((d) => d.id === id);
+    if (!demo && this.pendingCatalogue) {
+      // A deep link started with its own demo only: this one opens when the catalogue is in.
+      void this.pendingCatalogue.then(() => this.show(id, opts));
+      return true;
+    }
     if (!demo) {
       const pre = opts.notice ? `${opts.notice} ` : '';
       this.home({ notice: `${pre}There is no demo called “${String(id).slice(0, 80)}”. Pick one below.` });
@@ -191,7 +208,7 @@ export class Lab implements LabCore {
     demoView.hidden = false;
     this.root.dataset.view = 'demo';
     this.root.dataset.demo = demo.id;
-    crumb.textContent = `${this.partTitles[demo.part] ?? ''} › ${demo.title}`;
+    this.showCrumb(demo);
     if (this.setTitle) document.title = `${demo.title} — Vector Geometry Lab`;
     this.toolbar.setDim(demo.dim);
     this.toolbar.setWorld(this.stage.world);
@@ -246,7 +263,19 @@ export class Lab implements LabCore {
     if (!demo) return { applied: [], rejected: [{ name: '(state)', reason: 'no demo is shown' }] };
     const { values, rejected } = validatePartial(demo, partial);
     this.edit(values, false);
+    this.frameIfOutOfView();
     return { applied: Object.keys(values), rejected };
+  }
+
+  /**
+   * After a state set from outside (setState, postMessage, a state file): when the picture no
+   * longer fits the canvas, frame it again, from the same direction. The user's own drags and
+   * fields never move the camera.
+   */
+  frameIfOutOfView(): void {
+    if (!this.session.current) return;
+    const points = this.handles.points();
+    if (!this.stage.contentInView(this.outputs.drawables, points)) this.stage.fit(this.outputs.drawables, points);
   }
 
   /**
@@ -361,9 +390,9 @@ export class Lab implements LabCore {
     return this.handles.screenPositions();
   }
 
-  /** The inputs panel (lil-gui fields). */
-  get gui(): Panels['gui'] {
-    return this.panels.gui;
+  /** Messages under number fields that refused bad text (field → message). */
+  fieldErrors(): ReadonlyMap<string, string> {
+    return this.panels.inputs.errors;
   }
 
   /** ms of each KaTeX typesetting pass. */
@@ -379,6 +408,7 @@ export class Lab implements LabCore {
 
   /** Resolves when the scene has been drawn and the formula typeset for the current state. */
   async idle(): Promise<void> {
+    await this.pendingCatalogue;
     await this.panels.idle();
     await this.stage.view?.idle();
   }
@@ -386,7 +416,40 @@ export class Lab implements LabCore {
   /** Adds a demo at run time (tests, later embeds). Replaces one with the same id. */
   registerDemo(demo: DemoDefinition<any>): void {
     this.demos = this.demos.filter((d) => d.id !== demo.id).concat([demo]);
+    this.added.push(demo);
     this.renderPicker();
+  }
+
+  /**
+   * Replaces the demo list and the parts' titles (the picker, what show() finds); demos added
+   * with registerDemo stay. The shown demo stays open.
+   */
+  setCatalogue(catalogue: Catalogue): void {
+    const ids = new Set(catalogue.demos.map((d) => d.id));
+    this.demos = [...catalogue.demos, ...this.added.filter((d) => !ids.has(d.id))];
+    this.partTitles = catalogue.partTitles;
+    this.renderPicker();
+    const demo = this.session.current;
+    if (demo) {
+      this.showCrumb(demo);
+      this.panels.retitle(demo);
+    }
+  }
+
+  /**
+   * A lab that starts with part of its demos (a deep link: just the linked one) takes the whole
+   * catalogue when `catalogue` resolves; until then a link or show() of another demo waits for
+   * it, and idle() too.
+   */
+  completeCatalogue(catalogue: Promise<Catalogue>): void {
+    const pending: Promise<void> = catalogue.then((c) => {
+      if (!this.disposed) this.setCatalogue(c);
+    }, (e: unknown) => {
+      console.error('Vector Geometry Lab: the list of demos could not be loaded', e);
+    }).finally(() => {
+      if (this.pendingCatalogue === pending) this.pendingCatalogue = null;
+    });
+    this.pendingCatalogue = pending;
   }
 
   /** Frees everything: listeners, timers, the GPU resources and the WebGL context itself. */
@@ -423,7 +486,7 @@ export class Lab implements LabCore {
     this.outputs = out;
     const tDemo = performance.now();
     this.stage.sync(out.drawables, opts.fit ? this.handles.points() : false);
-    this.handles.sync();
+    this.toolbar.setHandles(this.handles.sync() > 0);
     const t1 = performance.now();
     this.updateTimes.push(t1 - t0);
     if (this.updateTimes.length > 500) this.updateTimes.shift();
@@ -435,9 +498,19 @@ export class Lab implements LabCore {
     this.emit();
   }
 
+  /** The breadcrumb: the notes' part (once the catalogue has its title) › the demo. */
+  private showCrumb(demo: DemoDefinition<any>): void {
+    const part = this.partTitles[demo.part];
+    this.dom.crumb.textContent = part ? `${part} › ${demo.title}` : demo.title;
+  }
+
   /** Opens what the lab page's address says. */
   private applyHash(hash: string): void {
     const target = linkTarget(hash, this.demos);
+    if (target.kind === 'home' && target.unknown && this.pendingCatalogue) {
+      void this.pendingCatalogue.then(() => this.applyHash(hash));
+      return;
+    }
     this.stage.world = target.world;
     this.toolbar.setWorld(target.world);
     if (target.kind === 'home') this.home({ notice: target.notice });

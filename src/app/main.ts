@@ -1,17 +1,20 @@
 /**
  * The lab page's entry: mounts one lab on #app and exposes it as `window.vectorLab`.
  *
- * The lab itself (three.js, the scene, lil-gui: most of the JavaScript) is a lazy chunk, so the
- * home page is small: without a demo in the URL this entry first draws the picker — the same
- * markup the lab draws — and the lab chunk loads in the background, then takes over the page
- * (and `window.vectorLab` appears). A card clicked before that is a plain `#demo=` link the lab
- * opens when it starts. With a demo in the URL (a deep link) the lab loads at once.
+ * The lab itself (three.js, the scene: most of the JavaScript) is a lazy chunk, and so are the
+ * demos (catalogue.ts). Without a demo in the URL this entry first draws the picker — the same
+ * markup the lab draws — while the lab chunk loads in the background, then the lab takes over the
+ * page (and `window.vectorLab` appears); a card clicked before that is a plain `#demo=` link the
+ * lab opens when it starts. With a demo in the URL (a deep link) it loads the lab and that one
+ * demo's module, draws it, and only then the other demos (KaTeX and lil-gui also wait for the
+ * first frame: ui/formula-panel.ts, ui/inputs-section.ts).
  */
-import { demos, partTitles } from '../demos/registry';
-import { el } from '../ui/dom';
+import { afterNextFrame, el } from '../ui/dom';
 import { buildPicker } from '../ui/picker';
 import '../ui/styles.css';
 import type { VectorLabApi } from './api';
+import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
+import { parseHash } from './url-state';
 
 declare global {
   interface Window {
@@ -22,15 +25,16 @@ declare global {
 const root = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
 
 /** The home page as the lab draws it (header, picker), until the lab is loaded. */
-function drawHome(): void {
+function drawHome(catalogue: Catalogue): void {
+  if (root.dataset.view) return; // the lab came first
   root.classList.add('vgl', 'vgl-fill');
   root.replaceChildren();
   const brand = el('a', { class: 'vgl-brand', href: '#', text: 'Vector Geometry Lab' });
   const header = el('header', { class: 'vgl-header' }, [brand, el('span', { class: 'vgl-crumb' })]);
   const home = el('section', { class: 'vgl-home', 'aria-label': 'Demos' });
   buildPicker(home, {
-    demos,
-    partTitles,
+    demos: catalogue.demos,
+    partTitles: catalogue.partTitles,
     onPick: (id) => {
       root.setAttribute('aria-busy', 'true');
       location.hash = `demo=${encodeURIComponent(id)}`;
@@ -40,14 +44,18 @@ function drawHome(): void {
   document.title = 'Vector Geometry Lab';
 }
 
-async function startLab(): Promise<void> {
-  const [{ Lab }, { createApi }] = await Promise.all([import('./lab'), import('./api')]);
+async function startLab(first: string | null): Promise<void> {
+  const demo = first ? loadDemo(first) : Promise.resolve(null);
+  const [{ Lab }, { createApi }, linked] = await Promise.all([import('./lab'), import('./api'), demo]);
+  // A deep link to a known demo starts with that demo alone; everything else with all of them.
+  const catalogue: Catalogue = linked ? { demos: [linked], partTitles: {} } : await loadCatalogue();
   // Keep keyboard focus and the scroll position of the picker across the swap.
   const focused = (document.activeElement as HTMLElement | null)?.closest?.('[data-demo]')?.getAttribute('data-demo');
   const scrolled = root.querySelector('.vgl-home')?.scrollTop ?? 0;
   root.removeAttribute('aria-busy');
-  const lab = new Lab(root, { demos, partTitles });
+  const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles });
   window.vectorLab = createApi(lab);
+  if (linked) lab.completeCatalogue(new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue));
   lab.start();
   if (!lab.demoId) {
     const home = root.querySelector('.vgl-home');
@@ -56,9 +64,9 @@ async function startLab(): Promise<void> {
   }
 }
 
-const hash = location.hash;
-if (hash === '' || hash === '#') drawHome();
-startLab().catch((e: unknown) => {
+const first = parseHash(location.hash).demo;
+if (!first) void loadCatalogue().then(drawHome, () => undefined);
+startLab(first).catch((e: unknown) => {
   console.error('Vector Geometry Lab: the lab could not be loaded', e);
   root.removeAttribute('aria-busy');
   root.prepend(el('p', {

@@ -1,181 +1,21 @@
 /**
- * `mount(element, options)`: one live demo inside any element of any page — the base of the
- * library build, the `<vector-lab>` element and embed.html. Each call makes its own Lab (no
- * shared state), so a page can hold several; `destroy()` frees the WebGL context and every
- * listener and gives the element its old content back.
- *
- * Options from outside are checked one by one: an unknown key, a wrong type, broken JSON, NaN, a
- * huge number or an unknown demo never throws — the demo opens in its default state (or the demo
- * list, for an unknown id) with a notice saying, as text, what was ignored.
+ * `mount(element, options)`: the library's way to put a live demo into any element of any page
+ * (see create-lab.ts), with every demo of the registry.
  */
 import { demos, partTitles } from '../demos/registry';
-import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, VectorLabInstance } from '../lib/types';
-import { Lab } from './lab';
-import { importStateText, scenePng, stateFile } from './lab-io';
-import { clip, parseCamera, type CameraView, type EmbedLayout } from './link-options';
+import type { MountOptions, VectorLabInstance } from '../lib/types';
+import type { Catalogue } from './catalogue';
+import { createLab } from './create-lab';
 
-const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up'];
-
-/** Internal extras of {@link createLab} (embed.html, the custom element). */
-export interface CreateExtras {
-  /** Notes to show in the notice (what the caller already ignored). */
-  readonly notes?: readonly string[];
-  /** The lab fills the window (embed.html); it then also takes undo / redo keys page-wide. */
-  readonly fill?: boolean;
-}
-
-/** Options after validation. */
-interface Normalized {
-  demo: string | null;
-  state?: unknown;
-  layout: EmbedLayout;
-  camera?: CameraView;
-  world: { handedness?: 'left' | 'right'; up?: 'y' | 'z' };
-  notes: string[];
-}
-
-function describe(v: unknown): string {
-  if (typeof v === 'string') return `“${clip(v, 40)}”`;
-  if (v === null) return 'null';
-  if (Array.isArray(v)) return 'a list';
-  if (typeof v === 'number') return Number.isNaN(v) ? 'NaN' : String(v);
-  return typeof v;
-}
-
-/** Checks mount options; never throws. */
-export function normalizeOptions(options: unknown): Normalized {
-  const ignored: string[] = [];
-  const notes: string[] = [];
-  const out: Normalized = { demo: null, layout: { panel: true, controls: true, readonly: false }, world: {}, notes };
-  if (options === null || typeof options !== 'object' || Array.isArray(options)) {
-    notes.push('No demo was named (mount needs { demo: "<id>" }). Pick one below.');
-    return out;
-  }
-  const o = options as Record<string, unknown>;
-  for (const key of Object.keys(o)) if (!OPTION_KEYS.includes(key)) ignored.push(`the unknown option “${clip(key, 40)}”`);
-
-  if (typeof o.demo === 'string' && o.demo !== '') out.demo = o.demo;
-  else if (o.demo !== undefined && o.demo !== '') ignored.push(`demo=${describe(o.demo)} (expected a demo id)`);
-
-  if (typeof o.state === 'string') {
-    if (o.state.trim() !== '') {
-      try {
-        out.state = JSON.parse(o.state);
-      } catch {
-        notes.push('The state could not be read (it is not valid JSON); showing the default values.');
-      }
-    }
-  } else if (o.state !== undefined && o.state !== null) {
-    out.state = o.state; // validated value by value when the demo is shown
-  }
-
-  const flag = (key: 'panel' | 'controls', on: string): boolean => {
-    const v = o[key];
-    if (v === undefined || v === true || v === on) return true;
-    if (v === false || v === 'none') return false;
-    ignored.push(`${key}=${describe(v)} (expected "none" or "${on}")`);
-    return true;
-  };
-  out.layout = {
-    panel: flag('panel', 'formula'),
-    controls: flag('controls', 'gui'),
-    readonly: o.readonly === true,
-  };
-  if (o.readonly !== undefined && typeof o.readonly !== 'boolean') ignored.push(`readonly=${describe(o.readonly)} (expected true or false)`);
-
-  if (o.camera !== undefined) {
-    const c = parseCamera(o.camera);
-    if (c.ok) out.camera = c.value;
-    else ignored.push(`the camera (${c.reason})`);
-  }
-  if (o.world === 'left' || o.world === 'right') out.world.handedness = o.world;
-  else if (o.world !== undefined) ignored.push(`world=${describe(o.world)} (expected left or right)`);
-  if (o.up === 'y' || o.up === 'z') out.world.up = o.up;
-  else if (o.up !== undefined) ignored.push(`up=${describe(o.up)} (expected y or z)`);
-
-  if (ignored.length) notes.unshift(`Ignored ${ignored.join(', ')}.`);
-  return out;
-}
-
-function isElement(x: unknown): x is HTMLElement {
-  return !!x && typeof x === 'object' && (x as Node).nodeType === 1 && typeof (x as HTMLElement).appendChild === 'function';
-}
-
-/** Makes the Lab and the instance around it (the Lab is for embed.html's automation API). */
-export function createLab(element: HTMLElement, options: unknown, extras: CreateExtras = {}): { lab: Lab; instance: VectorLabInstance } {
-  if (!isElement(element)) throw new TypeError('vector-lab mount(): the first argument must be an element');
-  const n = normalizeOptions(options);
-  const notes = [...(extras.notes ?? []), ...n.notes];
-  const saved = [...element.childNodes];
-  const doc = element.ownerDocument;
-  const root = doc.createElement('div');
-  element.replaceChildren(root);
-  const lab = new Lab(root, {
-    demos,
-    partTitles,
-    layout: 'embed',
-    urlSync: false,
-    setTitle: false,
-    globalKeys: extras.fill ?? false,
-    fill: extras.fill ?? false,
-    embed: n.layout,
-  });
-  lab.setWorld(n.world);
-  const notice = notes.join(' ') || undefined;
-  if (n.demo) lab.show(n.demo, { state: n.state, camera: n.camera, notice });
-  else lab.home({ notice: notice ?? 'No demo was named (mount needs { demo: "<id>" }). Pick one below.' });
-
-  const dead = () => lab.isDisposed;
-  const instance: VectorLabInstance = {
-    element,
-    get demo() {
-      return dead() ? null : lab.demoId;
-    },
-    getState: () => (dead() ? null : lab.getState()),
-    setState: (partial): SetStateResult => (dead()
-      ? { applied: [], rejected: [{ name: '(state)', reason: 'the demo was destroyed' }] }
-      : lab.setState(partial)),
-    on: (event, fn: (d: ChangeDetail) => void) => {
-      if (event !== 'change') throw new TypeError(`vector-lab on(): unknown event "${String(event)}" (only "change")`);
-      if (typeof fn !== 'function') throw new TypeError('vector-lab on(): the listener must be a function');
-      if (dead()) return () => undefined;
-      const off = lab.on('change', (e) => fn({ demo: e.demo, state: e.state }));
-      return () => void off();
-    },
-    destroy: () => {
-      if (dead()) return;
-      lab.dispose();
-      root.remove();
-      if (element.childNodes.length === 0) element.append(...saved);
-    },
-    readouts: () => (dead() ? null : lab.readouts()),
-    notice: () => (dead() ? null : lab.notice.message),
-    getCamera: () => (dead() ? null : lab.getCamera()),
-    setCamera: (c) => (dead() ? false : lab.setCamera(c)),
-    toPNG: () => (dead() ? Promise.resolve(null) : scenePng(lab)),
-    exportState: () => (dead() ? null : (stateFile(lab) as StateFileJSON | null)),
-    importState: (file) => {
-      if (dead()) return false;
-      if (typeof file === 'string') return importStateText(lab, file);
-      let text: string;
-      try {
-        text = JSON.stringify(file);
-      } catch {
-        return false;
-      }
-      return typeof text === 'string' && importStateText(lab, text);
-    },
-    idle: () => (dead() ? Promise.resolve() : lab.idle()),
-  };
-  return { lab, instance };
-}
+/** Every demo of the registry, in the notes' order (what mount and <vector-lab> offer). */
+export const registryCatalogue: Catalogue = { demos, partTitles };
 
 /**
  * Mounts a demo into `element` (its content is replaced, and given back by destroy()).
  * Throws only when `element` is not an element; bad options show a notice instead.
  */
 export function mount(element: HTMLElement, options: MountOptions): VectorLabInstance {
-  return createLab(element, options).instance;
+  return createLab(element, options, { catalogue: registryCatalogue }).instance;
 }
 
 /** The demos available to mount: id, title and dimension, in the notes' order. */

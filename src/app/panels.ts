@@ -10,7 +10,7 @@ import type { DemoDefinition, DemoState, Part } from '../demos/types';
 import { el } from '../ui/dom';
 import { stateScale } from '../ui/format';
 import { FormulaPanel } from '../ui/formula-panel';
-import { GuiPanel } from '../ui/gui-panel';
+import { InputsSection } from '../ui/inputs-section';
 import type { PanelContext, PanelSection, PanelUpdate } from '../ui/panel-section';
 import { ReadoutsPanel } from '../ui/readouts-panel';
 import { SharePanel, type ShareCallbacks } from '../ui/share';
@@ -21,7 +21,8 @@ import type { MutableState } from './state';
 export interface PanelsOptions {
   readonly layout: 'page' | 'embed';
   readonly options: EmbedLayout;
-  readonly partTitles: Readonly<Record<Part, string>>;
+  /** The title of a part of the notes ('' while unknown). */
+  partTitle(part: Part): string;
   readonly context: PanelContext;
   /** Field edits (continuous while a slider or a number is dragged; commit ends it). */
   edit(values: MutableState, continuous: boolean): void;
@@ -39,7 +40,7 @@ function section(label: string, title?: string): HTMLElement {
 export class Panels {
   readonly element: HTMLElement;
   readonly formula: FormulaPanel;
-  readonly gui: GuiPanel;
+  readonly inputs: InputsSection;
   readonly share: SharePanel | null = null;
   private readonly sections: PanelSection[] = [];
   /** Where companion sections go (between the values and the inputs). */
@@ -49,7 +50,6 @@ export class Panels {
   private readonly titleEl: HTMLElement;
   private readonly explanationEl: HTMLElement;
   private readonly errorEl: HTMLElement;
-  private readonly presetButton: HTMLButtonElement;
   private demo: DemoDefinition<any> | null = null;
   private last: PanelUpdate | null = null;
   private disposed = false;
@@ -80,32 +80,13 @@ export class Panels {
     this.companionSlot = el('div', { class: 'vgl-companions' });
     this.sections.push({ element: this.companionSlot });
 
-    this.presetButton = el('button', { type: 'button', class: 'vgl-button vgl-primary', 'data-action': 'preset' });
-    const resetButton = el('button', { type: 'button', class: 'vgl-button', text: 'Reset', title: 'Back to the default values', 'data-action': 'reset' });
-    this.presetButton.addEventListener('click', () => opts.preset());
-    resetButton.addEventListener('click', () => opts.reset());
-    const guiHost = el('div', { class: 'vgl-gui-host' });
-    const inputsEl = section('Inputs');
-    inputsEl.append(el('div', { class: 'vgl-buttons' }, [this.presetButton, resetButton]), guiHost);
-    const editable = options.controls && !options.readonly;
-    inputsEl.hidden = !editable;
-    this.gui = new GuiPanel(guiHost, {
+    this.inputs = new InputsSection({
       edit: (name, value, continuous) => opts.edit({ [name]: value }, continuous),
       commit: () => opts.commit(),
-    });
-    this.sections.push({
-      element: inputsEl,
-      open: (demo, state) => {
-        this.presetButton.hidden = !demo.preset;
-        this.presetButton.textContent = demo.preset?.label ?? '';
-        this.presetButton.title = demo.preset ? `Load the notes' example: ${demo.preset.label}` : '';
-        if (editable) this.gui.build(demo, state);
-        else this.gui.destroy();
-      },
-      update: (u) => this.gui.refresh(u.state),
-      close: () => this.gui.destroy(),
-      dispose: () => this.gui.destroy(),
-    });
+      preset: () => opts.preset(),
+      reset: () => opts.reset(),
+    }, options.controls && !options.readonly);
+    this.sections.push(this.inputs);
 
     if (opts.share && !embedded) {
       const shareEl = section('Share and export', 'Share & export');
@@ -123,11 +104,16 @@ export class Panels {
   open(demo: DemoDefinition<any>, state: DemoState): void {
     this.demo = demo;
     this.last = null;
-    this.partEl.textContent = this.opts.partTitles[demo.part] ?? '';
+    this.partEl.textContent = this.opts.partTitle(demo.part);
     this.titleEl.textContent = demo.title;
     this.explanationEl.textContent = demo.explanation;
     this.openCompanions(demo);
     for (const s of this.allSections()) s.open?.(demo, state);
+  }
+
+  /** The intro's part label again (the parts' titles arrived after the demo opened). */
+  retitle(demo: DemoDefinition<any>): void {
+    this.partEl.textContent = this.opts.partTitle(demo.part);
   }
 
   /** Shows the results of an update in every section. */
@@ -146,9 +132,10 @@ export class Panels {
     for (const s of this.sections) s.close?.();
   }
 
-  /** Resolves when the formula is typeset for the last update. */
-  idle(): Promise<void> {
-    return this.formula.idle();
+  /** Resolves when the formula is typeset and the fields are built for the last update. */
+  async idle(): Promise<void> {
+    await this.inputs.idle();
+    await this.formula.idle();
   }
 
   dispose(): void {

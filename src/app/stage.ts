@@ -68,6 +68,27 @@ export class Stage {
     if (fit) v.fit(drawables, fit, true, this.viewHint);
   }
 
+  /**
+   * Whether `drawables` and `points` are all inside the canvas (the scene's own check where it
+   * has one, else the corners of their box projected by the camera).
+   */
+  contentInView(drawables: readonly Drawable[], points: readonly Vector3[]): boolean {
+    const v = this.view as (SceneView & { contentInView?: (d: readonly Drawable[], extra?: readonly Vector3[]) => boolean }) | null;
+    if (!v || v.width === 0 || v.height === 0) return true;
+    if (v.contentInView) return v.contentInView(drawables, points);
+    const box = drawableBounds(drawables);
+    for (const p of points) box.expandByPoint(p);
+    if (box.isEmpty()) return true;
+    v.camera.updateMatrixWorld();
+    const c = new Vector3();
+    for (let i = 0; i < 8; i++) {
+      c.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
+      c.applyMatrix4(v.root.matrix).project(v.camera);
+      if (!(Math.abs(c.x) <= 1 && Math.abs(c.y) <= 1 && c.z > -1 && c.z < 1)) return false;
+    }
+    return true;
+  }
+
   /** Frames `drawables` and `points` keeping the viewing direction (the Fit view button). */
   fit(drawables: readonly Drawable[], points: readonly Vector3[]): void {
     this.view?.fit(drawables, points);

@@ -73,7 +73,7 @@ export class UrlSync {
 
 /** What a lab page's address asks for: the world, and a demo to show or the home page, with a notice. */
 export type LinkTarget =
-  | { readonly kind: 'home'; readonly world: WorldOptions; readonly notice?: string }
+  | { readonly kind: 'home'; readonly world: WorldOptions; readonly notice?: string; readonly unknown?: string }
   | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string };
 
 /** Reads the lab page's hash against the demos there are (never throws). */
@@ -85,7 +85,7 @@ export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]):
   const world = { ...DEFAULT_WORLD, ...p.world };
   if (!p.demo) return { kind: 'home', world, notice: notes.join(' ') || undefined };
   if (!demos.some((d) => d.id === p.demo)) {
-    return { kind: 'home', world, notice: `The link asks for a demo called “${p.demo.slice(0, 80)}”, which does not exist. Pick one below.` };
+    return { kind: 'home', world, unknown: p.demo, notice: `The link asks for a demo called “${p.demo.slice(0, 80)}”, which does not exist. Pick one below.` };
   }
   if (p.stateError) notes.push(`The link's state could not be read (${p.stateError}); showing the default values.`);
   return { kind: 'demo', world, id: p.demo, state: p.stateError ? undefined : p.state, camera: p.camera, notice: notes.join(' ') || undefined };

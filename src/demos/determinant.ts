@@ -42,8 +42,8 @@ export default defineDemo<Result>({
       name: 'mode', description: 'two vectors in the plane or three in space', kind: 'choice', default: '2D',
       options: [{ value: '2D', label: '2D: area det [u; v]' }, { value: '3D', label: '3D: volume det [u; v; w]' }],
     },
-    { name: 'u', description: 'first row of the matrix', kind: 'vector', default: [3, 1, 0] },
-    { name: 'v', description: 'second row of the matrix', kind: 'vector', default: [1, 2, 0], color: 'input2' },
+    { name: 'u', description: 'first row of the matrix', kind: 'vector', default: [3, 1, 0], planar: (s) => s.mode !== '3D' },
+    { name: 'v', description: 'second row of the matrix', kind: 'vector', default: [1, 2, 0], color: 'input2', planar: (s) => s.mode !== '3D' },
     {
       name: 'w', description: 'third row of the matrix (3D mode only)', kind: 'vector', default: [0.5, 0.5, 2], color: 'input3',
       inactive: (state) => state.mode !== '3D',

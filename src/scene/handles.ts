@@ -137,6 +137,11 @@ export class HandleLayer {
     return this.drag?.handle.name ?? null;
   }
 
+  /** The handle a press at this client position would grab (the one a drag would move), or null. Read-only. */
+  handleAt(clientX: number, clientY: number): string | null {
+    return this.pick(clientX, clientY)?.name ?? null;
+  }
+
   /** Every handle's position on screen, in CSS pixels relative to the browser viewport. */
   screenPositions(): { name: string; x: number; y: number; visible: boolean }[] {
     return this.handles.map((h) => {

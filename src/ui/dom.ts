@@ -21,3 +21,11 @@ export function uid(prefix: string): string {
   counter++;
   return `${prefix}-${counter}`;
 }
+
+/**
+ * Runs `f` once the next frame has been drawn (a task after the next animation frame): code
+ * and typesetting that can wait for the picture (KaTeX, lil-gui) start loading only then.
+ */
+export function afterNextFrame(f: () => void): void {
+  requestAnimationFrame(() => setTimeout(f, 0));
+}

@@ -2,8 +2,9 @@
  * The formula panel: for each line of demo.formula(), the formula in symbols, with the numbers
  * substituted, and the result, typeset with KaTeX; then the demo's message ('warn' styled).
  *
- * KaTeX (and its CSS + fonts, bundled by vite) is loaded lazily with a dynamic import, so the
- * first page does not wait for it; until it arrives the TeX source is shown. Typesetting is
+ * KaTeX (and its CSS + fonts, bundled by vite) is loaded lazily with a dynamic import once the
+ * first frame is drawn, so the first page does not wait for it; until it arrives the TeX source
+ * is shown. Typesetting is
  * throttled to one pass per animation frame (dragging calls show() far more often), and each
  * distinct TeX string is typeset once and cached.
  *
@@ -12,16 +13,21 @@
  * keyboard-focusable and labelled, so it can be scrolled without a mouse.
  */
 import type { FormulaView } from '../demos/types';
-import { el } from './dom';
+import { afterNextFrame, el } from './dom';
 
 type Katex = typeof import('katex').default;
 
 const CACHE_LIMIT = 600;
 
-/** Loads KaTeX once per page (shared by every mounted lab; it is a pure typesetter). */
+/**
+ * Loads KaTeX once per page (shared by every mounted lab; it is a pure typesetter) — only after
+ * a frame has been drawn, so a deep link shows its scene before it downloads the typesetter.
+ */
 let katexPromise: Promise<Katex> | null = null;
 function loadKatex(): Promise<Katex> {
-  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => m.default);
+  katexPromise ??= new Promise<void>((resolve) => afterNextFrame(resolve))
+    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+    .then(([m]) => m.default);
   return katexPromise;
 }
 
@@ -142,7 +148,7 @@ export class FormulaPanel {
     let html = this.cache.get(tex);
     if (html === undefined) {
       // TeX comes from the demo modules (never from the URL); KaTeX escapes text and trust is off.
-      html = k.renderToString(tex, { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' });
+      html = breakableText(k.renderToString(tex, { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' }));
       if (this.cache.size > CACHE_LIMIT) this.cache.delete(this.cache.keys().next().value as string);
       this.cache.set(tex, html);
     }
@@ -180,4 +186,21 @@ export class FormulaPanel {
     this.waiters = [];
     for (const f of w) f();
   }
+}
+
+/**
+ * KaTeX writes the spaces of \text{…} as no-break spaces, so a long verdict could never wrap:
+ * in the visible (HTML) part, outside tables, they become ordinary spaces (the MathML for
+ * screen readers is left as it is).
+ */
+function breakableText(html: string): string {
+  if (!html.includes('mord text')) return html;
+  const t = document.createElement('template');
+  t.innerHTML = html;
+  for (const span of t.content.querySelectorAll('.katex-html .mord.text')) {
+    if (span.closest('.mtable')) continue;
+    const walker = document.createTreeWalker(span, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) n.nodeValue = (n.nodeValue ?? '').replace(/\u00a0/g, ' ');
+  }
+  return t.innerHTML;
 }

@@ -4,7 +4,7 @@ import { el } from './dom';
 
 export interface PickerOptions {
   readonly demos: readonly DemoDefinition<any>[];
-  readonly partTitles: Readonly<Record<Part, string>>;
+  readonly partTitles: Readonly<Partial<Record<Part, string>>>;
   /** Called on a plain click on a card (the card is also a real link to `#demo=<id>`). */
   readonly onPick: (id: string) => void;
 }
@@ -40,6 +40,6 @@ export function buildPicker(host: HTMLElement, opts: PickerOptions): void {
       });
       grid.append(el('li', {}, [link]));
     }
-    host.append(el('section', { class: 'vgl-part', 'data-part': part }, [el('h2', { text: opts.partTitles[part] }), grid]));
+    host.append(el('section', { class: 'vgl-part', 'data-part': part }, [el('h2', { text: opts.partTitles[part] ?? `Part ${part}` }), grid]));
   }
 }

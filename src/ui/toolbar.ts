@@ -1,10 +1,16 @@
 /**
  * The scene's toolbar (fit view, drag constraint, snapping, undo / redo, world options) and the
  * short help text that documents the drag and keyboard scheme.
+ *
+ * Where the stage is narrow (a phone, a small embed) the toolbar keeps to one row: the less used
+ * tools — snap, undo / redo, the world's handedness and up axis — move into a "⋯" menu (CSS
+ * container query on the stage; the same elements either way). The drag tools and the help
+ * show only while the demo has a handle to drag; the help can be folded away, and the choice
+ * is remembered (localStorage, where the page allows it).
  */
 import type { DragMode } from '../scene/drag';
 import type { WorldOptions } from '../scene/world';
-import { el } from './dom';
+import { el, uid } from './dom';
 
 export interface ToolbarCallbacks {
   fit(): void;
@@ -24,6 +30,26 @@ const MODES: readonly { mode: DragMode; label: string; title: string; only3d?: b
 
 const SNAPS = [0, 0.1, 0.25, 0.5, 1];
 
+/** The localStorage key of the help box's folded state. */
+export const HELP_FOLDED_KEY = 'vector-geometry-lab:help-folded';
+
+function readFolded(): boolean {
+  try {
+    return localStorage.getItem(HELP_FOLDED_KEY) === '1';
+  } catch {
+    return false; // storage refused (a sandboxed frame, privacy settings)
+  }
+}
+
+function writeFolded(folded: boolean): void {
+  try {
+    if (folded) localStorage.setItem(HELP_FOLDED_KEY, '1');
+    else localStorage.removeItem(HELP_FOLDED_KEY);
+  } catch {
+    /* not remembered, still folded */
+  }
+}
+
 export class Toolbar {
   readonly element: HTMLElement;
   readonly help: HTMLElement;
@@ -33,8 +59,14 @@ export class Toolbar {
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
   private readonly worldGroup: HTMLElement;
+  private readonly dragGroup: HTMLElement;
   private readonly handed: HTMLSelectElement;
   private readonly up: HTMLSelectElement;
+  private readonly moreButton: HTMLButtonElement;
+  private readonly more: HTMLElement;
+  private readonly helpToggle: HTMLButtonElement;
+  private readonly helpBody: HTMLElement;
+  private hasHandles = true;
   private dim: 2 | 3 = 3;
 
   constructor(host: HTMLElement, private readonly cb: ToolbarCallbacks) {
@@ -68,16 +100,45 @@ export class Toolbar {
     this.handed.addEventListener('change', () => cb.world({ handedness: this.handed.value as WorldOptions['handedness'] }));
     this.up.addEventListener('change', () => cb.world({ up: this.up.value as WorldOptions['up'] }));
     this.worldGroup = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'World', 'data-group': 'world' }, [this.handed, this.up]);
-    // data-group: embeds hide some groups by CSS (snap and world; drag and history when read-only).
-    this.element = el('div', { class: 'vgl-toolbar', role: 'toolbar', 'aria-label': 'View tools' }, [
-      el('div', { class: 'vgl-toolgroup', 'data-group': 'fit' }, [fit]),
-      el('div', { class: 'vgl-toolgroup', 'data-group': 'drag' }, [el('span', { class: 'vgl-tool-label', text: 'Drag' }), modes]),
+    this.dragGroup = el('div', { class: 'vgl-toolgroup', 'data-group': 'drag' }, [el('span', { class: 'vgl-tool-label', text: 'Drag' }), modes]);
+
+    // The less used tools: inline on a wide stage, in the "⋯" menu on a narrow one.
+    const moreId = uid('vgl-more');
+    this.more = el('div', { class: 'vgl-toolbar-more', id: moreId }, [
       el('div', { class: 'vgl-toolgroup', 'data-group': 'snap' }, [snap]),
       el('div', { class: 'vgl-toolgroup', 'data-group': 'history' }, [this.undoButton, this.redoButton]),
       this.worldGroup,
     ]);
-    this.help = el('div', { class: 'vgl-help' });
+    this.moreButton = el('button', {
+      type: 'button', class: 'vgl-tool vgl-more-button', text: '⋯', title: 'More tools: snap, undo / redo, world',
+      'aria-label': 'More tools', 'aria-expanded': 'false', 'aria-controls': moreId, 'data-action': 'more',
+    });
+    this.moreButton.addEventListener('click', () => this.setMenu(!this.more.classList.contains('vgl-open')));
+    this.more.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape') {
+        this.setMenu(false);
+        this.moreButton.focus();
+      }
+    });
+    host.addEventListener('pointerdown', (e) => {
+      if (!this.element.contains(e.target as Node)) this.setMenu(false);
+    }, { capture: true });
+
+    // data-group: embeds hide some groups by CSS (snap and world; drag and history when read-only).
+    this.element = el('div', { class: 'vgl-toolbar', role: 'toolbar', 'aria-label': 'View tools' }, [
+      el('div', { class: 'vgl-toolgroup', 'data-group': 'fit' }, [fit]),
+      this.dragGroup,
+      el('div', { class: 'vgl-toolgroup vgl-more-group', 'data-group': 'more' }, [this.moreButton]),
+      this.more,
+    ]);
+
+    const helpId = uid('vgl-help');
+    this.helpToggle = el('button', { type: 'button', class: 'vgl-help-toggle', 'aria-controls': helpId, 'data-action': 'help' });
+    this.helpToggle.addEventListener('click', () => this.setHelpFolded(!this.help.classList.contains('vgl-folded'), true));
+    this.helpBody = el('div', { class: 'vgl-help-body', id: helpId });
+    this.help = el('div', { class: 'vgl-help' }, [this.helpToggle, this.helpBody]);
     host.append(this.element, this.help);
+    this.setHelpFolded(readFolded(), false);
     this.syncButtons();
     this.setUndo(false, false);
   }
@@ -88,7 +149,7 @@ export class Toolbar {
     this.modeButtons.forEach((b, i) => (b.hidden = dim === 2 && !!MODES[i].only3d));
     this.worldGroup.hidden = dim === 2;
     this.syncButtons();
-    this.help.replaceChildren(
+    this.helpBody.replaceChildren(
       ...(dim === 3
         ? [
           line('Drag a handle', 'moves it in the plane facing you'),
@@ -108,6 +169,14 @@ export class Toolbar {
     );
   }
 
+  /** Whether the demo has a handle now: the drag tools and the help show only then. */
+  setHandles(any: boolean): void {
+    if (any === this.hasHandles) return;
+    this.hasHandles = any;
+    this.dragGroup.hidden = !any;
+    this.help.hidden = !any;
+  }
+
   setWorld(w: WorldOptions): void {
     this.handed.value = w.handedness;
     this.up.value = w.up;
@@ -116,6 +185,25 @@ export class Toolbar {
   setUndo(canUndo: boolean, canRedo: boolean): void {
     this.undoButton.disabled = !canUndo;
     this.redoButton.disabled = !canRedo;
+  }
+
+  /** The parts of the stage the toolbar and the help cover (for the scene's label layout). */
+  get occluders(): HTMLElement[] {
+    return [...this.element.querySelectorAll<HTMLElement>(':scope > .vgl-toolgroup, :scope > .vgl-toolbar-more > .vgl-toolgroup'), this.help];
+  }
+
+  private setMenu(open: boolean): void {
+    this.more.classList.toggle('vgl-open', open);
+    this.moreButton.setAttribute('aria-expanded', String(open));
+  }
+
+  private setHelpFolded(folded: boolean, remember: boolean): void {
+    this.help.classList.toggle('vgl-folded', folded);
+    this.helpBody.hidden = folded;
+    this.helpToggle.textContent = folded ? '? Help' : 'Hide help';
+    this.helpToggle.title = folded ? 'Show how to drag, orbit and use the keyboard' : 'Fold the help away';
+    this.helpToggle.setAttribute('aria-expanded', String(!folded));
+    if (remember) writeFolded(folded);
   }
 
   private syncButtons(): void {

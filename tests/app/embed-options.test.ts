@@ -6,7 +6,7 @@ import {
   escapeAttribute, formatCamera, formatLink, iframeSnippet, linkUrl, parseCamera, parseLink, parseOrigin,
 } from '../../src/app/link-options';
 import { parseParentMessage } from '../../src/app/messages';
-import { normalizeOptions } from '../../src/app/mount';
+import { normalizeOptions } from '../../src/app/create-lab';
 import { validatePartial } from '../../src/app/state';
 import type { DemoDefinition } from '../../src/demos/types';
 import { fileName, makeStateFile, parseStateFile } from '../../src/ui/export';

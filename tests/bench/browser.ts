@@ -3,7 +3,10 @@
  *
  * - "bundle": the production build's gzipped sizes (gzip -9 of each file) — the first page
  *   (index.html's entry script, the chunks it imports statically and its stylesheets), then each
- *   lazy chunk (the lab, KaTeX) and what a deep link (#demo=…) loads. Goal: first page < 200 KB.
+ *   lazy chunk (the lab, KaTeX) and, for both pages, what a deep link (#demo=…) loads before it
+ *   draws its demo: the entry, the lab and the API, and that demo's own module with what it
+ *   imports (the other demos, KaTeX and lil-gui wait for the first frame). Goals: the first page
+ *   and every deep link's JavaScript before the first frame < 200 KB.
  * - "browser": in Chromium (Debian's, through playwright-core, the flags of tests/e2e/harness.ts),
  *   per demo, the main-thread time of one drag update (compute + draw + formula + readouts +
  *   scene sync, the lab's own performance.now() around Lab.update) over a real drag: page.mouse
@@ -32,6 +35,8 @@ import { printTable } from './harness';
 /** The update budget of issue 3 (ms, main thread, every demo). */
 export const UPDATE_BUDGET_MS = 1;
 export const FIRST_PAGE_GOAL_BYTES = 200 * 1024;
+/** Issue 7: the JavaScript a deep link loads before it draws its demo (gzipped). */
+export const DEEP_LINK_GOAL_BYTES = 200 * 1024;
 const MOVES = 60;
 const WARMUP_MOVES = 12;
 const SWITCHES = 100;
@@ -108,59 +113,75 @@ function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number;
   return { raw, gzip, js, css };
 }
 
+/** Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts). */
+function deferredKey(k: string): boolean {
+  return /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k) || k === 'src/ui/gui-panel.ts';
+}
+
+/** A demo module's manifest key (src/demos/<id>.ts, dynamically imported one by one by catalogue.ts). */
+function demoKey(m: Manifest, k: string): boolean {
+  return /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) && k !== 'src/demos/registry.ts' && !!m[k].isDynamicEntry;
+}
+
 export const bundleSection: BenchSection = {
   name: 'bundle',
-  title: 'Bundle: the production build, gzip -9 per file (first page = index.html + its static imports + CSS)',
+  title: 'Bundle: the production build, gzip -9 per file (first page = the page\'s entry + its static imports + CSS)',
   async run({ root }) {
     const dir = await buildSite(root);
     const m = JSON.parse(readFileSync(join(dir, 'manifest.json'), 'utf8')) as Manifest;
     const rows: string[][] = [];
+    const short = (files: Iterable<string>) => {
+      const list = [...files].map((f) => f.replace(/^assets\//, ''));
+      return list.length > 4 ? `${list.slice(0, 4).join(', ')} + ${list.length - 4} more` : list.join(', ');
+    };
+    const demos = Object.keys(m).filter((k) => demoKey(m, k));
     const pages = Object.keys(m).filter((k) => m[k].isEntry && k.endsWith('.html'));
     for (const page of pages) {
       const first = closure(m, [page]);
       const s = sum(dir, first);
       const html = gz(dir, page);
       rows.push([`${page}: first page (JS + CSS)`, kb(s.raw), kb(s.gzip), `JS ${kb(s.js)} + CSS ${kb(s.css)}; HTML ${kb(html.gzip)}`]);
-      // Lazy chunks this page can load (dynamic imports, recursively), each with its own static imports.
-      const lazy = new Map<string, Set<string>>();
-      const visit = (keys: readonly string[], seen = new Set<string>()) => {
-        for (const k of keys) {
-          if (seen.has(k) || !m[k]) continue;
-          seen.add(k);
-          for (const d of m[k].dynamicImports ?? []) {
-            if (!lazy.has(d)) {
-              const files = closure(m, [d]);
-              for (const f of first) files.delete(f);
-              lazy.set(d, files);
-            }
-            visit([d], seen);
-          }
-          visit(m[k].imports ?? [], seen);
-        }
-      };
-      visit([page]);
-      const union = new Set(first);
-      for (const [k, files] of lazy) {
+      // A deep link awaits the entry's own lazy chunks (the lab, the API) and the demo's module.
+      const awaited = (m[page].dynamicImports ?? []).filter((k) => !deferredKey(k));
+      for (const k of awaited) {
+        const files = closure(m, [k]);
+        for (const f of first) files.delete(f);
         const ls = sum(dir, files);
-        for (const f of files) union.add(f);
-        rows.push([`  lazy: ${k}`, kb(ls.raw), kb(ls.gzip), [...files].join(', ')]);
+        rows.push([`  lazy, awaited by a deep link: ${k}`, kb(ls.raw), kb(ls.gzip), short(files)]);
       }
-      // Stylesheets imported dynamically (KaTeX's, with its formulas) are plain assets in the manifest.
-      for (const k of Object.keys(m)) {
-        const f = m[k].file;
-        if (!f.endsWith('.css') || union.has(f) || [...closure(m, Object.keys(m).filter((x) => m[x].file.endsWith('.js')))].includes(f)) continue;
-        const ls = sum(dir, [f]);
-        union.add(f);
-        rows.push([`  lazy: ${k}`, kb(ls.raw), kb(ls.gzip), f]);
+      const base = closure(m, [page, ...awaited]);
+      const deep = demos.map((k) => {
+        const files = closure(m, [page, ...awaited, k]);
+        return { demo: k.replace(/^src\/demos\/|\.ts$/g, ''), files, size: sum(dir, files) };
+      }).sort((a, b) => b.size.js - a.size.js);
+      if (deep.length) {
+        const own = deep.map((d) => sum(dir, [...d.files].filter((f) => !base.has(f))).gzip);
+        rows.push([`  lazy: one demo's module (${deep.length} demos)`, '', `${kb(Math.min(...own))}–${kb(Math.max(...own))}`, 'with the core modules it imports']);
+        const worst = deep[0];
+        const later = new Set<string>();
+        for (const k of Object.keys(m)) {
+          if (!deferredKey(k)) continue;
+          for (const f of closure(m, [k])) if (!worst.files.has(f)) later.add(f);
+        }
+        const after = sum(dir, later);
+        rows.push([`  ${page}#demo=…: before the first frame (largest: ${worst.demo})`, kb(worst.size.raw), kb(worst.size.gzip), `JS ${kb(worst.size.js)} + CSS ${kb(worst.size.css)}; smallest (${deep[deep.length - 1].demo}): JS ${kb(deep[deep.length - 1].size.js)}`]);
+        rows.push([`  ${page}#demo=…: after the first frame (KaTeX, lil-gui, the other demos)`, kb(after.raw), kb(after.gzip), `JS ${kb(after.js)} + CSS ${kb(after.css)}`]);
+        const verdict = worst.size.js <= DEEP_LINK_GOAL_BYTES ? 'met' : 'NOT MET';
+        console.log(`${page}: a deep link loads at most ${kb(worst.size.js)} of JavaScript (gzipped; ${worst.demo}) before it draws its demo — goal ≤ ${kb(DEEP_LINK_GOAL_BYTES)}: ${verdict}`);
       }
-      const all = sum(dir, union);
-      rows.push([`  ${page}: everything it can load (a deep link loads all of it)`, kb(all.raw), kb(all.gzip), '']);
       if (page === 'index.html') {
-        console.log(`first page (the picker, ${page}): ${kb(s.gzip)} gzipped — goal < ${kb(FIRST_PAGE_GOAL_BYTES)}: ${s.gzip < FIRST_PAGE_GOAL_BYTES ? 'met' : 'NOT MET'}`);
+        console.log(`first page (the picker, ${page}): ${kb(s.gzip)} gzipped (+ the demo list, ${kb(sum(dir, [...closure(m, ['src/demos/registry.ts'])].filter((f) => !first.has(f))).gzip)}) — goal < ${kb(FIRST_PAGE_GOAL_BYTES)}: ${s.gzip < FIRST_PAGE_GOAL_BYTES ? 'met' : 'NOT MET'}`);
       }
     }
+    for (const k of ['src/demos/registry.ts', 'src/ui/gui-panel.ts', 'node_modules/katex/dist/katex.mjs', 'node_modules/katex/dist/katex.min.css']) {
+      if (!m[k]) continue;
+      const files = closure(m, [k]);
+      for (const f of closure(m, ['src/app/lab.ts', ...Object.keys(m).filter((x) => m[x].file.includes('/lab-'))])) files.delete(f);
+      const ls = sum(dir, files);
+      rows.push([`after the first frame: ${k}`, kb(ls.raw), kb(ls.gzip), short(files)]);
+    }
     printTable(['what', 'raw', 'gzip', 'files / split'], rows);
-    console.log('The lab page loads its lab chunk right after drawing the picker (in the background), and at once for a deep link; KaTeX loads when a formula is first shown.');
+    console.log('The lab page draws the picker, then loads its lab chunk in the background; a deep link loads the lab and that demo\'s module at once, draws, and then loads KaTeX, lil-gui and the other demos.');
   },
 };
 

@@ -4,8 +4,9 @@
 // measured: every input inside the panel and usable, no rounding noise, no TeX error, no text
 // clipped, matrices shown as rows, and a new demo's panel starts at the top.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Frame, Page } from 'playwright-core';
-import { embedFrame, hostPage, html, openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
+import type { BrowserContext, Frame, Page } from 'playwright-core';
+import { embedFrame, hostPage, html, startEmbedEnv, type EmbedEnv } from './embed-harness';
+import { ConsoleCollector } from './harness';
 
 /** What one demo state's panel looks like, measured in the page. */
 interface Probe {
@@ -28,10 +29,42 @@ const SIZES = ['desktop', 'phone', 'embed'] as const;
 type Size = (typeof SIZES)[number];
 
 let env: EmbedEnv;
-const opened: OpenPage[] = [];
+const contexts: BrowserContext[] = [];
+const consoles: ConsoleCollector[] = [];
+
+/** Records the time of the page's (and its frames') first WebGL draw call, and keeps every resource timing. */
+function recordFirstDraw(): void {
+  const w = window as unknown as { __firstDraw: number | null };
+  w.__firstDraw = null;
+  performance.setResourceTimingBufferSize(2000);
+  for (const C of [WebGLRenderingContext, WebGL2RenderingContext]) {
+    for (const fn of ['drawArrays', 'drawElements'] as const) {
+      const proto = C.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+      const orig = proto[fn];
+      proto[fn] = function (this: unknown, ...a: unknown[]) {
+        w.__firstDraw ??= performance.now();
+        return orig.apply(this, a);
+      };
+    }
+  }
+}
+
+/** A new context (with the first-draw recorder) and page at `url`. */
+async function open(url: string, viewport: { width: number; height: number }, touch = false): Promise<Page> {
+  const context = await env.browser.newContext({ viewport, deviceScaleFactor: 1, hasTouch: touch, isMobile: touch });
+  contexts.push(context);
+  await context.addInitScript(recordFirstDraw);
+  const page = await context.newPage();
+  page.setDefaultTimeout(60_000);
+  consoles.push(new ConsoleCollector(page));
+  await page.goto(url, { waitUntil: 'domcontentloaded' });
+  return page;
+}
 const targets = new Map<Size, Page | Frame>();
 const sweeps = new Map<Size, Sweep>();
 let demoIds: string[] = [];
+/** What the lab page and the embed loaded, and when, up to the end of their deep link's start. */
+let deepLink: { firstDraw: number | null; resources: { name: string; start: number }[] }[] = [];
 
 /** Measures the panel as it is now (runs in the page). */
 function probePanel(): Probe {
@@ -66,8 +99,9 @@ function probePanel(): Probe {
     if (cell.scrollWidth > cell.clientWidth + 1 && !focusable) out.clipped.push(`formula row overflows (${cell.scrollWidth} > ${cell.clientWidth}): ${cell.textContent?.slice(0, 60)}`);
     const cr = cell.getBoundingClientRect();
     for (const t of cell.querySelectorAll<HTMLElement>('.katex-html .mord.text')) {
+      // Words must wrap; only text inside a table (which scrolls as a whole) may reach past the edge.
       const tr = t.getBoundingClientRect();
-      if (tr.right > cr.right + 1 && !focusable) out.clipped.push(`text clipped: “${t.textContent}”`);
+      if (tr.right > cr.right + 1 && !(focusable && t.closest('.mtable'))) out.clipped.push(`text clipped: “${t.textContent}”`);
     }
   }
   for (const t of panel.querySelectorAll<HTMLElement>('.vgl-formula-message, .vgl-readouts th, .vgl-readout-value, .vgl-explanation, .vgl-gui-desc')) {
@@ -104,31 +138,33 @@ function report(size: Size, key: keyof Probe): string[] {
 
 beforeAll(async () => {
   env = await startEmbedEnv();
-  const desktop = await openPage(env, `${env.base}index.html#demo=handedness`, { viewport: { width: 1280, height: 800 } });
-  const phoneContext = await env.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
-  const phonePage = await phoneContext.newPage();
-  phonePage.setDefaultTimeout(60_000);
-  await phonePage.goto(`${env.base}index.html#demo=handedness`);
   const host = hostPage(env, 'layout-host.html', html(`
     <p style="height: 300px">Course text above the figure.</p>
     <iframe id="f" src="./embed.html#demo=handedness" style="width: 640px; height: 400px; border: 0"></iframe>
     <p style="height: 2000px">More course text.</p>`));
-  const embed = await openPage(env, host, { viewport: { width: 800, height: 700 } });
-  opened.push(desktop, embed);
-  for (const p of [desktop.page, phonePage]) {
+  const [desktop, phone, embed] = await Promise.all([
+    open(`${env.base}index.html#demo=handedness`, { width: 1280, height: 800 }),
+    open(`${env.base}index.html#demo=handedness`, { width: 390, height: 844 }, true),
+    open(host, { width: 800, height: 700 }),
+  ]);
+  for (const p of [desktop, phone]) {
     await p.waitForFunction(() => typeof window.vectorLab === 'object');
     await p.evaluate(() => window.vectorLab.idle());
   }
-  targets.set('desktop', desktop.page);
-  targets.set('phone', phonePage);
-  targets.set('embed', await embedFrame(embed.page, '#f'));
-  demoIds = await desktop.page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+  targets.set('desktop', desktop);
+  targets.set('phone', phone);
+  targets.set('embed', await embedFrame(embed, '#f'));
+  deepLink = await Promise.all([desktop, targets.get('embed')!].map((t) => t.evaluate(() => ({
+    firstDraw: (window as unknown as { __firstDraw: number | null }).__firstDraw,
+    resources: performance.getEntriesByType('resource').map((e) => ({ name: e.name, start: e.startTime })),
+  }))));
+  demoIds = await desktop.evaluate(() => window.vectorLab.demos.map((d) => d.id));
   // The three pages are independent: sweep them at the same time (most of the time is spent waiting for frames).
   await Promise.all(SIZES.map(async (size) => sweeps.set(size, await sweep(size, targets.get(size)!))));
 }, 600_000);
 
 afterAll(async () => {
-  for (const o of opened) await o.context.close();
+  for (const c of contexts) await c.close();
   await env?.close();
 });
 
@@ -197,5 +233,101 @@ describe('panel details', () => {
     const noisy = Object.entries(r.raw).filter(([, v]) => Array.isArray(v) && v.some((x) => x !== 0 && Math.abs(x) < 1e-12));
     expect(noisy.length, 'the raw readouts keep the rounding noise').toBeGreaterThan(0);
     for (const [name] of noisy) expect(r.shown[name], name).not.toMatch(/e[−-]/);
+  });
+});
+
+describe('the stage', () => {
+  it('a deep link (lab page and embed) draws its demo before it requests KaTeX, lil-gui or the other demos', () => {
+    for (const [i, where] of ['lab page', 'embed'].entries()) {
+      const { firstDraw, resources } = deepLink[i];
+      expect(firstDraw, `${where}: drew a frame`).not.toBeNull();
+      const later = resources.filter((r) => /\/(katex|gui-panel|registry)[^/]*\.(js|css)$/.test(r.name));
+      expect(later.map((r) => r.name.split('/').pop()!.split('-')[0]).sort(), where).toEqual(expect.arrayContaining(['gui', 'katex', 'registry']));
+      for (const r of later) expect(r.start, `${where}: ${r.name} requested after the first frame`).toBeGreaterThan(firstDraw!);
+    }
+  });
+
+  it('the help can be folded away, and stays folded after a reload', async () => {
+    const page = targets.get('desktop') as Page;
+    await page.evaluate(() => window.vectorLab.show('dot-product'));
+    const body = page.locator('.vgl-help-body');
+    expect(await body.isVisible()).toBe(true);
+    await page.click('[data-action="help"]');
+    expect(await body.isVisible()).toBe(false);
+    await page.reload();
+    await page.waitForFunction(() => typeof window.vectorLab === 'object');
+    await page.evaluate(() => window.vectorLab.idle());
+    expect(await page.locator('.vgl-help').isVisible()).toBe(true);
+    expect(await body.isVisible()).toBe(false);
+    await page.click('[data-action="help"]');
+    expect(await body.isVisible()).toBe(true);
+  });
+
+  it('the drag tools and the help show only while the demo has a handle', async () => {
+    const page = targets.get('desktop') as Page;
+    const shown = () => page.evaluate(() => ({
+      drag: (document.querySelector('[data-group="drag"]') as HTMLElement).offsetParent !== null,
+      help: (document.querySelector('.vgl-help') as HTMLElement).offsetParent !== null,
+    }));
+    await page.evaluate(() => {
+      window.vectorLab.debug.registerDemo({
+        id: 'no-handles', title: 'No handles', part: 1, topics: [1], explanation: 'Only a slider.', dim: 3,
+        inputs: [{ name: 'k', description: 'a number', kind: 'scalar', default: 1, min: 0, max: 2, step: 0.1 }],
+        compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}),
+      });
+      window.vectorLab.show('no-handles');
+    });
+    expect(await shown()).toEqual({ drag: false, help: false });
+    await page.evaluate(() => window.vectorLab.show('dot-product'));
+    expect(await shown()).toEqual({ drag: true, help: true });
+    // determinant: w's handle comes and goes with the mode, the tools stay (u and v remain).
+    await page.evaluate(() => window.vectorLab.show('determinant', { mode: '2D' }));
+    expect(await shown()).toEqual({ drag: true, help: true });
+  });
+
+  it('a state set from outside that leaves the view is framed again; one inside it keeps the camera', async () => {
+    for (const size of ['desktop', 'phone', 'embed'] as const) {
+      const t = targets.get(size)!;
+      await t.evaluate(() => {
+        window.vectorLab.show('dot-product');
+        return window.vectorLab.idle();
+      });
+      const cam0 = await t.evaluate(() => window.vectorLab.debug.camera()!.position);
+      await t.evaluate(() => window.vectorLab.setState({ u: [3.2, 1, 0] }));
+      expect(await t.evaluate(() => window.vectorLab.debug.camera()!.position), `${size}: a small change keeps the camera`).toEqual(cam0);
+      await t.evaluate(() => window.vectorLab.setState({ u: [40, -25, 10] }));
+      await t.evaluate(() => window.vectorLab.idle());
+      const u = await t.evaluate(() => window.vectorLab.handles().find((h) => h.name === 'u')!);
+      expect(u.visible, `${size}: u is back in view`).toBe(true);
+    }
+  });
+
+  it('labels keep clear of the toolbar and the help (where the scene reports its labels)', async () => {
+    for (const size of ['desktop', 'phone'] as const) {
+      const page = targets.get(size) as Page;
+      const r = await page.evaluate(async () => {
+        const debug = window.vectorLab.debug as unknown as { labelRects?: () => { text: string; x: number; y: number; width: number; height: number; hidden?: boolean }[] };
+        if (typeof debug.labelRects !== 'function') return null; // a scene without label reports
+        const covered = [...document.querySelectorAll<HTMLElement>('.vgl-toolbar > .vgl-toolgroup, .vgl-toolbar-more > .vgl-toolgroup, .vgl-help')]
+          .filter((e) => e.offsetParent !== null).map((e) => e.getBoundingClientRect());
+        const bad: string[] = [];
+        for (const id of ['dot-product', 'ray-sphere', 'handedness']) {
+          window.vectorLab.show(id);
+          await window.vectorLab.idle();
+          for (const l of debug.labelRects()) {
+            if (l.hidden) continue;
+            for (const c of covered) {
+              if (l.x < c.right && l.x + l.width > c.left && l.y < c.bottom && l.y + l.height > c.top) bad.push(`${id}: “${l.text}” under ${Math.round(c.left)},${Math.round(c.top)}`);
+            }
+          }
+        }
+        return bad;
+      });
+      if (r !== null) expect(r, size).toEqual([]);
+    }
+  });
+
+  it('no console errors', () => {
+    expect(consoles.flatMap((c) => c.problems())).toEqual([]);
   });
 });

@@ -150,18 +150,15 @@ describe('lazy lab chunk', () => {
   });
 
   it('a card clicked before the lab chunk has arrived still opens its demo', async () => {
-    // The scripts the home page itself names (its entry and what it preloads) pass at once;
-    // every other script — the lazy lab chunk — is held back until the card has been clicked.
-    const html = await (await fetch(baseUrl())).text();
-    const named = new Set([...html.matchAll(/(?:src|href)="\.\/([^"]+\.js)"/g)].map((m) => m[1]));
-    expect(named.size).toBeGreaterThan(0);
+    // The picker needs the home page's entry and the demo list (lazy chunks of their own); the
+    // lab chunk and the API are held back until the card has been clicked.
+    const lazyLab = /\/assets\/(lab|api)-[^/]*\.js$/;
     const context = page.context();
     let release: () => void = () => undefined;
     const gate = new Promise<void>((r) => (release = r));
     let held = 0;
     const hold = async (route: import('playwright-core').Route) => {
-      const path = new URL(route.request().url()).pathname.replace(/^\//, '');
-      if (!named.has(path)) {
+      if (lazyLab.test(new URL(route.request().url()).pathname)) {
         held++;
         await gate;
       }
