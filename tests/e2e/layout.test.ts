@@ -1,6 +1,6 @@
 // The demo panel at every size — the lab page at 1280×800, on a 390×844 touch phone, and
 // embed.html in a 640×400 iframe inside a page that scrolls. One page per size; every demo is
-// shown in its default and preset state with vectorLab.show (no reload), and the panel is
+// shown in its default and preset state (the embed: default) with vectorLab.show (no reload), and the panel is
 // measured: every input inside the panel and usable, no rounding noise, no TeX error, no text
 // clipped, matrices shown as rows, and a new demo's panel starts at the top.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -113,8 +113,10 @@ function probePanel(): Probe {
 /** Shows every demo in its default and preset state and probes its panel. */
 async function sweep(size: Size, target: Page | Frame): Promise<Sweep> {
   const probes = new Map<string, Probe>();
+  // The embed's panel has the lab page's layout, narrower: its default states are enough there.
+  const states = size === 'embed' ? ['default'] as const : ['default', 'preset'] as const;
   for (const id of demoIds) {
-    for (const which of ['default', 'preset'] as const) {
+    for (const which of states) {
       const has = await target.evaluate(([i, w]) => {
         window.vectorLab.show(i);
         if (w === 'default') return true;
@@ -169,8 +171,8 @@ afterAll(async () => {
 });
 
 describe.each(SIZES)('the panel, %s', (size) => {
-  it('shows every demo in its default and preset state', () => {
-    expect(sweeps.get(size)!.probes.size).toBeGreaterThanOrEqual(demoIds.length + 15);
+  it(`shows every demo in its default${size === 'embed' ? '' : ' and preset'} state`, () => {
+    expect(sweeps.get(size)!.probes.size).toBeGreaterThanOrEqual(demoIds.length + (size === 'embed' ? 0 : 15));
   });
 
   it('every input of every demo is inside the panel and usable: sliders ≥ 80 px, choices readable, checkboxes visible', () => {

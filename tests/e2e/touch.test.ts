@@ -43,6 +43,18 @@ async function swipe(page: Page, cdp: CDPSession, a: Pt, b: Pt, steps = 10): Pro
   await page.waitForTimeout(150);
 }
 
+/** Back to the top once any fling of an earlier swipe has stopped. */
+async function toTop(page: Page): Promise<void> {
+  for (let i = 0, last = -1; i < 40; i++) {
+    const y = await page.evaluate(() => window.scrollY);
+    if (y === last) break;
+    last = y;
+    await page.waitForTimeout(100);
+  }
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.waitForTimeout(50);
+}
+
 async function tap(page: Page, p: Pt): Promise<void> {
   await page.touchscreen.tap(p.x, p.y);
   await page.waitForTimeout(100);
@@ -66,6 +78,23 @@ async function emptySpot(target: Page | Frame, offset: Pt): Promise<Pt> {
 }
 
 const cameraOf = (target: Page | Frame) => target.evaluate(() => window.vectorLab.debug.camera()!.position);
+
+let desktopPage: Page | null = null;
+let desktopConsole: ConsoleCollector | null = null;
+/** The lab page at 1280×800 (mouse and pen), opened once. */
+async function desktop(): Promise<Page> {
+  if (desktopPage) return desktopPage;
+  const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  contexts.push(context);
+  const page = await context.newPage();
+  page.setDefaultTimeout(60_000);
+  desktopConsole = new ConsoleCollector(page);
+  await page.goto(`${env.base}index.html#demo=dot-product`);
+  await page.waitForFunction(() => typeof window.vectorLab === 'object');
+  await page.evaluate(() => window.vectorLab.idle());
+  desktopPage = page;
+  return page;
+}
 
 beforeAll(async () => {
   env = await startEmbedEnv();
@@ -99,7 +128,7 @@ describe('an embed on a touch screen, in a page that scrolls', () => {
   it('a one-finger swipe over the inactive figure scrolls the page, again and again, and never turns the scene', async () => {
     const cam = await cameraOf(frame);
     for (let i = 0; i < 2; i++) {
-      await page.evaluate(() => window.scrollTo(0, 0));
+      await toTop(page);
       const p = await emptySpot(frame, offset);
       await swipe(page, cdp, p, { x: p.x + 10, y: p.y - 160 });
       expect(await scrollY(), `swipe ${i + 1} scrolled the page`).toBeGreaterThan(40);
@@ -109,8 +138,7 @@ describe('an embed on a touch screen, in a page that scrolls', () => {
   });
 
   it('a swipe that starts on a handle drags the handle (under the finger) and not the page', async () => {
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await page.waitForTimeout(100);
+    await toTop(page);
     const before = await frame.evaluate(() => window.vectorLab.getState());
     const [h] = await frame.evaluate(() => window.vectorLab.handles().filter((x) => x.visible));
     const a = { x: h.x + offset.x, y: h.y + offset.y };
@@ -125,7 +153,7 @@ describe('an embed on a touch screen, in a page that scrolls', () => {
   });
 
   it('a tap activates the figure (Done shows); then a swipe orbits and the page stays', async () => {
-    await page.evaluate(() => window.scrollTo(0, 0));
+    await toTop(page);
     const p = await emptySpot(frame, offset);
     await tap(page, p);
     expect(await active()).toBe(true);
@@ -143,8 +171,7 @@ describe('an embed on a touch screen, in a page that scrolls', () => {
     await swipe(page, cdp, p, { x: p.x, y: p.y - 160 });
     expect(await scrollY()).toBeGreaterThan(40);
 
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await page.waitForTimeout(100);
+    await toTop(page);
     await tap(page, p);
     expect(await active()).toBe(true);
     const done = (await frame.locator('[data-action="done"]').boundingBox())!;
@@ -168,15 +195,14 @@ describe('an embed on a touch screen, in a page that scrolls', () => {
         window.labM.idle().then(() => (window.labReady = true));`,
     });
     await page.waitForFunction(() => (window as any).labReady === true);
-    await page.evaluate(() => window.scrollTo(0, 0));
+    await toTop(page);
     const box = (await page.locator('#m .vgl-canvas').boundingBox())!;
     const p = { x: box.x + box.width * 0.15, y: box.y + box.height * 0.8 };
     const cam = await page.evaluate(() => (window as any).labM.getCamera());
     await swipe(page, cdp, p, { x: p.x, y: p.y - 160 });
     expect(await scrollY()).toBeGreaterThan(40);
     expect(await page.evaluate(() => (window as any).labM.getCamera())).toEqual(cam);
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await page.waitForTimeout(100);
+    await toTop(page);
     await tap(page, p);
     expect(await page.evaluate(() => document.querySelector('#m .vgl')!.classList.contains('vgl-active'))).toBe(true);
     await swipe(page, cdp, p, { x: p.x + 80, y: p.y - 40 });
@@ -210,12 +236,12 @@ describe('the lab page: touch and pen drags', () => {
   });
 
   it('a pen drag (pointerType pen) moves the handle under the pen', async () => {
-    const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-    contexts.push(context);
-    const page = await context.newPage();
-    await page.goto(`${env.base}index.html#demo=dot-product`);
-    await page.waitForFunction(() => typeof window.vectorLab === 'object');
-    await page.evaluate(() => window.vectorLab.idle());
+    const page = await desktop();
+    await page.evaluate(() => {
+      window.vectorLab.show('dot-product');
+      return window.vectorLab.idle();
+    });
+    const context = page.context();
     await page.evaluate(() => {
       (window as any).penEvents = [];
       window.addEventListener('pointerdown', (e) => (window as any).penEvents.push(e.pointerType), true);
@@ -238,13 +264,11 @@ describe('the lab page: touch and pen drags', () => {
 
 describe('2D demos keep every drag in their plane', () => {
   it("determinant's 2D mode: a drag from an oblique view, a z nudge and a state from outside all keep u in z = 0", async () => {
-    const context = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-    contexts.push(context);
-    const page = await context.newPage();
-    const collector = new ConsoleCollector(page);
-    await page.goto(`${env.base}index.html#demo=determinant`);
-    await page.waitForFunction(() => typeof window.vectorLab === 'object');
-    await page.evaluate(() => window.vectorLab.idle());
+    const page = await desktop();
+    await page.evaluate(() => {
+      window.vectorLab.show('determinant');
+      return window.vectorLab.idle();
+    });
     expect(await page.evaluate(() => window.vectorLab.getState()!.mode)).toBe('2D');
     // Orbit to an oblique view, so the plane facing the camera is not z = 0.
     const canvas = (await page.locator('.vgl-canvas').boundingBox())!;
@@ -278,6 +302,6 @@ describe('2D demos keep every drag in their plane', () => {
     // In 3D mode u may leave the plane again.
     await page.evaluate(() => window.vectorLab.setState({ mode: '3D', u: [1, 2, 3] }));
     expect(await page.evaluate(() => window.vectorLab.getState()!.u)).toEqual([1, 2, 3]);
-    expect(collector.problems()).toEqual([]);
+    expect(desktopConsole!.problems()).toEqual([]);
   });
 });
