@@ -5,7 +5,10 @@ import type { DemoDefinition } from '../../src/demos/types';
 import { DemoSession } from '../../src/app/session';
 import { defaultState, enforcePlanar } from '../../src/app/state';
 
+// describe() is required of demos on newer branches; spread in, it fits either contract.
+const text = { describe: () => 'a test demo' };
 const demo: DemoDefinition<null> = {
+  ...text,
   id: 'flat', title: 'Flat', part: 1, topics: [3], explanation: '', dim: 3,
   inputs: [
     { name: 'mode', description: 'mode', kind: 'choice', default: '2D', options: [{ value: '2D', label: '2D' }, { value: '3D', label: '3D' }] },

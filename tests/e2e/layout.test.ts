@@ -272,7 +272,9 @@ describe('the stage', () => {
       help: (document.querySelector('.vgl-help') as HTMLElement).offsetParent !== null,
     }));
     await page.evaluate(() => {
+      const text = { describe: () => 'A slider and nothing to drag.' };
       window.vectorLab.debug.registerDemo({
+        ...text,
         id: 'no-handles', title: 'No handles', part: 1, topics: [1], explanation: 'Only a slider.', dim: 3,
         inputs: [{ name: 'k', description: 'a number', kind: 'scalar', default: 1, min: 0, max: 2, step: 0.1 }],
         compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}),
