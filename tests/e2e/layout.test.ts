@@ -223,18 +223,25 @@ describe('panel details', () => {
     expect(r.api).toHaveLength(16);
   });
 
-  it('readouts are cleaned relative to the state’s magnitude, tuples to their own', async () => {
+  it('readouts are cleaned relative to the state’s magnitude, tuples to their own; the API keeps the raw numbers', async () => {
     const page = targets.get('desktop')!;
-    // handedness: a yaw of 90° gives cos 90° = 6.1e−17 in x′ (a unit tuple) and in det (a scalar).
     const r = await page.evaluate(() => {
-      window.vectorLab.show('handedness', { yaw: 90, pitch: 0, roll: 0 });
-      const raw = window.vectorLab.readouts()!;
+      // A state of magnitude 180 (degrees): 1e−9 is noise at that scale (not at 1), and so is cos 90° in a unit tuple.
+      const text = { describe: () => 'Noisy readouts.' };
+      window.vectorLab.debug.registerDemo({
+        ...text,
+        id: 'noisy-readouts', title: 'Noisy readouts', part: 1, topics: [1], explanation: 'Rounding noise.', dim: 3,
+        inputs: [{ name: 'angle', description: 'degrees', kind: 'scalar', default: 180, min: 0, max: 360, step: 1 }],
+        compute: () => null, draw: () => [], formula: () => ({ lines: [] }),
+        readouts: () => ({ 'θ°': 1e-9, 'x′': [6.123233995736766e-17, 0, -1], small: 0.0003 }),
+      });
+      window.vectorLab.show('noisy-readouts');
       const shown = Object.fromEntries([...document.querySelectorAll('.vgl-readouts tr')].map((tr) => [tr.getAttribute('data-name'), tr.querySelector('td')?.textContent]));
-      return { raw, shown };
+      return { raw: window.vectorLab.readouts()!, shown };
     });
-    const noisy = Object.entries(r.raw).filter(([, v]) => Array.isArray(v) && v.some((x) => x !== 0 && Math.abs(x) < 1e-12));
-    expect(noisy.length, 'the raw readouts keep the rounding noise').toBeGreaterThan(0);
-    for (const [name] of noisy) expect(r.shown[name], name).not.toMatch(/e[−-]/);
+    expect(r.shown).toEqual({ 'θ°': '0', 'x′': '(0, 0, −1)', small: '0.0003' });
+    expect(r.raw['θ°']).toBe(1e-9);
+    expect((r.raw['x′'] as number[])[0]).toBe(6.123233995736766e-17);
   });
 });
 
