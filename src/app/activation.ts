@@ -17,6 +17,8 @@ import { el } from '../ui/dom';
 const TAP_PX = 12;
 const TAP_MS = 700;
 const HINT_MS = 1600;
+/** The touch hint shows on the first few swipes over an inactive figure only. */
+const TOUCH_HINTS = 2;
 
 export interface ActivationHost {
   /** Whether a press at this client position grabs a handle. */
@@ -47,6 +49,8 @@ export class Activation {
   private readonly presses = new Map<number, Press>();
   /** A two-finger gesture of an inactive figure is going on. */
   private twoFinger = false;
+  /** How often the "tap to turn it" hint has shown (a few times are enough). */
+  private touchHints = 0;
 
   constructor(private readonly root: HTMLElement, private readonly stage: HTMLElement, readonly enabled: boolean,
     private readonly host: ActivationHost, private readonly signal: AbortSignal) {
@@ -151,7 +155,10 @@ export class Activation {
       this.presses.clear(); // not taps any more
       return;
     }
-    if (e.touches.length === 1) this.showHint('Tap the figure to turn it · swipe to scroll the page');
+    if (e.touches.length === 1 && this.touchHints < TOUCH_HINTS) {
+      this.touchHints++;
+      this.showHint('Tap the figure to turn it · swipe to scroll the page');
+    }
   }
 
   private showHint(text: string): void {

@@ -7,13 +7,13 @@
  * line in companions.ts.
  */
 import type { DemoDefinition, DemoState, Part } from '../demos/types';
-import { el } from '../ui/dom';
+import { afterNextFrame, el } from '../ui/dom';
 import { stateScale } from '../ui/format';
 import { FormulaPanel } from '../ui/formula-panel';
 import { InputsSection } from '../ui/inputs-section';
 import type { PanelContext, PanelSection, PanelUpdate } from '../ui/panel-section';
 import { ReadoutsPanel } from '../ui/readouts-panel';
-import { SharePanel, type ShareCallbacks } from '../ui/share';
+import type { SharePanel, ShareCallbacks } from '../ui/share';
 import { COMPANIONS } from './companions';
 import type { EmbedLayout } from './link-options';
 import type { MutableState } from './state';
@@ -41,7 +41,8 @@ export class Panels {
   readonly element: HTMLElement;
   readonly formula: FormulaPanel;
   readonly inputs: InputsSection;
-  readonly share: SharePanel | null = null;
+  /** The share & export buttons (loaded after the first frame; null until then and in embeds). */
+  share: SharePanel | null = null;
   private readonly sections: PanelSection[] = [];
   /** Where companion sections go (between the values and the inputs). */
   private readonly companionSlot: HTMLElement;
@@ -88,9 +89,13 @@ export class Panels {
     }, options.controls && !options.readonly);
     this.sections.push(this.inputs);
 
-    if (opts.share && !embedded) {
+    const share = opts.share;
+    if (share && !embedded) {
       const shareEl = section('Share and export', 'Share & export');
-      this.share = new SharePanel(shareEl, opts.share);
+      // Nobody shares before the picture is there: its code loads after the first frame.
+      afterNextFrame(() => void import('../ui/share').then(({ SharePanel }) => {
+        if (!this.disposed) this.share = new SharePanel(shareEl, share);
+      }, () => undefined));
       this.sections.push({ element: shareEl });
     }
 
