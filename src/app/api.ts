@@ -158,7 +158,7 @@ export function createApi(lab: Lab): VectorLabApi {
       drawables: () => JSON.parse(JSON.stringify(lab.drawables())),
       snapshot: () => lab.sceneView?.toDataURL() ?? null,
       announcement: () => lab.live.text,
-      fieldErrors: () => Object.fromEntries(lab.gui.errors),
+      fieldErrors: () => Object.fromEntries(lab.fieldErrors()),
       labelRects: () => lab.sceneView?.labelRects() ?? [],
       contentInView: () => lab.sceneView?.contentInView(lab.drawables()) ?? true,
       registerDemo: (demo) => lab.registerDemo(demo),

@@ -17,7 +17,8 @@ import { HandleKeys } from '../ui/handle-keys';
 import type { LiveRegion } from '../ui/live-region';
 import type { Toolbar } from '../ui/toolbar';
 import type { DemoSession } from './session';
-import { handlePosition, isActive, isPlanar, valueForHandle, type MutableState } from './state';
+import { isActive, isPlanar } from '../ui/inputs';
+import { handlePosition, valueForHandle, type MutableState } from './state';
 import type { Stage } from './stage';
 
 export interface HandleControlHost {
@@ -105,14 +106,16 @@ export class HandleControl {
     return this.specs().map((s) => new Vector3(s.position[0], s.position[1], s.position[2] ?? 0));
   }
 
-  /** Shows the handles of the current state, in the scene and as keyboard buttons. */
-  sync(): void {
+  /** Shows the handles of the current state, in the scene and as keyboard buttons; returns how many there are. */
+  sync(): number {
     const demo = this.host.session.current;
-    this.layer?.set(this.specs());
+    const specs = this.specs();
+    this.layer?.set(specs);
     const state = this.host.session.state;
     this.keys.set(!demo || this.host.readonly ? [] : this.inputs().map((i) => ({
       name: i.name, description: i.description, position: handlePosition(demo, i, state),
     })), demo?.dim ?? 3);
+    return specs.length;
   }
 
   /** Every handle's screen position (CSS pixels, relative to the viewport). */

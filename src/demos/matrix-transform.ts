@@ -170,6 +170,7 @@ export default defineDemo<Result>({
     return { lines, tone: 'ok' as const };
   },
 
+  matrixReadouts: ['T1', 'T2', 'T1T2', 'T2T1'],
   readouts(_state, r) {
     return {
       T1: flatten(r.T1),

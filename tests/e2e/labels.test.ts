@@ -219,11 +219,22 @@ describe('labels while dragging and in other worlds', () => {
     await screenshot(page, 'labels-long-label-390');
   });
 
-  it('says when content left the view (a state set from outside), and not after a fit', async () => {
+  it('says when content left the view: a state set from outside is framed again, a zoom can leave it, a fit brings it back', async () => {
     const page = lab.page;
     await showDemo(page, 'dot-product', false);
     expect(await page.evaluate(() => window.vectorLab.debug.contentInView())).toBe(true);
+    // The shell frames a state set from outside again when its content left the view.
     await page.evaluate(() => window.vectorLab.setState({ u: [60, 0, 0] }));
+    await page.evaluate(() => window.vectorLab.idle());
+    expect(await page.evaluate(() => window.vectorLab.debug.contentInView())).toBe(true);
+    // Zooming far in with the wheel (a user's own camera move) leaves content out of view.
+    const c = await page.evaluate(() => {
+      const r = document.querySelector('canvas.vgl-canvas')!.getBoundingClientRect();
+      return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+    });
+    await page.mouse.move(c.x, c.y);
+    for (let i = 0; i < 25; i++) await page.mouse.wheel(0, -600);
+    await page.waitForTimeout(300);
     await page.evaluate(() => window.vectorLab.idle());
     expect(await page.evaluate(() => window.vectorLab.debug.contentInView())).toBe(false);
     await page.evaluate(() => window.vectorLab.fitView());

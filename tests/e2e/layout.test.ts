@@ -1,0 +1,344 @@
+// The demo panel at every size — the lab page at 1280×800, on a 390×844 touch phone, and
+// embed.html in a 640×400 iframe inside a page that scrolls. One page per size; every demo is
+// shown in its default and preset state (the embed: default) with vectorLab.show (no reload), and the panel is
+// measured: every input inside the panel and usable, no rounding noise, no TeX error, no text
+// clipped, matrices shown as rows, and a new demo's panel starts at the top.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { BrowserContext, Frame, Page } from 'playwright-core';
+import { embedFrame, hostPage, html, startEmbedEnv, type EmbedEnv } from './embed-harness';
+import { ConsoleCollector } from './harness';
+
+/** What one demo state's panel looks like, measured in the page. */
+interface Probe {
+  /** Inputs outside the panel, too narrow, unreadable or invisible. */
+  controls: string[];
+  /** Rounding noise in the panel's text (e−17, ×10^{−17}). */
+  noise: string[];
+  /** KaTeX errors (red TeX source). */
+  katex: string[];
+  /** Text cut off: a formula row that overflows without being a focusable scrolling region, a \text wider than its row. */
+  clipped: string[];
+}
+
+interface Sweep {
+  readonly size: string;
+  readonly probes: Map<string, Probe>;
+}
+
+const SIZES = ['desktop', 'phone', 'embed'] as const;
+type Size = (typeof SIZES)[number];
+
+let env: EmbedEnv;
+const contexts: BrowserContext[] = [];
+const consoles: ConsoleCollector[] = [];
+
+/** Records the time of the page's (and its frames') first WebGL draw call, and keeps every resource timing. */
+function recordFirstDraw(): void {
+  const w = window as unknown as { __firstDraw: number | null };
+  w.__firstDraw = null;
+  performance.setResourceTimingBufferSize(2000);
+  for (const C of [WebGLRenderingContext, WebGL2RenderingContext]) {
+    for (const fn of ['drawArrays', 'drawElements'] as const) {
+      const proto = C.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+      const orig = proto[fn];
+      proto[fn] = function (this: unknown, ...a: unknown[]) {
+        w.__firstDraw ??= performance.now();
+        return orig.apply(this, a);
+      };
+    }
+  }
+}
+
+/** A new context (with the first-draw recorder) and page at `url`. */
+async function open(url: string, viewport: { width: number; height: number }, touch = false): Promise<Page> {
+  const context = await env.browser.newContext({ viewport, deviceScaleFactor: 1, hasTouch: touch, isMobile: touch });
+  contexts.push(context);
+  await context.addInitScript(recordFirstDraw);
+  const page = await context.newPage();
+  page.setDefaultTimeout(60_000);
+  consoles.push(new ConsoleCollector(page));
+  await page.goto(url, { waitUntil: 'domcontentloaded' });
+  return page;
+}
+const targets = new Map<Size, Page | Frame>();
+const sweeps = new Map<Size, Sweep>();
+let demoIds: string[] = [];
+/** What the lab page and the embed loaded, and when, up to the end of their deep link's start. */
+let deepLink: { firstDraw: number | null; resources: { name: string; start: number }[] }[] = [];
+
+/** Measures the panel as it is now (runs in the page). */
+function probePanel(): Probe {
+  const out: Probe = { controls: [], noise: [], katex: [], clipped: [] };
+  const panel = document.querySelector<HTMLElement>('.vgl-panel');
+  if (!panel || panel.hidden) return out;
+  const pb = panel.getBoundingClientRect();
+  const left = pb.left + panel.clientLeft - 0.5;
+  const right = pb.left + panel.clientLeft + panel.clientWidth + 0.5;
+  for (const c of panel.querySelectorAll<HTMLElement>('.lil-controller')) {
+    const label = c.querySelector('.lil-name')?.textContent ?? '?';
+    const widgets = [...c.querySelectorAll<HTMLElement>('input, select, .lil-slider, .lil-display')];
+    if (widgets.length === 0) out.controls.push(`${label}: no widget`);
+    for (const w of widgets) {
+      const r = w.getBoundingClientRect();
+      const what = `${label} ${w.tagName.toLowerCase()}${w.className ? '.' + String(w.className).split(' ')[0] : ''}`;
+      if (r.width < 1 || r.height < 1) out.controls.push(`${what}: not visible (${r.width}×${r.height})`);
+      else if (r.left < left || r.right > right) out.controls.push(`${what}: [${Math.round(r.left)}, ${Math.round(r.right)}] outside the panel [${Math.round(left)}, ${Math.round(right)}]`);
+      if (w.classList.contains('lil-slider') && r.width < 80) out.controls.push(`${what}: slider ${Math.round(r.width)} px wide`);
+      if (w.classList.contains('lil-display') && (w.scrollWidth > w.clientWidth + 1 || w.scrollHeight > w.clientHeight + 1)) {
+        out.controls.push(`${what}: the choice “${w.textContent}” does not fit (${w.scrollWidth}×${w.scrollHeight} in ${w.clientWidth}×${w.clientHeight})`);
+      }
+      if (w instanceof HTMLInputElement && w.type === 'checkbox' && (r.width < 12 || r.height < 12)) out.controls.push(`${what}: checkbox ${r.width}×${r.height}`);
+    }
+  }
+  const text = panel.textContent ?? '';
+  for (const m of text.matchAll(/\d(?:\.\d+)?e[−-](?:1\d|[2-9]\d)|10\^\{[−-](?:1\d|[2-9]\d)\}|×10[−-](?:1\d|[2-9]\d)/g)) out.noise.push(m[0]);
+  for (const e of panel.querySelectorAll('.katex-error')) out.katex.push(e.textContent ?? '');
+  for (const cell of panel.querySelectorAll<HTMLElement>('.vgl-formula-tex')) {
+    if (cell.closest('[hidden]')) continue;
+    const focusable = cell.tabIndex === 0 && cell.getAttribute('role') === 'region' && !!cell.getAttribute('aria-label');
+    if (cell.scrollWidth > cell.clientWidth + 1 && !focusable) out.clipped.push(`formula row overflows (${cell.scrollWidth} > ${cell.clientWidth}): ${cell.textContent?.slice(0, 60)}`);
+    const cr = cell.getBoundingClientRect();
+    for (const t of cell.querySelectorAll<HTMLElement>('.katex-html .mord.text')) {
+      // Words must wrap; only text inside a table (which scrolls as a whole) may reach past the edge.
+      const tr = t.getBoundingClientRect();
+      if (tr.right > cr.right + 1 && !(focusable && t.closest('.mtable'))) out.clipped.push(`text clipped: “${t.textContent}”`);
+    }
+  }
+  for (const t of panel.querySelectorAll<HTMLElement>('.vgl-formula-message, .vgl-readouts th, .vgl-readout-value, .vgl-explanation, .vgl-gui-desc')) {
+    if (t.scrollWidth > t.clientWidth + 1) out.clipped.push(`${t.className}: “${t.textContent?.slice(0, 60)}” overflows`);
+  }
+  return out;
+}
+
+/** Shows every demo in its default and preset state and probes its panel. */
+async function sweep(size: Size, target: Page | Frame): Promise<Sweep> {
+  const probes = new Map<string, Probe>();
+  // The embed's panel has the lab page's layout, narrower: its default states are enough there.
+  const states = size === 'embed' ? ['default'] as const : ['default', 'preset'] as const;
+  for (const id of demoIds) {
+    for (const which of states) {
+      const has = await target.evaluate(([i, w]) => {
+        window.vectorLab.show(i);
+        if (w === 'default') return true;
+        const b = document.querySelector<HTMLButtonElement>('[data-action="preset"]');
+        if (!b || b.hidden) return false;
+        b.click();
+        return true;
+      }, [id, which] as const);
+      if (!has) continue;
+      await target.evaluate(() => window.vectorLab.idle());
+      probes.set(`${id} (${which})`, await target.evaluate(probePanel));
+    }
+  }
+  return { size, probes };
+}
+
+function report(size: Size, key: keyof Probe): string[] {
+  const s = sweeps.get(size)!;
+  return [...s.probes].flatMap(([state, p]) => p[key].map((x) => `${state}: ${x}`));
+}
+
+beforeAll(async () => {
+  env = await startEmbedEnv();
+  const host = hostPage(env, 'layout-host.html', html(`
+    <p style="height: 300px">Course text above the figure.</p>
+    <iframe id="f" src="./embed.html#demo=handedness" style="width: 640px; height: 400px; border: 0"></iframe>
+    <p style="height: 2000px">More course text.</p>`));
+  const [desktop, phone, embed] = await Promise.all([
+    open(`${env.base}index.html#demo=handedness`, { width: 1280, height: 800 }),
+    open(`${env.base}index.html#demo=handedness`, { width: 390, height: 844 }, true),
+    open(host, { width: 800, height: 700 }),
+  ]);
+  for (const p of [desktop, phone]) {
+    await p.waitForFunction(() => typeof window.vectorLab === 'object');
+    await p.evaluate(() => window.vectorLab.idle());
+  }
+  targets.set('desktop', desktop);
+  targets.set('phone', phone);
+  targets.set('embed', await embedFrame(embed, '#f'));
+  deepLink = await Promise.all([desktop, targets.get('embed')!].map((t) => t.evaluate(() => ({
+    firstDraw: (window as unknown as { __firstDraw: number | null }).__firstDraw,
+    resources: performance.getEntriesByType('resource').map((e) => ({ name: e.name, start: e.startTime })),
+  }))));
+  demoIds = await desktop.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+  // The three pages are independent: sweep them at the same time (most of the time is spent waiting for frames).
+  await Promise.all(SIZES.map(async (size) => sweeps.set(size, await sweep(size, targets.get(size)!))));
+}, 600_000);
+
+afterAll(async () => {
+  for (const c of contexts) await c.close();
+  await env?.close();
+});
+
+describe.each(SIZES)('the panel, %s', (size) => {
+  it(`shows every demo in its default${size === 'embed' ? '' : ' and preset'} state`, () => {
+    expect(sweeps.get(size)!.probes.size).toBeGreaterThanOrEqual(demoIds.length + (size === 'embed' ? 0 : 15));
+  });
+
+  it('every input of every demo is inside the panel and usable: sliders ≥ 80 px, choices readable, checkboxes visible', () => {
+    expect(report(size, 'controls')).toEqual([]);
+  });
+
+  it('no rounding noise anywhere in the panel text', () => {
+    expect(report(size, 'noise')).toEqual([]);
+  });
+
+  it('no TeX error in any formula', () => {
+    expect(report(size, 'katex')).toEqual([]);
+  });
+
+  it('long text wraps; a formula that must scroll sideways is a focusable, labelled region', () => {
+    expect(report(size, 'clipped')).toEqual([]);
+  });
+});
+
+describe('panel details', () => {
+  it('opening a demo starts its panel at the top (desktop and phone)', async () => {
+    for (const size of ['desktop', 'phone'] as const) {
+      const page = targets.get(size)!;
+      const top = await page.evaluate(() => {
+        window.vectorLab.show('ray-sphere');
+        for (const s of document.querySelectorAll<HTMLElement>('.vgl-panel, .vgl-main')) s.scrollTop = s.scrollHeight;
+        const scrolled = Math.max(...[...document.querySelectorAll<HTMLElement>('.vgl-panel, .vgl-main')].map((s) => s.scrollTop));
+        window.vectorLab.show('line-line');
+        const after = [...document.querySelectorAll<HTMLElement>('.vgl-panel, .vgl-main')].map((s) => s.scrollTop);
+        return { scrolled, after };
+      });
+      expect(top.scrolled, size).toBeGreaterThan(100);
+      expect(top.after, size).toEqual([0, 0]);
+    }
+  });
+
+  it('matrices are shown as rows; the readouts API keeps the flat numbers', async () => {
+    const page = targets.get('desktop')!;
+    const r = await page.evaluate(() => {
+      window.vectorLab.show('matrix-transform');
+      const cell = document.querySelector('.vgl-readouts tr[data-name="T1"] .vgl-readout-value');
+      const rows = [...(cell?.querySelectorAll('.vgl-matrix tr') ?? [])].map((tr) => [...tr.children].map((td) => td.textContent));
+      return { rows, api: window.vectorLab.readouts()?.T1 };
+    });
+    expect(r.rows).toHaveLength(4);
+    expect(r.rows.every((row) => row.length === 4)).toBe(true);
+    expect(r.rows[3]).toEqual(['0', '0', '0', '1']);
+    expect(r.api).toHaveLength(16);
+  });
+
+  it('readouts are cleaned relative to the state’s magnitude, tuples to their own; the API keeps the raw numbers', async () => {
+    const page = targets.get('desktop')!;
+    const r = await page.evaluate(() => {
+      // A state of magnitude 180 (degrees): 1e−9 is noise at that scale (not at 1), and so is cos 90° in a unit tuple.
+      const text = { describe: () => 'Noisy readouts.' };
+      window.vectorLab.debug.registerDemo({
+        ...text,
+        id: 'noisy-readouts', title: 'Noisy readouts', part: 1, topics: [1], explanation: 'Rounding noise.', dim: 3,
+        inputs: [{ name: 'angle', description: 'degrees', kind: 'scalar', default: 180, min: 0, max: 360, step: 1 }],
+        compute: () => null, draw: () => [], formula: () => ({ lines: [] }),
+        readouts: () => ({ 'θ°': 1e-9, 'x′': [6.123233995736766e-17, 0, -1], small: 0.0003 }),
+      });
+      window.vectorLab.show('noisy-readouts');
+      const shown = Object.fromEntries([...document.querySelectorAll('.vgl-readouts tr')].map((tr) => [tr.getAttribute('data-name'), tr.querySelector('td')?.textContent]));
+      return { raw: window.vectorLab.readouts()!, shown };
+    });
+    expect(r.shown).toEqual({ 'θ°': '0', 'x′': '(0, 0, −1)', small: '0.0003' });
+    expect(r.raw['θ°']).toBe(1e-9);
+    expect((r.raw['x′'] as number[])[0]).toBe(6.123233995736766e-17);
+  });
+});
+
+describe('the stage', () => {
+  it('a deep link (lab page and embed) draws its demo before it requests KaTeX, lil-gui or the other demos', () => {
+    for (const [i, where] of ['lab page', 'embed'].entries()) {
+      const { firstDraw, resources } = deepLink[i];
+      expect(firstDraw, `${where}: drew a frame`).not.toBeNull();
+      const later = resources.filter((r) => /\/(katex|gui-panel|registry)[^/]*\.(js|css)$/.test(r.name));
+      expect(later.map((r) => r.name.split('/').pop()!.split('-')[0]).sort(), where).toEqual(expect.arrayContaining(['gui', 'katex', 'registry']));
+      for (const r of later) expect(r.start, `${where}: ${r.name} requested after the first frame`).toBeGreaterThan(firstDraw!);
+    }
+  });
+
+  it('the help can be folded away, and stays folded after a reload', async () => {
+    const page = targets.get('desktop') as Page;
+    await page.evaluate(() => window.vectorLab.show('dot-product'));
+    const body = page.locator('.vgl-help-body');
+    expect(await body.isVisible()).toBe(true);
+    await page.click('[data-action="help"]');
+    expect(await body.isVisible()).toBe(false);
+    await page.reload();
+    await page.waitForFunction(() => typeof window.vectorLab === 'object');
+    await page.evaluate(() => window.vectorLab.idle());
+    expect(await page.locator('.vgl-help').isVisible()).toBe(true);
+    expect(await body.isVisible()).toBe(false);
+    await page.click('[data-action="help"]');
+    expect(await body.isVisible()).toBe(true);
+  });
+
+  it('the drag tools and the help show only while the demo has a handle', async () => {
+    const page = targets.get('desktop') as Page;
+    const shown = () => page.evaluate(() => ({
+      drag: (document.querySelector('[data-group="drag"]') as HTMLElement).offsetParent !== null,
+      help: (document.querySelector('.vgl-help') as HTMLElement).offsetParent !== null,
+    }));
+    await page.evaluate(() => {
+      const text = { describe: () => 'A slider and nothing to drag.' };
+      window.vectorLab.debug.registerDemo({
+        ...text,
+        id: 'no-handles', title: 'No handles', part: 1, topics: [1], explanation: 'Only a slider.', dim: 3,
+        inputs: [{ name: 'k', description: 'a number', kind: 'scalar', default: 1, min: 0, max: 2, step: 0.1 }],
+        compute: () => null, draw: () => [], formula: () => ({ lines: [] }), readouts: () => ({}),
+      });
+      window.vectorLab.show('no-handles');
+    });
+    expect(await shown()).toEqual({ drag: false, help: false });
+    await page.evaluate(() => window.vectorLab.show('dot-product'));
+    expect(await shown()).toEqual({ drag: true, help: true });
+    // determinant: w's handle comes and goes with the mode, the tools stay (u and v remain).
+    await page.evaluate(() => window.vectorLab.show('determinant', { mode: '2D' }));
+    expect(await shown()).toEqual({ drag: true, help: true });
+  });
+
+  it('a state set from outside that leaves the view is framed again; one inside it keeps the camera', async () => {
+    for (const size of ['desktop', 'phone', 'embed'] as const) {
+      const t = targets.get(size)!;
+      await t.evaluate(() => {
+        window.vectorLab.show('dot-product');
+        return window.vectorLab.idle();
+      });
+      const cam0 = await t.evaluate(() => window.vectorLab.debug.camera()!.position);
+      await t.evaluate(() => window.vectorLab.setState({ u: [3.2, 1, 0] }));
+      expect(await t.evaluate(() => window.vectorLab.debug.camera()!.position), `${size}: a small change keeps the camera`).toEqual(cam0);
+      await t.evaluate(() => window.vectorLab.setState({ u: [40, -25, 10] }));
+      await t.evaluate(() => window.vectorLab.idle());
+      const u = await t.evaluate(() => window.vectorLab.handles().find((h) => h.name === 'u')!);
+      expect(u.visible, `${size}: u is back in view`).toBe(true);
+    }
+  });
+
+  it('labels keep clear of the toolbar and the help (where the scene reports its labels)', async () => {
+    for (const size of ['desktop', 'phone'] as const) {
+      const page = targets.get(size) as Page;
+      const r = await page.evaluate(async () => {
+        const debug = window.vectorLab.debug as unknown as { labelRects?: () => { text: string; x: number; y: number; width: number; height: number; hidden?: boolean }[] };
+        if (typeof debug.labelRects !== 'function') return null; // a scene without label reports
+        const covered = [...document.querySelectorAll<HTMLElement>('.vgl-toolbar > .vgl-toolgroup, .vgl-toolbar-more > .vgl-toolgroup, .vgl-help')]
+          .filter((e) => e.offsetParent !== null).map((e) => e.getBoundingClientRect());
+        const bad: string[] = [];
+        for (const id of ['dot-product', 'ray-sphere', 'handedness']) {
+          window.vectorLab.show(id);
+          await window.vectorLab.idle();
+          for (const l of debug.labelRects()) {
+            if (l.hidden) continue;
+            for (const c of covered) {
+              if (l.x < c.right && l.x + l.width > c.left && l.y < c.bottom && l.y + l.height > c.top) bad.push(`${id}: “${l.text}” under ${Math.round(c.left)},${Math.round(c.top)}`);
+            }
+          }
+        }
+        return bad;
+      });
+      if (r !== null) expect(r, size).toEqual([]);
+    }
+  });
+
+  it('no console errors', () => {
+    expect(consoles.flatMap((c) => c.problems())).toEqual([]);
+  });
+});
