@@ -120,8 +120,11 @@ describe('URL state', () => {
     const before = await page.evaluate(() => history.length);
     const moved = found.value.map((x) => x - 1);
     await page.evaluate(([n, v]) => window.vectorLab.setState({ [n as string]: v }), [found.name, moved] as const);
-    await page.waitForFunction((n) => decodeURIComponent(location.hash).includes(`"${n}":`), found.name);
-    await page.waitForTimeout(300);
+    // URL writes are coalesced (not at pointer rate): wait until the hash carries the new value.
+    await page.waitForFunction(([n, v]) => {
+      const m = /&state=([^&]*)/.exec(location.hash);
+      return !!m && JSON.stringify(JSON.parse(decodeURIComponent(m[1]))[n as string]) === JSON.stringify(v);
+    }, [found.name, moved] as const, { timeout: 10_000 });
     const hash = await page.evaluate(() => location.hash);
     const state = JSON.parse(decodeURIComponent(hash.split('&state=')[1].split('&')[0]));
     expect(state[found.name]).toEqual(moved);
