@@ -4,8 +4,21 @@
  * how to write one). Loaded the first time a demo asks for it, so demos without companions never
  * download them. Add one line per panel, e.g. `task: () => import('../ui/task-panel'),`.
  */
+import type { DemoState } from '../demos/types';
 import type { PanelFactory } from '../ui/panel-section';
 
 export type CompanionLoader = () => Promise<{ readonly createPanel: PanelFactory }>;
 
-export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {};
+export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
+  lens: () => import('../ui/lens-panel'),
+};
+
+/**
+ * Companions shown only in some states: loaded the first time a demo that asks for one is in a
+ * state where its condition holds, hidden (and asked nothing) while it does not. The precision
+ * lens (src/ui/lens-panel.ts, src/lens, src/core/exact) so adds nothing to a page until its
+ * toggle is first turned on, or a link opens with `lens: true`.
+ */
+export const COMPANION_CONDITIONS: Readonly<Record<string, (state: DemoState) => boolean>> = {
+  lens: (state) => state.lens === true,
+};

@@ -23,6 +23,7 @@ import { buildPicker } from '../ui/picker';
 import { Toolbar } from '../ui/toolbar';
 import '../ui/styles.css';
 import { Activation } from './activation';
+import { withContributions } from './contributions';
 import { HandleControl } from './handle-control';
 import { pagesFromLocation, shareCallbacks, type LinkPages } from './lab-io';
 import type { ChangeEvent, LabCore, LabOptions, SetStateResult, ShowOptions } from './lab-types';
@@ -115,8 +116,9 @@ export class Lab implements LabCore {
         layout: this.layout,
         setState: (partial) => void this.setState(partial),
         announce: (text) => this.live.announce(text),
+        refresh: () => this.update({ quiet: true }),
       },
-      edit: (values, continuous) => this.edit(values, continuous),
+      edit: (values, continuous) => this.fieldEdit(values, continuous),
       commit: () => this.commit(),
       preset: () => this.applyPreset(),
       reset: () => this.reset(),
@@ -239,7 +241,7 @@ export class Lab implements LabCore {
   setState(partial: unknown): SetStateResult {
     const demo = this.session.current;
     if (!demo) return { applied: [], rejected: [{ name: '(state)', reason: 'no demo is shown' }] };
-    const { values, rejected } = validatePartial(demo, partial);
+    const { values, rejected } = validatePartial(demo, partial, this.session.state);
     this.edit(values, false);
     return { applied: Object.keys(values), rejected };
   }
@@ -250,6 +252,22 @@ export class Lab implements LabCore {
    */
   edit(values: MutableState, continuous: boolean): void {
     if (this.session.edit(values, continuous)) this.update();
+  }
+
+  /**
+   * An edit from the inputs panel: typed numbers are held to the same limit as setState's
+   * (±1e6, or ±1e15 while the precision lens is on; valueLimit in src/demos/state.ts); what is
+   * refused is said in the notice and the fields show the state again.
+   */
+  private fieldEdit(values: MutableState, continuous: boolean): void {
+    const demo = this.session.current;
+    if (!demo) return;
+    const checked = validatePartial(demo, values, this.session.state);
+    if (checked.rejected.length) {
+      this.notice.show(`Refused ${describeRejections(checked.rejected)}.`);
+      this.update({ quiet: true });
+    }
+    this.edit(checked.values, continuous);
   }
 
   /** Ends a continuous edit (one undo entry for the whole gesture); then writes the URL. */
@@ -408,13 +426,18 @@ export class Lab implements LabCore {
 
   // ---------------------------------------------------------------- internals
 
-  /** Runs the demo for the current state and shows the results everywhere. */
-  private update(opts: { fit?: boolean } = {}): void {
+  /**
+   * Runs the demo for the current state (with what the companion panels contribute) and shows
+   * the results everywhere. `quiet`: the state did not change (a companion's refresh), so no
+   * change event and no URL write.
+   */
+  private update(opts: { fit?: boolean; quiet?: boolean } = {}): void {
     const demo = this.session.current;
     if (!demo) return;
     const state = this.session.state;
     const t0 = performance.now();
-    const out = runDemo(demo, state);
+    const own = runDemo(demo, state);
+    const out = withContributions(own, this.panels.contribute({ demo, state, result: own.result }));
     this.outputs = out;
     const tDemo = performance.now();
     this.stage.sync(out.drawables, opts.fit ? this.handles.points() : false);
@@ -426,6 +449,7 @@ export class Lab implements LabCore {
 
     this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error });
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
+    if (opts.quiet) return;
     this.url.schedule();
     this.emit();
   }

@@ -10,10 +10,10 @@ import type { DemoDefinition, DemoState, Part } from '../demos/types';
 import { el } from '../ui/dom';
 import { FormulaPanel } from '../ui/formula-panel';
 import { GuiPanel } from '../ui/gui-panel';
-import type { PanelContext, PanelSection, PanelUpdate } from '../ui/panel-section';
+import type { PanelContext, PanelContribution, PanelSection, PanelUpdate } from '../ui/panel-section';
 import { ReadoutsPanel } from '../ui/readouts-panel';
 import { SharePanel, type ShareCallbacks } from '../ui/share';
-import { COMPANIONS } from './companions';
+import { COMPANION_CONDITIONS, COMPANIONS } from './companions';
 import type { EmbedLayout } from './link-options';
 import type { MutableState } from './state';
 
@@ -44,6 +44,10 @@ export class Panels {
   /** Where companion sections go (between the values and the inputs). */
   private readonly companionSlot: HTMLElement;
   private readonly companions = new Map<string, PanelSection>();
+  /** Companions being loaded. */
+  private readonly loading = new Map<string, Promise<void>>();
+  /** The state last opened or shown (what a companion that finishes loading opens with). */
+  private state: DemoState = {};
   private readonly partEl: HTMLElement;
   private readonly titleEl: HTMLElement;
   private readonly explanationEl: HTMLElement;
@@ -122,13 +126,36 @@ export class Panels {
     this.partEl.textContent = this.opts.partTitles[demo.part] ?? '';
     this.titleEl.textContent = demo.title;
     this.explanationEl.textContent = demo.explanation;
-    this.openCompanions(demo);
+    this.state = state;
+    this.openCompanions(demo, state);
     for (const s of this.allSections()) s.open?.(demo, state);
+  }
+
+  /**
+   * What the companions shown for this state add to the demo's outputs (their
+   * {@link PanelSection.contribute}; a throwing one is skipped). Called before {@link update}.
+   */
+  contribute(u: Pick<PanelUpdate, 'demo' | 'state' | 'result'>): PanelContribution[] {
+    this.state = u.state;
+    this.openCompanions(u.demo, u.state, true);
+    const out: PanelContribution[] = [];
+    for (const [name, s] of this.companions) {
+      if (s.element.hidden || !s.contribute) continue;
+      try {
+        const c = s.contribute(u);
+        if (c) out.push(c);
+      } catch (e) {
+        if (import.meta.env?.DEV) console.error(`companion panel "${name}" failed to contribute`, e);
+      }
+    }
+    return out;
   }
 
   /** Shows the results of an update in every section. */
   update(u: PanelUpdate): void {
     this.last = u;
+    this.state = u.state;
+    this.openCompanions(u.demo, u.state, true);
     this.errorEl.hidden = !u.error;
     this.errorEl.textContent = u.error ?? '';
     for (const s of this.allSections()) s.update?.(u);
@@ -138,13 +165,15 @@ export class Panels {
   close(): void {
     this.demo = null;
     this.last = null;
-    this.openCompanions(null);
+    this.openCompanions(null, {});
     for (const s of this.sections) s.close?.();
   }
 
-  /** Resolves when the formula is typeset for the last update. */
-  idle(): Promise<void> {
-    return this.formula.idle();
+  /** Resolves when the formula is typeset for the last update (and the companions being loaded or working are done). */
+  async idle(): Promise<void> {
+    await Promise.all(this.loading.values());
+    await Promise.all([...this.companions.values()].filter((s) => !s.element.hidden).map((s) => s.idle?.()));
+    await this.formula.idle();
   }
 
   dispose(): void {
@@ -158,26 +187,42 @@ export class Panels {
     return [...this.sections, ...[...this.companions.values()].filter((s) => !s.element.hidden)];
   }
 
-  /** Shows the companions `demo` asks for (loading each the first time), hides the others. */
-  private openCompanions(demo: DemoDefinition<any> | null): void {
-    const wanted = new Set((demo?.panels ?? []).filter((n) => n in COMPANIONS));
-    for (const [name, s] of this.companions) s.element.hidden = !wanted.has(name);
-    for (const name of wanted) {
-      if (this.companions.has(name)) continue;
-      COMPANIONS[name]().then(({ createPanel }) => {
+  /** Whether the companion `name` is shown for `demo` in `state`: the demo asks for it and its condition (companions.ts), if any, holds. */
+  private wants(name: string, demo: DemoDefinition<any> | null, state: DemoState): boolean {
+    if (!demo?.panels?.includes(name) || !(name in COMPANIONS)) return false;
+    return COMPANION_CONDITIONS[name]?.(state) ?? true;
+  }
+
+  /**
+   * Shows the companions wanted for `demo` in `state` (loading each the first time), hides the
+   * others. With `reopen` (an update, not a demo opening) a companion shown again is opened anew.
+   */
+  private openCompanions(demo: DemoDefinition<any> | null, state: DemoState, reopen = false): void {
+    for (const [name, s] of this.companions) {
+      const show = this.wants(name, demo, state);
+      if (show && s.element.hidden && reopen && demo) {
+        s.element.hidden = false;
+        s.open?.(demo, state);
+      } else s.element.hidden = !show;
+    }
+    for (const name of demo?.panels ?? []) {
+      if (!this.wants(name, demo, state) || this.companions.has(name) || this.loading.has(name)) continue;
+      this.loading.set(name, COMPANIONS[name]().then(({ createPanel }) => {
         if (this.disposed || this.companions.has(name)) return;
         const s = createPanel(this.opts.context);
         this.companions.set(name, s);
         this.companionSlot.append(s.element);
         const current = this.demo;
-        s.element.hidden = !current?.panels?.includes(name);
+        s.element.hidden = !this.wants(name, current, this.state);
         if (current && !s.element.hidden) {
-          s.open?.(current, this.last?.state ?? {});
+          s.open?.(current, this.state);
           if (this.last) s.update?.(this.last);
+          // Its contribution to the scene and the readouts joins in a new round.
+          if (s.contribute) this.opts.context.refresh?.();
         }
       }, (e: unknown) => {
         if (import.meta.env?.DEV) console.error(`companion panel "${name}" could not be loaded`, e);
-      });
+      }).finally(() => this.loading.delete(name)));
     }
   }
 }

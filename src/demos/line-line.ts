@@ -8,6 +8,7 @@ import type { Drawable } from '../scene/drawables';
 import { defineDemo, type DemoState, type FormulaLine, type FormulaView } from './types';
 import { num, numText, pt, ptText, term, vec, vecText } from './format';
 import { arrowIf, behindPoint, hitPoint, isZero, segmentIf, v3, warn } from './lib/rays-common';
+import { LENS_INPUT, LENS_PANELS } from './lib/lens-input';
 
 /** The common perpendicular of two skew lines: its feet on line 0 and line 1. */
 interface Perpendicular {
@@ -145,7 +146,9 @@ export default defineDemo<LineLineDemoResult>({
         { value: 'z0', label: 'in the plane z = 0 (drops every input onto it)' },
       ],
     },
+    LENS_INPUT,
   ],
+  panels: LENS_PANELS,
   preset: {
     label: 'Instructive: skew lines — not in one plane, 1.5 apart',
     state: { P0: [-3, -1, 0], v0: [2, 1, 0], P1: [2, -2, 1.5], v1: [-1, 2, 0], firstIsRay: false, secondIsRay: false, space: '3d' },

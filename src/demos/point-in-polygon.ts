@@ -9,6 +9,7 @@ import { defineDemo } from './types';
 import type { FormulaLine } from './types';
 import { num, numText, ptText, vec, vecText } from './format';
 import { centroid, okView, texTable, unitArrowFrom, v2, warnView } from './lib/apps-util';
+import { LENS_INPUT, LENS_PANELS } from './lib/lens-input';
 
 const NAMES = ['P0', 'P1', 'P2', 'P3', 'P4'] as const;
 /** Display length of the edge normals and depth of the lit half-plane strip. */
@@ -162,7 +163,9 @@ export default defineDemo<PolygonResult>({
         { value: 'fan', label: 'the fan sum over every vertex (Newell)' },
       ],
     },
+    LENS_INPUT,
   ],
+  panels: LENS_PANELS,
   preset: {
     label: 'Instructive: p just outside one edge of the pentagon — only the test of edge 0 fails',
     state: { P0: [2, -2], P1: [3, 1], P2: [0, 3], P3: [-3, 1], P4: [-2, -2], p: [3, -1] },

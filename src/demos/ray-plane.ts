@@ -8,6 +8,7 @@ import { defineDemo, type FormulaLine, type FormulaView } from './types';
 import { num, numText, pt, ptText, term, vec, vecText } from './format';
 import { planeEquationText } from './lib/apps-util';
 import { arrowIf, at, behindPoint, hitPoint, rayDrawables, v3, warn } from './lib/rays-common';
+import { LENS_INPUT, LENS_PANELS } from './lib/lens-input';
 
 export interface RayPlaneDemoResult {
   readonly ray: Ray;
@@ -71,7 +72,9 @@ export default defineDemo<RayPlaneDemoResult>({
     { kind: 'vector', name: 'v', description: 'ray direction (any length)', default: [1, 0.5, -1], from: 'P0' },
     { kind: 'point', name: 'Q', description: 'a point of the plane', default: [0, 0, 1], color: 'input2' },
     { kind: 'vector', name: 'N', description: 'plane normal (any length)', default: [1, 0, 2], from: 'Q', color: 'input2' },
+    LENS_INPUT,
   ],
+  panels: LENS_PANELS,
   preset: {
     label: 'Instructive: the plane is behind the ray origin (t < 0)',
     state: { P0: [-2, -1, 4], v: [-1, -0.5, 1], Q: [0, 0, 1], N: [1, 0, 2] },

@@ -13,6 +13,7 @@ import type { Drawable } from '../scene/drawables';
 import { defineDemo, type DemoState, type FormulaLine, type FormulaView } from './types';
 import { num, numText, pt, ptText, term, vec, vecText } from './format';
 import { at, behindPoint, hitPoint, rayDrawables, scalar, v3, warn } from './lib/rays-common';
+import { LENS_INPUT, LENS_PANELS } from './lib/lens-input';
 
 export interface RayPolygonDemoResult {
   readonly ray: Ray;
@@ -132,7 +133,9 @@ export default defineDemo<RayPolygonDemoResult>({
     { kind: 'scalar', name: 'α', description: 'fourth vertex p2 = p0 + α (p1 − p0) + β (p3 − p0): the p1 share', default: 1.2, min: 0.6, max: 2, step: 0.05 },
     { kind: 'scalar', name: 'β', description: 'fourth vertex p2 = p0 + α (p1 − p0) + β (p3 − p0): the p3 share', default: 1, min: 0.6, max: 2, step: 0.05 },
     { kind: 'toggle', name: 'reportInPlane', description: "report a ray lying in the polygon's plane as 'in plane' instead of crossing the edges", default: false },
+    LENS_INPUT,
   ],
+  panels: LENS_PANELS,
   preset: {
     label: "Instructive: a ray lying in the polygon's plane — the edge-crossing method",
     state: { P0: [-5, 0.5, 0], v: [2, 0.5, 0], p0: [-2, -2, 0], p1: [2, -2, 0], p3: [-2, 2, 0], α: 1.2, β: 1, reportInPlane: false },

@@ -11,6 +11,7 @@ import {
   arrowIf, describeQuadricHit, isZero, quadricHitDrawables, rayDrawables, sameT, scalar, segmentIf, signed, sortedRoots, tangentMessage, tangentOf, v3, warn,
   type Tangent,
 } from './lib/rays-common';
+import { LENS_INPUT, LENS_PANELS } from './lib/lens-input';
 
 type Method = 'algebraic' | 'geometric';
 
@@ -215,7 +216,9 @@ export default defineDemo<RaySphereDemoResult>({
       ],
     },
     { kind: 'toggle', name: 'pitfall', description: "also run the notes' geometric version with the unsigned |R| for s", default: false },
+    LENS_INPUT,
   ],
+  panels: LENS_PANELS,
   // The ray, C and the construction (A, R, q, h) lie in the plane z = 0: seen nearly face-on they spread out.
   view: [0.3, 0.35, 1],
   preset: {

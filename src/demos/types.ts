@@ -78,6 +78,12 @@ export interface ChoiceInput extends InputBase {
 export interface ToggleInput extends InputBase {
   readonly kind: 'toggle';
   readonly default: boolean;
+  /**
+   * While this toggle is on, the state's numbers may reach ±valueLimit instead of ±VALUE_LIMIT
+   * (src/demos/state.ts) — the precision lens's far scenes (±1e15). Off again only once every
+   * number is back within the narrower limit.
+   */
+  readonly valueLimit?: number;
 }
 
 export type InputSpec = PointInput | VectorInput | ScalarInput | ChoiceInput | ToggleInput;

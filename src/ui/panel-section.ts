@@ -10,8 +10,18 @@
  * The shell loads it lazily the first time a demo asks for it, and shows it between the values
  * and the inputs. It gets the state, the result and the readouts after every update, and may
  * change the state through {@link PanelContext.setState} (validated, one undo entry).
+ *
+ * A companion may also add to the demo's own outputs ({@link PanelSection.contribute}): drawables
+ * merged into the scene and readouts merged into the values table and `vectorLab.readouts()` —
+ * the precision lens draws its verdicts ("textbook: false miss ✗") and adds `ulps textbook`…
+ * this way. The shell asks for them in every update, before the scene and the panel are shown;
+ * a contribution that becomes ready later (a module still loading) asks for a new round with
+ * {@link PanelContext.refresh}. A companion shown only in some states (the lens while its toggle
+ * is on) is named in `COMPANION_CONDITIONS` (src/app/companions.ts): it is loaded the first
+ * time its condition holds and hidden while it does not.
  */
 import type { DemoDefinition, DemoState, FormulaView, Readout } from '../demos/types';
+import type { Drawable } from '../scene/drawables';
 
 /** What the panel shows after an update. */
 export interface PanelUpdate {
@@ -33,6 +43,20 @@ export interface PanelContext {
   setState(partial: Record<string, unknown>): void;
   /** Says `text` to screen readers (the lab's live region). */
   announce(text: string): void;
+  /**
+   * Runs the lab's update again for the same state (no undo entry, no change event), so that
+   * every section's {@link PanelSection.contribute} is asked anew — e.g. once the module behind
+   * a contribution has loaded.
+   */
+  refresh?(): void;
+}
+
+/** What a section adds to the demo's own outputs for a state (see {@link PanelSection.contribute}). */
+export interface PanelContribution {
+  /** Drawn with the demo's drawables; keys should start with the section's name ("lens:…") to stay apart from the demo's. */
+  readonly drawables?: readonly Drawable[];
+  /** Added after the demo's own readouts (a demo's readout of the same name wins). */
+  readonly readouts?: Readonly<Record<string, Readout>>;
 }
 
 /** One section of the demo panel. */
@@ -43,6 +67,14 @@ export interface PanelSection {
   open?(demo: DemoDefinition<any>, state: DemoState): void;
   /** After every update of the state (drag, field, undo, setState…). */
   update?(u: PanelUpdate): void;
+  /**
+   * Called in every update while the section is shown, before the scene and the panel show the
+   * demo's outputs: what it adds to them for this state. Must be quick and must not throw (a
+   * throw is dropped). Null for nothing.
+   */
+  contribute?(u: Pick<PanelUpdate, 'demo' | 'state' | 'result'>): PanelContribution | null;
+  /** Resolves when the section shows the last update (e.g. after work in a worker); the lab's idle() waits for it. */
+  idle?(): Promise<void>;
   /** Back to the home page. */
   close?(): void;
   /** The lab is going away. */

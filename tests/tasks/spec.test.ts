@@ -115,9 +115,9 @@ describe('refused before anything runs', () => {
     expect(errorsOf({ ...good, hints: Array(MAX_HINTS + 1).fill('h') })).toContain(`hints: too many entries (${MAX_HINTS + 1}, at most ${MAX_HINTS})`);
   });
   it('unknown input names in lock, start and solution; duplicates; everything locked', () => {
-    expect(errorsOf({ ...good, lock: ['P0', 'Q'] })[0]).toMatch(/^lock\[1\]: “Q” is not an input of ray-sphere \(its inputs: P0, v, C, r, method, pitfall\)/);
+    expect(errorsOf({ ...good, lock: ['P0', 'Q'] })[0]).toMatch(/^lock\[1\]: “Q” is not an input of ray-sphere \(its inputs: P0, v, C, r, method, pitfall, lens\)/);
     expect(errorsOf({ ...good, lock: ['r', 'r'] })).toContain('lock[1]: r is listed twice');
-    expect(errorsOf({ ...good, lock: ['P0', 'v', 'C', 'r', 'method', 'pitfall'] })).toContain('lock: every input is locked: the student could change nothing');
+    expect(errorsOf({ ...good, lock: ['P0', 'v', 'C', 'r', 'method', 'pitfall', 'lens'] })).toContain('lock: every input is locked: the student could change nothing');
     expect(errorsOf({ ...good, solution: { w: [1, 2, 3] } })[0]).toMatch(/^solution: “w” is not an input of ray-sphere/);
     expect(errorsOf({ ...good, start: { nope: 1 } })[0]).toMatch(/^start: “nope” is not an input/);
   });
