@@ -68,6 +68,20 @@ export function fullDigits(x: number, format: 'float64' | 'float32'): string {
   return minusSign(String(x));
 }
 
+/**
+ * An error size in three significant digits ("5.23e−10", "0"): never cleaned to 0 as the
+ * display rule would (an error of 1e−16 is the point here).
+ */
+export function errorSize(x: number): string {
+  if (!Number.isFinite(x)) return numText(x);
+  return x === 0 ? '0' : minusSign(x.toExponential(2).replace('e+', 'e'));
+}
+
+/** A method's answer in words, unless it only repeats the value shown above it ("hit at t = 1.000e+7"). */
+export function answerWords(answer: string): string {
+  return /^hit at t = [^\s]+$/.test(answer) ? '' : answer;
+}
+
 /** "0 ulps (correctly rounded)", "31 415 ulps · 15.0 of 53 bits lost". */
 export function errorText(m: Pick<LensMethod, 'ulps' | 'bitsLost' | 'format' | 'ulps64'>): string {
   if (m.ulps === null || m.bitsLost === null) return 'no value to compare';
@@ -164,7 +178,7 @@ class LensPanel implements PanelSection {
         extra: el('div', { class: 'vgl-lens-extra' }),
         verdict: el('p', { class: 'vgl-lens-verdict', hidden: true }),
       };
-      r.li.append(el('div', { class: 'vgl-lens-name', text: name }), r.error, r.value, r.answer, r.extra, r.verdict);
+      r.li.append(el('div', { class: 'vgl-lens-head' }, [el('div', { class: 'vgl-lens-name', text: name }), r.error]), r.value, r.answer, r.extra, r.verdict);
       return r;
     };
     this.rows = {
@@ -296,7 +310,7 @@ class LensPanel implements PanelSection {
     this.quantity.textContent = `Measured: ${r.quantity}.`;
     const ex = this.rows.exact;
     ex.value.textContent = r.exact.decimal === null ? '—' : minusSign(r.exact.decimal);
-    ex.answer.textContent = r.exact.answer;
+    ex.answer.textContent = answerWords(r.exact.answer);
     ex.error.textContent = 'the reference';
     ex.extra.textContent = '';
     for (const m of r.methods) {
@@ -306,11 +320,11 @@ class LensPanel implements PanelSection {
       row.li.dataset.verdict = m.verdict?.kind ?? '';
       row.li.classList.toggle('vgl-lens-wrong', m.verdict !== null);
       row.value.textContent = m.value === null ? '—' : fullDigits(m.value, m.format);
-      row.answer.textContent = m.answer;
+      row.answer.textContent = answerWords(m.answer);
       row.error.textContent = errorText(m);
       const extra: string[] = [];
-      if (m.relativeError !== null && m.relativeError > 0) extra.push(`relative error ${numText(m.relativeError)}`);
-      if (m.pointDistance !== null) extra.push(`point off the true ${r.demo === 'line-line' ? 'crossing' : 'surface'} by ${numText(m.pointDistance)}`);
+      if (m.relativeError !== null && m.relativeError > 0) extra.push(`relative error ${errorSize(m.relativeError)}`);
+      if (m.pointDistance !== null) extra.push(`point off the true ${r.demo === 'line-line' ? 'crossing' : 'surface'} by ${errorSize(m.pointDistance)}`);
       row.extra.textContent = extra.join(' · ');
       row.verdict.hidden = m.verdict === null;
       row.verdict.textContent = m.verdict ? `✗ ${VERDICT_WORDS[m.verdict.kind]}: ${m.verdict.message}` : '';

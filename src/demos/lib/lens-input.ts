@@ -11,7 +11,7 @@ import type { ToggleInput } from '../types';
 export const LENS_INPUT: ToggleInput = {
   kind: 'toggle',
   name: 'lens',
-  description: 'precision lens: the result computed three ways against the exact value (numbers up to ±1e15 allowed)',
+  description: 'precision lens: each method’s error (values up to ±1e15)',
   default: false,
   valueLimit: LENS_VALUE_LIMIT,
 };
