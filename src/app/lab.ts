@@ -114,6 +114,7 @@ export class Lab implements LabCore {
       partTitles: this.partTitles,
       context: {
         layout: this.layout,
+        readonly: this.options.readonly,
         setState: (partial) => void this.setState(partial),
         announce: (text) => this.live.announce(text),
         refresh: () => this.update({ quiet: true }),

@@ -9,7 +9,7 @@ import type { Vec2, Vec3 } from '../core/types';
 import { dot, sub } from '../core/vectors';
 import { exactDecimal, exactHalfSpaceSigns, qToDouble, type ExactContainment, type ExactHalfSpaceTest, type ExactNormalRule } from '../core/exact';
 import pointInPolygonDemo from '../demos/point-in-polygon';
-import { numText } from '../demos/format';
+import { minusSign, numText } from '../demos/format';
 import type { DemoState } from '../demos/types';
 import { F32, F64, load, type Arith } from './arith';
 import { exactView, report, who, type MethodFinding } from './measure';
@@ -103,7 +103,8 @@ export function pointInPolygonLens(state: DemoState): LensReport {
   const words = (inside: boolean) => (inside ? 'inside' : 'outside');
   const floatFinding = (method: MethodId, tests: readonly FloatEdgeTest[], ar: Arith): MethodFinding => ({
     method,
-    answer: `${words(tests.every((t) => t.passes))} (edge ${k}: ${numText(tests[k].value)} ${tests[k].passes ? '≤' : '>'} ${numText(tests[k].limit)})`,
+    // Every digit of the two dot products: rounding them for display would hide the very error the lens shows (99 ≤ 99).
+    answer: `${words(tests.every((t) => t.passes))} (edge ${k}: ${minusSign(String(tests[k].value))} ${tests[k].passes ? '≤' : '>'} ${minusSign(String(tests[k].limit))})`,
     value: ar.round(tests[k].value - tests[k].limit),
     point: null,
     pointDistance: null,
@@ -122,7 +123,7 @@ export function pointInPolygonLens(state: DemoState): LensReport {
       floatFinding('float32', tb32, F32),
       {
         method: 'stable',
-        answer: `${words(d.test.kind === 'inside')} (edge ${k}: n(${k}) • (p − P${k}) = ${numText(stableSide)})`,
+        answer: `${words(d.test.kind === 'inside')} (edge ${k}: n(${k}) • (p − P${k}) = ${minusSign(String(stableSide))})`,
         value: stableSide,
         point: null,
         pointDistance: null,

@@ -74,7 +74,9 @@ export function fullDigits(x: number, format: 'float64' | 'float32'): string {
  */
 export function errorSize(x: number): string {
   if (!Number.isFinite(x)) return numText(x);
-  return x === 0 ? '0' : minusSign(x.toExponential(2).replace('e+', 'e'));
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return minusSign(a >= 1e-3 && a < 1e4 ? String(Number(x.toPrecision(3))) : x.toExponential(2).replace('e+', 'e'));
 }
 
 /** A method's answer in words, unless it only repeats the value shown above it ("hit at t = 1.000e+7"). */
@@ -88,7 +90,9 @@ export function errorText(m: Pick<LensMethod, 'ulps' | 'bitsLost' | 'format' | '
   if (m.ulps === 0) return '0 ulps: correctly rounded';
   const of = m.format === 'float32' ? 24 : 53;
   const also = m.format === 'float32' && m.ulps64 !== null ? ` (${numText(m.ulps64)} float64 ulps)` : '';
-  return `${numText(m.ulps)} ${m.ulps === 1 ? 'ulp' : 'ulps'}${also} · ${formatNumber(m.bitsLost, 1)} of ${of} bits lost`;
+  // More bits than the format has: the error is as large as the value itself (often a wrong sign).
+  const bits = m.bitsLost >= of ? `all ${of} bits lost` : `${formatNumber(m.bitsLost, 1)} of ${of} bits lost`;
+  return `${numText(m.ulps)} ${m.ulps === 1 ? 'ulp' : 'ulps'}${also} · ${bits}`;
 }
 
 /** The state without the lens toggle, as a key (the farther control's memory, the caches). */
@@ -159,6 +163,8 @@ class LensPanel implements PanelSection {
   private seriesTimer: ReturnType<typeof setTimeout> | null = null;
   private seriesWaiters: (() => void)[] = [];
   private shownSeries: FartherSeries | null = null;
+  /** The CSS width the plot was last drawn at. */
+  private plotWidth = 0;
   private k = 0;
   private verdictSummary = '';
 
@@ -230,8 +236,18 @@ class LensPanel implements PanelSection {
       el('h3', { class: 'vgl-lens-h3', text: 'Farther away' }), farther, this.plotFigure,
       el('h3', { class: 'vgl-lens-h3 vgl-lens-map-title', text: 'Ulp map' }), this.mapView.element,
     ]);
-    this.resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.drawPlot()) : null;
+    // Redrawn when the panel's width changes (its height follows the width, so height changes are its own).
+    this.resize = typeof ResizeObserver === 'function'
+      ? new ResizeObserver(() => {
+        if (Math.floor(this.plotFigure.clientWidth) !== this.plotWidth) this.drawPlot();
+      })
+      : null;
     this.resize?.observe(this.plotFigure);
+    if (ctx.readonly) {
+      // A read-only embed shows the lens but offers no way to change the state.
+      this.range.disabled = true;
+      this.mapView.readonly = true;
+    }
   }
 
   // ------------------------------------------------------------ the section's life
@@ -433,6 +449,7 @@ class LensPanel implements PanelSection {
     const s = this.shownSeries;
     const width = Math.floor(this.plotFigure.clientWidth);
     if (!s || width <= 0) return;
+    this.plotWidth = width;
     const height = Math.round(Math.max(150, Math.min(200, width * 0.5)));
     const dpr = Math.min(3, window.devicePixelRatio || 1);
     canvas.style.height = `${height}px`;

@@ -39,6 +39,8 @@ export interface PanelUpdate {
 export interface PanelContext {
   /** 'page': the lab's own page; 'embed': a demo inside another page. */
   readonly layout: 'page' | 'embed';
+  /** True in a read-only embed: a section must not offer to change the state. */
+  readonly readonly?: boolean;
   /** Applies a partial state as a user edit (validated like a link; one undo entry). */
   setState(partial: Record<string, unknown>): void;
   /** Says `text` to screen readers (the lab's live region). */

@@ -115,6 +115,8 @@ export class UlpMapView {
   private point: Vec2 | null = null;
   private cursor: { i: number; j: number } | null = null;
   private testShown: MapTest = 'half-plane';
+  /** True: the map shows cells but a click or Enter does not move p. */
+  readonly = false;
 
   constructor(private readonly cb: UlpMapCallbacks) {
     const name = uid('vgl-map-test');
@@ -135,7 +137,7 @@ export class UlpMapView {
     this.canvas.addEventListener('pointerleave', () => this.setCursor(null));
     this.canvas.addEventListener('click', (e) => {
       const c = this.cellFromEvent(e);
-      if (c) this.cb.pick(c.i, c.j);
+      if (c && !this.readonly) this.cb.pick(c.i, c.j);
     });
     this.canvas.addEventListener('keydown', (e) => this.key(e));
     this.legend = el('ul', { class: 'vgl-lens-legend vgl-lens-map-legend' });
@@ -185,7 +187,7 @@ export class UlpMapView {
     this.wrongOut.dataset.wrong = String(map.wrong);
     this.wrongOut.dataset.fraction = String(map.wrongFraction);
     const n = map.size;
-    this.caption.textContent = `Edge ${map.edge} (P${map.edge} → P${(map.edge + 1) % 5}). x runs over ${n} adjacent doubles from ${map.xs[0]} to ${map.xs[n - 1]}, y from ${map.ys[0]} (bottom) to ${map.ys[n - 1]} (top): one ulp per cell. Click a cell to move p there.`;
+    this.caption.textContent = `Edge ${map.edge} (P${map.edge} → P${(map.edge + 1) % 5}). x runs over ${n} adjacent doubles from ${map.xs[0]} to ${map.xs[n - 1]}, y from ${map.ys[0]} (bottom) to ${map.ys[n - 1]} (top): one ulp per cell.${this.readonly ? '' : ' Click a cell to move p there.'}`;
     this.canvas.setAttribute('aria-label', `Ulp map of edge ${map.edge}: ${this.wrongOut.textContent} Arrow keys pick a cell, Enter moves p there.`);
     this.paint();
   }
@@ -255,7 +257,7 @@ export class UlpMapView {
       const step = e.shiftKey ? 8 : 1;
       this.setCursor({ i: Math.max(0, Math.min(map.size - 1, c.i + di * step)), j: Math.max(0, Math.min(map.size - 1, c.j + dj * step)) });
       e.preventDefault();
-    } else if (e.key === 'Enter' || e.key === ' ') {
+    } else if ((e.key === 'Enter' || e.key === ' ') && !this.readonly) {
       this.cb.pick(c.i, c.j);
       e.preventDefault();
     }

@@ -291,6 +291,8 @@ describe('the ulp map on a phone (390×844, touch), opened by a link with lens: 
       expect(r).toBeLessThanOrEqual(widths.panel[1]);
     }
     expect(widths.overflow).toBeLessThanOrEqual(0);
+    await page.evaluate(() => document.querySelector('.vgl-lens')!.scrollIntoView());
+    await screenshot(page, 'lens-rows-390');
     await page.locator('.vgl-lens-plot').scrollIntoViewIfNeeded();
     await screenshot(page, 'lens-plot-390');
     expect(problems.problems()).toEqual([]);
