@@ -7,17 +7,23 @@ import { defineConfig, type ViteUserConfig } from 'vitest/config';
 const root = import.meta.dirname;
 
 /**
- * `npm run build` runs two builds into dist/, both with a relative base so that dist/ works from
+ * `npm run build` runs three builds into dist/, all with a relative base so that dist/ works from
  * any folder of any static host, and offline (every script, style and font is inside dist/):
  *
  * 1. the site (default mode): the lab (index.html) and the embed page (embed.html), plus public/
- *    (the sample course page in examples/);
- * 2. `--mode lib`: the library in dist/lib/ — index.js (mount, <vector-lab>), core.js (the math
- *    core and the task checker, no three.js: src/lib/core.ts), exact.js (the exact BigInt
- *    reference, src/core/exact), style.css (the shell's and KaTeX's CSS; index.js links it, and
- *    its fonts in lib/assets/ resolve next to it) and the .d.ts types (tsc, see libTypes()).
+ *    (the sample course page in examples/, LICENSE.txt);
+ * 2. `--mode lib`: the self-contained library in dist/lib/ (the copied-folder way: three.js,
+ *    lil-gui and KaTeX bundled) — index.js (mount, defineVectorLab; no side effect), element.js
+ *    (defines <vector-lab> on import), core.js (the math core and the task checker, no three.js:
+ *    src/lib/core.ts), exact.js (the exact BigInt reference, src/core/exact), style.css (the
+ *    shell's CSS, @importing KaTeX's katex/katex.min.css, its fonts in katex/fonts/; index.js
+ *    links it) and the .d.ts types (tsc, see libTypes()), which the npm package uses too;
+ * 3. `--mode npm`: the same four entries in dist/npm/ for the npm package's `exports` (see
+ *    package.json): three.js, lil-gui and KaTeX stay imports, so that a site's bundler keeps one
+ *    copy of each; not minified (the site's bundler minifies); no CSS (the package's
+ *    `./style.css` is dist/lib/style.css).
  */
-export default defineConfig(({ mode }) => (mode === 'lib' ? libConfig() : appConfig));
+export default defineConfig(({ mode }) => (mode === 'lib' || mode === 'npm' ? libConfig(mode) : appConfig));
 
 const appConfig: ViteUserConfig = {
   base: './',
@@ -53,7 +59,7 @@ const appConfig: ViteUserConfig = {
         extends: true,
         test: {
           name: 'e2e',
-          include: ['tests/e2e/**/*.test.ts'],
+          include: ['tests/e2e/**/*.test.ts', 'tests/package/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/global-setup.ts'],
           testTimeout: 120_000,
@@ -65,35 +71,53 @@ const appConfig: ViteUserConfig = {
   },
 };
 
-function libConfig(): UserConfig {
+/** The library's entries (the npm package's `.`, `./element`, `./core`, `./exact`). */
+const LIB_ENTRIES = {
+  index: resolve(root, 'src/lib/index.ts'),
+  element: resolve(root, 'src/lib/element.ts'),
+  core: resolve(root, 'src/lib/core.ts'),
+  exact: resolve(root, 'src/core/exact/index.ts'),
+};
+
+/** The packages the npm build leaves as imports (and the package lists as dependencies). */
+const NPM_EXTERNAL = /^(three|lil-gui|katex)(\/|$)/;
+
+function libConfig(flavour: 'lib' | 'npm'): UserConfig {
+  const selfContained = flavour === 'lib';
   return {
     base: './',
     publicDir: false,
     build: {
       target: 'es2022',
-      outDir: 'dist/lib',
+      outDir: selfContained ? 'dist/lib' : 'dist/npm',
       emptyOutDir: true,
-      minify: true,
+      minify: selfContained,
       chunkSizeWarningLimit: 1024,
       // One stylesheet (shell + KaTeX, fonts as files next to it) that index.js links.
       cssCodeSplit: false,
       lib: {
-        entry: { index: resolve(root, 'src/lib/index.ts'), core: resolve(root, 'src/lib/core.ts'), exact: resolve(root, 'src/core/exact/index.ts') },
+        entry: LIB_ENTRIES,
         formats: ['es'],
         fileName: (_format: string, entry: string) => `${entry}.js`,
         cssFileName: 'style',
       },
       rolldownOptions: {
+        // KaTeX's CSS import is the no-op module of libKatexCss(), never an import left to the site.
+        external: selfContained ? [] : (id: string) => NPM_EXTERNAL.test(id) && !id.endsWith('.css'),
         output: {
-          // Fully minified: this build is loaded as is by course pages, not re-bundled (vite's
-          // library mode keeps the whitespace of ES output by default).
-          minify: true,
+          // The copied folder is fully minified: it is loaded as is by course pages, not
+          // re-bundled (vite's library mode keeps the whitespace of ES output by default).
+          minify: selfContained,
+          // The npm build keeps one file per source module, so that a site's bundler drops every
+          // module it does not use (package.json's sideEffects: only element.js and the CSS).
+          preserveModules: !selfContained,
+          preserveModulesRoot: resolve(root, 'src'),
           chunkFileNames: 'chunks/[name]-[hash].js',
           assetFileNames: (asset: { names: readonly string[] }) => (asset.names.some((n) => n.endsWith('.css')) ? '[name][extname]' : 'assets/[name]-[hash][extname]'),
         },
       },
     },
-    plugins: [libKatexCss(), libTypes()],
+    plugins: selfContained ? [libKatexCss(true), libTypes()] : [libKatexCss(false)],
   };
 }
 
@@ -101,9 +125,11 @@ function libConfig(): UserConfig {
  * KaTeX's stylesheet in the library: vite's library mode would inline its 60 font files into
  * style.css as base64 (1.5 MB, all fonts loaded at once). Instead katex.min.css and its fonts
  * are copied unchanged to lib/katex/ (the CSS's relative font URLs stay valid there) and
- * index.js links that file; the formula panel's own import of the CSS becomes a no-op module.
+ * style.css starts with `@import "./katex/katex.min.css"` — so the one file index.js links, or a
+ * bundler imports (`vector-geometry-lab/style.css`), brings both; the formula panel's own import
+ * of the CSS becomes a no-op module. The npm build (`emit` false) writes no CSS at all.
  */
-function libKatexCss(): Plugin {
+function libKatexCss(emit: boolean): Plugin {
   const id = '\0vector-lab:katex-css';
   const katexDist = resolve(root, 'node_modules/katex/dist');
   return {
@@ -116,19 +142,33 @@ function libKatexCss(): Plugin {
     load(source) {
       return source === id ? 'export {};' : null;
     },
-    generateBundle() {
-      this.emitFile({ type: 'asset', fileName: 'katex/katex.min.css', source: readFileSync(join(katexDist, 'katex.min.css')) });
-      for (const font of readdirSync(join(katexDist, 'fonts'))) {
-        this.emitFile({ type: 'asset', fileName: `katex/fonts/${font}`, source: readFileSync(join(katexDist, 'fonts', font)) });
-      }
+    generateBundle: {
+      order: 'post',
+      handler(_options, bundle) {
+        const css = Object.values(bundle).filter((f) => f.type === 'asset' && f.fileName.endsWith('.css'));
+        if (!emit) {
+          for (const f of css) delete bundle[f.fileName];
+          return;
+        }
+        const style = css.find((f) => f.fileName === 'style.css');
+        if (!style || style.type !== 'asset') throw new Error('lib build: no style.css to add KaTeX\'s stylesheet to');
+        style.source = `@import "./katex/katex.min.css";\n${String(style.source)}`;
+        this.emitFile({ type: 'asset', fileName: 'katex/katex.min.css', source: readFileSync(join(katexDist, 'katex.min.css')) });
+        for (const font of readdirSync(join(katexDist, 'fonts'))) {
+          this.emitFile({ type: 'asset', fileName: `katex/fonts/${font}`, source: readFileSync(join(katexDist, 'fonts', font)) });
+        }
+      },
     },
   };
 }
 
 /**
  * Writes the library's .d.ts after the lib build: `tsc -p src/lib/tsconfig.json` (declarations
- * only) into <outDir>/types, keeps only the files reachable from the three entries (the public
- * types are self-contained: no three.js), and adds index.d.ts / core.d.ts / exact.d.ts next to the modules.
+ * only) into <outDir>/types, keeps only the files reachable from the four entries (the public
+ * types are self-contained: no three.js), gives every relative import an explicit `.js` path
+ * (so that `moduleResolution: "nodenext"` reads them, not only "bundler"), and adds index.d.ts /
+ * element.d.ts / core.d.ts / exact.d.ts next to the modules (the npm package's `types` too), and
+ * style.css.d.ts.
  */
 function libTypes(): Plugin {
   let outDir = '';
@@ -143,13 +183,14 @@ function libTypes(): Plugin {
       rmSync(typesDir, { recursive: true, force: true });
       const tsc = resolve(root, 'node_modules/typescript/bin/tsc');
       execFileSync(process.execPath, [tsc, '-p', resolve(root, 'src/lib/tsconfig.json'), '--outDir', typesDir], { stdio: 'inherit' });
-      const entries = [join(typesDir, 'lib/index.d.ts'), join(typesDir, 'lib/core.d.ts'), join(typesDir, 'core/exact/index.d.ts')];
-      const keep = reachable(entries);
+      const entries = { index: 'lib/index', element: 'lib/element', core: 'lib/core', exact: 'core/exact/index' };
+      const keep = reachable(Object.values(entries).map((e) => join(typesDir, `${e}.d.ts`)));
       for (const file of listFiles(typesDir)) if (!keep.has(file)) rmSync(file);
       removeEmptyDirs(typesDir);
-      writeFileSync(join(outDir, 'index.d.ts'), "export * from './types/lib/index.js';\n");
-      writeFileSync(join(outDir, 'core.d.ts'), "export * from './types/lib/core.js';\n");
-      writeFileSync(join(outDir, 'exact.d.ts'), "export * from './types/core/exact/index.js';\n");
+      for (const [name, path] of Object.entries(entries)) writeFileSync(join(outDir, `${name}.d.ts`), `export * from './types/${path}.js';\n`);
+      // `import 'vector-geometry-lab/style.css'` type-checks without a bundler's CSS typings
+      // (TypeScript checks side-effect imports; the package's `types` condition names this file).
+      writeFileSync(join(outDir, 'style.css.d.ts'), '/** The library\'s stylesheet (style.css), imported for its rules. */\nexport {};\n');
     },
   };
 }
@@ -171,7 +212,14 @@ function removeEmptyDirs(dir: string): void {
   }
 }
 
-/** The .d.ts files reachable from `entries` through relative imports / exports. */
+/** Relative module specifiers of a .d.ts: `from '…'`, `import('…')`. */
+const DTS_SPECIFIER = /((?:from\s+|import\(\s*)['"])(\.[^'"]+)(['"])/g;
+
+/**
+ * The .d.ts files reachable from `entries` through relative imports / exports; each file's
+ * specifiers are rewritten in place to the file they name, with `.js` (`../core/index` →
+ * `../core/index.js`, `./intersections` → `./intersections/index.js`).
+ */
 function reachable(entries: string[]): Set<string> {
   const seen = new Set<string>();
   const todo = [...entries];
@@ -180,11 +228,15 @@ function reachable(entries: string[]): Set<string> {
     if (seen.has(file) || !existsSync(file)) continue;
     seen.add(file);
     const text = readFileSync(file, 'utf8');
-    for (const m of text.matchAll(/(?:from\s+|import\(\s*)['"](\.[^'"]+)['"]/g)) {
-      const spec = m[1].replace(/\.js$/, '');
-      const base = resolve(dirname(file), spec);
-      for (const cand of [`${base}.d.ts`, join(base, 'index.d.ts')]) if (existsSync(cand)) todo.push(cand);
-    }
+    const explicit = text.replace(DTS_SPECIFIER, (all, open: string, spec: string, close: string) => {
+      const base = resolve(dirname(file), spec.replace(/\.js$/, ''));
+      const target = [`${base}.d.ts`, join(base, 'index.d.ts')].find((cand) => existsSync(cand));
+      if (!target) return all;
+      todo.push(target);
+      const rel = relative(dirname(file), target).split('\\').join('/').replace(/\.d\.ts$/, '.js');
+      return `${open}${rel.startsWith('.') ? rel : `./${rel}`}${close}`;
+    });
+    if (explicit !== text) writeFileSync(file, explicit);
   }
   if (seen.size < entries.length) throw new Error(`lib types: missing ${entries.filter((e) => !seen.has(e)).map((e) => relative(root, e))}`);
   return seen;

@@ -1,10 +1,12 @@
 /**
- * The library's math-only entry (dist/lib/core.js): the core (src/core, pure math) plus the
- * pure task checker (src/tasks, issue 10) — no three.js, no DOM, so it runs in Node. A server
- * (an LMS, a STACK question) re-checks a student's submitted state with the page's own verdict:
+ * The library's math-only entry (`vector-geometry-lab/core`; dist/lib/core.js in the copied
+ * folder): the core (src/core, pure math) plus the pure task checker (src/tasks, issue 10) — no
+ * three.js, no DOM, no runtime dependency at all, so it runs in Node 20 and in browsers. A
+ * server (an LMS, a STACK question) re-checks a student's submitted state with the page's own
+ * verdict:
  *
  * ```js
- * import { checkTask } from './vector-lab/lib/core.js';
+ * import { checkTask } from 'vector-geometry-lab/core';  // or './vector-lab/lib/core.js'
  * const result = checkTask('graze', 'ray-sphere', submittedState); // or a JSON spec instead of 'graze'
  * if (result.passed) { ... }  // result.score, result.goals[i].message ...
  * ```

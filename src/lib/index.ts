@@ -1,39 +1,50 @@
 /**
- * The library build's entry (dist/lib/index.js): put live demos into any page.
+ * The library's entry: put live demos into any page. Importing it has no global effect (no
+ * custom element is defined, no stylesheet linked, no listener added): `mount` and
+ * `defineVectorLab` do their work when called.
  *
- * ```html
- * <script type="module">
- *   import { mount } from './vector-lab/lib/index.js';
- *   const lab = mount(document.querySelector('#demo'), { demo: 'ray-sphere', state: { r: 2 } });
- *   lab.on('change', ({ state }) => console.log(state));
- * </script>
- * <vector-lab demo="dot-product" readonly></vector-lab>   <!-- defined by importing this module -->
+ * ```ts
+ * import { mount, defineVectorLab } from 'vector-geometry-lab';  // a bundler (npm package)
+ * import 'vector-geometry-lab/style.css';
+ * const lab = mount(document.querySelector('#demo'), { demo: 'ray-sphere', state: { r: 2 } });
+ * lab.on('change', ({ state }) => console.log(state));
+ * defineVectorLab();  // now <vector-lab demo="dot-product" readonly></vector-lab> works too
  * ```
  *
- * Importing it defines `<vector-lab>` and, on the first mount, links its stylesheets (style.css
- * and katex/katex.min.css next to this file, KaTeX's fonts in katex/fonts/): nothing to add by hand.
- * The math core alone, without three.js, is `core.js`.
+ * It is built twice (vite.config.ts):
+ * - `--mode npm` (dist/npm/index.js, the package's `.`): three.js, lil-gui and KaTeX stay
+ *   imports (the site's bundler shares one copy of each), and the page imports the stylesheet;
+ * - `--mode lib` (dist/lib/index.js, the copied folder): self-contained, three.js and all
+ *   bundled, and it links its own stylesheet (style.css next to it, which imports KaTeX's
+ *   katex/katex.min.css, fonts in katex/fonts/) on the first mount.
+ * `element.ts` is the entry that defines `<vector-lab>` on import. The math core alone, without
+ * three.js, is `core.ts`.
  */
 import { defineVectorLabElement } from '../app/element';
 import { demoList, mount as mountInPage } from '../app/mount';
-import type { MountOptions, VectorLabInstance } from './types';
+import type { MountOptions, VectorLabElementClass, VectorLabInstance } from './types';
 
 export type * from './types';
 
-/** The stylesheets of the library, next to this module: the shell's, and KaTeX's (its fonts in katex/fonts/). */
-const STYLESHEETS = ['style.css', 'katex/katex.min.css'];
+/**
+ * Whether this build links its own stylesheet: only the self-contained copied-folder build
+ * (`--mode lib`). Under a bundler the module's URL is not the package's folder (the page imports
+ * `vector-geometry-lab/style.css` instead), and the dev server injects the CSS itself.
+ */
+const LINKS_ITS_STYLESHEET = import.meta.env.MODE === 'lib';
 
-/** Links the library's stylesheets (resolved relative to this module, not to the page) once per document. */
+/** The library's stylesheet, next to this module: the shell's rules; it @imports KaTeX's (katex/katex.min.css). */
+const STYLESHEET = 'style.css';
+
+/** Links the library's stylesheet (resolved relative to this module, not to the page) once per document. */
 function ensureStylesheet(doc: Document): void {
-  if (import.meta.env.DEV) return; // the dev server injects the CSS itself
+  if (!LINKS_ITS_STYLESHEET) return;
   if (doc.querySelector('link[data-vector-lab-style]')) return;
-  for (const file of STYLESHEETS) {
-    const link = doc.createElement('link');
-    link.rel = 'stylesheet';
-    link.href = new URL(file, import.meta.url).href;
-    link.setAttribute('data-vector-lab-style', file);
-    (doc.head ?? doc.documentElement).append(link);
-  }
+  const link = doc.createElement('link');
+  link.rel = 'stylesheet';
+  link.href = new URL(STYLESHEET, import.meta.url).href;
+  link.setAttribute('data-vector-lab-style', STYLESHEET);
+  (doc.head ?? doc.documentElement).append(link);
 }
 
 /**
@@ -45,11 +56,13 @@ export const mount: (element: HTMLElement, options: MountOptions) => VectorLabIn
   return mountInPage(element, options);
 };
 
-/** Defines the custom element under another name (importing this module already defines `<vector-lab>`). */
-export const defineElement: (name?: string) => CustomElementConstructor | undefined = (name = 'vector-lab') =>
-  defineVectorLabElement(name, { beforeMount: (el) => ensureStylesheet(el.ownerDocument) });
+/**
+ * Defines the custom element `<vector-lab>` (or `<name>`) in this page, once: returns its class,
+ * or the one already defined under that name; undefined where there are no custom elements (in
+ * Node, e.g. server-side rendering). `import 'vector-geometry-lab/element'` calls it for you.
+ */
+export const defineVectorLab: (name?: string) => VectorLabElementClass | undefined = (name = 'vector-lab') =>
+  defineVectorLabElement(name, { beforeMount: (el) => ensureStylesheet(el.ownerDocument) }) as VectorLabElementClass | undefined;
 
 /** The demos that can be mounted: id (for `demo`), title and dimension, in the notes' order. */
 export const demos: readonly { readonly id: string; readonly title: string; readonly dim: 2 | 3 }[] = demoList();
-
-defineElement();

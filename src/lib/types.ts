@@ -1,7 +1,7 @@
 /**
- * The public types of the library build (dist/lib/index.js): what `mount()` takes and returns.
- * Self-contained on purpose — the generated .d.ts of the library needs neither three.js nor
- * any other package's types.
+ * The public types of the library (`vector-geometry-lab`, dist/lib/index.js): what `mount()`
+ * takes and returns, and the `<vector-lab>` element. Self-contained on purpose — the generated
+ * .d.ts of the library needs neither three.js nor any other package's types.
  */
 
 /** A value of a demo's state: a number, a yes/no, a choice, or a point / vector (2 or 3 numbers). */
@@ -91,4 +91,37 @@ export interface VectorLabInstance {
   importState(file: string | object): boolean;
   /** Resolves when the scene is drawn and the formula typeset for the current state. */
   idle(): Promise<void>;
+}
+
+/** The instance methods a `<vector-lab>` element has too (they do nothing while it is not connected). */
+export type VectorLabElementMethods = Pick<VectorLabInstance,
+  'getState' | 'setState' | 'readouts' | 'notice' | 'getCamera' | 'setCamera' | 'toPNG' | 'exportState' | 'importState' | 'idle'>;
+
+/**
+ * A `<vector-lab demo="ray-sphere" state='{"r": 2}'>` element (defined by `defineVectorLab()` or
+ * by importing `vector-geometry-lab/element`). Attributes: demo, state (JSON), panel="none",
+ * controls="none", readonly, camera, world, up. It fires a {@link VectorLabChangeEvent} named
+ * `change` after every change of the state.
+ */
+export interface VectorLabElement extends HTMLElement, VectorLabElementMethods {
+  /** The mounted instance (null while the element is not connected). */
+  readonly instance: VectorLabInstance | null;
+}
+
+/** The class `defineVectorLab()` registers (and returns). */
+export interface VectorLabElementClass {
+  new (): VectorLabElement;
+  readonly prototype: VectorLabElement;
+  /** The attributes the element follows: demo, state, panel, controls, readonly, camera, world, up. */
+  readonly observedAttributes: readonly string[];
+}
+
+/** The `change` event of `<vector-lab>` (it bubbles): `event.detail` is `{ demo, state }`. */
+export type VectorLabChangeEvent = CustomEvent<ChangeDetail>;
+
+declare global {
+  interface HTMLElementTagNameMap {
+    /** Defined by `defineVectorLab()` or `import 'vector-geometry-lab/element'`. */
+    'vector-lab': VectorLabElement;
+  }
 }

@@ -8,26 +8,10 @@ import { pathToFileURL } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { outDir } from './global-setup';
+import { moduleGraph } from './module-graph';
 
 const lib = join(outDir, 'lib');
 const repo = resolve(import.meta.dirname, '..', '..');
-
-/** A JS file and every file it imports statically or dynamically (relative specifiers), transitively. */
-function moduleGraph(entry: string, dynamic = true): string[] {
-  const seen = new Set<string>();
-  const todo = [entry];
-  while (todo.length) {
-    const f = todo.pop()!;
-    if (seen.has(f)) continue;
-    seen.add(f);
-    const text = readFileSync(f, 'utf8');
-    const pattern = dynamic
-      ? /(?:from\s*|import\s*\(?\s*)["'](\.{1,2}\/[^"']+\.js)["']/g
-      : /(?:from\s*|import\s*)["'](\.{1,2}\/[^"']+\.js)["']/g;
-    for (const m of text.matchAll(pattern)) todo.push(resolve(dirname(f), m[1]));
-  }
-  return [...seen];
-}
 
 function gz(files: string[]): { min: number; gzip: number } {
   const buf = Buffer.concat(files.map((f) => readFileSync(f)));
@@ -79,25 +63,38 @@ describe('the site build', () => {
 
 describe('the library build (dist/lib)', () => {
   it('has the ES modules, the stylesheets and the types', () => {
-    for (const f of ['index.js', 'core.js', 'style.css', 'katex/katex.min.css', 'index.d.ts', 'core.d.ts']) {
+    for (const f of ['index.js', 'element.js', 'core.js', 'exact.js', 'style.css', 'katex/katex.min.css', 'index.d.ts', 'element.d.ts', 'core.d.ts', 'exact.d.ts']) {
       expect(existsSync(join(lib, f)), f).toBe(true);
     }
     expect(readFileSync(join(lib, 'index.js'), 'utf8')).toMatch(/export\s*\{[^}]*\bmount\b/);
+    // One stylesheet to link or import: the shell's, starting with KaTeX's (fonts next to it).
+    expect(readFileSync(join(lib, 'style.css'), 'utf8')).toMatch(/^@import "\.\/katex\/katex\.min\.css";\n\S/);
+  });
+
+  it('index.js defines nothing on import; element.js defines <vector-lab> and exports the same', () => {
+    const index = readFileSync(join(lib, 'index.js'), 'utf8');
+    const element = readFileSync(join(lib, 'element.js'), 'utf8');
+    // index.js only re-exports the shared chunk (no statement runs); element.js calls
+    // defineVectorLab once at its top level (the browser tests check what each does).
+    expect(index).toMatch(/^export\s*\{[^}]*\bmount\b[^}]*\}\s*from\s*"\.\/chunks\/[^"]+\.js";?\s*$/);
+    expect(element).toMatch(/export\s*\{[^}]*\bdefineVectorLab\b[^}]*\bmount\b/);
+    expect(element.match(/(?:^|[;}])\s*\w+\(\);/g)).toHaveLength(1);
   });
 
   it('core.js and what it imports contain no three.js (nor any DOM code)', () => {
-    const graph = moduleGraph(join(lib, 'core.js'));
+    const graph = moduleGraph(join(lib, 'core.js')).files;
     const text = graph.map((f) => readFileSync(f, 'utf8')).join('\n');
     // Markers of three.js (REVISION global, class names in its warnings) and of the shell.
     expect(text).not.toMatch(/__THREE__|THREE\.|WebGL|three\.module|lil-gui|katex/i);
     expect(text).not.toMatch(/\bdocument\.|\bwindow\./);
     // The markers are real: the full library has them.
-    expect(readFileSync(join(lib, 'index.js'), 'utf8')).toMatch(/__THREE__/);
+    const library = moduleGraph(join(lib, 'index.js'), false).files;
+    expect(library.map((f) => readFileSync(f, 'utf8')).join('\n')).toMatch(/__THREE__/);
     expect(graph.map((f) => relative(lib, f))).not.toContain('index.js');
     const size = gz(graph);
-    const index = gz([join(lib, 'index.js')]);
+    const index = gz(library);
     console.log(`dist/lib/core.js (+ ${graph.length - 1} chunk): ${(size.min / 1024).toFixed(1)} kB min, ${(size.gzip / 1024).toFixed(1)} kB min+gzip; `
-      + `dist/lib/index.js: ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
+      + `dist/lib/index.js (+ ${library.length - 1} chunks, KaTeX loaded later): ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
     // core.js also carries the task checker (issue 10), hence every demo's declaration (a demo is
     // one object: its draw and formula code come along with compute and readouts): about 52 kB.
     // The math core alone stays at about 10 kB (npm run bench, section "size").
@@ -118,14 +115,22 @@ describe('the library build (dist/lib)', () => {
 
   it('the .d.ts are self-contained (no three.js types) and type-check a consumer', () => {
     const dts = allFiles(lib).filter((f) => f.endsWith('.d.ts'));
-    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'core.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts']));
-    for (const f of dts) expect(readFileSync(f, 'utf8'), relative(lib, f)).not.toMatch(/from\s+['"](three|lil-gui|katex)/);
+    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'element.d.ts', 'core.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts']));
+    for (const f of dts) {
+      const text = readFileSync(f, 'utf8').replace(/\/\*\*[\s\S]*?\*\//g, ''); // not the TSDoc's examples
+      expect(text, relative(lib, f)).not.toMatch(/from\s+['"](three|lil-gui|katex)/);
+      // Every relative import names its file (.js), as "nodenext" resolution needs.
+      for (const m of text.matchAll(/(?:from\s+|import\(\s*)['"](\.[^'"]+)['"]/g)) {
+        expect(m[1], relative(lib, f)).toMatch(/\.js$/);
+        expect(existsSync(resolve(dirname(f), m[1].replace(/\.js$/, '.d.ts'))), `${relative(lib, f)}: ${m[1]}`).toBe(true);
+      }
+    }
     const dir = join(outDir, '..', 'consumer');
     rmSync(dir, { recursive: true, force: true });
     mkdirSync(dir, { recursive: true });
     const libPath = relative(dir, lib).split('\\').join('/');
     writeFileSync(join(dir, 'consumer.ts'), `
-import { mount, demos, defineElement, type VectorLabInstance, type MountOptions, type ChangeDetail } from '${libPath}/index.js';
+import { mount, demos, defineVectorLab, type VectorLabInstance, type MountOptions, type ChangeDetail, type VectorLabElement } from '${libPath}/index.js';
 import { checkTask, cross, intersectRaySphere, type TaskResult, type TaskSpec, type Vec3 } from '${libPath}/core.js';
 const options: MountOptions = { demo: 'ray-sphere', state: { r: 2 }, panel: 'none', controls: 'none', readonly: true, camera: '4,3,6,0,0,0' };
 const lab: VectorLabInstance = mount(document.body, options);
@@ -137,7 +142,11 @@ const v: Vec3 = cross([1, 0, 0], [0, 1, 0]);
 const hit = intersectRaySphere({ origin: [0, 0, 0], direction: [0, 0, 1] }, { center: [0, 0, 5], radius: 1 });
 if (hit.kind === 'hit') { const t: number = hit.t; void t; }
 const ids: string[] = demos.map((d) => d.id);
-defineElement('my-lab');
+const Element = defineVectorLab('my-lab');
+if (Element) { const made: VectorLabElement = new Element(); void made.instance; }
+const tag: VectorLabElement | null = document.querySelector('vector-lab');
+const shown: string | null = tag?.getState() ? 'demo' : null;
+void shown;
 // @ts-expect-error: unknown option values are type errors
 mount(document.body, { demo: 'x', panel: 'sometimes' });
 lab.destroy();

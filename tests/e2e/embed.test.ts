@@ -176,6 +176,20 @@ describe('mount() in a host page', () => {
     await page.waitForFunction(() => window.libReady === true);
   });
 
+  it('importing lib/index.js has no global effect: no element defined, no stylesheet until a mount; defineVectorLab() defines it', async () => {
+    const r = await page.evaluate(() => ({
+      element: customElements.get('vector-lab') ?? null,
+      links: document.querySelectorAll('link[data-vector-lab-style]').length,
+      exports: Object.keys(window.lib).sort(),
+    }));
+    expect(r).toEqual({ element: null, links: 0, exports: ['defineVectorLab', 'demos', 'mount'] });
+    const defined = await page.evaluate(() => {
+      const cls = window.lib.defineVectorLab('host-lab');
+      return { same: cls === customElements.get('host-lab'), again: window.lib.defineVectorLab('host-lab') === cls, plain: customElements.get('vector-lab') ?? null };
+    });
+    expect(defined).toEqual({ same: true, again: true, plain: null });
+  });
+
   it('a host-page setState moves the scene and the readouts; on("change") reports it', async () => {
     const r = await page.evaluate(async () => {
       const lab = window.lib.mount(document.getElementById('a')!, { demo: 'line-ray' });
@@ -334,7 +348,7 @@ describe('<vector-lab>', () => {
       <vector-lab id="bad2" demo="ray-sphere" state='{"r": 1e308, "C": [1, "x", 3], "<script>window.__pwned=1</script>": 1}' panel="<img src=x onerror=window.__pwned=1>" style="width: 400px; height: 300px"></vector-lab>
       <vector-lab id="bad3" demo="<img src=x onerror=window.__pwned=1>" style="width: 400px; height: 300px"></vector-lab>
       <vector-lab id="bad4" demo="ray-sphere" camera="1,2,NaN,0,0,0" world="upside-down" style="width: 400px; height: 300px"></vector-lab>
-      <script type="module" src="./lib/index.js"></script>`));
+      <script type="module" src="./lib/element.js"></script>`));
     o = await open(url);
     page = o.page;
     await page.waitForFunction(() => document.querySelectorAll('vector-lab canvas').length === 4);
@@ -640,7 +654,9 @@ describe('scrolling a page over an embed', () => {
 describe("the README's snippets", () => {
   it('pasted as they are into a page next to a copy of dist/ named vector-lab/, all three work', async () => {
     const readme = readFileSync(resolve(import.meta.dirname, '../../README.md'), 'utf8');
-    const section = readme.slice(readme.indexOf('## Embed a demo in your course page'));
+    const start = readme.indexOf('## Embed a demo in your course page');
+    const end = readme.indexOf('\n## ', start + 1);
+    const section = readme.slice(start, end < 0 ? undefined : end);
     const blocks = [...section.matchAll(/```html\n([\s\S]*?)```/g)].map((m) => m[1]);
     expect(blocks).toHaveLength(3);
     const server = await serveStatic(outDir, '/site/vector-lab/');
