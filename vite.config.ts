@@ -112,7 +112,9 @@ function libConfig(flavour: 'lib' | 'npm'): UserConfig {
           // module it does not use (package.json's sideEffects: only element.js and the CSS).
           preserveModules: !selfContained,
           preserveModulesRoot: resolve(root, 'src'),
-          chunkFileNames: 'chunks/[name]-[hash].js',
+          // Every JS file of the copied folder sits next to style.css: the library links it
+          // relative to its own module (import.meta.url), whichever chunk that code lands in.
+          chunkFileNames: selfContained ? '[name]-[hash].js' : 'chunks/[name]-[hash].js',
           assetFileNames: (asset: { names: readonly string[] }) => (asset.names.some((n) => n.endsWith('.css')) ? '[name][extname]' : 'assets/[name]-[hash][extname]'),
         },
       },

@@ -74,9 +74,9 @@ describe('the library build (dist/lib)', () => {
   it('index.js defines nothing on import; element.js defines <vector-lab> and exports the same', () => {
     const index = readFileSync(join(lib, 'index.js'), 'utf8');
     const element = readFileSync(join(lib, 'element.js'), 'utf8');
-    // index.js only re-exports the shared chunk (no statement runs); element.js calls
+    // index.js only re-exports the shared chunk, next to it (no statement runs); element.js calls
     // defineVectorLab once at its top level (the browser tests check what each does).
-    expect(index).toMatch(/^export\s*\{[^}]*\bmount\b[^}]*\}\s*from\s*"\.\/chunks\/[^"]+\.js";?\s*$/);
+    expect(index).toMatch(/^export\s*\{[^}]*\bmount\b[^}]*\}\s*from\s*"\.\/[^"/]+\.js";?\s*$/);
     expect(element).toMatch(/export\s*\{[^}]*\bdefineVectorLab\b[^}]*\bmount\b/);
     expect(element.match(/(?:^|[;}])\s*\w+\(\);/g)).toHaveLength(1);
   });

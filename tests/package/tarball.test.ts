@@ -51,11 +51,15 @@ const run = promisify(execFile);
 const BACKGROUND = [0xf8, 0xfa, 0xfc] as const;
 const timings: string[] = [];
 
-/** The environment of a user's shell: none of npm's or vitest's variables, no PATH into this repo. */
+/**
+ * The environment of a user's shell: none of the variables `npm test` sets for this package
+ * (its lifecycle, its package.json, its folder) nor vitest's, no PATH into this repository.
+ * npm's own settings (npm_config_cache, _registry…) stay, as a CI may set them.
+ */
 function userEnv(extra: Record<string, string> = {}): NodeJS.ProcessEnv {
   const env: NodeJS.ProcessEnv = {};
   for (const [k, v] of Object.entries(process.env)) {
-    if (/^(npm_|vitest|init_cwd$|node_env$|test$)/i.test(k)) continue;
+    if (/^(npm_(lifecycle_|package_|command$|execpath$|node_execpath$|config_local_prefix$)|vitest|init_cwd$|node_env$|test$)/i.test(k)) continue;
     env[k] = v;
   }
   env.PATH = (process.env.PATH ?? '').split(delimiter).filter((p) => p && !resolve(p).startsWith(repo)).join(delimiter);
