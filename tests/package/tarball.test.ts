@@ -13,17 +13,19 @@
 //    Node file (the core, "nodenext", no DOM types);
 // 4. a Vite app whose main.js is the README's bundler snippet builds (the repo's vite, invoked
 //    by path, the temp project as root) with one copy of three.js shared with the site's own
-//    code; a build that imports `cross` from `./core` holds the core's two modules and nothing else;
+//    code, and the package's static folder (embed.html and all it loads) copied into it by the
+//    README's script; a build that imports `cross` from `./core` holds the core's two modules
+//    and nothing else;
 // 5. served and opened in Chromium: mount's demo (readouts as the core computes them, KaTeX
-//    typeset in its fonts), a <vector-lab> tag, an iframe of the package's embed.html (copied
-//    by the README's script), no console error; a page that imports the library without
-//    defineVectorLab() has no <vector-lab>.
+//    typeset in its fonts) and a <vector-lab> tag, no console error; a page that imports the
+//    library without defineVectorLab() has no <vector-lab>. (embed.html itself is the build's,
+//    which tests/e2e/embed*.test.ts open in Chromium.)
 import { execFile } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { delimiter, join, relative, resolve } from 'node:path';
 import { promisify } from 'node:util';
-import type { Browser, Frame, Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { VectorLabElementApi } from '../../src/app/element';
 import { defaultState } from '../../src/app/state';
@@ -31,7 +33,7 @@ import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
 import type { VectorLabElement } from '../../src/lib/types';
 import { formatReadout } from '../../src/ui/format';
-import { embedFrame, idleAll, openPage, type EmbedEnv, type OpenPage } from '../e2e/embed-harness';
+import { idleAll, openPage, type EmbedEnv, type OpenPage } from '../e2e/embed-harness';
 import { outDir } from '../e2e/global-setup';
 import { launch } from '../e2e/harness';
 import { moduleGraph } from '../e2e/module-graph';
@@ -276,8 +278,7 @@ describe('a course site built with Vite', () => {
     const page = (body: string, script: string) => `<!doctype html>\n<html lang="en">\n<head><meta charset="utf-8"><title>Lesson 3</title><link rel="icon" href="data:,"></head>\n<body>\n${body}\n${script}\n</body>\n</html>\n`;
     writeFileSync(join(site, 'index.html'), page(`<h1>Rays and spheres</h1>
 <div id="figure" style="height: 480px"></div>
-<vector-lab id="element" demo="dot-product" panel="none" readonly></vector-lab>
-<iframe id="frame" src="vector-lab/embed.html#demo=line-ray&amp;panel=none" title="A line" width="720" height="420" style="border: 0"></iframe>`,
+<vector-lab id="element" demo="dot-product" panel="none" readonly></vector-lab>`,
     '<script type="module" src="./site.js"></script>\n<script type="module" src="./main.js"></script>'));
     writeFileSync(join(site, 'bare.html'), page('<p>mount only</p>', '<script type="module" src="./bare.js"></script>'));
     writeFileSync(join(site, 'vite.config.js'), `import { fileURLToPath } from 'node:url';
@@ -301,7 +302,15 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
     expect(js.match(/Multiple instances of Three\.js/g)).toHaveLength(1);
     // KaTeX's fonts, named by the package's style.css, were emitted by the site's build.
     expect(assets.filter((f) => /KaTeX_Main-Regular.*\.woff2$/.test(f))).toHaveLength(1);
-    expect(existsSync(join(site, 'dist/vector-lab/embed.html'))).toBe(true);
+    // The static folder the README's script copied: embed.html and every file it loads.
+    const embed = join(site, 'dist/vector-lab/embed.html');
+    const refs = [...readFileSync(embed, 'utf8').matchAll(/\b(?:src|href)="(\.\/[^"#]+)"/g)].map((m) => m[1]);
+    expect(refs.some((r) => r.endsWith('.js'))).toBe(true);
+    for (const r of refs) {
+      const file = resolve(join(site, 'dist/vector-lab'), r);
+      expect(existsSync(file), r).toBe(true);
+      if (r.endsWith('.js')) expect(moduleGraph(file).files.every((f) => existsSync(f)), r).toBe(true);
+    }
 
     await sh('vite build (core only)', node, [vite, 'build', '--config', 'core.config.js'], site, production);
     const core = readFileSync(join(site, 'dist-core/core-only.js'), 'utf8');
@@ -311,7 +320,7 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
     expect(core.length).toBeLessThan(8 * 1024);
   });
 
-  it('its page shows mount\'s demo, a <vector-lab> and an iframe of the package\'s embed.html, with no console error', async () => {
+  it('its page shows mount\'s demo and a <vector-lab>, with no console error; importing the library alone defines nothing', async () => {
     server = await serveStatic(join(site, 'dist'), PREFIX);
     browser = await launch();
     env = { browser, server, base: `${server.origin}${PREFIX}`, close: async () => undefined };
@@ -320,11 +329,9 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
     const o: OpenPage = await openPage(env, `${env.base}index.html`);
     mark('page opened');
     const p: Page = o.page;
-    const frame: Frame = await embedFrame(p, '#frame');
-    mark('iframe drawn');
     await p.waitForFunction(() => document.querySelectorAll('#figure canvas.vgl-canvas, vector-lab canvas.vgl-canvas').length === 2);
     await idleAll(p);
-    mark('element drawn');
+    mark('demos drawn');
     await p.waitForFunction(() => document.querySelector('#figure .katex') !== null);
     await p.evaluate(() => document.fonts.ready);
     mark('page drawn');
@@ -340,9 +347,8 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
       return { demo: lab.instance?.demo, state: lab.getState(), height: lab.offsetHeight };
     });
     expect(element).toEqual({ demo: 'dot-product', state: JSON.parse(JSON.stringify(defaultState(demos.find((d) => d.id === 'dot-product')!))), height: 480 });
-    expect(await frame.evaluate(() => window.vectorLab.demo)).toBe('line-ray');
-    for (const [target, sel] of [[p, '#figure'], [p, '#element'], [frame, 'body']] as const) {
-      const png = await target.$eval(`${sel} canvas.vgl-canvas`, (c) => (c as HTMLCanvasElement).toDataURL('image/png'));
+    for (const sel of ['#figure', '#element']) {
+      const png = await p.$eval(`${sel} canvas.vgl-canvas`, (c) => (c as HTMLCanvasElement).toDataURL('image/png'));
       const s = pixelStats(decodePng(Buffer.from(png.split(',')[1], 'base64')), BACKGROUND);
       expect(s.coloured, sel).toBeGreaterThan(800);
       expect(s.colours, sel).toBeGreaterThan(20);
