@@ -15,7 +15,9 @@
 import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import type { WorldOptions } from '../scene/world';
+import type { TaskInfoJSON, TaskResultJSON } from '../lib/types';
 import type { ChangeEvent, Lab, SetStateResult } from './lab';
+import { parsePersistKey } from './link-options';
 
 /** One entry of {@link VectorLabApi.demos}. */
 export interface DemoSummary {
@@ -34,6 +36,8 @@ export interface HandleOnScreen {
   readonly y: number;
   /** False when it is behind the camera or outside the canvas (then x / y are not clickable). */
   readonly visible: boolean;
+  /** A point a task locks: drawn there, but it has no handle (it cannot be dragged). */
+  readonly locked?: boolean;
 }
 
 export interface VectorLabApi {
@@ -77,6 +81,31 @@ export interface VectorLabApi {
   fitView(): void;
   /** Resolves when the scene has been rendered and the formula typeset for the current state. */
   idle(): Promise<void>;
+  /**
+   * Poses a task with the current demo (or `demo`): a built-in task's id, a spec's JSON text or a
+   * spec object; `state` over its start. False when the task was refused (`taskError()` says why).
+   */
+  startTask(task: unknown, options?: { demo?: string; state?: Record<string, unknown>; persist?: string }): boolean;
+  /** Ends the task (the state stays). */
+  stopTask(): void;
+  /** The task being worked on, or null. */
+  getTask(): TaskInfoJSON | null;
+  /** Why the last task asked for could not be opened, or null. */
+  taskError(): string | null;
+  /** Check (counts an attempt); null without a task. */
+  check(): TaskResultJSON | null;
+  /** Shows the next hint; false when there is none. */
+  hint(): boolean;
+  /** Moves to the solution (animated); false when the task has none. */
+  showSolution(): boolean;
+  /** Back to the task's start state, Check available again. */
+  tryAgain(): void;
+  /** The task from scratch (H5P's resetTask). */
+  resetTask(): void;
+  getScore(): number;
+  getMaxScore(): number;
+  /** Listens to every check's result; returns the unsubscribe function. */
+  onTask(fn: (r: TaskResultJSON) => void): () => void;
   /** Test and diagnostics helpers. */
   readonly debug: {
     /** renderer.info.memory: live GPU geometries and textures (flat across demo switches). */
@@ -138,6 +167,24 @@ export function createApi(lab: Lab): VectorLabApi {
     redo: () => lab.redo(),
     fitView: () => lab.fitView(),
     idle: () => lab.idle(),
+    startTask: (task, options = {}) => {
+      const demo = options.demo ?? lab.demoId;
+      if (!demo) return false;
+      const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
+      lab.openTask(String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined });
+      return lab.tasks.spec !== null;
+    },
+    stopTask: () => lab.stopTask(),
+    getTask: () => lab.tasks.info(),
+    taskError: () => lab.tasks.error,
+    check: () => lab.tasks.check(),
+    hint: () => lab.tasks.hint(),
+    showSolution: () => lab.tasks.showSolution(),
+    tryAgain: () => lab.tasks.tryAgain(),
+    resetTask: () => lab.tasks.reset(),
+    getScore: () => lab.tasks.getScore(),
+    getMaxScore: () => lab.tasks.getMaxScore(),
+    onTask: (fn) => lab.tasks.on(fn),
     debug: {
       memory: () => lab.sceneView?.memory() ?? null,
       updateTimes: () => [...lab.updateTimes],

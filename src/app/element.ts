@@ -7,14 +7,24 @@
  * (detail: { demo, state }) after every state change, and has the instance's methods
  * (getState, setState, readouts, …). A bad attribute shows a notice; nothing ever throws.
  * Light DOM (no shadow root): KaTeX's fonts must be declared in the document.
+ *
+ * Tasks (issue 10): `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
+ * `persist="key"` keeps the attempt across reloads; a new task / persist / demo starts the task
+ * afresh, a new state is applied within it (locked inputs stay). After each check the element
+ * fires a `task` event (detail: the result), and it has check(), getScore(), getMaxScore(),
+ * resetTask(), showSolution(), getTask() and taskError().
  */
-import type { ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, VectorLabInstance } from '../lib/types';
+import type {
+  ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, TaskInfoJSON, TaskResultJSON, VectorLabInstance,
+} from '../lib/types';
 import type { Lab } from './lab';
-import { clip, parseCamera, parseLayout } from './link-options';
+import { clip, parseCamera, parseLayout, parsePersistKey } from './link-options';
 import { createLab } from './mount';
 
-export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up'] as const;
+export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'] as const;
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
+/** Attributes that start the task afresh when they change. */
+const TASK_ATTRIBUTES = ['demo', 'task', 'persist'];
 
 export interface ElementHooks {
   /** Runs before each mount (the library injects its stylesheet here). */
@@ -33,6 +43,14 @@ export interface VectorLabElementApi {
   exportState(): StateFileJSON | null;
   importState(file: string | object): boolean;
   idle(): Promise<void>;
+  handles(): ReturnType<VectorLabInstance['handles']>;
+  check(): TaskResultJSON | null;
+  getScore(): number;
+  getMaxScore(): number;
+  resetTask(): void;
+  showSolution(): boolean;
+  getTask(): TaskInfoJSON | null;
+  taskError(): string | null;
   /** The mounted instance (null while not connected). */
   readonly instance: VectorLabInstance | null;
 }
@@ -51,6 +69,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     #instance: VectorLabInstance | null = null;
     #lab: Lab | null = null;
     #off: (() => void) | null = null;
+    #offTask: (() => void) | null = null;
     #pending = new Set<string>();
     #scheduled = false;
 
@@ -87,6 +106,14 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     exportState() { return this.#instance?.exportState() ?? null; }
     importState(file: string | object) { return this.#instance?.importState(file) ?? false; }
     idle() { return this.#instance?.idle() ?? Promise.resolve(); }
+    handles() { return this.#instance?.handles() ?? []; }
+    check() { return this.#instance?.check() ?? null; }
+    getScore() { return this.#instance?.getScore() ?? 0; }
+    getMaxScore() { return this.#instance?.getMaxScore() ?? 0; }
+    resetTask() { this.#instance?.resetTask(); }
+    showSolution() { return this.#instance?.showSolution() ?? false; }
+    getTask() { return this.#instance?.getTask() ?? null; }
+    taskError() { return this.#instance?.taskError() ?? null; }
 
     #schedule(): void {
       if (this.#scheduled) return;
@@ -113,7 +140,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       const options: Record<string, unknown> = { demo: this.getAttribute('demo') ?? '', ...layout };
       const state = this.getAttribute('state');
       if (state !== null) options.state = state;
-      for (const key of ['camera', 'world', 'up'] as const) {
+      for (const key of ['camera', 'world', 'up', 'task', 'persist'] as const) {
         const v = this.getAttribute(key);
         if (v !== null) options[key] = v;
       }
@@ -148,7 +175,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         lab.setWorld({ handedness: (w as 'left' | 'right' | undefined) ?? 'right', up: (u as 'y' | 'z' | undefined) ?? 'y' });
         if (bad.length) lab.notice.show(`Ignored ${bad.join(', ')}.`);
       }
-      if (pending.includes('demo') || pending.includes('state') || pending.includes('camera')) {
+      if (pending.some((k) => k === 'demo' || k === 'state' || k === 'camera' || k === 'task' || k === 'persist')) {
         let camera: PublicCamera | undefined;
         const camText = options.camera;
         const extra = [...notes];
@@ -168,8 +195,17 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
           }
         }
         const demo = String(options.demo);
-        if (demo) lab.show(demo, { state, camera, notice: extra.join(' ') || undefined });
-        else lab.home({ notice: extra.join(' ') || undefined });
+        const notice = extra.join(' ') || undefined;
+        const persist = typeof options.persist === 'string' ? options.persist : undefined;
+        if (demo && lab.tasks.spec && !pending.some((k) => TASK_ATTRIBUTES.includes(k))) {
+          // The same task: the new state within it (locked inputs keep their task values).
+          lab.setState({ ...lab.tasks.startState(), ...(state && typeof state === 'object' ? state : {}) });
+          if (camera) lab.setCamera(camera);
+          if (notice) lab.notice.show(notice);
+        } else if (demo && (options.task !== undefined || persist)) {
+          lab.openTask(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) });
+        } else if (demo) lab.show(demo, { state, camera, notice });
+        else lab.home({ notice });
       }
     }
 
@@ -184,11 +220,22 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       this.#off = instance.on('change', (detail: ChangeDetail) => {
         this.dispatchEvent(new CustomEvent<ChangeDetail>('change', { detail, bubbles: true }));
       });
+      this.#offTask = instance.on('task', (detail: TaskResultJSON) => {
+        this.dispatchEvent(new CustomEvent<TaskResultJSON>('task', { detail, bubbles: true }));
+      });
+    }
+
+    /** A valid persist key, or undefined (a bad one was already reported by the mount options). */
+    #persistKey(text: string | undefined): string | undefined {
+      const p = text === undefined ? null : parsePersistKey(text);
+      return p?.ok ? p.value : undefined;
     }
 
     #unmount(): void {
       this.#off?.();
       this.#off = null;
+      this.#offTask?.();
+      this.#offTask = null;
       this.#instance?.destroy();
       this.#instance = null;
       this.#lab = null;

@@ -1,17 +1,47 @@
 /**
  * embed.html's entry: one demo filling the frame, configured by the hash —
  * `embed.html#demo=<id>&state=<JSON>&panel=none&controls=none&readonly&camera=…&world=left&up=z&origin=…`
- * (see link-options.ts) — talking to the parent page through postMessage (messages.ts), and
- * exposing the same `window.vectorLab` automation API as the lab page. A new hash (the parent
- * changed the iframe's src fragment) rebuilds it.
+ * and for a task `&task=<id or JSON>&persist=<key>&lti=1` (see link-options.ts) — talking to the
+ * parent page through postMessage (messages.ts: state, task results, errors), posting its content
+ * height when it changes (frame-size.ts), and exposing the same `window.vectorLab` automation
+ * API as the lab page. A new hash (the parent changed the iframe's src fragment) rebuilds it.
  */
 import { createApi } from './api';
-import { parseLink } from './link-options';
-import { connectParent } from './messages';
+import { FrameHeight } from './frame-size';
+import type { Lab } from './lab';
+import { clip, parseLink, type ParsedLink } from './link-options';
+import { connectParent, type FrameError } from './messages';
 import { createLab } from './mount';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
 let stop: (() => void) | null = null;
+let origin: string | undefined;
+let lti = false;
+
+/** Posts the content height to the parent (and Canvas' message with lti=1). */
+const frameHeight = new FrameHeight({
+  window,
+  post: (height) => {
+    if (window.parent === window) return;
+    const to = origin ?? '*';
+    try {
+      window.parent.postMessage({ type: 'vector-lab:resize', height }, to);
+      if (lti) window.parent.postMessage({ subject: 'lti.frameResize', height }, to);
+    } catch {
+      /* the parent went away */
+    }
+  },
+});
+
+/** What went wrong while loading, for the parent page. */
+function loadErrors(lab: Lab, link: ParsedLink): FrameError[] {
+  const errors: FrameError[] = [];
+  if (!link.demo) errors.push({ reason: 'demo', message: 'The link names no demo (embed.html#demo=<id>).' });
+  else if (!lab.demoId) errors.push({ reason: 'demo', message: `There is no demo called “${clip(link.demo, 80)}”.` });
+  if (lab.viewError) errors.push({ reason: 'webgl', message: lab.viewError });
+  if (lab.tasks.error) errors.push({ reason: 'task', message: lab.tasks.error });
+  return errors;
+}
 
 function start(): void {
   const link = parseLink(location.hash, 'embed');
@@ -29,10 +59,15 @@ function start(): void {
   };
   if (!link.stateError && link.state !== undefined) options.state = link.state;
   if (link.camera) options.camera = link.camera;
+  if (link.task !== undefined) options.task = link.task;
+  if (link.persist) options.persist = link.persist;
   if (!link.demo) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
   const { lab, instance } = createLab(host, options, { notes, fill: true });
   window.vectorLab = createApi(lab);
-  const disconnect = connectParent(instance, { window, origin: link.origin });
+  origin = link.origin;
+  lti = link.lti;
+  const disconnect = connectParent(instance, { window, origin: link.origin, errors: loadErrors(lab, link) });
+  frameHeight.watch([lab.tasks.panel.element]);
   stop = () => {
     disconnect();
     instance.destroy();

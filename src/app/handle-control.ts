@@ -35,6 +35,8 @@ export interface HandleControlHost {
   refresh(): void;
   /** A drag began or ended (the embed activation re-applies its rules after it). */
   dragged?(phase: 'start' | 'end'): void;
+  /** Inputs a task locks (issue 10): they get no handle, so they cannot be dragged or nudged. */
+  locked?(): ReadonlySet<string>;
 }
 
 export class HandleControl {
@@ -75,8 +77,14 @@ export class HandleControl {
     }, { mode: () => this.host.toolbar.mode, snap: () => this.host.toolbar.snap });
   }
 
-  /** The inputs that have a handle in the current state (points and vectors that are not inactive). */
+  /** The inputs that have a handle in the current state (points and vectors that are not inactive, nor locked by a task). */
   inputs(): InputSpec[] {
+    const locked = this.host.locked?.();
+    return this.pointInputs().filter((i) => !locked?.has(i.name));
+  }
+
+  /** The point and vector inputs that are not inactive in the current state. */
+  private pointInputs(): InputSpec[] {
     const demo = this.host.session.current;
     const state = this.host.session.state;
     return demo ? demo.inputs.filter((i) => (i.kind === 'point' || i.kind === 'vector') && isActive(i, state)) : [];
@@ -112,9 +120,24 @@ export class HandleControl {
     })), demo?.dim ?? 3);
   }
 
-  /** Every handle's screen position (CSS pixels, relative to the viewport). */
-  screenPositions(): { name: string; x: number; y: number; visible: boolean }[] {
-    return this.layer?.screenPositions() ?? [];
+  /**
+   * Every handle's screen position (CSS pixels, relative to the viewport), then where the points
+   * a task locks are drawn (`locked: true`: they have no handle).
+   */
+  screenPositions(): { name: string; x: number; y: number; visible: boolean; locked?: boolean }[] {
+    const out: { name: string; x: number; y: number; visible: boolean; locked?: boolean }[] = this.layer?.screenPositions() ?? [];
+    const locked = this.host.locked?.();
+    const demo = this.host.session.current;
+    const view = this.host.stage.view;
+    if (!locked?.size || !demo || !view) return out;
+    for (const i of this.pointInputs()) {
+      if (!locked.has(i.name)) continue;
+      const p = handlePosition(demo, i, this.host.session.state);
+      if (!p) continue;
+      const c = view.toClient(new Vector3(p[0], p[1], p[2] ?? 0));
+      out.push({ name: i.name, x: c.x, y: c.y, visible: c.visible, locked: true });
+    }
+    return out;
   }
 
   private moveHandle(name: string, p: Vector3): void {

@@ -55,6 +55,14 @@ export interface ShowOptions {
   readonly push?: boolean;
   readonly notice?: string;
   readonly camera?: CameraView;
+  /** Keep the task being worked on (internal: {@link Lab.openTask} shows its demo). */
+  readonly keepTask?: boolean;
+}
+
+/** Options of `Lab.openTask`: those of show, and a persist key. */
+export interface OpenTaskOptions extends ShowOptions {
+  /** Keep the attempt in localStorage under this key (already validated). */
+  readonly persist?: string;
 }
 
 /** What sharing, exporting and importing (lab-io.ts) need of a lab. */
@@ -66,6 +74,8 @@ export interface LabCore {
   readonly live: LiveRegion;
   readonly sceneView: SceneView | null;
   readonly isDisposed: boolean;
+  /** The task being worked on, in its link form (a built-in id or a spec's JSON), or null: links and embed code carry it. */
+  readonly taskLink?: string | null;
   getState(): MutableState | null;
   getWorld(): WorldOptions;
   setWorld(w: Partial<WorldOptions>): WorldOptions;

@@ -7,7 +7,9 @@
  * - {@link HandleControl} (handle-control.ts): handles, drags, keyboard nudges, announcements;
  * - {@link Panels} (panels.ts): intro, formula, values, companions, inputs, share & export;
  * - {@link UrlSync} (url-sync.ts): the address bar; {@link Activation} (activation.ts): embeds
- *   that leave the page's scrolling alone until used.
+ *   that leave the page's scrolling alone until used;
+ * - {@link TaskControl} (task-control.ts): the task being worked on, if any (issue 10) — the
+ *   task bar above the figure, and the inputs it locks.
  *
  * Every change runs {@link Lab.update}: the demo's compute → draw → formula → readouts
  * (run-demo.ts, guarded), then the scene, the handles and the panels.
@@ -25,14 +27,16 @@ import '../ui/styles.css';
 import { Activation } from './activation';
 import { HandleControl } from './handle-control';
 import { pagesFromLocation, shareCallbacks, type LinkPages } from './lab-io';
-import type { ChangeEvent, LabCore, LabOptions, SetStateResult, ShowOptions } from './lab-types';
-import { DEFAULT_LAYOUT, type CameraView, type EmbedLayout } from './link-options';
+import type { ChangeEvent, LabCore, LabOptions, OpenTaskOptions, SetStateResult, ShowOptions } from './lab-types';
+import { DEFAULT_LAYOUT, taskHashPart, type CameraView, type EmbedLayout } from './link-options';
 import { Panels } from './panels';
 import { NO_OUTPUTS, plainReadouts, runDemo, type DemoOutputs } from './run-demo';
 import { DemoSession } from './session';
 import { buildSkeleton, listenHistoryKeys, type Skeleton } from './skeleton';
 import { Stage } from './stage';
-import { copyState, defaultState, describeRejections, validatePartial, type MutableState } from './state';
+import { copyState, defaultState, describeRejections, sameValue, validatePartial, type MutableState } from './state';
+import { taskState } from '../tasks/index';
+import { resolveTaskParam, TaskControl } from './task-control';
 import { linkTarget, UrlSync } from './url-sync';
 
 export type { ChangeEvent, LabOptions, SetStateResult } from './lab-types';
@@ -60,6 +64,8 @@ export class Lab implements LabCore {
   private readonly panels: Panels;
   private readonly url: UrlSync;
   private readonly activation: Activation;
+  /** The task being worked on (issue 10), if any. */
+  readonly tasks: TaskControl;
   private outputs: DemoOutputs = NO_OUTPUTS;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
@@ -85,6 +91,15 @@ export class Lab implements LabCore {
     this.notice = new Notice(this.dom.noticeHost);
     this.live = new LiveRegion(root);
 
+    this.tasks = new TaskControl({
+      current: () => this.session.current,
+      state: () => this.session.state,
+      edit: (values, continuous) => this.edit(values, continuous),
+      commit: () => this.commit(),
+      locksChanged: () => this.applyLocks(),
+    }, signal);
+    this.dom.demoView.before(this.tasks.panel.element);
+
     this.stage = new Stage(this.dom.canvasHost);
     this.toolbar = new Toolbar(this.dom.stage, {
       fit: () => this.fitView(),
@@ -102,6 +117,7 @@ export class Lab implements LabCore {
       edit: (values, continuous) => this.edit(values, continuous),
       commit: () => this.commit(),
       refresh: () => this.update(),
+      locked: () => this.tasks.locked,
     }, this.dom.stage);
     this.activation = new Activation(root, this.dom.stage, options.activateOnClick ?? embedded, signal);
     this.stage.whenCreated((view) => this.activation.attach(view));
@@ -115,7 +131,13 @@ export class Lab implements LabCore {
         layout: this.layout,
         setState: (partial) => void this.setState(partial),
         announce: (text) => this.live.announce(text),
+        openTask: (task) => this.pickTask(task),
+        currentTask: () => {
+          const spec = this.tasks.spec;
+          return spec ? { id: spec.id, param: this.tasks.linkParam ?? spec.id } : null;
+        },
       },
+      companions: embedded ? [] : ['task'],
       edit: (values, continuous) => this.edit(values, continuous),
       commit: () => this.commit(),
       preset: () => this.applyPreset(),
@@ -128,6 +150,7 @@ export class Lab implements LabCore {
     this.url = new UrlSync({
       current: () => (this.session.current ? { demo: this.session.current, state: this.session.state } : null),
       world: () => this.stage.world,
+      extraHash: () => taskHashPart(this.tasks.linkParam),
       follow: (hash) => {
         this.commit(false); // must not write the old state over the new hash
         this.applyHash(hash);
@@ -173,6 +196,7 @@ export class Lab implements LabCore {
       return false;
     }
     this.commit(false);
+    if (!opts.keepTask) this.tasks.stop();
     const state = defaultState(demo);
     const notes: string[] = opts.notice ? [opts.notice] : [];
     if (opts.state !== undefined) {
@@ -198,6 +222,7 @@ export class Lab implements LabCore {
     this.panels.open(demo, this.session.state);
     this.stage.open(demo.dim, switching, demo.view);
     this.update({ fit: true });
+    this.applyLocks();
     if (opts.camera) this.setCamera(opts.camera);
     if (this.layout === 'embed') {
       this.root.setAttribute('role', 'region');
@@ -207,9 +232,45 @@ export class Lab implements LabCore {
     return true;
   }
 
+  /**
+   * Shows demo `id` with a task (issue 10): `task` is a built-in task's id, a spec's JSON text or
+   * a spec object. The demo starts in the task's start state with `opts.state` over it (locked
+   * inputs keep their task values) — or, with `opts.persist`, in the attempt stored under that
+   * key. A task that cannot be read leaves the demo usable and says why in the task bar. Without
+   * a task (undefined / null) this is {@link show}, plus `persist` for the state alone.
+   */
+  openTask(id: string, task: unknown, opts: OpenTaskOptions = {}): boolean {
+    const demo = this.demos.find((d) => d.id === id);
+    if (!demo) return this.show(id, opts);
+    this.tasks.stop();
+    const resolved = task === undefined || task === null ? null : resolveTaskParam(task, demo);
+    const spec = resolved?.kind === 'ok' ? resolved.spec : null;
+    const saved = this.tasks.restore(opts.persist, demo.id, spec?.id ?? null);
+    let state = saved?.state ?? opts.state;
+    const notes = opts.notice ? [opts.notice] : [];
+    if (spec) {
+      const t = taskState(spec, demo, state ?? {});
+      state = t.state;
+      const locked = t.problems.filter((p) => p.endsWith('locked, kept at its task value'));
+      if (locked.length) notes.push(`Ignored ${locked.length === 1 ? 'a value' : `${locked.length} values`} for what the task locks: ${locked.map((p) => p.split(':')[0]).join(', ')}.`);
+    }
+    this.show(id, { ...opts, state, push: false, notice: notes.join(' ') || undefined, keepTask: true });
+    if (resolved?.kind === 'invalid') this.tasks.fail(`This task could not be opened: ${resolved.errors.join('; ')}`);
+    else if (resolved?.kind === 'ok') this.tasks.begin(resolved.spec, resolved.param, demo, saved?.session);
+    this.url.write(opts.push ? 'push' : 'replace');
+    return true;
+  }
+
+  /** Ends the task (its bar goes, its locks are lifted); the state stays. */
+  stopTask(): void {
+    this.tasks.stop();
+    this.url.write('replace');
+  }
+
   /** The home page (the picker). */
   home(opts: { push?: boolean; notice?: string } = {}): void {
     this.commit(false);
+    this.tasks.stop();
     this.session.close();
     this.outputs = NO_OUTPUTS;
     this.stage.view?.clear();
@@ -240,6 +301,12 @@ export class Lab implements LabCore {
     const demo = this.session.current;
     if (!demo) return { applied: [], rejected: [{ name: '(state)', reason: 'no demo is shown' }] };
     const { values, rejected } = validatePartial(demo, partial);
+    for (const name of Object.keys(values)) {
+      if (!this.tasks.locked.has(name)) continue;
+      // A task's locked input keeps its value, whoever asks (the student's page could otherwise unlock it).
+      if (!sameValue(values[name], this.session.state[name])) rejected.push({ name, reason: 'locked by the task' });
+      delete values[name];
+    }
     this.edit(values, false);
     return { applied: Object.keys(values), rejected };
   }
@@ -249,6 +316,8 @@ export class Lab implements LabCore {
    * {@link commit}; discrete edits get their own entry.
    */
   edit(values: MutableState, continuous: boolean): void {
+    this.tasks.interrupt();
+    if (this.tasks.locked.size) values = this.withoutLocked(values);
     if (this.session.edit(values, continuous)) this.update();
   }
 
@@ -289,7 +358,8 @@ export class Lab implements LabCore {
   reset(): void {
     const demo = this.session.current;
     if (!demo) return;
-    this.edit(defaultState(demo), false);
+    // With a task, Reset goes back to where the task starts.
+    this.edit(this.tasks.startState() ?? defaultState(demo), false);
     this.stage.viewHint = demo.view;
     this.update({ fit: true });
     this.live.announce('Reset to the defaults');
@@ -346,13 +416,23 @@ export class Lab implements LabCore {
     return this.session.current ? this.outputs.drawables : [];
   }
 
+  /** The task being worked on, in its link form (a built-in id or a spec's JSON text), or null. */
+  get taskLink(): string | null {
+    return this.tasks.linkParam;
+  }
+
+  /** Why the 3D view could not start (no WebGL), or null. */
+  get viewError(): string | null {
+    return this.stage.error;
+  }
+
   /** The error the demo raised in its last update, or null. */
   error(): string | null {
     return this.session.current ? this.outputs.error ?? this.stage.error : null;
   }
 
   /** Every handle's screen position (CSS pixels, relative to the viewport). */
-  handleScreenPositions(): { name: string; x: number; y: number; visible: boolean }[] {
+  handleScreenPositions(): { name: string; x: number; y: number; visible: boolean; locked?: boolean }[] {
     return this.handles.screenPositions();
   }
 
@@ -372,8 +452,9 @@ export class Lab implements LabCore {
     return () => this.listeners.delete(fn);
   }
 
-  /** Resolves when the scene has been drawn and the formula typeset for the current state. */
+  /** Resolves when the scene has been drawn and the formula typeset for the current state (after a move to a task's solution). */
   async idle(): Promise<void> {
+    await this.tasks.idle();
     await this.panels.idle();
     await this.stage.view?.idle();
   }
@@ -391,6 +472,7 @@ export class Lab implements LabCore {
     this.commit(false);
     this.abort.abort();
     this.url.dispose();
+    this.tasks.dispose();
     this.activation.dispose();
     this.handles.dispose();
     this.stage.dispose();
@@ -425,6 +507,7 @@ export class Lab implements LabCore {
     this.lastUpdate = { demo: tDemo - t0, sync: t1 - tDemo };
 
     this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error });
+    this.tasks.stateChanged();
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
     this.url.schedule();
     this.emit();
@@ -436,7 +519,35 @@ export class Lab implements LabCore {
     this.stage.world = target.world;
     this.toolbar.setWorld(target.world);
     if (target.kind === 'home') this.home({ notice: target.notice });
+    else if (target.task !== undefined) this.openTask(target.id, target.task, target);
     else this.show(target.id, target);
+  }
+
+  /** The inputs `values` may change: a task's locked inputs are dropped (the lab never moves them). */
+  private withoutLocked(values: MutableState): MutableState {
+    const out: MutableState = {};
+    for (const [k, v] of Object.entries(values)) if (!this.tasks.locked.has(k)) out[k] = v;
+    return out;
+  }
+
+  /** A task's locks changed (or the fields were rebuilt): the fields are disabled, the handles go. */
+  private applyLocks(): void {
+    this.gui.setLocked(this.tasks.locked);
+    this.handles.sync();
+  }
+
+  /** The lab page's task picker: opens a task of the current demo (null: none); the problems when refused. */
+  private pickTask(task: string | null): readonly string[] {
+    const demo = this.session.current;
+    if (!demo) return ['no demo is shown'];
+    if (task === null) {
+      this.stopTask();
+      return [];
+    }
+    const resolved = resolveTaskParam(task, demo);
+    if (resolved.kind === 'invalid') return resolved.errors;
+    this.openTask(demo.id, task, { push: true });
+    return [];
   }
 
   private emit(): void {

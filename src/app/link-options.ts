@@ -4,6 +4,7 @@
  *
  *   index.html#demo=ray-sphere&state={…}&camera=4.1,3.2,6.7,0,0,0
  *   embed.html#demo=ray-sphere&state={…}&panel=none&controls=none&readonly&camera=…&origin=https://…
+ *   embed.html#demo=ray-sphere&task=graze&persist=lesson3-q1&lti=1          (a task: issue 10)
  *
  * Everything here is pure and never throws: each problem becomes a plain-text line for the
  * notice ("Ignored …"), and the option keeps its default.
@@ -80,12 +81,32 @@ export interface ParsedLink extends ParsedHash {
   readonly layout: EmbedLayout;
   /** embed.html only: the parent page's origin for postMessage (else any parent, with '*'). */
   readonly origin?: string;
+  /** A task to pose: a built-in task's id or a spec's JSON text (checked against the demo later, by parseTaskParam). */
+  readonly task?: string;
+  /** embed.html only: keep the attempt in localStorage under this key (see {@link parsePersistKey}). */
+  readonly persist?: string;
+  /** embed.html only: also post Canvas' `lti.frameResize` message with the content height. */
+  readonly lti: boolean;
   /** Plain-text descriptions of what was ignored (unknown keys, bad values), for the notice. */
   readonly problems: readonly string[];
 }
 
-const LAB_KEYS = ['demo', 'state', 'world', 'up', 'camera'];
-const EMBED_KEYS = [...LAB_KEYS, 'panel', 'controls', 'readonly', 'origin'];
+const LAB_KEYS = ['demo', 'state', 'world', 'up', 'camera', 'task'];
+const EMBED_KEYS = [...LAB_KEYS, 'panel', 'controls', 'readonly', 'origin', 'persist', 'lti'];
+
+/** What a persist key may be: short, plain (it becomes part of a localStorage key). */
+const PERSIST_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._:-]{0,63}$/;
+
+/**
+ * A persist key from a link, an attribute or mount options: 1 to 64 letters, digits, ".", "_",
+ * "-", ":" (starting with a letter or digit), or a reason why not.
+ */
+export function parsePersistKey(value: unknown): { ok: true; value: string } | { ok: false; reason: string } {
+  if (typeof value !== 'string') return { ok: false, reason: 'expected a short name such as lesson3-q1' };
+  const v = value.trim();
+  if (!PERSIST_PATTERN.test(v)) return { ok: false, reason: 'use 1 to 64 letters, digits, ".", "_", "-" or ":"' };
+  return { ok: true, value: v };
+}
 
 function flag(value: string, key: string, problems: string[], onWord: string, offWord: string): boolean | undefined {
   const v = value.toLowerCase();
@@ -144,7 +165,23 @@ export function parseLink(hash: string, kind: 'lab' | 'embed'): ParsedLink {
     if (parsed) origin = parsed;
     else problems.push(`origin=${clip(o, 60)} (expected an origin such as https://example.org)`);
   }
-  return { ...base, camera, layout, origin, problems };
+  const task = params.get('task');
+  if (task !== undefined && task.trim() === '') problems.push('an empty task (expected task=<id> or task=<JSON spec>)');
+  let persist: string | undefined;
+  const ps = params.get('persist');
+  if (kind === 'embed' && ps !== undefined) {
+    const parsed = parsePersistKey(ps);
+    if (parsed.ok) persist = parsed.value;
+    else problems.push(`persist=${clip(ps, 40)} (${parsed.reason})`);
+  }
+  const ltiText = params.get('lti');
+  const lti = kind === 'embed' && ltiText !== undefined ? flag(ltiText, 'lti', problems, '1', '0') ?? false : false;
+  return { ...base, camera, layout, origin, problems, lti, ...(task?.trim() ? { task: task.trim() } : {}), ...(persist ? { persist } : {}) };
+}
+
+/** The `&task=…` part of a link for a task parameter (a built-in id or a spec's JSON text); '' for none. */
+export function taskHashPart(task: string | null | undefined): string {
+  return task ? `&task=${encodeURIComponent(task)}` : '';
 }
 
 /** What a link to a demo carries. */
@@ -154,6 +191,8 @@ export interface LinkSpec {
   readonly world: WorldOptions;
   readonly camera?: CameraView | null;
   readonly layout?: Partial<EmbedLayout>;
+  /** The task shown (its link form: a built-in id or a spec's JSON text), if any. */
+  readonly task?: string | null;
 }
 
 /** The hash of a lab or embed link (default options are left out). */
@@ -164,7 +203,7 @@ export function formatLink(spec: LinkSpec): string {
   if (l?.controls === false) h += '&controls=none';
   if (l?.readonly === true) h += '&readonly';
   if (spec.camera) h += `&camera=${formatCamera(spec.camera)}`;
-  return h;
+  return h + taskHashPart(spec.task);
 }
 
 /** The page a link opens: `page` (a URL of the lab or embed page) without its hash, plus the hash. */

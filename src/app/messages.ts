@@ -4,11 +4,17 @@
  * The parent page sends
  *   { type: 'vector-lab:get-state', requestId? }
  *   { type: 'vector-lab:set-state', state: { r: 3 }, requestId? }
+ *   { type: 'vector-lab:check', requestId? }                      check the task now (the host's Submit)
  * and receives
- *   { type: 'vector-lab:ready',  demo, state }                                   once, at start
+ *   { type: 'vector-lab:ready',  demo, state, task }                             once, at start
  *   { type: 'vector-lab:state',  reason: 'change', demo, state }                 after every change
  *   { type: 'vector-lab:state',  reason: 'get', demo, state, camera, requestId } the answer to get-state
  *   { type: 'vector-lab:state',  reason: 'set', demo, state, applied, rejected, requestId }
+ *   { type: 'vector-lab:task',   reason: 'check' | 'request', ...result, xapi, requestId? }
+ *                                after every check of the task, and in answer to vector-lab:check
+ *   { type: 'vector-lab:error',  reason: 'webgl' | 'demo' | 'task', message }    the figure could not load
+ *   { type: 'vector-lab:resize', height } and, with lti=1, { subject: 'lti.frameResize', height }
+ *                                whenever the content's height changes (frame-size.ts)
  *
  * Only messages from the parent window are read (and, with `origin=` in the embed link, only from
  * that origin). Every message is checked field by field; anything else — another type, extra
@@ -16,13 +22,15 @@
  * Nothing in a message is ever evaluated or inserted as HTML; state values are validated
  * against the demo's inputs like a link's.
  */
-import type { VectorLabInstance } from '../lib/types';
+import type { TaskResultJSON, VectorLabInstance } from '../lib/types';
+import { buildXapiStatement, type XapiStatement } from '../tasks/index';
 
 export type RequestId = string | number;
 
 export type ParentMessage =
   | { readonly type: 'vector-lab:get-state'; readonly requestId?: RequestId }
-  | { readonly type: 'vector-lab:set-state'; readonly state: Record<string, unknown>; readonly requestId?: RequestId };
+  | { readonly type: 'vector-lab:set-state'; readonly state: Record<string, unknown>; readonly requestId?: RequestId }
+  | { readonly type: 'vector-lab:check'; readonly requestId?: RequestId };
 
 const MAX_KEYS = 200;
 
@@ -45,7 +53,7 @@ export function parseParentMessage(data: unknown): ParentMessage | null {
     const { type, requestId } = data;
     if (!validRequestId(requestId)) return null;
     const id = requestId === undefined ? {} : { requestId };
-    if (type === 'vector-lab:get-state') {
+    if (type === 'vector-lab:get-state' || type === 'vector-lab:check') {
       if ('state' in data) return null;
       return { type, ...id };
     }
@@ -60,11 +68,25 @@ export function parseParentMessage(data: unknown): ParentMessage | null {
   }
 }
 
+/** Why the figure could not load, for `vector-lab:error`. */
+export interface FrameError {
+  /** webgl: no 3D view; demo: no such demo (or none named); task: the task could not be read. */
+  readonly reason: 'webgl' | 'demo' | 'task';
+  readonly message: string;
+}
+
 export interface ParentBridgeOptions {
   /** The frame's window (embed.html's `window`). */
   readonly window: Window;
   /** Accept messages only from this origin and post only to it; default any origin ('*'). */
   readonly origin?: string;
+  /** What went wrong while loading: posted as `vector-lab:error` messages right after `ready`. */
+  readonly errors?: readonly FrameError[];
+}
+
+/** The `vector-lab:task` message for a check's result: the result, its xAPI statement, and why it was sent. */
+export function taskMessage(result: TaskResultJSON, reason: 'check' | 'request', prompt?: string): Record<string, unknown> & { xapi: XapiStatement } {
+  return { type: 'vector-lab:task', reason, ...result, xapi: buildXapiStatement(result, prompt ? { prompt } : {}) };
 }
 
 /**
@@ -92,6 +114,16 @@ export function connectParent(instance: VectorLabInstance, opts: ParentBridgeOpt
     const id = m.requestId === undefined ? {} : { requestId: m.requestId };
     if (m.type === 'vector-lab:get-state') {
       post({ type: 'vector-lab:state', reason: 'get', demo: instance.demo, state: instance.getState(), camera: instance.getCamera(), ...id }, to);
+    } else if (m.type === 'vector-lab:check') {
+      requesting = true;
+      let result: TaskResultJSON | null;
+      try {
+        result = instance.check();
+      } finally {
+        requesting = false;
+      }
+      if (result) post({ ...taskMessage(result, 'request', instance.getTask()?.prompt), ...id }, to);
+      else post({ type: 'vector-lab:error', reason: 'task', message: instance.taskError() ?? 'There is no task to check (the embed link has no task=).', ...id }, to);
     } else {
       const r = instance.setState(m.state);
       post({
@@ -100,11 +132,19 @@ export function connectParent(instance: VectorLabInstance, opts: ParentBridgeOpt
       }, to);
     }
   };
+  /** True while answering a vector-lab:check (its answer is the request's, not a second message). */
+  let requesting = false;
   win.addEventListener('message', onMessage);
   const off = instance.on('change', (d) => post({ type: 'vector-lab:state', reason: 'change', demo: d.demo, state: d.state }));
-  post({ type: 'vector-lab:ready', demo: instance.demo, state: instance.getState() });
+  const offTask = instance.on('task', (r) => {
+    if (!requesting) post(taskMessage(r, 'check', instance.getTask()?.prompt));
+  });
+  const task = instance.getTask();
+  post({ type: 'vector-lab:ready', demo: instance.demo, state: instance.getState(), task: task ? { id: task.id, prompt: task.prompt } : null });
+  for (const e of opts.errors ?? []) post({ type: 'vector-lab:error', reason: e.reason, message: e.message });
   return () => {
     win.removeEventListener('message', onMessage);
     off();
+    offTask();
   };
 }

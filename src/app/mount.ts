@@ -9,12 +9,12 @@
  * list, for an unknown id) with a notice saying, as text, what was ignored.
  */
 import { demos, partTitles } from '../demos/registry';
-import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, VectorLabInstance } from '../lib/types';
+import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance } from '../lib/types';
 import { Lab } from './lab';
 import { importStateText, scenePng, stateFile } from './lab-io';
-import { clip, parseCamera, type CameraView, type EmbedLayout } from './link-options';
+import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from './link-options';
 
-const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up'];
+const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'];
 
 /** Internal extras of {@link createLab} (embed.html, the custom element). */
 export interface CreateExtras {
@@ -31,6 +31,9 @@ interface Normalized {
   layout: EmbedLayout;
   camera?: CameraView;
   world: { handedness?: 'left' | 'right'; up?: 'y' | 'z' };
+  /** A task: an id or JSON text, or a spec object (checked against the demo when it is shown). */
+  task?: unknown;
+  persist?: string;
   notes: string[];
 }
 
@@ -93,6 +96,14 @@ export function normalizeOptions(options: unknown): Normalized {
   if (o.up === 'y' || o.up === 'z') out.world.up = o.up;
   else if (o.up !== undefined) ignored.push(`up=${describe(o.up)} (expected y or z)`);
 
+  if (typeof o.task === 'string' ? o.task.trim() !== '' : o.task !== null && typeof o.task === 'object' && !Array.isArray(o.task)) out.task = o.task;
+  else if (o.task !== undefined && o.task !== null && o.task !== '') ignored.push(`task=${describe(o.task)} (expected a task id, a JSON spec or a spec object)`);
+  if (o.persist !== undefined) {
+    const p = parsePersistKey(o.persist);
+    if (p.ok) out.persist = p.value;
+    else ignored.push(`persist=${describe(o.persist)} (${p.reason})`);
+  }
+
   if (ignored.length) notes.unshift(`Ignored ${ignored.join(', ')}.`);
   return out;
 }
@@ -122,7 +133,8 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
   });
   lab.setWorld(n.world);
   const notice = notes.join(' ') || undefined;
-  if (n.demo) lab.show(n.demo, { state: n.state, camera: n.camera, notice });
+  if (n.demo && (n.task !== undefined || n.persist)) lab.openTask(n.demo, n.task, { state: n.state, camera: n.camera, notice, persist: n.persist });
+  else if (n.demo) lab.show(n.demo, { state: n.state, camera: n.camera, notice });
   else lab.home({ notice: notice ?? 'No demo was named (mount needs { demo: "<id>" }). Pick one below.' });
 
   const dead = () => lab.isDisposed;
@@ -135,11 +147,12 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     setState: (partial): SetStateResult => (dead()
       ? { applied: [], rejected: [{ name: '(state)', reason: 'the demo was destroyed' }] }
       : lab.setState(partial)),
-    on: (event, fn: (d: ChangeDetail) => void) => {
-      if (event !== 'change') throw new TypeError(`vector-lab on(): unknown event "${String(event)}" (only "change")`);
+    on: (event: 'change' | 'task', fn: (d: any) => void) => {
+      if (event !== 'change' && event !== 'task') throw new TypeError(`vector-lab on(): unknown event "${String(event)}" (only "change" and "task")`);
       if (typeof fn !== 'function') throw new TypeError('vector-lab on(): the listener must be a function');
       if (dead()) return () => undefined;
-      const off = lab.on('change', (e) => fn({ demo: e.demo, state: e.state }));
+      if (event === 'task') return lab.tasks.on((r: TaskResultJSON) => fn(r));
+      const off = lab.on('change', (e) => fn({ demo: e.demo, state: e.state } satisfies ChangeDetail));
       return () => void off();
     },
     destroy: () => {
@@ -166,6 +179,16 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
       return typeof text === 'string' && importStateText(lab, text);
     },
     idle: () => (dead() ? Promise.resolve() : lab.idle()),
+    handles: () => (dead() ? [] : lab.handleScreenPositions()),
+    check: () => (dead() ? null : lab.tasks.check()),
+    getScore: () => (dead() ? 0 : lab.tasks.getScore()),
+    getMaxScore: () => (dead() ? 0 : lab.tasks.getMaxScore()),
+    resetTask: () => {
+      if (!dead()) lab.tasks.reset();
+    },
+    showSolution: () => !dead() && lab.tasks.showSolution(),
+    getTask: () => (dead() ? null : lab.tasks.info()),
+    taskError: () => (dead() ? null : lab.tasks.error),
   };
   return { lab, instance };
 }

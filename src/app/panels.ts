@@ -29,6 +29,8 @@ export interface PanelsOptions {
   reset(): void;
   /** The lab page's share & export section (none in embeds). */
   readonly share?: ShareCallbacks;
+  /** Companion panels shown with every demo (the lab page's task picker), besides those a demo asks for. */
+  readonly companions?: readonly string[];
 }
 
 function section(label: string, title?: string): HTMLElement {
@@ -160,7 +162,7 @@ export class Panels {
 
   /** Shows the companions `demo` asks for (loading each the first time), hides the others. */
   private openCompanions(demo: DemoDefinition<any> | null): void {
-    const wanted = new Set((demo?.panels ?? []).filter((n) => n in COMPANIONS));
+    const wanted = new Set([...(demo ? this.opts.companions ?? [] : []), ...(demo?.panels ?? [])].filter((n) => n in COMPANIONS));
     for (const [name, s] of this.companions) s.element.hidden = !wanted.has(name);
     for (const name of wanted) {
       if (this.companions.has(name)) continue;
@@ -170,7 +172,7 @@ export class Panels {
         this.companions.set(name, s);
         this.companionSlot.append(s.element);
         const current = this.demo;
-        s.element.hidden = !current?.panels?.includes(name);
+        s.element.hidden = !current || !(current.panels?.includes(name) || this.opts.companions?.includes(name));
         if (current && !s.element.hidden) {
           s.open?.(current, this.last?.state ?? {});
           if (this.last) s.update?.(this.last);

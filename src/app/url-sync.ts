@@ -15,6 +15,8 @@ export interface UrlSyncHost {
   /** The open demo and its state, or null on the home page. */
   current(): { demo: DemoDefinition<any>; state: DemoState } | null;
   world(): WorldOptions;
+  /** More of the address after the demo, state and world (the task: `&task=…`). */
+  extraHash?(): string;
   /** The address changed from outside (back / forward, an edited hash): open what it says. */
   follow(hash: string): void;
 }
@@ -53,7 +55,7 @@ export class UrlSync {
     window.clearTimeout(this.timer);
     this.timer = 0;
     const shown = this.host.current();
-    const hash = shown ? formatHash(shown.demo.id, shown.state, this.host.world()) : '';
+    const hash = shown ? formatHash(shown.demo.id, shown.state, this.host.world()) + (this.host.extraHash?.() ?? '') : '';
     const url = hash ? hash : location.pathname + location.search;
     if (hash === this.lastHash && (hash !== '' || location.hash === '')) return;
     this.lastHash = hash;
@@ -74,7 +76,7 @@ export class UrlSync {
 /** What a lab page's address asks for: the world, and a demo to show or the home page, with a notice. */
 export type LinkTarget =
   | { readonly kind: 'home'; readonly world: WorldOptions; readonly notice?: string }
-  | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string };
+  | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string; readonly task?: string };
 
 /** Reads the lab page's hash against the demos there are (never throws). */
 export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]): LinkTarget {
@@ -88,5 +90,5 @@ export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]):
     return { kind: 'home', world, notice: `The link asks for a demo called “${p.demo.slice(0, 80)}”, which does not exist. Pick one below.` };
   }
   if (p.stateError) notes.push(`The link's state could not be read (${p.stateError}); showing the default values.`);
-  return { kind: 'demo', world, id: p.demo, state: p.stateError ? undefined : p.state, camera: p.camera, notice: notes.join(' ') || undefined };
+  return { kind: 'demo', world, id: p.demo, state: p.stateError ? undefined : p.state, camera: p.camera, notice: notes.join(' ') || undefined, ...(p.task ? { task: p.task } : {}) };
 }

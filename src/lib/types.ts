@@ -1,8 +1,13 @@
 /**
  * The public types of the library build (dist/lib/index.js): what `mount()` takes and returns.
  * Self-contained on purpose — the generated .d.ts of the library needs neither three.js nor
- * any other package's types.
+ * any other package's types (the task spec's types come from src/demos/task-spec.ts, which is
+ * types only).
  */
+
+import type { TaskSpec } from '../demos/task-spec';
+
+export type { EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
 
 /** A value of a demo's state: a number, a yes/no, a choice, or a point / vector (2 or 3 numbers). */
 export type StateValue = number | boolean | string | readonly number[];
@@ -36,6 +41,18 @@ export interface MountOptions {
   world?: 'left' | 'right';
   /** Which math axis points up on screen (default y). */
   up?: 'y' | 'z';
+  /**
+   * A task to pose (issue 10): the id of one of the demo's built-in tasks (e.g. "graze"), a task
+   * spec object, or its JSON text. The demo then starts in the task's start state (with `state`
+   * over it), shows the prompt and a Check button, and keeps the task's locked inputs fixed.
+   */
+  task?: string | TaskSpec;
+  /**
+   * Keep the student's attempt (the state and, with a task, its checks, hints and status) in this
+   * browser's localStorage under this key, so a reload resumes it. Letters, digits, ".", "_", "-"
+   * and ":" (at most 64). Bad stored data is ignored.
+   */
+  persist?: string;
 }
 
 /** What `on('change')` listeners receive. */
@@ -44,6 +61,80 @@ export interface ChangeDetail {
   readonly demo: string | null;
   /** A copy of the full state, or null without a demo. */
   readonly state: DemoStateJSON | null;
+}
+
+/** Where a task stands: open (being worked on), solved, out of checks, or its solution shown. */
+export type TaskStatusJSON = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
+
+/** The verdict on one goal of a task. */
+export interface TaskGoalResultJSON {
+  /** The readout the goal is about (its name in `readouts()`). */
+  readonly readout: string;
+  readonly passed: boolean;
+  /** The value compared (the readout, or its length / coordinate); null when the readout does not exist in the state. */
+  readonly value: number | readonly number[] | null;
+  /** Feedback in words: "Δ = 1.3: the ray still cuts the sphere twice". */
+  readonly message: string;
+}
+
+/**
+ * The result of a check (`check()`, the `task` event, the iframe's `vector-lab:task` message):
+ * the same object `checkTask(spec, demo, state)` of lib/core.js returns for the same state.
+ */
+export interface TaskResultJSON {
+  readonly demo: string;
+  readonly taskId: string;
+  /** Every goal holds. */
+  readonly passed: boolean;
+  /** 1 when passed, else 0. */
+  readonly score: number;
+  /** Always 1. */
+  readonly maxScore: number;
+  /** Checks made, this one included. */
+  readonly attempts: number;
+  /** Checks left (null: unlimited). */
+  readonly attemptsLeft: number | null;
+  /** Hints the student had seen. */
+  readonly hintsShown: number;
+  /** Whether the student had seen the solution. */
+  readonly solutionShown: boolean;
+  /** One verdict per goal, in the spec's order. */
+  readonly goals: readonly TaskGoalResultJSON[];
+  /** "Solved: every goal holds." / "Not yet: 1 of 2 goals holds." (or why the check was refused). */
+  readonly message: string;
+  /** The state that was checked (locked inputs at their task values). */
+  readonly state: DemoStateJSON;
+  /** What of the state was ignored or changed, as text. */
+  readonly problems: readonly string[];
+  /**
+   * Only when the check was refused and nothing was counted (solved already, no checks left,
+   * the solution shown): `passed` and `score` are then the task's standing (its last check), and
+   * the other fields describe that last check (or, before any, the current state).
+   */
+  readonly refused?: 'solved' | 'no-attempts-left' | 'solution-shown';
+}
+
+/** The task being worked on (`getTask()`). */
+export interface TaskInfoJSON {
+  readonly demo: string;
+  readonly id: string;
+  readonly prompt: string;
+  readonly status: TaskStatusJSON;
+  readonly attempts: number;
+  /** Checks left (null: unlimited). */
+  readonly attemptsLeft: number | null;
+  readonly hintsShown: number;
+  /** Hints the task has. */
+  readonly hints: number;
+  /** The task has a solution to show. */
+  readonly hasSolution: boolean;
+  readonly solutionShown: boolean;
+  /** The last check's score (0 before any). */
+  readonly score: number;
+  /** Inputs the student cannot change. */
+  readonly locked: readonly string[];
+  /** The persist key in use, if any. */
+  readonly persist: string | null;
 }
 
 /** What setState did: the names it applied and the values it refused, with the reason. */
@@ -74,6 +165,8 @@ export interface VectorLabInstance {
   setState(partial: Record<string, unknown>): SetStateResult;
   /** Calls `fn` after every change of the state (drag, field, setState); returns the unsubscribe function. */
   on(event: 'change', fn: (detail: ChangeDetail) => void): () => void;
+  /** Calls `fn` with the result after every check of the task (the Check button or `check()`). */
+  on(event: 'task', fn: (result: TaskResultJSON) => void): () => void;
   /** Removes the demo: frees the WebGL context, every listener and timer, and empties the element. */
   destroy(): void;
   /** The demo's named values (numbers, tuples, null where undefined), or null. */
@@ -91,4 +184,27 @@ export interface VectorLabInstance {
   importState(file: string | object): boolean;
   /** Resolves when the scene is drawn and the formula typeset for the current state. */
   idle(): Promise<void>;
+  /**
+   * Where each handle is on screen (CSS pixels, relative to the browser's viewport), e.g. to point
+   * at one in a tutorial; `locked` marks the points a task fixes (drawn there, not draggable).
+   */
+  handles(): { readonly name: string; readonly x: number; readonly y: number; readonly visible: boolean; readonly locked?: boolean }[];
+  /**
+   * Checks the task now, as the Check button does (it counts as an attempt), and returns the
+   * result (also sent to `on('task')`); a refused check (solved already, no checks left, the
+   * solution shown) counts nothing and says so in `refused`. Null without a task.
+   */
+  check(): TaskResultJSON | null;
+  /** The last check's score (0 before any check, and without a task): H5P's getScore(). */
+  getScore(): number;
+  /** 1 with a task, 0 without: H5P's getMaxScore(). */
+  getMaxScore(): number;
+  /** Starts the task over: its start state, no checks, no hints (H5P's resetTask). */
+  resetTask(): void;
+  /** Moves to the task's solution (animated unless the reader prefers reduced motion); false when it has none. */
+  showSolution(): boolean;
+  /** The task being worked on, or null. */
+  getTask(): TaskInfoJSON | null;
+  /** Why the task could not be opened (a bad spec, an unknown id), or null. */
+  taskError(): string | null;
 }

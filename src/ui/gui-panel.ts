@@ -108,6 +108,18 @@ export class GuiPanel {
     for (const [, m] of this.shown) if (m.good() !== m.kept) m.clear();
   }
 
+  /** Disables the fields of `names` (the inputs a task locks) and enables the others. */
+  setLocked(names: ReadonlySet<string>): void {
+    for (const b of this.bound) {
+      const lock = names.has(b.input.name);
+      for (const c of b.controllers) c.disable(lock);
+      const row = b.input.kind === 'point' || b.input.kind === 'vector' ? b.controllers[0]?.parent.domElement : b.controllers[0]?.domElement;
+      row?.classList.toggle('vgl-locked', lock);
+      if (lock) row?.setAttribute('title', `${b.input.name} is fixed by the task`);
+      else row?.removeAttribute('title');
+    }
+  }
+
   destroy(): void {
     this.gui?.destroy();
     this.gui = null;

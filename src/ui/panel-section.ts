@@ -33,6 +33,14 @@ export interface PanelContext {
   setState(partial: Record<string, unknown>): void;
   /** Says `text` to screen readers (the lab's live region). */
   announce(text: string): void;
+  /**
+   * The lab page's task picker (issue 10): opens a task of the demo shown — a built-in task's id
+   * or a spec's JSON text; null ends the task. Returns the problems when the task is refused
+   * (nothing changes then), else an empty list. Absent where tasks cannot be picked.
+   */
+  openTask?(task: string | null): readonly string[];
+  /** The task being worked on (its id, and its link form: the id or the spec's JSON), or null. */
+  currentTask?(): { readonly id: string; readonly param: string } | null;
 }
 
 /** One section of the demo panel. */
