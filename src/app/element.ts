@@ -15,7 +15,7 @@
  * resetTask(), showSolution(), getTask() and taskError().
  */
 import type {
-  ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, TaskInfoJSON, TaskResultJSON, VectorLabInstance,
+  ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
 } from '../lib/types';
 import type { Lab } from './lab';
 import { clip, parseCamera, parseLayout, parsePersistKey } from './link-options';
@@ -31,8 +31,9 @@ export interface ElementHooks {
   readonly beforeMount?: (element: HTMLElement) => void;
 }
 
-/** The interface of a `<vector-lab>` element (besides HTMLElement's). */
-export interface VectorLabElementApi {
+/** The interface of a `<vector-lab>` element (besides HTMLElement's); the task methods are the instance's. */
+export interface VectorLabElementApi
+  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError'> {
   getState(): DemoStateJSON | null;
   setState(partial: Record<string, unknown>): SetStateResult;
   readouts(): Record<string, number | number[] | null> | null;
@@ -43,14 +44,6 @@ export interface VectorLabElementApi {
   exportState(): StateFileJSON | null;
   importState(file: string | object): boolean;
   idle(): Promise<void>;
-  handles(): ReturnType<VectorLabInstance['handles']>;
-  check(): TaskResultJSON | null;
-  getScore(): number;
-  getMaxScore(): number;
-  resetTask(): void;
-  showSolution(): boolean;
-  getTask(): TaskInfoJSON | null;
-  taskError(): string | null;
   /** The mounted instance (null while not connected). */
   readonly instance: VectorLabInstance | null;
 }

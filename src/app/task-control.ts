@@ -300,28 +300,12 @@ export class TaskControl {
 
   /** Try again: back to the start state, Check available again (checks used and hints are kept). */
   tryAgain(): void {
-    const s = this.session;
-    if (!s) return;
-    this.cancelAnimation();
-    this.session = tryAgain(s);
-    this.feedback = null;
-    this.checkedState = null;
-    this.host.edit(sessionStartState(this.session), false);
-    this.render();
-    this.save();
+    if (this.session) this.restart(tryAgain(this.session));
   }
 
   /** Starts the task over: the start state, no checks, no hints, nothing shown (H5P's resetTask). */
   reset(): void {
-    const s = this.session;
-    if (!s) return;
-    this.cancelAnimation();
-    this.session = resetTaskSession(s);
-    this.feedback = null;
-    this.checkedState = null;
-    this.host.edit(sessionStartState(this.session), false);
-    this.render();
-    this.save();
+    if (this.session) this.restart(resetTaskSession(this.session));
   }
 
   // ---------------------------------------------------------------- the lab tells
@@ -349,6 +333,17 @@ export class TaskControl {
   }
 
   // ---------------------------------------------------------------- internals
+
+  /** Goes on with session `next` from the task's start state, without feedback. */
+  private restart(next: TaskSession): void {
+    this.cancelAnimation();
+    this.session = next;
+    this.feedback = null;
+    this.checkedState = null;
+    this.host.edit(sessionStartState(next), false);
+    this.render();
+    this.save();
+  }
 
   private render(): void {
     const s = this.session;

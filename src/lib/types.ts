@@ -1,11 +1,12 @@
 /**
  * The public types of the library build (dist/lib/index.js): what `mount()` takes and returns.
  * Self-contained on purpose — the generated .d.ts of the library needs neither three.js nor
- * any other package's types (the task spec's types come from src/demos/task-spec.ts, which is
- * types only).
+ * any other package's types (the task spec's and the check result's types come from
+ * src/demos/task-spec.ts and src/tasks, whose declarations are plain data too).
  */
 
 import type { TaskSpec } from '../demos/task-spec';
+import type { GoalResult, TaskResult } from '../tasks/index';
 
 export type { EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
 
@@ -66,46 +67,16 @@ export interface ChangeDetail {
 /** Where a task stands: open (being worked on), solved, out of checks, or its solution shown. */
 export type TaskStatusJSON = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
 
-/** The verdict on one goal of a task. */
-export interface TaskGoalResultJSON {
-  /** The readout the goal is about (its name in `readouts()`). */
-  readonly readout: string;
-  readonly passed: boolean;
-  /** The value compared (the readout, or its length / coordinate); null when the readout does not exist in the state. */
-  readonly value: number | readonly number[] | null;
-  /** Feedback in words: "Δ = 1.3: the ray still cuts the sphere twice". */
-  readonly message: string;
-}
+/** The verdict on one goal of a task: its readout, passed, the value compared, and feedback in words ("Δ = 1.3: the ray still cuts the sphere twice"). */
+export type TaskGoalResultJSON = GoalResult;
 
 /**
  * The result of a check (`check()`, the `task` event, the iframe's `vector-lab:task` message):
- * the same object `checkTask(spec, demo, state)` of lib/core.js returns for the same state.
+ * the object `checkTask(spec, demo, state)` of lib/core.js returns for the same state — passed,
+ * score (0 or 1) and maxScore (1), attempts and attemptsLeft, hintsShown, solutionShown, one
+ * verdict per goal, a message, the state checked and what of it was ignored.
  */
-export interface TaskResultJSON {
-  readonly demo: string;
-  readonly taskId: string;
-  /** Every goal holds. */
-  readonly passed: boolean;
-  /** 1 when passed, else 0. */
-  readonly score: number;
-  /** Always 1. */
-  readonly maxScore: number;
-  /** Checks made, this one included. */
-  readonly attempts: number;
-  /** Checks left (null: unlimited). */
-  readonly attemptsLeft: number | null;
-  /** Hints the student had seen. */
-  readonly hintsShown: number;
-  /** Whether the student had seen the solution. */
-  readonly solutionShown: boolean;
-  /** One verdict per goal, in the spec's order. */
-  readonly goals: readonly TaskGoalResultJSON[];
-  /** "Solved: every goal holds." / "Not yet: 1 of 2 goals holds." (or why the check was refused). */
-  readonly message: string;
-  /** The state that was checked (locked inputs at their task values). */
-  readonly state: DemoStateJSON;
-  /** What of the state was ignored or changed, as text. */
-  readonly problems: readonly string[];
+export interface TaskResultJSON extends TaskResult {
   /**
    * Only when the check was refused and nothing was counted (solved already, no checks left,
    * the solution shown): `passed` and `score` are then the task's standing (its last check), and

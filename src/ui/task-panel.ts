@@ -87,15 +87,13 @@ export class TaskPanel {
     };
     this.buttons.check.setAttribute('aria-describedby', promptId);
     this.meta = el('p', { class: 'vgl-task-meta' });
-    const actions = el('div', { class: 'vgl-task-actions' }, [
-      this.buttons.check, this.buttons.hint, this.buttons.solution, this.buttons.tryAgain, this.meta,
-    ]);
+    const actions = el('div', { class: 'vgl-task-actions' }, [this.buttons.check, this.buttons.hint, this.buttons.solution, this.buttons.tryAgain]);
     // Live regions stay in the page (empty when there is nothing to say): a region that appears
     // together with its text is not always read out.
     this.feedback = el('div', { class: 'vgl-task-feedback', role: 'status', 'aria-live': 'polite', tabindex: '-1' });
     this.hints = el('ol', { class: 'vgl-task-hints', 'aria-label': 'Hints', 'aria-live': 'polite' });
     this.body = el('div', { class: 'vgl-task-body' }, [
-      el('div', { class: 'vgl-task-head' }, [el('p', { class: 'vgl-task-kicker', text: 'Task' }), this.prompt]),
+      el('div', { class: 'vgl-task-head' }, [el('p', { class: 'vgl-task-kicker', text: 'Task' }), el('div', { class: 'vgl-task-text' }, [this.prompt, this.meta])]),
       actions, this.feedback, this.hints,
     ]);
     this.errorEl = el('p', { class: 'vgl-task-error', role: 'alert', hidden: true });

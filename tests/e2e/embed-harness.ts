@@ -5,6 +5,7 @@
  * be loaded from elsewhere); host pages served from memory on the same server.
  */
 import type { Browser, BrowserContext, Frame, Page } from 'playwright-core';
+import { afterAll, beforeAll } from 'vitest';
 import { ConsoleCollector, launch } from './harness';
 import { outDir } from './global-setup';
 import { serveStatic, type StaticServer } from './static-server';
@@ -29,6 +30,29 @@ export async function startEmbedEnv(): Promise<EmbedEnv> {
     close: async () => {
       await browser.close();
       await server.close();
+    },
+  };
+}
+
+/**
+ * One environment for a whole test file: started before its tests, closed after them with every
+ * page opened through `track`. `env()` is the environment (inside tests and hooks).
+ */
+export function embedSuite(): { env(): EmbedEnv; track(o: OpenPage): OpenPage } {
+  let env: EmbedEnv | undefined;
+  const opened: OpenPage[] = [];
+  beforeAll(async () => {
+    env = await startEmbedEnv();
+  });
+  afterAll(async () => {
+    for (const o of opened) await o.context.close().catch(() => undefined);
+    await env?.close();
+  });
+  return {
+    env: () => env!,
+    track: (o) => {
+      opened.push(o);
+      return o;
     },
   };
 }

@@ -7,7 +7,7 @@
 // take the page's wheel until clicked.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { outDir } from './global-setup';
 import { serveStatic } from './static-server';
@@ -16,7 +16,7 @@ import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
 import { formatReadout } from '../../src/ui/format';
 import { decodePng, pixelStats } from './png';
-import { embedFrame, hostPage, html, idleAll, openPage, PREFIX, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
+import { embedFrame, embedSuite, hostPage, html, idleAll, openPage, PREFIX, type EmbedEnv, type OpenPage } from './embed-harness';
 
 const BACKGROUND = [0xf8, 0xfa, 0xfc] as const;
 
@@ -30,22 +30,14 @@ function expected(id: string, changes: Record<string, unknown>): Record<string, 
 // WebGL runs on the CPU (SwiftShader) and the machine may be shared: these tests get more time.
 vi.setConfig({ testTimeout: 300_000, hookTimeout: 300_000 });
 
+const suite = embedSuite();
 let env: EmbedEnv;
-const opened: OpenPage[] = [];
-
-beforeAll(async () => {
-  env = await startEmbedEnv();
-});
-
-afterAll(async () => {
-  for (const o of opened) await o.context.close().catch(() => undefined);
-  await env?.close();
+beforeAll(() => {
+  env = suite.env();
 });
 
 async function open(url: string, opts?: Parameters<typeof openPage>[2]): Promise<OpenPage> {
-  const o = await openPage(env, url, opts);
-  opened.push(o);
-  return o;
+  return suite.track(await openPage(env, url, opts));
 }
 
 function expectClean(o: OpenPage): void {
@@ -645,7 +637,8 @@ describe("the README's snippets", () => {
     expect(blocks).toHaveLength(3);
     const server = await serveStatic(outDir, '/site/vector-lab/');
     server.pages.set('/site/course.html', html(`<h1>My course</h1>${blocks.join('\n<p>Some text.</p>\n')}`));
-    const page = (await open(`${server.origin}/site/course.html`, { origin: server.origin })).page;
+    const o = await open(`${server.origin}/site/course.html`, { origin: server.origin });
+    const page = o.page;
     try {
       const frame = await embedFrame(page, 'iframe');
       expect(await frame.evaluate(() => window.vectorLab.getState()!.r)).toBe(2);
@@ -662,7 +655,6 @@ describe("the README's snippets", () => {
       expect(await page.$eval('#figure .vgl-readouts', (t) => t.textContent)).not.toBe(before);
       expect(server.requests.every((r) => r.startsWith('/site/'))).toBe(true);
       expect(server.requests.some((r) => r.startsWith('/site/vector-lab/lib/katex/'))).toBe(true);
-      const o = opened[opened.length - 1];
       expectClean(o);
       await o.context.close();
     } finally {

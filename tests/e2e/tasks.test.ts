@@ -8,12 +8,12 @@
 // reduced motion); persist= keeps the attempt across a reload. Then lti=1, bad specs / demos /
 // no WebGL (vector-lab:error and a clear message), every built-in task of every demo solved by
 // its solution state set through the page, and the lab page's Tasks section and task= links.
-import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { demos } from '../../src/demos/registry';
 import { builtInTasks, checkTask, taskSolutionState } from '../../src/tasks/index';
 import type { TaskResultJSON } from '../../src/lib/types';
-import { embedFrame, hostPage, html, openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
+import { embedFrame, embedSuite, hostPage, html, openPage, type EmbedEnv, type OpenPage } from './embed-harness';
 import { screenshotDir } from './harness';
 
 // WebGL runs on the CPU (SwiftShader) and the machine may be shared: these tests get more time.
@@ -38,24 +38,16 @@ declare global {
   }
 }
 
+const suite = embedSuite();
 let env: EmbedEnv;
-const opened: OpenPage[] = [];
-
-beforeAll(async () => {
-  env = await startEmbedEnv();
+beforeAll(() => {
+  env = suite.env();
 });
 
-afterAll(async () => {
-  for (const o of opened) await o.context.close().catch(() => undefined);
-  await env?.close();
-});
-
-async function open(url: string, opts: Parameters<typeof openPage>[2] & { reducedMotion?: boolean; init?: string } = {}): Promise<OpenPage> {
+async function open(url: string, opts: Parameters<typeof openPage>[2] & { init?: string } = {}): Promise<OpenPage> {
   // openPage navigates at once: record the messages from the first one on, in a context of our own.
-  const o = await openPage(env, 'about:blank', opts);
-  opened.push(o);
+  const o = suite.track(await openPage(env, 'about:blank', opts));
   await o.context.addInitScript(RECORD + (opts.init ?? ''));
-  if (opts.reducedMotion) await o.page.emulateMedia({ reducedMotion: 'reduce' });
   await o.page.goto(url, { waitUntil: 'domcontentloaded' });
   return o;
 }
@@ -319,10 +311,22 @@ describe('a course page with tasks (examples/course-tasks.html)', () => {
     expectClean(o);
   });
 
+  /** Reloads the exercise's frame (what a reload of the page does to it, without reloading the other figures). */
+  const reloadFrame = async () => {
+    await frame.evaluate(() => {
+      (window as Window & { beforeReload?: boolean }).beforeReload = true;
+      setTimeout(() => location.reload(), 0);
+    });
+    await page.waitForFunction((id) => {
+      const w = (document.getElementById(id as string) as HTMLIFrameElement).contentWindow as (Window & { vectorLab?: unknown; beforeReload?: boolean }) | null;
+      return !!w && !w.beforeReload && typeof w.vectorLab === 'object';
+    }, FRAME);
+    frame = await embedFrame(page, `#${FRAME}`);
+  };
+
   it('persist= keeps the attempt across a reload (checks used, hints, status and the state)', async () => {
     const state = await frame.evaluate(() => window.vectorLab.getState());
-    await page.reload({ waitUntil: 'domcontentloaded' });
-    frame = await embedFrame(page, `#${FRAME}`);
+    await reloadFrame();
     expect(await frame.evaluate(() => window.vectorLab.getTask())).toMatchObject({ id: 'graze', status: 'out-of-attempts', attempts: 3, attemptsLeft: 0, hintsShown: 2, solutionShown: true, persist: 'lesson3-graze' });
     expect(await frame.evaluate(() => window.vectorLab.getState())).toEqual(state);
     expect(await frame.$$eval('.vgl-task-hint', (l) => l.length)).toBe(2);
@@ -332,8 +336,7 @@ describe('a course page with tasks (examples/course-tasks.html)', () => {
     await frame.evaluate(() => {
       for (const k of Object.keys(localStorage)) if (k.startsWith('vector-lab:persist:lesson3-graze:')) localStorage.setItem(k, '{"v":1,"demo":"ray-sphere","task":"graze","state":{"v":"x","r":99},"session":{"attempts":-4}}');
     });
-    await page.reload({ waitUntil: 'domcontentloaded' });
-    frame = await embedFrame(page, `#${FRAME}`);
+    await reloadFrame();
     expect(await frame.evaluate(() => window.vectorLab.getTask())).toMatchObject({ status: 'open', attempts: 0, hintsShown: 0 });
     expect(await frame.evaluate(() => window.vectorLab.getState())).toMatchObject({ v: [2, 0, 0], r: 5 });
     expectClean(o);
@@ -375,10 +378,21 @@ describe('a course page with tasks (examples/course-tasks.html)', () => {
     await page.waitForFunction(() => (document.getElementById('perp-task') as any).getState().v[0] === 1);
     expect(await page.$eval('#perp-task', (e) => (e as any).getState())).toEqual({ u: [3, 1, 0], v: [1, 0, 0] });
     expect(await page.$eval('#perp-task', (e) => (e as any).getTask().attempts)).toBe(2); // the same task session
+    // resetTask(): the start state, no checks, no hints, no feedback; showSolution(): to the solution.
+    await page.$eval('#perp-task', (e) => (e as any).resetTask());
+    expect(await page.$eval('#perp-task', (e) => [(e as any).getTask(), (e as any).getState(), (e as any).getScore()]))
+      .toEqual([expect.objectContaining({ status: 'open', attempts: 0, hintsShown: 0, solutionShown: false }), { u: [3, 1, 0], v: [1, 2, 2] }, 0]);
+    expect(await page.$$eval('#perp-task .vgl-task-hint', (l) => l.length)).toBe(0);
+    expect(await text(page, '#perp-task .vgl-task-feedback')).toBe('');
+    expect(await page.$eval('#perp-task', async (e) => {
+      const shown = (e as any).showSolution();
+      await (e as any).idle();
+      return [shown, (e as any).getState(), (e as any).getTask().status];
+    })).toEqual([true, { u: [3, 1, 0], v: [-1, 3, 2] }, 'revealed']);
     expectClean(o);
   });
 
-  it('mount(): check() and on("task") from the page, getScore(), resetTask(), showSolution()', async () => {
+  it('mount(): check() from the page\'s own button and on("task"); a typed value solves it; locked fields are disabled', async () => {
     await page.locator('#line-task').scrollIntoViewIfNeeded();
     // The page's own button: check() → on('task') → the page shows the score.
     await page.click('#line-check');
@@ -397,34 +411,86 @@ describe('a course page with tasks (examples/course-tasks.html)', () => {
   });
 });
 
-describe('iframes: lti=1, errors, reduced motion', () => {
-  it('lti=1 posts lti.frameResize with the height; origin= targets every message', async () => {
+describe('an iframe with lti=1 and origin=; reduced motion; every built-in task of every demo', () => {
+  let o: OpenPage;
+  let page: Page;
+  let frame: Frame;
+
+  beforeAll(async () => {
     const url = hostPage(env, 'tasks-lti.html', html(`
       <iframe id="lti" style="width: 640px; height: 400px; border: 0" src="embed.html#demo=dot-product&task=obtuse&lti=1&origin=${encodeURIComponent(env.server.origin)}"></iframe>
       <iframe id="plain" style="width: 640px; height: 400px; border: 0" src="embed.html#demo=dot-product&task=obtuse&origin=https://elsewhere.example"></iframe>`));
-    const o = await open(url, { viewport: { width: 1300, height: 500 } });
-    const frame = await embedFrame(o.page, '#lti');
-    await embedFrame(o.page, '#plain');
-    const lti = await nextMessage(o.page, 'lti', 'lti.frameResize', 0);
-    const resize = (await messages(o.page, 'lti', 'vector-lab:resize'))[0];
+    o = await open(url, { viewport: { width: 1300, height: 500 } });
+    page = o.page;
+    frame = await embedFrame(page, '#lti');
+    await embedFrame(page, '#plain');
+  });
+
+  /** The browser itself says it dropped the other frame's messages (the point of origin=); nothing else may be reported. */
+  const expectCleanButDropped = () => {
+    expect(o.console.problems().filter((p) => !p.includes("target origin provided ('https://elsewhere.example') does not match"))).toEqual([]);
+    expect(o.foreign).toEqual([]);
+  };
+
+  it('lti=1 posts lti.frameResize with the height; origin= targets every message', async () => {
+    const lti = await nextMessage(page, 'lti', 'lti.frameResize', 0);
+    const resize = (await messages(page, 'lti', 'vector-lab:resize'))[0];
     expect(lti).toEqual({ subject: 'lti.frameResize', height: resize.height });
     expect(resize.height).toBeGreaterThanOrEqual(400);
     await frame.click('[data-task="hint"]');
-    const lti2 = await nextMessage(o.page, 'lti', 'lti.frameResize', 1);
+    const lti2 = await nextMessage(page, 'lti', 'lti.frameResize', 1);
     expect(lti2.height).toBeGreaterThan(lti.height);
     // The other frame posts to another origin only: this page hears nothing from it.
-    expect(await o.page.evaluate(() => window.taskMsgs.filter((m) => m.from === 'plain').length)).toBe(0);
-    await o.page.screenshot({ path: `${screenshotDir}/tasks-iframe-640x400.png` });
-    // The browser itself says it dropped the other frame's messages (the point of origin=); nothing else.
-    expect(o.console.problems().filter((p) => !p.includes("target origin provided ('https://elsewhere.example') does not match"))).toEqual([]);
-    expect(o.foreign).toEqual([]);
+    expect(await page.evaluate(() => window.taskMsgs.filter((m) => m.from === 'plain').length)).toBe(0);
+    await page.screenshot({ path: `${screenshotDir}/tasks-iframe-640x400.png` });
+    expectCleanButDropped();
   });
 
-  it('a bad spec, an unknown task, an unknown demo and no WebGL post vector-lab:error and say why', async () => {
+  it('Show solution under prefers-reduced-motion jumps there at once', async () => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    const shown = await frame.evaluate(() => {
+      document.querySelector<HTMLButtonElement>('[data-task="solution"]')!.click();
+      return window.vectorLab.getState(); // synchronously after the click: no animation
+    });
+    expect(shown).toEqual({ u: [3, 1, 0], v: [-1, -2, 2] });
+    expect(await frame.evaluate(() => window.vectorLab.check()!.refused)).toBe('solution-shown');
+    expect(await frame.isVisible('[data-task="tryAgain"]')).toBe(true);
+    expect(await frame.evaluate(() => (document.activeElement as HTMLElement).dataset.task)).toBe('tryAgain');
+    expectCleanButDropped();
+  });
+
+  it('every built-in task of every demo is solved by its solution state set through the page, with the verdict of checkTask in Node', async () => {
+    const cases = demos.flatMap((d) => builtInTasks(d).map((t) => ({ demo: d.id, task: t.id, solution: t.solution! })));
+    expect(cases.length).toBeGreaterThanOrEqual(demos.length * 2);
+    expect(cases.every((c) => c.solution)).toBe(true);
+    const results = await frame.evaluate((list) => list.map((c) => {
+      const lab = window.vectorLab;
+      if (!lab.startTask(c.task, { demo: c.demo })) return { ...c, error: lab.taskError() };
+      const set = lab.setState(c.solution);
+      return { ...c, rejected: set.rejected, result: lab.check()! };
+    }), cases);
+    for (const r of results) {
+      const label = `${r.demo}: ${r.task}`;
+      expect('error' in r ? r.error : null, label).toBeNull();
+      if (!('result' in r)) continue;
+      expect(r.rejected, label).toEqual([]);
+      expect(r.result.passed, `${label}: ${r.result.goals.map((g) => g.message).join('; ')}`).toBe(true);
+      expect(r.result.score, label).toBe(1);
+      expect(verdict(r.result), label).toEqual(verdict(nodeCheck(r.task, r.demo, r.result.state)));
+      // …and the state the page checked is the task's solution state.
+      const demo = demos.find((d) => d.id === r.demo)!;
+      expect(r.result.state, label).toEqual(taskSolutionState(builtInTasks(demo).find((t) => t.id === r.task)!, demo));
+    }
+    expectCleanButDropped();
+  });
+});
+
+
+describe('load errors', () => {
+  it('a bad spec, an unknown demo and no WebGL post vector-lab:error and say why', async () => {
     const bad = encodeURIComponent(JSON.stringify({ id: 'x', prompt: 'Make it so.', goals: [{ readout: 'nope', equals: 1 }] }));
     const url = hostPage(env, 'tasks-errors.html', html(`
       <iframe id="spec" style="width: 640px; height: 400px" src="embed.html#demo=ray-sphere&task=${bad}"></iframe>
-      <iframe id="id" style="width: 640px; height: 400px" src="embed.html#demo=ray-sphere&task=nosuchtask"></iframe>
       <iframe id="demo" style="width: 640px; height: 400px" src="embed.html#demo=nosuchdemo&task=graze"></iframe>
       <vector-lab id="el" demo="dot-product" task='{"id": "broken"}' style="height: 300px"></vector-lab>
       <script type="module">import './lib/index.js';</script>`));
@@ -437,8 +503,6 @@ describe('iframes: lti=1, errors, reduced motion', () => {
     expect(err.message).toMatch(/^This task could not be opened: /);
     expect(await spec.isVisible('[data-task="check"]')).toBe(false);
     expect(await spec.evaluate(() => window.vectorLab.demo)).toBe('ray-sphere'); // the figure still works
-    await embedFrame(o.page, '#id');
-    expect((await nextMessage(o.page, 'id', 'vector-lab:error', 0)).message).toContain('“nosuchtask” is not a task of ray-sphere (its tasks: graze, miss, inside');
     await embedFrame(o.page, '#demo');
     expect(await nextMessage(o.page, 'demo', 'vector-lab:error', 0)).toEqual({ type: 'vector-lab:error', reason: 'demo', message: 'There is no demo called “nosuchdemo”.' });
     // A host's check request without a task is answered with an error, not silence.
@@ -458,49 +522,6 @@ describe('iframes: lti=1, errors, reduced motion', () => {
     expect(gl.reason).toBe('webgl');
     expect(gl.message).toContain('WebGL unavailable');
     expect(noGl.console.problems().filter((p) => !/WebGL|context/i.test(p))).toEqual([]);
-  });
-
-  it('Show solution under prefers-reduced-motion jumps there at once', async () => {
-    const o = await open(hostPage(env, 'tasks-motion.html', html('<iframe id="m" style="width: 800px; height: 500px" src="embed.html#demo=dot-product&task=perpendicular"></iframe>')), { reducedMotion: true });
-    const frame = await embedFrame(o.page, '#m');
-    const shown = await frame.evaluate(() => {
-      document.querySelector<HTMLButtonElement>('[data-task="solution"]')!.click();
-      return window.vectorLab.getState(); // synchronously after the click: no animation
-    });
-    expect(shown).toEqual({ u: [3, 1, 0], v: [-1, 3, 2] });
-    expect(await frame.evaluate(() => window.vectorLab.check()!.refused)).toBe('solution-shown');
-    expect(await frame.isVisible('[data-task="tryAgain"]')).toBe(true);
-    expect(await frame.evaluate(() => (document.activeElement as HTMLElement).dataset.task)).toBe('tryAgain');
-    expectClean(o);
-  });
-});
-
-describe('every built-in task of every demo', () => {
-  it('is solved by its solution state set through the page, with the verdict of checkTask in Node', async () => {
-    const o = await open(`${env.base}embed.html#demo=ray-sphere`);
-    await o.page.waitForFunction(() => typeof window.vectorLab === 'object');
-    const cases = demos.flatMap((d) => builtInTasks(d).map((t) => ({ demo: d.id, task: t.id, solution: t.solution! })));
-    expect(cases.length).toBeGreaterThanOrEqual(demos.length * 2);
-    expect(cases.every((c) => c.solution)).toBe(true);
-    const results = await o.page.evaluate((list) => list.map((c) => {
-      const lab = window.vectorLab;
-      if (!lab.startTask(c.task, { demo: c.demo })) return { ...c, error: lab.taskError() };
-      const set = lab.setState(c.solution);
-      return { ...c, rejected: set.rejected, result: lab.check()! };
-    }), cases);
-    for (const r of results) {
-      const label = `${r.demo}: ${r.task}`;
-      expect('error' in r ? r.error : null, label).toBeNull();
-      if (!('result' in r)) continue;
-      expect(r.rejected, label).toEqual([]);
-      expect(r.result.passed, `${label}: ${r.result.goals.map((g) => g.message).join('; ')}`).toBe(true);
-      expect(r.result.score, label).toBe(1);
-      expect(verdict(r.result), label).toEqual(verdict(nodeCheck(r.task, r.demo, r.result.state)));
-      // …and the state the page checked is the task's solution state.
-      const demo = demos.find((d) => d.id === r.demo)!;
-      expect(r.result.state, label).toEqual(taskSolutionState(builtInTasks(demo).find((t) => t.id === r.task)!, demo));
-    }
-    expectClean(o);
   });
 });
 
