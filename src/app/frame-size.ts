@@ -21,8 +21,9 @@ export interface FrameHeightOptions {
 
 /** The content height of a frame of `viewport` px whose bars are `bars` px now, with the figure's `figure` px (null: not known yet). */
 export function contentHeight(bars: number, figure: number | null, viewport: number): { height: number; figure: number } {
-  const f = figure ?? Math.max(MIN_FIGURE, Math.round(viewport - bars));
-  return { height: Math.ceil(bars + f), figure: f };
+  const f = figure ?? Math.max(MIN_FIGURE, viewport - bars);
+  // Rounded, not ceiled: at first the height is exactly the frame's own, whatever the bar's fractions.
+  return { height: Math.round(bars + f), figure: f };
 }
 
 export class FrameHeight {

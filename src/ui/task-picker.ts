@@ -43,7 +43,7 @@ class TaskPicker implements PanelSection {
     const customId = uid('vgl-task-json');
     const errorId = uid('vgl-task-json-error');
     this.custom = el('textarea', {
-      id: customId, class: 'vgl-share-field vgl-task-json', rows: 6, spellcheck: 'false', 'aria-describedby': errorId,
+      id: customId, class: 'vgl-task-json', rows: 6, spellcheck: 'false', 'aria-describedby': errorId,
       placeholder: '{ "id": "mine", "prompt": "…", "goals": [{ "readout": "…", "equals": 0, "tol": 0.1 }] }',
     });
     this.customError = el('p', { class: 'vgl-field-error', id: errorId, role: 'alert', hidden: true });

@@ -154,9 +154,12 @@ describe('the frame content height', () => {
     const first = contentHeight(100, null, 460);
     expect(first).toEqual({ height: 460, figure: 360 });
     // A hint makes the bar 40 px taller: the content grows by 40, the figure keeps its height.
-    expect(contentHeight(140.4, first.figure, 460)).toEqual({ height: 501, figure: 360 });
+    expect(contentHeight(140.4, first.figure, 460)).toEqual({ height: 500, figure: 360 });
     // Even after the host grew the frame.
-    expect(contentHeight(140.4, first.figure, 501)).toEqual({ height: 501, figure: 360 });
+    expect(contentHeight(140.4, first.figure, 500)).toEqual({ height: 500, figure: 360 });
+    // At first the content height is the frame's own, whatever the fractions of the bar.
+    expect(contentHeight(100.5, null, 480).height).toBe(480);
+    expect(contentHeight(99.4999, null, 480).height).toBe(480);
     // A very short frame: the figure is given its minimum.
     expect(contentHeight(150, null, 300)).toEqual({ height: 150 + MIN_FIGURE, figure: MIN_FIGURE });
   });

@@ -632,7 +632,9 @@ describe('scrolling a page over an embed', () => {
 describe("the README's snippets", () => {
   it('pasted as they are into a page next to a copy of dist/ named vector-lab/, all three work', async () => {
     const readme = readFileSync(resolve(import.meta.dirname, '../../README.md'), 'utf8');
-    const section = readme.slice(readme.indexOf('## Embed a demo in your course page'));
+    const start = readme.indexOf('## Embed a demo in your course page');
+    const end = readme.indexOf('\n## ', start + 1); // the section ends where the next one begins
+    const section = readme.slice(start, end < 0 ? undefined : end);
     const blocks = [...section.matchAll(/```html\n([\s\S]*?)```/g)].map((m) => m[1]);
     expect(blocks).toHaveLength(3);
     const server = await serveStatic(outDir, '/site/vector-lab/');

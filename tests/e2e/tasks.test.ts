@@ -8,13 +8,19 @@
 // reduced motion); persist= keeps the attempt across a reload. Then lti=1, bad specs / demos /
 // no WebGL (vector-lab:error and a clear message), every built-in task of every demo solved by
 // its solution state set through the page, and the lab page's Tasks section and task= links.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
 import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { demos } from '../../src/demos/registry';
 import { builtInTasks, checkTask, taskSolutionState } from '../../src/tasks/index';
 import type { TaskResultJSON } from '../../src/lib/types';
 import { embedFrame, embedSuite, hostPage, html, openPage, type EmbedEnv, type OpenPage } from './embed-harness';
+import { outDir } from './global-setup';
 import { screenshotDir } from './harness';
+import { serveStatic } from './static-server';
 
 // WebGL runs on the CPU (SwiftShader) and the machine may be shared: these tests get more time.
 vi.setConfig({ testTimeout: 300_000, hookTimeout: 300_000 });
@@ -591,5 +597,54 @@ describe('the lab page', () => {
     expect(await page.$$eval('.vgl-task *', (l) => l.every((e) => e.getBoundingClientRect().right <= 391))).toBe(true);
     await page.screenshot({ path: `${screenshotDir}/tasks-lab-390.png` });
     expectClean(o);
+  });
+});
+
+describe("the README's section 'Ask your students'", () => {
+  const readme = readFileSync(resolve(import.meta.dirname, '../../README.md'), 'utf8');
+  const section = readme.slice(readme.indexOf('## Ask your students'));
+  const blocks = (lang: string) => [...section.matchAll(new RegExp('```' + lang + '\\n([\\s\\S]*?)```', 'g'))].map((m) => m[1]);
+
+  it('its Node snippet runs as printed, next to a copy of dist/ named vector-lab/', () => {
+    const node = blocks('js').find((b) => b.includes('node check.mjs'))!;
+    const dir = mkdtempSync(join(tmpdir(), 'vgl-check-'));
+    try {
+      symlinkSync(outDir, join(dir, 'vector-lab'), 'dir');
+      writeFileSync(join(dir, 'check.mjs'), node);
+      const arg = node.match(/node check\.mjs '([^']+)'/)![1];
+      const out = execFileSync(process.execPath, ['check.mjs', arg], { cwd: dir, encoding: 'utf8' });
+      const printed = node.match(/\/\/ (true 1 .*)$/m)![1];
+      expect(out.replace(/\s+/g, ' ').trim()).toBe(printed);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+
+  it('its iframe, element, mount and height snippets work pasted as they are into a page', async () => {
+    const html5 = blocks('html');
+    expect(html5).toHaveLength(3);
+    const mountBlock = blocks('js').find((b) => b.includes('mount('))!;
+    const server = await serveStatic(outDir, '/site/vector-lab/');
+    try {
+      server.pages.set('/site/lesson.html', html(`<h1>Exercises</h1>${html5.join('\n<p>Some text.</p>\n')}
+        <div id="figure" style="height: 480px"></div><button id="hand-in">Hand in</button>
+        <script type="module">${mountBlock}</script>`));
+      const o = suite.track(await openPage(env, `${server.origin}/site/lesson.html`, { origin: server.origin }));
+      const frame = await embedFrame(o.page, 'iframe');
+      expect(await frame.evaluate(() => window.vectorLab.getTask()?.id)).toBe('graze');
+      // The ten lines: the iframe takes the height the frame posts — its own at first, taller with a hint.
+      await o.page.waitForFunction(() => document.querySelector('iframe')!.style.height === '480px');
+      await frame.click('[data-task="hint"]');
+      await o.page.waitForFunction(() => parseFloat(document.querySelector('iframe')!.style.height) > 480);
+      await o.page.waitForFunction(() => document.querySelectorAll('.vgl-task-prompt').length === 2);
+      expect(await o.page.$eval('#perp', (e) => (e as any).getTask().id)).toBe('perpendicular');
+      expect(await text(o.page, '#figure .vgl-task-prompt')).toBe(builtInTasks('line-ray').find((t) => t.id === 'midpoint')!.prompt);
+      await o.page.click('#hand-in');
+      expect(await o.page.$eval('#figure .vgl-task-verdict', (e) => e.textContent)).toBe('Not yet: the goal does not hold.');
+      expect(server.requests.every((r) => r.startsWith('/site/'))).toBe(true);
+      expectClean(o);
+    } finally {
+      await server.close();
+    }
   });
 });
