@@ -13,6 +13,7 @@
 /** The smallest figure height (CSS px) the content height allows for. */
 export const MIN_FIGURE = 240;
 
+/** Where the frame's height goes. */
 export interface FrameHeightOptions {
   readonly window: Window;
   /** Posts the content height (CSS px, an integer). */
@@ -26,6 +27,7 @@ export function contentHeight(bars: number, figure: number | null, viewport: num
   return { height: Math.round(bars + f), figure: f };
 }
 
+/** Follows the bars above the figure and posts the content height when it changes (see the file's header). */
 export class FrameHeight {
   private figure: number | null = null;
   private last = -1;

@@ -23,6 +23,7 @@ const SOLUTION_MS = 700;
 /** How long after the last change the attempt is written to storage (ms). */
 const SAVE_DELAY_MS = 250;
 
+/** What the task control needs of its lab. */
 export interface TaskControlHost {
   /** The open demo, or null. */
   current(): DemoDefinition<any> | null;
@@ -88,7 +89,9 @@ function between(from: MutableState, to: MutableState, k: number): MutableState 
   return out;
 }
 
+/** The task of one lab: its session, its bar, its locks, its storage (see the file's header). */
 export class TaskControl {
+  /** The task bar (the lab places its element above the figure). */
   readonly panel: TaskPanel;
   private session: TaskSession | null = null;
   private param: string | null = null;
@@ -211,14 +214,17 @@ export class TaskControl {
     };
   }
 
+  /** The last check's score (0 before any, and without a task). */
   getScore(): number {
     return this.session?.score ?? 0;
   }
 
+  /** 1 with a task, 0 without. */
   getMaxScore(): number {
     return this.session ? 1 : 0;
   }
 
+  /** Calls `fn` with every check's result (not with refused checks); returns the unsubscribe function. */
   on(fn: (r: TaskResultJSON) => void): () => void {
     this.listeners.add(fn);
     return () => void this.listeners.delete(fn);

@@ -39,6 +39,7 @@ export interface TaskView {
   readonly stale: boolean;
 }
 
+/** What the bar's buttons do (the task control's actions). */
 export interface TaskPanelCallbacks {
   check(): void;
   hint(): void;
@@ -59,6 +60,7 @@ function setText(e: HTMLElement, text: string): void {
   if (e.textContent !== text) e.textContent = text;
 }
 
+/** The task bar: a `<section aria-label="Task">` the lab places above the figure. */
 export class TaskPanel {
   readonly element: HTMLElement;
   private readonly prompt: HTMLElement;
