@@ -7,7 +7,8 @@
 // score 1); the checks run out; Show solution reaches the solution (animated, or at once under
 // reduced motion); persist= keeps the attempt across a reload. Then lti=1, bad specs / demos /
 // no WebGL (vector-lab:error and a clear message), every built-in task of every demo solved by
-// its solution state set through the page, and the lab page's Tasks section and task= links.
+// its solution state set through the page, the lab page's Tasks section and task= links, and the
+// README's "Ask your students" snippets (the page ones pasted as they are, the Node one run).
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
