@@ -190,12 +190,13 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         const demo = String(options.demo);
         const notice = extra.join(' ') || undefined;
         const persist = typeof options.persist === 'string' ? options.persist : undefined;
-        if (demo && lab.tasks.spec && !pending.some((k) => TASK_ATTRIBUTES.includes(k))) {
+        const taskChanged = pending.some((k) => TASK_ATTRIBUTES.includes(k));
+        if (demo && lab.tasks.spec && !taskChanged) {
           // The same task: the new state within it (locked inputs keep their task values).
           lab.setState({ ...lab.tasks.startState(), ...(state && typeof state === 'object' ? state : {}) });
           if (camera) lab.setCamera(camera);
           if (notice) lab.notice.show(notice);
-        } else if (demo && (options.task !== undefined || persist)) {
+        } else if (demo && taskChanged && (options.task !== undefined || persist)) {
           lab.openTask(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) });
         } else if (demo) lab.show(demo, { state, camera, notice });
         else lab.home({ notice });

@@ -188,7 +188,7 @@ export class TaskControl {
     this.lockedSet = new Set();
     this.feedback = null;
     this.checkedState = null;
-    this.persistKey = null;
+    // The persist key stays: the state alone is still kept (restore() sets it for the next task).
     this.panel.hide();
     if (hadLocks) this.host.locksChanged();
   }

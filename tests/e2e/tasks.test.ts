@@ -533,9 +533,15 @@ describe('load errors', () => {
 });
 
 describe('the lab page', () => {
+  let o: OpenPage;
+  let page: Page;
+
+  beforeAll(async () => {
+    o = await open(`${env.base}index.html#demo=ray-sphere&task=graze`, { viewport: { width: 1280, height: 800 }, clipboard: true });
+    page = o.page;
+  });
+
   it('opens a task from the link, from the Tasks section or from pasted JSON; the address and the embed code carry task=', async () => {
-    const o = await open(`${env.base}index.html#demo=ray-sphere&task=graze`, { viewport: { width: 1280, height: 800 }, clipboard: true });
-    const page = o.page;
     await page.waitForFunction(() => typeof window.vectorLab === 'object' && window.vectorLab.getTask() !== null);
     await page.evaluate(() => window.vectorLab.idle());
     expect(await text(page, '.vgl-task-prompt')).toContain('Drag v until the ray just grazes the sphere');
@@ -585,9 +591,8 @@ describe('the lab page', () => {
   });
 
   it('reads well on a phone (390 × 844): the prompt above the figure', async () => {
-    const o = await open(`${env.base}index.html#demo=dot-product&task=sixty`, { viewport: { width: 390, height: 844 } });
-    const page = o.page;
-    await page.waitForFunction(() => typeof window.vectorLab === 'object' && window.vectorLab.getTask() !== null);
+    await page.setViewportSize({ width: 390, height: 844 });
+    expect(await page.evaluate(() => window.vectorLab.startTask('sixty', { demo: 'dot-product' }))).toBe(true);
     await page.click('[data-task="check"]');
     await page.evaluate(() => window.vectorLab.idle());
     const bar = (await page.locator('.vgl-task').boundingBox())!;
