@@ -10,6 +10,7 @@ import type { PanelFactory } from '../ui/panel-section';
 export type CompanionLoader = () => Promise<{ readonly createPanel: PanelFactory }>;
 
 export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
+  task: () => import('../ui/task-picker'),
   lens: () => import('../ui/lens-panel'),
 };
 

@@ -31,6 +31,8 @@ export interface PanelsOptions {
   reset(): void;
   /** The lab page's share & export section (none in embeds). */
   readonly share?: ShareCallbacks;
+  /** Companion panels shown with every demo (the lab page's task picker), besides those a demo asks for. */
+  readonly companions?: readonly string[];
 }
 
 function section(label: string, title?: string): HTMLElement {
@@ -183,9 +185,9 @@ export class Panels {
     return [...this.sections, ...[...this.companions.values()].filter((s) => !s.element.hidden)];
   }
 
-  /** Whether the companion `name` is shown for `demo` in `state`: the demo asks for it and its condition (companions.ts), if any, holds. */
+  /** Whether the companion `name` is shown for `demo` in `state`: the demo (or the lab, for every demo) asks for it and its condition (companions.ts), if any, holds. */
   private wants(name: string, demo: DemoDefinition<any> | null, state: DemoState): boolean {
-    if (!demo?.panels?.includes(name) || !(name in COMPANIONS)) return false;
+    if (!demo || !(demo.panels?.includes(name) || this.opts.companions?.includes(name)) || !(name in COMPANIONS)) return false;
     return COMPANION_CONDITIONS[name]?.(state) ?? true;
   }
 
@@ -201,7 +203,7 @@ export class Panels {
         s.open?.(demo, state);
       } else s.element.hidden = !show;
     }
-    for (const name of demo?.panels ?? []) {
+    for (const name of [...(demo ? this.opts.companions ?? [] : []), ...(demo?.panels ?? [])]) {
       if (!this.wants(name, demo, state) || this.companions.has(name) || this.loading.has(name)) continue;
       this.loading.set(name, COMPANIONS[name]().then(({ createPanel }) => {
         if (this.disposed || this.companions.has(name)) return;

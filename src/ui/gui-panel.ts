@@ -36,6 +36,10 @@ export class GuiPanel {
   private gui: GUI | null = null;
   private demo: DemoDefinition<any> | null = null;
   private bound: Bound[] = [];
+  /** The inputs a task locks: their fields stay disabled through every refresh. */
+  private locked: ReadonlySet<string> = new Set();
+  /** The state last shown (for {@link setLocked}). */
+  private state: DemoState | null = null;
   /** Guarded fields with a message up: the value kept, and how to clear the message. */
   private readonly shown = new Map<string, { kept: number; good: () => number; clear: () => void }>();
   /** Field messages currently shown (for tests / the API): controller label → message. */
@@ -46,6 +50,7 @@ export class GuiPanel {
   build(demo: DemoDefinition<any>, state: DemoState): void {
     this.destroy();
     this.demo = demo;
+    this.state = state;
     const gui = new GUI({ container: this.host, title: 'Inputs', autoPlace: false, width: undefined });
     gui.domElement.classList.add('vgl-gui');
     this.gui = gui;
@@ -113,6 +118,7 @@ export class GuiPanel {
 
   /** Shows `state` in the fields (a field being typed in keeps its text); a planar input's z is disabled. */
   refresh(state: DemoState): void {
+    this.state = state;
     for (const b of this.bound) {
       const v = state[b.input.name];
       if (Array.isArray(v)) {
@@ -120,8 +126,9 @@ export class GuiPanel {
         const z = b.controllers[2];
         if (z && this.demo) {
           const planar = isPlanar(this.demo, b.input, state);
-          if (z._disabled !== planar) z.disable(planar);
-          z.domElement.title = planar ? `${b.input.name} stays in the plane z = 0 here` : '';
+          const off = planar || this.locked.has(b.input.name);
+          if (z._disabled !== off) z.disable(off);
+          if (!this.locked.has(b.input.name)) z.domElement.title = planar ? `${b.input.name} stays in the plane z = 0 here` : '';
         }
       } else if (v !== undefined) {
         b.proxy.value = v as number | string | boolean;
@@ -130,6 +137,21 @@ export class GuiPanel {
     }
     // A message about a refused text is stale once the value moved on (drag, undo…).
     for (const [, m] of this.shown) if (m.good() !== m.kept) m.clear();
+  }
+
+  /** Disables the fields of `names` (the inputs a task locks) and enables the others. */
+  setLocked(names: ReadonlySet<string>): void {
+    this.locked = names;
+    for (const b of this.bound) {
+      const lock = names.has(b.input.name);
+      for (const c of b.controllers) c.disable(lock);
+      const row = b.input.kind === 'point' || b.input.kind === 'vector' ? b.controllers[0]?.parent.domElement : b.controllers[0]?.domElement;
+      row?.classList.toggle('vgl-locked', lock);
+      if (lock) row?.setAttribute('title', `${b.input.name} is fixed by the task`);
+      else row?.removeAttribute('title');
+    }
+    // A planar input's z field stays disabled (refresh decides it with the state).
+    if (this.state) this.refresh(this.state);
   }
 
   destroy(): void {

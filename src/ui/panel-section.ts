@@ -51,6 +51,14 @@ export interface PanelContext {
    * a contribution has loaded.
    */
   refresh?(): void;
+  /**
+   * The lab page's task picker (issue 10): opens a task of the demo shown — a built-in task's id
+   * or a spec's JSON text; null ends the task. Returns the problems when the task is refused
+   * (nothing changes then), else an empty list. Absent where tasks cannot be picked.
+   */
+  openTask?(task: string | null): readonly string[];
+  /** The task being worked on (its id, and its link form: the id or the spec's JSON), or null. */
+  currentTask?(): { readonly id: string; readonly param: string } | null;
 }
 
 /** What a section adds to the demo's own outputs for a state (see {@link PanelSection.contribute}). */
