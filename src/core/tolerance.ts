@@ -27,3 +27,13 @@ export function isNegligible(value: number, scale: number): boolean {
 export function isAtMost(value: number, limit: number, scale: number): boolean {
   return value - limit <= RELATIVE_TOLERANCE * Math.abs(scale);
 }
+
+/**
+ * The rounding allowance of a short computation: 32 ulps of 1 (≈ 7.1e-15). A value computed by
+ * a dozen or so floating-point operations from inputs of magnitude `scale` lies within about
+ * `ROUNDING_TOLERANCE · scale` of the exact value. Decisions that must not depend on where a
+ * shape sits use {@link RELATIVE_TOLERANCE} times the shape's own size, plus this times the
+ * size of the quantities actually rounded (e.g. how far a ray starts from the polygon it tests:
+ * SPEC topic 22).
+ */
+export const ROUNDING_TOLERANCE = 32 * Number.EPSILON;

@@ -152,8 +152,10 @@ export default defineDemo<RayPolygonDemoResult>({
     const D = built?.kind === 'ok' ? built.value.d : null;
     const plane = built?.kind === 'ok' ? intersectRayPlane(ray, built.value) : null;
     let tests: Containment | null = null;
-    if (plane?.kind === 'hit') tests = pointInConvexPolygon(plane.point, vertices);
-    else if (result.kind === 'hit') tests = pointInConvexPolygon(result.point, vertices);
+    // The hit point when there is one (the core decides relative to the polygon, so it can differ
+    // from the plane point in the last bits), else the plane point that missed.
+    if (result.kind === 'hit') tests = pointInConvexPolygon(result.point, vertices);
+    else if (plane?.kind === 'hit') tests = pointInConvexPolygon(plane.point, vertices);
     return {
       ray, vertices, result, N, D, plane, tests,
       Nv: N ? dot(N, ray.direction) : null,

@@ -88,6 +88,31 @@ describe('intersectRayPolygon: every branch', () => {
   });
 });
 
+describe('issue 8: the three defects the exact-arithmetic audit found (minimal cases)', () => {
+  it('far from the origin, a clear miss is not a hit: the unit triangle 1e12 away, the ray 1.41 outside it', () => {
+    const tri: Vec3[] = [[1e12, 0, 0], [1e12 + 1, 0, 0], [1e12, 1, 0]];
+    expect(intersectRayPolygon(ray([1000000000001.5, 1.5, 1], [0, 0, -1]), tri)).toMatchObject({ kind: 'miss', reason: 'outside' });
+    // The same case at the origin (it always was a miss).
+    expect(intersectRayPolygon(ray([1.5, 1.5, 1], [0, 0, -1]), [[0, 0, 0], [1, 0, 0], [0, 1, 0]])).toMatchObject({ kind: 'miss', reason: 'outside' });
+    // …and a point inside it 1e12 away is still a hit.
+    expect(intersectRayPolygon(ray([1000000000000.25, 0.25, 1], [0, 0, -1]), tri)).toMatchObject({ kind: 'hit', t: 1, point: [1000000000000.25, 0.25, 0] });
+  });
+  it('a sliver (aspect 7e-10, not degenerate) is hit by a ray through its centroid, at t ≈ 1', () => {
+    const sliver: Vec3[] = [[1, 2, 3], [4, 6, 8], [2.500000004, 3.999999997, 5.5]];
+    expect(polygonNormal(sliver).kind).toBe('ok');
+    const r = intersectRayPolygon(ray([10, 0, 0], [-7.499999998666667, 3.999999999, 5.5]), sliver);
+    expect(r).toMatchObject({ kind: 'hit', inPlane: false });
+    expectClose((r as { t: number }).t, 1, 1, 1e-9, 't at the centroid');
+  });
+  it('a ray lying in the plane 1e-12 outside a triangle 1e-6 across is a miss; 1e-13 inside, a hit', () => {
+    const small: Vec3[] = [[0, 0, 0], [1e-6, 0, 0], [0, 1e-6, 0]];
+    expect(intersectRayPolygon(ray([10, -1e-12, 0], [-1, 0, 0]), small)).toMatchObject({ kind: 'miss', reason: 'outside' });
+    const inside = intersectRayPolygon(ray([10, 1e-13, 0], [-1, 0, 0]), small);
+    expect(inside).toMatchObject({ kind: 'hit', inPlane: true });
+    expectClose((inside as { t: number }).t, 10 - (1e-6 - 1e-13), 10, 1e-15, 'enters through the hypotenuse');
+  });
+});
+
 describe('misuse throws, naming the argument', () => {
   const good = ray([1, 1, 5], [0, 0, -1]);
   const call = (r: unknown, p: unknown) => () => intersectRayPolygon(r as Ray, p as Vec3[]);
@@ -264,6 +289,58 @@ describe('properties (seeded, 1,000 runs each)', () => {
         expect(b.kind).toBe('hit');
         expectClose((b as { t: number }).t * k * norm(r.direction), a.t * norm(r.direction), scaleOf(r, poly, a.t), TOL, 't · k');
       }),
+      RUNS,
+    );
+  });
+});
+
+/** A random unit vector (uniform on the sphere, from a Gaussian-free rejection of the cube). */
+const unitVector = point(1).filter((v) => norm(v) > 0.1 && norm(v) <= 1).map((v) => scaleV(v, 1 / norm(v)));
+
+describe('issue 8 properties: translation invariance and slivers (seeded, 1,000 runs each)', () => {
+  it('translating a polygon and a ray far away (1e3 … 1e12) never turns a clear miss into a hit, nor a clear hit into a miss', () => {
+    let misses = 0;
+    fc.assert(
+      fc.property(polyCase, uniform(3, 12), unitVector, ({ poly, ray: r }, e, dir) => {
+        const { n } = frame(poly);
+        fc.pre(cosine(r, poly) > 0.1);
+        const tPlane = dotV(n, subV(poly[0], r.origin)) / dotV(n, r.direction);
+        fc.pre(tPlane > 0);
+        // "Clear": the plane point is at least 1% of the polygon's size away from its boundary
+        // (the translation itself rounds every coordinate by up to ulp(1e12) / 2 ≈ 6e-5).
+        const size = Math.max(...poly.map((p) => norm(subV(p, poly[0]))));
+        const margin = outsideBy(at(r, tPlane), poly);
+        fc.pre(Math.abs(margin) > 0.01 * size);
+        const shift = scaleV(dir, 10 ** e);
+        const far = intersectRayPolygon(ray(addV(r.origin, shift), r.direction), poly.map((p) => addV(p, shift)));
+        if (margin > 0) {
+          misses++;
+          expect(far).toMatchObject({ kind: 'miss', reason: 'outside' });
+        } else expect(far).toMatchObject({ kind: 'hit', inPlane: false });
+      }),
+      RUNS,
+    );
+    expect(misses).toBeGreaterThan(100);
+  });
+
+  it('a ray aimed at the centroid of a thin but non-degenerate triangle (aspect 1e-10 … 1e-4) hits it there', () => {
+    fc.assert(
+      fc.property(point(5), unitVector, unitVector, uniform(1, 10), uniform(-10, -4), uniform(0.05, 0.95), point(10),
+        (a, along, side, length, logAspect, foot, origin) => {
+          // Base a → b of the given length; apex c above the foot point, at height aspect · length.
+          const across = crossV(along, side);
+          fc.pre(norm(across) > 0.1);
+          const up = scaleV(crossV(across, along), 1 / norm(crossV(across, along))); // ⟂ along, in the plane
+          const b = addV(a, scaleV(along, length));
+          const c = addV(addV(a, scaleV(along, foot * length)), scaleV(up, 10 ** logAspect * length));
+          const tri: Vec3[] = [a, b, c];
+          const centre = scaleV(addV(addV(a, b), c), 1 / 3);
+          const r = ray(origin, subV(centre, origin));
+          fc.pre(norm(r.direction) > 1 && cosine(r, tri) > 0.05);
+          const res = intersectRayPolygon(r, tri);
+          if (res.kind !== 'hit') throw new Error(`aspect 1e${logAspect.toFixed(2)}: ${res.reason} (${res.message})`);
+          expectNear(res.point, centre, norm(r.direction), 1e-9, 'the centroid');
+        }),
       RUNS,
     );
   });
