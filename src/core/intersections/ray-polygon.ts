@@ -42,18 +42,10 @@ export interface RayPolygonOptions {
  */
 export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: RayPolygonOptions): RayPolygonResult {
   assertRay('intersectRayPolygon', ray);
-  let pts: readonly Vec3[] = polygon;
-  if (!isFinitePolygon3(polygon)) {
-    assertPolygon('intersectRayPolygon', 'polygon', polygon);
-    pts = (polygon as readonly Vec3[]).map(lift); // a 2D polygon, in z = 0
-  }
+  const pts = polygonPoints('intersectRayPolygon', polygon);
   const prep = scratchFor(pts.length);
   const status = preparePolygon(pts, prep);
-  if (status !== POLYGON_OK) {
-    return miss('degenerate', status === POLYGON_TOO_FEW
-      ? 'a polygon needs at least 3 vertices'
-      : 'the polygon has no area: its vertices lie on one line (or its parts cancel out)');
-  }
+  if (status !== POLYGON_OK) return status === POLYGON_TOO_FEW ? MISSES.tooFew : MISSES.collinear;
   const o = ray.origin, v = ray.direction;
   const t = rayPolygonKernel(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true);
   if (t >= 0) return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: polygonKernelState.inPlane };
@@ -63,22 +55,47 @@ export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: 
 /** The per-call function's miss for a kernel's miss code. */
 function polygonMiss(code: number): Exclude<RayPolygonResult, RayPolygonHit> {
   switch (code) {
-    case MISS_OUTSIDE: return miss('outside', "the ray meets the polygon's plane outside the polygon");
-    case MISS_IN_PLANE_OUTSIDE: return miss('outside', "the ray runs in the polygon's plane but never crosses the polygon");
-    case MISS_BEHIND: return miss('behind-origin', "the polygon's plane is behind the ray origin (t < 0)");
-    case MISS_PARALLEL: return miss('parallel', 'the ray is parallel to the plane: N • v = 0, and P0 is not on it');
-    case MISS_IN_PLANE: return miss('in-plane', 'the ray lies in the plane: N • v = 0 and N • P0 = D');
-    case MISS_ZERO_DIRECTION: return miss('degenerate', 'the ray direction v is the zero vector');
-    case MISS_T_OVERFLOW: return miss('degenerate', OVERFLOW_MESSAGE);
-    default: return miss('degenerate', POINT_OVERFLOW_MESSAGE);
+    case MISS_OUTSIDE: return MISSES.outside;
+    case MISS_IN_PLANE_OUTSIDE: return MISSES.inPlaneOutside;
+    case MISS_BEHIND: return MISSES.behind;
+    case MISS_PARALLEL: return MISSES.parallel;
+    case MISS_IN_PLANE: return MISSES.inPlane;
+    case MISS_ZERO_DIRECTION: return MISSES.zeroDirection;
+    case MISS_T_OVERFLOW: return MISSES.tOverflow;
+    default: return MISSES.pointOverflow;
   }
 }
+
+// The misses carry no numbers: built once (frozen).
+const MISSES = {
+  outside: Object.freeze(miss('outside', "the ray meets the polygon's plane outside the polygon")),
+  inPlaneOutside: Object.freeze(miss('outside', "the ray runs in the polygon's plane but never crosses the polygon")),
+  behind: Object.freeze(miss('behind-origin', "the polygon's plane is behind the ray origin (t < 0)")),
+  parallel: Object.freeze(miss('parallel', 'the ray is parallel to the plane: N • v = 0, and P0 is not on it')),
+  inPlane: Object.freeze(miss('in-plane', 'the ray lies in the plane: N • v = 0 and N • P0 = D')),
+  zeroDirection: Object.freeze(miss('degenerate', 'the ray direction v is the zero vector')),
+  tOverflow: Object.freeze(miss('degenerate', OVERFLOW_MESSAGE)),
+  pointOverflow: Object.freeze(miss('degenerate', POINT_OVERFLOW_MESSAGE)),
+  tooFew: Object.freeze(miss('degenerate', 'a polygon needs at least 3 vertices')),
+  collinear: Object.freeze(miss('degenerate', 'the polygon has no area: its vertices lie on one line (or its parts cancel out)')),
+};
 
 /** One prepared-polygon buffer for every call (grown for polygons with more vertices). */
 let scratch = new Float64Array(preparedPolygonLength(8));
 function scratchFor(n: number): Float64Array {
   if (scratch.length < preparedPolygonLength(n)) scratch = new Float64Array(preparedPolygonLength(n));
   return scratch;
+}
+
+/**
+ * @internal The vertices of a validated polygon as 3D points: `polygon` itself when it is an
+ * array of finite 3-tuples (the fast check), a 2D polygon lifted to z = 0; misuse throws,
+ * naming `fn` and the vertex.
+ */
+export function polygonPoints(fn: string, polygon: Polygon<Vec3>): readonly Vec3[] {
+  if (isFinitePolygon3(polygon)) return polygon;
+  assertPolygon(fn, 'polygon', polygon);
+  return (polygon as readonly Vec3[]).map(lift);
 }
 
 /** True when `polygon` is a non-empty array of finite 3-tuples (the fast validation). */

@@ -6,10 +6,12 @@
  * outward) can only raise the entry t, a back face only lower the exit t. The interval that
  * survives is exactly the set of points inside; the tests compare it with the notes' brute force.
  */
-import type { Miss, Polyhedron, Ray, Vec3 } from '../types';
-import { isNegligible } from '../tolerance';
-import { dotUnchecked, lengthUnchecked } from '../vectors';
-import { assertPolyhedron, facePlanes } from '../polyhedra';
+import type { Miss, Polyhedron, Ray } from '../types';
+import { assertPolyhedron } from '../polyhedra';
+import { MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION } from '../kernels/scalar';
+import {
+  polyhedronKernelOut, preparePolyhedron, preparedPolyhedronLength, rayPolyhedronKernel, type FaceCrossings,
+} from '../kernels/polyhedron';
 import { assertRay, miss, rayPoint, OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** What one face contributes: where the ray crosses its plane and whether it faces the ray. */
@@ -46,50 +48,31 @@ export function intersectRayPolyhedron(ray: Ray, polyhedron: Polyhedron): RayPol
   assertRay('intersectRayPolyhedron', ray);
   assertPolyhedron('intersectRayPolyhedron', 'polyhedron', polyhedron);
   const v = ray.direction;
-  const p0 = ray.origin;
-  const lv = lengthUnchecked(v);
-  if (lv === 0) return miss('degenerate', 'the ray direction v is the zero vector');
-  if (polyhedron.faces.length < 4) return miss('degenerate', 'a closed polyhedron needs at least 4 faces');
-  const planes = facePlanes(polyhedron);
-  if (planes.kind !== 'ok') return miss('degenerate', planes.message);
-  const u: Vec3 = [v[0] / lv, v[1] / lv, v[2] / lv];
-  let enter = -Infinity, exit = Infinity, enterFace = -1, exitFace = -1;
-  let outsideParallel = false;
+  const o = ray.origin;
+  if (v[0] === 0 && v[1] === 0 && v[2] === 0) return miss('degenerate', 'the ray direction v is the zero vector');
+  const n = polyhedron.faces.length;
+  const prep = new Float64Array(preparedPolyhedronLength(n));
+  const bad = preparePolyhedron(polyhedron, prep);
+  if (bad) return miss('degenerate', bad.message);
+  const crossings: FaceCrossings = { t: new Float64Array(n), front: new Uint8Array(n) };
+  const t = rayPolyhedronKernel(prep, o[0], o[1], o[2], v[0], v[1], v[2], crossings);
+  if (t === MISS_ZERO_DIRECTION) return miss('degenerate', 'the ray direction v is the zero vector');
   const faces: FaceCrossing[] = [];
-  planes.value.forEach(({ normal, vertex }, face) => {
-    const ln = lengthUnchecked(normal);
-    const nx = normal[0] / ln, ny = normal[1] / ln, nz = normal[2] / ln;
-    const denom = nx * u[0] + ny * u[1] + nz * u[2];
-    // Signed distance of P0 from the face's plane, positive outside.
-    const dist = nx * (p0[0] - vertex[0]) + ny * (p0[1] - vertex[1]) + nz * (p0[2] - vertex[2]);
-    if (isNegligible(denom, 1)) {
-      faces.push({ face, front: false });
-      const scale = lengthUnchecked(p0) + lengthUnchecked(vertex);
-      if (dist > 0 && !isNegligible(dist, scale)) outsideParallel = true;
-      return;
-    }
-    const t = -dist / denom / lv;
-    faces.push({ face, front: denom < 0, t });
-    if (denom < 0) {
-      if (t > enter) { enter = t; enterFace = face; }
-    } else if (t < exit) { exit = t; exitFace = face; }
-  });
-  if (outsideParallel || enter > exit || enterFace === -1 || exitFace === -1) {
-    // (Object literals, not `{ ...miss(…), faces }`: V8 builds such a spread ~100× slower.)
-    return { kind: 'miss', reason: 'outside', message: 'the ray passes the polyhedron by: no face point is inside it', faces };
+  for (let face = 0; face < n; face++) {
+    const ft = crossings.t[face];
+    faces.push(Number.isNaN(ft) ? { face, front: false } : { face, front: crossings.front[face] === 1, t: ft });
   }
-  if (exit < 0) return { kind: 'miss', reason: 'behind-origin', message: 'the polyhedron is behind the ray origin (t < 0)', faces };
-  if (!Number.isFinite(enter) || !Number.isFinite(exit)) return miss('degenerate', OVERFLOW_MESSAGE);
-  const inside = enter < 0;
-  // `+ 0`: P0 on a face gives a crossing at t = −0 (−0 / denom); a hit reports t = 0.
-  const t = (inside ? exit : enter) + 0;
+  // (Object literals, not `{ ...miss(…), faces }`: V8 builds such a spread ~100× slower.)
+  if (t === MISS_OUTSIDE) return { kind: 'miss', reason: 'outside', message: 'the ray passes the polyhedron by: no face point is inside it', faces };
+  if (t === MISS_BEHIND) return { kind: 'miss', reason: 'behind-origin', message: 'the polyhedron is behind the ray origin (t < 0)', faces };
+  if (t < 0) return miss('degenerate', OVERFLOW_MESSAGE);
   return {
     kind: 'hit',
     t,
     point: rayPoint(ray, t),
-    face: inside ? exitFace : enterFace,
-    inside,
-    interval: [enter, exit],
+    face: polyhedronKernelOut[2],
+    inside: polyhedronKernelOut[3] === 1,
+    interval: [polyhedronKernelOut[0], polyhedronKernelOut[1]],
     faces,
   };
 }

@@ -10,7 +10,9 @@
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
 import { assertFinite, assertVec3 } from '../validate';
-import { assertRay, isFinitePoint, length3, miss, rangeScale, rayPoint, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
+import { MISS_BEHIND, MISS_NO_ROOTS, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION } from '../kernels/scalar';
+import { MISS_TOO_FLAT, pickRoot, raySphereKernel, rootsKernelOut } from '../kernels/sphere';
+import { assertRay, length3, miss, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
 export interface RaySphereHit extends Hit {
@@ -25,84 +27,79 @@ export type RaySphereMiss = Miss<'no-real-roots' | 'behind-origin' | 'degenerate
 
 export type RaySphereResult = RaySphereHit | RaySphereMiss;
 
-function assertSphere(fn: string, sphere: Sphere): void {
+/** @internal Throws unless `sphere` is `{ center: finite 3-tuple, radius: finite ≥ 0 }`. */
+export function assertSphere(fn: string, sphere: Sphere): void {
   if (!sphere || typeof sphere !== 'object') throw new TypeError(`${fn}: sphere must be { center, radius }`);
   assertVec3(fn, 'sphere.center', sphere.center);
   assertFinite(fn, 'sphere.radius', sphere.radius);
   if (sphere.radius < 0) throw new RangeError(`${fn}: sphere.radius must be ≥ 0, got ${sphere.radius}`);
 }
 
-/**
- * @internal Roots of `|v|² t² − 2 (A • v) t + (|A|² − r²) = 0`, A = C − P0, by the quadratic's
- * coefficients (topic 18), stably. Returns the two roots in increasing order, or null when the
- * discriminant is negative.
- */
-export function sphereQuadraticRoots(a: Vec3, v: Vec3, r: number): [number, number] | null {
-  // Exact power-of-two scaling: A and r by ka, v by kv; then t = t_s · kv / ka.
-  const ea = Math.max(Math.abs(a[0]), Math.abs(a[1]), Math.abs(a[2]), r);
-  const ev = Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
-  const ka = rangeScale(ea);
-  const kv = rangeScale(ev);
-  const ax = a[0] * ka, ay = a[1] * ka, az = a[2] * ka, rs = r * ka;
-  const vx = v[0] * kv, vy = v[1] * kv, vz = v[2] * kv;
-  const qa = vx * vx + vy * vy + vz * vz; // |v|²
-  const qb = ax * vx + ay * vy + az * vz; // A • v (the notes' "b", without the factor −2)
-  const la = Math.sqrt(ax * ax + ay * ay + az * az);
-  const qc = (la - rs) * (la + rs); // |A|² − r², factored so it does not cancel near the surface
-  // Discriminant / |v|² = r² − |A − (b/a) v|²  (Haines et al., eq. 7.5).
-  const k = qb / qa;
-  const dx = ax - k * vx, dy = ay - k * vy, dz = az - k * vz;
-  const dist = Math.sqrt(dx * dx + dy * dy + dz * dz);
-  if (dist > rs) return null;
-  const disc = qa * (rs - dist) * (rs + dist);
-  const big = qb + (qb >= 0 ? 1 : -1) * Math.sqrt(disc); // no cancellation: same signs added
-  let t0: number, t1: number;
-  if (big === 0) {
-    t0 = 0; t1 = 0; // tangent at the origin
-  } else {
-    t0 = big / qa;
-    t1 = qc / big;
-  }
-  // Undo the scaling one factor at a time (fix: the single factor kv / ka could overflow to
-  // Infinity, turning a root of 0 — P0 on the surface — into NaN).
-  const r0 = (t0 * kv) / ka, r1 = (t1 * kv) / ka;
-  return r0 <= r1 ? [r0, r1] : [r1, r0];
+/** The misses of a quadratic kernel for one shape, built once (frozen: they carry no numbers). */
+export interface QuadraticMisses {
+  readonly noRoots: RaySphereMiss;
+  readonly behind: RaySphereMiss;
+  readonly zeroDirection: RaySphereMiss;
+  readonly tooFlat: RaySphereMiss;
+  readonly tOverflow: RaySphereMiss;
+  readonly pointOverflow: RaySphereMiss;
 }
 
-/** @internal Picks the smallest t ≥ 0 of two sorted roots and builds the result. */
-export function rootsToResult(ray: Ray, roots: readonly [number, number] | null, what: string): RaySphereResult {
-  if (roots === null) return miss('no-real-roots', `the ray's line passes outside the ${what} (negative discriminant)`);
-  const [t0, t1] = roots;
-  if (t1 < 0) return miss('behind-origin', `the ${what} lies behind the ray's origin (both roots are negative)`);
-  if (!Number.isFinite(t0) || !Number.isFinite(t1)) return miss('degenerate', OVERFLOW_MESSAGE);
-  const inside = t0 < 0;
-  // `+ 0` turns a root of −0 (P0 on the surface) into 0, so a hit never reports t = −0.
-  const t = (inside ? t1 : t0) + 0;
-  const o = (inside ? t0 : t1) + 0;
-  const point = rayPoint(ray, t);
-  const otherPoint = rayPoint(ray, o);
-  // Fix: finite roots could still give an infinite point (a sphere reaching past ±1.8e308).
-  if (!isFinitePoint(point) || !isFinitePoint(otherPoint)) return miss('degenerate', POINT_OVERFLOW_MESSAGE);
-  return { kind: 'hit', t, point, other: { t: o, point: otherPoint }, inside };
+/** @internal The misses of {@link quadraticResult} for a shape named `what` ('sphere', 'ellipsoid'). */
+export function quadraticMisses(what: string): QuadraticMisses {
+  const m = (reason: RaySphereMiss['reason'], message: string) => Object.freeze(miss(reason, message));
+  return {
+    noRoots: m('no-real-roots', `the ray's line passes outside the ${what} (negative discriminant)`),
+    behind: m('behind-origin', `the ${what} lies behind the ray's origin (both roots are negative)`),
+    zeroDirection: m('degenerate', 'the ray direction v is the zero vector'),
+    tooFlat: m('degenerate', 'the ellipsoid is too flat for the floating-point range (v M or P0 M overflows)'),
+    tOverflow: m('degenerate', OVERFLOW_MESSAGE),
+    pointOverflow: m('degenerate', POINT_OVERFLOW_MESSAGE),
+  };
+}
+
+const SPHERE_MISSES = quadraticMisses('sphere');
+
+/**
+ * @internal The per-call result of a quadratic kernel's answer `t` (a hit's t, or a miss code;
+ * kernels/sphere.ts): the hit with both points, or the shape's miss.
+ */
+export function quadraticResult(ray: Ray, t: number, misses: QuadraticMisses): RaySphereResult {
+  if (t >= 0) {
+    const o = ray.origin, v = ray.direction;
+    const other = rootsKernelOut[0];
+    return {
+      kind: 'hit',
+      t,
+      point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]],
+      other: { t: other, point: [o[0] + other * v[0], o[1] + other * v[1], o[2] + other * v[2]] },
+      inside: rootsKernelOut[1] === 1,
+    };
+  }
+  switch (t) {
+    case MISS_NO_ROOTS: return misses.noRoots;
+    case MISS_BEHIND: return misses.behind;
+    case MISS_ZERO_DIRECTION: return misses.zeroDirection;
+    case MISS_TOO_FLAT: return misses.tooFlat;
+    case MISS_T_OVERFLOW: return misses.tOverflow;
+    default: return misses.pointOverflow;
+  }
 }
 
 /**
  * Ray–sphere intersection by the quadratic (SPEC topic 18). With `A = C − P0`:
  * `|v|² t² − 2 (A • v) t + (|A|² − r²) = 0`,
  * `t = ((A • v) ± sqrt((A • v)² − |v|² (|A|² − r²))) / |v|²`, solved in the numerically stable
- * form (see the module comment). Returns the smallest `t ≥ 0` (the far root when P0 is inside).
+ * form (see the module comment; the arithmetic is kernels/sphere.ts, shared with
+ * intersectRaysSphere). Returns the smallest `t ≥ 0` (the far root when P0 is inside).
  * Misses: `'no-real-roots'` (negative discriminant), `'behind-origin'` (both roots negative),
  * `'degenerate'` (v = 0). v need not be a unit vector.
  */
 export function intersectRaySphere(ray: Ray, sphere: Sphere): RaySphereResult {
   assertRay('intersectRaySphere', ray);
   assertSphere('intersectRaySphere', sphere);
-  const v = ray.direction;
-  if (v[0] === 0 && v[1] === 0 && v[2] === 0) return miss('degenerate', 'the ray direction v is the zero vector');
-  const c = sphere.center;
-  const o = ray.origin;
-  const a: Vec3 = [c[0] - o[0], c[1] - o[1], c[2] - o[2]];
-  return rootsToResult(ray, sphereQuadraticRoots(a, v, sphere.radius), 'sphere');
+  const o = ray.origin, v = ray.direction, c = sphere.center;
+  return quadraticResult(ray, raySphereKernel(o[0], o[1], o[2], v[0], v[1], v[2], c[0], c[1], c[2], sphere.radius), SPHERE_MISSES);
 }
 
 /** The geometric method's intermediate values, in world units (SPEC topic 19). */
@@ -175,6 +172,6 @@ export function intersectRaySphereGeometric(ray: Ray, sphere: Sphere, options: G
   const near = far === 0 ? 0 : prod / far;
   const lo = Math.min(near, far) / k / lv;
   const hi = Math.max(near, far) / k / lv;
-  const result = rootsToResult(ray, [lo, hi], 'sphere');
+  const result = quadraticResult(ray, pickRoot(lo, hi, o[0], o[1], o[2], v[0], v[1], v[2]), SPHERE_MISSES);
   return { ...result, steps } as RaySphereGeometricResult;
 }
