@@ -47,6 +47,16 @@ export function isFiniteVec3(v: unknown): v is Vec3 {
   return typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && x - x + (y - y) + (z - z) === 0;
 }
 
+/**
+ * @internal True when `ray` is `{ origin, direction }` with two finite 3-tuples: the per-call
+ * functions' fast check (small, so V8 inlines it); assertRay explains a failure.
+ */
+export function isFiniteRay(ray: unknown): boolean {
+  if (typeof ray !== 'object' || ray === null) return false;
+  const r = ray as { origin?: unknown; direction?: unknown };
+  return isFiniteVec3(r.origin) && isFiniteVec3(r.direction);
+}
+
 /** Throws unless `v` is a 3-tuple of finite numbers. */
 export function assertVec3(fn: string, name: string, v: unknown): asserts v is Vec3 {
   if (!isFiniteVec3(v)) assertVec(fn, name, v, 3); // performance: assertVec only to reject, with its message

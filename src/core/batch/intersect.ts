@@ -15,10 +15,12 @@ import { assertSphere } from '../intersections/ray-sphere';
 import { assertEllipsoid } from '../intersections/ray-ellipsoid';
 import { assertPlane } from '../intersections/ray-plane';
 import { polygonPoints } from '../intersections/ray-polygon';
-import { rayEllipsoidKernel, raySphereKernel } from '../kernels/sphere';
-import { rayPlaneKernel } from '../kernels/plane';
-import { POLYGON_OK, preparePolygon, preparedPolygonLength, rayPolygonKernel } from '../kernels/polygon';
-import { polyhedronKernelOut, preparePolyhedron, preparedPolyhedronLength, rayPolyhedronKernel } from '../kernels/polyhedron';
+import { HIT } from '../kernels/scalar';
+import { CHECK_ROOTS, QUADRIC_OUT_LENGTH, checkRoots, quadricRoots, rayEllipsoid } from '../kernels/sphere';
+import { MISS_ZERO_DIRECTION } from '../kernels/scalar';
+import { rayPlane } from '../kernels/plane';
+import { POLYGON_OK, POLYGON_OUT_LENGTH, preparePolygon, preparedPolygonLength, rayPolygon } from '../kernels/polygon';
+import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
 import { assertBatch, type RayBatch } from './rays';
 
 /** Ray–sphere for every ray (SPEC topic 18, the stable form of intersectRaySphere). */
@@ -27,10 +29,13 @@ export function intersectRaysSphere(rays: RayBatch, sphere: Sphere, tOut: Float6
   assertSphere('intersectRaysSphere', sphere);
   const { count, origins: o, directions: d } = rays;
   const cx = sphere.center[0], cy = sphere.center[1], cz = sphere.center[2], r = sphere.radius;
+  const out = new Float64Array(QUADRIC_OUT_LENGTH);
   let hits = 0;
   for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const t = raySphereKernel(o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], cx, cy, cz, r);
-    if (t >= 0) { tOut[i] = t; hits++; } else tOut[i] = Infinity;
+    const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
+    let code = vx === 0 && vy === 0 && vz === 0 ? MISS_ZERO_DIRECTION : quadricRoots(cx - ox, cy - oy, cz - oz, vx, vy, vz, r, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), out);
+    if (code === CHECK_ROOTS) code = checkRoots(ox, oy, oz, vx, vy, vz, out);
+    hits += store(tOut, i, code, out);
   }
   return hits;
 }
@@ -39,15 +44,13 @@ export function intersectRaysSphere(rays: RayBatch, sphere: Sphere, tOut: Float6
 export function intersectRaysEllipsoid(rays: RayBatch, ellipsoid: Ellipsoid, tOut: Float64Array): number {
   assertBatch('intersectRaysEllipsoid', rays, tOut);
   assertEllipsoid('intersectRaysEllipsoid', ellipsoid);
+  const r = ellipsoid.radii;
+  if (r[0] === 0 || r[1] === 0 || r[2] === 0) return missAll(tOut, rays.count);
   const { count, origins: o, directions: d } = rays;
   const [cx, cy, cz] = ellipsoid.center;
-  const [a, b, c] = ellipsoid.radii;
-  if (a === 0 || b === 0 || c === 0) return missAll(tOut, count);
+  const out = new Float64Array(QUADRIC_OUT_LENGTH);
   let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const t = rayEllipsoidKernel(o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], cx, cy, cz, a, b, c);
-    if (t >= 0) { tOut[i] = t; hits++; } else tOut[i] = Infinity;
-  }
+  for (let i = 0, j = 0; i < count; i++, j += 3) hits += store(tOut, i, rayEllipsoid(o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], cx, cy, cz, r[0], r[1], r[2], out), out);
   return hits;
 }
 
@@ -57,11 +60,9 @@ export function intersectRaysPlane(rays: RayBatch, plane: Plane, tOut: Float64Ar
   assertPlane('intersectRaysPlane', plane);
   const { count, origins: o, directions: d } = rays;
   const nx = plane.normal[0], ny = plane.normal[1], nz = plane.normal[2], pd = plane.d;
+  const out = new Float64Array(1);
   let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const t = rayPlaneKernel(nx, ny, nz, pd, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2]);
-    if (t >= 0) { tOut[i] = t; hits++; } else tOut[i] = Infinity;
-  }
+  for (let i = 0, j = 0; i < count; i++, j += 3) hits += store(tOut, i, rayPlane(nx, ny, nz, pd, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], out), out);
   return hits;
 }
 
@@ -76,11 +77,9 @@ export function intersectRaysPolygon(rays: RayBatch, polygon: Polygon<Vec3>, tOu
   const prep = new Float64Array(preparedPolygonLength(pts.length));
   const { count, origins: o, directions: d } = rays;
   if (preparePolygon(pts, prep) !== POLYGON_OK) return missAll(tOut, count);
+  const out = new Float64Array(POLYGON_OUT_LENGTH);
   let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const t = rayPolygonKernel(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], true);
-    if (t >= 0) { tOut[i] = t; hits++; } else tOut[i] = Infinity;
-  }
+  for (let i = 0, j = 0; i < count; i++, j += 3) hits += store(tOut, i, rayPolygon(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], true, out), out);
   return hits;
 }
 
@@ -102,19 +101,24 @@ export function intersectRaysPolyhedron(rays: RayBatch, polyhedron: Polyhedron, 
     faceOut?.fill(-1, 0, count);
     return missAll(tOut, count);
   }
+  const out = new Float64Array(POLYHEDRON_OUT_LENGTH);
   let hits = 0;
   for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const t = rayPolyhedronKernel(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], null);
-    if (t >= 0) {
-      tOut[i] = t;
-      hits++;
-      if (faceOut) faceOut[i] = polyhedronKernelOut[2];
-    } else {
-      tOut[i] = Infinity;
-      if (faceOut) faceOut[i] = -1;
-    }
+    const hit = store(tOut, i, rayPolyhedron(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], null, out), out);
+    hits += hit;
+    if (faceOut) faceOut[i] = hit === 1 ? out[3] : -1;
   }
   return hits;
+}
+
+/** Writes a kernel's answer as tOut[i]: its t (out[0]) on a hit, else Infinity; 1 for a hit. */
+function store(tOut: Float64Array, i: number, code: number, out: Float64Array): number {
+  if (code === HIT) {
+    tOut[i] = out[0];
+    return 1;
+  }
+  tOut[i] = Infinity;
+  return 0;
 }
 
 function missAll(tOut: Float64Array, count: number): number {

@@ -3,9 +3,9 @@
  * `t = (D − N • P0) / (N • v)`.
  */
 import type { Miss, Plane, Ray } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
-import { MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION } from '../kernels/scalar';
-import { MISS_ZERO_NORMAL, planeKernelOut, rayPlaneKernel } from '../kernels/plane';
+import { assertFinite, assertVec3, isFiniteRay, isFiniteVec3 } from '../validate';
+import { HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, MISS_ZERO_NORMAL } from '../kernels/scalar';
+import { rayPlane } from '../kernels/plane';
 import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** Why a ray misses a plane. `behind-origin` carries the (negative) t at which the line meets it. */
@@ -14,6 +14,14 @@ export type RayPlaneMiss =
   | (Miss<'behind-origin'> & { readonly t: number });
 
 export type RayPlaneResult = Hit | RayPlaneMiss;
+
+/** @internal True when `plane` is `{ normal: finite 3-tuple, d: finite }` (the fast check). */
+function isFinitePlane(plane: unknown): boolean {
+  if (typeof plane !== 'object' || plane === null) return false;
+  const p = plane as { normal?: unknown; d?: unknown };
+  const d = p.d;
+  return isFiniteVec3(p.normal) && typeof d === 'number' && d - d === 0;
+}
 
 /** @internal Throws unless `plane` is `{ normal: finite 3-tuple, d: finite }`. */
 export function assertPlane(fn: string, plane: Plane): void {
@@ -30,14 +38,18 @@ export function assertPlane(fn: string, plane: Plane): void {
  * The arithmetic is kernels/plane.ts, shared with intersectRaysPlane.
  */
 export function intersectRayPlane(ray: Ray, plane: Plane): RayPlaneResult {
-  assertRay('intersectRayPlane', ray);
-  assertPlane('intersectRayPlane', plane);
+  // The fast checks first (small, inlined); the naming ones only to explain a failure.
+  if (!isFiniteRay(ray) || !isFinitePlane(plane)) {
+    assertRay('intersectRayPlane', ray);
+    assertPlane('intersectRayPlane', plane);
+  }
   const o = ray.origin, v = ray.direction, n = plane.normal;
-  const t = rayPlaneKernel(n[0], n[1], n[2], plane.d, o[0], o[1], o[2], v[0], v[1], v[2]);
-  if (t >= 0) return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]] };
-  switch (t) {
+  const code = rayPlane(n[0], n[1], n[2], plane.d, o[0], o[1], o[2], v[0], v[1], v[2], OUT);
+  const t = OUT[0];
+  if (code === HIT) return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]] };
+  switch (code) {
     // (An object literal, not `{ ...miss(…), t }`: V8 builds a spread with an extra key ~100× slower.)
-    case MISS_BEHIND: return { kind: 'miss', reason: 'behind-origin', message: 'the plane is behind the ray origin (t < 0)', t: planeKernelOut[0] };
+    case MISS_BEHIND: return { kind: 'miss', reason: 'behind-origin', message: 'the plane is behind the ray origin (t < 0)', t };
     case MISS_PARALLEL: return PARALLEL;
     case MISS_IN_PLANE: return IN_PLANE;
     case MISS_ZERO_NORMAL: return ZERO_NORMAL;
@@ -46,6 +58,8 @@ export function intersectRayPlane(ray: Ray, plane: Plane): RayPlaneResult {
     default: return POINT_OVERFLOW;
   }
 }
+
+const OUT = new Float64Array(1);
 
 // The misses that carry no numbers, built once (frozen).
 const PARALLEL = Object.freeze(miss('parallel', 'the ray is parallel to the plane: N • v = 0, and P0 is not on it'));

@@ -8,12 +8,12 @@
  */
 import type { Miss, Polygon, Ray, Vec3 } from '../types';
 import { assertPolygon, lift } from '../polygons';
-import { isFiniteVec3 } from '../validate';
+import { isFiniteRay, isFiniteVec3 } from '../validate';
 import {
-  POLYGON_TOO_FEW, POLYGON_OK, polygonKernelState, preparePolygon, preparedPolygonLength, rayPolygonKernel,
+  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, preparePolygon, preparedPolygonLength, rayPolygon,
 } from '../kernels/polygon';
 import {
-  MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
+  HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
 } from '../kernels/scalar';
 import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
@@ -41,15 +41,16 @@ export interface RayPolygonOptions {
  * `RELATIVE_TOLERANCE` times the polygon's extent, wherever the polygon sits.
  */
 export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: RayPolygonOptions): RayPolygonResult {
-  assertRay('intersectRayPolygon', ray);
+  if (!isFiniteRay(ray)) assertRay('intersectRayPolygon', ray);
   const pts = polygonPoints('intersectRayPolygon', polygon);
   const prep = scratchFor(pts.length);
   const status = preparePolygon(pts, prep);
   if (status !== POLYGON_OK) return status === POLYGON_TOO_FEW ? MISSES.tooFew : MISSES.collinear;
   const o = ray.origin, v = ray.direction;
-  const t = rayPolygonKernel(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true);
-  if (t >= 0) return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: polygonKernelState.inPlane };
-  return polygonMiss(t);
+  const code = rayPolygon(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true, OUT);
+  if (code !== HIT) return polygonMiss(code);
+  const t = OUT[0];
+  return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: OUT[1] === 1 };
 }
 
 /** The per-call function's miss for a kernel's miss code. */
@@ -79,6 +80,8 @@ const MISSES = {
   tooFew: Object.freeze(miss('degenerate', 'a polygon needs at least 3 vertices')),
   collinear: Object.freeze(miss('degenerate', 'the polygon has no area: its vertices lie on one line (or its parts cancel out)')),
 };
+
+const OUT = new Float64Array(POLYGON_OUT_LENGTH);
 
 /** One prepared-polygon buffer for every call (grown for polygons with more vertices). */
 let scratch = new Float64Array(preparedPolygonLength(8));

@@ -8,9 +8,9 @@
  */
 import type { Miss, Polyhedron, Ray } from '../types';
 import { assertPolyhedron } from '../polyhedra';
-import { MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION } from '../kernels/scalar';
+import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION } from '../kernels/scalar';
 import {
-  polyhedronKernelOut, preparePolyhedron, preparedPolyhedronLength, rayPolyhedronKernel, type FaceCrossings,
+  POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron, type FaceCrossings,
 } from '../kernels/polyhedron';
 import { assertRay, miss, rayPoint, OVERFLOW_MESSAGE, type Hit } from './results';
 
@@ -55,24 +55,25 @@ export function intersectRayPolyhedron(ray: Ray, polyhedron: Polyhedron): RayPol
   const bad = preparePolyhedron(polyhedron, prep);
   if (bad) return miss('degenerate', bad.message);
   const crossings: FaceCrossings = { t: new Float64Array(n), front: new Uint8Array(n) };
-  const t = rayPolyhedronKernel(prep, o[0], o[1], o[2], v[0], v[1], v[2], crossings);
-  if (t === MISS_ZERO_DIRECTION) return miss('degenerate', 'the ray direction v is the zero vector');
+  const out = new Float64Array(POLYHEDRON_OUT_LENGTH);
+  const code = rayPolyhedron(prep, o[0], o[1], o[2], v[0], v[1], v[2], crossings, out);
+  if (code === MISS_ZERO_DIRECTION) return miss('degenerate', 'the ray direction v is the zero vector');
   const faces: FaceCrossing[] = [];
   for (let face = 0; face < n; face++) {
     const ft = crossings.t[face];
     faces.push(Number.isNaN(ft) ? { face, front: false } : { face, front: crossings.front[face] === 1, t: ft });
   }
   // (Object literals, not `{ ...miss(…), faces }`: V8 builds such a spread ~100× slower.)
-  if (t === MISS_OUTSIDE) return { kind: 'miss', reason: 'outside', message: 'the ray passes the polyhedron by: no face point is inside it', faces };
-  if (t === MISS_BEHIND) return { kind: 'miss', reason: 'behind-origin', message: 'the polyhedron is behind the ray origin (t < 0)', faces };
-  if (t < 0) return miss('degenerate', OVERFLOW_MESSAGE);
+  if (code === MISS_OUTSIDE) return { kind: 'miss', reason: 'outside', message: 'the ray passes the polyhedron by: no face point is inside it', faces };
+  if (code === MISS_BEHIND) return { kind: 'miss', reason: 'behind-origin', message: 'the polyhedron is behind the ray origin (t < 0)', faces };
+  if (code !== HIT) return miss('degenerate', OVERFLOW_MESSAGE);
   return {
     kind: 'hit',
-    t,
-    point: rayPoint(ray, t),
-    face: polyhedronKernelOut[2],
-    inside: polyhedronKernelOut[3] === 1,
-    interval: [polyhedronKernelOut[0], polyhedronKernelOut[1]],
+    t: out[0],
+    point: rayPoint(ray, out[0]),
+    face: out[3],
+    inside: out[4] === 1,
+    interval: [out[1], out[2]],
     faces,
   };
 }

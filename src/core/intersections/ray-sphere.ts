@@ -9,10 +9,10 @@
  * overflow. A unit sphere 1e7 away is hit to within a few ulps.
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
-import { MISS_BEHIND, MISS_NO_ROOTS, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION } from '../kernels/scalar';
-import { MISS_TOO_FLAT, pickRoot, raySphereKernel, rootsKernelOut } from '../kernels/sphere';
-import { assertRay, length3, miss, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
+import { assertFinite, assertVec3, isFiniteRay, isFiniteVec3 } from '../validate';
+import { HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION } from '../kernels/scalar';
+import { CHECK_ROOTS, QUADRIC_OUT_LENGTH, checkRoots, pickRoot, quadricRoots } from '../kernels/sphere';
+import { assertRay, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
 export interface RaySphereHit extends Hit {
@@ -27,6 +27,14 @@ export type RaySphereMiss = Miss<'no-real-roots' | 'behind-origin' | 'degenerate
 
 export type RaySphereResult = RaySphereHit | RaySphereMiss;
 
+/** @internal True when `sphere` is `{ center: finite 3-tuple, radius: finite ≥ 0 }` (the fast check). */
+export function isFiniteSphere(sphere: unknown): boolean {
+  if (typeof sphere !== 'object' || sphere === null) return false;
+  const s = sphere as { center?: unknown; radius?: unknown };
+  const r = s.radius;
+  return isFiniteVec3(s.center) && typeof r === 'number' && r >= 0 && r < Infinity;
+}
+
 /** @internal Throws unless `sphere` is `{ center: finite 3-tuple, radius: finite ≥ 0 }`. */
 export function assertSphere(fn: string, sphere: Sphere): void {
   if (!sphere || typeof sphere !== 'object') throw new TypeError(`${fn}: sphere must be { center, radius }`);
@@ -35,55 +43,37 @@ export function assertSphere(fn: string, sphere: Sphere): void {
   if (sphere.radius < 0) throw new RangeError(`${fn}: sphere.radius must be ≥ 0, got ${sphere.radius}`);
 }
 
-/** The misses of a quadratic kernel for one shape, built once (frozen: they carry no numbers). */
-export interface QuadraticMisses {
-  readonly noRoots: RaySphereMiss;
-  readonly behind: RaySphereMiss;
-  readonly zeroDirection: RaySphereMiss;
-  readonly tooFlat: RaySphereMiss;
-  readonly tOverflow: RaySphereMiss;
-  readonly pointOverflow: RaySphereMiss;
-}
-
-/** @internal The misses of {@link quadraticResult} for a shape named `what` ('sphere', 'ellipsoid'). */
-export function quadraticMisses(what: string): QuadraticMisses {
-  const m = (reason: RaySphereMiss['reason'], message: string) => Object.freeze(miss(reason, message));
-  return {
-    noRoots: m('no-real-roots', `the ray's line passes outside the ${what} (negative discriminant)`),
-    behind: m('behind-origin', `the ${what} lies behind the ray's origin (both roots are negative)`),
-    zeroDirection: m('degenerate', 'the ray direction v is the zero vector'),
-    tooFlat: m('degenerate', 'the ellipsoid is too flat for the floating-point range (v M or P0 M overflows)'),
-    tOverflow: m('degenerate', OVERFLOW_MESSAGE),
-    pointOverflow: m('degenerate', POINT_OVERFLOW_MESSAGE),
-  };
+/**
+ * @internal The misses of the quadric kernels for a shape named `what` ('sphere', 'ellipsoid'),
+ * indexed by −(miss code): built once, frozen (they carry no numbers).
+ */
+export function quadraticMisses(what: string): readonly RaySphereMiss[] {
+  return missTable<RaySphereMiss['reason']>([
+    [MISS_NO_ROOTS, 'no-real-roots', `the ray's line passes outside the ${what} (negative discriminant)`],
+    [MISS_BEHIND, 'behind-origin', `the ${what} lies behind the ray's origin (both roots are negative)`],
+    [MISS_ZERO_DIRECTION, 'degenerate', 'the ray direction v is the zero vector'],
+    [MISS_TOO_FLAT, 'degenerate', 'the ellipsoid is too flat for the floating-point range (v M or P0 M overflows)'],
+    [MISS_T_OVERFLOW, 'degenerate', OVERFLOW_MESSAGE],
+    [MISS_POINT_OVERFLOW, 'degenerate', POINT_OVERFLOW_MESSAGE],
+  ]);
 }
 
 const SPHERE_MISSES = quadraticMisses('sphere');
 
-/**
- * @internal The per-call result of a quadratic kernel's answer `t` (a hit's t, or a miss code;
- * kernels/sphere.ts): the hit with both points, or the shape's miss.
- */
-export function quadraticResult(ray: Ray, t: number, misses: QuadraticMisses): RaySphereResult {
-  if (t >= 0) {
-    const o = ray.origin, v = ray.direction;
-    const other = rootsKernelOut[0];
-    return {
-      kind: 'hit',
-      t,
-      point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]],
-      other: { t: other, point: [o[0] + other * v[0], o[1] + other * v[1], o[2] + other * v[2]] },
-      inside: rootsKernelOut[1] === 1,
-    };
-  }
-  switch (t) {
-    case MISS_NO_ROOTS: return misses.noRoots;
-    case MISS_BEHIND: return misses.behind;
-    case MISS_ZERO_DIRECTION: return misses.zeroDirection;
-    case MISS_TOO_FLAT: return misses.tooFlat;
-    case MISS_T_OVERFLOW: return misses.tOverflow;
-    default: return misses.pointOverflow;
-  }
+/** @internal The quadric kernels' output for the per-call functions: [t, other, inside]. */
+export const QUADRIC_OUT = new Float64Array(QUADRIC_OUT_LENGTH);
+
+/** @internal The hit a quadric kernel found (in {@link QUADRIC_OUT}), with both points on the ray. */
+export function quadraticHit(ray: Ray): RaySphereHit {
+  const o = ray.origin, v = ray.direction;
+  const t = QUADRIC_OUT[0], other = QUADRIC_OUT[1];
+  return {
+    kind: 'hit',
+    t,
+    point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]],
+    other: { t: other, point: [o[0] + other * v[0], o[1] + other * v[1], o[2] + other * v[2]] },
+    inside: QUADRIC_OUT[2] === 1,
+  };
 }
 
 /**
@@ -96,10 +86,19 @@ export function quadraticResult(ray: Ray, t: number, misses: QuadraticMisses): R
  * `'degenerate'` (v = 0). v need not be a unit vector.
  */
 export function intersectRaySphere(ray: Ray, sphere: Sphere): RaySphereResult {
-  assertRay('intersectRaySphere', ray);
-  assertSphere('intersectRaySphere', sphere);
+  // The fast checks first (small, inlined); the naming ones only to explain a failure.
+  if (!isFiniteRay(ray) || !isFiniteSphere(sphere)) {
+    assertRay('intersectRaySphere', ray);
+    assertSphere('intersectRaySphere', sphere);
+  }
   const o = ray.origin, v = ray.direction, c = sphere.center;
-  return quadraticResult(ray, raySphereKernel(o[0], o[1], o[2], v[0], v[1], v[2], c[0], c[1], c[2], sphere.radius), SPHERE_MISSES);
+  const ox = o[0], oy = o[1], oz = o[2], vx = v[0], vy = v[1], vz = v[2];
+  if (vx === 0 && vy === 0 && vz === 0) return SPHERE_MISSES[-MISS_ZERO_DIRECTION];
+  // The kernel with A = C − P0, w = v (it must be inlined, or its doubles are boxed: hence the
+  // small fast checks above).
+  let code = quadricRoots(c[0] - ox, c[1] - oy, c[2] - oz, vx, vy, vz, sphere.radius, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), QUADRIC_OUT);
+  if (code === CHECK_ROOTS) code = checkRoots(ox, oy, oz, vx, vy, vz, QUADRIC_OUT);
+  return code === HIT ? quadraticHit(ray) : SPHERE_MISSES[-code];
 }
 
 /** The geometric method's intermediate values, in world units (SPEC topic 19). */
@@ -172,6 +171,7 @@ export function intersectRaySphereGeometric(ray: Ray, sphere: Sphere, options: G
   const near = far === 0 ? 0 : prod / far;
   const lo = Math.min(near, far) / k / lv;
   const hi = Math.max(near, far) / k / lv;
-  const result = quadraticResult(ray, pickRoot(lo, hi, o[0], o[1], o[2], v[0], v[1], v[2]), SPHERE_MISSES);
+  const code = pickRoot(lo, hi, o[0], o[1], o[2], v[0], v[1], v[2], QUADRIC_OUT);
+  const result = code === HIT ? quadraticHit(ray) : SPHERE_MISSES[-code];
   return { ...result, steps } as RaySphereGeometricResult;
 }

@@ -22,6 +22,16 @@ export function miss<R extends MissReason>(reason: R, message: string): Miss<R> 
   return { kind: 'miss', reason, message };
 }
 
+/**
+ * @internal A table of frozen misses indexed by −(a kernel's miss code) (kernels/scalar.ts): the
+ * per-call functions return `table[-code]`, so a miss allocates nothing.
+ */
+export function missTable<R extends MissReason>(entries: readonly (readonly [code: number, reason: R, message: string])[]): Miss<R>[] {
+  const table: Miss<R>[] = [];
+  for (const [code, reason, message] of entries) table[-code] = Object.freeze(miss(reason, message));
+  return table;
+}
+
 /** @internal `P0 + t v`. */
 export function rayPoint(ray: Ray, t: number): Vec3 {
   const o = ray.origin;

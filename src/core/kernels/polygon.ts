@@ -19,18 +19,21 @@
  *   length, and accepted rays passing outside small polygons).
  *
  * Layout of a prepared polygon (a Float64Array of {@link preparedPolygonLength}(n)):
- * `[n, p₀x, p₀y, p₀z, N̂x, N̂y, N̂z, tol, then per edge i: m̂x, m̂y, m̂z, h]` — N̂ the unit normal,
- * `tol = RELATIVE_TOLERANCE · extent`, m̂ᵢ the unit outward normal of edge i in the plane
- * (`ê(i) × N̂`, SPEC topics 11 and 15) and `hᵢ = m̂ᵢ • (pᵢ − p₀)`: a point q (relative to p₀)
- * is inside edge i when `m̂ᵢ • q − hᵢ ≤ tol`.
+ * `[n, p₀x, p₀y, p₀z, N̂x, N̂y, N̂z, tol, then per edge i: mx, my, mz, h, tol²ᵢ]` — N̂ the unit
+ * normal, `tol = RELATIVE_TOLERANCE · extent` (the extent from p₀, max-norm), `m = e(i) × N̂`
+ * edge i's outward normal in the plane (SPEC topics 11 and 15; its length is |e(i)|),
+ * `h = m • (pᵢ − p₀)` and `tol²ᵢ = (tol |m|)²`: a point q (relative to p₀) is inside edge i
+ * when its distance outside it, `(m • q − h) / |m|`, is at most tol — tested as
+ * `m • q − h ≤ 0 or (m • q − h)² ≤ tol²ᵢ`, with no square root per ray.
  * @internal
  */
 import type { Vec3 } from '../types';
 import { RELATIVE_TOLERANCE, ROUNDING_TOLERANCE } from '../tolerance';
 import { polygonNormalUnchecked } from '../polygons';
+import { powerOfTwoBelow, rangeScale } from '../intersections/results';
 import { accurateFanNormal } from './compensated';
 import {
-  MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_POINT_OVERFLOW,
+  HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_POINT_OVERFLOW,
   MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, isFiniteRayPoint, norm3,
 } from './scalar';
 
@@ -42,10 +45,11 @@ export const POLYGON_TOO_FEW = 1;
 export const POLYGON_COLLINEAR = 2;
 
 const HEADER = 8;
-const EDGE = 4;
+const EDGE = 5;
 
-/** Below this |N| / Σ|pᵢ − p₀| |pᵢ₊₁ − p₀| the plain normal has lost digits: recompute it. */
-const THIN = 1e-4;
+/** Below this (|N| / Σ|pᵢ − p₀| |pᵢ₊₁ − p₀|)² the plain normal has lost digits: recompute it. */
+const THIN2 = 1e-8;
+const TOL2 = RELATIVE_TOLERANCE * RELATIVE_TOLERANCE;
 
 /** The length of the Float64Array that {@link preparePolygon} fills for n vertices. */
 export function preparedPolygonLength(n: number): number {
@@ -54,147 +58,190 @@ export function preparedPolygonLength(n: number): number {
 
 /**
  * Prepares a polygon of finite 3D vertices into `out` (long enough: {@link preparedPolygonLength}).
- * Returns POLYGON_OK, POLYGON_TOO_FEW or POLYGON_COLLINEAR (then `out` is not usable). Allocates
- * only for polygons outside the ordinary range (extent beyond 1e±70 from p₀).
+ * Returns POLYGON_OK, POLYGON_TOO_FEW or POLYGON_COLLINEAR (then `out` is not usable). One square
+ * root for a triangle of ordinary size; allocates only beyond it (extent outside 1e±30 from p₀).
  */
 export function preparePolygon(pts: readonly Vec3[], out: Float64Array): number {
   const n = pts.length;
   if (n < 3) return POLYGON_TOO_FEW;
   const p0 = pts[0];
   const p0x = p0[0], p0y = p0[1], p0z = p0[2];
-  // The plain fan sum Σ (pᵢ − p₀) × (pᵢ₊₁ − p₀), its non-degenerate scale Σ |pᵢ − p₀| |pᵢ₊₁ − p₀|
-  // (as polygonNormal), and the extent max |pᵢ − p₀| (max-norm).
+  // The plain fan sum Σ (pᵢ − p₀) × (pᵢ₊₁ − p₀), the square of its non-degenerate scale
+  // Σ |pᵢ − p₀| |pᵢ₊₁ − p₀| (as polygonNormal; for a triangle without square roots), and the
+  // extent max |pᵢ − p₀| (max-norm).
   let nx = 0, ny = 0, nz = 0, scale = 0;
   let ax = pts[1][0] - p0x, ay = pts[1][1] - p0y, az = pts[1][2] - p0z;
-  let la = Math.sqrt(ax * ax + ay * ay + az * az);
+  let aa = ax * ax + ay * ay + az * az;
   let ext = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
+  let scale2 = 0;
   for (let i = 2; i < n; i++) {
     const bx = pts[i][0] - p0x, by = pts[i][1] - p0y, bz = pts[i][2] - p0z;
     nx += ay * bz - az * by;
     ny += az * bx - ax * bz;
     nz += ax * by - ay * bx;
-    const lb = Math.sqrt(bx * bx + by * by + bz * bz);
-    scale += la * lb;
+    const bb = bx * bx + by * by + bz * bz;
+    if (n === 3) scale2 = aa * bb;
+    else scale += Math.sqrt(aa * bb);
     ext = Math.max(ext, Math.abs(bx), Math.abs(by), Math.abs(bz));
-    ax = bx; ay = by; az = bz; la = lb;
+    ax = bx; ay = by; az = bz; aa = bb;
   }
-  let ln: number;
-  if (ext > 1e-70 && ext < 1e70) {
-    // Ordinary sizes: no square above overflows or underflows.
-    ln = Math.sqrt(nx * nx + ny * ny + nz * nz);
-    if (scale === 0 || ln <= RELATIVE_TOLERANCE * scale) return POLYGON_COLLINEAR;
-    if (ln < THIN * scale) {
+  if (n > 3) scale2 = scale * scale;
+  let k = 1; // 1 / the edges' scale (an exact power of two), in the extreme range
+  if (ext > 1e-30 && ext < 1e30) {
+    // Ordinary sizes: no product below overflows or underflows.
+    let nn = nx * nx + ny * ny + nz * nz;
+    if (scale2 === 0 || nn <= TOL2 * scale2) return POLYGON_COLLINEAR;
+    if (nn < THIN2 * scale2) {
       accurateFanNormal(pts, out, 4);
       nx = out[4]; ny = out[5]; nz = out[6];
-      ln = Math.sqrt(nx * nx + ny * ny + nz * nz);
+      nn = nx * nx + ny * ny + nz * nz;
     }
+    const ln = Math.sqrt(nn);
+    nx /= ln; ny /= ln; nz /= ln;
   } else {
     if (ext === 0) return POLYGON_COLLINEAR;
-    // Extreme sizes: polygonNormal's rescaled fan sum (allocates; only here).
+    // Extreme sizes: polygonNormal's rescaled fan sum (allocates; only here), and the edges
+    // computed scaled by k to about 1 (m below is then that of the scaled edge, times k).
     const r = polygonNormalUnchecked(pts);
-    nx = r.normal[0]; ny = r.normal[1]; nz = r.normal[2];
-    ln = norm3(nx, ny, nz);
+    const ln = norm3(r.normal[0], r.normal[1], r.normal[2]);
     if (r.scale === 0 || ln <= RELATIVE_TOLERANCE * r.scale) return POLYGON_COLLINEAR;
+    nx = r.normal[0] / ln; ny = r.normal[1] / ln; nz = r.normal[2] / ln;
+    k = 1 / (ext < Infinity ? powerOfTwoBelow(ext) : 2 ** 1000);
   }
-  const ux = nx / ln, uy = ny / ln, uz = nz / ln;
   out[0] = n;
   out[1] = p0x; out[2] = p0y; out[3] = p0z;
-  out[4] = ux; out[5] = uy; out[6] = uz;
-  out[7] = RELATIVE_TOLERANCE * (ext < Infinity ? ext : Number.MAX_VALUE);
-  for (let i = 0, k = HEADER; i < n; i++, k += EDGE) {
+  out[4] = nx; out[5] = ny; out[6] = nz;
+  const tol = RELATIVE_TOLERANCE * (ext < Infinity ? ext : Number.MAX_VALUE);
+  out[7] = tol;
+  for (let i = 0, j = HEADER; i < n; i++, j += EDGE) {
     const a = pts[i];
     const b = pts[i + 1 === n ? 0 : i + 1];
-    let ex = b[0] - a[0], ey = b[1] - a[1], ez = b[2] - a[2];
-    // Only its direction matters: if the difference overflowed, take it of the halved points.
-    if (!(ex - ex + (ey - ey) + (ez - ez) === 0)) {
-      ex = b[0] * 2 ** -600 - a[0] * 2 ** -600; ey = b[1] * 2 ** -600 - a[1] * 2 ** -600; ez = b[2] * 2 ** -600 - a[2] * 2 ** -600;
-    }
-    const le = norm3(ex, ey, ez);
-    // A repeated vertex (zero edge) constrains nothing: m̂ = 0, h = 0.
-    let mx = 0, my = 0, mz = 0, h = 0;
-    if (le > 0) {
-      ex /= le; ey /= le; ez /= le;
-      // m = ê × N̂, the edge's outward normal in the plane (counter-clockwise about N).
-      mx = ey * uz - ez * uy; my = ez * ux - ex * uz; mz = ex * uy - ey * ux;
-      const lm = Math.sqrt(mx * mx + my * my + mz * mz);
-      if (lm > 0) { mx /= lm; my /= lm; mz /= lm; } else { mx = 0; my = 0; mz = 0; }
-      h = mx * (a[0] - p0x) + my * (a[1] - p0y) + mz * (a[2] - p0z);
-    }
-    out[k] = mx; out[k + 1] = my; out[k + 2] = mz; out[k + 3] = h;
+    // e scaled by k (1 in the ordinary range): each coordinate scaled before the difference.
+    const ex = b[0] * k - a[0] * k, ey = b[1] * k - a[1] * k, ez = b[2] * k - a[2] * k;
+    // m = e × N̂, the edge's outward normal in the plane (counter-clockwise about N), |m| = |e|.
+    // A repeated vertex (zero edge) gives m = 0, h = 0: it constrains nothing.
+    const mx = ey * nz - ez * ny, my = ez * nx - ex * nz, mz = ex * ny - ey * nx;
+    // Stored times k, so that m • q − h for an unscaled q is the scaled test: h stays about 1.
+    out[j] = mx * k; out[j + 1] = my * k; out[j + 2] = mz * k;
+    out[j + 3] = mx * (a[0] * k - p0x * k) + my * (a[1] * k - p0y * k) + mz * (a[2] * k - p0z * k);
+    out[j + 4] = tol * tol * k * k * (mx * mx + my * my + mz * mz);
   }
   return POLYGON_OK;
 }
 
-/**
- * Set by {@link rayPolygonKernel} on a hit: whether the ray lay in the polygon's plane (the hit
- * then comes from the in-plane clip, SPEC topic 22's "intersect the ray with each edge").
- */
-export const polygonKernelState = { inPlane: false };
+/** The length of a polygon kernel's `out`: `[t, 1 when in the plane else 0]`. */
+export const POLYGON_OUT_LENGTH = 2;
 
 /**
- * The ray `P0 + t v` against a prepared polygon: the hit's t, or a miss code (scalar.ts).
- * `clip`: intersect a ray lying in the plane with the edges (else return MISS_IN_PLANE).
+ * The ray `P0 + t v` against a prepared polygon: HIT with `out[0]` = t and `out[1]` = 1 when
+ * the ray lay in the polygon's plane (the hit then comes from the in-plane clip, SPEC topic
+ * 22's "intersect the ray with each edge"), or a miss code (scalar.ts). `clip`: intersect a ray
+ * lying in the plane with the edges (else return MISS_IN_PLANE). The ordinary case — no square
+ * root, one division — is small enough for V8 to inline; the rest is {@link rayPolygonGeneral}.
  */
-export function rayPolygonKernel(
-  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, clip: boolean,
+export function rayPolygon(
+  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, clip: boolean, out: Float64Array,
 ): number {
-  const vv = vx * vx + vy * vy + vz * vz;
-  const lv = vv > 1e-290 && vv < 1e290 ? Math.sqrt(vv) : norm3(vx, vy, vz);
-  if (!(lv > 0)) return MISS_ZERO_DIRECTION;
-  // W = P0 − p₀: the ray origin relative to the polygon.
+  // W = P0 − p₀: the ray origin relative to the polygon; t = gap / dn, gap = N̂ • (p₀ − P0),
+  // dn = N̂ • v — divided only for a hit: every test below is on gap and dn.
   const wx = ox - prep[1], wy = oy - prep[2], wz = oz - prep[3];
   const nx = prep[4], ny = prep[5], nz = prep[6];
-  const dn = nx * vx + ny * vy + nz * vz; // N̂ • v
-  const gap = -(nx * wx + ny * wy + nz * wz); // signed distance from P0 to the plane, along N̂
-  const tol = prep[7];
-  const n = prep[0];
-  let t: number;
-  polygonKernelState.inPlane = false;
-  if (!(Math.abs(dn) > RELATIVE_TOLERANCE * lv)) {
-    // Parallel to the plane (the cosine N̂ • v̂ is negligible). In the plane when P0's distance
-    // is within the polygon's tolerance plus the rounding of that distance (≈ ε |W|).
-    if (!(Math.abs(gap) <= tol + ROUNDING_TOLERANCE * (Math.abs(wx) + Math.abs(wy) + Math.abs(wz)))) return MISS_PARALLEL;
-    if (!clip) return MISS_IN_PLANE;
-    t = clipInPlane(prep, n, wx, wy, wz, vx, vy, vz, lv, tol);
-    if (t < 0) return t;
-    polygonKernelState.inPlane = true;
-  } else {
-    // `+ 0`: P0 on the plane gives gap = ±0 and t = −0 for one sign of N • v; a hit reports 0.
-    t = gap / dn + 0;
-    if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
-    if (t < 0) return MISS_BEHIND;
-    if (!insidePolygon(prep, n, wx + t * vx, wy + t * vy, wz + t * vz, tol)) return MISS_OUTSIDE;
+  const vv = vx * vx + vy * vy + vz * vz;
+  const dn = nx * vx + ny * vy + nz * vz;
+  const gap = -(nx * wx + ny * wy + nz * wz);
+  // Ordinary: not parallel (the cosine N̂ • v̂ above the tolerance; |v|² overflowing makes it
+  // fail), |v|² not underflowing, |t| < 1e200. A hit's point is then on the polygon, so finite.
+  if (!(dn * dn > TOL2 * vv && vv > 1e-280 && Math.abs(gap) < 1e200 * Math.abs(dn))) return rayPolygonGeneral(prep, ox, oy, oz, vx, vy, vz, clip, out);
+  if (gap * dn < 0) return MISS_BEHIND;
+  for (let j = HEADER, end = HEADER + EDGE * prep[0]; j < end; j += EDGE) {
+    // The plane point q = W + t v is outside edge i when s = m • q − h > 0 and s² > tol²ᵢ;
+    // here in terms of s · dn = (m • W − h) dn + gap (m • v).
+    const mx = prep[j], my = prep[j + 1], mz = prep[j + 2];
+    const sd = (mx * wx + my * wy + mz * wz - prep[j + 3]) * dn + gap * (mx * vx + my * vy + mz * vz);
+    if (sd * dn > 0 && sd * sd > prep[j + 4] * dn * dn) return MISS_OUTSIDE;
   }
-  if (!isFiniteRayPoint(ox, oy, oz, vx, vy, vz, t)) return MISS_POINT_OVERFLOW;
-  return t;
+  // `+ 0`: P0 on the plane gives t = −0 for one sign of N • v; a hit reports 0.
+  out[0] = gap / dn + 0;
+  out[1] = 0;
+  return HIT;
 }
 
-/** True when q (relative to p₀) passes every edge's half-plane test within tol (SPEC topic 15). */
-function insidePolygon(prep: Float64Array, n: number, qx: number, qy: number, qz: number, tol: number): boolean {
-  for (let i = 0, k = HEADER; i < n; i++, k += EDGE) {
-    // `> tol` is false for NaN (an overflowed point): the point test after the kernel reports it.
-    if (prep[k] * qx + prep[k + 1] * qy + prep[k + 2] * qz - prep[k + 3] > tol) return false;
+/**
+ * {@link rayPolygon} in the other cases: the zero or a non-finite direction; a direction outside
+ * 1e±75 (exactly rescaled, t scaled back); a ray parallel to the plane (in it, or not); a plane
+ * point 1e200 away (the plane in unit steps).
+ */
+function rayPolygonGeneral(
+  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, clip: boolean, out: Float64Array,
+): number {
+  if (vx === 0 && vy === 0 && vz === 0) return MISS_ZERO_DIRECTION;
+  if (!(vx - vx + (vy - vy) + (vz - vz) + (ox - ox) + (oy - oy) + (oz - oz) === 0)) return MISS_OUTSIDE; // non-finite (batch only)
+  const vv = vx * vx + vy * vy + vz * vz;
+  if (!(vv > 1e-150 && vv < 1e150)) {
+    const kv = rangeScale(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
+    const code = rayPolygon(prep, ox, oy, oz, vx * kv, vy * kv, vz * kv, clip, out);
+    if (code !== HIT) return code;
+    const t = out[0] * kv;
+    if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
+    out[0] = t;
+    return isFiniteRayPoint(ox, oy, oz, vx, vy, vz, t) ? HIT : MISS_POINT_OVERFLOW;
+  }
+  const wx = ox - prep[1], wy = oy - prep[2], wz = oz - prep[3];
+  const nx = prep[4], ny = prep[5], nz = prep[6];
+  const lv = Math.sqrt(vv);
+  const cos = (nx * vx + ny * vy + nz * vz) / lv; // N̂ • v̂
+  const gap = -(nx * wx + ny * wy + nz * wz); // signed distance from P0 to the plane, along N̂
+  if (!(Math.abs(cos) > RELATIVE_TOLERANCE)) return inPlane(prep, wx, wy, wz, vx, vy, vz, vv, gap, clip, out);
+  return farPlanePoint(prep, ox, oy, oz, vx, vy, vz, gap / cos / lv + 0, out);
+}
+
+/** A plane point tested in full: t overflows, is behind P0, is outside, or its point overflows. */
+function farPlanePoint(prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, t: number, out: Float64Array): number {
+  if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
+  if (t < 0) return MISS_BEHIND;
+  if (!insidePolygon(prep, ox - prep[1] + t * vx, oy - prep[2] + t * vy, oz - prep[3] + t * vz)) return MISS_OUTSIDE;
+  if (!isFiniteRayPoint(ox, oy, oz, vx, vy, vz, t)) return MISS_POINT_OVERFLOW;
+  out[0] = t;
+  out[1] = 0;
+  return HIT;
+}
+
+/**
+ * True when q (relative to p₀) passes every edge's half-plane test (SPEC topic 15) within the
+ * tolerance: `s = m • q − h ≤ 0`, or `s² ≤ tol²ᵢ` (s ≤ tol |m|).
+ */
+function insidePolygon(prep: Float64Array, qx: number, qy: number, qz: number): boolean {
+  for (let j = HEADER, end = HEADER + EDGE * prep[0]; j < end; j += EDGE) {
+    const side = prep[j] * qx + prep[j + 1] * qy + prep[j + 2] * qz - prep[j + 3];
+    // (NaN — an overflowed point — passes: the callers' point checks report it.)
+    if (side > 0 && side * side > prep[j + 4]) return false;
   }
   return true;
 }
 
 /**
- * A ray in the polygon's plane (SPEC topic 22 with topic 23): the interval of t inside every
- * edge's half-plane (a Cyrus–Beck clip), its first point `max(entry, 0)` (0 when P0 is inside).
- * Where entry and exit cross by rounding (a ray grazing a corner, or P0 on an edge going out),
- * the candidate point itself is tested with the polygon's tolerance.
+ * A ray parallel to the polygon's plane: in the plane when P0's distance `gap` is within the
+ * polygon's tolerance plus the rounding of that distance (≈ ε |W|); then, with `clip`, the
+ * interval of t inside every edge's half-plane (a Cyrus–Beck clip, SPEC topic 22 with topic 23)
+ * and its first point `max(entry, 0)` (0 when P0 is inside). Where entry and exit cross by
+ * rounding (a ray grazing a corner, or P0 on an edge going out) the candidate point itself is
+ * tested with the polygon's tolerance.
  */
-function clipInPlane(
-  prep: Float64Array, n: number, wx: number, wy: number, wz: number, vx: number, vy: number, vz: number, lv: number, tol: number,
+function inPlane(
+  prep: Float64Array, wx: number, wy: number, wz: number, vx: number, vy: number, vz: number, vv: number, gap: number,
+  clip: boolean, out: Float64Array,
 ): number {
+  if (vx === 0 && vy === 0 && vz === 0) return MISS_ZERO_DIRECTION;
+  if (!(Math.abs(gap) <= prep[7] + ROUNDING_TOLERANCE * (Math.abs(wx) + Math.abs(wy) + Math.abs(wz)))) return MISS_PARALLEL;
+  if (!clip) return MISS_IN_PLANE;
   let enter = -Infinity, exit = Infinity;
-  for (let i = 0, k = HEADER; i < n; i++, k += EDGE) {
-    const mx = prep[k], my = prep[k + 1], mz = prep[k + 2];
-    const dist = mx * wx + my * wy + mz * wz - prep[k + 3]; // > 0: P0 outside edge i
+  for (let j = HEADER, end = HEADER + EDGE * prep[0]; j < end; j += EDGE) {
+    const mx = prep[j], my = prep[j + 1], mz = prep[j + 2];
+    const dist = mx * wx + my * wy + mz * wz - prep[j + 3]; // > 0: P0 outside edge i (times |m|)
     const den = mx * vx + my * vy + mz * vz; // > 0: the ray heads out through edge i
-    if (!(Math.abs(den) > RELATIVE_TOLERANCE * lv)) {
+    if (!(den * den > TOL2 * vv * (mx * mx + my * my + mz * mz))) {
       // Parallel to edge i (or a zero edge): outside it means outside the polygon.
-      if (dist > tol) return MISS_IN_PLANE_OUTSIDE;
+      if (dist > 0 && dist * dist > prep[j + 4]) return MISS_IN_PLANE_OUTSIDE;
       continue;
     }
     const ti = -dist / den;
@@ -203,6 +250,9 @@ function clipInPlane(
     } else if (ti < exit) exit = ti;
   }
   const t = (enter > 0 ? enter : 0) + 0;
-  if (enter <= exit && t <= exit) return t;
-  return insidePolygon(prep, n, wx + t * vx, wy + t * vy, wz + t * vz, tol) ? t : MISS_IN_PLANE_OUTSIDE;
+  if (!(enter <= exit && t <= exit) && !insidePolygon(prep, wx + t * vx, wy + t * vy, wz + t * vz)) return MISS_IN_PLANE_OUTSIDE;
+  if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
+  out[0] = t;
+  out[1] = 1;
+  return HIT;
 }

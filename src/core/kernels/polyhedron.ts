@@ -13,7 +13,7 @@ import type { Degenerate, Polyhedron } from '../types';
 import { RELATIVE_TOLERANCE } from '../tolerance';
 import { degenerate, lengthUnchecked } from '../vectors';
 import { facePlanes } from '../polyhedra';
-import { MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, norm3 } from './scalar';
+import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, norm3 } from './scalar';
 
 const FACE = 7;
 
@@ -41,8 +41,8 @@ export function preparePolyhedron(poly: Polyhedron, out: Float64Array): Degenera
   return null;
 }
 
-/** Set by {@link rayPolyhedronKernel} on a hit: `[entry t, exit t, face hit, 1 when P0 is inside else 0]`. */
-export const polyhedronKernelOut = new Float64Array(4);
+/** The length of the polyhedron kernel's `out`: `[t, entry t, exit t, face hit, 1 when P0 is inside else 0]`. */
+export const POLYHEDRON_OUT_LENGTH = 5;
 
 /**
  * Where each face's plane is crossed, for the per-call result's `faces`: `t[face]` (NaN when the
@@ -54,11 +54,12 @@ export interface FaceCrossings {
   front: Uint8Array;
 }
 
-/** The ray `P0 + t v` against a prepared polyhedron: the hit's t, or a miss code (scalar.ts). */
-export function rayPolyhedronKernel(
-  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, crossings: FaceCrossings | null,
+/** The ray `P0 + t v` against a prepared polyhedron: HIT (out as above) or a miss code (scalar.ts). */
+export function rayPolyhedron(
+  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, crossings: FaceCrossings | null, out: Float64Array,
 ): number {
-  const lv = norm3(vx, vy, vz);
+  const vv = vx * vx + vy * vy + vz * vz;
+  const lv = vv > 1e-290 && vv < 1e290 ? Math.sqrt(vv) : norm3(vx, vy, vz);
   if (!(lv > 0)) return MISS_ZERO_DIRECTION;
   const ux = vx / lv, uy = vy / lv, uz = vz / lv;
   const faces = prep[0];
@@ -89,10 +90,11 @@ export function rayPolyhedronKernel(
   if (exit < 0) return MISS_BEHIND;
   if (!(Math.abs(enter) < Infinity && Math.abs(exit) < Infinity)) return MISS_T_OVERFLOW;
   const inside = enter < 0;
-  polyhedronKernelOut[0] = enter;
-  polyhedronKernelOut[1] = exit;
-  polyhedronKernelOut[2] = inside ? exitFace : enterFace;
-  polyhedronKernelOut[3] = inside ? 1 : 0;
   // `+ 0`: P0 on a face gives a crossing at t = −0 (−0 / denom); a hit reports t = 0.
-  return (inside ? exit : enter) + 0;
+  out[0] = (inside ? exit : enter) + 0;
+  out[1] = enter;
+  out[2] = exit;
+  out[3] = inside ? exitFace : enterFace;
+  out[4] = inside ? 1 : 0;
+  return HIT;
 }

@@ -1,15 +1,21 @@
 /**
- * What the scalar kernels share. A kernel is the arithmetic of one intersection on plain
- * numbers, with no validation and no allocation; the per-call functions (src/core/intersections)
- * and the batch functions (src/core/batch) both call it, so that both give the same double.
+ * What the scalar kernels share. A kernel is the arithmetic of one intersection, with no
+ * validation and no allocation; the per-call functions (src/core/intersections) and the batch
+ * functions (src/core/batch) both call it, so that both give the same double.
  *
- * A kernel returns the hit's t (≥ 0, never −0) or one of the negative miss codes below, which
- * the per-call functions turn into their `{ kind: 'miss', reason, message }` results and the
- * batch functions into `Infinity`. Non-finite inputs (which the per-call functions reject before)
- * make a kernel return a miss code, never NaN.
+ * Calling convention (performance): a kernel takes the ray and the shape as plain numbers (or a
+ * prepared Float64Array), writes its numbers into `out` (`out[0]` = the hit's t, ≥ 0 and never
+ * −0; further slots per kernel) and returns {@link HIT} or one of the negative miss codes below
+ * (small integers). Its ordinary path is kept small enough for V8 to inline it into the caller's
+ * loop: a function that is not inlined gets every double argument boxed (a heap allocation
+ * each), which made a ten-argument kernel four times slower. Extreme inputs take separate
+ * (cold) functions. Non-finite inputs (which the per-call functions reject before) give a miss
+ * code, never NaN.
  * @internal
  */
 
+/** The ray hits; its t is in `out[0]`. */
+export const HIT = 0;
 /** The ray misses the shape (the line passes it by, or the plane's point is off the polygon). */
 export const MISS_OUTSIDE = -1;
 /** The shape is behind the ray's origin (t < 0). */
@@ -28,6 +34,10 @@ export const MISS_POINT_OVERFLOW = -7;
 export const MISS_IN_PLANE_OUTSIDE = -8;
 /** The line meets the sphere or ellipsoid nowhere (negative discriminant). */
 export const MISS_NO_ROOTS = -9;
+/** An ellipsoid too flat for the floating-point range (`v M` or `P0 M` overflows, or `v M = 0`). */
+export const MISS_TOO_FLAT = -10;
+/** The plane's normal is the zero vector. */
+export const MISS_ZERO_NORMAL = -11;
 
 /**
  * `|(x, y, z)|` without overflow or underflow: the plain square root in the ordinary range,
