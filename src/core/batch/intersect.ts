@@ -104,7 +104,7 @@ export function intersectRaysPolyhedron(rays: RayBatch, polyhedron: Polyhedron, 
   const out = new Float64Array(POLYHEDRON_OUT_LENGTH);
   let hits = 0;
   for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const hit = store(tOut, i, rayPolyhedron(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], null, out), out);
+    const hit = store(tOut, i, rayPolyhedron(prep, o, d, j, out, null), out);
     hits += hit;
     if (faceOut) faceOut[i] = hit === 1 ? out[3] : -1;
   }

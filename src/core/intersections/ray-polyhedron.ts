@@ -9,9 +9,7 @@
 import type { Miss, Polyhedron, Ray } from '../types';
 import { assertPolyhedron } from '../polyhedra';
 import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION } from '../kernels/scalar';
-import {
-  POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron, type FaceCrossings,
-} from '../kernels/polyhedron';
+import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
 import { assertRay, miss, rayPoint, OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** What one face contributes: where the ray crosses its plane and whether it faces the ray. */
@@ -54,14 +52,14 @@ export function intersectRayPolyhedron(ray: Ray, polyhedron: Polyhedron): RayPol
   const prep = new Float64Array(preparedPolyhedronLength(n));
   const bad = preparePolyhedron(polyhedron, prep);
   if (bad) return miss('degenerate', bad.message);
-  const crossings: FaceCrossings = { t: new Float64Array(n), front: new Uint8Array(n) };
   const out = new Float64Array(POLYHEDRON_OUT_LENGTH);
-  const code = rayPolyhedron(prep, o[0], o[1], o[2], v[0], v[1], v[2], crossings, out);
+  const crossings = new Float64Array(2 * n);
+  const code = rayPolyhedron(prep, o, v, 0, out, crossings);
   if (code === MISS_ZERO_DIRECTION) return miss('degenerate', 'the ray direction v is the zero vector');
   const faces: FaceCrossing[] = [];
   for (let face = 0; face < n; face++) {
-    const ft = crossings.t[face];
-    faces.push(Number.isNaN(ft) ? { face, front: false } : { face, front: crossings.front[face] === 1, t: ft });
+    const ft = crossings[2 * face];
+    faces.push(Number.isNaN(ft) ? { face, front: false } : { face, front: crossings[2 * face + 1] === 1, t: ft });
   }
   // (Object literals, not `{ ...miss(…), faces }`: V8 builds such a spread ~100× slower.)
   if (code === MISS_OUTSIDE) return { kind: 'miss', reason: 'outside', message: 'the ray passes the polyhedron by: no face point is inside it', faces };

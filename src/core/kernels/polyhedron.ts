@@ -13,6 +13,7 @@ import type { Degenerate, Polyhedron } from '../types';
 import { RELATIVE_TOLERANCE } from '../tolerance';
 import { degenerate, lengthUnchecked } from '../vectors';
 import { facePlanes } from '../polyhedra';
+import { rangeScale } from '../intersections/results';
 import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, norm3 } from './scalar';
 
 const FACE = 7;
@@ -44,49 +45,50 @@ export function preparePolyhedron(poly: Polyhedron, out: Float64Array): Degenera
 /** The length of the polyhedron kernel's `out`: `[t, entry t, exit t, face hit, 1 when P0 is inside else 0]`. */
 export const POLYHEDRON_OUT_LENGTH = 5;
 
-/**
- * Where each face's plane is crossed, for the per-call result's `faces`: `t[face]` (NaN when the
- * ray is parallel to it) and `front[face]` (1 when `N • v < 0`). With it the kernel visits every
- * face; without it (the batch) it stops as soon as the interval is empty.
- */
-export interface FaceCrossings {
-  t: Float64Array;
-  front: Uint8Array;
-}
+const TOL2 = RELATIVE_TOLERANCE * RELATIVE_TOLERANCE;
 
-/** The ray `P0 + t v` against a prepared polyhedron: HIT (out as above) or a miss code (scalar.ts). */
+/**
+ * The ray `P0 + t v` against a prepared polyhedron: HIT (out as above) or a miss code
+ * (scalar.ts). Face i's plane is crossed at `t = −dist / (N̂ • v)`, dist the signed distance of
+ * P0 outside it; the face is parallel when the cosine N̂ • v̂ is negligible. A front face
+ * (N • v < 0) can only raise the entry t, a back face only lower the exit t; the interval only
+ * shrinks, so without `crossings` the loop stops as soon as it is empty. With `crossings` (the
+ * per-call result's `faces`) every face is visited and `crossings[2i]` = its t (NaN when
+ * parallel), `crossings[2i + 1]` = 1 for a front face.
+ *
+ * The ray is read from arrays (origin at `o[j …]`, direction at `d[j …]`) and the face
+ * arithmetic is written out in the loop: the kernel is too large for V8 to inline, and no
+ * double crosses a call that way (V8 boxes each one passed to a function it does not inline).
+ * |v| outside 1e±140 goes to {@link rayPolyhedronScaled}.
+ */
 export function rayPolyhedron(
-  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, crossings: FaceCrossings | null, out: Float64Array,
+  prep: Float64Array, o: ArrayLike<number>, d: ArrayLike<number>, j: number, out: Float64Array, crossings: Float64Array | null,
 ): number {
+  const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
   const vv = vx * vx + vy * vy + vz * vz;
-  const lv = vv > 1e-290 && vv < 1e290 ? Math.sqrt(vv) : norm3(vx, vy, vz);
-  if (!(lv > 0)) return MISS_ZERO_DIRECTION;
-  const ux = vx / lv, uy = vy / lv, uz = vz / lv;
-  const faces = prep[0];
-  let enter = -Infinity, exit = Infinity, enterFace = -1, exitFace = -1;
-  let outsideParallel = false;
-  for (let face = 0, k = 1; face < faces; face++, k += FACE) {
+  if (!(vv > 1e-280 && vv < 1e280)) return rayPolyhedronScaled(prep, ox, oy, oz, vx, vy, vz, out, crossings);
+  let enter = -Infinity, exit = Infinity, enterFace = -1, exitFace = -1, outsideParallel = false;
+  for (let face = 0, k = 1, faces = prep[0]; face < faces; face++, k += FACE) {
     const nx = prep[k], ny = prep[k + 1], nz = prep[k + 2];
-    const denom = nx * ux + ny * uy + nz * uz;
-    // Signed distance of P0 from the face's plane, positive outside.
+    const denom = nx * vx + ny * vy + nz * vz;
     const dist = nx * (ox - prep[k + 3]) + ny * (oy - prep[k + 4]) + nz * (oz - prep[k + 5]);
-    if (!(Math.abs(denom) > RELATIVE_TOLERANCE)) {
-      if (crossings) { crossings.t[face] = NaN; crossings.front[face] = 0; }
-      if (dist > 0 && !(dist <= RELATIVE_TOLERANCE * (norm3(ox, oy, oz) + prep[k + 6]))) {
-        outsideParallel = true;
-        if (!crossings) return MISS_OUTSIDE;
-      }
-      continue;
+    const parallel = !(denom * denom > TOL2 * vv);
+    // (t is unused for a parallel face. Not `parallel ? NaN : …`: that constant in the choice
+    // makes V8 box every t, a heap allocation per face.)
+    const t = -dist / denom;
+    if (crossings !== null) {
+      crossings[2 * face] = parallel ? Number.NaN : t;
+      crossings[2 * face + 1] = !parallel && denom < 0 ? 1 : 0;
     }
-    const t = -dist / denom / lv;
-    if (crossings) { crossings.t[face] = t; crossings.front[face] = denom < 0 ? 1 : 0; }
-    if (denom < 0) {
+    if (parallel) {
+      // Outside this face's plane (beyond the tolerance relative to |P0| + |p|) is outside.
+      if (dist > 0 && parallelOutside(prep, k, ox, oy, oz)) outsideParallel = true;
+    } else if (denom < 0) {
       if (t > enter) { enter = t; enterFace = face; }
     } else if (t < exit) { exit = t; exitFace = face; }
-    // The interval only shrinks: once empty (or behind P0) the batch knows it is a miss.
-    if (!crossings && (enter > exit || exit < 0)) return enter > exit ? MISS_OUTSIDE : MISS_BEHIND;
+    if (crossings === null && (outsideParallel || !(enter <= exit))) return MISS_OUTSIDE;
   }
-  if (outsideParallel || enter > exit || enterFace === -1 || exitFace === -1) return MISS_OUTSIDE;
+  if (outsideParallel || !(enter <= exit) || enterFace === -1 || exitFace === -1) return MISS_OUTSIDE;
   if (exit < 0) return MISS_BEHIND;
   if (!(Math.abs(enter) < Infinity && Math.abs(exit) < Infinity)) return MISS_T_OVERFLOW;
   const inside = enter < 0;
@@ -97,4 +99,23 @@ export function rayPolyhedron(
   out[3] = inside ? exitFace : enterFace;
   out[4] = inside ? 1 : 0;
   return HIT;
+}
+
+/** A parallel face's distance (recomputed, > 0) is beyond the tolerance relative to |P0| + |p| (cold: doubles passed here are boxed). */
+function parallelOutside(prep: Float64Array, k: number, ox: number, oy: number, oz: number): boolean {
+  const dist = prep[k] * (ox - prep[k + 3]) + prep[k + 1] * (oy - prep[k + 4]) + prep[k + 2] * (oz - prep[k + 5]);
+  return !(dist <= RELATIVE_TOLERANCE * (norm3(ox, oy, oz) + prep[k + 6]));
+}
+
+/** {@link rayPolyhedron} for the zero direction, or a direction outside 1e±140 (exactly rescaled: t scales back). */
+function rayPolyhedronScaled(
+  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, out: Float64Array, crossings: Float64Array | null,
+): number {
+  if (!(vx !== 0 || vy !== 0 || vz !== 0) || !(vx - vx + (vy - vy) + (vz - vz) === 0)) return MISS_ZERO_DIRECTION;
+  const kv = rangeScale(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
+  const code = rayPolyhedron(prep, [ox, oy, oz], [vx * kv, vy * kv, vz * kv], 0, out, crossings);
+  if (crossings !== null) for (let f = 0; f < crossings.length; f += 2) crossings[f] *= kv;
+  if (code !== HIT) return code;
+  out[0] *= kv; out[1] *= kv; out[2] *= kv;
+  return Math.abs(out[1]) < Infinity && Math.abs(out[2]) < Infinity ? HIT : MISS_T_OVERFLOW;
 }
