@@ -25,6 +25,7 @@ import rayPlane from './ray-plane';
 import rayPolygon from './ray-polygon';
 import lineLine from './line-line';
 import rayPolyhedron from './ray-polyhedron';
+import rayTracer from './ray-tracer';
 
 /** All demos, in the order of SPEC.md. */
 export const demos: readonly DemoDefinition<any>[] = [
@@ -51,6 +52,7 @@ export const demos: readonly DemoDefinition<any>[] = [
   rayPolygon,
   lineLine,
   rayPolyhedron,
+  rayTracer,
 ];
 
 /** The demo with this id, or undefined. */

@@ -12,6 +12,7 @@ const ids = [
   'cross-product', 'matrix-transform', 'line-ray', 'plane', 'outward-normals', 'viewer-axes',
   'distance-point-line', 'distance-point-plane', 'point-in-polygon', 'point-in-polyhedron',
   'reflection', 'ray-sphere', 'ray-ellipsoid', 'ray-plane', 'ray-polygon', 'line-line', 'ray-polyhedron',
+  'ray-tracer',
 ];
 
 function findNaN(value: unknown, path = ''): string | null {
@@ -58,7 +59,7 @@ function checkText(text: string, state: DemoState): void {
 }
 
 describe('the registry', () => {
-  it('lists the 23 demos of the issue, in the notes order', () => {
+  it('lists the 24 demos of the issues, in the notes order', () => {
     expect(demos.map((d) => d.id)).toEqual(ids);
   });
   it('has unique ids', () => {

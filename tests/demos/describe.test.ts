@@ -103,6 +103,10 @@ const SENTENCES: Readonly<Record<string, { readonly default: string; readonly pr
     default: 'The ray from P0 (−5, 1, 2) along v = ⟨2, −0.2, −0.6⟩ enters the cube (centre C (0, 0, 0), size 1.5) through the front face 0 at t = 1.75, P = (−1.5, 0.65, 0.95), and leaves it at t = 3.25.',
     preset: 'The ray from P0 (0.5, 0.5, 0) along v = ⟨0.5, 0.25, 0.125⟩ starts inside the cube (centre C (0, 0, 0), size 1.5) and leaves it through face 1 at t = 2, P = (1.5, 1, 0.25); the face plane where its line enters lies behind P0, at t = −4.',
   },
+  'ray-tracer': {
+    default: 'The camera at the eye (0, 2.2, 7.5) looks at (0, 0.8, 0); the picked pixel (380, 245) is RGB (70, 89, 145). Its primary ray hits the mirror sphere at t = 8.428, P = (0.88, 0.575, −0.77), where light L1 is seen and light L2 is blocked by the blue cube; reflection 1 hits the blue cube at t = 0.309, P = (1.146, 0.494, −0.631), where light L1 is seen and light L2 is behind the surface; reflection 2 hits the ground plane at t = 1.897, P = (1.39, 0, 1.195), where light L1 is seen and light L2 is blocked by the green ellipsoid. The traced image (640 × 480, depth 2, secondary rays offset off the surface) shows the whole scene.',
+    preset: 'The camera at the eye (0, 2.2, 7.5) looks at (0, 0.8, 0); the picked pixel (238, 189) is RGB (33, 8, 7). Its primary ray hits the red sphere at t = 6.796, P = (−0.956, 1.535, 0.71), where light L1 is hidden by the surface itself (acne) and light L2 is hidden by the surface itself (acne). The traced image (640 × 480, depth 2, no offset, so shadow acne shows) shows the whole scene.',
+  },
 };
 
 describe('describe(): the picture in words', () => {

@@ -1,0 +1,204 @@
+// The ray-tracing studio (issue 8): every operation of the notes working together. The camera's
+// viewer axes (topic 12) send a ray through each pixel; the ray–sphere, –ellipsoid, –plane,
+// –polygon and –polyhedron intersections (topics 18–24) find what it hits; the outward normal
+// (topic 11) shades it, shadow rays test each light, and reflection rays (topic 17) bounce.
+import { add, scale, type Vec3 } from '../core';
+import { compileScene, tracePixel, type CameraFrame, type CompiledScene, type PixelTrace, type RayNode, type TraceOptions, type TraceScene } from '../trace';
+import type { Drawable } from '../scene/drawables';
+import { defineDemo, type FormulaView, type InputSpec } from './types';
+import { numText, ptText } from './format';
+import { IMAGE_HEIGHT, IMAGE_WIDTH, OBJECT, SCENE_DEFAULTS, optionsOf, pickedPixel, sceneOf } from './lib/tracer-scene';
+import { imagePlane, rayChain, stepLines, treeDrawables, treeText } from './lib/tracer-tree';
+
+export interface RayTracerResult {
+  readonly scene: TraceScene;
+  readonly options: TraceOptions;
+  /** The picked pixel (integer image coordinates, row 0 at the top). */
+  readonly pixel: readonly [number, number];
+  /** Null when the camera has no frame (lookat = eye, or up along the view): `cameraMessage` says why. */
+  readonly compiled: CompiledScene | null;
+  readonly cameraMessage: string | null;
+  readonly trace: PixelTrace | null;
+  /** The picked pixel's rays: primary, then each reflection. */
+  readonly nodes: readonly RayNode[];
+  /** The bounce shown (the state's step, at most the last ray of the tree). */
+  readonly step: number;
+}
+
+const inputs: readonly InputSpec[] = [
+  { kind: 'point', name: 'eye', description: 'the camera: where the eye is', default: SCENE_DEFAULTS.eye, color: 'input' },
+  { kind: 'point', name: 'lookat', description: 'the point the camera looks at', default: SCENE_DEFAULTS.lookat, color: 'input' },
+  { kind: 'vector', name: 'up', description: 'the camera’s rough up direction (drawn at the eye)', default: SCENE_DEFAULTS.up, from: 'eye', color: 'input3' },
+  { kind: 'point', name: 'L1', description: 'point light 1', default: SCENE_DEFAULTS.L1, color: 'input2' },
+  { kind: 'point', name: 'L2', description: 'point light 2', default: SCENE_DEFAULTS.L2, color: 'input2' },
+  { kind: 'point', name: 'C1', description: 'centre of the red sphere', default: SCENE_DEFAULTS.C1, color: 'input3' },
+  { kind: 'scalar', name: 'r1', description: 'radius of the red sphere', default: SCENE_DEFAULTS.r1, min: 0.1, max: 3, step: 0.05 },
+  { kind: 'point', name: 'C2', description: 'centre of the mirror sphere', default: SCENE_DEFAULTS.C2, color: 'input3' },
+  { kind: 'scalar', name: 'r2', description: 'radius of the mirror sphere', default: SCENE_DEFAULTS.r2, min: 0.1, max: 3, step: 0.05 },
+  { kind: 'point', name: 'E', description: 'centre of the green ellipsoid', default: SCENE_DEFAULTS.E, color: 'input3' },
+  { kind: 'point', name: 'Q', description: 'centre of the yellow pentagon (moves it)', default: SCENE_DEFAULTS.Q, color: 'input3' },
+  { kind: 'point', name: 'B', description: 'centre of the blue cube (moves it)', default: SCENE_DEFAULTS.B, color: 'input3' },
+  { kind: 'scalar', name: 'depth', description: 'reflection bounces traced after the primary ray (0–4)', default: 2, min: 0, max: 4, step: 1 },
+  { kind: 'toggle', name: 'acne', description: 'start secondary rays exactly on the surface (no offset): shows the shadow acne', default: false },
+  { kind: 'scalar', name: 'px', description: 'picked pixel: column (0 = left)', default: 380, min: 0, max: IMAGE_WIDTH - 1, step: 1 },
+  { kind: 'scalar', name: 'py', description: 'picked pixel: row (0 = top)', default: 245, min: 0, max: IMAGE_HEIGHT - 1, step: 1 },
+  { kind: 'scalar', name: 'step', description: 'bounce shown in the picture and the formula (0 = the primary ray)', default: 0, min: 0, max: 4, step: 1 },
+];
+
+/** Every input but `keep`: what a task locks. */
+const allBut = (...keep: string[]) => inputs.map((i) => i.name).filter((n) => !keep.includes(n));
+
+/**
+ * A flat object's name just above its highest vertex (at its centre's x and z), clear of the hit
+ * points and normals drawn on its faces.
+ */
+function nameAbove(key: string, vertices: readonly Vec3[], name: string): Drawable {
+  const c = vertices.reduce((a, p) => add(a, p), [0, 0, 0] as Vec3);
+  const top = Math.max(...vertices.map((p) => p[1]));
+  return { kind: 'label', key: `${key}-name`, at: [c[0] / vertices.length, top + 0.3, c[2] / vertices.length], text: name };
+}
+
+/** The scene's objects as the three.js view draws them (the traced image shows their materials). */
+function sceneDrawables(scene: TraceScene): Drawable[] {
+  const out: Drawable[] = [];
+  for (const o of scene.objects) {
+    const key = `object-${o.id}`;
+    const color = o.material.reflectivity >= 0.5 ? 'helper' : 'surface';
+    switch (o.kind) {
+      case 'plane': out.push({ kind: 'plane', key, normal: o.normal, d: o.d, center: scene.camera.lookat, size: 12, color, opacity: 0.2, label: o.name }); break;
+      case 'sphere': if (o.radius > 0) out.push({ kind: 'sphere', key, center: o.center, radius: o.radius, color, opacity: 0.45, label: o.name }); break;
+      case 'ellipsoid': out.push({ kind: 'ellipsoid', key, center: o.center, radii: o.radii, color, opacity: 0.45, label: o.name }); break;
+      case 'polygon': out.push({ kind: 'polygon', key, vertices: o.vertices, color, opacity: 0.45 }, nameAbove(key, o.vertices, o.name)); break;
+      case 'polyhedron': out.push({ kind: 'polyhedron', key, vertices: o.vertices, faces: o.faces, color, opacity: 0.35 }, nameAbove(key, o.vertices, o.name)); break;
+    }
+  }
+  scene.lights.forEach((l, i) => out.push({ kind: 'point', key: `light-${i}`, at: l.position, color: 'input2', size: 1.3, label: `L${i + 1}` }));
+  return out;
+}
+
+/** The camera: eye, lookat, up, its frame (shortened) and the image plane with the picked pixel on it. */
+function cameraDrawables(scene: TraceScene, frame: CameraFrame | null, pixelAt: Vec3 | null, pixel: readonly [number, number]): Drawable[] {
+  const { eye, lookat, up } = scene.camera;
+  const out: Drawable[] = [
+    { kind: 'point', key: 'eye', at: eye, color: 'input', label: 'eye' },
+    { kind: 'point', key: 'lookat', at: lookat, color: 'input', label: 'lookat' },
+  ];
+  if (up.some((x) => x !== 0)) out.push({ kind: 'arrow', key: 'up', from: eye, to: add(eye, up), color: 'input3', label: 'up' });
+  if (!frame) return out;
+  const s = 0.5;
+  out.push(
+    { kind: 'axes', key: 'frame', origin: eye, x: scale(frame.x, s), y: scale(frame.y, s), z: scale(frame.z, s), labels: ['Vx', 'Vy', 'Vz'] },
+    { kind: 'polygon', key: 'image-plane', vertices: imagePlane(frame), color: 'helper', opacity: 0.15 },
+  );
+  if (pixelAt) out.push({ kind: 'point', key: 'pixel', at: pixelAt, color: 'input', size: 0.8, label: `pixel (${pixel[0]}, ${pixel[1]})` });
+  return out;
+}
+
+export default defineDemo<RayTracerResult>({
+  id: 'ray-tracer',
+  title: 'Ray tracer: every operation together',
+  part: 4,
+  topics: [11, 12, 17, 18, 19, 20, 21, 22, 23, 24],
+  explanation:
+    'A ray tracer is the notes put to work. The viewer axes of the camera send a ray P0 + t v from the eye through every pixel; the nearest of its hits over the spheres, the ellipsoid, the plane, the polygon and the cube is what the pixel sees. ' +
+    'The outward normal N there shades it (Lambert: the cosine of the angle to each light), a shadow ray toward each light asks whether something is in the way, and on a shiny surface the reflected ray R = L − 2 (L • N) N bounces on. ' +
+    'The traced image is computed by the same core, live; click a pixel of it to see its rays here, one bounce at a time.',
+  dim: 3,
+  view: [1.3, 0.9, 0.45],
+  inputs,
+  panels: ['tracer'],
+  preset: {
+    label: 'Instructive: shadow acne — without the offset, this pixel’s shadow rays hit the red sphere itself',
+    state: { acne: true, px: 238, py: 189 },
+  },
+  tasks: [
+    {
+      id: 'out-of-shadow',
+      prompt: 'The picked pixel on the mirror sphere is in the shadow of light L2: the blue cube is in the way. Move L2 so that its shadow ray reaches it.',
+      goals: [
+        { readout: 'L2 blocker', exists: false, feedback: { off: 'the shadow ray toward L2 is still blocked' } },
+        { readout: 'L2 lambert', min: 0.01, feedback: { low: 'L2 is behind the surface there (N • L̂ ≤ 0)', missing: 'the pixel sees the sky' } },
+      ],
+      lock: allBut('L2'),
+      hints: ['A point is in shadow when the segment P + s (L2 − P), 0 ≤ s < 1, hits an object.', 'Lift L2 high above the cube, or move it to the camera’s side.'],
+      solution: { L2: [2, 7, 5] },
+    },
+    {
+      id: 'mirror-ellipsoid',
+      prompt: 'Move the green ellipsoid so that the mirror sphere shows it at the picked pixel: the reflected ray must hit the ellipsoid first.',
+      goals: [{ readout: 'bounce object', equals: OBJECT.ellipsoid, tol: 0, feedback: { off: 'the reflected ray hits another object first', missing: 'the reflected ray hits nothing' } }],
+      lock: allBut('E'),
+      hints: ['The reflected ray R = L − 2 (L • N) N leaves the mirror sphere toward the blue cube.', 'Move the ellipsoid into the path of that ray, over the face of the cube it hits (the ellipsoid may cut into the cube), but clear of the mirror sphere’s own hit point.'],
+      solution: { E: [1.57, 0.37, -0.41] },
+    },
+  ],
+  compute(state) {
+    const scene = sceneOf(state);
+    const options = optionsOf(state);
+    const pixel = pickedPixel(state);
+    const c = compileScene(scene);
+    if (c.kind !== 'ok') return { scene, options, pixel, compiled: null, cameraMessage: c.message, trace: null, nodes: [], step: 0 };
+    const trace = tracePixel(c.value, pixel[0], pixel[1], IMAGE_WIDTH, IMAGE_HEIGHT, options);
+    const nodes = rayChain(trace.ray);
+    const s = typeof state.step === 'number' && Number.isFinite(state.step) ? Math.round(state.step) : 0;
+    return { scene, options, pixel, compiled: c.value, cameraMessage: null, trace, nodes, step: Math.max(0, Math.min(nodes.length - 1, s)) };
+  },
+  draw(_state, r) {
+    // The pixel on the image plane at distance 1 is the tip of v (v = Vz + s_x Vx + s_y Vy).
+    const pixelAt = r.nodes.length ? add(r.nodes[0].origin, r.nodes[0].direction) : null;
+    return [
+      ...sceneDrawables(r.scene),
+      ...cameraDrawables(r.scene, r.compiled?.frame ?? null, pixelAt, r.pixel),
+      ...treeDrawables(r.scene, r.nodes, r.step),
+    ];
+  },
+  formula(_state, r): FormulaView {
+    if (!r.compiled) {
+      return {
+        lines: [{ symbolic: 'V_z = \\text{lookat} - \\text{eye},\\; V_x = V_z \\times \\text{up},\\; V_y = V_x \\times V_z', result: '\\text{no frame}' }],
+        message: `${r.cameraMessage}. No ray can be sent through a pixel: move the eye, lookat or up.`,
+        tone: 'warn',
+      };
+    }
+    const lines = stepLines(r.scene, r.compiled, r.nodes, r.step, r.pixel, r.options);
+    const last = r.nodes.length - 1;
+    const which = r.step === 0 ? 'the primary ray' : `reflection ${r.step}`;
+    const more = r.step < last ? ` Step on to bounce ${r.step + 1} to follow its reflection.` : '';
+    return { lines, tone: 'ok', message: `Pixel (${r.pixel[0]}, ${r.pixel[1]}), bounce ${r.step} of ${last}: ${which}.${more}` };
+  },
+  readouts(_state, r) {
+    const n0 = r.nodes[0] ?? null;
+    const hit = n0?.hit ?? null;
+    const n1 = r.nodes[1] ?? null;
+    const light = (i: number) => {
+      const s = hit ? n0.shadows[i] : undefined;
+      return { lambert: s ? s.lambert : null, blocker: s?.blockedBy ? s.blockedBy.index : null };
+    };
+    return {
+      pixel: [...r.pixel],
+      rgba: r.trace ? [...r.trace.rgba] : null,
+      v: n0 ? n0.direction : null,
+      object: hit ? hit.index : null,
+      t: hit ? hit.t : null,
+      P: hit ? hit.point : null,
+      N: hit ? hit.normal : null,
+      'L1 lambert': light(0).lambert,
+      'L1 blocker': light(0).blocker,
+      'L2 lambert': light(1).lambert,
+      'L2 blocker': light(1).blocker,
+      lighting: hit ? n0.lighting : null,
+      R: n1 ? n1.direction : null,
+      'bounce object': n1?.hit ? n1.hit.index : null,
+      'bounce t': n1?.hit ? n1.hit.t : null,
+      bounces: r.nodes.length ? r.nodes.length - 1 : null,
+    };
+  },
+  describe(_state, r) {
+    const { eye, lookat } = r.scene.camera;
+    const camera = `The camera at the eye ${ptText(eye)} looks at ${ptText(lookat)}`;
+    if (!r.compiled) return `${camera}, but it has no frame: ${r.cameraMessage}. Nothing can be traced.`;
+    const how = `depth ${r.options.depth}, ${r.options.offsetOrigins ? 'secondary rays offset off the surface' : 'no offset, so shadow acne shows'}`;
+    const rgba = r.trace ? r.trace.rgba.slice(0, 3).map((x) => numText(x)).join(', ') : '';
+    return `${camera}; the picked pixel (${r.pixel[0]}, ${r.pixel[1]}) is RGB (${rgba}). ${treeText(r.nodes)} The traced image (${IMAGE_WIDTH} × ${IMAGE_HEIGHT}, ${how}) shows the whole scene.`;
+  },
+});
