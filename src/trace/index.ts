@@ -10,3 +10,7 @@ export type { CameraFrame, CompiledObject, CompiledScene, CompileResult } from '
 export { tracePixel, traceRayTree, colourBytes } from './pixel';
 export { renderRegion, RenderBuffers } from './render';
 export { offsetOrigin, stepUlps } from './offset';
+export { createTracerPool, inProcessWorker, defaultWorkerCount } from './pool';
+export type { TracerPool, TracerPoolOptions, TraceProgress, RenderRequest, WorkerLike } from './pool';
+export { createTileHandler } from './protocol';
+export type { TileRequest, TileResponse, ErrorResponse, WorkerResponse } from './protocol';
