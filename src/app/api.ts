@@ -16,7 +16,9 @@ import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/typ
 import type { Drawable } from '../scene/drawables';
 import type { LabelOnScreen } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
+import { TRACER_PANEL, type TraceTiming } from '../ui/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from './lab';
+import { pickTracedPixel, tracedImageBase64, tracedSection } from './traced-image-api';
 
 /** One entry of {@link VectorLabApi.demos}. */
 export interface DemoSummary {
@@ -78,6 +80,21 @@ export interface VectorLabApi {
   fitView(): void;
   /** Resolves when the scene has been rendered and the formula typeset for the current state. */
   idle(): Promise<void>;
+  /**
+   * The ray tracer's image (demo `ray-tracer`, issue 8): resolves once the image of the current
+   * scene is complete (when the scene changes meanwhile, the newer scene's image) as
+   * `{ width, height, data }`, `data` the RGBA bytes (4 per pixel, rows from the top) in base64 —
+   * a string survives page.evaluate and postMessage; decode it with
+   * `Uint8Array.from(atob(data), (c) => c.charCodeAt(0))`. Rejects on a demo without a traced
+   * image, or while the camera has no frame (lookat = eye, up along the view).
+   */
+  tracedImage(): Promise<{ width: number; height: number; data: string }>;
+  /**
+   * Picks pixel (x, y) of the traced image (image pixels, row 0 at the top: 0 … 639, 0 … 479),
+   * as a click on it does: the demo's picked pixel is set (one undo entry), and the 3D view and
+   * the formula show its ray tree. False on a demo without a traced image, or for a pixel outside it.
+   */
+  pickPixel(x: number, y: number): boolean;
   /** Test and diagnostics helpers. */
   readonly debug: {
     /** renderer.info.memory: live GPU geometries and textures (flat across demo switches). */
@@ -110,6 +127,12 @@ export interface VectorLabApi {
     contentInView(): boolean;
     /** Adds a demo at run time (tests). It appears in the picker and can be shown. */
     registerDemo(demo: DemoDefinition<any>): void;
+    /**
+     * The traced image's last renders (ms from the state change that started each to its coarse
+     * 320 × 240 pass and its full image, data in and frame drawn; rays, rays/s), and the number of
+     * workers; null until the ray tracer's panel has loaded.
+     */
+    tracer(): { renders: TraceTiming[]; workers: number } | null;
   };
 }
 
@@ -143,6 +166,8 @@ export function createApi(lab: Lab): VectorLabApi {
     redo: () => lab.redo(),
     fitView: () => lab.fitView(),
     idle: () => lab.idle(),
+    tracedImage: async () => tracedImageBase64(await tracedSection(lab)),
+    pickPixel: (x, y) => pickTracedPixel(lab, x, y),
     debug: {
       memory: () => lab.sceneView?.memory() ?? null,
       updateTimes: () => [...lab.updateTimes],
@@ -162,6 +187,10 @@ export function createApi(lab: Lab): VectorLabApi {
       labelRects: () => lab.sceneView?.labelRects() ?? [],
       contentInView: () => lab.sceneView?.contentInView(lab.drawables()) ?? true,
       registerDemo: (demo) => lab.registerDemo(demo),
+      tracer: () => {
+        const s = lab.companion(TRACER_PANEL);
+        return s && 'timings' in s ? JSON.parse(JSON.stringify((s as { timings(): unknown }).timings())) : null;
+      },
     },
   };
 }

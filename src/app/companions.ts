@@ -8,4 +8,6 @@ import type { PanelFactory } from '../ui/panel-section';
 
 export type CompanionLoader = () => Promise<{ readonly createPanel: PanelFactory }>;
 
-export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {};
+export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
+  tracer: () => import('../ui/traced-image-panel'),
+};

@@ -7,6 +7,7 @@ import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import type { LiveRegion } from '../ui/live-region';
 import type { Notice } from '../ui/notice';
+import type { PanelSection } from '../ui/panel-section';
 import type { CameraView, EmbedLayout } from './link-options';
 import type { MutableState, Rejection } from './state';
 
@@ -73,4 +74,6 @@ export interface LabCore {
   setCamera(camera: unknown): boolean;
   edit(values: MutableState, continuous: boolean): void;
   show(id: string, opts?: ShowOptions): boolean;
+  /** The companion panel `name` (src/app/companions.ts) once it has loaded, else undefined. */
+  companion(name: string): PanelSection | undefined;
 }

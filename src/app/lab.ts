@@ -18,6 +18,7 @@ import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import { acceptDrops } from '../ui/export';
 import { LiveRegion } from '../ui/live-region';
+import type { PanelSection } from '../ui/panel-section';
 import { Notice } from '../ui/notice';
 import { buildPicker } from '../ui/picker';
 import { Toolbar } from '../ui/toolbar';
@@ -354,6 +355,11 @@ export class Lab implements LabCore {
   /** Every handle's screen position (CSS pixels, relative to the viewport). */
   handleScreenPositions(): { name: string; x: number; y: number; visible: boolean }[] {
     return this.handles.screenPositions();
+  }
+
+  /** The companion panel `name` (src/app/companions.ts) once it has loaded, else undefined. */
+  companion(name: string): PanelSection | undefined {
+    return this.panels.companion(name);
   }
 
   /** The inputs panel (lil-gui fields). */

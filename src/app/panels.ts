@@ -41,8 +41,9 @@ export class Panels {
   readonly gui: GuiPanel;
   readonly share: SharePanel | null = null;
   private readonly sections: PanelSection[] = [];
-  /** Where companion sections go (between the values and the inputs). */
+  /** Where companion sections go (between the values and the inputs), and those placed at the top (before the formula). */
   private readonly companionSlot: HTMLElement;
+  private readonly topSlot: HTMLElement;
   private readonly companions = new Map<string, PanelSection>();
   private readonly partEl: HTMLElement;
   private readonly titleEl: HTMLElement;
@@ -65,6 +66,8 @@ export class Panels {
     this.errorEl = el('div', { class: 'vgl-error', role: 'alert', hidden: true });
 
     // The sections, in the order the panel shows them.
+    this.topSlot = el('div', { class: 'vgl-companions' });
+    this.sections.push({ element: this.topSlot });
     const formulaEl = section('Formula', 'Formula');
     this.formula = new FormulaPanel(formulaEl);
     this.sections.push({ element: formulaEl, update: (u) => this.formula.show(u.formula) });
@@ -106,7 +109,7 @@ export class Panels {
     if (opts.share && !embedded) {
       const shareEl = section('Share and export', 'Share & export');
       this.share = new SharePanel(shareEl, opts.share);
-      this.sections.push({ element: shareEl });
+      this.sections.push({ element: shareEl, open: () => this.share?.refresh() });
     }
 
     this.element = el('aside', { class: 'vgl-panel', 'aria-label': 'Demo panel' }, [
@@ -142,6 +145,11 @@ export class Panels {
     for (const s of this.sections) s.close?.();
   }
 
+  /** The companion panel `name` once it has loaded (shown or not), else undefined. */
+  companion(name: string): PanelSection | undefined {
+    return this.companions.get(name);
+  }
+
   /** Resolves when the formula is typeset for the last update. */
   idle(): Promise<void> {
     return this.formula.idle();
@@ -168,7 +176,7 @@ export class Panels {
         if (this.disposed || this.companions.has(name)) return;
         const s = createPanel(this.opts.context);
         this.companions.set(name, s);
-        this.companionSlot.append(s.element);
+        (s.placement === 'top' ? this.topSlot : this.companionSlot).append(s.element);
         const current = this.demo;
         s.element.hidden = !current?.panels?.includes(name);
         if (current && !s.element.hidden) {

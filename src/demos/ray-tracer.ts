@@ -7,7 +7,7 @@ import { compileScene, tracePixel, type CameraFrame, type CompiledScene, type Pi
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type FormulaView, type InputSpec } from './types';
 import { numText, ptText } from './format';
-import { IMAGE_HEIGHT, IMAGE_WIDTH, OBJECT, SCENE_DEFAULTS, optionsOf, pickedPixel, sceneOf } from './lib/tracer-scene';
+import { IMAGE_HEIGHT, IMAGE_WIDTH, OBJECT, PICK, SCENE_DEFAULTS, optionsOf, pickedPixel, sceneOf } from './lib/tracer-scene';
 import { imagePlane, rayChain, stepLines, treeDrawables, treeText } from './lib/tracer-tree';
 
 export interface RayTracerResult {
@@ -40,9 +40,9 @@ const inputs: readonly InputSpec[] = [
   { kind: 'point', name: 'B', description: 'centre of the blue cube (moves it)', default: SCENE_DEFAULTS.B, color: 'input3' },
   { kind: 'scalar', name: 'depth', description: 'reflection bounces traced after the primary ray (0–4)', default: 2, min: 0, max: 4, step: 1 },
   { kind: 'toggle', name: 'acne', description: 'start secondary rays exactly on the surface (no offset): shows the shadow acne', default: false },
-  { kind: 'scalar', name: 'px', description: 'picked pixel: column (0 = left)', default: 380, min: 0, max: IMAGE_WIDTH - 1, step: 1 },
-  { kind: 'scalar', name: 'py', description: 'picked pixel: row (0 = top)', default: 245, min: 0, max: IMAGE_HEIGHT - 1, step: 1 },
-  { kind: 'scalar', name: 'step', description: 'bounce shown in the picture and the formula (0 = the primary ray)', default: 0, min: 0, max: 4, step: 1 },
+  { kind: 'scalar', name: PICK.x, description: 'picked pixel: column (0 = left)', default: 380, min: 0, max: IMAGE_WIDTH - 1, step: 1 },
+  { kind: 'scalar', name: PICK.y, description: 'picked pixel: row (0 = top)', default: 245, min: 0, max: IMAGE_HEIGHT - 1, step: 1 },
+  { kind: 'scalar', name: PICK.step, description: 'bounce shown in the picture and the formula (0 = the primary ray)', default: 0, min: 0, max: 4, step: 1 },
 ];
 
 /** Every input but `keep`: what a task locks. */
@@ -100,13 +100,13 @@ export default defineDemo<RayTracerResult>({
   part: 4,
   topics: [11, 12, 17, 18, 19, 20, 21, 22, 23, 24],
   explanation:
-    'A ray tracer is the notes put to work. The viewer axes of the camera send a ray P0 + t v from the eye through every pixel; the nearest of its hits over the spheres, the ellipsoid, the plane, the polygon and the cube is what the pixel sees. ' +
-    'The outward normal N there shades it (Lambert: the cosine of the angle to each light), a shadow ray toward each light asks whether something is in the way, and on a shiny surface the reflected ray R = L − 2 (L • N) N bounces on. ' +
-    'The traced image is computed by the same core, live; click a pixel of it to see its rays here, one bounce at a time.',
+    'The notes put to work: a ray P0 + t v from the eye through each pixel (the viewer axes), the nearest of its hits over every object (the intersections), ' +
+    'Lambert shading from the outward normal N, a shadow ray toward each light, and on a shiny surface the reflected ray R = L − 2 (L • N) N. ' +
+    'The image is traced by the same core, live: click a pixel to see its rays, one bounce at a time.',
   dim: 3,
-  view: [1.3, 0.9, 0.45],
+  view: [1, 0.55, 1.07], // from the front right, above: the camera and its image plane in front, the scene behind
   inputs,
-  panels: ['tracer'],
+  panels: ['tracer'], // the traced image (src/ui/traced-image-panel.ts)
   preset: {
     label: 'Instructive: shadow acne — without the offset, this pixel’s shadow rays hit the red sphere itself',
     state: { acne: true, px: 238, py: 189 },
@@ -140,7 +140,8 @@ export default defineDemo<RayTracerResult>({
     if (c.kind !== 'ok') return { scene, options, pixel, compiled: null, cameraMessage: c.message, trace: null, nodes: [], step: 0 };
     const trace = tracePixel(c.value, pixel[0], pixel[1], IMAGE_WIDTH, IMAGE_HEIGHT, options);
     const nodes = rayChain(trace.ray);
-    const s = typeof state.step === 'number' && Number.isFinite(state.step) ? Math.round(state.step) : 0;
+    const asked = state[PICK.step];
+    const s = typeof asked === 'number' && Number.isFinite(asked) ? Math.round(asked) : 0;
     return { scene, options, pixel, compiled: c.value, cameraMessage: null, trace, nodes, step: Math.max(0, Math.min(nodes.length - 1, s)) };
   },
   draw(_state, r) {

@@ -39,6 +39,12 @@ export interface PanelContext {
 export interface PanelSection {
   /** Its element, usually a `<section class="vgl-section" aria-label="…">`; the panel places it. */
   readonly element: HTMLElement;
+  /**
+   * Where a companion goes: 'top' right under the demo's title, before the formula (the ray
+   * tracer's image, the demo's main picture after the 3D view); otherwise between the values
+   * and the inputs.
+   */
+  readonly placement?: 'top';
   /** A demo opened (a demo switch, or the same demo re-shown): rebuild for it. */
   open?(demo: DemoDefinition<any>, state: DemoState): void;
   /** After every update of the state (drag, field, undo, setState…). */

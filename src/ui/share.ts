@@ -17,6 +17,17 @@ export interface ShareCallbacks {
   exportJson(): void;
   importFile(file: File): void;
   pickFile(): void;
+  /** More things to save for the current demo (e.g. the ray tracer's image), shown after the PNG and JSON buttons. */
+  extraExports?(): readonly ShareExtra[];
+}
+
+/** One more export button of a demo. */
+export interface ShareExtra {
+  /** Its `data-action`, e.g. "export-traced-png". */
+  readonly action: string;
+  readonly text: string;
+  readonly title: string;
+  run(): void;
 }
 
 /** Copies `text` to the clipboard; false when the browser refused (then the caller shows it). */
@@ -36,6 +47,8 @@ export class SharePanel {
   private readonly outputLabel: HTMLElement;
   private readonly field: HTMLTextAreaElement;
   private readonly status: HTMLElement;
+  private readonly extras: HTMLElement;
+  private extraActions = '';
 
   constructor(host: HTMLElement, private readonly cb: ShareCallbacks) {
     const button = (action: string, text: string, title: string, onClick: () => void) => {
@@ -58,10 +71,25 @@ export class SharePanel {
         button('export-json', 'Save state (JSON)', 'Save the values as a file you can open again later', () => cb.exportJson()),
         button('import-json', 'Open state…', 'Open a saved state file (or drop it on the lab)', () => cb.pickFile()),
       ]),
+      (this.extras = el('div', { class: 'vgl-buttons', hidden: true })),
       this.status,
       this.output,
     ]);
     host.append(this.element);
+  }
+
+  /** Shows the current demo's extra export buttons ({@link ShareCallbacks.extraExports}); call when a demo opens. */
+  refresh(): void {
+    const extras = this.cb.extraExports?.() ?? [];
+    const actions = extras.map((x) => x.action).join(' ');
+    if (actions === this.extraActions) return;
+    this.extraActions = actions;
+    this.extras.replaceChildren(...extras.map((x) => {
+      const b = el('button', { type: 'button', class: 'vgl-button', 'data-action': x.action, text: x.text, title: x.title });
+      b.addEventListener('click', () => x.run());
+      return b;
+    }));
+    this.extras.hidden = extras.length === 0;
   }
 
   /** Says something in the status line (plain text). */

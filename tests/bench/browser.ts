@@ -28,6 +28,7 @@ import { gzipSync } from 'node:zlib';
 import { chromium, type Page } from 'playwright-core';
 import type { BenchSection } from './harness';
 import { printTable } from './harness';
+import { measureTracer } from './browser-tracer';
 
 /** The update budget of issue 3 (ms, main thread, every demo). */
 export const UPDATE_BUDGET_MS = 1;
@@ -398,6 +399,10 @@ export const browserSection: BenchSection = {
         console.log(`all demos: baseline p50 ${ms(q(ball, 0.5))} / p95 ${ms(q(ball, 0.95))} ms; this build p50 ${ms(q(all, 0.5))} / p95 ${ms(q(all, 0.95))} ms`);
         await basePage.context().close();
       }
+
+      // The ray tracer's image: drag → coarse frame, → full image (browser-tracer.ts).
+      console.log('\nray tracer (issue 8):');
+      await measureTracer(page);
 
       // Render on demand: no frame while nothing changes.
       await page.waitForTimeout(300);

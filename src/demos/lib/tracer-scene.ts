@@ -17,6 +17,9 @@ import type { DemoState } from '../types';
 export const IMAGE_WIDTH = 640;
 export const IMAGE_HEIGHT = 480;
 
+/** The state keys of the picked pixel and of the bounce shown (the traced-image panel sets them). */
+export const PICK = { x: 'px', y: 'py', step: 'step' } as const;
+
 /** The indices of the scene's objects (also the object-id buffer's values). */
 export const OBJECT = { ground: 0, sphere1: 1, sphere2: 2, ellipsoid: 3, pentagon: 4, cube: 5 } as const;
 
@@ -92,5 +95,5 @@ export function optionsOf(state: DemoState): TraceOptions {
 /** The picked pixel of the state, as integer coordinates inside the image. */
 export function pickedPixel(state: DemoState): readonly [number, number] {
   const at = (v: unknown, size: number) => (typeof v === 'number' && Number.isFinite(v) ? Math.max(0, Math.min(size - 1, Math.round(v))) : 0);
-  return [at(state.px, IMAGE_WIDTH), at(state.py, IMAGE_HEIGHT)];
+  return [at(state[PICK.x], IMAGE_WIDTH), at(state[PICK.y], IMAGE_HEIGHT)];
 }
