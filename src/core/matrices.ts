@@ -82,7 +82,48 @@ function detByElimination(m: Matrix): number {
  * column j of b (SPEC topic 8). Not commutative. Throws when the inner sizes differ.
  */
 export function matMul(a: Matrix, b: Matrix): Matrix {
+  // Performance: two 4 × 4 matrices of finite numbers (the homogeneous transforms) take an
+  // unrolled product with one check of the 32 entries; the same sums in the same order as
+  // `multiply`, so the same doubles. Anything else (or an overflow) goes the general way.
+  if (is4x4(a) && is4x4(b)) {
+    const out = product4x4(a, b);
+    if (out !== null) return out;
+  }
   return multiply('matMul', 'a', a, 'b', b);
+}
+
+/** True when m is 4 rows of 4 finite numbers (`x − x` is 0 only for a finite x). */
+function is4x4(m: unknown): m is Matrix {
+  if (!Array.isArray(m) || m.length !== 4) return false;
+  let s = 0;
+  for (let i = 0; i < 4; i++) {
+    const r: unknown = m[i];
+    if (!Array.isArray(r) || r.length !== 4) return false;
+    const x = r[0], y = r[1], z = r[2], w = r[3];
+    if (typeof x !== 'number' || typeof y !== 'number' || typeof z !== 'number' || typeof w !== 'number') return false;
+    s += x - x + (y - y) + (z - z) + (w - w);
+  }
+  return s === 0;
+}
+
+/** Row `ai` (4 entries) times the 4 × 4 matrix b, unrolled: `0 + a₀ b₀ⱼ + a₁ b₁ⱼ + a₂ b₂ⱼ + a₃ b₃ⱼ`. */
+function row4(ai: readonly number[], b: Matrix): number[] {
+  const b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+  const x0 = ai[0], x1 = ai[1], x2 = ai[2], x3 = ai[3];
+  return [
+    0 + x0 * b0[0] + x1 * b1[0] + x2 * b2[0] + x3 * b3[0],
+    0 + x0 * b0[1] + x1 * b1[1] + x2 * b2[1] + x3 * b3[1],
+    0 + x0 * b0[2] + x1 * b1[2] + x2 * b2[2] + x3 * b3[2],
+    0 + x0 * b0[3] + x1 * b1[3] + x2 * b2[3] + x3 * b3[3],
+  ];
+}
+
+/** The 4 × 4 product row by row (as `multiply` sums it), or null when an entry is not finite. */
+function product4x4(a: Matrix, b: Matrix): Matrix | null {
+  const out = [row4(a[0], b), row4(a[1], b), row4(a[2], b), row4(a[3], b)];
+  let s = 0;
+  for (const r of out) s += r[0] - r[0] + (r[1] - r[1]) + (r[2] - r[2]) + (r[3] - r[3]);
+  return s === 0 ? out : null;
 }
 
 /**
@@ -111,14 +152,7 @@ function multiply(fn: string, nameA: string, a: Matrix, nameB: string, b: Matrix
     const ai = a[i];
     let row: number[];
     if (by4) {
-      const b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-      const x0 = ai[0], x1 = ai[1], x2 = ai[2], x3 = ai[3];
-      row = [
-        0 + x0 * b0[0] + x1 * b1[0] + x2 * b2[0] + x3 * b3[0],
-        0 + x0 * b0[1] + x1 * b1[1] + x2 * b2[1] + x3 * b3[1],
-        0 + x0 * b0[2] + x1 * b1[2] + x2 * b2[2] + x3 * b3[2],
-        0 + x0 * b0[3] + x1 * b1[3] + x2 * b2[3] + x3 * b3[3],
-      ];
+      row = row4(ai, b);
     } else {
       row = [];
       for (let j = 0; j < p; j++) {

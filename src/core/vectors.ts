@@ -5,7 +5,7 @@
  * project onto) come back as a {@link Degenerate} value, never as NaN.
  */
 import type { Vec, Vec3, Matrix, Built, Degenerate } from './types';
-import { assertSameDim, assertVec, assertVec3, assertFinite } from './validate';
+import { assertSameDim, assertVec, assertVec3, assertFinite, isFiniteVec3 } from './validate';
 import { isNegligible } from './tolerance';
 
 /** @internal Builds a degenerate result. */
@@ -247,6 +247,12 @@ export function isPerpendicular(a: Vec, b: Vec): boolean {
  * `|a| |b| sin θ`, direction by the right-hand rule in a right-handed frame.
  */
 export function cross(a: Vec3, b: Vec3): Vec3 {
+  // Performance: the fast checks and the plain formula first (crossUnchecked's arithmetic, one
+  // allocation); the naming checks only to explain a failure, the rescaled form only on overflow.
+  if (isFiniteVec3(a) && isFiniteVec3(b)) {
+    const x = a[1] * b[2] - a[2] * b[1] + 0, y = a[2] * b[0] - a[0] * b[2] + 0, z = a[0] * b[1] - a[1] * b[0] + 0;
+    if (x - x + (y - y) + (z - z) === 0) return [x, y, z];
+  }
   assertVec3('cross', 'a', a);
   assertVec3('cross', 'b', b);
   // Fix: was crossUnchecked, which returns NaN for e.g. a × a with a = <1e300, 1e300, 0>.

@@ -4,9 +4,9 @@
  * intersectRaySphere, three's Ray.intersectSphere and the textbook quadratic.
  */
 import * as THREE from 'three';
-import { intersectRaySphere, type Vec3 } from '../../src/core';
+import { intersectRaySphere, intersectRaysSphere, rayBatchOf, type Vec3 } from '../../src/core';
 import { exactSphereT, exactSurfaceDistance } from '../core/intersections/support/exact';
-import { printTable, rng, type BenchSection } from './harness';
+import { printTable, rng, type BenchFigures, type BenchSection } from './harness';
 
 /** The notes' formula verbatim in doubles: t = ((A • v) − sqrt((A • v)² − |v|² (|A|² − r²))) / |v|². */
 export function naiveSphereT(o: Vec3, v: Vec3, c: Vec3, r: number): number | null {
@@ -51,8 +51,11 @@ function stats(xs: number[]): { median: number; max: number } {
 
 const sci = (x: number) => (x === 0 ? '0' : x.toExponential(2));
 
-function compare(title: string, list: Case[]): void {
-  const tErr = { ours: [] as number[], three: [] as number[], naive: [] as number[] };
+function compare(title: string, list: Case[]): BenchFigures {
+  const tErr = { ours: [] as number[], batch: [] as number[], three: [] as number[], naive: [] as number[] };
+  // The batch kernel on the same rays (each against its own sphere: batches of one ray).
+  const tBatch = new Float64Array(1);
+  let batchSame = 0;
   const surf = { ours: [] as number[], three: [] as number[] };
   let threeMisses = 0, naiveMisses = 0;
   const ray = new THREE.Ray();
@@ -63,6 +66,9 @@ function compare(title: string, list: Case[]): void {
     if (h.kind !== 'hit') throw new Error('accuracy bench: our intersection missed a hit');
     tErr.ours.push(Math.abs(h.t - k.exact) / k.exact);
     surf.ours.push(Math.abs(exactSurfaceDistance(h.point, k.c, k.r)));
+    intersectRaysSphere(rayBatchOf([{ origin: k.o, direction: k.d }]), { center: k.c, radius: k.r }, tBatch);
+    tErr.batch.push(Math.abs(tBatch[0] - k.exact) / k.exact);
+    if (Object.is(tBatch[0], h.t)) batchSame++;
     ray.origin.set(...k.o);
     ray.direction.set(...k.d);
     sphere.center.set(...k.c);
@@ -89,12 +95,16 @@ function compare(title: string, list: Case[]): void {
     ['method', 'rel. error of t (median)', '(max)', 'hit point off the surface (median)', '(max)', 'false misses'],
     [
       row('ours (intersectRaySphere)', tErr.ours, surf.ours, 0),
+      row('ours, batch (intersectRaysSphere)', tErr.batch, null, tErr.batch.filter((e) => !(e < Infinity)).length),
       row('three.js (Ray.intersectSphere)', tErr.three, surf.three, threeMisses),
       row('textbook quadratic', tErr.naive, null, naiveMisses),
     ],
   );
   const ratio = stats(surf.three).median / stats(surf.ours).median;
   console.log(`ours: the hit point is ${ratio.toExponential(1)}× nearer the true surface than three's (medians).`);
+  console.log(`batch: the same t as the per-call function (the same double) for ${batchSame} / ${list.length} rays.`);
+  const fig = (t: number[]) => ({ medianRelError: stats(t).median, maxRelError: stats(t).max });
+  return { ours: fig(tErr.ours), batch: { ...fig(tErr.batch), sameAsPerCall: batchSame, of: list.length }, three: { ...fig(tErr.three), falseMisses: threeMisses }, textbook: { ...fig(tErr.naive), falseMisses: naiveMisses } };
 }
 
 export const accuracySection: BenchSection = {
@@ -110,8 +120,9 @@ export const accuracySection: BenchSection = {
 
     // 2. Oblique rays from the origin, unit directions, the unit sphere 1e7 away; the line passes
     //    the centre at q < 0.9 (ordinary) and at q in [0.9999, 0.99999] (grazing).
-    compare('1,000 oblique rays (unit directions), line at q < 0.9 from the centre', cases(0, 0.9, 7, 1000));
-    compare('1,000 grazing rays, q in [0.9999, 0.99999] (chord 0.009 … 0.03)', cases(0.9999, 0.99999, 8, 1000));
+    const oblique = compare('1,000 oblique rays (unit directions), line at q < 0.9 from the centre', cases(0, 0.9, 7, 1000));
+    const grazing = compare('1,000 grazing rays, q in [0.9999, 0.99999] (chord 0.009 … 0.03)', cases(0.9999, 0.99999, 8, 1000));
     console.log(`one ulp of 1e7 is ${sci(2 ** -29)}: no double point can be much nearer the surface than that.`);
+    return { accuracy: { sphere1e7: { oblique, grazing } } };
   },
 };

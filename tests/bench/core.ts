@@ -8,7 +8,7 @@ import {
   cross, intersectRayPlane, intersectRayPolygon, intersectRaySphere, matMul,
   type Matrix, type Plane, type Ray, type Sphere, type Vec3,
 } from '../../src/core';
-import { formatOps, measurePair, printTable, rng, type BenchCase, type BenchSection } from './harness';
+import { formatOps, measurePair, pairFigures, printTable, rng, type BenchCase, type BenchFigures, type BenchSection } from './harness';
 
 const N = 4096; // inputs per case (a power of two: the loops index with i & MASK)
 const MASK = N - 1;
@@ -28,6 +28,8 @@ const v3 = (p: Vec3) => new THREE.Vector3(p[0], p[1], p[2]);
 /** A pair of cases (ours, three's) for one operation. */
 interface Pair {
   readonly label: string;
+  /** Its name in the JSON figures (`perCall.<key>`). */
+  readonly key: string;
   readonly ours: BenchCase;
   readonly three: BenchCase;
   /** Fraction of inputs that hit (for intersections), as a sanity check that both agree. */
@@ -53,6 +55,7 @@ function spherePair(): Pair {
   const target = new THREE.Vector3();
   return {
     label: 'ray–sphere',
+    key: 'sphere',
     ours: {
       name: 'intersectRaySphere',
       run(n) {
@@ -97,6 +100,7 @@ function planePair(): Pair {
   const target = new THREE.Vector3();
   return {
     label: 'ray–plane',
+    key: 'plane',
     ours: {
       name: 'intersectRayPlane',
       run(n) {
@@ -148,6 +152,7 @@ function trianglePair(): Pair {
   const target = new THREE.Vector3();
   return {
     label: 'ray–triangle',
+    key: 'triangle',
     ours: {
       name: 'intersectRayPolygon (triangle)',
       run(n) {
@@ -194,6 +199,7 @@ function matMulPair(): Pair {
   const target = new THREE.Matrix4();
   return {
     label: 'matMul 4×4',
+    key: 'matMul',
     ours: {
       name: 'matMul',
       run(n) {
@@ -227,6 +233,7 @@ function crossPair(): Pair {
   const target = new THREE.Vector3();
   return {
     label: 'cross',
+    key: 'cross',
     ours: {
       name: 'cross',
       run(n) {
@@ -248,13 +255,15 @@ function crossPair(): Pair {
 
 export const speedSection: BenchSection = {
   name: 'speed',
-  title: 'Speed: the core vs three.js (ops/s, median of 7 interleaved rounds; ratio = ours / three)',
+  title: 'Speed, per call: the core vs three.js (ops/s, median of 7 interleaved rounds; ratio = ours / three)',
   run() {
     const pairs = [spherePair(), planePair(), trianglePair(), matMulPair(), crossPair()];
     const rows: string[][] = [];
+    const perCall: Record<string, BenchFigures> = {};
     for (const p of pairs) {
       const [ours, three] = measurePair(p.ours, p.three);
       const ratio = ours.opsPerSec / three.opsPerSec;
+      perCall[p.key] = pairFigures(ours, three);
       rows.push([
         p.label,
         `${p.ours.name}`,
@@ -271,5 +280,6 @@ export const speedSection: BenchSection = {
         'returns a fresh immutable result (an object and a point tuple); three checks nothing and writes\n' +
         'into a target the caller owns. Ours also takes any |v| and uses the stable (more costly) forms.',
     );
+    return { perCall };
   },
 };

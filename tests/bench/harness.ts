@@ -125,10 +125,43 @@ export interface BenchContext {
   readonly root: string;
 }
 
+/**
+ * The figures a section measured, for `npm run bench -- --json` (nested by name, e.g.
+ * `{ perCall: { sphere: { ratio } } }` is the figure `perCall.sphere.ratio`).
+ */
+export interface BenchFigures {
+  readonly [key: string]: number | string | boolean | null | readonly number[] | BenchFigures;
+}
+
 /** One section of `npm run bench`; sections print in order. Append new ones in main.ts. */
 export interface BenchSection {
   /** Short name, used to select sections: `npm run bench -- speed`. */
   readonly name: string;
   readonly title: string;
-  run(ctx: BenchContext): void | Promise<void>;
+  /** Prints the readable report; returns the figures for `--json` (sections that have some). */
+  run(ctx: BenchContext): void | BenchFigures | Promise<void | BenchFigures>;
+}
+
+/** Deep-merges b into a (sections may add to the same group, e.g. `tracer`). */
+export function mergeFigures(a: BenchFigures, b: BenchFigures): BenchFigures {
+  const out: Record<string, BenchFigures[string]> = { ...a };
+  for (const [k, v] of Object.entries(b)) {
+    const prev = out[k];
+    out[k] = isGroup(prev) && isGroup(v) ? mergeFigures(prev, v) : v;
+  }
+  return out;
+}
+
+function isGroup(x: unknown): x is BenchFigures {
+  return typeof x === 'object' && x !== null && !Array.isArray(x);
+}
+
+/** ops/s of ours and three's, and their ratio (the figures of one compared operation). */
+export function pairFigures(ours: Measurement, three: Measurement): BenchFigures {
+  return { oursPerSecond: Math.round(ours.opsPerSec), threePerSecond: Math.round(three.opsPerSec), ratio: round3(ours.opsPerSec / three.opsPerSec) };
+}
+
+/** x to 3 significant digits (for the JSON). */
+export function round3(x: number): number {
+  return Number(x.toPrecision(3));
 }

@@ -2,23 +2,45 @@
  * `npm run bench` (tests/bench/run.mjs bundles this file with esbuild and calls `main`).
  * Sections print in order; append new ones (e.g. browser figures) to `sections`.
  * `npm run bench -- speed size` runs only the named sections.
+ * `npm run bench -- --json` prints one JSON object instead of the readable report: the figures of
+ * the Node sections (speed, batch, tracer, accuracy, size; name others to add them), measured in
+ * the same run, with the machine's load average before and after.
  */
+import { cpus, loadavg } from 'node:os';
 import { accuracySection } from './accuracy';
+import { batchSection } from './batch';
 import { browserSection, bundleSection } from './browser';
 import { speedSection } from './core';
-import { checksum, type BenchContext, type BenchSection } from './harness';
+import { checksum, mergeFigures, type BenchContext, type BenchFigures, type BenchSection } from './harness';
 import { sizeSection } from './size';
+import { tracerSection } from './tracer';
 
-export const sections: BenchSection[] = [speedSection, accuracySection, sizeSection, bundleSection, browserSection];
+export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, sizeSection, bundleSection, browserSection];
 
-export async function main({ root, only }: BenchContext & { only: readonly string[] }): Promise<void> {
-  const unknown = only.filter((n) => !sections.some((s) => s.name === n));
+/** The sections `--json` runs when none is named (the ones that need no build and no browser). */
+const JSON_DEFAULT = ['speed', 'batch', 'tracer', 'accuracy', 'size'];
+
+export async function main({ root, only: args }: BenchContext & { only: readonly string[] }): Promise<void> {
+  const json = args.includes('--json');
+  const named = args.filter((a) => a !== '--json');
+  const unknown = named.filter((n) => !sections.some((s) => s.name === n));
   if (unknown.length > 0) throw new Error(`unknown bench section(s): ${unknown.join(', ')}; known: ${sections.map((s) => s.name).join(', ')}`);
-  console.log(`Vector Geometry Lab bench — Node ${process.version}, ${process.arch}`);
-  for (const s of sections) {
-    if (only.length > 0 && !only.includes(s.name)) continue;
-    console.log(`\n## ${s.title}\n`);
-    await s.run({ root });
+  const only = named.length > 0 ? named : json ? JSON_DEFAULT : [];
+  const load = () => loadavg().map((x) => Number(x.toFixed(2)));
+  let figures: BenchFigures = { node: process.version, cpus: cpus().length, loadAverageBefore: load() };
+  const log = console.log;
+  if (json) console.log = () => {}; // the readable report is not printed with --json
+  try {
+    console.log(`Vector Geometry Lab bench — Node ${process.version}, ${process.arch}`);
+    for (const s of sections) {
+      if (only.length > 0 && !only.includes(s.name)) continue;
+      console.log(`\n## ${s.title}\n`);
+      const f = await s.run({ root });
+      if (f) figures = mergeFigures(figures, f);
+    }
+    console.log(`\n(checksum of every benchmarked result, so none is dead code: ${checksum().toPrecision(6)})`);
+  } finally {
+    console.log = log;
   }
-  console.log(`\n(checksum of every benchmarked result, so none is dead code: ${checksum().toPrecision(6)})`);
+  if (json) console.log(JSON.stringify({ ...figures, loadAverageAfter: load(), checksum: checksum() }, null, 2));
 }
