@@ -35,6 +35,7 @@ export function polygonNormalUnchecked(pts: readonly Vec3[]): { normal: Vec3; sc
   // differences by a power of two after subtracting (so 1 / extent stays finite), then by 1 / extent.
   let ext = 0;
   for (const p of pts) for (let j = 0; j < 3; j++) ext = Math.max(ext, Math.abs(p[j] - p0[j]));
+  if (ext >= 1e-140 && ext <= 1e140) return fanNormalOrdinary(pts);
   const pre = ext > 1e140 ? 2 ** -600 : 1;
   const diff = (p: Vec3): Vec3 => [p[0] * pre - p0[0] * pre, p[1] * pre - p0[1] * pre, p[2] * pre - p0[2] * pre];
   let ext1 = 0;
@@ -55,6 +56,33 @@ export function polygonNormalUnchecked(pts: readonly Vec3[]): { normal: Vec3; sc
     scale += lengthUnchecked(a) * lengthUnchecked(b);
   }
   return { normal: [nx, ny, nz], scale };
+}
+
+/**
+ * {@link polygonNormalUnchecked} when no rescaling is needed (every factor 1): the same sums on
+ * plain numbers, without the per-vertex arrays (performance: the polyhedron kernels prepare
+ * their faces with it on every call).
+ */
+function fanNormalOrdinary(pts: readonly Vec3[]): { normal: Vec3; scale: number } {
+  const p0 = pts[0];
+  let nx = 0, ny = 0, nz = 0, scale = 0;
+  let ax = pts[1][0] - p0[0], ay = pts[1][1] - p0[1], az = pts[1][2] - p0[2];
+  let la = plainLength(ax, ay, az);
+  for (let i = 2; i < pts.length; i++) {
+    const bx = pts[i][0] - p0[0], by = pts[i][1] - p0[1], bz = pts[i][2] - p0[2];
+    // crossUnchecked's components, `+ 0` included.
+    nx += ay * bz - az * by + 0; ny += az * bx - ax * bz + 0; nz += ax * by - ay * bx + 0;
+    const lb = plainLength(bx, by, bz);
+    scale += la * lb;
+    ax = bx; ay = by; az = bz; la = lb;
+  }
+  return { normal: [nx, ny, nz], scale };
+}
+
+/** lengthUnchecked of (x, y, z): the same double, without an array in its ordinary range. */
+function plainLength(x: number, y: number, z: number): number {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  return m === 0 ? 0 : m >= 1e-150 && m <= 1e150 ? Math.sqrt(x * x + y * y + z * z) : lengthUnchecked([x, y, z]);
 }
 
 /**

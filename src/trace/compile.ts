@@ -29,6 +29,12 @@ interface CompiledBase {
   readonly id: string;
   readonly name: string;
   readonly material: Material;
+  /**
+   * A sphere that contains the object (ellipsoids, polygons, polyhedra): the renderer tests a
+   * ray against the object only when its line passes within it (a conservative cull, so the
+   * result is the same as without it).
+   */
+  readonly bounds?: { readonly center: Vec3; readonly radius: number };
 }
 
 /** One object, ready for the core's intersections; `normal`: the unit normal of a flat one. */
@@ -99,12 +105,21 @@ function unit(v: Vec3): Vec3 {
   return u.kind === 'ok' ? doubles(u.value[0], u.value[1], u.value[2]) : doubles(0, 0, 0);
 }
 
+/** A sphere containing the points: their centroid and the largest distance from it. */
+function boundingSphere(points: readonly Vec3[]): { center: Vec3; radius: number } {
+  const c = [0, 1, 2].map((i) => points.reduce((s, p) => s + p[i], 0) / points.length);
+  const center = doubles(c[0], c[1], c[2]);
+  return { center, radius: Math.max(...points.map((p) => Math.hypot(p[0] - c[0], p[1] - c[1], p[2] - c[2]))) };
+}
+
 /** Checks and prepares one object; null when it can never be hit (with a note why). */
 function compileObject(o: SceneObject, index: number, notes: string[]): CompiledObject | null {
   const f = `scene.objects[${index}]`;
   if (!o || typeof o !== 'object') fail(f, 'must be a scene object');
   if (typeof o.id !== 'string' || typeof o.name !== 'string') fail(f, 'must have a string id and name');
-  const base = { index, id: o.id, name: o.name, material: material(`${f}.material`, o.material) };
+  // Every compiled object has the same properties in the same order (one hidden class for V8:
+  // the renderer reads obj.kind, obj.shape, … per hit, and a mix of shapes would slow every read).
+  const base = { index, id: o.id, name: o.name, material: material(`${f}.material`, o.material), kind: o.kind, shape: null as unknown, normal: undefined, faceNormals: undefined, bounds: undefined };
   switch (o.kind) {
     case 'sphere':
       return { ...base, kind: 'sphere', shape: { center: vec3(`${f}.center`, o.center), radius: num(`${f}.radius`, o.radius, 0) } };
@@ -115,7 +130,8 @@ function compileObject(o: SceneObject, index: number, notes: string[]): Compiled
         notes.push(`${o.name}: a half-axis is zero, so the ellipsoid is flat and is never hit`);
         return null;
       }
-      return { ...base, kind: 'ellipsoid', shape: { center: vec3(`${f}.center`, o.center), radii } };
+      const center = vec3(`${f}.center`, o.center);
+      return { ...base, kind: 'ellipsoid', shape: { center, radii }, bounds: { center, radius: Math.max(...radii) } };
     }
     case 'plane': {
       const normal = vec3(`${f}.normal`, o.normal);
@@ -134,7 +150,7 @@ function compileObject(o: SceneObject, index: number, notes: string[]): Compiled
         notes.push(`${o.name}: ${n.message}; it is never hit`);
         return null;
       }
-      return { ...base, kind: 'polygon', shape: vertices, normal: unit(n.value) };
+      return { ...base, kind: 'polygon', shape: vertices, normal: unit(n.value), bounds: boundingSphere(vertices) };
     }
     case 'polyhedron': {
       if (!Array.isArray(o.vertices) || !Array.isArray(o.faces)) fail(f, 'must have vertices and faces arrays');
@@ -153,7 +169,7 @@ function compileObject(o: SceneObject, index: number, notes: string[]): Compiled
         }
         faceNormals.push(unit(n.value));
       }
-      return { ...base, kind: 'polyhedron', shape: { vertices, faces }, faceNormals };
+      return { ...base, kind: 'polyhedron', shape: { vertices, faces }, faceNormals, bounds: boundingSphere(vertices) };
     }
     default:
       return fail(`${f}.kind`, `must be sphere, ellipsoid, plane, polygon or polyhedron, got ${String((o as { kind?: unknown }).kind)}`);

@@ -7,7 +7,7 @@
  */
 import {
   createRayBatch, intersectRaysEllipsoid, intersectRaysPlane, intersectRaysPolygon, intersectRaysPolyhedron, intersectRaysSphere,
-  type RayBatch,
+  type RayBatch, type Vec3,
 } from '../core';
 import { doubles, primaryDirection, type CompiledObject, type CompiledScene } from './compile';
 import { clampDepth } from './pixel';
@@ -63,6 +63,11 @@ class Level {
   readonly from: Int32Array;
   readonly term: Float64Array;
   readonly shadowT: Float64Array;
+  readonly shadowObj: Int32Array;
+  readonly shadowFace: Int32Array;
+  /** The rays that pass near a bounded object, and which ray each is. */
+  readonly culled: RayBatch;
+  readonly index: Int32Array;
 
   constructor(n: number) {
     this.rays = createRayBatch(n);
@@ -78,6 +83,10 @@ class Level {
     this.from = new Int32Array(n);
     this.term = new Float64Array(n);
     this.shadowT = new Float64Array(n);
+    this.shadowObj = new Int32Array(n);
+    this.shadowFace = new Int32Array(n);
+    this.culled = createRayBatch(n);
+    this.index = new Int32Array(n);
   }
 }
 
@@ -98,22 +107,86 @@ export class RenderBuffers {
 /** A batch view of the first `count` rays of `b`. */
 const view = (b: RayBatch, count: number): RayBatch => ({ count, origins: b.origins, directions: b.directions });
 
-/** The nearest hit of every ray of the level (t, object, face), over all objects in order. */
-function nearest(objects: readonly CompiledObject[], L: Level, count: number): void {
-  L.t.fill(Infinity, 0, count);
-  L.obj.fill(-1, 0, count);
-  const rays = view(L.rays, count);
+/**
+ * Rays `0 … count − 1` of `rays` whose line passes within the sphere (C, R): copied into `into`
+ * (which ray each is in `index`); returns how many. Conservative: `|A × v|² ≤ R'² |v|²` with
+ * A = C − P0 (Lagrange's identity for the line's distance from C) and R' = R (1 + 1e-7), plus
+ * 1e-12 |A|² |v|² for the rounding of A far away; a ray it drops cannot hit the object.
+ */
+function cull(rays: RayBatch, count: number, center: Vec3, radius: number, into: RayBatch, index: Int32Array): number {
+  const o = rays.origins, d = rays.directions, co = into.origins, cd = into.directions;
+  const cx = center[0], cy = center[1], cz = center[2], r2 = radius * radius * (1 + 2e-7);
+  let n = 0;
+  for (let i = 0, j = 0; i < count; i++, j += 3) {
+    const ax = cx - o[j], ay = cy - o[j + 1], az = cz - o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
+    const px = ay * vz - az * vy, py = az * vx - ax * vz, pz = ax * vy - ay * vx;
+    const vv = vx * vx + vy * vy + vz * vz;
+    if (!(px * px + py * py + pz * pz <= (r2 + 1e-12 * (ax * ax + ay * ay + az * az)) * vv)) continue;
+    const k = 3 * n;
+    co[k] = o[j]; co[k + 1] = o[j + 1]; co[k + 2] = o[j + 2];
+    cd[k] = vx; cd[k + 1] = vy; cd[k + 2] = vz;
+    index[n++] = i;
+  }
+  return n;
+}
+
+/**
+ * The nearest hit (t, object, face) of each of the `count` rays, over all objects in order
+ * (on equal t the earlier object): into `t`, `obj`, `face`. An object with bounds is tested on
+ * the rays that pass near it only.
+ */
+function nearestOf(objects: readonly CompiledObject[], rays: RayBatch, count: number, L: Level, t: Float64Array, obj: Int32Array, face: Int32Array): void {
+  t.fill(Infinity, 0, count);
+  obj.fill(-1, 0, count);
+  const all = view(rays, count);
   for (let k = 0; k < objects.length; k++) {
-    intersectBatch(objects[k], rays, L.tmpT, L.tmpFace);
-    const polyhedron = objects[k].kind === 'polyhedron';
-    for (let i = 0; i < count; i++) {
-      if (L.tmpT[i] < L.t[i]) {
-        L.t[i] = L.tmpT[i];
-        L.obj[i] = k;
-        L.face[i] = polyhedron ? L.tmpFace[i] : -1;
+    const o = objects[k];
+    const polyhedron = o.kind === 'polyhedron';
+    if (o.bounds === undefined) {
+      intersectBatch(o, all, L.tmpT, L.tmpFace);
+      for (let i = 0; i < count; i++) {
+        if (L.tmpT[i] < t[i]) { t[i] = L.tmpT[i]; obj[i] = k; face[i] = polyhedron ? L.tmpFace[i] : -1; }
       }
+      continue;
+    }
+    const n = cull(rays, count, o.bounds.center, o.bounds.radius, L.culled, L.index);
+    if (n === 0) continue;
+    intersectBatch(o, view(L.culled, n), L.tmpT, L.tmpFace);
+    for (let c = 0; c < n; c++) {
+      const i = L.index[c];
+      if (L.tmpT[c] < t[i]) { t[i] = L.tmpT[c]; obj[i] = k; face[i] = polyhedron ? L.tmpFace[c] : -1; }
     }
   }
+}
+
+/**
+ * The shadow rays of the level's hits toward light l (those that face it): the light's Lambert
+ * term added to each hit's lighting where nothing blocks it (0 ≤ t < 1), or everywhere without
+ * shadows. Returns how many shadow rays were traced.
+ */
+function shadowRays(compiled: CompiledScene, options: TraceOptions, L: Level, count: number, l: number): number {
+  const light = compiled.scene.lights[l];
+  const g = L.geom, so = L.next.origins, sd = L.next.directions;
+  const lx = light.position[0], ly = light.position[1], lz = light.position[2];
+  let n = 0;
+  for (let i = 0; i < count; i++) {
+    if (L.obj[i] < 0) continue;
+    const a = 9 * i;
+    const term = lambert(light, g, a);
+    if (term === 0) continue;
+    if (!options.shadows) { L.lighting[i] += term; continue; }
+    const j = 3 * n;
+    secondaryOrigin(g, a, options.offsetOrigins, so, j);
+    sd[j] = lx - so[j]; sd[j + 1] = ly - so[j + 1]; sd[j + 2] = lz - so[j + 2];
+    L.from[n] = i;
+    L.term[n] = term;
+    n++;
+  }
+  if (n === 0) return 0;
+  const blocked = L.shadowT;
+  nearestOf(compiled.objects, L.next, n, L, blocked, L.shadowObj, L.shadowFace);
+  for (let s = 0; s < n; s++) if (!(blocked[s] < 1)) L.lighting[L.from[s]] += L.term[s];
+  return n;
 }
 
 /**
@@ -126,7 +199,7 @@ function traceLevel(compiled: CompiledScene, options: TraceOptions, buffers: Ren
   const L = buffers.level(depth, count);
   const o = L.rays.origins, d = L.rays.directions, g = L.geom;
   let traced = count;
-  nearest(objects, L, count);
+  nearestOf(objects, L.rays, count, L, L.t, L.obj, L.face);
   for (let i = 0; i < count; i++) {
     const k = L.obj[i];
     if (ids) ids[i] = k < 0 ? -1 : objects[k].index;
@@ -135,33 +208,7 @@ function traceLevel(compiled: CompiledScene, options: TraceOptions, buffers: Ren
     L.lighting[i] = scene.ambient;
   }
   // Shadow rays, light by light (the lighting is summed in light order, as in tracePixel).
-  scene.lights.forEach((light) => {
-    let n = 0;
-    for (let i = 0; i < count; i++) {
-      if (L.obj[i] < 0) continue;
-      const a = 9 * i;
-      const term = lambert(light, g, a);
-      if (term === 0) continue;
-      if (!options.shadows) { L.lighting[i] += term; continue; }
-      const j = 3 * n;
-      secondaryOrigin(g, a, options.offsetOrigins, L.next.origins, j);
-      const so = L.next.origins, sd = L.next.directions;
-      sd[j] = light.position[0] - so[j]; sd[j + 1] = light.position[1] - so[j + 1]; sd[j + 2] = light.position[2] - so[j + 2];
-      L.from[n] = i;
-      L.term[n] = term;
-      n++;
-    }
-    if (n === 0) return;
-    traced += n;
-    // Blocked when any object is hit before the light (0 ≤ t < 1): L.t marks it.
-    const shadowRays = view(L.next, n);
-    const blocked = L.tmpT.fill(Infinity, 0, n), tt = L.shadowT;
-    for (const obj of objects) {
-      intersectBatch(obj, shadowRays, tt, L.tmpFace);
-      for (let s = 0; s < n; s++) if (tt[s] < blocked[s]) blocked[s] = tt[s];
-    }
-    for (let s = 0; s < n; s++) if (!(blocked[s] < 1)) L.lighting[L.from[s]] += L.term[s];
-  });
+  for (let l = 0; l < scene.lights.length; l++) traced += shadowRays(compiled, options, L, count, l);
   // Reflections: one level down.
   let m = 0;
   const below = left > 0 ? buffers.level(depth + 1, count) : null;
