@@ -184,6 +184,13 @@ const independent: Record<string, (s: State, r: Readouts) => [string, Readout][]
   },
   'line-line': (s) => (s.space === 'z0' ? [] : [['N', cross(v(s, 'v0'), v(s, 'v1'))]]),
   'ray-polyhedron': (s) => (s.shape !== 'cube' ? [] : [['t', slabCube(v(s, 'P0'), v(s, 'v'), v(s, 'C'), n(s, 'size'))]]),
+  'ray-tracer': (s) => {
+    // The picked pixel's primary ray from the viewer axes (topic 12), v = Vz + sx Vx + sy Vy (unit axes, fov 45°, 640 × 480).
+    const unit = (a: Vec3) => scale(a, 1 / length(a));
+    const z = sub(v(s, 'lookat'), v(s, 'eye')), x = cross(z, v(s, 'up')), y = cross(x, z);
+    const th = Math.tan(Math.PI / 8), sx = ((2 * (n(s, 'px') + 0.5)) / 640 - 1) * th * (640 / 480), sy = (1 - (2 * (n(s, 'py') + 0.5)) / 480) * th;
+    return [['v', add(unit(z), add(scale(unit(x), sx), scale(unit(y), sy)))]];
+  },
 };
 
 /** The independent checks of a demo hold for the browser's state and readouts; returns how many had a value. */
@@ -277,10 +284,10 @@ async function canvasStats(name?: string): Promise<ReturnType<typeof pixelStats>
   return pixelStats(crop(png, box.x, box.y, box.width, box.height), BACKGROUND);
 }
 
-it('the registry in Node and vectorLab.demos list the same 23 demos; an empty demo shows only grid and axes', async () => {
+it('the registry in Node and vectorLab.demos list the same 24 demos; an empty demo shows only grid and axes', async () => {
   const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
   expect(ids).toEqual(demos.map((d) => d.id));
-  expect(ids).toHaveLength(23);
+  expect(ids).toHaveLength(24);
   expect(Object.keys(independent).sort()).toEqual([...ids].sort());
   for (const dim of [2, 3] as const) {
     await page.evaluate((d) => {

@@ -116,7 +116,7 @@ async function check(pageUrl: string, c: Case, lab: boolean, fresh: boolean): Pr
     expect(r.error, where).toBeNull();
   } else {
     expect(r.state, where).toBeNull();
-    expect(r.cards, where).toBe(23); // the demo list, never a blank page
+    expect(r.cards, where).toBe(24); // the demo list, never a blank page
   }
   expect(r.imgs, where).toBe(0);
   expect(r.scripts, where).toBe(1); // the module entry only

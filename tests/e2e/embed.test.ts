@@ -400,7 +400,7 @@ describe('<vector-lab>', () => {
     const b3 = await info('bad3');
     expect(b3.state).toBeNull();
     expect(b3.notice).toContain('<img src=x onerror=window.__pwned=1>');
-    expect(await page.$eval(el('bad3'), (e) => e.querySelectorAll('.vgl-card').length)).toBe(23);
+    expect(await page.$eval(el('bad3'), (e) => e.querySelectorAll('.vgl-card').length)).toBe(24);
     const b4 = await info('bad4');
     expect(b4.state).toEqual(defaults);
     expect(b4.notice).toMatch(/camera/);

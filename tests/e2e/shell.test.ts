@@ -53,7 +53,7 @@ async function demoWithTuple(): Promise<{ id: string; name: string; value: numbe
 }
 
 describe('home page', () => {
-  it('shows the picker: 23 demos grouped in the notes’ 4 parts', async () => {
+  it('shows the picker: 24 demos grouped in the notes’ 4 parts', async () => {
     await reload(page, '');
     expect(await page.evaluate(() => window.vectorLab.demo)).toBeNull();
     const parts = await page.$$eval('.vgl-part', (els) => els.map((e) => ({
@@ -63,7 +63,7 @@ describe('home page', () => {
     expect(parts.map((p) => p.title)).toEqual([
       'Part I — Basic definitions', 'Part II — Operations', 'Part III — Applications', 'Part IV — Ray intersections',
     ]);
-    expect(parts.reduce((n, p) => n + p.cards, 0)).toBe(23);
+    expect(parts.reduce((n, p) => n + p.cards, 0)).toBe(24);
     expect(parts.every((p) => p.cards > 0)).toBe(true);
     const first = await page.$eval('.vgl-card', (e) => ({
       href: e.getAttribute('href'), title: e.querySelector('.vgl-card-title')?.textContent, text: e.querySelector('.vgl-card-text')?.textContent,
@@ -92,7 +92,7 @@ describe('home page', () => {
 describe('URL state', () => {
   it('#demo=<id> loads that demo, for every demo of the registry', async () => {
     const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
-    expect(ids).toHaveLength(23);
+    expect(ids).toHaveLength(24);
     for (const id of ids.slice(0, 3)) {
       await reload(page, `#demo=${id}`);
       expect(await page.evaluate(() => window.vectorLab.demo)).toBe(id);
