@@ -7,6 +7,7 @@ import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import type { LiveRegion } from '../ui/live-region';
 import type { Notice } from '../ui/notice';
+import type { PanelSection } from '../ui/panel-section';
 import type { CameraView, EmbedLayout } from './link-options';
 import type { MutableState, Rejection } from './state';
 
@@ -86,4 +87,6 @@ export interface LabCore {
   /** Frames the picture again when a state from outside moved it out of view. */
   frameIfOutOfView(): void;
   show(id: string, opts?: ShowOptions): boolean;
+  /** The companion panel `name` (src/app/companions.ts) once it has loaded, else undefined. */
+  companion(name: string): PanelSection | undefined;
 }

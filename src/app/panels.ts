@@ -46,8 +46,9 @@ export class Panels {
   /** The share & export buttons (loaded after the first frame; null until then and in embeds). */
   share: SharePanel | null = null;
   private readonly sections: PanelSection[] = [];
-  /** Where companion sections go (between the values and the inputs). */
+  /** Where companion sections go (between the values and the inputs), and those placed at the top (before the formula). */
   private readonly companionSlot: HTMLElement;
+  private readonly topSlot: HTMLElement;
   private readonly companions = new Map<string, PanelSection>();
   /** Companions being loaded. */
   private readonly loading = new Map<string, Promise<void>>();
@@ -73,6 +74,8 @@ export class Panels {
     this.errorEl = el('div', { class: 'vgl-error', role: 'alert', hidden: true });
 
     // The sections, in the order the panel shows them.
+    this.topSlot = el('div', { class: 'vgl-companions' });
+    this.sections.push({ element: this.topSlot });
     const formulaEl = section('Formula', 'Formula');
     this.formula = new FormulaPanel(formulaEl);
     this.sections.push({ element: formulaEl, update: (u) => this.formula.show(u.formula) });
@@ -102,7 +105,7 @@ export class Panels {
       afterNextFrame(() => void import('../ui/share').then(({ SharePanel }) => {
         if (!this.disposed) this.share = new SharePanel(shareEl, share);
       }, () => undefined));
-      this.sections.push({ element: shareEl });
+      this.sections.push({ element: shareEl, open: () => this.share?.refresh() });
     }
 
     this.element = el('aside', { class: 'vgl-panel', 'aria-label': 'Demo panel' }, [
@@ -166,6 +169,11 @@ export class Panels {
     for (const s of this.sections) s.close?.();
   }
 
+  /** The companion panel `name` once it has loaded (shown or not), else undefined. */
+  companion(name: string): PanelSection | undefined {
+    return this.companions.get(name);
+  }
+
   /** Resolves when the formula is typeset and the fields are built for the last update (and the companions being loaded or working are done). */
   async idle(): Promise<void> {
     await Promise.all(this.loading.values());
@@ -205,11 +213,15 @@ export class Panels {
     }
     for (const name of [...(demo ? this.opts.companions ?? [] : []), ...(demo?.panels ?? [])]) {
       if (!this.wants(name, demo, state) || this.companions.has(name) || this.loading.has(name)) continue;
-      this.loading.set(name, COMPANIONS[name]().then(({ createPanel }) => {
+      // A companion of every demo (the lab page's Tasks) loads after the first frame, like the
+      // share panel: a deep link draws its demo before anything else is requested.
+      const labWide = !demo?.panels?.includes(name);
+      const load = labWide ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(() => COMPANIONS[name]()) : COMPANIONS[name]();
+      this.loading.set(name, load.then(({ createPanel }) => {
         if (this.disposed || this.companions.has(name)) return;
         const s = createPanel(this.opts.context);
         this.companions.set(name, s);
-        this.companionSlot.append(s.element);
+        (s.placement === 'top' ? this.topSlot : this.companionSlot).append(s.element);
         const current = this.demo;
         s.element.hidden = !this.wants(name, current, this.state);
         if (current && !s.element.hidden) {

@@ -50,11 +50,12 @@ async function idle(page: Page): Promise<void> {
 }
 
 /** The scripts so far that hold a lens marker. */
+/** The scripts of the lens itself (not lens-input: the toggle's declaration, part of the demos). */
 async function lensScripts(scripts: { url: string; body: Promise<string> }[]): Promise<string[]> {
   const out: string[] = [];
   for (const s of scripts) {
     const body = await s.body;
-    if (LENS_MARKERS.some((m) => body.includes(m)) || /lens|ulp-map|exact/i.test(s.url.split('/').pop() ?? '')) out.push(s.url);
+    if (LENS_MARKERS.some((m) => body.includes(m)) || /lens(?!-input)|ulp-map|exact/i.test(s.url.split('/').pop() ?? '')) out.push(s.url);
   }
   return out;
 }
