@@ -38,7 +38,7 @@ import { DemoSession } from './session';
 import { buildSkeleton, listenHistoryKeys, type Skeleton } from './skeleton';
 import { Stage } from './stage';
 import { copyState, defaultState, describeRejections, sameValue, validatePartial, type MutableState } from './state';
-import { taskState } from '../tasks/index';
+import { registerTaskDemos, taskState } from '../tasks/api';
 import { resolveTaskParam, TaskControl } from './task-control';
 import { linkTarget, UrlSync } from './url-sync';
 
@@ -81,6 +81,7 @@ export class Lab implements LabCore {
   constructor(root: HTMLElement, options: LabOptions) {
     this.root = root;
     this.demos = [...options.demos];
+    registerTaskDemos(this.demos); // the task functions find demos by id (src/tasks/demo-lookup.ts)
     this.partTitles = options.partTitles;
     const urlSync = options.urlSync ?? true;
     this.setTitle = options.setTitle ?? urlSync;
@@ -521,6 +522,7 @@ export class Lab implements LabCore {
 
   /** Adds a demo at run time (tests, later embeds). Replaces one with the same id. */
   registerDemo(demo: DemoDefinition<any>): void {
+    registerTaskDemos([demo]);
     this.demos = this.demos.filter((d) => d.id !== demo.id).concat([demo]);
     this.added.push(demo);
     this.renderPicker();
@@ -533,6 +535,7 @@ export class Lab implements LabCore {
   setCatalogue(catalogue: Catalogue): void {
     const ids = new Set(catalogue.demos.map((d) => d.id));
     this.demos = [...catalogue.demos, ...this.added.filter((d) => !ids.has(d.id))];
+    registerTaskDemos(this.demos);
     this.partTitles = catalogue.partTitles;
     this.renderPicker();
     const demo = this.session.current;

@@ -23,7 +23,7 @@
  * against the demo's inputs like a link's.
  */
 import type { TaskResultJSON, VectorLabInstance } from '../lib/types';
-import { buildXapiStatement, type XapiStatement } from '../tasks/index';
+import { buildXapiStatement, type XapiStatement } from '../tasks/api';
 
 export type RequestId = string | number;
 

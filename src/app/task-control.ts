@@ -12,7 +12,7 @@ import {
   attemptsLeft, attemptsText, canCheck, checkSession, checkTask, hasMoreHints, parseTaskParam, parseTaskSpec,
   resetTaskSession, restoreTaskSession, saveTaskSession, sessionStartState, showNextHint, showSolution, shownHints,
   startTaskSession, tryAgain, type TaskResult, type TaskSession, type TaskSpec,
-} from '../tasks/index';
+} from '../tasks/api';
 import type { TaskInfoJSON, TaskResultJSON } from '../lib/types';
 import { TaskPanel, type TaskFeedback } from '../ui/task-panel';
 import { copyState, sameState, type MutableState } from './state';

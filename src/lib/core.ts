@@ -11,6 +11,13 @@
  * if (result.passed) { ... }  // result.score, result.goals[i].message ...
  * ```
  */
+import { demos } from '../demos/registry';
+import { registerTaskDemos } from '../tasks/api';
+
+// The task checker finds demos by id among those registered (src/tasks/demo-lookup.ts): here,
+// every demo. In this entry's own body, so that no build drops it as a side-effect-free import.
+registerTaskDemos(demos);
+
 export * from '../core/index';
 export { buildXapiStatement, builtInTasks, checkTask, parseTaskSpec } from '../tasks/index';
 export type {

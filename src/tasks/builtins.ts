@@ -2,7 +2,7 @@
  * The demos' built-in tasks (declared in each demo file, `tasks: [...]`), validated like any
  * other spec: what `task=<id>` in a link and `checkTask('<id>', …)` refer to.
  */
-import { findDemo } from '../demos/registry';
+import { lookupDemo as findDemo } from './demo-lookup';
 import type { TaskSpec } from '../demos/task-spec';
 import type { DemoDefinition } from '../demos/types';
 import { resolveTask } from './check';

@@ -5,7 +5,7 @@
  * start as the lab does (src/demos/state.ts); locked inputs keep their start values whatever the
  * submitted state says; the readouts come from the demo's own compute / readouts.
  */
-import { findDemo } from '../demos/registry';
+import { lookupDemo as findDemo } from './demo-lookup';
 import { sameValue, validatePartial, type MutableState } from '../demos/state';
 import type { TaskSpec } from '../demos/task-spec';
 import type { DemoDefinition, DemoState } from '../demos/types';

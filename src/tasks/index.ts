@@ -1,19 +1,11 @@
 /**
- * Tasks a course page can pose with any demo, and check (issue 10): the spec (plain JSON), its
- * validation, the pure check (also for servers: dist/lib/core.js exports it), the session state
- * machine the Task panel renders, and the xAPI statement a host forwards to an LRS.
- * Pure: imports src/core and src/demos only; no DOM.
+ * The task API (api.ts) with every demo of the registry findable by id — what Node, servers and
+ * dist/lib/core.js use: `checkTask('graze', 'ray-sphere', state)`. The lab imports api.ts and
+ * registers its own catalogue instead (a deep link must not load every demo first).
  */
-export type { EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
-export { parseTaskSpec, type ParsedTaskSpec } from './spec';
-export { parseTaskParam, type ParsedTaskParam } from './param';
-export { evaluateGoal, evaluateGoals, goalLabel, goalWants, type GoalResult, type GoalsResult } from './goals';
-export { checkTask, taskStartState, taskSolutionState, taskState, type CheckOptions, type TaskResult } from './check';
-export { builtInTasks, findBuiltInTask } from './builtins';
-export {
-  attemptsLeft, attemptsText, canCheck, checkSession, getMaxScore, getScore, hasMoreHints, resetTaskSession,
-  restoreTaskSession, saveTaskSession, showNextHint, showSolution, shownHints, startTaskSession, tryAgain, sessionStartState,
-  type RefusalReason, type SavedTaskSession, type SessionCheck, type TaskSession, type TaskStatus,
-} from './session';
-export { buildXapiStatement, XAPI_EXTENSIONS, type XapiOptions, type XapiStatement } from './xapi';
-export { DEFAULT_TOL, MAX_GOALS, MAX_HINTS, MAX_SPEC_TEXT, NUMBER_LIMIT } from './limits';
+import { demos } from '../demos/registry';
+import { registerTaskDemos } from './demo-lookup';
+
+registerTaskDemos(demos);
+
+export * from './api';

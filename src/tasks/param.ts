@@ -2,7 +2,7 @@
  * `task=<id or URI-encoded JSON>` in a link or hash, `<vector-lab task='…'>`, `mount(el, { task })`
  * (issue 10): a built-in task's id, or a spec as JSON text. Never throws.
  */
-import { findDemo } from '../demos/registry';
+import { lookupDemo as findDemo } from './demo-lookup';
 import type { TaskSpec } from '../demos/task-spec';
 import type { DemoDefinition } from '../demos/types';
 import { findBuiltInTask } from './builtins';

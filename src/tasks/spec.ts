@@ -6,7 +6,7 @@
  * (or does not solve the task) are refused with plain-text messages that name the place
  * ("goals[0].tol: expected a number ≥ 0"). Never throws.
  */
-import { findDemo } from '../demos/registry';
+import { lookupDemo as findDemo } from './demo-lookup';
 import { sameValue, validateValue, type MutableState } from '../demos/state';
 import type { EqualsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
 import type { DemoDefinition, DemoState } from '../demos/types';

@@ -5,7 +5,7 @@
  * the address bar carries `task=`, and "Copy embed code" puts the task into the embed.
  */
 import type { DemoDefinition } from '../demos/types';
-import { builtInTasks } from '../tasks/index';
+import { builtInTasks } from '../tasks/api';
 import { el, uid } from './dom';
 import type { PanelContext, PanelFactory, PanelSection } from './panel-section';
 
