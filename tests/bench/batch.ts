@@ -3,7 +3,7 @@
  * 4096 rays against one shape, next to three.js's per-ray methods (Ray.intersectSphere,
  * intersectPlane, intersectTriangle) over the same rays (unit directions, since three assumes
  * them). Ours writes each ray's t into a Float64Array, with the stable formulas; three writes
- * the point into a target. Rays/s, median of 7 interleaved rounds.
+ * the point into a target. Rays/s, fastest of 9 interleaved rounds, CPU time.
  */
 import * as THREE from 'three';
 import {
@@ -103,7 +103,7 @@ function pairs(): BatchPair[] {
 
 export const batchSection: BenchSection = {
   name: 'batch',
-  title: 'Speed, batch: our batch kernels (4096 rays a call, one shape) vs three.js per ray (rays/s, median of 7 interleaved rounds)',
+  title: 'Speed, batch: our batch kernels (4096 rays a call, one shape) vs three.js per ray (rays/s, fastest of 9 interleaved rounds, CPU time)',
   run() {
     const batch: Record<string, BenchFigures> = {};
     const rows: string[][] = [];

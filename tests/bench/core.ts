@@ -255,7 +255,7 @@ function crossPair(): Pair {
 
 export const speedSection: BenchSection = {
   name: 'speed',
-  title: 'Speed, per call: the core vs three.js (ops/s, median of 7 interleaved rounds; ratio = ours / three)',
+  title: 'Speed, per call: the core vs three.js (ops/s, fastest of 9 interleaved rounds, CPU time; ratio = ours / three)',
   run() {
     const pairs = [spherePair(), planePair(), trianglePair(), matMulPair(), crossPair()];
     const rows: string[][] = [];

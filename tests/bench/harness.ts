@@ -3,7 +3,7 @@
  * monomorphic), runs over a pre-generated array of random inputs, and folds every result into a
  * number that is returned and accumulated into a global sink (so no call can be removed as dead
  * code). Warm-up first, then the iteration count is calibrated to a round of ~`roundMs`, and the
- * median of several rounds is reported.
+ * fastest of several rounds is reported (see `summarize`). Rounds are timed in process CPU time (see `now`).
  */
 
 /** One benchmarked operation: runs `n` iterations and returns a checksum of their results. */
@@ -31,7 +31,17 @@ export function checksum(): number {
   return sink;
 }
 
+/**
+ * The clock of the rounds: this process's CPU time (user + system, ms) where Node has it, else
+ * wall time. On a shared machine the wall time of a round counts the time other processes run;
+ * the CPU time counts only ours (JIT and GC threads included, hence the warm-up).
+ */
 function now(): number {
+  const p = (globalThis as { process?: { cpuUsage?: () => { user: number; system: number } } }).process;
+  if (p?.cpuUsage) {
+    const u = p.cpuUsage();
+    return (u.user + u.system) / 1000;
+  }
   return performance.now();
 }
 
@@ -60,14 +70,18 @@ function round(c: BenchCase, n: number): number {
   return (n / (now() - t0)) * 1000;
 }
 
+/**
+ * The fastest round: on a shared machine other processes, frequency changes and cache evictions
+ * only ever slow a round down (and the CPU-time clock already leaves out time not running).
+ */
 function summarize(results: number[]): Measurement {
   results.sort((a, b) => a - b);
-  return { opsPerSec: results[Math.floor(results.length / 2)], rounds: results };
+  return { opsPerSec: results[results.length - 1], rounds: results };
 }
 
-/** Measures ops/s of `c`: warm-up, calibration, then the median of `rounds` rounds. */
+/** Measures ops/s of `c`: warm-up, calibration, then the fastest of `rounds` rounds. */
 export function measure(c: BenchCase, options: MeasureOptions = {}): Measurement {
-  const { warmupMs = 250, roundMs = 80, rounds = 7 } = options;
+  const { warmupMs = 250, roundMs = 80, rounds = 9 } = options;
   const n = warmUpAndCalibrate(c, warmupMs, roundMs);
   const results: number[] = [];
   for (let r = 0; r < rounds; r++) results.push(round(c, n));
@@ -79,7 +93,7 @@ export function measure(c: BenchCase, options: MeasureOptions = {}): Measurement
  * the machine slows both alike and their ratio stays meaningful.
  */
 export function measurePair(a: BenchCase, b: BenchCase, options: MeasureOptions = {}): [Measurement, Measurement] {
-  const { warmupMs = 250, roundMs = 80, rounds = 7 } = options;
+  const { warmupMs = 250, roundMs = 80, rounds = 9 } = options;
   const na = warmUpAndCalibrate(a, warmupMs, roundMs);
   const nb = warmUpAndCalibrate(b, warmupMs, roundMs);
   const ra: number[] = [], rb: number[] = [];

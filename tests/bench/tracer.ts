@@ -181,12 +181,12 @@ function threeCase(c: CompiledScene): BenchCase {
 
 export const tracerSection: BenchSection = {
   name: 'tracer',
-  title: `Tracer: the default scene at ${W} × ${H}, one thread (median of 7 interleaved rounds)`,
+  title: `Tracer: the default scene at ${W} × ${H}, one thread (fastest of 9 interleaved rounds, CPU time)`,
   run() {
     const c = compiled();
     const primaryOpts: TraceOptions = { depth: 0, shadows: false, offsetOrigins: true };
     const fullOpts: TraceOptions = { depth: 1, shadows: true, offsetOrigins: true };
-    const opts = { warmupMs: 400, roundMs: 150, rounds: 7 };
+    const opts = { warmupMs: 400, roundMs: 150, rounds: 9 };
     // The primary rays alone first (their own rounds), then ours and three's pixels interleaved.
     const primary = measure(oursCase('ours, primary rays', c, primaryOpts, 'rays'), opts);
     const [ours, three] = measurePair(oursCase('ours, pixels', c, fullOpts, 'pixels'), threeCase(c), opts);

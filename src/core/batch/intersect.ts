@@ -16,10 +16,9 @@ import { assertEllipsoid } from '../intersections/ray-ellipsoid';
 import { assertPlane } from '../intersections/ray-plane';
 import { polygonPoints } from '../intersections/ray-polygon';
 import { HIT } from '../kernels/scalar';
-import { CHECK_ROOTS, QUADRIC_OUT_LENGTH, checkRoots, quadricRoots, rayEllipsoid } from '../kernels/sphere';
-import { MISS_ZERO_DIRECTION } from '../kernels/scalar';
-import { rayPlane } from '../kernels/plane';
-import { POLYGON_OK, POLYGON_OUT_LENGTH, preparePolygon, preparedPolygonLength, rayPolygon } from '../kernels/polygon';
+import { QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, prepareEllipsoid, prepareSphere, quadricRays } from '../kernels/sphere';
+import { PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, preparePlane } from '../kernels/plane';
+import { POLYGON_OK, POLYGON_OUT_LENGTH, polygonRays, preparePolygon, preparedPolygonLength } from '../kernels/polygon';
 import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
 import { assertBatch, type RayBatch } from './rays';
 
@@ -27,17 +26,7 @@ import { assertBatch, type RayBatch } from './rays';
 export function intersectRaysSphere(rays: RayBatch, sphere: Sphere, tOut: Float64Array): number {
   assertBatch('intersectRaysSphere', rays, tOut);
   assertSphere('intersectRaysSphere', sphere);
-  const { count, origins: o, directions: d } = rays;
-  const cx = sphere.center[0], cy = sphere.center[1], cz = sphere.center[2], r = sphere.radius;
-  const out = new Float64Array(QUADRIC_OUT_LENGTH);
-  let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) {
-    const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
-    let code = vx === 0 && vy === 0 && vz === 0 ? MISS_ZERO_DIRECTION : quadricRoots(cx - ox, cy - oy, cz - oz, vx, vy, vz, r, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), out);
-    if (code === CHECK_ROOTS) code = checkRoots(ox, oy, oz, vx, vy, vz, out);
-    hits += store(tOut, i, code, out);
-  }
-  return hits;
+  return quadricLoop(rays, prepareSphere(sphere, new Float64Array(QUADRIC_LENGTH)), tOut);
 }
 
 /** Ray–ellipsoid for every ray (SPEC topic 20, as intersectRayEllipsoid); a flat one is missed by all. */
@@ -46,24 +35,19 @@ export function intersectRaysEllipsoid(rays: RayBatch, ellipsoid: Ellipsoid, tOu
   assertEllipsoid('intersectRaysEllipsoid', ellipsoid);
   const r = ellipsoid.radii;
   if (r[0] === 0 || r[1] === 0 || r[2] === 0) return missAll(tOut, rays.count);
-  const { count, origins: o, directions: d } = rays;
-  const [cx, cy, cz] = ellipsoid.center;
-  const out = new Float64Array(QUADRIC_OUT_LENGTH);
-  let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) hits += store(tOut, i, rayEllipsoid(o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], cx, cy, cz, r[0], r[1], r[2], out), out);
-  return hits;
+  return quadricLoop(rays, prepareEllipsoid(ellipsoid, new Float64Array(QUADRIC_LENGTH)), tOut);
+}
+
+function quadricLoop(rays: RayBatch, q: Float64Array, tOut: Float64Array): number {
+  return quadricRays(q, rays.origins, rays.directions, 0, rays.count, tOut, new Float64Array(QUADRIC_RAYS_OUT_LENGTH));
 }
 
 /** Ray–plane for every ray (SPEC topic 21, as intersectRayPlane): parallel and in-plane rays miss. */
 export function intersectRaysPlane(rays: RayBatch, plane: Plane, tOut: Float64Array): number {
   assertBatch('intersectRaysPlane', rays, tOut);
   assertPlane('intersectRaysPlane', plane);
-  const { count, origins: o, directions: d } = rays;
-  const nx = plane.normal[0], ny = plane.normal[1], nz = plane.normal[2], pd = plane.d;
-  const out = new Float64Array(1);
-  let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) hits += store(tOut, i, rayPlane(nx, ny, nz, pd, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], out), out);
-  return hits;
+  const p = preparePlane(plane, new Float64Array(PLANE_LENGTH));
+  return planeRays(p, rays.origins, rays.directions, 0, rays.count, tOut, new Float64Array(PLANE_OUT_LENGTH));
 }
 
 /**
@@ -77,10 +61,7 @@ export function intersectRaysPolygon(rays: RayBatch, polygon: Polygon<Vec3>, tOu
   const prep = new Float64Array(preparedPolygonLength(pts.length));
   const { count, origins: o, directions: d } = rays;
   if (preparePolygon(pts, prep) !== POLYGON_OK) return missAll(tOut, count);
-  const out = new Float64Array(POLYGON_OUT_LENGTH);
-  let hits = 0;
-  for (let i = 0, j = 0; i < count; i++, j += 3) hits += store(tOut, i, rayPolygon(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], true, out), out);
-  return hits;
+  return polygonRays(prep, o, d, 0, count, true, tOut, new Float64Array(POLYGON_OUT_LENGTH));
 }
 
 /**

@@ -5,10 +5,10 @@
  */
 import type { Ellipsoid, Miss, Ray } from '../types';
 import { assertVec3 } from '../validate';
-import { HIT } from '../kernels/scalar';
-import { rayEllipsoid } from '../kernels/sphere';
+import { HIT, stageRay } from '../kernels/scalar';
+import { prepareEllipsoid } from '../kernels/sphere';
 import { miss, assertRay } from './results';
-import { QUADRIC_OUT, quadraticHit, quadraticMisses, type RaySphereHit } from './ray-sphere';
+import { QUADRIC, quadraticHit, quadraticMisses, quadricCode, type RaySphereHit } from './ray-sphere';
 
 export type RayEllipsoidResult = RaySphereHit | Miss<'no-real-roots' | 'behind-origin' | 'degenerate'>;
 
@@ -38,9 +38,9 @@ export const FLAT_ELLIPSOID_MESSAGE = 'a half-axis of the ellipsoid is zero, so 
 export function intersectRayEllipsoid(ray: Ray, ellipsoid: Ellipsoid): RayEllipsoidResult {
   assertRay('intersectRayEllipsoid', ray);
   assertEllipsoid('intersectRayEllipsoid', ellipsoid);
-  const c = ellipsoid.center, r = ellipsoid.radii;
+  const r = ellipsoid.radii;
   if (r[0] === 0 || r[1] === 0 || r[2] === 0) return miss('degenerate', FLAT_ELLIPSOID_MESSAGE);
-  const o = ray.origin, v = ray.direction;
-  const code = rayEllipsoid(o[0], o[1], o[2], v[0], v[1], v[2], c[0], c[1], c[2], r[0], r[1], r[2], QUADRIC_OUT);
+  stageRay(ray.origin, ray.direction);
+  const code = quadricCode(prepareEllipsoid(ellipsoid, QUADRIC));
   return code === HIT ? quadraticHit(ray) : ELLIPSOID_MISSES[-code];
 }

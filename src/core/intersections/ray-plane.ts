@@ -4,8 +4,10 @@
  */
 import type { Miss, Plane, Ray } from '../types';
 import { assertFinite, assertVec3, isFiniteRay, isFiniteVec3 } from '../validate';
-import { HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, MISS_ZERO_NORMAL } from '../kernels/scalar';
-import { rayPlane } from '../kernels/plane';
+import {
+  HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, MISS_ZERO_NORMAL, RAY_DIRECTION, RAY_ORIGIN, stageRay,
+} from '../kernels/scalar';
+import { PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, preparePlane } from '../kernels/plane';
 import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** Why a ray misses a plane. `behind-origin` carries the (negative) t at which the line meets it. */
@@ -43,8 +45,10 @@ export function intersectRayPlane(ray: Ray, plane: Plane): RayPlaneResult {
     assertRay('intersectRayPlane', ray);
     assertPlane('intersectRayPlane', plane);
   }
-  const o = ray.origin, v = ray.direction, n = plane.normal;
-  const code = rayPlane(n[0], n[1], n[2], plane.d, o[0], o[1], o[2], v[0], v[1], v[2], OUT);
+  const o = ray.origin, v = ray.direction;
+  stageRay(o, v);
+  planeRays(preparePlane(plane, PLANE), RAY_ORIGIN, RAY_DIRECTION, 0, 1, T_OUT, OUT);
+  const code = OUT[1];
   const t = OUT[0];
   if (code === HIT) return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]] };
   switch (code) {
@@ -59,7 +63,8 @@ export function intersectRayPlane(ray: Ray, plane: Plane): RayPlaneResult {
   }
 }
 
-const OUT = new Float64Array(1);
+const PLANE = new Float64Array(PLANE_LENGTH);
+const OUT = new Float64Array(PLANE_OUT_LENGTH), T_OUT = new Float64Array(1);
 
 // The misses that carry no numbers, built once (frozen).
 const PARALLEL = Object.freeze(miss('parallel', 'the ray is parallel to the plane: N • v = 0, and P0 is not on it'));

@@ -10,10 +10,11 @@ import type { Miss, Polygon, Ray, Vec3 } from '../types';
 import { assertPolygon, lift } from '../polygons';
 import { isFiniteRay, isFiniteVec3 } from '../validate';
 import {
-  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, preparePolygon, preparedPolygonLength, rayPolygon,
+  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRays, preparePolygon, preparedPolygonLength,
 } from '../kernels/polygon';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
+  RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
 import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
@@ -47,7 +48,9 @@ export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: 
   const status = preparePolygon(pts, prep);
   if (status !== POLYGON_OK) return status === POLYGON_TOO_FEW ? MISSES.tooFew : MISSES.collinear;
   const o = ray.origin, v = ray.direction;
-  const code = rayPolygon(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true, OUT);
+  stageRay(o, v);
+  polygonRays(prep, RAY_ORIGIN, RAY_DIRECTION, 0, 1, options?.reportInPlane !== true, T_OUT, OUT);
+  const code = OUT[2];
   if (code !== HIT) return polygonMiss(code);
   const t = OUT[0];
   return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: OUT[1] === 1 };
@@ -81,7 +84,7 @@ const MISSES = {
   collinear: Object.freeze(miss('degenerate', 'the polygon has no area: its vertices lie on one line (or its parts cancel out)')),
 };
 
-const OUT = new Float64Array(POLYGON_OUT_LENGTH);
+const OUT = new Float64Array(POLYGON_OUT_LENGTH), T_OUT = new Float64Array(1);
 
 /** One prepared-polygon buffer for every call (grown for polygons with more vertices). */
 let scratch = new Float64Array(preparedPolygonLength(8));

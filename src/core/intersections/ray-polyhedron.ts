@@ -8,7 +8,7 @@
  */
 import type { Miss, Polyhedron, Ray } from '../types';
 import { assertPolyhedron } from '../polyhedra';
-import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION } from '../kernels/scalar';
+import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION, RAY_DIRECTION, RAY_ORIGIN, stageRay } from '../kernels/scalar';
 import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
 import { assertRay, miss, rayPoint, OVERFLOW_MESSAGE, type Hit } from './results';
 
@@ -54,7 +54,8 @@ export function intersectRayPolyhedron(ray: Ray, polyhedron: Polyhedron): RayPol
   if (bad) return miss('degenerate', bad.message);
   const out = new Float64Array(POLYHEDRON_OUT_LENGTH);
   const crossings = new Float64Array(2 * n);
-  const code = rayPolyhedron(prep, o, v, 0, out, crossings);
+  stageRay(o, v);
+  const code = rayPolyhedron(prep, RAY_ORIGIN, RAY_DIRECTION, 0, out, crossings);
   if (code === MISS_ZERO_DIRECTION) return miss('degenerate', 'the ray direction v is the zero vector');
   const faces: FaceCrossing[] = [];
   for (let face = 0; face < n; face++) {

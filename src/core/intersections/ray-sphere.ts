@@ -10,8 +10,10 @@
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
 import { assertFinite, assertVec3, isFiniteRay, isFiniteVec3 } from '../validate';
-import { HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION } from '../kernels/scalar';
-import { CHECK_ROOTS, QUADRIC_OUT_LENGTH, checkRoots, pickRoot, quadricRoots } from '../kernels/sphere';
+import {
+  HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, RAY_DIRECTION, RAY_ORIGIN, stageRay,
+} from '../kernels/scalar';
+import { QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, pickRoot, prepareSphere, quadricRays } from '../kernels/sphere';
 import { assertRay, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
@@ -60,8 +62,17 @@ export function quadraticMisses(what: string): readonly RaySphereMiss[] {
 
 const SPHERE_MISSES = quadraticMisses('sphere');
 
-/** @internal The quadric kernels' output for the per-call functions: [t, other, inside]. */
-export const QUADRIC_OUT = new Float64Array(QUADRIC_OUT_LENGTH);
+/** @internal The quadric kernel's prepared shape and output for the per-call functions. */
+export const QUADRIC = new Float64Array(QUADRIC_LENGTH);
+/** @internal */
+export const QUADRIC_OUT = new Float64Array(QUADRIC_RAYS_OUT_LENGTH);
+const T_OUT = new Float64Array(1);
+
+/** @internal The quadric kernel on the staged ray (stageRay) and a prepared shape: its code. */
+export function quadricCode(q: Float64Array): number {
+  quadricRays(q, RAY_ORIGIN, RAY_DIRECTION, 0, 1, T_OUT, QUADRIC_OUT);
+  return QUADRIC_OUT[3];
+}
 
 /** @internal The hit a quadric kernel found (in {@link QUADRIC_OUT}), with both points on the ray. */
 export function quadraticHit(ray: Ray): RaySphereHit {
@@ -91,13 +102,8 @@ export function intersectRaySphere(ray: Ray, sphere: Sphere): RaySphereResult {
     assertRay('intersectRaySphere', ray);
     assertSphere('intersectRaySphere', sphere);
   }
-  const o = ray.origin, v = ray.direction, c = sphere.center;
-  const ox = o[0], oy = o[1], oz = o[2], vx = v[0], vy = v[1], vz = v[2];
-  if (vx === 0 && vy === 0 && vz === 0) return SPHERE_MISSES[-MISS_ZERO_DIRECTION];
-  // The kernel with A = C − P0, w = v (it must be inlined, or its doubles are boxed: hence the
-  // small fast checks above).
-  let code = quadricRoots(c[0] - ox, c[1] - oy, c[2] - oz, vx, vy, vz, sphere.radius, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), QUADRIC_OUT);
-  if (code === CHECK_ROOTS) code = checkRoots(ox, oy, oz, vx, vy, vz, QUADRIC_OUT);
+  stageRay(ray.origin, ray.direction);
+  const code = quadricCode(prepareSphere(sphere, QUADRIC));
   return code === HIT ? quadraticHit(ray) : SPHERE_MISSES[-code];
 }
 

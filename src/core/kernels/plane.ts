@@ -8,6 +8,7 @@
  * the unit direction keep every product in range (t rescaled by |v| at the end).
  * @internal
  */
+import type { Plane } from '../types';
 import { RELATIVE_TOLERANCE } from '../tolerance';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, MISS_ZERO_NORMAL,
@@ -16,31 +17,58 @@ import {
 
 const TOL2 = RELATIVE_TOLERANCE * RELATIVE_TOLERANCE;
 
+/** The length of a prepared plane `[Nx, Ny, Nz, d]`. */
+export const PLANE_LENGTH = 4;
+
+/** Prepares a validated plane into `p`. */
+export function preparePlane(plane: Plane, p: Float64Array): Float64Array {
+  const n = plane.normal;
+  p[0] = n[0]; p[1] = n[1]; p[2] = n[2]; p[3] = plane.d;
+  return p;
+}
+
+/** The length of the plane kernel's `out`: `[t, code]` of the last ray. */
+export const PLANE_OUT_LENGTH = 2;
+
 /**
- * The ray `P0 + t v` against the plane `N • P = d`: HIT with t in out[0], or a miss code
- * (scalar.ts); on MISS_BEHIND out[0] is the (negative) t at which the line meets the plane.
+ * Rays `first … first + count − 1` (origins in `o`, directions in `v`) against the prepared
+ * plane `N • P = d`: t into `tOut[i]` (Infinity for a miss); returns the number of hits. `out`
+ * holds the last ray's `[t, HIT or miss code]` (on MISS_BEHIND, t is the negative t at which
+ * the line meets the plane). The loop is inside the kernel, as for the sphere (sphere.ts).
  */
-export function rayPlane(
-  nx: number, ny: number, nz: number, d: number, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, out: Float64Array,
+export function planeRays(
+  p: Float64Array, o: Float64Array, v: Float64Array, first: number, count: number, tOut: Float64Array, out: Float64Array,
 ): number {
+  const nx = p[0], ny = p[1], nz = p[2], d = p[3];
   const nn = nx * nx + ny * ny + nz * nz;
-  const vv = vx * vx + vy * vy + vz * vz;
-  if (!(nn > 1e-100 && nn < 1e100 && vv > 1e-100 && vv < 1e100 && Math.abs(d) < 1e250 &&
-      Math.abs(ox) < 1e200 && Math.abs(oy) < 1e200 && Math.abs(oz) < 1e200)) {
-    return rayPlaneScaled(nx, ny, nz, d, ox, oy, oz, vx, vy, vz, out);
+  const ordinaryPlane = nn > 1e-100 && nn < 1e100 && Math.abs(d) < 1e250;
+  let hits = 0;
+  for (let i = first, j = 3 * first, end = first + count; i < end; i++, j += 3) {
+    const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = v[j], vy = v[j + 1], vz = v[j + 2];
+    const vv = vx * vx + vy * vy + vz * vz;
+    let code = HIT;
+    ray: {
+      if (!(ordinaryPlane && vv > 1e-100 && vv < 1e100 && Math.abs(ox) < 1e200 && Math.abs(oy) < 1e200 && Math.abs(oz) < 1e200)) {
+        code = rayPlaneScaled(nx, ny, nz, d, ox, oy, oz, vx, vy, vz, out);
+        break ray;
+      }
+      const dn = nx * vx + ny * vy + nz * vz;
+      const gap = d - (nx * ox + ny * oy + nz * oz);
+      if (dn * dn <= TOL2 * nn * vv) {
+        // Parallel. In the plane when N̂ • P0 = d / |N| relative to |P0| + |d| / |N|.
+        code = Math.abs(gap) <= RELATIVE_TOLERANCE * (norm3(ox, oy, oz) * Math.sqrt(nn) + Math.abs(d)) ? MISS_IN_PLANE : MISS_PARALLEL;
+        break ray;
+      }
+      // `+ 0`: P0 on the plane gives gap = 0 and, when N • v < 0, t = −0; a hit reports t = 0.
+      const t = gap / dn + 0;
+      out[0] = t;
+      // |t v| ≤ |gap| |v| / |N • v| is finite here unless the ray is all but parallel: check t.
+      code = Math.abs(t) < 1e250 ? (t < 0 ? MISS_BEHIND : HIT) : finishPlane(t, ox, oy, oz, vx, vy, vz);
+    }
+    out[1] = code;
+    if (code === HIT) { tOut[i] = out[0]; hits++; } else tOut[i] = Infinity;
   }
-  const dn = nx * vx + ny * vy + nz * vz;
-  const gap = d - (nx * ox + ny * oy + nz * oz);
-  if (dn * dn <= TOL2 * nn * vv) {
-    // Parallel. In the plane when N̂ • P0 = d / |N| relative to |P0| + |d| / |N|.
-    return Math.abs(gap) <= RELATIVE_TOLERANCE * (norm3(ox, oy, oz) * Math.sqrt(nn) + Math.abs(d)) ? MISS_IN_PLANE : MISS_PARALLEL;
-  }
-  // `+ 0`: P0 on the plane gives gap = 0 and, when N • v < 0, t = −0; a hit reports t = 0.
-  const t = gap / dn + 0;
-  out[0] = t;
-  // |t v| ≤ |gap| |v| / |N • v| is finite here unless the ray is all but parallel: check t.
-  if (!(Math.abs(t) < 1e250)) return finishPlane(t, ox, oy, oz, vx, vy, vz);
-  return t < 0 ? MISS_BEHIND : HIT;
+  return hits;
 }
 
 /** {@link rayPlane} outside the ordinary range: with the unit normal and the unit direction. */

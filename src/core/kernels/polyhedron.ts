@@ -62,7 +62,7 @@ const TOL2 = RELATIVE_TOLERANCE * RELATIVE_TOLERANCE;
  * |v| outside 1e±140 goes to {@link rayPolyhedronScaled}.
  */
 export function rayPolyhedron(
-  prep: Float64Array, o: ArrayLike<number>, d: ArrayLike<number>, j: number, out: Float64Array, crossings: Float64Array | null,
+  prep: Float64Array, o: Float64Array, d: Float64Array, j: number, out: Float64Array, crossings: Float64Array | null,
 ): number {
   const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
   const vv = vx * vx + vy * vy + vz * vz;
@@ -113,7 +113,7 @@ function rayPolyhedronScaled(
 ): number {
   if (!(vx !== 0 || vy !== 0 || vz !== 0) || !(vx - vx + (vy - vy) + (vz - vz) === 0)) return MISS_ZERO_DIRECTION;
   const kv = rangeScale(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
-  const code = rayPolyhedron(prep, [ox, oy, oz], [vx * kv, vy * kv, vz * kv], 0, out, crossings);
+  const code = rayPolyhedron(prep, Float64Array.of(ox, oy, oz), Float64Array.of(vx * kv, vy * kv, vz * kv), 0, out, crossings);
   if (crossings !== null) for (let f = 0; f < crossings.length; f += 2) crossings[f] *= kv;
   if (code !== HIT) return code;
   out[0] *= kv; out[1] *= kv; out[2] *= kv;

@@ -57,3 +57,16 @@ export function isFiniteRayPoint(ox: number, oy: number, oz: number, vx: number,
   const px = ox + t * vx, py = oy + t * vy, pz = oz + t * vz;
   return px - px + (py - py) + (pz - pz) === 0;
 }
+
+/** One ray as the kernels read it (origin, direction at index 0), for the per-call functions. */
+export const RAY_ORIGIN = new Float64Array(3);
+export const RAY_DIRECTION = new Float64Array(3);
+
+/**
+ * Copies a validated ray into {@link RAY_ORIGIN} and {@link RAY_DIRECTION}: the per-call
+ * functions then call the same kernel as the batch ones, on the same kind of arrays.
+ */
+export function stageRay(origin: readonly number[], direction: readonly number[]): void {
+  RAY_ORIGIN[0] = origin[0]; RAY_ORIGIN[1] = origin[1]; RAY_ORIGIN[2] = origin[2];
+  RAY_DIRECTION[0] = direction[0]; RAY_DIRECTION[1] = direction[1]; RAY_DIRECTION[2] = direction[2];
+}

@@ -14,79 +14,107 @@
  * returns HIT or a miss code (scalar.ts).
  * @internal
  */
+import type { Ellipsoid, Sphere } from '../types';
 import { rangeScale } from '../intersections/results';
 import {
   HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, isFiniteRayPoint,
 } from './scalar';
 
-/** The length of a quadric kernel's `out`. */
-export const QUADRIC_OUT_LENGTH = 3;
+/** The length of a prepared quadric `[cx, cy, cz, r, a, b, c, kind]`. */
+export const QUADRIC_LENGTH = 8;
+const SPHERE = 0, ELLIPSOID = 1;
 
-/**
- * The ray `P0 + t v` against the axis-aligned ellipsoid (C, half-axes a, b, c > 0): the unit
- * sphere at C M seen from P0 M along v M, i.e. {@link quadricRoots} with `A = (C − P0) M`,
- * `w = v M`, r = 1, its points on the unscaled ray.
- */
-export function rayEllipsoid(
-  ox: number, oy: number, oz: number, vx: number, vy: number, vz: number,
-  cx: number, cy: number, cz: number, a: number, b: number, c: number, out: Float64Array,
-): number {
-  if (vx === 0 && vy === 0 && vz === 0) return MISS_ZERO_DIRECTION;
-  const ax = (cx - ox) / a, ay = (cy - oy) / b, az = (cz - oz) / c;
-  const wx = vx / a, wy = vy / b, wz = vz / c;
-  if (!(wx - wx + (wy - wy) + (wz - wz) + (ax - ax) + (ay - ay) + (az - az) === 0) || (wx === 0 && wy === 0 && wz === 0)) return MISS_TOO_FLAT;
-  const code = quadricRoots(ax, ay, az, wx, wy, wz, 1, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), out);
-  return code === CHECK_ROOTS ? checkRoots(ox, oy, oz, vx, vy, vz, out) : code;
+/** Prepares a validated sphere (C, r) into `q`. */
+export function prepareSphere(sphere: Sphere, q: Float64Array): Float64Array {
+  const c = sphere.center;
+  q[0] = c[0]; q[1] = c[1]; q[2] = c[2]; q[3] = sphere.radius; q[4] = 1; q[5] = 1; q[6] = 1; q[7] = SPHERE;
+  return q;
 }
 
-/**
- * Not a result: {@link quadricRoots} could not rule out that a root or a point overflows; its
- * roots are in `out` for {@link checkRoots}, which the caller runs with the unscaled ray.
- */
-export const CHECK_ROOTS = -100;
-
-/**
- * The smallest root t ≥ 0 of `|w|² t² − 2 (A • w) t + (|A|² − r²) = 0` (the far one when P0 is
- * inside): HIT with `out = [t, other root, 1 when P0 is inside else 0]`, a miss code, or
- * CHECK_ROOTS. `om` is |P0|₁ (for the overflow bound). The ray–sphere kernel is this with
- * `A = C − P0`, `w = v`. The ordinary range only, small enough for V8 to inline (so that no
- * double is boxed); extremes, and w = 0, go to {@link quadricRootsScaled}.
- */
-export function quadricRoots(
-  ax: number, ay: number, az: number, wx: number, wy: number, wz: number, r: number, om: number, out: Float64Array,
-): number {
-  const qa = wx * wx + wy * wy + wz * wz; // |v|²
-  const aa = ax * ax + ay * ay + az * az; // |A|²
-  // The scale of the problem, max(|A|, r)², and |v|² within 1e±100: no square overflows, and
-  // none that matters underflows.
-  const m = aa + r * r;
-  if (!(qa > 1e-100 && qa < 1e100 && m > 1e-100 && m < 1e100)) return quadricRootsScaled(ax, ay, az, wx, wy, wz, r, out);
-  const qb = ax * wx + ay * wy + az * wz; // A • v (the notes' "b", without the factor −2)
-  const qc = aa - r * r; // |A|² − r²
-  // Discriminant (b² − a c) = |v|² (r² − l²), l = |A − (b/a) v| the distance from C to the line
-  // (Haines et al., eq. 7.5), with |v|² l² = |A × v|² (Lagrange's identity): no cancellation
-  // between b² and a c, and no division before the square root.
-  const px = ay * wz - az * wy, py = az * wx - ax * wz, pz = ax * wy - ay * wx;
-  const disc = qa * r * r - (px * px + py * py + pz * pz);
-  if (!(disc >= 0)) return MISS_NO_ROOTS; // (also for NaN inputs)
-  // big = b + sign(b) sqrt(disc) adds same signs (no cancellation). The far root big / |v|² has
-  // the sign of big, the near root (|A|² − r²) / big the sign of qc · big: the signs say which
-  // is the smallest t ≥ 0. big = 0: a tangent at the origin, both roots 0.
-  const big = qb + (qb >= 0 ? 1 : -1) * Math.sqrt(disc);
-  if (big < 0 && qc > 0) return MISS_BEHIND;
-  const far = big === 0 ? 0 : big / qa, near = big === 0 ? 0 : qc / big;
-  const hitIsFar = big > 0 && qc < 0;
-  // `+ 0` turns a root of −0 (P0 on the surface) into 0, so a hit never reports t = −0.
-  out[0] = (hitIsFar ? far : near) + 0;
-  out[1] = (hitIsFar ? near : far) + 0;
-  out[2] = qc < 0 || big < 0 ? 1 : 0;
-  // |A|, r < 1e50 and |v| > 1e-50 bound the far root's |t v| by 3e50: a near root below 1e250
-  // and |P0| < 1e300 make both points P0 + t v finite without computing them.
-  return Math.abs(near) < 1e250 && om < 1e300 ? HIT : CHECK_ROOTS;
+/** Prepares a validated ellipsoid (C, half-axes a, b, c > 0) into `q`: the unit sphere in scaled space. */
+export function prepareEllipsoid(ellipsoid: Ellipsoid, q: Float64Array): Float64Array {
+  const c = ellipsoid.center, r = ellipsoid.radii;
+  q[0] = c[0]; q[1] = c[1]; q[2] = c[2]; q[3] = 1; q[4] = r[0]; q[5] = r[1]; q[6] = r[2]; q[7] = ELLIPSOID;
+  return q;
 }
 
+/** The length of the quadric kernel's `out`, with the last ray's code: `[t, other, inside, code]`. */
+export const QUADRIC_RAYS_OUT_LENGTH = 4;
+
 /**
- * {@link quadricRoots} outside the ordinary range: A and r scaled by ka, v by kv, exact powers of
+ * Rays `first … first + count − 1` (origins in `o`, directions in `d`, 3 numbers a ray) against
+ * a prepared sphere or ellipsoid `q`: the smallest root t ≥ 0 of
+ * `|w|² t² − 2 (A • w) t + (|A|² − r²) = 0` (the far one when P0 is inside), with A = C − P0 and
+ * w = v for the sphere, `A = (C − P0) M`, `w = v M`, r = 1 for the ellipsoid (topic 20), into
+ * `tOut[i]` (Infinity for a miss). Returns the number of hits; `out` holds the last ray's
+ * `[t, other root, inside, HIT or miss code]` (the per-call functions pass one ray).
+ *
+ * The loop is inside the kernel (performance): the batch and the per-call functions call this
+ * one function, so nothing depends on V8 inlining a kernel into a loop (a kernel it does not
+ * inline gets its doubles boxed, one allocation each). Extremes go to cold functions.
+ */
+export function quadricRays(
+  q: Float64Array, o: Float64Array, d: Float64Array, first: number, count: number, tOut: Float64Array, out: Float64Array,
+): number {
+  const cx = q[0], cy = q[1], cz = q[2], r = q[3], ea = q[4], eb = q[5], ec = q[6], ellipsoid = q[7] === ELLIPSOID;
+  const rr = r * r;
+  let hits = 0;
+  for (let i = first, j = 3 * first, end = first + count; i < end; i++, j += 3) {
+    const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
+    let code = HIT, t = 0;
+    ray: {
+      let ax = cx - ox, ay = cy - oy, az = cz - oz, wx = vx, wy = vy, wz = vz;
+      if (ellipsoid) {
+        if (vx === 0 && vy === 0 && vz === 0) { code = MISS_ZERO_DIRECTION; break ray; }
+        ax /= ea; ay /= eb; az /= ec; wx /= ea; wy /= eb; wz /= ec;
+        if (!(wx - wx + (wy - wy) + (wz - wz) + (ax - ax) + (ay - ay) + (az - az) === 0) || (wx === 0 && wy === 0 && wz === 0)) { code = MISS_TOO_FLAT; break ray; }
+      }
+      const qa = wx * wx + wy * wy + wz * wz; // |v|²
+      const aa = ax * ax + ay * ay + az * az; // |A|²
+      // The scale of the problem, max(|A|, r)², and |v|² within 1e±100: no square overflows,
+      // and none that matters underflows. (v = 0 fails it too: the scaled path reports it.)
+      const m = aa + rr;
+      if (!(qa > 1e-100 && qa < 1e100 && m > 1e-100 && m < 1e100)) {
+        code = quadricRootsScaled(ax, ay, az, wx, wy, wz, r, out);
+        if (code === CHECK_ROOTS) code = checkRoots(ox, oy, oz, vx, vy, vz, out);
+        t = out[0];
+        break ray;
+      }
+      // Discriminant (b² − a c) = |v|² (r² − l²), l = |A − (b/a) v| the distance from C to the
+      // line (Haines et al., eq. 7.5), with |v|² l² = |A × v|² (Lagrange's identity): no
+      // cancellation between b² and a c, and no division before the square root.
+      const px = ay * wz - az * wy, py = az * wx - ax * wz, pz = ax * wy - ay * wx;
+      const disc = qa * rr - (px * px + py * py + pz * pz);
+      if (!(disc >= 0)) { code = MISS_NO_ROOTS; break ray; } // (also for NaN inputs)
+      const qb = ax * wx + ay * wy + az * wz; // A • v (the notes' "b", without the factor −2)
+      const qc = aa - rr; // |A|² − r²
+      // big = b + sign(b) sqrt(disc) adds same signs (no cancellation). The far root big / |v|²
+      // has the sign of big, the near root (|A|² − r²) / big the sign of qc · big: the signs say
+      // which is the smallest t ≥ 0. big = 0: a tangent at the origin, both roots 0.
+      const big = qb + (qb >= 0 ? 1 : -1) * Math.sqrt(disc);
+      if (big < 0 && qc > 0) { code = MISS_BEHIND; break ray; }
+      const far = big === 0 ? 0 : big / qa, near = big === 0 ? 0 : qc / big;
+      const hitIsFar = big > 0 && qc < 0;
+      // `+ 0` turns a root of −0 (P0 on the surface) into 0, so a hit never reports t = −0.
+      t = (hitIsFar ? far : near) + 0;
+      out[0] = t;
+      out[1] = (hitIsFar ? near : far) + 0;
+      out[2] = qc < 0 || big < 0 ? 1 : 0;
+      // |A|, r < 1e50 and |v| > 1e-50 bound the far root's |t v| by 3e50: a near root below
+      // 1e250 and |P0| < 1e300 make both points P0 + t v finite without computing them.
+      if (!(Math.abs(near) < 1e250 && Math.abs(ox) + Math.abs(oy) + Math.abs(oz) < 1e300)) code = checkRoots(ox, oy, oz, vx, vy, vz, out);
+    }
+    out[3] = code;
+    if (code === HIT) { tOut[i] = t; hits++; } else tOut[i] = Infinity;
+  }
+  return hits;
+}
+
+/** Not a result: the roots are in `out` but overflow is not ruled out ({@link checkRoots} decides). */
+const CHECK_ROOTS = -100;
+
+/**
+ * {@link quadricRays} outside the ordinary range: A and r scaled by ka, v by kv, exact powers of
  * two, then `t = t_s · kv / ka` (one factor at a time: the single factor kv / ka could overflow
  * to Infinity, turning a root of 0 — P0 on the surface — into NaN). Always CHECK_ROOTS on success.
  */
@@ -113,8 +141,8 @@ function quadricRootsScaled(ax0: number, ay0: number, az0: number, wx0: number, 
   return CHECK_ROOTS;
 }
 
-/** After CHECK_ROOTS: HIT when both roots in `out` and both points `P0 + t v` are finite. */
-export function checkRoots(ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, out: Float64Array): number {
+/** HIT when both roots in `out` and both points `P0 + t v` are finite (cold: its doubles are boxed). */
+function checkRoots(ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, out: Float64Array): number {
   const t = out[0], other = out[1];
   if (!(Math.abs(t) < Infinity && Math.abs(other) < Infinity)) return MISS_T_OVERFLOW;
   return isFiniteRayPoint(ox, oy, oz, vx, vy, vz, t) && isFiniteRayPoint(ox, oy, oz, vx, vy, vz, other) ? HIT : MISS_POINT_OVERFLOW;
