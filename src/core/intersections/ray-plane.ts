@@ -3,12 +3,12 @@
  * `t = (D − N • P0) / (N • v)`.
  */
 import type { Miss, Plane, Ray } from '../types';
-import { assertFinite, assertVec3, isFiniteRay, isFiniteVec3 } from '../validate';
+import { assertFinite, assertVec3 } from '../validate';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, MISS_ZERO_NORMAL, RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
-import { PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, preparePlane } from '../kernels/plane';
-import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
+import { PLANE_COLD, PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, planeRoot, preparePlane } from '../kernels/plane';
+import { assertRay, isRayShape, isVec3Shape, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** Why a ray misses a plane. `behind-origin` carries the (negative) t at which the line meets it. */
 export type RayPlaneMiss =
@@ -16,14 +16,6 @@ export type RayPlaneMiss =
   | (Miss<'behind-origin'> & { readonly t: number });
 
 export type RayPlaneResult = Hit | RayPlaneMiss;
-
-/** @internal True when `plane` is `{ normal: finite 3-tuple, d: finite }` (the fast check). */
-function isFinitePlane(plane: unknown): boolean {
-  if (typeof plane !== 'object' || plane === null) return false;
-  const p = plane as { normal?: unknown; d?: unknown };
-  const d = p.d;
-  return isFiniteVec3(p.normal) && typeof d === 'number' && d - d === 0;
-}
 
 /** @internal Throws unless `plane` is `{ normal: finite 3-tuple, d: finite }`. */
 export function assertPlane(fn: string, plane: Plane): void {
@@ -40,17 +32,41 @@ export function assertPlane(fn: string, plane: Plane): void {
  * The arithmetic is kernels/plane.ts, shared with intersectRaysPlane.
  */
 export function intersectRayPlane(ray: Ray, plane: Plane): RayPlaneResult {
-  // The fast checks first (small, inlined); the naming ones only to explain a failure.
-  if (!isFiniteRay(ray) || !isFinitePlane(plane)) {
-    assertRay('intersectRayPlane', ray);
-    assertPlane('intersectRayPlane', plane);
+  // Compute first (performance): with the shapes right, the kernel's ordinary range implies
+  // finite inputs (kernels/plane.ts, planeRoot); anything else — extremes, misuse — takes
+  // intersectRayPlaneChecked, with the naming checks and the same kernel as the batch.
+  if (isRayShape(ray) && isPlaneShape(plane)) {
+    const o = ray.origin, v = ray.direction, n = plane.normal;
+    const nx = n[0], ny = n[1], nz = n[2];
+    const code = planeRoot(nx, ny, nz, nx * nx + ny * ny + nz * nz, plane.d, o[0], o[1], o[2], v[0], v[1], v[2], OUT);
+    if (code !== PLANE_COLD) return planeResult(ray, code);
   }
-  const o = ray.origin, v = ray.direction;
-  stageRay(o, v);
+  return intersectRayPlaneChecked(ray, plane);
+}
+
+/** {@link intersectRayPlane} with the naming checks, through the batch kernel (cold). */
+function intersectRayPlaneChecked(ray: Ray, plane: Plane): RayPlaneResult {
+  assertRay('intersectRayPlane', ray);
+  assertPlane('intersectRayPlane', plane);
+  stageRay(ray.origin, ray.direction);
   planeRays(preparePlane(plane, PLANE), RAY_ORIGIN, RAY_DIRECTION, 0, 1, T_OUT, OUT);
-  const code = OUT[1];
+  return planeResult(ray, OUT[1]);
+}
+
+/** True when `plane` is `{ normal: 3 numbers, d: a number }` (finite or not: see above). */
+function isPlaneShape(plane: unknown): boolean {
+  if (typeof plane !== 'object' || plane === null) return false;
+  const p = plane as { normal?: unknown; d?: unknown };
+  return isVec3Shape(p.normal) && typeof p.d === 'number';
+}
+
+/** The result for the kernel's code (t in OUT[0]). */
+function planeResult(ray: Ray, code: number): RayPlaneResult {
   const t = OUT[0];
-  if (code === HIT) return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]] };
+  if (code === HIT) {
+    const o = ray.origin, v = ray.direction;
+    return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]] };
+  }
   switch (code) {
     // (An object literal, not `{ ...miss(…), t }`: V8 builds a spread with an extra key ~100× slower.)
     case MISS_BEHIND: return { kind: 'miss', reason: 'behind-origin', message: 'the plane is behind the ray origin (t < 0)', t };

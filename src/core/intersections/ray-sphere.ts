@@ -9,12 +9,12 @@
  * overflow. A unit sphere 1e7 away is hit to within a few ulps.
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
-import { assertFinite, assertVec3, isFiniteRay, isFiniteVec3 } from '../validate';
+import { assertFinite, assertVec3 } from '../validate';
 import {
   HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
-import { QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, pickRoot, prepareSphere, quadricRays } from '../kernels/sphere';
-import { assertRay, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
+import { CHECK_ROOTS, QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, pickRoot, prepareSphere, quadricRays, sphereRoots } from '../kernels/sphere';
+import { assertRay, isRayShape, isVec3Shape, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
 export interface RaySphereHit extends Hit {
@@ -28,14 +28,6 @@ export interface RaySphereHit extends Hit {
 export type RaySphereMiss = Miss<'no-real-roots' | 'behind-origin' | 'degenerate'>;
 
 export type RaySphereResult = RaySphereHit | RaySphereMiss;
-
-/** @internal True when `sphere` is `{ center: finite 3-tuple, radius: finite ≥ 0 }` (the fast check). */
-export function isFiniteSphere(sphere: unknown): boolean {
-  if (typeof sphere !== 'object' || sphere === null) return false;
-  const s = sphere as { center?: unknown; radius?: unknown };
-  const r = s.radius;
-  return isFiniteVec3(s.center) && typeof r === 'number' && r >= 0 && r < Infinity;
-}
 
 /** @internal Throws unless `sphere` is `{ center: finite 3-tuple, radius: finite ≥ 0 }`. */
 export function assertSphere(fn: string, sphere: Sphere): void {
@@ -97,14 +89,34 @@ export function quadraticHit(ray: Ray): RaySphereHit {
  * `'degenerate'` (v = 0). v need not be a unit vector.
  */
 export function intersectRaySphere(ray: Ray, sphere: Sphere): RaySphereResult {
-  // The fast checks first (small, inlined); the naming ones only to explain a failure.
-  if (!isFiniteRay(ray) || !isFiniteSphere(sphere)) {
-    assertRay('intersectRaySphere', ray);
-    assertSphere('intersectRaySphere', sphere);
+  // Compute first (performance): with the shapes right, the kernel's ordinary range implies
+  // finite inputs (kernels/sphere.ts, sphereRoots); anything else — extremes, misuse — takes
+  // intersectRaySphereChecked, with the naming checks and the same kernel as the batch.
+  if (isRayShape(ray) && isSphereShape(sphere)) {
+    const o = ray.origin, v = ray.direction, c = sphere.center, r = sphere.radius;
+    const ox = o[0], oy = o[1], oz = o[2];
+    const code = sphereRoots(c[0] - ox, c[1] - oy, c[2] - oz, v[0], v[1], v[2], r, r * r, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), QUADRIC_OUT);
+    if (code === HIT) return quadraticHit(ray);
+    if (code > CHECK_ROOTS) return SPHERE_MISSES[-code];
   }
+  return intersectRaySphereChecked(ray, sphere);
+}
+
+/** {@link intersectRaySphere} with the naming checks, through the batch kernel (cold). */
+function intersectRaySphereChecked(ray: Ray, sphere: Sphere): RaySphereResult {
+  assertRay('intersectRaySphere', ray);
+  assertSphere('intersectRaySphere', sphere);
   stageRay(ray.origin, ray.direction);
   const code = quadricCode(prepareSphere(sphere, QUADRIC));
   return code === HIT ? quadraticHit(ray) : SPHERE_MISSES[-code];
+}
+
+/** True when `sphere` is `{ center: 3 numbers, radius: a number ≥ 0 }` (finite or not: see above). */
+function isSphereShape(sphere: unknown): boolean {
+  if (typeof sphere !== 'object' || sphere === null) return false;
+  const s = sphere as { center?: unknown; radius?: unknown };
+  const r = s.radius;
+  return isVec3Shape(s.center) && typeof r === 'number' && r >= 0;
 }
 
 /** The geometric method's intermediate values, in world units (SPEC topic 19). */

@@ -39,6 +39,22 @@ export function rayPoint(ray: Ray, t: number): Vec3 {
   return [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]];
 }
 
+/**
+ * @internal True when `v` is an array of 3 numbers — not that they are finite: the per-call
+ * functions' shape check before they compute; a kernel's ordinary range implies finite inputs,
+ * and anything else takes the path with the full, naming checks (performance).
+ */
+export function isVec3Shape(v: unknown): boolean {
+  return Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number';
+}
+
+/** @internal True when `ray` is an object whose origin and direction pass {@link isVec3Shape}. */
+export function isRayShape(ray: unknown): boolean {
+  if (typeof ray !== 'object' || ray === null) return false;
+  const r = ray as { origin?: unknown; direction?: unknown };
+  return isVec3Shape(r.origin) && isVec3Shape(r.direction);
+}
+
 /** @internal Validates a 3D ray. */
 export function assertRay(fn: string, ray: Ray): void {
   if (!ray || typeof ray !== 'object') throw new TypeError(`${fn}: ray must be { origin, direction }`);

@@ -78,6 +78,11 @@ describe('misuse throws, naming the argument', () => {
     expect(call(good, null)).toThrow(/intersectRayPlane: plane must be/);
     expect(call('ray', plane)).toThrow(/intersectRayPlane: ray must be/);
   });
+  it('numbers written as strings (which JavaScript arithmetic would coerce) are refused', () => {
+    expect(call({ origin: ['0', '0', '0'], direction: [1, 0, 0] }, plane)).toThrow(/intersectRayPlane: ray\.origin\[0\] must be a finite number/);
+    expect(call(good, { normal: [1, 0, 0], d: '2' })).toThrow(/intersectRayPlane: plane\.d must be a finite number/);
+    expect(call(good, { normal: [1, '0', 0], d: 2 })).toThrow(/intersectRayPlane: plane\.normal\[1\] must be a finite number/);
+  });
 });
 
 /** A ray and a plane `N • P = d` (N of any length), the plane within ~10 of the origin. */

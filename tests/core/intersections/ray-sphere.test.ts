@@ -162,6 +162,11 @@ describe('misuse throws, naming the function and the argument', () => {
       expect(call(good, undefined)).toThrow(new RegExp(`${name}: sphere must be`));
       expect(call({ origin: '0,0,0', direction: [1, 0, 0] }, sphere)).toThrow(/ray\.origin must be a tuple of numbers/);
     });
+    it('numbers written as strings (which JavaScript arithmetic would coerce) are refused', () => {
+      expect(call({ origin: [0, 0, 0], direction: ['1', 0, 0] }, sphere)).toThrow(new RegExp(`${name}: ray\\.direction\\[0\\] must be a finite number`));
+      expect(call(good, { center: [5, 0, 0], radius: '1' })).toThrow(/sphere\.radius must be a finite number/);
+      expect(call(good, { center: [5, 0, '0'], radius: 1 })).toThrow(/sphere\.center\[2\] must be a finite number/);
+    });
   });
 });
 
