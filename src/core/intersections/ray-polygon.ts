@@ -10,11 +10,10 @@ import type { Miss, Polygon, Ray, Vec3 } from '../types';
 import { assertPolygon, lift } from '../polygons';
 import { isFiniteRay, isFiniteVec3 } from '../validate';
 import {
-  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRays, preparePolygon, preparedPolygonLength,
+  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRay, preparePolygon, preparedPolygonLength,
 } from '../kernels/polygon';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
-  RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
 import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
@@ -48,9 +47,7 @@ export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: 
   const status = preparePolygon(pts, prep);
   if (status !== POLYGON_OK) return status === POLYGON_TOO_FEW ? MISSES.tooFew : MISSES.collinear;
   const o = ray.origin, v = ray.direction;
-  stageRay(o, v);
-  polygonRays(prep, RAY_ORIGIN, RAY_DIRECTION, 0, 1, options?.reportInPlane !== true, T_OUT, OUT);
-  const code = OUT[2];
+  const code = polygonRay(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true, OUT);
   if (code !== HIT) return polygonMiss(code);
   const t = OUT[0];
   return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: OUT[1] === 1 };
@@ -84,7 +81,7 @@ const MISSES = {
   collinear: Object.freeze(miss('degenerate', 'the polygon has no area: its vertices lie on one line (or its parts cancel out)')),
 };
 
-const OUT = new Float64Array(POLYGON_OUT_LENGTH), T_OUT = new Float64Array(1);
+const OUT = new Float64Array(POLYGON_OUT_LENGTH);
 
 /** One prepared-polygon buffer for every call (grown for polygons with more vertices). */
 let scratch = new Float64Array(preparedPolygonLength(8));

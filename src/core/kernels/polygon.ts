@@ -144,37 +144,9 @@ export const POLYGON_OUT_LENGTH = 3;
 export function polygonRays(
   prep: Float64Array, o: Float64Array, d: Float64Array, first: number, count: number, clip: boolean, tOut: Float64Array, out: Float64Array,
 ): number {
-  const p0x = prep[1], p0y = prep[2], p0z = prep[3], nx = prep[4], ny = prep[5], nz = prep[6];
-  const edgesEnd = HEADER + EDGE * prep[0];
   let hits = 0;
   for (let i = first, j = 3 * first, end = first + count; i < end; i++, j += 3) {
-    const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
-    let code = HIT;
-    ray: {
-      // W = P0 − p₀: the ray origin relative to the polygon; t = gap / dn, gap = N̂ • (p₀ − P0),
-      // dn = N̂ • v — divided only for a hit: every test below is on gap and dn.
-      const wx = ox - p0x, wy = oy - p0y, wz = oz - p0z;
-      const vv = vx * vx + vy * vy + vz * vz;
-      const dn = nx * vx + ny * vy + nz * vz;
-      const gap = -(nx * wx + ny * wy + nz * wz);
-      // Ordinary: not parallel (the cosine N̂ • v̂ above the tolerance; |v|² overflowing makes it
-      // fail), |v|² not underflowing, |t| < 1e200. A hit's point is then on the polygon: finite.
-      if (!(dn * dn > TOL2 * vv && vv > 1e-280 && Math.abs(gap) < 1e200 * Math.abs(dn))) {
-        code = rayPolygonGeneral(prep, ox, oy, oz, vx, vy, vz, clip, out);
-        break ray;
-      }
-      if (gap * dn < 0) { code = MISS_BEHIND; break ray; }
-      for (let k = HEADER; k < edgesEnd; k += EDGE) {
-        // The plane point q = W + t v is outside edge i when s = m • q − h > 0 and s² > tol²ᵢ;
-        // here in terms of s · dn = (m • W − h) dn + gap (m • v).
-        const mx = prep[k], my = prep[k + 1], mz = prep[k + 2];
-        const sd = (mx * wx + my * wy + mz * wz - prep[k + 3]) * dn + gap * (mx * vx + my * vy + mz * vz);
-        if (sd * dn > 0 && sd * sd > prep[k + 4] * dn * dn) { code = MISS_OUTSIDE; break ray; }
-      }
-      // `+ 0`: P0 on the plane gives t = −0 for one sign of N • v; a hit reports 0.
-      out[0] = gap / dn + 0;
-      out[1] = 0;
-    }
+    const code = polygonRay(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], clip, out);
     out[2] = code;
     if (code === HIT) { tOut[i] = out[0]; hits++; } else tOut[i] = Infinity;
   }
@@ -182,7 +154,40 @@ export function polygonRays(
 }
 
 /**
- * {@link polygonRays} in the other cases: the zero or a non-finite direction; a direction outside
+ * One ray against a prepared polygon: HIT with `out = [t, 1 when in the plane else 0]`, or a
+ * miss code. The ordinary case — no square root, one division for a hit — is here, small enough
+ * for V8 to inline into its two callers (the loop above and intersectRayPolygon: the same
+ * doubles); the rest is {@link rayPolygonGeneral}.
+ */
+export function polygonRay(
+  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, clip: boolean, out: Float64Array,
+): number {
+  const nx = prep[4], ny = prep[5], nz = prep[6];
+  // W = P0 − p₀: the ray origin relative to the polygon; t = gap / dn, gap = N̂ • (p₀ − P0),
+  // dn = N̂ • v — divided only for a hit: every test below is on gap and dn.
+  const wx = ox - prep[1], wy = oy - prep[2], wz = oz - prep[3];
+  const vv = vx * vx + vy * vy + vz * vz;
+  const dn = nx * vx + ny * vy + nz * vz;
+  const gap = -(nx * wx + ny * wy + nz * wz);
+  // Ordinary: not parallel (the cosine N̂ • v̂ above the tolerance; |v|² overflowing makes it
+  // fail), |v|² not underflowing, |t| < 1e200. A hit's point is then on the polygon: finite.
+  if (!(dn * dn > TOL2 * vv && vv > 1e-280 && Math.abs(gap) < 1e200 * Math.abs(dn))) return rayPolygonGeneral(prep, ox, oy, oz, vx, vy, vz, clip, out);
+  if (gap * dn < 0) return MISS_BEHIND;
+  for (let k = HEADER, end = HEADER + EDGE * prep[0]; k < end; k += EDGE) {
+    // The plane point q = W + t v is outside edge i when s = m • q − h > 0 and s² > tol²ᵢ;
+    // here in terms of s · dn = (m • W − h) dn + gap (m • v).
+    const mx = prep[k], my = prep[k + 1], mz = prep[k + 2];
+    const sd = (mx * wx + my * wy + mz * wz - prep[k + 3]) * dn + gap * (mx * vx + my * vy + mz * vz);
+    if (sd * dn > 0 && sd * sd > prep[k + 4] * dn * dn) return MISS_OUTSIDE;
+  }
+  // `+ 0`: P0 on the plane gives t = −0 for one sign of N • v; a hit reports 0.
+  out[0] = gap / dn + 0;
+  out[1] = 0;
+  return HIT;
+}
+
+/**
+ * {@link polygonRay} in the other cases: the zero or a non-finite direction; a direction outside
  * 1e±75 (exactly rescaled, t scaled back); a ray parallel to the plane (in it, or not); a plane
  * point 1e200 away (the plane in unit steps).
  */
@@ -194,8 +199,7 @@ function rayPolygonGeneral(
   const vv = vx * vx + vy * vy + vz * vz;
   if (!(vv > 1e-150 && vv < 1e150)) {
     const kv = rangeScale(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
-    polygonRays(prep, Float64Array.of(ox, oy, oz), Float64Array.of(vx * kv, vy * kv, vz * kv), 0, 1, clip, new Float64Array(1), out);
-    const code = out[2];
+    const code = polygonRay(prep, ox, oy, oz, vx * kv, vy * kv, vz * kv, clip, out);
     if (code !== HIT) return code;
     const t = out[0] * kv;
     if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
