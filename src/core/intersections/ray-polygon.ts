@@ -10,7 +10,7 @@ import type { Miss, Polygon, Ray, Vec3 } from '../types';
 import { assertPolygon, lift } from '../polygons';
 import { isFiniteRay, isFiniteVec3 } from '../validate';
 import {
-  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRay, preparePolygonPlane, preparedPolygonLength,
+  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRay, preparePolygon, preparedPolygonLength,
 } from '../kernels/polygon';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
@@ -44,11 +44,10 @@ export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: 
   if (!isFiniteRay(ray)) assertRay('intersectRayPolygon', ray);
   const pts = polygonPoints('intersectRayPolygon', polygon);
   const prep = scratchFor(pts.length);
-  // The plane now, each edge when the ray's test reaches it (the same numbers as preparePolygon).
-  const status = preparePolygonPlane(pts, prep);
+  const status = preparePolygon(pts, prep);
   if (status !== POLYGON_OK) return status === POLYGON_TOO_FEW ? MISSES.tooFew : MISSES.collinear;
   const o = ray.origin, v = ray.direction;
-  const code = polygonRay(prep, pts, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true, OUT);
+  const code = polygonRay(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true, OUT);
   if (code !== HIT) return polygonMiss(code);
   const t = OUT[0];
   return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: OUT[1] === 1 };

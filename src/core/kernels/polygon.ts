@@ -19,9 +19,8 @@
  *   length, and accepted rays passing outside small polygons).
  *
  * Layout of a prepared polygon (a Float64Array of {@link preparedPolygonLength}(n)):
- * `[n, p₀x, p₀y, p₀z, N̂x, N̂y, N̂z, tol, k, then per edge i: mx, my, mz, h, tol²ᵢ]` — N̂ the unit
- * normal, `tol = RELATIVE_TOLERANCE · extent` (the extent from p₀, max-norm), k the edges' scale
- * (1 in the ordinary range, see preparePolygon), `m = e(i) × N̂`
+ * `[n, p₀x, p₀y, p₀z, N̂x, N̂y, N̂z, tol, then per edge i: mx, my, mz, h, tol²ᵢ]` — N̂ the unit
+ * normal, `tol = RELATIVE_TOLERANCE · extent` (the extent from p₀, max-norm), `m = e(i) × N̂`
  * edge i's outward normal in the plane (SPEC topics 11 and 15; its length is |e(i)|),
  * `h = m • (pᵢ − p₀)` and `tol²ᵢ = (tol |m|)²`: a point q (relative to p₀) is inside edge i
  * when its distance outside it, `(m • q − h) / |m|`, is at most tol — tested as
@@ -45,7 +44,7 @@ export const POLYGON_TOO_FEW = 1;
 /** No area: the vertices lie on one line (relative to the fan sum's terms, as polygonNormal). */
 export const POLYGON_COLLINEAR = 2;
 
-const HEADER = 9;
+const HEADER = 8;
 const EDGE = 5;
 
 /** Below this (|N| / Σ|pᵢ − p₀| |pᵢ₊₁ − p₀|)² the plain normal has lost digits: recompute it. */
@@ -58,12 +57,11 @@ export function preparedPolygonLength(n: number): number {
 }
 
 /**
- * The first part of {@link preparePolygon}: the header (p₀, N̂, tol, k) into `out`, no edge yet
- * ({@link preparePolygonEdge} adds them, all at once or, in intersectRayPolygon, one at a time as
- * the ray's test reaches them). Returns POLYGON_OK, POLYGON_TOO_FEW or POLYGON_COLLINEAR. One
- * square root for a triangle of ordinary size; allocates only beyond it (extent outside 1e±30).
+ * Prepares a polygon of finite 3D vertices into `out` (long enough: {@link preparedPolygonLength}).
+ * Returns POLYGON_OK, POLYGON_TOO_FEW or POLYGON_COLLINEAR (then `out` is not usable). One square
+ * root for a triangle of ordinary size; allocates only beyond it (extent outside 1e±30 from p₀).
  */
-export function preparePolygonPlane(pts: readonly Vec3[], out: Float64Array): number {
+export function preparePolygon(pts: readonly Vec3[], out: Float64Array): number {
   const n = pts.length;
   if (n < 3) return POLYGON_TOO_FEW;
   const p0 = pts[0];
@@ -115,37 +113,20 @@ export function preparePolygonPlane(pts: readonly Vec3[], out: Float64Array): nu
   out[4] = nx; out[5] = ny; out[6] = nz;
   const tol = RELATIVE_TOLERANCE * (ext < Infinity ? ext : Number.MAX_VALUE);
   out[7] = tol;
-  out[8] = k;
+  for (let i = 0, j = HEADER; i < n; i++, j += EDGE) {
+    const a = pts[i];
+    const b = pts[i + 1 === n ? 0 : i + 1];
+    // e scaled by k (1 in the ordinary range): each coordinate scaled before the difference.
+    const ex = b[0] * k - a[0] * k, ey = b[1] * k - a[1] * k, ez = b[2] * k - a[2] * k;
+    // m = e × N̂, the edge's outward normal in the plane (counter-clockwise about N), |m| = |e|.
+    // A repeated vertex (zero edge) gives m = 0, h = 0: it constrains nothing.
+    const mx = ey * nz - ez * ny, my = ez * nx - ex * nz, mz = ex * ny - ey * nx;
+    // Stored times k, so that m • q − h for an unscaled q is the scaled test: h stays about 1.
+    out[j] = mx * k; out[j + 1] = my * k; out[j + 2] = mz * k;
+    out[j + 3] = mx * (a[0] * k - p0x * k) + my * (a[1] * k - p0y * k) + mz * (a[2] * k - p0z * k);
+    out[j + 4] = tol * tol * k * k * (mx * mx + my * my + mz * mz);
+  }
   return POLYGON_OK;
-}
-
-/**
- * Prepares a polygon of finite 3D vertices into `out` (long enough: {@link preparedPolygonLength}):
- * the header, then every edge. Returns POLYGON_OK, POLYGON_TOO_FEW or POLYGON_COLLINEAR (then
- * `out` is not usable).
- */
-export function preparePolygon(pts: readonly Vec3[], out: Float64Array): number {
-  const status = preparePolygonPlane(pts, out);
-  if (status !== POLYGON_OK) return status;
-  for (let i = 0, n = pts.length; i < n; i++) preparePolygonEdge(pts, i, out);
-  return POLYGON_OK;
-}
-
-/** Edge i (from pts[i] to the next vertex) of a polygon whose header `out` holds: its 5 numbers. */
-export function preparePolygonEdge(pts: readonly Vec3[], i: number, out: Float64Array): void {
-  const n = out[0], p0x = out[1], p0y = out[2], p0z = out[3], nx = out[4], ny = out[5], nz = out[6], tol = out[7], k = out[8];
-  const j = HEADER + EDGE * i;
-  const a = pts[i];
-  const b = pts[i + 1 === n ? 0 : i + 1];
-  // e scaled by k (1 in the ordinary range): each coordinate scaled before the difference.
-  const ex = b[0] * k - a[0] * k, ey = b[1] * k - a[1] * k, ez = b[2] * k - a[2] * k;
-  // m = e × N̂, the edge's outward normal in the plane (counter-clockwise about N), |m| = |e|.
-  // A repeated vertex (zero edge) gives m = 0, h = 0: it constrains nothing.
-  const mx = ey * nz - ez * ny, my = ez * nx - ex * nz, mz = ex * ny - ey * nx;
-  // Stored times k, so that m • q − h for an unscaled q is the scaled test: h stays about 1.
-  out[j] = mx * k; out[j + 1] = my * k; out[j + 2] = mz * k;
-  out[j + 3] = mx * (a[0] * k - p0x * k) + my * (a[1] * k - p0y * k) + mz * (a[2] * k - p0z * k);
-  out[j + 4] = tol * tol * k * k * (mx * mx + my * my + mz * mz);
 }
 
 /** The length of the polygon kernel's `out`: `[t, 1 when in the plane else 0, code]` of the last ray. */
@@ -165,7 +146,7 @@ export function polygonRays(
 ): number {
   let hits = 0;
   for (let i = first, j = 3 * first, end = first + count; i < end; i++, j += 3) {
-    const code = polygonRay(prep, null, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], clip, out);
+    const code = polygonRay(prep, o[j], o[j + 1], o[j + 2], d[j], d[j + 1], d[j + 2], clip, out);
     out[2] = code;
     if (code === HIT) { tOut[i] = out[0]; hits++; } else tOut[i] = Infinity;
   }
@@ -176,13 +157,10 @@ export function polygonRays(
  * One ray against a prepared polygon: HIT with `out = [t, 1 when in the plane else 0]`, or a
  * miss code. The ordinary case — no square root, one division for a hit — is here, small enough
  * for V8 to inline into its two callers (the loop above and intersectRayPolygon: the same
- * doubles); the rest is {@link rayPolygonGeneral}. `pts`: null when `prep` holds every edge;
- * else the polygon's vertices, `prep` holding its header only ({@link preparePolygonPlane}):
- * each edge is prepared when the test reaches it (intersectRayPolygon, which prepares the
- * polygon for one ray: a ray that misses past its first edge never needs the others).
+ * doubles); the rest is {@link rayPolygonGeneral}.
  */
 export function polygonRay(
-  prep: Float64Array, pts: readonly Vec3[] | null, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, clip: boolean, out: Float64Array,
+  prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, clip: boolean, out: Float64Array,
 ): number {
   const nx = prep[4], ny = prep[5], nz = prep[6];
   // W = P0 − p₀: the ray origin relative to the polygon; t = gap / dn, gap = N̂ • (p₀ − P0),
@@ -193,13 +171,9 @@ export function polygonRay(
   const gap = -(nx * wx + ny * wy + nz * wz);
   // Ordinary: not parallel (the cosine N̂ • v̂ above the tolerance; |v|² overflowing makes it
   // fail), |v|² not underflowing, |t| < 1e200. A hit's point is then on the polygon: finite.
-  if (!(dn * dn > TOL2 * vv && vv > 1e-280 && Math.abs(gap) < 1e200 * Math.abs(dn))) {
-    if (pts !== null) for (let i = 0; i < pts.length; i++) preparePolygonEdge(pts, i, prep);
-    return rayPolygonGeneral(prep, ox, oy, oz, vx, vy, vz, clip, out);
-  }
+  if (!(dn * dn > TOL2 * vv && vv > 1e-280 && Math.abs(gap) < 1e200 * Math.abs(dn))) return rayPolygonGeneral(prep, ox, oy, oz, vx, vy, vz, clip, out);
   if (gap * dn < 0) return MISS_BEHIND;
-  for (let i = 0, k = HEADER, n = prep[0]; i < n; i++, k += EDGE) {
-    if (pts !== null) preparePolygonEdge(pts, i, prep);
+  for (let k = HEADER, end = HEADER + EDGE * prep[0]; k < end; k += EDGE) {
     // The plane point q = W + t v is outside edge i when s = m • q − h > 0 and s² > tol²ᵢ;
     // here in terms of s · dn = (m • W − h) dn + gap (m • v).
     const mx = prep[k], my = prep[k + 1], mz = prep[k + 2];
@@ -225,7 +199,7 @@ function rayPolygonGeneral(
   const vv = vx * vx + vy * vy + vz * vz;
   if (!(vv > 1e-150 && vv < 1e150)) {
     const kv = rangeScale(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
-    const code = polygonRay(prep, null, ox, oy, oz, vx * kv, vy * kv, vz * kv, clip, out);
+    const code = polygonRay(prep, ox, oy, oz, vx * kv, vy * kv, vz * kv, clip, out);
     if (code !== HIT) return code;
     const t = out[0] * kv;
     if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
