@@ -80,6 +80,15 @@ export interface VectorLabApi {
   redo(): boolean;
   /** Frames every drawable and handle. */
   fitView(): void;
+  /** The camera: position and orbit target (display coordinates), or null on the home page / without a view. */
+  getCamera(): { position: number[]; target: number[] } | null;
+  /** Puts the camera at a saved view (validated); false when refused. */
+  setCamera(camera: { position: readonly number[]; target: readonly number[] }): boolean;
+  /**
+   * The scene's text alternative (issue 11): the demo's own sentence for the current state (its
+   * `describe`), as the canvas's description holds it; '' on the home page.
+   */
+  sceneDescription(): string;
   /** Resolves when the scene has been rendered and the formula typeset for the current state. */
   idle(): Promise<void>;
   /**
@@ -171,6 +180,12 @@ export function createApi(lab: Lab): VectorLabApi {
     undo: () => lab.undo(),
     redo: () => lab.redo(),
     fitView: () => lab.fitView(),
+    getCamera: () => {
+      const c = lab.getCamera();
+      return c ? { position: [...c.position], target: [...c.target] } : null;
+    },
+    setCamera: (camera) => lab.setCamera(camera),
+    sceneDescription: () => lab.sceneDescription(),
     idle: () => lab.idle(),
     startTask: (task, options = {}) => {
       const demo = options.demo ?? lab.demoId;

@@ -25,6 +25,7 @@ import { buildPicker } from '../ui/picker';
 import { Toolbar } from '../ui/toolbar';
 import '../ui/styles.css';
 import { Activation } from './activation';
+import { CameraControl } from './camera-control';
 import { withContributions } from './contributions';
 import { HandleControl } from './handle-control';
 import { pagesFromLocation, shareCallbacks, type LinkPages } from './lab-io';
@@ -32,6 +33,7 @@ import type { Catalogue } from './catalogue';
 import type { ChangeEvent, LabCore, LabOptions, OpenTaskOptions, SetStateResult, ShowOptions } from './lab-types';
 import { DEFAULT_LAYOUT, taskHashPart, type CameraView, type EmbedLayout } from './link-options';
 import { Panels } from './panels';
+import { SceneDescription, sceneSentence } from './scene-description';
 import { NO_OUTPUTS, plainReadouts, runDemo, type DemoOutputs } from './run-demo';
 import { DemoSession } from './session';
 import { buildSkeleton, listenHistoryKeys, type Skeleton } from './skeleton';
@@ -67,6 +69,9 @@ export class Lab implements LabCore {
   private readonly stage: Stage;
   private readonly toolbar: Toolbar;
   private readonly handles: HandleControl;
+  /** The scene's text alternative (issue 11), read out when the state settles. */
+  private readonly description: SceneDescription;
+  private readonly camera: CameraControl;
   private readonly panels: Panels;
   private readonly url: UrlSync;
   private readonly activation: Activation;
@@ -107,12 +112,21 @@ export class Lab implements LabCore {
     this.dom.demoView.before(this.tasks.panel.element);
 
     this.stage = new Stage(this.dom.canvasHost);
+    this.description = new SceneDescription(this.live);
+    this.dom.canvasHost.after(this.description.element);
+    this.camera = new CameraControl({
+      stage: this.stage,
+      live: this.live,
+      shown: () => this.session.current && { dim: this.session.current.dim, title: this.session.current.title },
+      fit: () => this.fitView(),
+    }, this.description.element.id, signal);
     this.toolbar = new Toolbar(this.dom.stage, {
       fit: () => this.fitView(),
       undo: () => this.undo(),
       redo: () => this.redo(),
       world: (w) => this.setWorld(w),
       changed: () => undefined,
+      camera: (c) => void this.camera.run(c),
     });
     this.handles = new HandleControl({
       session: this.session,
@@ -246,6 +260,7 @@ export class Lab implements LabCore {
       this.dom.main.scrollTop = 0;
     }
     this.stage.open(demo.dim, switching, demo.view);
+    this.camera.label();
     this.update({ fit: true });
     this.applyLocks();
     if (opts.camera) this.setCamera(opts.camera);
@@ -297,6 +312,8 @@ export class Lab implements LabCore {
     this.commit(false);
     this.tasks.stop();
     this.session.close();
+    this.description.cancel();
+    this.description.set('');
     this.outputs = NO_OUTPUTS;
     this.stage.view?.clear();
     this.handles.sync();
@@ -355,7 +372,9 @@ export class Lab implements LabCore {
   edit(values: MutableState, continuous: boolean): void {
     this.tasks.interrupt();
     if (this.tasks.locked.size) values = this.withoutLocked(values);
-    if (this.session.edit(values, continuous)) this.update();
+    if (!this.session.edit(values, continuous)) return;
+    this.update();
+    if (!continuous) this.description.settle();
   }
 
   /**
@@ -376,7 +395,10 @@ export class Lab implements LabCore {
 
   /** Ends a continuous edit (one undo entry for the whole gesture); then writes the URL. */
   commit(writeUrl = true): void {
-    if (this.session.commit()) this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
+    if (this.session.commit()) {
+      this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
+      if (writeUrl) this.description.settle(); // the end of a drag
+    }
     if (writeUrl) this.url.flush();
   }
 
@@ -385,6 +407,7 @@ export class Lab implements LabCore {
     if (!this.session.undo()) return false;
     this.update();
     this.live.announce('Undone');
+    this.description.settle();
     return true;
   }
 
@@ -393,6 +416,7 @@ export class Lab implements LabCore {
     if (!this.session.redo()) return false;
     this.update();
     this.live.announce('Redone');
+    this.description.settle();
     return true;
   }
 
@@ -472,6 +496,11 @@ export class Lab implements LabCore {
   /** The task being worked on, in its link form (a built-in id or a spec's JSON text), or null. */
   get taskLink(): string | null {
     return this.tasks.linkParam;
+  }
+
+  /** The scene's text alternative: the demo's sentence for the current state ('' on the home page). */
+  sceneDescription(): string {
+    return this.session.current ? this.description.text : '';
   }
 
   /** Why the 3D view could not start (no WebGL), or null. */
@@ -557,6 +586,7 @@ export class Lab implements LabCore {
     if (this.disposed) return;
     this.disposed = true;
     this.commit(false);
+    this.description.cancel();
     this.abort.abort();
     this.url.dispose();
     this.tasks.dispose();
@@ -598,6 +628,7 @@ export class Lab implements LabCore {
     if (this.updateTimes.length > 500) this.updateTimes.shift();
     this.lastUpdate = { demo: tDemo - t0, sync: t1 - tDemo };
 
+    this.description.set(sceneSentence(demo, state, out));
     this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error });
     this.tasks.stateChanged();
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);

@@ -1,15 +1,18 @@
 /**
- * The scene's toolbar (fit view, drag constraint, snapping, undo / redo, world options) and the
- * short help text that documents the drag and keyboard scheme.
+ * The scene's toolbar (fit view, drag constraint, snapping, undo / redo, world options, camera
+ * buttons) and the short help text that documents the drag and keyboard scheme.
  *
  * Where the stage is narrow (a phone, a small embed) the toolbar keeps to one row: the less used
  * tools — snap, undo / redo, the world's handedness and up axis — move into a "⋯" menu (CSS
- * container query on the stage; the same elements either way). The drag tools and the help
+ * container query on the stage; the same elements either way). The camera buttons (orbit, zoom:
+ * the camera keys for touch screens and screen readers) show on coarse pointers and in that
+ * menu. The drag tools and the help
  * show only while the demo has a handle to drag; the help can be folded away, and the choice
  * is remembered (localStorage, where the page allows it).
  */
 import type { DragMode } from '../scene/drag';
 import type { WorldOptions } from '../scene/world';
+import type { CameraCommand } from './camera-keys';
 import { el, uid } from './dom';
 
 export interface ToolbarCallbacks {
@@ -18,7 +21,19 @@ export interface ToolbarCallbacks {
   redo(): void;
   world(w: Partial<WorldOptions>): void;
   changed(): void;
+  /** A camera button (orbit / pan / zoom) was pressed. */
+  camera(c: CameraCommand): void;
 }
+
+/** The camera buttons (touch screens, screen readers: the camera keys as buttons); labels per dimension in {@link Toolbar.setDim}. */
+const CAMERA: readonly { id: string; text: string; dx?: -1 | 0 | 1; dy?: -1 | 0 | 1; zoom?: number }[] = [
+  { id: 'left', text: '←', dx: -1, dy: 0 },
+  { id: 'right', text: '→', dx: 1, dy: 0 },
+  { id: 'up', text: '↑', dx: 0, dy: 1 },
+  { id: 'down', text: '↓', dx: 0, dy: -1 },
+  { id: 'in', text: '+', zoom: 1 },
+  { id: 'out', text: '−', zoom: -1 },
+];
 
 const MODES: readonly { mode: DragMode; label: string; title: string; only3d?: boolean }[] = [
   { mode: 'view', label: 'Free', title: 'Drag in the plane facing you' },
@@ -66,6 +81,7 @@ export class Toolbar {
   private readonly more: HTMLElement;
   private readonly helpToggle: HTMLButtonElement;
   private readonly helpBody: HTMLElement;
+  private readonly cameraButtons: HTMLButtonElement[] = [];
   private hasHandles = true;
   private dim: 2 | 3 = 3;
 
@@ -102,15 +118,27 @@ export class Toolbar {
     this.worldGroup = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'World', 'data-group': 'world' }, [this.handed, this.up]);
     this.dragGroup = el('div', { class: 'vgl-toolgroup', 'data-group': 'drag' }, [el('span', { class: 'vgl-tool-label', text: 'Drag' }), modes]);
 
+    // The camera as buttons: shown where the pointer is coarse (touch) and in the narrow stage's menu.
+    const camera = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'Camera', 'data-group': 'camera' });
+    for (const c of CAMERA) {
+      const b = el('button', { type: 'button', class: 'vgl-tool vgl-camera-button', text: c.text, 'data-camera': c.id });
+      b.addEventListener('click', () => cb.camera(c.zoom
+        ? { kind: 'zoom', steps: c.zoom }
+        : { kind: this.dim === 3 ? 'orbit' : 'pan', dx: c.dx ?? 0, dy: c.dy ?? 0 }));
+      this.cameraButtons.push(b);
+      camera.append(b);
+    }
+
     // The less used tools: inline on a wide stage, in the "⋯" menu on a narrow one.
     const moreId = uid('vgl-more');
     this.more = el('div', { class: 'vgl-toolbar-more', id: moreId }, [
       el('div', { class: 'vgl-toolgroup', 'data-group': 'snap' }, [snap]),
       el('div', { class: 'vgl-toolgroup', 'data-group': 'history' }, [this.undoButton, this.redoButton]),
       this.worldGroup,
+      camera,
     ]);
     this.moreButton = el('button', {
-      type: 'button', class: 'vgl-tool vgl-more-button', text: '⋯', title: 'More tools: snap, undo / redo, world',
+      type: 'button', class: 'vgl-tool vgl-more-button', text: '⋯', title: 'More tools: snap, undo / redo, world, camera',
       'aria-label': 'More tools', 'aria-expanded': 'false', 'aria-controls': moreId, 'data-action': 'more',
     });
     this.moreButton.addEventListener('click', () => this.setMenu(!this.more.classList.contains('vgl-open')));
@@ -140,6 +168,7 @@ export class Toolbar {
     host.append(this.element, this.help);
     this.setHelpFolded(readFolded(), false);
     this.syncButtons();
+    this.labelCamera();
     this.setUndo(false, false);
   }
 
@@ -149,6 +178,7 @@ export class Toolbar {
     this.modeButtons.forEach((b, i) => (b.hidden = dim === 2 && !!MODES[i].only3d));
     this.worldGroup.hidden = dim === 2;
     this.syncButtons();
+    this.labelCamera();
     this.helpBody.replaceChildren(
       ...(dim === 3
         ? [
@@ -157,6 +187,7 @@ export class Toolbar {
           line('Hold X / Y / Z + drag', 'along that axis only'),
           line('Drag the background', 'orbit · right-drag: pan · wheel: zoom'),
           line('Tab to a handle', 'arrow keys: x, y · Page Up / Down: z · Shift: ×10'),
+          line('Tab to the view', 'arrow keys: orbit · Shift + arrows: pan · + / −: zoom · 0 or F: fit'),
           line('Ctrl+Z / Ctrl+Shift+Z', 'undo / redo · Esc cancels a drag'),
         ]
         : [
@@ -164,6 +195,7 @@ export class Toolbar {
           line('Hold X / Y + drag', 'along that axis only'),
           line('Drag the background', 'pan · wheel: zoom'),
           line('Tab to a handle', 'arrow keys move it · Shift: ×10'),
+          line('Tab to the view', 'arrow keys: pan · + / −: zoom · 0 or F: fit'),
           line('Ctrl+Z / Ctrl+Shift+Z', 'undo / redo · Esc cancels a drag'),
         ]),
     );
@@ -204,6 +236,15 @@ export class Toolbar {
     this.helpToggle.title = folded ? 'Show how to drag, orbit and use the keyboard' : 'Fold the help away';
     this.helpToggle.setAttribute('aria-expanded', String(!folded));
     if (remember) writeFolded(folded);
+  }
+
+  /** The camera buttons orbit in 3D and pan in 2D; their names say which. */
+  private labelCamera(): void {
+    CAMERA.forEach((c, i) => {
+      const label = c.zoom ? (c.zoom > 0 ? 'Zoom in' : 'Zoom out') : `${this.dim === 3 ? 'Orbit' : 'Pan'} ${c.id}`;
+      this.cameraButtons[i].setAttribute('aria-label', label);
+      this.cameraButtons[i].title = c.zoom ? `${label} (+ / − with the view focused)` : `${label} (arrow keys with the view focused)`;
+    });
   }
 
   private syncButtons(): void {
