@@ -699,7 +699,12 @@ export class Lab implements LabCore {
     buildPicker(this.dom.homeView, {
       demos: this.demos,
       partTitles: this.partTitles,
-      onPick: (id) => this.show(id, { push: true }),
+      onPick: (id) => {
+        this.show(id, { push: true });
+        // The picked card is gone: the keyboard goes on from the scene (its name and description are read).
+        const canvas = this.stage.view?.canvas;
+        if (canvas && this.session.current?.id === id) canvas.focus({ preventScroll: true });
+      },
     });
   }
 }
