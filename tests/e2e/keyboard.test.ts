@@ -171,6 +171,18 @@ describe('the lab by keyboard alone', () => {
     expect(await page.evaluate(() => window.vectorLab.getState())).toEqual(preset);
   });
 
+  it("solves the demo's task by keys: nudges, then the task bar's Check", async () => {
+    await reload(page, `#demo=${id}&task=same-vector`);
+    await tabTo('.vgl-handle-key[data-handle="Q"]'); // v and P are locked: Q is the only handle
+    await page.keyboard.press('Shift+ArrowLeft');
+    await page.keyboard.press('Shift+ArrowDown');
+    await tabTo('[data-task="check"]', 60, true);
+    expect((await outline()).style).toBe('solid');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => (document.querySelector('.vgl-task-feedback')?.textContent ?? '') !== '');
+    expect(await page.evaluate(() => [window.vectorLab.getScore(), window.vectorLab.getMaxScore()])).toEqual([1, 1]);
+  });
+
   it('orbits, pans, zooms and fits a 3D view by keys', async () => {
     await reload(page, '#demo=dot-product');
     await tabTo('.vgl-canvas');
