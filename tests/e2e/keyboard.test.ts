@@ -15,17 +15,9 @@ import { launch, openLab, reload, screenshot, type LabPage } from './harness';
 let browser: Browser;
 let lab: LabPage;
 let page: Page;
-
-beforeAll(async () => {
-  browser = await launch();
-  lab = await openLab(browser);
-  page = lab.page;
-});
-
-afterAll(async () => {
-  await lab?.context.close();
-  await browser?.close();
-});
+// One browser for the file; closing it closes the lab's context and the phone's.
+beforeAll(async () => void ({ page } = lab = await openLab(browser = await launch())));
+afterAll(() => browser?.close());
 
 /** The demo's own sentence for `state`, computed in Node. */
 function sentence(id: string, state: DemoState): string {
