@@ -41,7 +41,11 @@ export function textbookRayPolygon(ar: Arith, ray: Ray, vertices: readonly Vec3[
 
 /** The core's answer (the demo's own compute). */
 function stableOutcome(d: ReturnType<typeof rayPolygonDemo.compute>): PolygonOutcome {
-  const plane: PlaneOutcome = d.plane ? planeOutcomeOf(d.plane, d.ray) : { kind: 'degenerate', why: d.result.kind === 'miss' ? d.result.message : 'no plane' };
+  const onPlane: PlaneOutcome = d.plane ? planeOutcomeOf(d.plane, d.ray) : { kind: 'degenerate', why: d.result.kind === 'miss' ? d.result.message : 'no plane' };
+  // A hit reports the polygon's own t (computed relative to its first vertex, issue 8), which can
+  // differ in the last bits from the t of the ray–plane step the demo shows beside it.
+  const hit = d.result.kind === 'hit' && !d.result.inPlane ? d.result : null;
+  const plane: PlaneOutcome = hit && onPlane.kind === 'hit' ? { kind: 'hit', t: hit.t, point: hit.point } : onPlane;
   const tests = d.tests && d.tests.kind !== 'degenerate' && plane.kind === 'hit'
     // The core reports n(i) • P and n(i) • p(i) as the notes write them; it decides with `passes`.
     ? d.tests.tests.map((t) => ({ value: t.value, limit: t.limit, sign: sign(t.value - t.limit), passes: t.passes }))

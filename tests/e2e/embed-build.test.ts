@@ -96,9 +96,11 @@ describe('the library build (dist/lib)', () => {
     console.log(`dist/lib/core.js (+ ${graph.length - 1} chunk): ${(size.min / 1024).toFixed(1)} kB min, ${(size.gzip / 1024).toFixed(1)} kB min+gzip; `
       + `dist/lib/index.js (+ ${library.length - 1} chunks, KaTeX loaded later): ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
     // core.js also carries the task checker (issue 10), hence every demo's declaration (a demo is
-    // one object: its draw and formula code come along with compute and readouts): about 52 kB.
-    // The math core alone stays at about 10 kB (npm run bench, section "size").
-    expect(size.gzip).toBeLessThan(64 * 1024);
+    // one object: its draw and formula code come along with compute and readouts): about 52 kB,
+    // and since issue 8 the ray tracer's (its compute traces the picked pixel's ray tree with
+    // src/trace and the batch kernels): about 72 kB. The math core alone stays at about 10 kB
+    // (npm run bench, section "size").
+    expect(size.gzip).toBeLessThan(80 * 1024);
   });
 
   it('core.js runs in Node on its own', async () => {

@@ -115,7 +115,11 @@ describe('verdicts', () => {
     expect(found!.methods[0].value).toBeNull();
     expect(found!.methods[0].ulps).toBeNull();
     expect(found!.methods[2].verdict).toBeNull();
-    expect(found!.methods[2].ulps).toBeLessThanOrEqual(4);
+    // Near tangency t is ill-conditioned: dt/dq = q / √(r² − q²) ≈ 70 here amplifies the ε·|A|
+    // (≈ 2e-9) rounding of the line's offset q into ~1e-7 of t, tens of ulps of 1e7, for every
+    // float method that finds q (the core's kernels measure 2–28 ulps over this scan); the
+    // textbook's error is millions of ulps or, as here, no hit at all.
+    expect(found!.methods[2].ulps).toBeLessThanOrEqual(64);
   });
 
   const exactOf = (state: ReturnType<typeof stateFor>): ExactRaySphereResult =>
