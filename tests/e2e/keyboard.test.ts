@@ -203,6 +203,24 @@ describe('the lab by keyboard alone', () => {
   });
 });
 
+describe("the ray tracer's pixel pick by keys", () => {
+  it('Tab reaches the traced image; arrow keys move the picked pixel; the description follows', async () => {
+    await reload(page, '#demo=ray-tracer');
+    await tabTo('.vgl-traced-canvas', 200);
+    expect((await outline()).style).toBe('solid');
+    const before = (await page.evaluate(() => window.vectorLab.getState()))!;
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowDown');
+    const after = (await page.evaluate(() => window.vectorLab.getState()))!;
+    expect([after.px, after.py]).toEqual([(before.px as number) + 1, (before.py as number) + 10]);
+    expect(await announcement()).toBe(`Picked pixel (${after.px}, ${after.py})`);
+    const expected = sentence('ray-tracer', after);
+    expect(expected).toContain(`the picked pixel (${after.px}, ${after.py})`);
+    await waitForAnnouncement(expected);
+    expect(await page.evaluate(() => window.vectorLab.sceneDescription())).toBe(expected);
+  });
+});
+
 describe('the camera as buttons on a touch phone', () => {
   it('at 390×844 the camera buttons are in the "⋯" menu, named, and orbit and zoom', async () => {
     const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
