@@ -4,9 +4,15 @@
  *
  * KaTeX (and its CSS + fonts, bundled by vite) is loaded lazily with a dynamic import once the
  * first frame is drawn, so the first page does not wait for it; until it arrives the TeX source
- * is shown. Typesetting is
- * throttled to one pass per animation frame (dragging calls show() far more often), and each
- * distinct TeX string is typeset once and cached.
+ * is shown. The panel is updated once per animation frame (dragging calls show() far more
+ * often), and each distinct TeX string is typeset once and cached.
+ *
+ * While the numbers change (a drag, a slider, keys held down) a row whose structure stays the
+ * same is not typeset again: its digits are rewritten in place (tex-patch.ts), which gives
+ * exactly the HTML KaTeX would. Rows are typeset in full when their structure changes, and all
+ * of them once the changes have stopped for {@link QUIET_MS} (then {@link FormulaPanel.idle}
+ * resolves); that pass also marks the rows that overflow, which needs a layout, so nothing in
+ * a frame reads layout.
  *
  * Inline math wraps at its relations and operators, and \text{…} wraps at its spaces (styles.css);
  * what still cannot fit (a wide matrix, a table) scrolls sideways in a region that is then
@@ -14,6 +20,9 @@
  */
 import type { FormulaView } from '../demos/types';
 import { afterNextFrame, el } from './dom';
+import {
+  bindTemplate, fillProbe, htmlPieces, htmlTexts, patchTexts, probeTex, readProbe, skeletonDigits, splitNumbers, type HtmlPieces, type ProbeTemplate, type TexNumbers,
+} from './tex-patch';
 
 type Katex = typeof import('katex').default;
 
@@ -36,6 +45,47 @@ const ROWS = [
   ['substituted', 'numbers'],
   ['result', 'result'],
 ] as const;
+type RowKey = (typeof ROWS)[number][0];
+
+/** Milliseconds without a new view before the overflowing rows are marked and the rewritten rows checked (in idle time). */
+export const QUIET_MS = 150;
+const TEMPLATE_LIMIT = 400;
+
+const KATEX_OPTIONS = { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' } as const;
+
+/** A typeset row whose digits can be rewritten: its numbers as shown, its text nodes and where the numbers are in them. */
+interface LiveRow {
+  readonly skeleton: Skeleton;
+  numbers: readonly string[];
+  readonly nodes: readonly Text[];
+  /** The MathML annotation's text (the TeX source), or null. */
+  readonly annotation: Text | null;
+}
+
+/** What is known of one structure (a skeleton, tex-patch.ts): its probe's template and typeset. */
+interface Skeleton {
+  /** Null: its numbers cannot be rewritten (rows of this structure are typeset). */
+  readonly template: ProbeTemplate | null;
+  readonly probe: HtmlPieces | null;
+  /** A row of this structure, rewritten or filled, was compared with KaTeX's own typeset and was the same. */
+  verified: boolean;
+}
+
+/** One row (symbolic, substituted or result) of one formula line. */
+interface Row {
+  readonly key: RowKey;
+  readonly element: HTMLElement;
+  /** Where the formula goes. */
+  readonly cell: HTMLElement;
+  /** The TeX shown ('' when hidden). */
+  tex: string;
+  /** What the cell holds: nothing, the TeX source (KaTeX not loaded), or KaTeX's output. */
+  kind: 'none' | 'source' | 'katex';
+  /** The cell is KaTeX's typeset of `tex`, or numbers rewritten in a structure already checked against it; false: to check (when idle). */
+  clean: boolean;
+  /** Undefined: not looked at yet; null: its digits cannot be rewritten (they are typeset). */
+  live: LiveRow | null | undefined;
+}
 
 export class FormulaPanel {
   readonly element: HTMLElement;
@@ -44,25 +94,39 @@ export class FormulaPanel {
   private katex: Katex | null = null;
   private pending: FormulaView | null = null;
   private frame = 0;
+  /** The pass after the changes stopped (a timer id), 0 when none is due. */
+  private quiet = 0;
+  /** The idle callback that checks rewritten rows and readies rows for rewriting, 0 when none is due. */
+  private idleWork = 0;
+  private readonly lines: Row[][] = [];
+  private messageText = '';
   private readonly cache = new Map<string, string>();
+  private readonly skeletons = new Map<string, Skeleton>();
   private waiters: (() => void)[] = [];
   private readonly resizeObserver: ResizeObserver | null;
-  /** Milliseconds of each typesetting pass (the last 200). */
+  private disposed = false;
+  /** KaTeX could not be loaded (offline without the chunk): the TeX source stays. */
+  private katexFailed = false;
+  /** Milliseconds of each pass of an animation frame (typesetting or rewriting digits), the last 200. */
   readonly typesetTimes: number[] = [];
+  /** When each of those passes started (performance.now()), in step with typesetTimes: the bench assigns them to drag frames. */
+  readonly typesetStarts: number[] = [];
 
   constructor(host: HTMLElement) {
     this.list = el('ol', { class: 'vgl-formula-lines' });
     this.message = el('p', { class: 'vgl-formula-message', hidden: true, role: 'status' });
     this.element = el('div', { class: 'vgl-formula' }, [this.list, this.message]);
     host.append(this.element);
+    // Observers run after layout: reading the rows' widths there costs no extra layout.
     this.resizeObserver = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.markScrollable());
     this.resizeObserver?.observe(this.list);
     document.fonts?.ready.then(() => this.markScrollable(), () => undefined);
     loadKatex().then((k) => {
       this.katex = k;
-      if (!this.pending && this.list.childElementCount) this.retypeset();
+      if (!this.pending && this.lines.length) this.typesetSources();
     }, () => {
-      /* offline without the chunk: the TeX source stays visible */
+      this.katexFailed = true;
+      this.release();
     });
   }
 
@@ -72,23 +136,40 @@ export class FormulaPanel {
     if (!this.frame) this.frame = requestAnimationFrame(() => this.flush());
   }
 
-  /** Resolves when the panel shows the last view given (typeset when KaTeX is loaded). */
+  /**
+   * Resolves when the panel shows the last view given, typeset (when KaTeX is loaded), its
+   * rewritten rows checked against KaTeX and the overflowing rows marked.
+   */
   async idle(): Promise<void> {
     await loadKatex().catch(() => undefined);
-    if (!this.frame && this.katex && !this.pending) {
-      if (this.list.querySelector('code.vgl-tex-source')) this.retypeset();
-      return;
-    }
-    await new Promise<void>((resolve) => this.waiters.push(resolve));
+    if (this.frame || this.pending) await new Promise<void>((resolve) => this.waiters.push(resolve));
+    if (this.disposed) return;
+    if (this.quiet) {
+      window.clearTimeout(this.quiet);
+      this.settle(true);
+    } else this.check(Infinity);
   }
 
   dispose(): void {
+    this.disposed = true;
     if (this.frame) cancelAnimationFrame(this.frame);
+    window.clearTimeout(this.quiet);
+    if (this.idleWork) cancelIdle(this.idleWork);
     this.resizeObserver?.disconnect();
     this.element.remove();
     for (const w of this.waiters) w();
+    this.waiters = [];
   }
 
+  /** Resolves the idle() waiters once the frame's pass is done. */
+  private release(): void {
+    if (this.frame || this.pending || (!this.katex && !this.katexFailed)) return;
+    const w = this.waiters;
+    this.waiters = [];
+    for (const f of w) f();
+  }
+
+  /** The frame's pass: the pending view, digits rewritten where the structure allows. Reads no layout. */
   private flush(): void {
     this.frame = 0;
     const view = this.pending;
@@ -97,75 +178,243 @@ export class FormulaPanel {
       const t0 = performance.now();
       this.render(view);
       this.typesetTimes.push(performance.now() - t0);
-      if (this.typesetTimes.length > 200) this.typesetTimes.shift();
+      this.typesetStarts.push(t0);
+      if (this.typesetTimes.length > 200) {
+        this.typesetTimes.shift();
+        this.typesetStarts.shift();
+      }
     }
-    if (this.katex) {
-      const w = this.waiters;
-      this.waiters = [];
-      for (const f of w) f();
+    // The quiet pass once the changes stop (every new view pushes it back).
+    window.clearTimeout(this.quiet);
+    this.quiet = window.setTimeout(() => this.settle(false), QUIET_MS);
+    this.release();
+  }
+
+  /**
+   * After the changes stopped: the overflowing rows marked (the layout is clean by now), then,
+   * in idle time (`now`: at once), the rewritten rows checked against KaTeX's own typeset.
+   */
+  private settle(now: boolean): void {
+    this.quiet = 0;
+    if (this.disposed) return;
+    this.markScrollable();
+    if (now) this.check(Infinity);
+    else this.scheduleIdle();
+  }
+
+  private scheduleIdle(): void {
+    if (!this.idleWork) {
+      this.idleWork = onIdle((deadline) => {
+        this.idleWork = 0;
+        if (this.disposed || this.frame || this.quiet) return;
+        if (!this.check(deadline) || !this.prepareRows(deadline)) this.scheduleIdle();
+      });
     }
+  }
+
+  /**
+   * Compares each row not yet known to be right with KaTeX's typeset of its TeX, and puts
+   * KaTeX's there when they differ (its structure is then never rewritten again). Stops when
+   * the idle period runs out; returns whether every row was checked.
+   */
+  private check(deadline: IdleDeadline | number): boolean {
+    if (!this.katex) return true;
+    let fixed = false;
+    for (const line of this.lines) {
+      for (const row of line) {
+        if (row.kind !== 'katex' || row.clean || row.element.hidden) continue;
+        if (typeof deadline !== 'number' && deadline.timeRemaining() < 4) return false;
+        const html = this.katexHtml(row.tex);
+        const live = row.live;
+        if (serialized(html) !== row.cell.innerHTML) {
+          if (import.meta.env?.DEV) console.warn('formula panel: a rewritten row differs from KaTeX\'s typeset', row.tex);
+          const split = splitNumbers(row.tex);
+          this.skeletons.set(split.skeleton, { template: null, probe: null, verified: false });
+          row.cell.innerHTML = html;
+          row.live = undefined;
+          fixed = true;
+        } else if (live) live.skeleton.verified = true;
+        else this.skeletonOf(splitNumbers(row.tex)).verified = true;
+        row.clean = true;
+      }
+    }
+    if (fixed) this.markScrollable();
+    return true;
   }
 
   private render(view: FormulaView): void {
     const lines = view.lines ?? [];
-    while (this.list.childElementCount > lines.length) this.list.lastElementChild!.remove();
+    while (this.lines.length > lines.length) {
+      this.lines.pop();
+      this.list.lastElementChild!.remove();
+    }
     lines.forEach((line, i) => {
-      let li = this.list.children[i] as HTMLElement | undefined;
-      if (!li) {
-        li = el('li', { class: 'vgl-formula-line' });
-        for (const [key, caption] of ROWS) {
-          li.append(el('div', { class: `vgl-formula-row vgl-${key}`, 'data-row': key, 'data-caption': caption }, [
-            el('span', { class: 'vgl-formula-caption', text: caption, 'aria-hidden': 'true' }),
-            el('span', { class: 'vgl-formula-tex' }),
-          ]));
-        }
-        this.list.append(li);
-      }
-      for (const [key] of ROWS) {
-        const row = li.querySelector<HTMLElement>(`[data-row="${key}"]`)!;
-        const tex = line[key];
-        row.hidden = tex === undefined || tex === '';
-        if (!row.hidden) this.setTex(row.lastElementChild as HTMLElement, tex!);
-      }
+      const rows = this.lines[i] ?? this.addLine();
+      for (const row of rows) this.showRow(row, line[row.key] ?? '');
     });
-    this.markScrollable();
     const text = view.message ?? '';
-    this.message.hidden = text === '';
-    this.message.textContent = text;
-    this.message.classList.toggle('vgl-warn', view.tone === 'warn');
-    this.element.classList.toggle('vgl-warn', view.tone === 'warn');
+    if (text !== this.messageText) {
+      this.messageText = text;
+      this.message.hidden = text === '';
+      this.message.textContent = text;
+    }
+    const warn = view.tone === 'warn';
+    if (this.message.classList.contains('vgl-warn') !== warn) {
+      this.message.classList.toggle('vgl-warn', warn);
+      this.element.classList.toggle('vgl-warn', warn);
+    }
   }
 
-  private setTex(target: HTMLElement, tex: string): void {
-    const k = this.katex;
-    const key = (k ? 'k:' : 's:') + tex;
-    if (target.dataset.key === key) return;
-    target.dataset.key = key;
-    if (!k) {
-      target.replaceChildren(el('code', { class: 'vgl-tex-source', text: tex }));
+  private addLine(): Row[] {
+    const li = el('li', { class: 'vgl-formula-line' });
+    const rows = ROWS.map(([key, caption]) => {
+      const cell = el('span', { class: 'vgl-formula-tex' });
+      const element = el('div', { class: `vgl-formula-row vgl-${key}`, 'data-row': key, 'data-caption': caption, hidden: true }, [
+        el('span', { class: 'vgl-formula-caption', text: caption, 'aria-hidden': 'true' }),
+        cell,
+      ]);
+      li.append(element);
+      return { key, element, cell, tex: '', kind: 'none', clean: true, live: undefined } satisfies Row;
+    });
+    this.list.append(li);
+    this.lines.push(rows);
+    return rows;
+  }
+
+  /** Shows `tex` in `row`: its digits rewritten when the structure allows, else typeset. */
+  private showRow(row: Row, tex: string): void {
+    if (tex === row.tex && (row.kind === 'katex' || !this.katex)) {
+      if (tex !== '' && row.element.hidden) row.element.hidden = false;
       return;
     }
+    if (tex === '') {
+      row.tex = '';
+      row.element.hidden = true;
+      return;
+    }
+    if (row.element.hidden) row.element.hidden = false;
+    if (!this.katex) {
+      row.tex = tex;
+      row.kind = 'source';
+      row.live = undefined;
+      row.cell.replaceChildren(el('code', { class: 'vgl-tex-source', text: tex }));
+      return;
+    }
+    if (row.kind === 'katex' && this.rewrite(row, tex)) return;
+    this.typeset(row, tex);
+  }
+
+  /** Rewrites the digits of `row` to show `tex`; false when its structure differs (or cannot be rewritten). */
+  private rewrite(row: Row, tex: string): boolean {
+    if (row.live === undefined) row.live = this.bind(row);
+    const live = row.live;
+    if (!live || !live.skeleton.template) return false;
+    const next = splitNumbers(tex);
+    if (this.skeletons.get(next.skeleton) !== live.skeleton) return false;
+    const texts = patchTexts(live.skeleton.template, live.numbers, next.numbers, live.nodes.map((n) => n.data));
+    if (!texts) return false;
+    texts.forEach((t, j) => {
+      if (live.nodes[j].data !== t) live.nodes[j].data = t;
+    });
+    if (live.annotation) live.annotation.data = tex;
+    live.numbers = next.numbers;
+    row.tex = tex;
+    row.clean &&= live.skeleton.verified;
+    return true;
+  }
+
+  /**
+   * Puts `tex` into `row`: KaTeX's typeset (cached per TeX string), or — for the rows with live
+   * numbers, when KaTeX's typeset is not cached — the probe of its structure filled with its
+   * numbers, so a structure met again during a drag (a sign that comes and goes) costs no KaTeX run.
+   */
+  private typeset(row: Row, tex: string): void {
+    row.tex = tex;
+    row.kind = 'katex';
+    row.live = undefined;
+    const cached = this.cache.get(tex);
+    if (cached === undefined && row.key !== 'symbolic') {
+      const split = splitNumbers(tex);
+      const skeleton = split.numbers.length ? this.skeletonOf(split) : null;
+      const html = skeleton?.template && skeleton.probe ? fillProbe(skeleton.probe, skeleton.template, split.numbers, tex) : null;
+      if (html !== null) {
+        row.cell.innerHTML = html;
+        row.clean = skeleton!.verified;
+        row.live = this.bind(row);
+        return;
+      }
+    }
+    row.cell.innerHTML = cached ?? this.katexHtml(tex);
+    row.clean = true;
+  }
+
+  /** KaTeX's typeset of `tex`, cached. */
+  private katexHtml(tex: string): string {
     let html = this.cache.get(tex);
     if (html === undefined) {
       // TeX comes from the demo modules (never from the URL); KaTeX escapes text and trust is off.
-      html = breakableText(k.renderToString(tex, { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' }));
+      html = breakableText(this.katex!.renderToString(tex, KATEX_OPTIONS));
       if (this.cache.size > CACHE_LIMIT) this.cache.delete(this.cache.keys().next().value as string);
       this.cache.set(tex, html);
     }
-    target.innerHTML = html;
+    return html;
+  }
+
+  /** The structure of `split`: its probe typeset and read once. */
+  private skeletonOf(split: TexNumbers): Skeleton {
+    let skeleton = this.skeletons.get(split.skeleton);
+    if (skeleton === undefined) {
+      const probe = probeTex(split);
+      const html = probe === null ? null : this.katex!.renderToString(probe, KATEX_OPTIONS);
+      const template = html === null ? null : readProbe(htmlTexts(html), split.numbers.length, skeletonDigits(split));
+      skeleton = { template, probe: template && html !== null ? htmlPieces(breakableText(html)) : null, verified: false };
+      if (this.skeletons.size > TEMPLATE_LIMIT) this.skeletons.delete(this.skeletons.keys().next().value as string);
+      this.skeletons.set(split.skeleton, skeleton);
+    }
+    return skeleton;
+  }
+
+  /** Where the numbers of `row`'s typeset are (its skeleton's probe, checked against its text nodes), or null. */
+  private bind(row: Row): LiveRow | null {
+    const split = splitNumbers(row.tex);
+    if (split.numbers.length === 0) return null;
+    const skeleton = this.skeletonOf(split);
+    if (!skeleton.template) return null;
+    const nodes: Text[] = [];
+    let annotation: Text | null = null;
+    const walker = document.createTreeWalker(row.cell, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode() as Text | null; n; n = walker.nextNode() as Text | null) {
+      if (n.parentElement?.localName === 'annotation') annotation = n;
+      else nodes.push(n);
+    }
+    if (!bindTemplate(skeleton.template, split.numbers, nodes.map((n) => n.data))) return null;
+    return { skeleton, numbers: split.numbers, nodes, annotation };
+  }
+
+  /** In idle time: the probes of the rows shown, so that the first frame of a drag only rewrites digits. False when the idle period ran out first. */
+  private prepareRows(deadline: IdleDeadline): boolean {
+    if (!this.katex) return true;
+    for (const line of this.lines) {
+      for (const row of line) {
+        if (row.kind !== 'katex' || row.key === 'symbolic' || row.live !== undefined || row.element.hidden) continue;
+        if (deadline.timeRemaining() < 4) return false;
+        row.live = this.bind(row);
+      }
+    }
+    return true;
   }
 
   /** Makes each formula row that overflows a focusable, labelled scrolling region (and only those). */
   private markScrollable(): void {
-    this.list.querySelectorAll<HTMLElement>('.vgl-formula-line').forEach((li, i) => {
-      for (const row of li.querySelectorAll<HTMLElement>('.vgl-formula-row')) {
-        const cell = row.lastElementChild as HTMLElement;
-        const scrolls = !row.hidden && cell.scrollWidth > cell.clientWidth + 1;
+    this.lines.forEach((line, i) => {
+      for (const row of line) {
+        const cell = row.cell;
+        const scrolls = !row.element.hidden && cell.scrollWidth > cell.clientWidth + 1;
         if (scrolls === (cell.getAttribute('role') === 'region')) continue;
         if (scrolls) {
           cell.tabIndex = 0;
           cell.setAttribute('role', 'region');
-          cell.setAttribute('aria-label', `Line ${i + 1}, ${row.dataset.caption ?? 'formula'} (scrolls sideways)`);
+          cell.setAttribute('aria-label', `Line ${i + 1}, ${row.element.dataset.caption ?? 'formula'} (scrolls sideways)`);
         } else {
           cell.removeAttribute('tabindex');
           cell.removeAttribute('role');
@@ -175,17 +424,33 @@ export class FormulaPanel {
     });
   }
 
-  private retypeset(): void {
-    for (const code of this.list.querySelectorAll<HTMLElement>('code.vgl-tex-source')) {
-      const target = code.parentElement as HTMLElement;
-      delete target.dataset.key;
-      this.setTex(target, code.textContent ?? '');
-    }
+  /** KaTeX arrived: the rows that show TeX source are typeset. */
+  private typesetSources(): void {
+    for (const line of this.lines) for (const row of line) if (row.kind === 'source') this.typeset(row, row.tex);
     this.markScrollable();
-    const w = this.waiters;
-    this.waiters = [];
-    for (const f of w) f();
+    this.release();
   }
+}
+
+/** `html` as the DOM serializes it (to compare it with a cell's innerHTML). */
+function serialized(html: string): string {
+  const t = document.createElement('template');
+  t.innerHTML = html;
+  return t.innerHTML;
+}
+
+/** requestIdleCallback where there is one (not in Safari before 18), else a timer with a 10 ms budget. */
+function onIdle(f: (deadline: IdleDeadline) => void): number {
+  if (typeof requestIdleCallback === 'function') return requestIdleCallback(f);
+  return window.setTimeout(() => {
+    const end = performance.now() + 10;
+    f({ didTimeout: false, timeRemaining: () => Math.max(0, end - performance.now()) });
+  }, 50);
+}
+
+function cancelIdle(id: number): void {
+  if (typeof cancelIdleCallback === 'function') cancelIdleCallback(id);
+  else window.clearTimeout(id);
 }
 
 /**
