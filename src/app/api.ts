@@ -88,6 +88,8 @@ export interface VectorLabApi {
     lastUpdate(): { demo: number; sync: number };
     /** ms of each KaTeX typesetting pass (at most one per animation frame), the last 200. */
     typesetTimes(): number[];
+    /** When each of those passes started (performance.now()), in step with typesetTimes(). */
+    typesetStarts(): number[];
     /** Frames rendered so far. */
     renderCount(): number;
     /** True while the WebGL context is lost. */
@@ -147,6 +149,7 @@ export function createApi(lab: Lab): VectorLabApi {
       memory: () => lab.sceneView?.memory() ?? null,
       updateTimes: () => [...lab.updateTimes],
       typesetTimes: () => [...lab.typesetTimes],
+      typesetStarts: () => [...lab.typesetStarts],
       lastUpdate: () => ({ ...lab.lastUpdate }),
       renderCount: () => lab.sceneView?.renderCount ?? 0,
       contextLost: () => lab.sceneView?.contextLost ?? false,

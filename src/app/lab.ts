@@ -419,6 +419,11 @@ export class Lab implements LabCore {
     return this.panels.formula.typesetTimes;
   }
 
+  /** When each of those passes started (performance.now()). */
+  get typesetStarts(): readonly number[] {
+    return this.panels.formula.typesetStarts;
+  }
+
   on(event: 'change', fn: (e: ChangeEvent) => void): () => void {
     if (event !== 'change') throw new Error(`vectorLab.on: unknown event "${String(event)}" (only "change")`);
     this.listeners.add(fn);
@@ -519,7 +524,7 @@ export class Lab implements LabCore {
     this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error });
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
     if (opts.quiet) return;
-    this.url.schedule();
+    this.url.schedule(this.session.inGesture);
     this.emit();
   }
 

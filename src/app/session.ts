@@ -16,6 +16,11 @@ export class DemoSession {
   /** The state when the current continuous gesture began, or null outside one. */
   private gestureStart: MutableState | null = null;
 
+  /** Whether a continuous gesture (a drag, a slider) is going on. */
+  get inGesture(): boolean {
+    return this.gestureStart !== null;
+  }
+
   /** The open demo, or null on the home page. */
   get current(): DemoDefinition<any> | null {
     return this.demo;

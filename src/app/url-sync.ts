@@ -1,7 +1,9 @@
 /**
  * The lab page's address bar: `#demo=<id>&state=…&world=…` (url-state.ts) follows the lab, and
- * the lab follows it. Writes are trailing and throttled (a drag does not call replaceState at
- * pointer rate); a demo switch or the home link pushes a history entry, everything else replaces
+ * the lab follows it. Writes are trailing and throttled; during a gesture (a drag, a slider) the
+ * address is written when it ends (Lab.commit flushes) or pauses for {@link GESTURE_PAUSE_MS}, not
+ * while it moves: history.replaceState costs several milliseconds (tens on a phone), more than
+ * a drag frame's whole budget (issue 12). A demo switch or the home link pushes a history entry, everything else replaces
  * the current one; back / forward (hashchange) re-open what the address says.
  */
 import type { DemoDefinition, DemoState } from '../demos/types';
@@ -10,6 +12,8 @@ import { parseLink, type CameraView } from './link-options';
 import { formatHash } from './url-state';
 
 const URL_DELAY_MS = 200;
+/** A gesture that stops moving (the button still held) for this long writes the address. */
+export const GESTURE_PAUSE_MS = 1000;
 
 export interface UrlSyncHost {
   /** The open demo and its state, or null on the home page. */
@@ -34,9 +38,18 @@ export class UrlSync {
     }, { signal });
   }
 
-  /** Writes the address soon (trailing, throttled). */
-  schedule(): void {
-    if (!this.enabled || this.timer) return;
+  /**
+   * Writes the address soon: trailing and throttled, or, `inGesture`, once the gesture has not
+   * moved for {@link GESTURE_PAUSE_MS} (each move pushes it back; its end flushes).
+   */
+  schedule(inGesture = false): void {
+    if (!this.enabled) return;
+    if (inGesture) {
+      window.clearTimeout(this.timer);
+      this.timer = window.setTimeout(() => this.flush(), GESTURE_PAUSE_MS);
+      return;
+    }
+    if (this.timer) return;
     this.timer = window.setTimeout(() => this.flush(), URL_DELAY_MS);
   }
 
