@@ -28,12 +28,15 @@ import { existsSync, readFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { chromium, type Page } from 'playwright-core';
+import { chromium, type CDPSession, type Page } from 'playwright-core';
 import type { BenchSection } from './harness';
 import { printTable } from './harness';
 
 /** The update budget of issue 3 (ms, main thread, every demo). */
 export const UPDATE_BUDGET_MS = 1;
+/** Issue 12: one drag frame's main-thread work (handler + typesetting + URL writes) at p95, CPU throttled 4×. */
+export const FRAME_BUDGET_MS = 8;
+export const THROTTLE_RATE = 4;
 export const FIRST_PAGE_GOAL_BYTES = 200 * 1024;
 /** Issue 7: the JavaScript a deep link loads before it draws its demo (gzipped). */
 export const DEEP_LINK_GOAL_BYTES = 200 * 1024;
@@ -196,6 +199,12 @@ interface DemoTiming {
   sync: number[];
   handler: number[];
   typeset: number[];
+  /** Per drag frame (from one pointer move to the next): handler + typesetting + URL writes. */
+  frame: number[];
+  /** Per drag frame: the other animation-frame callbacks (the scene's render), not in `frame`. */
+  render: number[];
+  /** Every URL write (history.replaceState / pushState) during the drag. */
+  url: number[];
   renders: number;
 }
 
@@ -229,7 +238,11 @@ async function instrument(page: Page): Promise<void> {
   await page.evaluate(() => {
     const w = window as unknown as Record<string, any>;
     if (w.__bench) return;
-    const b = { on: false, update: [] as number[], demo: [] as number[], sync: [] as number[], handler: [] as number[], t: 0 };
+    const b = {
+      on: false, update: [] as number[], demo: [] as number[], sync: [] as number[], handler: [] as number[], t: 0,
+      /** [start, duration] of each pointermove dispatch, animation-frame callback and URL write. */
+      moves: [] as [number, number][], rafs: [] as [number, number][], urls: [] as [number, number][],
+    };
     w.__bench = b;
     window.vectorLab.on('change', () => {
       if (!b.on) return;
@@ -241,9 +254,34 @@ async function instrument(page: Page): Promise<void> {
     // The whole pointermove dispatch: window capture (first) to window bubble (last).
     window.addEventListener('pointermove', () => { b.t = performance.now(); }, { capture: true });
     window.addEventListener('pointermove', () => {
-      if (b.on && b.t) b.handler.push(performance.now() - b.t);
+      if (b.on && b.t) {
+        const d = performance.now() - b.t;
+        b.handler.push(d);
+        b.moves.push([b.t, d]);
+      }
       b.t = 0;
     });
+    // Every animation-frame callback (the formula panel's pass, the scene's render) and URL write, timed.
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) => raf((time) => {
+      const t0 = performance.now();
+      try {
+        cb(time);
+      } finally {
+        if (b.on) b.rafs.push([t0, performance.now() - t0]);
+      }
+    });
+    for (const name of ['replaceState', 'pushState'] as const) {
+      const f = history[name].bind(history);
+      history[name] = (...args: Parameters<History['replaceState']>) => {
+        const t0 = performance.now();
+        try {
+          f(...args);
+        } finally {
+          if (b.on) b.urls.push([t0, performance.now() - t0]);
+        }
+      };
+    }
   });
 }
 
@@ -251,8 +289,39 @@ async function record(page: Page, on: boolean): Promise<void> {
   await page.evaluate((v) => {
     const b = (window as unknown as Record<string, any>).__bench;
     b.on = v;
-    if (v) b.update = [], b.demo = [], b.sync = [], b.handler = [];
+    if (v) b.update = [], b.demo = [], b.sync = [], b.handler = [], b.moves = [], b.rafs = [], b.urls = [];
   }, on);
+}
+
+/**
+ * The drag frames: from the start of one pointermove dispatch to the start of the next (the last
+ * one to `end`), each with the main-thread work it caused — the handler (the update and the
+ * panels), the typesetting pass and the URL writes that began in it — and, apart, the other
+ * animation-frame callbacks (the render). `typeset` pairs each pass's start with its duration;
+ * without starts (an older build) passes are taken in order, one per frame.
+ */
+export function dragFrames(
+  moves: readonly (readonly [number, number])[],
+  typeset: readonly (readonly [number, number])[] | readonly number[],
+  rafs: readonly (readonly [number, number])[],
+  urls: readonly (readonly [number, number])[],
+  end: number,
+): { frame: number[]; render: number[] } {
+  const frame: number[] = [];
+  const render: number[] = [];
+  const timed = typeset.length > 0 && Array.isArray(typeset[0]);
+  moves.forEach(([t0, d], k) => {
+    const t1 = k + 1 < moves.length ? moves[k + 1][0] : end;
+    const inside = (xs: readonly (readonly [number, number])[]) => xs.filter(([t]) => t >= t0 && t < t1);
+    const passes = timed
+      ? inside(typeset as readonly (readonly [number, number])[]).map(([, x]) => x)
+      : [(typeset as readonly number[])[k] ?? 0];
+    const tex = passes.reduce((a, x) => a + x, 0);
+    const raf = inside(rafs).reduce((a, [, x]) => a + x, 0);
+    frame.push(d + tex + inside(urls).reduce((a, [, x]) => a + x, 0));
+    render.push(Math.max(0, raf - tex));
+  });
+  return { frame, render };
 }
 
 async function drag(page: Page, x: number, y: number, moves: number, radius = 36): Promise<void> {
@@ -275,7 +344,14 @@ async function steps(page: Page, n: number): Promise<string> {
     const v0 = s[key] as number | number[];
     for (let i = 1; i <= count; i++) {
       const d = Math.sin((i / count) * Math.PI * 2) * 15;
+      const b = (window as unknown as Record<string, any>).__bench;
+      const t0 = performance.now();
       api.setState({ [key]: Array.isArray(v0) ? v0.map((x, j) => (j === 0 ? x + d / 10 : x)) : v0 + d });
+      // The step stands for a pointer move: its time is the frame's handler.
+      if (b?.on) {
+        b.handler.push(performance.now() - t0);
+        b.moves.push([t0, performance.now() - t0]);
+      }
       await new Promise((r) => requestAnimationFrame(r));
     }
     return `setState ${key}`;
@@ -296,23 +372,36 @@ async function measureDemo(page: Page, id: string): Promise<DemoTiming> {
     window.vectorLab.show(i);
     return window.vectorLab.idle();
   }, id);
-  const t0 = await page.evaluate(() => ({ typeset: window.vectorLab.debug.typesetTimes(), renders: window.vectorLab.debug.renderCount() }));
+  const t0 = await page.evaluate(() => ({
+    typeset: window.vectorLab.debug.typesetTimes(), starts: window.vectorLab.debug.typesetStarts?.() ?? [],
+    renders: window.vectorLab.debug.renderCount(),
+  }));
   await record(page, true);
   let how: string;
   if (h) {
     await drag(page, h.x, h.y, MOVES);
     how = `drag ${h.name}`;
   } else how = await steps(page, MOVES);
+  const end = await page.evaluate(() => performance.now());
   await page.evaluate(() => window.vectorLab.idle());
   await record(page, false);
   const r = await page.evaluate((start) => {
     const b = (window as unknown as Record<string, any>).__bench;
     return {
       update: b.update as number[], demo: b.demo as number[], sync: b.sync as number[], handler: b.handler as number[],
-      typeset: window.vectorLab.debug.typesetTimes(), renders: window.vectorLab.debug.renderCount() - start.renders,
+      moves: b.moves as [number, number][], rafs: b.rafs as [number, number][], urls: b.urls as [number, number][],
+      typeset: window.vectorLab.debug.typesetTimes(), starts: window.vectorLab.debug.typesetStarts?.() ?? [],
+      renders: window.vectorLab.debug.renderCount() - start.renders,
     };
   }, t0);
-  return { id, how, n: r.update.length, ...r, typeset: appended(t0.typeset, r.typeset) };
+  const typeset = appended(t0.typeset, r.typeset);
+  const starts = r.starts.length === r.typeset.length ? r.starts.slice(r.starts.length - typeset.length) : [];
+  const passes = starts.length ? starts.map((t, i) => [t, typeset[i]] as [number, number]) : typeset;
+  const { frame, render } = dragFrames(r.moves, passes, r.rafs, r.urls.filter(([t]) => t < end), end);
+  return {
+    id, how, n: r.update.length, update: r.update, demo: r.demo, sync: r.sync, handler: r.handler,
+    typeset, frame, render, url: r.urls.map(([, d]) => d), renders: r.renders,
+  };
 }
 
 /**
@@ -330,6 +419,14 @@ export function appended(before: readonly number[], after: readonly number[]): n
   return [...after];
 }
 
+const throttlers = new WeakMap<Page, CDPSession>();
+/** CPU throttling of one page (DevTools protocol; the session stays open, its overrides end with it): 1 is none, 4 a mid-range phone. */
+async function throttle(page: Page, rate: number): Promise<void> {
+  let cdp = throttlers.get(page);
+  if (!cdp) throttlers.set(page, cdp = await page.context().newCDPSession(page));
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+}
+
 async function heapAfterGc(page: Page): Promise<number> {
   const cdp = await page.context().newCDPSession(page);
   try {
@@ -342,8 +439,9 @@ async function heapAfterGc(page: Page): Promise<number> {
 
 export const browserSection: BenchSection = {
   name: 'browser',
-  title: `Browser: one drag update per demo (ms of main thread; ${MOVES} pointer moves), heap over ${SWITCHES} demo switches`,
-  async run({ root }) {
+  title: `Browser: one drag update and one drag frame per demo (ms of main thread; ${MOVES} pointer moves), unthrottled and CPU throttled ${THROTTLE_RATE}×; heap over ${SWITCHES} demo switches`,
+  async run(ctx) {
+    const { root } = ctx;
     const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
     if (!existsSync(executablePath)) {
       console.log(`skipped: no Chromium at ${executablePath} (set CHROMIUM_PATH)`);
@@ -374,37 +472,48 @@ export const browserSection: BenchSection = {
       const page = await open(server.url, '');
       const basePage = baseServer ? await open(baseServer.url, '[baseline]') : null;
       const isolated = await page.evaluate(() => window.crossOriginIsolated);
-      const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+      const allIds = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
 
       const fmtLoad = () => loadavg().map((x) => x.toFixed(1)).join(' / ');
+      const only = process.env.BENCH_DEMOS?.split(',').filter(Boolean);
+      const ids = only?.length ? allIds.filter((id) => only.includes(id)) : allIds;
+      /** Every demo under one CPU throttling rate, on this build and the baseline (alternating which goes first). */
+      const pass = async (rate: number): Promise<{ results: DemoTiming[]; baseline: Map<string, DemoTiming> }> => {
+        for (const p of [page, basePage]) if (p) await throttle(p, rate);
+        // Warm-up: the first demos measured on a fresh page (or rate) would pay for the JIT's first tiers.
+        for (const p of [page, basePage]) if (p) for (const id of ids.slice(0, rate > 1 ? 1 : 3)) await measureDemo(p, id);
+        const results: DemoTiming[] = [];
+        const baseline = new Map<string, DemoTiming>();
+        for (const [i, id] of ids.entries()) {
+          if (basePage && i % 2 === 1) baseline.set(id, await measureDemo(basePage, id));
+          results.push(await measureDemo(page, id));
+          if (basePage && i % 2 === 0) baseline.set(id, await measureDemo(basePage, id));
+        }
+        for (const p of [page, basePage]) if (p) await throttle(p, 1);
+        return { results, baseline };
+      };
+
       const load0 = fmtLoad();
-      // Warm-up: the first demos measured on a fresh page would pay for the JIT's first tiers.
-      for (const p of [page, basePage]) if (p) for (const id of ids.slice(0, 3)) await measureDemo(p, id);
-      const results: DemoTiming[] = [];
-      const baseline = new Map<string, DemoTiming>();
-      for (const [i, id] of ids.entries()) {
-        if (basePage && i % 2 === 1) baseline.set(id, await measureDemo(basePage, id));
-        results.push(await measureDemo(page, id));
-        if (basePage && i % 2 === 0) baseline.set(id, await measureDemo(basePage, id));
-      }
+      const { results, baseline } = await pass(1);
       const rows = results.map((r) => [
         r.id, r.how, String(r.n),
         ms(q(r.update, 0.5)), ms(q(r.update, 0.95)), ms(Math.max(...r.update)),
         ms(q(r.demo, 0.5)), ms(q(r.sync, 0.5)), ms(q(r.sync, 0.95)),
         ms(q(r.handler, 0.5)), ms(q(r.handler, 0.95)),
-        ms(q(r.typeset, 0.5)), String(r.renders),
-        q(r.update, 0.5) <= UPDATE_BUDGET_MS ? 'ok' : 'OVER',
+        ms(q(r.typeset, 0.5)), ms(q(r.frame, 0.95)), String(r.renders),
+        q(r.update, 0.95) <= UPDATE_BUDGET_MS ? 'ok' : 'OVER',
       ]);
       console.log(`machine: ${cpus().length} CPUs; load average ${load0} before the drags, ${fmtLoad()} after (1 / 5 / 15 min)`);
       console.log(`timer: performance.now() ${isolated ? 'cross-origin isolated (5 µs)' : 'NOT isolated (100 µs steps)'}`);
+      console.log('\nNo throttling:');
       printTable(
-        ['demo', 'how', 'n', 'update p50', 'p95', 'max', 'demo p50', 'sync p50', 'sync p95', 'handler p50', 'p95', 'typeset p50', 'frames', `p50 ≤ ${UPDATE_BUDGET_MS} ms`],
+        ['demo', 'how', 'n', 'update p50', 'p95', 'max', 'demo p50', 'sync p50', 'sync p95', 'handler p50', 'p95', 'typeset p50', 'frame p95', 'frames', `p95 ≤ ${UPDATE_BUDGET_MS} ms`],
         rows,
       );
       const all = results.flatMap((r) => r.update);
-      const worst = results.reduce((a, b) => (q(b.update, 0.5) > q(a.update, 0.5) ? b : a));
-      console.log(`all demos: update p50 ${ms(q(all, 0.5))} ms, p95 ${ms(q(all, 0.95))} ms, p99 ${ms(q(all, 0.99))} ms; worst p50 ${worst.id} ${ms(q(worst.update, 0.5))} ms; `
-        + `${results.filter((r) => q(r.update, 0.5) <= UPDATE_BUDGET_MS).length}/${results.length} demos within ${UPDATE_BUDGET_MS} ms at p50`);
+      const worst = results.reduce((a, b) => (q(b.update, 0.95) > q(a.update, 0.95) ? b : a));
+      console.log(`all demos: update p50 ${ms(q(all, 0.5))} ms, p95 ${ms(q(all, 0.95))} ms, p99 ${ms(q(all, 0.99))} ms; worst p95 ${worst.id} ${ms(q(worst.update, 0.95))} ms; `
+        + `${results.filter((r) => q(r.update, 0.95) <= UPDATE_BUDGET_MS).length}/${results.length} demos within ${UPDATE_BUDGET_MS} ms at p95`);
       console.log('update = compute + draw + formula + readouts (demo) + scene sync (reconcile, labels, handles); handler = the whole pointermove dispatch; typeset = KaTeX, once per frame, outside the update.');
       if (basePage) {
         console.log(`\nbaseline ${baseDir} vs this build, same run, demo by demo:`);
@@ -417,8 +526,61 @@ export const browserSection: BenchSection = {
         );
         const ball = [...baseline.values()].flatMap((r) => r.update);
         console.log(`all demos: baseline p50 ${ms(q(ball, 0.5))} / p95 ${ms(q(ball, 0.95))} ms; this build p50 ${ms(q(all, 0.5))} / p95 ${ms(q(all, 0.95))} ms`);
-        await basePage.context().close();
       }
+
+      // Issue 12: the same drags with the CPU throttled 4× (a mid-range phone).
+      const loadT = fmtLoad();
+      const throttled = await pass(THROTTLE_RATE);
+      console.log(`\nCPU throttled ${THROTTLE_RATE}× (CDP Emulation.setCPUThrottlingRate); load average ${loadT} before, ${fmtLoad()} after:`);
+      const stat = (xs: readonly number[]) => [ms(q(xs, 0.5)), ms(q(xs, 0.95)), ms(xs.length ? Math.max(...xs) : NaN)];
+      printTable(
+        ['demo', 'frames', 'frame p50', 'p95', 'max', 'handler p50', 'p95', 'max', 'typeset p50', 'p95', 'max', 'url writes', 'render p50', `frame p95 ≤ ${FRAME_BUDGET_MS} ms`],
+        throttled.results.map((r) => [
+          r.id, String(r.frame.length), ...stat(r.frame), ...stat(r.handler), ...stat(r.typeset),
+          r.url.length ? `${r.url.length} × ≤ ${ms(Math.max(...r.url))}` : '0', ms(q(r.render, 0.5)),
+          q(r.frame, 0.95) <= FRAME_BUDGET_MS ? 'ok' : 'OVER',
+        ]),
+      );
+      const tall = (f: (r: DemoTiming) => number[]) => throttled.results.flatMap(f);
+      const tworst = throttled.results.reduce((a, b) => (q(b.frame, 0.95) > q(a.frame, 0.95) ? b : a));
+      console.log(`all demos, throttled: frame ${stat(tall((r) => r.frame)).join(' / ')} ms (p50 / p95 / max), handler ${stat(tall((r) => r.handler)).join(' / ')}, typeset ${stat(tall((r) => r.typeset)).join(' / ')}; `
+        + `worst frame p95 ${tworst.id} ${ms(q(tworst.frame, 0.95))} ms; ${throttled.results.filter((r) => q(r.frame, 0.95) <= FRAME_BUDGET_MS).length}/${throttled.results.length} demos within ${FRAME_BUDGET_MS} ms at p95`);
+      console.log('frame = one drag frame\'s main-thread work, from one pointer move to the next: the pointermove handler (update + panels) + the typesetting pass + URL writes; render = the other animation-frame callbacks (three.js), apart.');
+      if (basePage) {
+        console.log(`\nthrottled, baseline ${baseDir} vs this build, same run:`);
+        printTable(
+          ['demo', 'baseline frame p50', 'p95', 'typeset p95', 'this frame p50', 'p95', 'typeset p95', 'p95 ratio'],
+          throttled.results.map((r) => {
+            const b = throttled.baseline.get(r.id)!;
+            return [r.id, ms(q(b.frame, 0.5)), ms(q(b.frame, 0.95)), ms(q(b.typeset, 0.95)), ms(q(r.frame, 0.5)), ms(q(r.frame, 0.95)), ms(q(r.typeset, 0.95)),
+              (q(r.frame, 0.95) / q(b.frame, 0.95)).toFixed(2)];
+          }),
+        );
+        const bt = [...throttled.baseline.values()].flatMap((r) => r.frame);
+        console.log(`all demos, throttled: baseline frame p95 ${ms(q(bt, 0.95))} ms; this build ${ms(q(tall((r) => r.frame), 0.95))} ms`);
+      }
+      const perDemo = (f: (id: string) => Record<string, number>) => Object.fromEntries(ids.map((id) => [id, f(id)]));
+      ctx.metrics.drag = {
+        loadAverage: loadavg(),
+        unthrottled: {
+          updateP95Ms: q(worst.update, 0.95), updateP95Demo: worst.id, updateP95AllMs: q(all, 0.95),
+          perDemo: perDemo((id) => {
+            const r = results.find((x) => x.id === id)!;
+            return { updateP50Ms: q(r.update, 0.5), updateP95Ms: q(r.update, 0.95), frameP95Ms: q(r.frame, 0.95) };
+          }),
+        },
+        throttled4x: {
+          rate: THROTTLE_RATE, frameP95Ms: q(tworst.frame, 0.95), frameP95Demo: tworst.id, frameP95AllMs: q(tall((r) => r.frame), 0.95),
+          perDemo: perDemo((id) => {
+            const r = throttled.results.find((x) => x.id === id)!;
+            return {
+              frameP50Ms: q(r.frame, 0.5), frameP95Ms: q(r.frame, 0.95), frameMaxMs: Math.max(...r.frame),
+              handlerP95Ms: q(r.handler, 0.95), typesetP95Ms: q(r.typeset, 0.95), renderP50Ms: q(r.render, 0.5),
+            };
+          }),
+        },
+      };
+      await basePage?.context().close();
 
       // Render on demand: no frame while nothing changes.
       await page.waitForTimeout(300);

@@ -123,6 +123,8 @@ export function printTable(header: readonly string[], rows: readonly (readonly s
 export interface BenchContext {
   /** The repository root. */
   readonly root: string;
+  /** Figures for `npm run bench -- --json`, by section (a section adds its own key). */
+  readonly metrics: Record<string, unknown>;
 }
 
 /** One section of `npm run bench`; sections print in order. Append new ones in main.ts. */
