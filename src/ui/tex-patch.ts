@@ -38,8 +38,13 @@ export interface ProbeTemplate {
   readonly hidden: readonly number[];
 }
 
-/** A number, or (group 1) the one digit an unbraced script takes (`P_0`, `t^2`): an index, part of the structure (`t^{2}` typesets differently). */
-const NUMBER = /([\^_]\s*)\d|\d+(?:\.\d+)?/g;
+/**
+ * A number, or digits that are part of the structure: (group 1) the one digit an unbraced
+ * script takes (`P_0`, `t^2`: an index; `t^{2}` typesets differently), (group 2) a one-digit
+ * group that carries a script (`{2}^{\text{front}}`: KaTeX places the script of a single
+ * character otherwise than that of `{3.5}`).
+ */
+const NUMBER = /([\^_]\s*)\d|(\{)\d(?=\}\s*[\^_])|\d+(?:\.\d+)?/g;
 const PROBE = /1[0-8]{3}9/g;
 /** Numbers a probe can tell apart: three base-9 digits. */
 export const MAX_PROBED = 9 ** 3;
@@ -47,8 +52,8 @@ export const MAX_PROBED = 9 ** 3;
 /** `tex` split at its numbers (the digit of an unbraced script stays in the skeleton). */
 export function splitNumbers(tex: string): TexNumbers {
   const numbers: string[] = [];
-  const skeleton = tex.replace(NUMBER, (m, script: string | undefined) => {
-    if (script !== undefined) return m;
+  const skeleton = tex.replace(NUMBER, (m, script: string | undefined, group: string | undefined) => {
+    if (script !== undefined || group !== undefined) return m;
     numbers.push(m);
     return '#';
   });

@@ -41,6 +41,15 @@ describe('splitNumbers, probeCode, readProbe', () => {
   it('the digit of an unbraced script is part of the structure (t_{0} and t_0 typeset differently)', () => {
     expect(splitNumbers('P_0 + t^2 x^12 = 3')).toEqual({ skeleton: 'P_0 + t^2 x^1# = #', numbers: ['2', '3'] });
   });
+  it('a one-digit group with a script is part of the structure (KaTeX places scripts of one character apart)', () => {
+    expect(splitNumbers('{2}^{x} + {3.5}^{x} + {-2}^{x}')).toEqual({ skeleton: '{2}^{x} + {#}^{x} + {-#}^{x}', numbers: ['3.5', '2'] });
+    const fill = (tex: string) => {
+      const split = splitNumbers(tex);
+      const probe = typeset(probeTex(split)!);
+      return fillProbe(htmlPieces(probe), readProbe(htmlTexts(probe), split.numbers.length, skeletonDigits(split))!, split.numbers, tex);
+    };
+    for (const tex of ['t = {2}^{\\text{front}}', 't = {3.5}^{\\text{front}}', 't = {-3.482}^{\\text{front}}']) expect(fill(tex), tex).toBe(typeset(tex));
+  });
   it('probe codes are five digits without a 9 inside, so no code reads across two', () => {
     const codes = Array.from({ length: MAX_PROBED }, (_, i) => probeCode(i));
     expect(new Set(codes).size).toBe(MAX_PROBED);
