@@ -9,10 +9,13 @@
  *
  * While the numbers change (a drag, a slider, keys held down) a row whose structure stays the
  * same is not typeset again: its digits are rewritten in place (tex-patch.ts), which gives
- * exactly the HTML KaTeX would. Rows are typeset in full when their structure changes, and all
- * of them once the changes have stopped for {@link QUIET_MS} (then {@link FormulaPanel.idle}
- * resolves); that pass also marks the rows that overflow, which needs a layout, so nothing in
- * a frame reads layout.
+ * exactly the HTML KaTeX would. A row whose structure changes (a sign that comes or goes) is
+ * filled from the probe of its new structure — a KaTeX run the first time that structure is
+ * met, none after — and a row KaTeX has typeset before comes from the cache. Nothing in a
+ * frame reads layout: once the changes have stopped for {@link QUIET_MS}, the rows that overflow
+ * are marked, and in idle time every row shown that was rewritten in a structure not checked
+ * yet is compared with KaTeX's own typeset (and replaced by it, should they differ).
+ * {@link FormulaPanel.idle} does all of that at once.
  *
  * Inline math wraps at its relations and operators, and \text{…} wraps at its spaces (styles.css);
  * what still cannot fit (a wide matrix, a table) scrolls sideways in a region that is then
@@ -300,7 +303,8 @@ export class FormulaPanel {
       row.cell.replaceChildren(el('code', { class: 'vgl-tex-source', text: tex }));
       return;
     }
-    if (row.kind === 'katex' && this.rewrite(row, tex)) return;
+    // The symbolic row changes with the case shown (a miss, a degenerate input), not with the numbers.
+    if (row.kind === 'katex' && row.key !== 'symbolic' && this.rewrite(row, tex)) return;
     this.typeset(row, tex);
   }
 
