@@ -7,6 +7,7 @@ import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import type { LiveRegion } from '../ui/live-region';
 import type { Notice } from '../ui/notice';
+import type { PanelSection } from '../ui/panel-section';
 import type { CameraView, EmbedLayout } from './link-options';
 import type { MutableState, Rejection } from './state';
 
@@ -56,6 +57,14 @@ export interface ShowOptions {
   readonly push?: boolean;
   readonly notice?: string;
   readonly camera?: CameraView;
+  /** Keep the task being worked on (internal: {@link Lab.openTask} shows its demo). */
+  readonly keepTask?: boolean;
+}
+
+/** Options of `Lab.openTask`: those of show, and a persist key. */
+export interface OpenTaskOptions extends ShowOptions {
+  /** Keep the attempt in localStorage under this key (already validated). */
+  readonly persist?: string;
 }
 
 /** What sharing, exporting and importing (lab-io.ts) need of a lab. */
@@ -67,6 +76,8 @@ export interface LabCore {
   readonly live: LiveRegion;
   readonly sceneView: SceneView | null;
   readonly isDisposed: boolean;
+  /** The task being worked on, in its link form (a built-in id or a spec's JSON), or null: links and embed code carry it. */
+  readonly taskLink?: string | null;
   getState(): MutableState | null;
   getWorld(): WorldOptions;
   setWorld(w: Partial<WorldOptions>): WorldOptions;
@@ -76,4 +87,6 @@ export interface LabCore {
   /** Frames the picture again when a state from outside moved it out of view. */
   frameIfOutOfView(): void;
   show(id: string, opts?: ShowOptions): boolean;
+  /** The companion panel `name` (src/app/companions.ts) once it has loaded, else undefined. */
+  companion(name: string): PanelSection | undefined;
 }

@@ -35,6 +35,8 @@ export class InputsSection implements PanelSection {
   private wanted: { demo: DemoDefinition<any>; state: DemoState } | null = null;
   private loading: Promise<void> | null = null;
   private disposed = false;
+  /** The inputs a task locks (kept for fields built later). */
+  private locked: ReadonlySet<string> = new Set();
 
   /** `editable` false (controls=none, readonly): the section stays hidden and lil-gui is never loaded. */
   constructor(private readonly cb: InputsCallbacks, private readonly editable: boolean) {
@@ -85,6 +87,12 @@ export class InputsSection implements PanelSection {
     this.close();
   }
 
+  /** Disables the fields of `names` (a task's locked inputs), now or once the fields are built. */
+  setLocked(names: ReadonlySet<string>): void {
+    this.locked = names;
+    this.gui?.setLocked(names);
+  }
+
   /** Resolves when the fields of the open demo are built (at once when there are none to build). */
   async idle(): Promise<void> {
     if (this.wanted && !this.module) await this.loading;
@@ -95,5 +103,6 @@ export class InputsSection implements PanelSection {
     if (!m || this.disposed || !this.wanted) return;
     this.gui ??= new m.GuiPanel(this.host, { edit: this.cb.edit, commit: this.cb.commit });
     this.gui.build(this.wanted.demo, this.wanted.state);
+    this.gui.setLocked(this.locked);
   }
 }

@@ -51,6 +51,14 @@ export interface PanelContext {
    * a contribution has loaded.
    */
   refresh?(): void;
+  /**
+   * The lab page's task picker (issue 10): opens a task of the demo shown — a built-in task's id
+   * or a spec's JSON text; null ends the task. Returns the problems when the task is refused
+   * (nothing changes then), else an empty list. Absent where tasks cannot be picked.
+   */
+  openTask?(task: string | null): readonly string[];
+  /** The task being worked on (its id, and its link form: the id or the spec's JSON), or null. */
+  currentTask?(): { readonly id: string; readonly param: string } | null;
 }
 
 /** What a section adds to the demo's own outputs for a state (see {@link PanelSection.contribute}). */
@@ -65,6 +73,12 @@ export interface PanelContribution {
 export interface PanelSection {
   /** Its element, usually a `<section class="vgl-section" aria-label="…">`; the panel places it. */
   readonly element: HTMLElement;
+  /**
+   * Where a companion goes: 'top' right under the demo's title, before the formula (the ray
+   * tracer's image, the demo's main picture after the 3D view); otherwise between the values
+   * and the inputs.
+   */
+  readonly placement?: 'top';
   /** A demo opened (a demo switch, or the same demo re-shown): rebuild for it. */
   open?(demo: DemoDefinition<any>, state: DemoState): void;
   /** After every update of the state (drag, field, undo, setState…). */

@@ -29,8 +29,9 @@ import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, type CDPSession, type Page } from 'playwright-core';
-import type { BenchSection } from './harness';
+import type { BenchFigures, BenchSection } from './harness';
 import { printTable } from './harness';
+import { measureTracer } from './browser-tracer';
 
 /** The update budget of issue 3 (ms, main thread, every demo). */
 export const UPDATE_BUDGET_MS = 1;
@@ -560,7 +561,7 @@ export const browserSection: BenchSection = {
         console.log(`all demos, throttled: baseline frame p95 ${ms(q(bt, 0.95))} ms; this build ${ms(q(tall((r) => r.frame), 0.95))} ms`);
       }
       const perDemo = (f: (id: string) => Record<string, number>) => Object.fromEntries(ids.map((id) => [id, f(id)]));
-      ctx.metrics.drag = {
+      const figures: BenchFigures = { drag: {
         loadAverage: loadavg(),
         unthrottled: {
           updateP95Ms: q(worst.update, 0.95), updateP95Demo: worst.id, updateP95AllMs: q(all, 0.95),
@@ -579,8 +580,12 @@ export const browserSection: BenchSection = {
             };
           }),
         },
-      };
+      } };
       await basePage?.context().close();
+
+      // The ray tracer's image: drag → coarse frame, → full image (browser-tracer.ts).
+      console.log('\nray tracer (issue 8):');
+      await measureTracer(page);
 
       // Render on demand: no frame while nothing changes.
       await page.waitForTimeout(300);
@@ -620,6 +625,7 @@ export const browserSection: BenchSection = {
       ]);
       console.log(`(${switchMs.toFixed(0)} ms per switch including its first frame)`);
       if (problems.length) console.log(`console problems:\n  ${problems.join('\n  ')}`);
+      return figures;
     } finally {
       await browser.close();
       await server.close();

@@ -7,7 +7,7 @@
 // take the page's wheel until clicked.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { outDir } from './global-setup';
 import { serveStatic } from './static-server';
@@ -16,7 +16,7 @@ import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
 import { formatReadout } from '../../src/ui/format';
 import { decodePng, pixelStats } from './png';
-import { embedFrame, hostPage, html, idleAll, openPage, PREFIX, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
+import { embedFrame, embedSuite, hostPage, html, idleAll, openPage, PREFIX, type EmbedEnv, type OpenPage } from './embed-harness';
 
 const BACKGROUND = [0xf8, 0xfa, 0xfc] as const;
 
@@ -30,22 +30,14 @@ function expected(id: string, changes: Record<string, unknown>): Record<string, 
 // WebGL runs on the CPU (SwiftShader) and the machine may be shared: these tests get more time.
 vi.setConfig({ testTimeout: 300_000, hookTimeout: 300_000 });
 
+const suite = embedSuite();
 let env: EmbedEnv;
-const opened: OpenPage[] = [];
-
-beforeAll(async () => {
-  env = await startEmbedEnv();
-});
-
-afterAll(async () => {
-  for (const o of opened) await o.context.close().catch(() => undefined);
-  await env?.close();
+beforeAll(() => {
+  env = suite.env();
 });
 
 async function open(url: string, opts?: Parameters<typeof openPage>[2]): Promise<OpenPage> {
-  const o = await openPage(env, url, opts);
-  opened.push(o);
-  return o;
+  return suite.track(await openPage(env, url, opts));
 }
 
 function expectClean(o: OpenPage): void {
@@ -174,6 +166,20 @@ describe('mount() in a host page', () => {
     o = await open(url);
     page = o.page;
     await page.waitForFunction(() => window.libReady === true);
+  });
+
+  it('importing lib/index.js has no global effect: no element defined, no stylesheet until a mount; defineVectorLab() defines it', async () => {
+    const r = await page.evaluate(() => ({
+      element: customElements.get('vector-lab') ?? null,
+      links: document.querySelectorAll('link[data-vector-lab-style]').length,
+      exports: Object.keys(window.lib).sort(),
+    }));
+    expect(r).toEqual({ element: null, links: 0, exports: ['defineVectorLab', 'demos', 'mount'] });
+    const defined = await page.evaluate(() => {
+      const cls = window.lib.defineVectorLab('host-lab');
+      return { same: cls === customElements.get('host-lab'), again: window.lib.defineVectorLab('host-lab') === cls, plain: customElements.get('vector-lab') ?? null };
+    });
+    expect(defined).toEqual({ same: true, again: true, plain: null });
   });
 
   it('a host-page setState moves the scene and the readouts; on("change") reports it', async () => {
@@ -334,7 +340,7 @@ describe('<vector-lab>', () => {
       <vector-lab id="bad2" demo="ray-sphere" state='{"r": 1e308, "C": [1, "x", 3], "<script>window.__pwned=1</script>": 1}' panel="<img src=x onerror=window.__pwned=1>" style="width: 400px; height: 300px"></vector-lab>
       <vector-lab id="bad3" demo="<img src=x onerror=window.__pwned=1>" style="width: 400px; height: 300px"></vector-lab>
       <vector-lab id="bad4" demo="ray-sphere" camera="1,2,NaN,0,0,0" world="upside-down" style="width: 400px; height: 300px"></vector-lab>
-      <script type="module" src="./lib/index.js"></script>`));
+      <script type="module" src="./lib/element.js"></script>`));
     o = await open(url);
     page = o.page;
     await page.waitForFunction(() => document.querySelectorAll('vector-lab canvas').length === 4);
@@ -400,7 +406,7 @@ describe('<vector-lab>', () => {
     const b3 = await info('bad3');
     expect(b3.state).toBeNull();
     expect(b3.notice).toContain('<img src=x onerror=window.__pwned=1>');
-    expect(await page.$eval(el('bad3'), (e) => e.querySelectorAll('.vgl-card').length)).toBe(23);
+    expect(await page.$eval(el('bad3'), (e) => e.querySelectorAll('.vgl-card').length)).toBe(24);
     const b4 = await info('bad4');
     expect(b4.state).toEqual(defaults);
     expect(b4.notice).toMatch(/camera/);
@@ -640,12 +646,15 @@ describe('scrolling a page over an embed', () => {
 describe("the README's snippets", () => {
   it('pasted as they are into a page next to a copy of dist/ named vector-lab/, all three work', async () => {
     const readme = readFileSync(resolve(import.meta.dirname, '../../README.md'), 'utf8');
-    const section = readme.slice(readme.indexOf('## Embed a demo in your course page'));
+    const start = readme.indexOf('## Embed a demo in your course page');
+    const end = readme.indexOf('\n## ', start + 1); // the section ends where the next one begins
+    const section = readme.slice(start, end < 0 ? undefined : end);
     const blocks = [...section.matchAll(/```html\n([\s\S]*?)```/g)].map((m) => m[1]);
     expect(blocks).toHaveLength(3);
     const server = await serveStatic(outDir, '/site/vector-lab/');
     server.pages.set('/site/course.html', html(`<h1>My course</h1>${blocks.join('\n<p>Some text.</p>\n')}`));
-    const page = (await open(`${server.origin}/site/course.html`, { origin: server.origin })).page;
+    const o = await open(`${server.origin}/site/course.html`, { origin: server.origin });
+    const page = o.page;
     try {
       const frame = await embedFrame(page, 'iframe');
       expect(await frame.evaluate(() => window.vectorLab.getState()!.r)).toBe(2);
@@ -662,7 +671,6 @@ describe("the README's snippets", () => {
       expect(await page.$eval('#figure .vgl-readouts', (t) => t.textContent)).not.toBe(before);
       expect(server.requests.every((r) => r.startsWith('/site/'))).toBe(true);
       expect(server.requests.some((r) => r.startsWith('/site/vector-lab/lib/katex/'))).toBe(true);
-      const o = opened[opened.length - 1];
       expectClean(o);
       await o.context.close();
     } finally {
