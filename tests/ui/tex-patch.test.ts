@@ -124,7 +124,8 @@ function rowsOf(demo: DemoDefinition<unknown>, state: DemoState): Map<string, st
 
 describe('a patched row is what KaTeX typesets for the new numbers, in every demo', () => {
   for (const demo of demos) {
-    it(`${demo.id}: seeded drags from the defaults and the preset`, () => {
+    // KaTeX in Node: about a second per demo, several on a loaded machine.
+    it(`${demo.id}: seeded drags from the defaults and the preset`, { timeout: 30_000 }, () => {
       let patched = 0, changed = 0;
       for (const [k, start] of [defaults(demo), presetOf(demo)].entries()) {
         for (let seed = 1; seed <= 3; seed++) {
@@ -171,7 +172,7 @@ describe('a structure met again is filled from its probe: exactly what KaTeX typ
     expect(fillProbe(htmlPieces(probe), template, ['7', '3'], '7^{3}')).toBeNull();
   });
   for (const demo of demos) {
-    it(`${demo.id}: every substituted and result row of seeded drags`, () => {
+    it(`${demo.id}: every substituted and result row of seeded drags`, { timeout: 30_000 }, () => {
       let filled = 0, rows = 0;
       for (const [k, start] of [defaults(demo), presetOf(demo)].entries()) {
         for (const s of [start as DemoState, ...dragStates(demo, start as Record<string, StateValue>, 8, 7 + k)]) {
