@@ -474,6 +474,8 @@ export const browserSection: BenchSection = {
       const basePage = baseServer ? await open(baseServer.url, '[baseline]') : null;
       const isolated = await page.evaluate(() => window.crossOriginIsolated);
       const allIds = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+      // A demo the baseline does not have is measured on this build only.
+      const baseIds = basePage ? await basePage.evaluate(() => window.vectorLab.demos.map((d) => d.id)) : [];
 
       const fmtLoad = () => loadavg().map((x) => x.toFixed(1)).join(' / ');
       const only = process.env.BENCH_DEMOS?.split(',').filter(Boolean);
@@ -482,13 +484,14 @@ export const browserSection: BenchSection = {
       const pass = async (rate: number): Promise<{ results: DemoTiming[]; baseline: Map<string, DemoTiming> }> => {
         for (const p of [page, basePage]) if (p) await throttle(p, rate);
         // Warm-up: the first demos measured on a fresh page (or rate) would pay for the JIT's first tiers.
-        for (const p of [page, basePage]) if (p) for (const id of ids.slice(0, rate > 1 ? 1 : 3)) await measureDemo(p, id);
+        for (const p of [page, basePage]) if (p) for (const id of (p === page ? ids : ids.filter((x) => baseIds.includes(x))).slice(0, rate > 1 ? 1 : 3)) await measureDemo(p, id);
         const results: DemoTiming[] = [];
         const baseline = new Map<string, DemoTiming>();
         for (const [i, id] of ids.entries()) {
-          if (basePage && i % 2 === 1) baseline.set(id, await measureDemo(basePage, id));
+          const base = basePage && baseIds.includes(id) ? basePage : null;
+          if (base && i % 2 === 1) baseline.set(id, await measureDemo(base, id));
           results.push(await measureDemo(page, id));
-          if (basePage && i % 2 === 0) baseline.set(id, await measureDemo(basePage, id));
+          if (base && i % 2 === 0) baseline.set(id, await measureDemo(base, id));
         }
         for (const p of [page, basePage]) if (p) await throttle(p, 1);
         return { results, baseline };
@@ -520,7 +523,7 @@ export const browserSection: BenchSection = {
         console.log(`\nbaseline ${baseDir} vs this build, same run, demo by demo:`);
         printTable(
           ['demo', 'baseline p50', 'p95', 'sync p50', 'this p50', 'p95', 'sync p50'],
-          results.map((r) => {
+          results.filter((r) => baseline.has(r.id)).map((r) => {
             const b = baseline.get(r.id)!;
             return [r.id, ms(q(b.update, 0.5)), ms(q(b.update, 0.95)), ms(q(b.sync, 0.5)), ms(q(r.update, 0.5)), ms(q(r.update, 0.95)), ms(q(r.sync, 0.5))];
           }),
@@ -551,7 +554,7 @@ export const browserSection: BenchSection = {
         console.log(`\nthrottled, baseline ${baseDir} vs this build, same run:`);
         printTable(
           ['demo', 'baseline frame p50', 'p95', 'typeset p95', 'this frame p50', 'p95', 'typeset p95', 'p95 ratio'],
-          throttled.results.map((r) => {
+          throttled.results.filter((r) => throttled.baseline.has(r.id)).map((r) => {
             const b = throttled.baseline.get(r.id)!;
             return [r.id, ms(q(b.frame, 0.5)), ms(q(b.frame, 0.95)), ms(q(b.typeset, 0.95)), ms(q(r.frame, 0.5)), ms(q(r.frame, 0.95)), ms(q(r.typeset, 0.95)),
               (q(r.frame, 0.95) / q(b.frame, 0.95)).toFixed(2)];
