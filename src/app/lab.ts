@@ -535,6 +535,11 @@ export class Lab implements LabCore {
     return this.panels.formula.typesetTimes;
   }
 
+  /** When each of those passes started (performance.now()). */
+  get typesetStarts(): readonly number[] {
+    return this.panels.formula.typesetStarts;
+  }
+
   on(event: 'change', fn: (e: ChangeEvent) => void): () => void {
     if (event !== 'change') throw new Error(`vectorLab.on: unknown event "${String(event)}" (only "change")`);
     this.listeners.add(fn);
@@ -642,7 +647,7 @@ export class Lab implements LabCore {
     this.tasks.stateChanged();
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
     if (opts.quiet) return;
-    this.url.schedule();
+    this.url.schedule(this.session.inGesture);
     this.emit();
   }
 

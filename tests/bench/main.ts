@@ -18,8 +18,11 @@ import { tracerSection } from './tracer';
 
 export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, exactSection, sizeSection, bundleSection, browserSection];
 
-/** The sections `--json` runs when none is named (the ones that need no build and no browser). */
-const JSON_DEFAULT = ['speed', 'batch', 'tracer', 'accuracy', 'size'];
+/**
+ * The sections `--json` runs when none is named: the ones that need no build and no browser,
+ * and the browser's drag frames (issue 12: `drag.throttled4x.frameP95Ms`, `drag.unthrottled.updateP95Ms`).
+ */
+const JSON_DEFAULT = ['speed', 'batch', 'tracer', 'accuracy', 'size', 'browser'];
 
 export async function main({ root, only: args }: BenchContext & { only: readonly string[] }): Promise<void> {
   const json = args.includes('--json');
