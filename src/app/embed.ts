@@ -76,6 +76,8 @@ async function start(): Promise<void> {
   const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
   const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete });
   window.vectorLab = createApi(lab);
+  const heading = document.getElementById('vgl-embed-title');
+  if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;
   lti = link.lti;
   const disconnect = connectParent(instance, { window, origin: link.origin, errors: loadErrors(lab, link) });

@@ -35,8 +35,9 @@ export interface PanelsOptions {
   readonly companions?: readonly string[];
 }
 
+/** A labelled group of the panel (not a landmark: a page with several labs would repeat its name). */
 function section(label: string, title?: string): HTMLElement {
-  return el('section', { class: 'vgl-section', 'aria-label': label }, title ? [el('h2', { text: title })] : []);
+  return el('section', { class: 'vgl-section', role: 'group', 'aria-label': label }, title ? [el('h2', { text: title })] : []);
 }
 
 export class Panels {
@@ -117,6 +118,8 @@ export class Panels {
     this.last = null;
     this.partEl.textContent = this.opts.partTitle(demo.part);
     this.titleEl.textContent = demo.title;
+    // The panel is the lab's landmark: named after its demo, so that several labs on a page differ.
+    this.element.setAttribute('aria-label', `Demo panel: ${demo.title}`);
     this.explanationEl.textContent = demo.explanation;
     this.state = state;
     this.openCompanions(demo, state);

@@ -25,6 +25,19 @@ export interface GuiCallbacks {
   commit(): void;
 }
 
+/**
+ * Gives a controller's field its own accessible name ("P0 x", "r"). lil-gui names it by
+ * aria-labelledby its name cell; that cell is one letter for a tuple's field ("x": of which
+ * point?) and, in a panel scrolled inside a frame, off screen — where axe (and some screen
+ * readers) count a label that is not visible as none.
+ */
+function nameWidget(c: Controller, name: string): void {
+  const widget = (c as unknown as { $select?: HTMLElement }).$select ?? (c as unknown as { $input?: HTMLElement }).$input;
+  if (!widget) return;
+  widget.removeAttribute('aria-labelledby');
+  widget.setAttribute('aria-label', name);
+}
+
 const AXES = ['x', 'y', 'z'] as const;
 interface Bound {
   readonly input: InputSpec;
@@ -72,6 +85,7 @@ export class GuiPanel {
           // An implicit step: arrow keys / drag-scrub move by 0.1, typed values are not rounded to it.
           const c = (folder.add(proxy, axis) as unknown as NumberController).step(0.1, false) as unknown as Controller;
           c.name(axis);
+          nameWidget(c, `${input.name} ${axis}`);
           this.guard(c, `${input.name}.${axis}`, () => proxy[axis] as number);
           c.onChange(() => this.cb.edit(input.name, AXES.slice(0, n).map((a) => proxy[a] as number), true));
           c.onFinishChange(() => this.cb.commit());
@@ -107,6 +121,7 @@ export class GuiPanel {
   /** Names a scalar / choice / toggle field by its symbol, with its description under it. */
   private label(c: Controller, input: InputSpec): void {
     c.name(input.name);
+    nameWidget(c, input.name);
     c.domElement.dataset.input = input.name;
     c.domElement.title = input.description;
     const desc = el('div', { class: 'vgl-gui-desc', id: uid('vgl-desc'), text: input.description });

@@ -45,7 +45,7 @@ export class InputsSection implements PanelSection {
     this.presetButton.addEventListener('click', () => cb.preset());
     resetButton.addEventListener('click', () => cb.reset());
     this.host = el('div', { class: 'vgl-gui-host' });
-    this.element = el('section', { class: 'vgl-section', 'aria-label': 'Inputs' }, [
+    this.element = el('section', { class: 'vgl-section', role: 'group', 'aria-label': 'Inputs' }, [
       el('div', { class: 'vgl-buttons' }, [this.presetButton, resetButton]),
       this.host,
     ]);

@@ -230,7 +230,7 @@ class LensPanel implements PanelSection {
       },
     });
 
-    this.element = el('section', { class: 'vgl-section vgl-lens', 'aria-label': 'Precision lens' }, [
+    this.element = el('section', { class: 'vgl-section vgl-lens', role: 'group', 'aria-label': 'Precision lens' }, [
       el('h2', { text: 'Precision lens' }),
       this.quantity, list, this.note, this.edges,
       el('h3', { class: 'vgl-lens-h3', text: 'Farther away' }), farther, this.plotFigure,

@@ -99,7 +99,7 @@ export class TaskPanel {
       actions, this.feedback, this.hints,
     ]);
     this.errorEl = el('p', { class: 'vgl-task-error', role: 'alert', hidden: true });
-    this.element = el('section', { class: 'vgl-task', 'aria-label': 'Task', hidden: true }, [this.body, this.errorEl]);
+    this.element = el('section', { class: 'vgl-task', role: 'group', 'aria-label': 'Task', hidden: true }, [this.body, this.errorEl]);
   }
 
   /** Shows a task (the bar appears, or updates in place: focus stays where it is). */

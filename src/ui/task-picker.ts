@@ -59,7 +59,7 @@ class TaskPicker implements PanelSection {
       el('p', { class: 'vgl-muted vgl-task-hint-text' }, ['Goals compare the readouts of the Values: ', this.readoutList, '. Share & export → Copy embed code then gives the iframe with this task.']),
     ]);
 
-    this.element = el('section', { class: 'vgl-section vgl-task-picker', 'aria-label': 'Tasks' }, [
+    this.element = el('section', { class: 'vgl-section vgl-task-picker', role: 'group', 'aria-label': 'Tasks' }, [
       el('h2', { text: 'Tasks' }),
       el('label', { for: selectId, class: 'vgl-task-picker-intro', text: 'Try one of this demo’s tasks: its prompt and a Check button appear above the figure.' }),
       el('div', { class: 'vgl-task-picker-row' }, [this.select, this.start]),
