@@ -1,0 +1,213 @@
+// The accessibility audit (issue 11): axe-core, WCAG 2 A and AA plus best practices, on every page
+// a student meets — the home page, every demo (default and preset) on a 1280×800 screen and on a
+// 390×844 touch phone, a task bar and the precision lens open, the embed page with and without
+// its panel, and the sample course pages with their figures. Zero violations; a failure lists
+// each rule with its impact, the elements' selectors and their HTML. One page per viewport: the
+// demos are switched with vectorLab.show (no reload). Then the preferences: forced colours keep
+// focus rings and buttons visible in system colours, reduced motion stops every transition.
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Frame, Page } from 'playwright-core';
+import { embedFrame, openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
+import { ConsoleCollector } from './harness';
+
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
+const DESKTOP = { width: 1280, height: 800 };
+const PHONE = { width: 390, height: 844 };
+
+let env: EmbedEnv;
+const opened: OpenPage[] = [];
+
+/** One violated rule, readable: `rule (impact): selector — <html>` per node. */
+type Finding = string;
+
+/** Runs axe in `target` (injecting it first) over its document, its own iframes excluded (each is audited by itself). */
+async function audit(target: Page | Frame): Promise<Finding[]> {
+  if (!(await target.evaluate(() => 'axe' in window))) await target.addScriptTag({ content: AXE });
+  return target.evaluate(async (tags) => {
+    const axe = (window as unknown as { axe: typeof import('axe-core') }).axe;
+    const r = await axe.run(document, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'], iframes: false });
+    return r.violations.flatMap((v) => v.nodes.map((n) =>
+      `${v.id} (${v.impact}): ${n.target.join(' ')} — ${n.html.slice(0, 160)}${n.failureSummary ? ` — ${n.failureSummary.split('\n').slice(1, 2).join('').trim()}` : ''}`));
+  }, TAGS);
+}
+
+/** Prefixes each finding with where it was found. */
+function at(where: string, findings: Finding[]): Finding[] {
+  return findings.map((f) => `${where}: ${f}`);
+}
+
+async function open(url: string, viewport = DESKTOP, touch = false): Promise<Page> {
+  if (!touch) {
+    const o = await openPage(env, url, { viewport });
+    opened.push(o);
+    return ready(o.page);
+  }
+  const context = await env.browser.newContext({ viewport, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  page.setDefaultTimeout(60_000);
+  opened.push({ context, page, console: new ConsoleCollector(page), foreign: [] });
+  await page.goto(url, { waitUntil: 'domcontentloaded' });
+  return ready(page);
+}
+
+async function ready(page: Page): Promise<Page> {
+  await page.waitForFunction(() => typeof window.vectorLab === 'object');
+  await page.evaluate(() => window.vectorLab.idle());
+  return page;
+}
+
+/** Every demo in its default and preset state, audited (the preset only where the demo has one). */
+async function sweepDemos(page: Page, where: string): Promise<{ findings: Finding[]; states: number }> {
+  const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+  const findings: Finding[] = [];
+  let states = 0;
+  for (const id of ids) {
+    for (const which of ['default', 'preset'] as const) {
+      const has = await page.evaluate(([i, w]) => {
+        window.vectorLab.show(i);
+        if (w === 'default') return true;
+        const b = document.querySelector<HTMLButtonElement>('[data-action="preset"]');
+        if (!b || b.hidden) return false;
+        b.click();
+        return true;
+      }, [id, which] as const);
+      if (!has) continue;
+      await page.evaluate(() => window.vectorLab.idle());
+      states++;
+      findings.push(...at(`${where} ${id} (${which})`, await audit(page)));
+    }
+  }
+  return { findings, states };
+}
+
+beforeAll(async () => {
+  env = await startEmbedEnv();
+}, 120_000);
+
+afterAll(async () => {
+  for (const o of opened) await o.context.close().catch(() => undefined);
+  await env?.close();
+});
+
+describe('axe-core: WCAG 2 A/AA and best practices, zero violations', () => {
+  let desktop: Page;
+  let phone: Page;
+  const sweeps = new Map<string, { findings: Finding[]; states: number }>();
+
+  beforeAll(async () => {
+    [desktop, phone] = await Promise.all([open(`${env.base}index.html`), open(`${env.base}index.html`, PHONE, true)]);
+  }, 120_000);
+
+  it('the home page (desktop and phone)', async () => {
+    expect([...at('desktop home', await audit(desktop)), ...at('phone home', await audit(phone))]).toEqual([]);
+  });
+
+  it('every demo, default and preset, on a 1280×800 screen and a 390×844 touch phone', async () => {
+    // The two pages are independent: most of the time is spent waiting for frames.
+    await Promise.all([['desktop', desktop], ['phone', phone]].map(async ([where, page]) => {
+      sweeps.set(where as string, await sweepDemos(page as Page, where as string));
+    }));
+    const count = await desktop.evaluate(() => window.vectorLab.demos.length);
+    for (const s of sweeps.values()) expect(s.states).toBeGreaterThanOrEqual(count + 15);
+    expect([...sweeps.values()].flatMap((s) => s.findings)).toEqual([]);
+  }, 600_000);
+
+  it('a demo with the precision lens open, and with a task posed (desktop and phone)', async () => {
+    const findings: Finding[] = [];
+    for (const [where, page] of [['desktop', desktop], ['phone', phone]] as const) {
+      await page.evaluate(() => window.vectorLab.show('ray-sphere', { lens: true }));
+      await page.evaluate(() => window.vectorLab.idle());
+      expect(await page.locator('.vgl-lens').count(), `${where}: the lens panel is shown`).toBeGreaterThan(0);
+      findings.push(...at(`${where} lens`, await audit(page)));
+      expect(await page.evaluate(() => window.vectorLab.startTask('graze', { demo: 'ray-sphere' }))).toBe(true);
+      await page.evaluate(() => window.vectorLab.idle());
+      await page.evaluate(() => {
+        window.vectorLab.check();
+        window.vectorLab.hint();
+      });
+      await page.evaluate(() => window.vectorLab.idle());
+      expect(await page.locator('.vgl-task').count(), `${where}: the task bar is shown`).toBeGreaterThan(0);
+      findings.push(...at(`${where} task`, await audit(page)));
+      await page.evaluate(() => window.vectorLab.stopTask());
+    }
+    expect(findings).toEqual([]);
+  }, 120_000);
+
+  it('the embed page, with and without its panel, and with a task link', async () => {
+    const findings: Finding[] = [];
+    for (const hash of ['demo=ray-sphere', 'demo=ray-sphere&panel=none', 'demo=dot-product&task=perpendicular', 'demo=ray-sphere&state=%7B%22lens%22%3Atrue%7D']) {
+      const page = await open(`${env.base}embed.html#${hash}`, { width: 800, height: 600 });
+      findings.push(...at(`embed ${hash}`, await audit(page)));
+      await page.context().close();
+    }
+    expect(findings).toEqual([]);
+  }, 120_000);
+
+  it.each(['course-page.html', 'course-tasks.html'])('the sample course page %s, and every figure in it', async (name) => {
+    const o = await openPage(env, `${env.base}examples/${name}`, { viewport: DESKTOP });
+    opened.push(o);
+    const page = o.page;
+    await page.waitForLoadState('load');
+    const findings: Finding[] = [];
+    // The iframes load lazily: scroll each into view, then audit its own document.
+    const frames = page.locator('iframe');
+    for (let i = 0; i < (await frames.count()); i++) {
+      await frames.nth(i).scrollIntoViewIfNeeded();
+      const frame = await embedFrame(page, `iframe >> nth=${i}`);
+      findings.push(...at(`${name} iframe ${i}`, await audit(frame)));
+    }
+    await page.evaluate(async () => {
+      for (const e of document.querySelectorAll('vector-lab')) await (e as unknown as { idle(): Promise<void> }).idle();
+    });
+    findings.push(...at(name, await audit(page)));
+    expect(findings).toEqual([]);
+  }, 120_000);
+});
+
+describe('preferences', () => {
+  it('forced colours: focus outlines, buttons and the focused handle use system colours', async () => {
+    const page = await open(`${env.base}index.html#demo=dot-product`);
+    await page.emulateMedia({ forcedColors: 'active' });
+    const s = await page.evaluate(() => {
+      const probe = document.body.appendChild(document.createElement('span'));
+      probe.style.color = 'Highlight';
+      const highlight = getComputedStyle(probe).color;
+      probe.remove();
+      const ring = (e: HTMLElement | null) => {
+        if (!e) return 'missing';
+        e.focus();
+        const c = getComputedStyle(e);
+        return `${c.outlineStyle} ${c.outlineWidth} ${c.outlineColor === highlight ? 'Highlight' : c.outlineColor}`;
+      };
+      const button = document.querySelector<HTMLElement>('.vgl-panel button')!;
+      return {
+        forced: matchMedia('(forced-colors: active)').matches,
+        buttonBorder: getComputedStyle(button).borderTopStyle,
+        buttonRing: ring(button),
+        handleRing: ring(document.querySelector<HTMLElement>('.vgl-handle-key')),
+      };
+    });
+    expect(s).toEqual({ forced: true, buttonBorder: 'solid', buttonRing: 'solid 3px Highlight', handleRing: 'solid 3px Highlight' });
+    await page.context().close();
+  });
+
+  it('reduced motion: no CSS transition or animation anywhere', async () => {
+    const page = await open(`${env.base}index.html`);
+    const moving = () => [...document.querySelectorAll('*')].filter((e) => {
+      const c = getComputedStyle(e);
+      const dur = (v: string) => v.split(',').some((d) => parseFloat(d) > 0);
+      return dur(c.transitionDuration) || (c.animationName !== 'none' && dur(c.animationDuration));
+    }).map((e) => e.className || e.tagName);
+    // The check can fail: without the preference the home page's cards do move.
+    expect((await page.evaluate(moving)).length).toBeGreaterThan(0);
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    expect(await page.evaluate(moving)).toEqual([]);
+    await page.evaluate(() => window.vectorLab.show('ray-sphere', { lens: true }));
+    await page.evaluate(() => window.vectorLab.idle());
+    expect(await page.evaluate(moving)).toEqual([]);
+    await page.context().close();
+  });
+});
