@@ -23,15 +23,19 @@ const opened: OpenPage[] = [];
 /** One violated rule, readable: `rule (impact): selector — <html>` per node. */
 type Finding = string;
 
-/** Runs axe in `target` (injecting it first) over its document, its own iframes excluded (each is audited by itself). */
-async function audit(target: Page | Frame): Promise<Finding[]> {
+/**
+ * Runs axe in `target` (injecting it first) over its document, its own iframes excluded (each is
+ * audited by itself). `exclude`: selectors left out (see sweepDemos).
+ */
+async function audit(target: Page | Frame, exclude: string[] = []): Promise<Finding[]> {
   if (!(await target.evaluate(() => 'axe' in window))) await target.addScriptTag({ content: AXE });
-  return target.evaluate(async (tags) => {
+  return target.evaluate(async ([tags, out]) => {
     const axe = (window as unknown as { axe: typeof import('axe-core') }).axe;
-    const r = await axe.run(document, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'], iframes: false });
+    const context = out.length ? { include: [['html']], exclude: out.map((x) => [x]) } : document;
+    const r = await axe.run(context, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'], iframes: false });
     return r.violations.flatMap((v) => v.nodes.map((n) =>
       `${v.id} (${v.impact}): ${n.target.join(' ')} — ${n.html.slice(0, 160)}${n.failureSummary ? ` — ${n.failureSummary.split('\n').slice(1, 2).join('').trim()}` : ''}`));
-  }, TAGS);
+  }, [TAGS, exclude] as const);
 }
 
 /** Prefixes each finding with where it was found. */
@@ -59,7 +63,13 @@ async function ready(page: Page): Promise<Page> {
   return page;
 }
 
-/** Every demo in its default and preset state, audited (the preset only where the demo has one). */
+/**
+ * Every demo in its default and preset state, audited (the preset only where the demo has one).
+ * The preset changes numbers, not structure or colours (no demo's TeX uses \color): its audit
+ * leaves out KaTeX's visual copy of the formulas (.katex-html: aria-hidden, about half of the
+ * page's elements, each coloured like its row), which the default state's audit covers in full;
+ * the MathML that screen readers read is audited in both.
+ */
 async function sweepDemos(page: Page, where: string): Promise<{ findings: Finding[]; states: number }> {
   const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
   const findings: Finding[] = [];
@@ -77,7 +87,7 @@ async function sweepDemos(page: Page, where: string): Promise<{ findings: Findin
       if (!has) continue;
       await page.evaluate(() => window.vectorLab.idle());
       states++;
-      findings.push(...at(`${where} ${id} (${which})`, await audit(page)));
+      findings.push(...at(`${where} ${id} (${which})`, await audit(page, which === 'preset' ? ['.katex-html'] : [])));
     }
   }
   return { findings, states };
@@ -136,15 +146,29 @@ describe('axe-core: WCAG 2 A/AA and best practices, zero violations', () => {
     expect(findings).toEqual([]);
   }, 120_000);
 
-  it('the embed page, with and without its panel, and with a task link', async () => {
+  it('the embed page, with and without its panel, with the lens open and with a task link', async () => {
     const findings: Finding[] = [];
+    // One page: a new hash rebuilds the embed (embed.ts), as when a course page changes the iframe's src.
+    const page = await open(`${env.base}embed.html#demo=ray-sphere`, { width: 800, height: 600 });
     for (const hash of ['demo=ray-sphere', 'demo=ray-sphere&panel=none', 'demo=dot-product&task=perpendicular', 'demo=ray-sphere&state=%7B%22lens%22%3Atrue%7D']) {
-      const page = await open(`${env.base}embed.html#${hash}`, { width: 800, height: 600 });
-      findings.push(...at(`embed ${hash}`, await audit(page)));
-      await page.context().close();
+      if (!page.url().endsWith(`#${hash}`)) {
+        await page.evaluate((h) => {
+          (window as unknown as { vectorLab?: unknown }).vectorLab = undefined;
+          location.hash = h;
+        }, hash);
+        await ready(page);
+      }
+      const shown = await page.evaluate(() => ({
+        demo: window.vectorLab.demo,
+        heading: document.querySelector('h1')?.textContent ?? null,
+        panel: !document.querySelector<HTMLElement>('.vgl-panel')?.hidden,
+      }));
+      expect(shown.heading, hash).toMatch(/ — Vector Geometry Lab$/);
+      expect(shown.panel, hash).toBe(!hash.includes('panel=none'));
+      findings.push(...at(`embed ${hash} (${shown.demo})`, await audit(page)));
     }
     expect(findings).toEqual([]);
-  }, 120_000);
+  }, 180_000);
 
   it.each(['course-page.html', 'course-tasks.html'])('the sample course page %s, and every figure in it', async (name) => {
     const o = await openPage(env, `${env.base}examples/${name}`, { viewport: DESKTOP });
@@ -171,6 +195,7 @@ describe('preferences', () => {
   it('forced colours: focus outlines, buttons and the focused handle use system colours', async () => {
     const page = await open(`${env.base}index.html#demo=dot-product`);
     await page.emulateMedia({ forcedColors: 'active' });
+    await page.keyboard.press('Shift'); // focus by keyboard from now on: programmatic focus is :focus-visible
     const s = await page.evaluate(() => {
       const probe = document.body.appendChild(document.createElement('span'));
       probe.style.color = 'Highlight';
@@ -182,7 +207,7 @@ describe('preferences', () => {
         const c = getComputedStyle(e);
         return `${c.outlineStyle} ${c.outlineWidth} ${c.outlineColor === highlight ? 'Highlight' : c.outlineColor}`;
       };
-      const button = document.querySelector<HTMLElement>('.vgl-panel button')!;
+      const button = document.querySelector<HTMLElement>('.vgl-panel [data-action="reset"]')!;
       return {
         forced: matchMedia('(forced-colors: active)').matches,
         buttonBorder: getComputedStyle(button).borderTopStyle,
