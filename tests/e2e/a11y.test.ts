@@ -236,3 +236,10 @@ describe('preferences', () => {
     await page.context().close();
   });
 });
+
+describe('the pages audited', () => {
+  it('logged no console error or warning, and loaded nothing from elsewhere', () => {
+    expect(opened.flatMap((o) => o.console.problems())).toEqual([]);
+    expect(opened.flatMap((o) => o.foreign)).toEqual([]);
+  });
+});
