@@ -12,6 +12,7 @@ export type CompanionLoader = () => Promise<{ readonly createPanel: PanelFactory
 export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
   task: () => import('../ui/task-picker'),
   lens: () => import('../ui/lens-panel'),
+  tracer: () => import('../ui/traced-image-panel'),
 };
 
 /**

@@ -20,6 +20,7 @@ import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import { acceptDrops } from '../ui/export';
 import { LiveRegion } from '../ui/live-region';
+import type { PanelSection } from '../ui/panel-section';
 import { Notice } from '../ui/notice';
 import { buildPicker } from '../ui/picker';
 import { Toolbar } from '../ui/toolbar';
@@ -492,6 +493,11 @@ export class Lab implements LabCore {
   /** Messages under number fields that refused bad text (field → message). */
   fieldErrors(): ReadonlyMap<string, string> {
     return this.panels.inputs.errors;
+  }
+
+  /** The companion panel `name` (src/app/companions.ts) once it has loaded, else undefined. */
+  companion(name: string): PanelSection | undefined {
+    return this.panels.companion(name);
   }
 
   /** ms of each KaTeX typesetting pass. */
