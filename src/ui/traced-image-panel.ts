@@ -102,7 +102,7 @@ export class TracedImagePanel implements TracedImageSection {
     this.next = button('bounce-next', '▶', 'next bounce', 1);
     this.stepText = el('span', { class: 'vgl-traced-step-text' });
     const readonly = (ctxPanel as { readonly?: boolean }).readonly === true;
-    this.element = el('section', { class: 'vgl-section vgl-traced', 'aria-label': 'Traced image' }, [
+    this.element = el('section', { class: 'vgl-section vgl-traced', role: 'group', 'aria-label': 'Traced image' }, [
       el('h2', { text: 'Traced image' }),
       frame,
       el('div', { class: 'vgl-traced-bar' }, [this.status, this.meter]),
