@@ -234,7 +234,9 @@ async function drag(x: number, y: number, dx: number, dy: number, steps = 4): Pr
 /** Tab from the toolbar's last control (just before the handle buttons) until the button of `name` has the focus. */
 async function tabToHandle(name: string): Promise<void> {
   await page.evaluate(() => {
-    const controls = document.querySelectorAll<HTMLElement>('.vgl-toolbar button:not([disabled]), .vgl-toolbar select');
+    // The toolbar's last control that is shown (the camera buttons are hidden on a desktop stage).
+    const controls = [...document.querySelectorAll<HTMLElement>('.vgl-toolbar button:not([disabled]), .vgl-toolbar select')]
+      .filter((c) => c.getClientRects().length > 0);
     controls[controls.length - 1].focus();
   });
   for (let i = 0; i < 40; i++) {
