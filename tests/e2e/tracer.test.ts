@@ -147,7 +147,8 @@ describe('the ray-tracer demo in the lab page', () => {
     expect(timing!.workers).toBeGreaterThanOrEqual(1);
     const last = timing!.renders[timing!.renders.length - 1];
     expect(last.coarseMs, 'the 320 × 240 pass came first').toBeLessThanOrEqual(last.fullMs!);
-    expect(await page.textContent('.vgl-traced-meter')).toMatch(/rays\/s/);
+    // The meter is painted on the frame after the image completes.
+    await page.waitForFunction(() => /rays\/s/.test(document.querySelector('.vgl-traced-meter')?.textContent ?? ''), undefined, { timeout: 10_000 });
     await screenshot(page, 'tracer-desktop');
     expectClean();
   });
