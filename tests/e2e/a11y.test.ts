@@ -10,7 +10,7 @@ import { createRequire } from 'node:module';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { embedFrame, openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
-import { ConsoleCollector } from './harness';
+import { ConsoleCollector, showDemoState } from './harness';
 
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
@@ -76,16 +76,7 @@ async function sweepDemos(page: Page, where: string): Promise<{ findings: Findin
   let states = 0;
   for (const id of ids) {
     for (const which of ['default', 'preset'] as const) {
-      const has = await page.evaluate(([i, w]) => {
-        window.vectorLab.show(i);
-        if (w === 'default') return true;
-        const b = document.querySelector<HTMLButtonElement>('[data-action="preset"]');
-        if (!b || b.hidden) return false;
-        b.click();
-        return true;
-      }, [id, which] as const);
-      if (!has) continue;
-      await page.evaluate(() => window.vectorLab.idle());
+      if (!(await showDemoState(page, id, which))) continue;
       states++;
       findings.push(...at(`${where} ${id} (${which})`, await audit(page, which === 'preset' ? ['.katex-html'] : [])));
     }

@@ -4,7 +4,7 @@
  */
 import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { chromium, type Browser, type BrowserContext, type ConsoleMessage, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type ConsoleMessage, type Frame, type Page } from 'playwright-core';
 import { inject } from 'vitest';
 
 export const CHROMIUM_ARGS = [
@@ -82,4 +82,21 @@ export async function screenshot(page: Page, name: string): Promise<string> {
   await page.evaluate(() => window.vectorLab.idle());
   await page.screenshot({ path });
   return path;
+}
+
+/**
+ * Shows demo `id` in its default state, or in its preset by a click on the panel's preset button,
+ * and waits until it is drawn and typeset. False (nothing shown) for a preset the demo lacks.
+ */
+export async function showDemoState(target: Page | Frame, id: string, which: 'default' | 'preset'): Promise<boolean> {
+  const has = await target.evaluate(([i, w]) => {
+    window.vectorLab.show(i);
+    if (w === 'default') return true;
+    const b = document.querySelector<HTMLButtonElement>('[data-action="preset"]');
+    if (!b || b.hidden) return false;
+    b.click();
+    return true;
+  }, [id, which] as const);
+  if (has) await target.evaluate(() => window.vectorLab.idle());
+  return has;
 }

@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { cross, dot, length } from '../../src/core';
 import { demos } from '../../src/demos/registry';
-import { baseUrl, ConsoleCollector, launch, screenshot, type LabPage } from './harness';
+import { baseUrl, ConsoleCollector, launch, screenshot, showDemoState, type LabPage } from './harness';
 
 interface Box { x: number; y: number; width: number; height: number }
 interface LabelRect extends Box { text: string; anchor: { x: number; y: number }; hidden?: boolean; missingGlyphs?: number }
@@ -96,19 +96,8 @@ async function labelProblems(page: Page): Promise<string[]> {
 const pt = (p: { x: number; y: number }) => `(${Math.round(p.x)}, ${Math.round(p.y)})`;
 const box = (b: Box) => `[${Math.round(b.x)}, ${Math.round(b.y)} ${Math.round(b.width)}×${Math.round(b.height)}]`;
 
-async function showDemo(page: Page, id: string, preset: boolean): Promise<boolean> {
-  await page.evaluate((i) => window.vectorLab.show(i), id);
-  if (preset) {
-    const has = await page.evaluate(() => {
-      const b = document.querySelector<HTMLButtonElement>('.vgl-demo [data-action="preset"]');
-      if (!b || b.hidden) return false;
-      b.click();
-      return true;
-    });
-    if (!has) return false;
-  }
-  await page.evaluate(() => window.vectorLab.idle());
-  return true;
+function showDemo(page: Page, id: string, preset: boolean): Promise<boolean> {
+  return showDemoState(page, id, preset ? 'preset' : 'default');
 }
 
 for (const size of SIZES) {

@@ -6,7 +6,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Frame, Page } from 'playwright-core';
 import { embedFrame, hostPage, html, startEmbedEnv, type EmbedEnv } from './embed-harness';
-import { ConsoleCollector } from './harness';
+import { ConsoleCollector, showDemoState } from './harness';
 
 /** What one demo state's panel looks like, measured in the page. */
 interface Probe {
@@ -117,16 +117,7 @@ async function sweep(size: Size, target: Page | Frame): Promise<Sweep> {
   const states = size === 'embed' ? ['default'] as const : ['default', 'preset'] as const;
   for (const id of demoIds) {
     for (const which of states) {
-      const has = await target.evaluate(([i, w]) => {
-        window.vectorLab.show(i);
-        if (w === 'default') return true;
-        const b = document.querySelector<HTMLButtonElement>('[data-action="preset"]');
-        if (!b || b.hidden) return false;
-        b.click();
-        return true;
-      }, [id, which] as const);
-      if (!has) continue;
-      await target.evaluate(() => window.vectorLab.idle());
+      if (!(await showDemoState(target, id, which))) continue;
       probes.set(`${id} (${which})`, await target.evaluate(probePanel));
     }
   }
