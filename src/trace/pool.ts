@@ -104,8 +104,14 @@ interface Pass {
   readonly name: 'coarse' | 'full';
   readonly width: number;
   readonly height: number;
-  readonly data: Uint8ClampedArray;
-  readonly ids?: Int32Array;
+  /**
+   * The pass's pixels (and object ids when asked for), allocated when its first tile arrives: a
+   * drag starts a render per move and cancels it at the next, so most full passes never get one
+   * (2.4 MB zeroed per move otherwise).
+   */
+  data: Uint8ClampedArray | null;
+  readonly withIds: boolean;
+  ids?: Int32Array;
   readonly total: number;
   done: number;
 }
@@ -154,6 +160,8 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
       return;
     }
     const pass = passOf(j, msg.tile);
+    pass.data ??= new Uint8ClampedArray(4 * pass.width * pass.height);
+    if (pass.withIds) pass.ids ??= new Int32Array(pass.width * pass.height);
     for (let y = 0; y < msg.h; y++) {
       pass.data.set(msg.rgba.subarray(4 * y * msg.w, 4 * (y + 1) * msg.w), 4 * ((msg.y0 + y) * pass.width + msg.x0));
       if (pass.ids && msg.ids) pass.ids.set(msg.ids.subarray(y * msg.w, (y + 1) * msg.w), (msg.y0 + y) * pass.width + msg.x0);
@@ -183,7 +191,7 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
     const out: TileRequest[] = [];
     const { scene, options: opts } = j.request;
     for (let y0 = 0, tile = first; y0 < pass.height; y0 += rows, tile++) {
-      out.push({ type: 'tile', generation: j.generation, tile, scene, options: opts, width: pass.width, height: pass.height, x0: 0, y0, w: pass.width, h: Math.min(rows, pass.height - y0), ids: pass.ids !== undefined });
+      out.push({ type: 'tile', generation: j.generation, tile, scene, options: opts, width: pass.width, height: pass.height, x0: 0, y0, w: pass.width, h: Math.min(rows, pass.height - y0), ids: pass.withIds });
     }
     return out;
   }
@@ -210,14 +218,11 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
         const cw = Math.ceil(width / coarse), ch = Math.ceil(height / coarse);
         if (coarse > 1 && (cw < width || ch < height)) {
           const rows = Math.max(1, Math.ceil(bandRows / coarse));
-          const p: Pass = { name: 'coarse', width: cw, height: ch, data: new Uint8ClampedArray(4 * cw * ch), total: Math.ceil(ch / rows), done: 0 };
+          const p: Pass = { name: 'coarse', width: cw, height: ch, data: null, withIds: false, total: Math.ceil(ch / rows), done: 0 };
           passes.push(p);
           queue.push(...bands(base, p, rows, 0));
         }
-        const full: Pass = {
-          name: 'full', width, height, data: new Uint8ClampedArray(4 * width * height),
-          ...(request.ids ? { ids: new Int32Array(width * height) } : {}), total: Math.ceil(height / bandRows), done: 0,
-        };
+        const full: Pass = { name: 'full', width, height, data: null, withIds: !!request.ids, total: Math.ceil(height / bandRows), done: 0 };
         passes.push(full);
         queue.push(...bands(base, full, bandRows, queue.length));
         job = { ...base, passes, queue };
