@@ -55,6 +55,11 @@ interface Live {
   kind: Drawable['kind'];
   obj: DrawableObject<any>;
   seen: number;
+  /** The drawable of its last update, the context's unit and line extent then, and what it returned. */
+  last?: Drawable;
+  unit?: number;
+  extent?: number;
+  ok?: boolean;
 }
 
 /** What one sync found. */
@@ -132,10 +137,20 @@ export class Reconciler {
       }
       live.seen = frame;
       let ok = false;
-      try {
-        ok = live.obj.update(d, this.ctx);
-      } catch {
-        ok = false; // a malformed drawable (missing fields) is hidden, never thrown
+      if (live.last !== undefined && live.unit === this.ctx.unit && live.extent === this.ctx.lineExtent && sameData(live.last, d)) {
+        // Unchanged since its last update (most of a picture, while one handle is dragged): the
+        // object already shows it.
+        ok = live.ok!;
+      } else {
+        try {
+          ok = live.obj.update(d, this.ctx);
+        } catch {
+          ok = false; // a malformed drawable (missing fields) is hidden, never thrown
+        }
+        live.last = d;
+        live.unit = this.ctx.unit;
+        live.extent = this.ctx.lineExtent;
+        live.ok = ok;
       }
       live.obj.group.visible = ok;
       if (!ok) hidden++;
@@ -186,4 +201,26 @@ export class Reconciler {
     live.obj.group.removeFromParent();
     live.obj.dispose();
   }
+}
+
+/**
+ * Whether two drawables hold the same data: numbers compared with Object.is (NaN equals NaN),
+ * arrays and plain objects entry by entry. Drawables are plain data (src/scene/drawables.ts).
+ */
+export function sameData(a: unknown, b: unknown): boolean {
+  if (Object.is(a, b)) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
+  if (Array.isArray(a)) {
+    if (!Array.isArray(b) || a.length !== b.length) return false;
+    for (let i = 0; i < a.length; i++) if (!sameData(a[i], b[i])) return false;
+    return true;
+  }
+  if (Array.isArray(b)) return false;
+  const ka = Object.keys(a);
+  if (ka.length !== Object.keys(b).length) return false;
+  for (const k of ka) {
+    if (!Object.prototype.hasOwnProperty.call(b, k)) return false;
+    if (!sameData((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k])) return false;
+  }
+  return true;
 }
