@@ -163,6 +163,8 @@ export class HandleLayer {
   }
 
   dispose(): void {
+    if (this.drag) this.view.holdCanvasRect(false);
+    this.drag = null;
     this.abort.abort();
     this.set([]);
     this.tip.dispose();
@@ -206,6 +208,7 @@ export class HandleLayer {
     this.shift = e.shiftKey;
     const mode = this.currentMode();
     const drag: Drag = { handle: h, pointerId: e.pointerId, mode, anchor: h.position.clone(), offset: new Vector3() };
+    this.view.holdCanvasRect(true);
     this.rebase(drag, e.clientX, e.clientY);
     this.drag = drag;
     this.view.controls.enabled = false;
@@ -269,6 +272,7 @@ export class HandleLayer {
   private finish(cancelled: boolean): void {
     const drag = this.drag!;
     this.drag = null;
+    this.view.holdCanvasRect(false);
     try {
       if (this.view.canvas.hasPointerCapture(drag.pointerId)) this.view.canvas.releasePointerCapture(drag.pointerId);
     } catch {

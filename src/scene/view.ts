@@ -94,6 +94,12 @@ export class SceneView {
   private frame = 0;
   private idleWaiters: (() => void)[] = [];
   private readonly resizeObserver: ResizeObserver;
+  /** The canvas' client rect while a drag holds it (see {@link holdCanvasRect}), read once. */
+  private heldRect: DOMRect | null = null;
+  private rectHolds = 0;
+  private readonly forgetRect = () => {
+    this.heldRect = null;
+  };
   /** What covers the canvas (set by the shell), and their rectangles in canvas CSS px (flat x, y, w, h). */
   private occluders: readonly (Element | ClientRect)[] = [];
   private occluderRects: number[] = [];
@@ -150,7 +156,9 @@ export class SceneView {
       this.requestRender();
     });
 
+    window.addEventListener('scroll', this.forgetRect, { capture: true, passive: true });
     this.resizeObserver = new ResizeObserver(() => {
+      this.heldRect = null;
       this.resize();
       if (this.occluders.length) {
         this.measureOccluders();
@@ -368,7 +376,7 @@ export class SceneView {
 
   /** Math point → CSS pixels relative to the browser viewport. */
   toClient(math: Vector3, target: ClientPoint = { x: 0, y: 0, visible: false }): ClientPoint {
-    const rect = this.canvas.getBoundingClientRect();
+    const rect = this.canvasRect();
     this.camera.updateMatrixWorld();
     const v = math.clone().applyMatrix4(this.root.matrix).project(this.camera);
     target.x = rect.left + ((v.x + 1) / 2) * rect.width;
@@ -377,9 +385,25 @@ export class SceneView {
     return target;
   }
 
+  /**
+   * While a drag is on (`hold` true at its start, false at its end), the canvas' client rect is
+   * read once and kept (until a scroll or a resize): reading it on every pointer move would
+   * force a layout of the page the last move's panels changed.
+   */
+  holdCanvasRect(hold: boolean): void {
+    this.rectHolds = Math.max(0, this.rectHolds + (hold ? 1 : -1));
+    this.heldRect = null;
+  }
+
+  /** The canvas' client rect (the held one during a drag). */
+  private canvasRect(): DOMRect {
+    if (!this.rectHolds) return this.canvas.getBoundingClientRect();
+    return (this.heldRect ??= this.canvas.getBoundingClientRect());
+  }
+
   /** The pointer ray through a client position, in math coordinates. */
   rayFromClient(clientX: number, clientY: number, target = new Ray()): Ray {
-    const rect = this.canvas.getBoundingClientRect();
+    const rect = this.canvasRect();
     const ndc = new Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
     this.camera.updateMatrixWorld();
     this.raycaster.setFromCamera(ndc, this.camera);
@@ -419,6 +443,7 @@ export class SceneView {
   }
 
   dispose(): void {
+    window.removeEventListener('scroll', this.forgetRect, { capture: true });
     this.disposed = true;
     if (this.frame) cancelAnimationFrame(this.frame);
     this.resizeObserver.disconnect();
