@@ -14,6 +14,7 @@ import { colorHex } from '../scene/palette';
 import type { SceneView } from '../scene/view';
 import { formatTuple } from '../ui/format';
 import { HandleKeys } from '../ui/handle-keys';
+import { cancelIdle, onIdle } from '../ui/idle';
 import type { LiveRegion } from '../ui/live-region';
 import type { Toolbar } from '../ui/toolbar';
 import type { DemoSession } from './session';
@@ -42,6 +43,8 @@ export interface HandleControlHost {
 
 export class HandleControl {
   private layer: HandleLayer | null = null;
+  /** The pending idle relabelling of the keyboard buttons (during a drag), or 0. */
+  private keysIdle = 0;
   readonly keys: HandleKeys;
 
   constructor(private readonly host: HandleControlHost, keysHost: HTMLElement) {
@@ -71,6 +74,7 @@ export class HandleControl {
           this.host.live.announce(`Drag of ${name} cancelled`);
         } else {
           this.host.commit();
+          this.syncKeys();
           this.announce(name);
         }
         this.host.dragged?.('end');
@@ -119,11 +123,29 @@ export class HandleControl {
     const demo = this.host.session.current;
     const specs = this.specs();
     this.layer?.set(specs);
+    // The keyboard buttons' texts (read by screen readers, not seen) follow a drag in idle time
+    // and at its end: rewriting them on every move costs more than the move's picture.
+    if (this.host.session.inGesture) this.scheduleKeys();
+    else this.syncKeys();
+    return specs.length;
+  }
+
+  /** The keyboard buttons of the handles, relabelled with their positions. */
+  private syncKeys(): void {
+    if (this.keysIdle) cancelIdle(this.keysIdle);
+    this.keysIdle = 0;
+    const demo = this.host.session.current;
     const state = this.host.session.state;
     this.keys.set(!demo || this.host.readonly ? [] : this.inputs().map((i) => ({
       name: i.name, description: i.description, position: handlePosition(demo, i, state),
     })), demo?.dim ?? 3);
-    return specs.length;
+  }
+
+  private scheduleKeys(): void {
+    if (!this.keysIdle) this.keysIdle = onIdle(() => {
+      this.keysIdle = 0;
+      this.syncKeys();
+    });
   }
 
   /**
@@ -211,6 +233,8 @@ export class HandleControl {
 
   /** Removes the handles from the scene and their listeners. */
   dispose(): void {
+    if (this.keysIdle) cancelIdle(this.keysIdle);
+    this.keysIdle = 0;
     this.layer?.dispose();
     this.layer = null;
   }

@@ -642,7 +642,7 @@ export class Lab implements LabCore {
     if (this.updateTimes.length > 500) this.updateTimes.shift();
     this.lastUpdate = { demo: tDemo - t0, sync: t1 - tDemo };
 
-    this.description.set(sceneSentence(demo, state, out));
+    this.description.set(() => sceneSentence(demo, state, out), this.session.inGesture);
     this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error });
     this.tasks.stateChanged();
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);

@@ -9,6 +9,7 @@
  */
 import type { DemoDefinition, DemoState } from '../demos/types';
 import { el, uid } from '../ui/dom';
+import { cancelIdle, onIdle } from '../ui/idle';
 import type { LiveRegion } from '../ui/live-region';
 import { errorText, type DemoOutputs } from './run-demo';
 
@@ -35,6 +36,10 @@ export class SceneDescription {
   /** The paragraph (visually hidden; the canvas's aria-describedby points at its id). */
   readonly element: HTMLElement;
   private timer = 0;
+  /** The sentence shown, and the one still to make (a drag's, made in idle time). */
+  private shown = '';
+  private pending: (() => string) | null = null;
+  private idle = 0;
 
   constructor(private readonly live: LiveRegion, private readonly delay = SETTLE_MS) {
     this.element = el('p', { class: 'vgl-visually-hidden vgl-scene-description', id: uid('vgl-scene-description') });
@@ -42,16 +47,46 @@ export class SceneDescription {
 
   /** The current sentence ('' on the home page). */
   get text(): string {
-    return this.element.textContent ?? '';
+    this.flush();
+    return this.shown;
   }
 
-  /** Shows `text` as the scene's description (not read out: see {@link settle}). */
-  set(text: string): void {
-    if (this.element.textContent !== text) this.element.textContent = text;
+  /**
+   * Shows `text` as the scene's description (not read out: see {@link settle}). With `later`
+   * (a drag is on), the sentence is made and written in idle time — a screen reader is not
+   * reading it while the pointer moves — or when it is asked for, whichever comes first.
+   */
+  set(text: string | (() => string), later = false): void {
+    if (later && typeof text === 'function') {
+      this.pending = text;
+      this.idle ||= onIdle(() => {
+        this.idle = 0;
+        this.flush();
+      });
+      return;
+    }
+    this.pending = null;
+    this.write(typeof text === 'function' ? text() : text);
+  }
+
+  /** Writes a sentence made later now. */
+  private flush(): void {
+    if (this.idle) cancelIdle(this.idle);
+    this.idle = 0;
+    const f = this.pending;
+    this.pending = null;
+    if (f) this.write(f());
+  }
+
+  private write(text: string): void {
+    if (text === this.shown) return;
+    this.shown = text;
+    this.element.textContent = text;
   }
 
   /** Reads the description out once nothing has changed for a while (each call restarts the wait). */
   settle(): void {
+    this.flush();
     window.clearTimeout(this.timer);
     this.timer = window.setTimeout(() => {
       this.timer = 0;
@@ -63,5 +98,8 @@ export class SceneDescription {
   cancel(): void {
     window.clearTimeout(this.timer);
     this.timer = 0;
+    if (this.idle) cancelIdle(this.idle);
+    this.idle = 0;
+    this.pending = null;
   }
 }

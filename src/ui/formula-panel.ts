@@ -23,6 +23,7 @@
  */
 import type { FormulaView } from '../demos/types';
 import { afterNextFrame, el } from './dom';
+import { cancelIdle, onIdle } from './idle';
 import {
   bindTemplate, fillProbe, htmlPieces, htmlTexts, patchTexts, probeTex, readProbe, skeletonDigits, splitNumbers, type HtmlPieces, type ProbeTemplate, type TexNumbers,
 } from './tex-patch';
@@ -61,6 +62,8 @@ interface LiveRow {
   readonly skeleton: Skeleton;
   numbers: readonly string[];
   readonly nodes: readonly Text[];
+  /** The nodes' texts as last written (reading Text.data back from the DOM costs more than keeping them). */
+  texts: string[];
   /** The MathML annotation's text (the TeX source), or null. */
   readonly annotation: Text | null;
 }
@@ -315,11 +318,10 @@ export class FormulaPanel {
     if (!live || !live.skeleton.template) return false;
     const next = splitNumbers(tex);
     if (this.skeletons.get(next.skeleton) !== live.skeleton) return false;
-    const texts = patchTexts(live.skeleton.template, live.numbers, next.numbers, live.nodes.map((n) => n.data));
+    const texts = patchTexts(live.skeleton.template, live.numbers, next.numbers, live.texts);
     if (!texts) return false;
-    texts.forEach((t, j) => {
-      if (live.nodes[j].data !== t) live.nodes[j].data = t;
-    });
+    for (let j = 0; j < texts.length; j++) if (texts[j] !== live.texts[j]) live.nodes[j].data = texts[j];
+    live.texts = texts;
     if (live.annotation) live.annotation.data = tex;
     live.numbers = next.numbers;
     row.tex = tex;
@@ -391,8 +393,9 @@ export class FormulaPanel {
       if (n.parentElement?.localName === 'annotation') annotation = n;
       else nodes.push(n);
     }
-    if (!bindTemplate(skeleton.template, split.numbers, nodes.map((n) => n.data))) return null;
-    return { skeleton, numbers: split.numbers, nodes, annotation };
+    const texts = nodes.map((n) => n.data);
+    if (!bindTemplate(skeleton.template, split.numbers, texts)) return null;
+    return { skeleton, numbers: split.numbers, nodes, texts, annotation };
   }
 
   /** In idle time: the probes of the rows shown, so that the first frame of a drag only rewrites digits. False when the idle period ran out first. */
@@ -441,20 +444,6 @@ function serialized(html: string): string {
   const t = document.createElement('template');
   t.innerHTML = html;
   return t.innerHTML;
-}
-
-/** requestIdleCallback where there is one (not in Safari before 18), else a timer with a 10 ms budget. */
-function onIdle(f: (deadline: IdleDeadline) => void): number {
-  if (typeof requestIdleCallback === 'function') return requestIdleCallback(f);
-  return window.setTimeout(() => {
-    const end = performance.now() + 10;
-    f({ didTimeout: false, timeRemaining: () => Math.max(0, end - performance.now()) });
-  }, 50);
-}
-
-function cancelIdle(id: number): void {
-  if (typeof cancelIdleCallback === 'function') cancelIdleCallback(id);
-  else window.clearTimeout(id);
 }
 
 /**

@@ -21,6 +21,9 @@ export interface HandleKeyCallbacks {
 export class HandleKeys {
   readonly element: HTMLElement;
   private buttons: HTMLButtonElement[] = [];
+  private names: string[] = [];
+  /** What each button shows (its text and label are rewritten only when that changes: a drag moves one handle). */
+  private shown: ({ dim: 2 | 3; description: string; position: Vec | null } | undefined)[] = [];
   private dim: 2 | 3 = 3;
 
   constructor(host: HTMLElement, private readonly cb: HandleKeyCallbacks) {
@@ -31,7 +34,8 @@ export class HandleKeys {
   /** One button per handle; rebuilt when the demo changes, relabelled on every update. */
   set(items: readonly HandleKeyItem[], dim: 2 | 3): void {
     this.dim = dim;
-    if (this.buttons.length !== items.length || this.buttons.some((b, i) => b.dataset.handle !== items[i].name)) {
+    if (this.buttons.length !== items.length || items.some((item, i) => this.names[i] !== item.name)) {
+      this.names = items.map((item) => item.name);
       this.element.replaceChildren();
       this.buttons = items.map((item) => {
         const b = el('button', { type: 'button', class: 'vgl-handle-key', 'data-handle': item.name });
@@ -41,13 +45,17 @@ export class HandleKeys {
         this.element.append(el('li', {}, [b]));
         return b;
       });
+      this.shown = [];
     }
+    const keys = this.dim === 3 ? 'arrow keys: x and y, Page Up / Page Down: z' : 'arrow keys: x and y';
     items.forEach((item, i) => {
+      const last = this.shown[i];
+      if (last && last.dim === this.dim && last.description === item.description && samePosition(last.position, item.position)) return;
+      this.shown[i] = { dim: this.dim, description: item.description, position: item.position && [...item.position] };
       const pos = item.position ? formatTuple(item.position) : '(undefined)';
-      const keys = this.dim === 3 ? 'arrow keys: x and y, Page Up / Page Down: z' : 'arrow keys: x and y';
       const text = `${item.name} — ${item.description} ${pos}`;
       const b = this.buttons[i];
-      if (b.textContent !== text) b.textContent = text;
+      b.textContent = text;
       b.setAttribute('aria-label', `${item.name}, ${item.description}, at ${pos}. Move with the ${keys}.`);
     });
   }
@@ -67,4 +75,9 @@ export class HandleKeys {
     e.preventDefault();
     this.cb.nudge(name, axis, dir * (e.shiftKey ? 10 : 1));
   }
+}
+
+function samePosition(a: Vec | null, b: Vec | null): boolean {
+  if (a === null || b === null) return a === b;
+  return a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
 }
