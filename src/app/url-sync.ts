@@ -28,6 +28,8 @@ export interface UrlSyncHost {
 export class UrlSync {
   private lastHash = '';
   private timer = 0;
+  /** When the gesture last moved (performance.now()). */
+  private lastMove = 0;
 
   /** `enabled` false: every method is a no-op (embeds, mount). */
   constructor(private readonly host: UrlSyncHost, readonly enabled: boolean, signal: AbortSignal) {
@@ -47,12 +49,20 @@ export class UrlSync {
   schedule(inGesture = false): void {
     if (!this.enabled) return;
     if (inGesture) {
-      window.clearTimeout(this.timer);
-      this.timer = window.setTimeout(() => this.flush(), GESTURE_PAUSE_MS);
+      // One timer per pause, not one per move: it checks when it fires whether the gesture has
+      // moved since, and waits the rest of the pause if so.
+      this.lastMove = performance.now();
+      if (!this.timer) this.timer = window.setTimeout(() => this.pauseEnded(), GESTURE_PAUSE_MS);
       return;
     }
     if (this.timer) return;
     this.timer = window.setTimeout(() => this.flush(), URL_DELAY_MS);
+  }
+
+  private pauseEnded(): void {
+    const rest = this.lastMove + GESTURE_PAUSE_MS - performance.now();
+    if (rest > 1) this.timer = window.setTimeout(() => this.pauseEnded(), rest);
+    else this.flush();
   }
 
   /** Writes a scheduled change now. */

@@ -27,6 +27,12 @@ const ATLAS_MAX_HEIGHT = 4096;
 const PRELOAD = ' !"#$%&\'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~'
   + '°±·×÷θφαβγλμπ−–—′″•→←⊥∥≈≠≤≥∞√∑∫✓✗';
 const PRELOAD_SUB = '0123456789ijkn';
+/**
+ * The characters of numbers and tuples: the advance of each pair of them is measured in idle time
+ * after the atlas is made, so that a drag, which shows digits never seen in that order before,
+ * lays its labels out from the cache instead of measuring text (canvas measureText, slow on a phone).
+ */
+const NUMERIC = '0123456789.,−-+ ()=e×';
 
 const CODE_POINTS = 0x110000;
 const FONTS = [`600 ${FONT_PX * SCALE}px ${FONT_FAMILY}`, `600 ${SUB_PX * SCALE}px ${FONT_FAMILY}`] as const;
@@ -81,6 +87,7 @@ export class GlyphAtlas {
   private cursorY = 0;
   private rowHeight = 0;
   private dirty = false;
+  private disposed = false;
 
   constructor() {
     this.canvas.width = ATLAS_WIDTH;
@@ -95,6 +102,26 @@ export class GlyphAtlas {
     });
     for (const ch of PRELOAD) this.glyph(ch.codePointAt(0)!, 0);
     for (const ch of PRELOAD_SUB) this.glyph(ch.codePointAt(0)!, 1);
+    this.warmNumbers();
+  }
+
+  /** Measures the advances of the {@link NUMERIC} pairs, a slice per idle period. */
+  private warmNumbers(): void {
+    const idle = globalThis.requestIdleCallback;
+    if (typeof idle !== 'function') return;
+    const cps = [...NUMERIC].map((c) => c.codePointAt(0)!);
+    let k = 0;
+    const step = (deadline: IdleDeadline) => {
+      while (k < cps.length * cps.length && deadline.timeRemaining() > 1) {
+        const a = cps[Math.floor(k / cps.length)];
+        const b = cps[k % cps.length];
+        this.advance(a, b, 0);
+        this.advance(a, b, 1);
+        k++;
+      }
+      if (k < cps.length * cps.length && !this.disposed) idle(step);
+    };
+    idle(step);
   }
 
   /** The glyph of the code point `cp` in font `f`, rasterized on first use. */
@@ -117,8 +144,7 @@ export class GlyphAtlas {
       const sa = String.fromCodePoint(a);
       if (b < 0) w = m.measureText(sa).width;
       else {
-        const sb = String.fromCodePoint(b);
-        w = m.measureText(sa + sb).width - m.measureText(sb).width;
+        w = m.measureText(sa + String.fromCodePoint(b)).width - this.advance(b, -1, f);
       }
       this.advances.set(key, w);
     }
@@ -133,6 +159,7 @@ export class GlyphAtlas {
   }
 
   dispose(): void {
+    this.disposed = true;
     this.texture.dispose();
   }
 

@@ -132,23 +132,31 @@ export class GuiPanel {
   }
 
   /** Shows `state` in the fields (a field being typed in keeps its text); a planar input's z is disabled. */
-  refresh(state: DemoState): void {
+  refresh(state: DemoState, force = false): void {
     this.state = state;
     for (const b of this.bound) {
       const v = state[b.input.name];
+      // Only the fields whose value moved are redrawn (lil-gui's updateDisplay writes the DOM):
+      // a drag changes one input.
       if (Array.isArray(v)) {
-        v.forEach((x, i) => (b.proxy[AXES[i]] = x));
+        v.forEach((x, i) => {
+          const axis = AXES[i];
+          if (Object.is(b.proxy[axis], x) && !force) return;
+          b.proxy[axis] = x;
+          b.controllers[i]?.updateDisplay();
+        });
         const z = b.controllers[2];
         if (z && this.demo) {
           const planar = isPlanar(this.demo, b.input, state);
           const off = planar || this.locked.has(b.input.name);
           if (z._disabled !== off) z.disable(off);
-          if (!this.locked.has(b.input.name)) z.domElement.title = planar ? `${b.input.name} stays in the plane z = 0 here` : '';
+          const title = planar ? `${b.input.name} stays in the plane z = 0 here` : '';
+          if (!this.locked.has(b.input.name) && z.domElement.title !== title) z.domElement.title = title;
         }
-      } else if (v !== undefined) {
+      } else if (v !== undefined && (!Object.is(b.proxy.value, v) || force)) {
         b.proxy.value = v as number | string | boolean;
+        for (const c of b.controllers) c.updateDisplay();
       }
-      for (const c of b.controllers) c.updateDisplay();
     }
     // A message about a refused text is stale once the value moved on (drag, undo…).
     for (const [, m] of this.shown) if (m.good() !== m.kept) m.clear();
@@ -166,7 +174,7 @@ export class GuiPanel {
       else row?.removeAttribute('title');
     }
     // A planar input's z field stays disabled (refresh decides it with the state).
-    if (this.state) this.refresh(this.state);
+    if (this.state) this.refresh(this.state, true);
   }
 
   destroy(): void {

@@ -19,6 +19,8 @@ export class ReadoutsPanel {
   readonly element: HTMLElement;
   private readonly body: HTMLTableSectionElement;
   private readonly rows = new Map<string, { row: HTMLTableRowElement; value: HTMLElement; text: string }>();
+  /** The names shown, in order. */
+  private order: readonly string[] = [];
 
   constructor(host: HTMLElement) {
     this.body = el('tbody');
@@ -39,6 +41,10 @@ export class ReadoutsPanel {
         this.rows.delete(name);
       }
     }
+    // The rows are put in order only when the names changed (a drag keeps them): reading the
+    // table's children on every update costs more than comparing the names.
+    const reorder = names.length !== this.order.length || names.some((n, i) => n !== this.order[i]);
+    this.order = names;
     names.forEach((name, i) => {
       let r = this.rows.get(name);
       if (!r) {
@@ -47,7 +53,7 @@ export class ReadoutsPanel {
         r = { row, value, text: '' };
         this.rows.set(name, r);
       }
-      if (this.body.children[i] !== r.row) this.body.insertBefore(r.row, this.body.children[i] ?? null);
+      if (reorder && this.body.children[i] !== r.row) this.body.insertBefore(r.row, this.body.children[i] ?? null);
       const value = readouts[name];
       const rows = matrices.includes(name) ? matrixRows(value) : null;
       const text = rows ? rows.map((row) => row.join('\t')).join('\n') : formatReadout(value, scale);
@@ -58,7 +64,7 @@ export class ReadoutsPanel {
         r.value.classList.toggle('vgl-undefined', value === null);
       }
     });
-    this.element.hidden = names.length === 0;
+    if (this.element.hidden !== (names.length === 0)) this.element.hidden = names.length === 0;
   }
 }
 
