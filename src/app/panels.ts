@@ -159,8 +159,11 @@ export class Panels {
     this.last = u;
     this.state = u.state;
     this.openCompanions(u.demo, u.state, true);
-    this.errorEl.hidden = !u.error;
-    this.errorEl.textContent = u.error ?? '';
+    const error = u.error ?? '';
+    if (this.errorEl.textContent !== error) {
+      this.errorEl.hidden = !error;
+      this.errorEl.textContent = error;
+    }
     for (const s of this.allSections()) s.update?.(u);
   }
 
@@ -212,7 +215,7 @@ export class Panels {
       if (show && s.element.hidden && reopen && demo) {
         s.element.hidden = false;
         s.open?.(demo, state);
-      } else s.element.hidden = !show;
+      } else if (s.element.hidden !== !show) s.element.hidden = !show;
     }
     for (const name of [...(demo ? this.opts.companions ?? [] : []), ...(demo?.panels ?? [])]) {
       if (!this.wants(name, demo, state) || this.companions.has(name) || this.loading.has(name)) continue;

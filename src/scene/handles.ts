@@ -57,6 +57,8 @@ interface Handle {
   valid: boolean;
   title: string;
   vector: Vec | undefined;
+  /** The colour the material was given (hex), NaN before the first. */
+  color: number;
 }
 
 interface Drag {
@@ -119,7 +121,7 @@ export class HandleLayer {
         mesh.renderOrder = 5;
         mesh.frustumCulled = false;
         this.view.root.add(mesh);
-        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '', vector: undefined };
+        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '', vector: undefined, color: NaN };
         this.handles.push(h);
       }
       h.name = specs[i].name;
@@ -128,8 +130,12 @@ export class HandleLayer {
       h.valid = lift(specs[i].position, h.position);
       h.mesh.visible = h.valid;
       h.mesh.position.copy(h.position);
-      if (h.material.color.getHex() !== specs[i].color) h.material.color.setHex(specs[i].color);
-      h.material.emissive.setHex(specs[i].color);
+      if (h.color !== specs[i].color) {
+        // Colour conversions are not free: only when the colour changes (a drag keeps it).
+        h.color = specs[i].color;
+        h.material.color.setHex(h.color);
+        h.material.emissive.setHex(h.color);
+      }
     }
     this.meshes.length = 0;
     for (const h of this.handles) this.meshes.push(h.mesh);

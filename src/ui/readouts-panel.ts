@@ -18,7 +18,7 @@ export interface ReadoutsView {
 export class ReadoutsPanel {
   readonly element: HTMLElement;
   private readonly body: HTMLTableSectionElement;
-  private readonly rows = new Map<string, { row: HTMLTableRowElement; value: HTMLElement; text: string }>();
+  private readonly rows = new Map<string, { row: HTMLTableRowElement; value: HTMLElement; node: Text | null; text: string; undefined: boolean }>();
   /** The names shown, in order. */
   private order: readonly string[] = [];
 
@@ -50,7 +50,7 @@ export class ReadoutsPanel {
       if (!r) {
         const value = el('td', { class: 'vgl-readout-value' });
         const row = el('tr', { 'data-name': name }, [el('th', { scope: 'row', text: name }), value]);
-        r = { row, value, text: '' };
+        r = { row, value, node: null, text: '', undefined: false };
         this.rows.set(name, r);
       }
       if (reorder && this.body.children[i] !== r.row) this.body.insertBefore(r.row, this.body.children[i] ?? null);
@@ -59,9 +59,18 @@ export class ReadoutsPanel {
       const text = rows ? rows.map((row) => row.join('\t')).join('\n') : formatReadout(value, scale);
       if (text !== r.text) {
         r.text = text;
-        if (rows) r.value.replaceChildren(matrixTable(rows));
-        else r.value.textContent = text;
-        r.value.classList.toggle('vgl-undefined', value === null);
+        if (rows) {
+          r.node = null;
+          r.value.replaceChildren(matrixTable(rows));
+        } else if (r.node) r.node.data = text; // one text node rewritten: cheaper than textContent's new node
+        else {
+          r.node = document.createTextNode(text);
+          r.value.replaceChildren(r.node);
+        }
+        if (r.undefined !== (value === null)) {
+          r.undefined = value === null;
+          r.value.classList.toggle('vgl-undefined', r.undefined);
+        }
       }
     });
     if (this.element.hidden !== (names.length === 0)) this.element.hidden = names.length === 0;

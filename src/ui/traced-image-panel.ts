@@ -115,6 +115,9 @@ export class TracedImagePanel implements TracedImageSection {
     }
   }
 
+  /** What {@link showPick} last showed (pixel, step, last step). */
+  private pickShown = '';
+
   // ------------------------------------------------------------ the panel seam
 
   update(u: PanelUpdate): void {
@@ -290,6 +293,10 @@ export class TracedImagePanel implements TracedImageSection {
   }
 
   private showPick(): void {
+    // A drag of the scene keeps the pick: nothing to rewrite then.
+    const key = `${this.pixel[0]},${this.pixel[1]},${this.step},${this.last}`;
+    if (key === this.pickShown) return;
+    this.pickShown = key;
     this.marker.style.left = `${((this.pixel[0] + 0.5) / IMAGE_WIDTH) * 100}%`;
     this.marker.style.top = `${((this.pixel[1] + 0.5) / IMAGE_HEIGHT) * 100}%`;
     this.stepText.textContent = `bounce ${this.step} of ${this.last}`;
