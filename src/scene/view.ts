@@ -9,7 +9,7 @@
  */
 import {
   Box3, Color, DirectionalLight, GridHelper, Group, HemisphereLight, Matrix4, PerspectiveCamera,
-  Ray, Raycaster, Scene, Sphere, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
+  Quaternion, Ray, Raycaster, Scene, Sphere, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { drawableBounds } from './bounds';
@@ -97,6 +97,8 @@ export class SceneView {
   /** The canvas' client rect while a drag holds it (see {@link holdCanvasRect}), read once. */
   private heldRect: DOMRect | null = null;
   private rectHolds = 0;
+  /** The camera's pose when its world matrix was last brought up to date (see syncCamera). */
+  private readonly synced = { position: new Vector3(NaN, NaN, NaN), quaternion: new Quaternion(NaN, NaN, NaN, NaN), scale: new Vector3(NaN, NaN, NaN) };
   private readonly forgetRect = () => {
     this.heldRect = null;
   };
@@ -377,7 +379,7 @@ export class SceneView {
   /** Math point → CSS pixels relative to the browser viewport. */
   toClient(math: Vector3, target: ClientPoint = { x: 0, y: 0, visible: false }): ClientPoint {
     const rect = this.canvasRect();
-    this.camera.updateMatrixWorld();
+    this.syncCamera();
     const v = math.clone().applyMatrix4(this.root.matrix).project(this.camera);
     target.x = rect.left + ((v.x + 1) / 2) * rect.width;
     target.y = rect.top + ((1 - v.y) / 2) * rect.height;
@@ -405,17 +407,32 @@ export class SceneView {
   rayFromClient(clientX: number, clientY: number, target = new Ray()): Ray {
     const rect = this.canvasRect();
     const ndc = new Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
-    this.camera.updateMatrixWorld();
+    this.syncCamera();
     this.raycaster.setFromCamera(ndc, this.camera);
     target.copy(this.raycaster.ray).applyMatrix4(this.inverse);
     target.direction.normalize();
     return target;
   }
 
+  /**
+   * Brings the camera's world matrix up to date when it moved since the last call (a camera's
+   * updateMatrixWorld decomposes its matrix: not free on every pointer move of a drag).
+   */
+  private syncCamera(): void {
+    const c = this.camera;
+    if (!c.matrixWorldNeedsUpdate && c.position.equals(this.synced.position) && c.quaternion.equals(this.synced.quaternion) && c.scale.equals(this.synced.scale)) return;
+    c.updateMatrixWorld();
+    this.synced.position.copy(c.position);
+    this.synced.quaternion.copy(c.quaternion);
+    this.synced.scale.copy(c.scale);
+  }
+
   /** The camera's viewing direction in math coordinates. */
   viewDirection(target = new Vector3()): Vector3 {
-    this.camera.updateMatrixWorld();
-    return this.camera.getWorldDirection(target).transformDirection(this.inverse);
+    this.syncCamera();
+    // The camera looks down its −z axis (the third column of its world matrix).
+    const e = this.camera.matrixWorld.elements;
+    return target.set(-e[8], -e[9], -e[10]).normalize().transformDirection(this.inverse);
   }
 
   /** The size of one CSS pixel, in math units, at the math point `p`. */
