@@ -95,9 +95,11 @@ export interface VectorLabApi {
   idle(): Promise<void>;
   /**
    * Poses a task with the current demo (or `demo`): a built-in task's id, a spec's JSON text or a
-   * spec object; `state` over its start. False when the task was refused (`taskError()` says why).
+   * spec object; `state` over its start. Resolves with false when the task was refused
+   * (`taskError()` says why). The first task of a page loads the task machinery first; once it
+   * has loaded the task is open when the call returns, before the promise resolves.
    */
-  startTask(task: unknown, options?: { demo?: string; state?: Record<string, unknown>; persist?: string }): boolean;
+  startTask(task: unknown, options?: { demo?: string; state?: Record<string, unknown>; persist?: string }): Promise<boolean>;
   /** Ends the task (the state stays). */
   stopTask(): void;
   /** The task being worked on, or null. */
@@ -212,11 +214,12 @@ export function createApi(lab: Lab): VectorLabApi {
     setCamera: (camera) => lab.setCamera(camera),
     sceneDescription: () => lab.sceneDescription(),
     idle: () => lab.idle(),
-    startTask: (task, options = {}) => {
+    startTask: async (task, options = {}) => {
       const demo = options.demo ?? lab.demoId;
       if (!demo) return false;
       const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
       lab.openTask(String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined });
+      await lab.tasks.opened(); // the first task of a page waits for the task machinery to load
       return lab.tasks.spec !== null;
     },
     stopTask: () => lab.stopTask(),

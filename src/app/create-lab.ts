@@ -14,6 +14,7 @@ import type { Catalogue } from './catalogue';
 import { Lab } from './lab';
 import { importStateText, scenePng, stateFile } from './lab-io';
 import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from './link-options';
+import type { TaskSource } from './task-slot';
 
 const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'];
 
@@ -27,6 +28,8 @@ export interface CreateExtras {
   readonly notes?: readonly string[];
   /** The lab fills the window (embed.html); it then also takes undo / redo keys page-wide. */
   readonly fill?: boolean;
+  /** Where the task machinery comes from: lazy for embed.html (task-loader.ts), at once in the library (mount.ts). */
+  readonly tasks: TaskSource;
 }
 
 /** Options after validation. */
@@ -135,6 +138,7 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     globalKeys: extras.fill ?? false,
     fill: extras.fill ?? false,
     embed: n.layout,
+    tasks: extras.tasks,
   });
   if (extras.complete) lab.completeCatalogue(extras.complete);
   lab.setWorld(n.world);

@@ -20,7 +20,7 @@ import type {
 import type { Lab } from './lab';
 import { clip, parseCamera, parseLayout, parsePersistKey } from './link-options';
 import { createLab } from './create-lab';
-import { registryCatalogue } from './mount';
+import { LIBRARY_EXTRAS } from './mount';
 
 export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'] as const;
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
@@ -209,7 +209,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       const { options, notes } = this.#options();
       if (state) options.state = state;
       if (camera) options.camera = camera;
-      const { lab, instance } = createLab(this, options, { notes, catalogue: registryCatalogue });
+      const { lab, instance } = createLab(this, options, { ...LIBRARY_EXTRAS, notes });
       this.#lab = lab;
       this.#instance = instance;
       this.#off = instance.on('change', (detail: ChangeDetail) => {

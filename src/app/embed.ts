@@ -16,6 +16,7 @@ import { FrameHeight } from './frame-size';
 import type { Lab } from './lab';
 import { clip, parseLink, type ParsedLink } from './link-options';
 import { connectParent, type FrameError } from './messages';
+import { lazyTasks } from './task-loader';
 import { afterNextFrame } from '../ui/dom';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
@@ -69,19 +70,22 @@ async function start(): Promise<void> {
   if (link.task !== undefined) options.task = link.task;
   if (link.persist) options.persist = link.persist;
   if (!link.demo) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
-  const demo = link.demo ? await loadDemo(link.demo) : null;
+  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the demo.
+  const tasks = link.task !== undefined || link.persist ? lazyTasks.load().catch(() => null) : null;
+  const [demo] = await Promise.all([link.demo ? loadDemo(link.demo) : null, tasks]);
   if (run !== generation) return; // the hash changed while the demo was loading
   const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : await loadCatalogue();
   if (run !== generation) return;
   const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
-  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete });
+  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks });
   window.vectorLab = createApi(lab);
   const heading = document.getElementById('vgl-embed-title');
   if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;
   lti = link.lti;
   const disconnect = connectParent(instance, { window, origin: link.origin, errors: loadErrors(lab, link) });
-  frameHeight.watch([lab.tasks.panel.element]);
+  if (!lab.tasks.bar) frameHeight.watch([]);
+  lab.tasks.onBar((bar) => frameHeight.watch([bar]));
   stop = () => {
     disconnect();
     instance.destroy();

@@ -8,8 +8,9 @@
  * - {@link Panels} (panels.ts): intro, formula, values, companions, inputs, share & export;
  * - {@link UrlSync} (url-sync.ts): the address bar; {@link Activation} (activation.ts): embeds
  *   that leave the page's scrolling alone until used;
- * - {@link TaskControl} (task-control.ts): the task being worked on, if any (issue 10) — the
- *   task bar above the figure, and the inputs it locks.
+ * - {@link TaskSlot} (task-slot.ts): the task being worked on, if any (issue 10) — the task bar
+ *   above the figure, and the inputs it locks; its machinery (task-control.ts) is loaded the
+ *   first time a task is opened.
  *
  * Every change runs {@link Lab.update}: the demo's compute → draw → formula → readouts
  * (run-demo.ts, guarded), then the scene, the handles and the panels.
@@ -40,8 +41,9 @@ import { DemoSession } from './session';
 import { buildSkeleton, listenHistoryKeys, type Skeleton } from './skeleton';
 import { Stage } from './stage';
 import { copyState, defaultState, describeRejections, sameValue, validatePartial, type MutableState } from './state';
-import { registerTaskDemos, taskState } from '../tasks/api';
-import { resolveTaskParam, TaskControl } from './task-control';
+import { registerTaskDemos } from '../tasks/demo-lookup';
+import type { TaskControl } from './task-control';
+import { TaskSlot, type TaskModule, type TaskSource } from './task-slot';
 import { linkTarget, UrlSync } from './url-sync';
 
 export type { ChangeEvent, LabOptions, SetStateResult } from './lab-types';
@@ -77,13 +79,14 @@ export class Lab implements LabCore {
   private readonly url: UrlSync;
   private readonly activation: Activation;
   /** The task being worked on (issue 10), if any. */
-  readonly tasks: TaskControl;
+  readonly tasks: TaskSlot;
   private outputs: DemoOutputs = NO_OUTPUTS;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
 
-  constructor(root: HTMLElement, options: LabOptions) {
+  /** `options.tasks`: where the task machinery comes from (task-slot.ts). */
+  constructor(root: HTMLElement, options: LabOptions & { readonly tasks: TaskSource }) {
     this.root = root;
     this.demos = [...options.demos];
     registerTaskDemos(this.demos); // the task functions find demos by id (src/tasks/demo-lookup.ts)
@@ -104,14 +107,14 @@ export class Lab implements LabCore {
     this.notice = new Notice(this.dom.noticeHost);
     this.live = new LiveRegion(root);
 
-    this.tasks = new TaskControl({
+    this.tasks = new TaskSlot({
       current: () => this.session.current,
       state: () => this.session.state,
       edit: (values, continuous) => this.edit(values, continuous),
       commit: () => this.commit(),
       locksChanged: () => this.applyLocks(),
-    }, signal);
-    this.dom.demoView.before(this.tasks.panel.element);
+      place: (bar) => this.dom.demoView.before(bar),
+    }, options.tasks, signal);
 
     this.stage = new Stage(this.dom.canvasHost);
     this.description = new SceneDescription(this.live);
@@ -280,27 +283,39 @@ export class Lab implements LabCore {
    * inputs keep their task values) — or, with `opts.persist`, in the attempt stored under that
    * key. A task that cannot be read leaves the demo usable and says why in the task bar. Without
    * a task (undefined / null) this is {@link show}, plus `persist` for the state alone.
+   *
+   * The first task of a page may wait for the task machinery to load (task-slot.ts): the task
+   * then opens a moment later, and {@link idle} waits for it. Returns false for an unknown demo.
    */
   openTask(id: string, task: unknown, opts: OpenTaskOptions = {}): boolean {
     const demo = this.demos.find((d) => d.id === id);
     if (!demo) return this.show(id, opts);
     this.tasks.stop();
-    const resolved = task === undefined || task === null ? null : resolveTaskParam(task, demo);
+    this.tasks.whenReady((control, m) => this.openTaskWith(control, m, demo, task, opts), (e) => {
+      console.error('Vector Geometry Lab: the task could not be loaded', e);
+      this.show(id, { ...opts, push: false, keepTask: true, notice: 'The task could not be loaded (a network problem?). Reload the page to try again.' });
+    });
+    return true;
+  }
+
+  /** {@link openTask} once the task machinery is there. */
+  private openTaskWith(control: TaskControl, m: TaskModule, demo: DemoDefinition<any>, task: unknown, opts: OpenTaskOptions): void {
+    control.stop();
+    const resolved = task === undefined || task === null ? null : m.resolveTaskParam(task, demo);
     const spec = resolved?.kind === 'ok' ? resolved.spec : null;
-    const saved = this.tasks.restore(opts.persist, demo.id, spec?.id ?? null);
+    const saved = control.restore(opts.persist, demo.id, spec?.id ?? null);
     let state = saved?.state ?? opts.state;
     const notes = opts.notice ? [opts.notice] : [];
     if (spec) {
-      const t = taskState(spec, demo, state ?? {});
+      const t = m.taskState(spec, demo, state ?? {});
       state = t.state;
       const locked = t.problems.filter((p) => p.endsWith('locked, kept at its task value'));
       if (locked.length) notes.push(`Ignored ${locked.length === 1 ? 'a value' : `${locked.length} values`} for what the task locks: ${locked.map((p) => p.split(':')[0]).join(', ')}.`);
     }
-    this.show(id, { ...opts, state, push: false, notice: notes.join(' ') || undefined, keepTask: true });
-    if (resolved?.kind === 'invalid') this.tasks.fail(`This task could not be opened: ${resolved.errors.join('; ')}`);
-    else if (resolved?.kind === 'ok') this.tasks.begin(resolved.spec, resolved.param, demo, saved?.session);
+    this.show(demo.id, { ...opts, state, push: false, notice: notes.join(' ') || undefined, keepTask: true });
+    if (resolved?.kind === 'invalid') control.fail(`This task could not be opened: ${resolved.errors.join('; ')}`);
+    else if (resolved?.kind === 'ok') control.begin(resolved.spec, resolved.param, demo, saved?.session);
     this.url.write(opts.push ? 'push' : 'replace');
-    return true;
   }
 
   /** Ends the task (its bar goes, its locks are lifted); the state stays. */
@@ -692,8 +707,10 @@ export class Lab implements LabCore {
       this.stopTask();
       return [];
     }
-    const resolved = resolveTaskParam(task, demo);
-    if (resolved.kind === 'invalid') return resolved.errors;
+    // The lab page loads the task machinery after its first frame (main.ts): the problems are
+    // then known at once; before that the task opens when it has loaded (and its bar says them).
+    const resolved = this.tasks.module?.resolveTaskParam(task, demo);
+    if (resolved?.kind === 'invalid') return resolved.errors;
     this.openTask(demo.id, task, { push: true });
     return [];
   }

@@ -14,7 +14,8 @@ import { buildPicker } from '../ui/picker';
 import '../ui/styles.css';
 import type { VectorLabApi } from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
-import { parseHash } from './url-state';
+import { lazyTasks } from './task-loader';
+import { hashParams, parseHash } from './url-state';
 
 declare global {
   interface Window {
@@ -46,17 +47,21 @@ function drawHome(catalogue: Catalogue): void {
 
 async function startLab(first: string | null): Promise<void> {
   const demo = first ? loadDemo(first) : Promise.resolve(null);
-  const [{ Lab }, { createApi }, linked] = await Promise.all([import('./lab'), import('./api'), demo]);
+  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the lab.
+  const tasks = hashParams(location.hash).params.has('task') ? lazyTasks.load().catch(() => null) : null;
+  const [{ Lab }, { createApi }, linked] = await Promise.all([import('./lab'), import('./api'), demo, tasks]);
   // A deep link to a known demo starts with that demo alone; everything else with all of them.
   const catalogue: Catalogue = linked ? { demos: [linked], partTitles: {} } : await loadCatalogue();
   // Keep keyboard focus and the scroll position of the picker across the swap.
   const focused = (document.activeElement as HTMLElement | null)?.closest?.('[data-demo]')?.getAttribute('data-demo');
   const scrolled = root.querySelector('.vgl-home')?.scrollTop ?? 0;
   root.removeAttribute('aria-busy');
-  const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles });
+  const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles, tasks: lazyTasks });
   window.vectorLab = createApi(lab);
   if (linked) lab.completeCatalogue(new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue));
   lab.start();
+  // The Tasks section (loaded after the first frame) opens what it is asked at once when the task machinery is there.
+  afterNextFrame(() => void lazyTasks.load().catch(() => undefined));
   if (!lab.demoId) {
     const home = root.querySelector('.vgl-home');
     if (home && scrolled) home.scrollTop = scrolled;

@@ -5,17 +5,25 @@
 import { demos, partTitles } from '../demos/registry';
 import type { MountOptions, VectorLabInstance } from '../lib/types';
 import type { Catalogue } from './catalogue';
-import { createLab } from './create-lab';
+import { createLab, type CreateExtras } from './create-lab';
+import * as taskControl from './task-control';
 
 /** Every demo of the registry, in the notes' order (what mount and <vector-lab> offer). */
 export const registryCatalogue: Catalogue = { demos, partTitles };
+
+/**
+ * What the library's labs (mount, <vector-lab>) start with: every demo, and the task machinery
+ * at once — the library is one download, so its tasks open synchronously, as a page expects
+ * (`mount(el, { task })` then `getTask()`).
+ */
+export const LIBRARY_EXTRAS: CreateExtras = { catalogue: registryCatalogue, tasks: { module: () => taskControl, load: () => Promise.resolve(taskControl) } };
 
 /**
  * Mounts a demo into `element` (its content is replaced, and given back by destroy()).
  * Throws only when `element` is not an element; bad options show a notice instead.
  */
 export function mount(element: HTMLElement, options: MountOptions): VectorLabInstance {
-  return createLab(element, options, { catalogue: registryCatalogue }).instance;
+  return createLab(element, options, LIBRARY_EXTRAS).instance;
 }
 
 /** The demos available to mount: id, title and dimension, in the notes' order. */

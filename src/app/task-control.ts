@@ -18,6 +18,9 @@ import { TaskPanel, type TaskFeedback } from '../ui/task-panel';
 import { copyState, sameState, type MutableState } from './state';
 import { readAttempt, writeAttempt, type PersistedAttempt } from './task-persist';
 
+/** Opening a task puts the demo in its start state: the lab takes this with the control (task-slot.ts loads both). */
+export { taskState } from '../tasks/api';
+
 /** How long the move to the solution takes (ms). */
 const SOLUTION_MS = 700;
 /** How long after the last change the attempt is written to storage (ms). */

@@ -470,12 +470,19 @@ describe('an iframe with lti=1 and origin=; reduced motion; every built-in task 
     const cases = demos.flatMap((d) => builtInTasks(d).map((t) => ({ demo: d.id, task: t.id, solution: t.solution! })));
     expect(cases.length).toBeGreaterThanOrEqual(demos.length * 2);
     expect(cases.every((c) => c.solution)).toBe(true);
-    const results = await frame.evaluate((list) => list.map((c) => {
+    const results = await frame.evaluate(async (list) => {
       const lab = window.vectorLab;
-      if (!lab.startTask(c.task, { demo: c.demo })) return { ...c, error: lab.taskError() };
-      const set = lab.setState(c.solution);
-      return { ...c, rejected: set.rejected, result: lab.check()! };
-    }), cases);
+      const out = [];
+      for (const c of list) {
+        if (!(await lab.startTask(c.task, { demo: c.demo }))) {
+          out.push({ ...c, error: lab.taskError() });
+          continue;
+        }
+        const set = lab.setState(c.solution);
+        out.push({ ...c, rejected: set.rejected, result: lab.check()! });
+      }
+      return out;
+    }, cases);
     for (const r of results) {
       const label = `${r.demo}: ${r.task}`;
       expect('error' in r ? r.error : null, label).toBeNull();
