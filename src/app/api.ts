@@ -20,7 +20,6 @@ import type { TaskInfoJSON, TaskResultJSON } from '../lib/types';
 import { TRACER_PANEL, type TraceTiming } from '../ui/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from './lab';
 import { parsePersistKey } from './link-options';
-import { pickTracedPixel, tracedImageBase64, tracedSection } from './traced-image-api';
 
 /** One entry of {@link VectorLabApi.demos}. */
 export interface DemoSummary {
@@ -132,9 +131,10 @@ export interface VectorLabApi {
   /**
    * Picks pixel (x, y) of the traced image (image pixels, row 0 at the top: 0 … 639, 0 … 479),
    * as a click on it does: the demo's picked pixel is set (one undo entry), and the 3D view and
-   * the formula show its ray tree. False on a demo without a traced image, or for a pixel outside it.
+   * the formula show its ray tree. False on a demo without a traced image, or for a pixel outside
+   * it. A promise: the ray tracer's helpers load the first time (the pick is made before it resolves).
    */
-  pickPixel(x: number, y: number): boolean;
+  pickPixel(x: number, y: number): Promise<boolean>;
   /** Test and diagnostics helpers. */
   readonly debug: {
     /** renderer.info.memory: live GPU geometries and textures (flat across demo switches). */
@@ -233,8 +233,12 @@ export function createApi(lab: Lab): VectorLabApi {
     getScore: () => lab.tasks.getScore(),
     getMaxScore: () => lab.tasks.getMaxScore(),
     onTask: (fn) => lab.tasks.on(fn),
-    tracedImage: async () => tracedImageBase64(await tracedSection(lab)),
-    pickPixel: (x, y) => pickTracedPixel(lab, x, y),
+    // The ray tracer's helpers load when first asked for (a deep link does not wait for them).
+    tracedImage: async () => {
+      const t = await import('./traced-image-api');
+      return t.tracedImageBase64(await t.tracedSection(lab));
+    },
+    pickPixel: async (x, y) => (await import('./traced-image-api')).pickTracedPixel(lab, x, y),
     debug: {
       memory: () => lab.sceneView?.memory() ?? null,
       updateTimes: () => [...lab.updateTimes],

@@ -9,7 +9,7 @@ import type { WorldOptions } from '../scene/world';
 import type { LabCore } from './lab-types';
 import { clip, formatLink, iframeSnippet, linkUrl, parseCamera, type EmbedLayout } from './link-options';
 import { defaultState, describeRejections, validatePartial } from './state';
-import { exportTracedPng, hasTracedImage } from './traced-image-api';
+import { hasTracedImage } from './traced-demo';
 
 /** The pages links point to: the lab and embed.html (by default, from `location`). */
 export interface LinkPages {
@@ -148,7 +148,7 @@ export function shareCallbacks(lab: LabCore, pages: () => LinkPages, say: (text:
     importFile: open,
     pickFile: () => pickFile(open),
     extraExports: () => (hasTracedImage(lab)
-      ? [{ action: 'export-traced-png', text: 'Save traced image (PNG)', title: 'Save the ray-traced image (640 × 480) as a PNG file', run: () => void exportTracedPng(lab).then(say) }]
+      ? [{ action: 'export-traced-png', text: 'Save traced image (PNG)', title: 'Save the ray-traced image (640 × 480) as a PNG file', run: () => void import('./traced-image-api').then((t) => t.exportTracedPng(lab)).then(say, () => say('The traced image could not be saved (a network problem?).')) }]
       : []),
   };
 }

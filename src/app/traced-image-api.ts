@@ -2,20 +2,18 @@
  * The ray tracer's part of the lab's API and of Share & export (issue 8): reaching the
  * traced-image companion (src/ui/traced-image-panel.ts) once it has loaded, its image as base64
  * for `vectorLab.tracedImage()`, picking a pixel as a click does, and saving the image as a PNG.
+ * Loaded with `import()` when one of them is asked for (api.ts, lab-io.ts): a deep link does not
+ * wait for it.
  */
 import { IMAGE_HEIGHT, IMAGE_WIDTH, PICK } from '../demos/lib/tracer-scene';
 import { download, fileName } from '../ui/export';
 import type { PanelSection } from '../ui/panel-section';
 import { bytesToBase64, isTracedImageSection, TRACER_PANEL, type TracedImageSection } from '../ui/traced-image';
 import type { LabCore } from './lab-types';
+import { hasTracedImage } from './traced-demo';
 
 /** How long to wait for the panel's module to load (it is fetched the first time the demo opens). */
 const LOAD_MS = 30_000;
-
-/** True when the current demo shows a traced image. */
-export function hasTracedImage(lab: Pick<LabCore, 'currentDemo'>): boolean {
-  return !!lab.currentDemo?.panels?.includes(TRACER_PANEL);
-}
 
 /** The traced-image panel of the current demo, once loaded; rejects on a demo without one. */
 export async function tracedSection(lab: Pick<LabCore, 'currentDemo'> & { companion(name: string): PanelSection | undefined }): Promise<TracedImageSection> {
