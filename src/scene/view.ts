@@ -11,9 +11,9 @@ import {
   Box3, Color, DirectionalLight, GridHelper, Group, HemisphereLight, Matrix4, PerspectiveCamera,
   Ray, Raycaster, Scene, Sphere, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
 } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { drawableBounds } from './bounds';
 import type { Drawable } from './drawables';
+import { FirstFrameControls, loadOrbitControls, type ViewControls } from './first-frame-controls';
 import { defaultViewDirection, fitDistance, freeRect, type ScreenRect } from './framing';
 import { LabelCache, visibleInScene } from './labels';
 import type { SceneContext } from './objects/types';
@@ -62,7 +62,8 @@ export class SceneView {
   readonly renderer: WebGLRenderer;
   readonly scene = new Scene();
   readonly camera = new PerspectiveCamera(42, 1, 0.05, 2000);
-  readonly controls: OrbitControls;
+  /** OrbitControls — a stand-in with the same settings until they have loaded after the first frame (first-frame-controls.ts). */
+  controls: ViewControls;
   /** Math coordinates live under this group; its matrix is the display mapping. */
   readonly root = new Group();
   readonly resources = new SharedResources();
@@ -102,6 +103,8 @@ export class SceneView {
   private captionHeight = CAPTION_PX;
   private captionText = '';
   private disposed = false;
+  /** The real orbit controls being loaded (null until the first frame). */
+  private controlsLoad: Promise<void> | null = null;
 
   constructor(private readonly container: HTMLElement) {
     this.canvas = document.createElement('canvas');
@@ -127,12 +130,7 @@ export class SceneView {
     this.root.add(this.axes.group);
     this.reconciler = new Reconciler(this.root, this.ctx);
 
-    this.controls = new OrbitControls(this.camera, this.canvas);
-    this.controls.enableDamping = false;
-    this.controls.addEventListener('change', () => {
-      this.requestRender();
-      for (const f of this.cameraListeners) f();
-    });
+    this.controls = new FirstFrameControls(this.camera, () => this.cameraMoved());
 
     this.caption = document.createElement('div');
     this.caption.className = 'vgl-inset-caption';
@@ -362,8 +360,8 @@ export class SceneView {
 
   /** Resolves after the pending frame has been drawn (at once when none is pending). */
   idle(): Promise<void> {
-    if (!this.frame) return Promise.resolve();
-    return new Promise((resolve) => this.idleWaiters.push(resolve));
+    const frame = this.frame ? new Promise<void>((resolve) => this.idleWaiters.push(resolve)) : Promise.resolve();
+    return frame.then(() => this.controlsLoad ?? undefined); // and the orbit controls, once asked for
   }
 
   /** Math point → CSS pixels relative to the browser viewport. */
@@ -493,10 +491,29 @@ export class SceneView {
       r.render(this.scene, this.camera);
       this.renderInset(w, h);
       this.renderCount++;
+      this.upgradeControls();
     }
     const waiters = this.idleWaiters;
     this.idleWaiters = [];
     for (const f of waiters) f();
+  }
+
+  /** The controls moved the camera: draw, and tell the listeners. */
+  private cameraMoved(): void {
+    this.requestRender();
+    for (const f of this.cameraListeners) f();
+  }
+
+  /** After the first frame: the real OrbitControls (a lazy chunk) take over from the stand-in, with its settings. */
+  private upgradeControls(): void {
+    const first = this.controls;
+    if (this.controlsLoad || !(first instanceof FirstFrameControls)) return;
+    this.controlsLoad = loadOrbitControls().then((Controls) => {
+      if (this.disposed) return;
+      const c = first.upgrade(Controls, this.canvas);
+      c.addEventListener('change', () => this.cameraMoved());
+      this.controls = c;
+    }, (e: unknown) => console.error('Vector Geometry Lab: the orbit controls could not be loaded', e));
   }
 
   private renderInset(w: number, h: number): void {
