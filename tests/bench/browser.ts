@@ -117,14 +117,32 @@ function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number;
   return { raw, gzip, js, css };
 }
 
-/** Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts). */
-function deferredKey(k: string): boolean {
-  return /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k) || k === 'src/ui/gui-panel.ts';
+/** Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts): the demos, KaTeX, lil-gui. */
+function deferredKey(k: string, demos: ReadonlySet<string>): boolean {
+  return demos.has(k) || /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k) || k === 'src/ui/gui-panel.ts';
 }
 
-/** A demo module's manifest key (src/demos/<id>.ts, dynamically imported one by one by catalogue.ts). */
-function demoKey(m: Manifest, k: string): boolean {
-  return /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) && k !== 'src/demos/registry.ts' && !!m[k].isDynamicEntry;
+/** Every demo's id, in the registry's order (src/demos/registry.ts: one `import x from './<id>'` per demo). */
+function registryIds(root: string): string[] {
+  const text = readFileSync(join(root, 'src', 'demos', 'registry.ts'), 'utf8');
+  return [...text.matchAll(/^import\s+\w+\s+from\s+'\.\/([a-z0-9-]+)';/gm)].map((x) => x[1]);
+}
+
+/**
+ * The manifest key of each demo's module (catalogue.ts imports them one by one): src/demos/<id>.ts,
+ * or — for a demo module other lazy modules import too (the precision lens imports five) — the
+ * shared chunk named after it that a chunk imports dynamically.
+ */
+function demoKeys(m: Manifest, ids: readonly string[]): Map<string, string> {
+  const dynamic = new Set(Object.values(m).flatMap((c) => c.dynamicImports ?? []));
+  const out = new Map<string, string>();
+  for (const id of ids) {
+    const own = `src/demos/${id}.ts`;
+    const key = m[own] ? own : [...dynamic].find((k) => (m[k] as ManifestChunk & { name?: string } | undefined)?.name === id && !m[k].src);
+    if (!key) throw new Error(`bench: the build has no chunk for the demo "${id}"`);
+    out.set(id, key);
+  }
+  return out;
 }
 
 export const bundleSection: BenchSection = {
@@ -138,7 +156,10 @@ export const bundleSection: BenchSection = {
       const list = [...files].map((f) => f.replace(/^assets\//, ''));
       return list.length > 4 ? `${list.slice(0, 4).join(', ')} + ${list.length - 4} more` : list.join(', ');
     };
-    const demos = Object.keys(m).filter((k) => demoKey(m, k));
+    const ids = registryIds(root);
+    const keys = demoKeys(m, ids);
+    const demoSet = new Set(keys.values());
+    const deferred = (k: string) => deferredKey(k, demoSet);
     const pages = Object.keys(m).filter((k) => m[k].isEntry && k.endsWith('.html'));
     for (const page of pages) {
       const first = closure(m, [page]);
@@ -146,7 +167,7 @@ export const bundleSection: BenchSection = {
       const html = gz(dir, page);
       rows.push([`${page}: first page (JS + CSS)`, kb(s.raw), kb(s.gzip), `JS ${kb(s.js)} + CSS ${kb(s.css)}; HTML ${kb(html.gzip)}`]);
       // A deep link awaits the entry's own lazy chunks (the lab, the API) and the demo's module.
-      const awaited = (m[page].dynamicImports ?? []).filter((k) => !deferredKey(k));
+      const awaited = (m[page].dynamicImports ?? []).filter((k) => !deferred(k));
       for (const k of awaited) {
         const files = closure(m, [k]);
         for (const f of first) files.delete(f);
@@ -154,9 +175,9 @@ export const bundleSection: BenchSection = {
         rows.push([`  lazy, awaited by a deep link: ${k}`, kb(ls.raw), kb(ls.gzip), short(files)]);
       }
       const base = closure(m, [page, ...awaited]);
-      const deep = demos.map((k) => {
-        const files = closure(m, [page, ...awaited, k]);
-        return { demo: k.replace(/^src\/demos\/|\.ts$/g, ''), files, size: sum(dir, files) };
+      const deep = ids.map((id) => {
+        const files = closure(m, [page, ...awaited, keys.get(id)!]);
+        return { demo: id, files, size: sum(dir, files) };
       }).sort((a, b) => b.size.js - a.size.js);
       if (deep.length) {
         const own = deep.map((d) => sum(dir, [...d.files].filter((f) => !base.has(f))).gzip);
@@ -164,14 +185,16 @@ export const bundleSection: BenchSection = {
         const worst = deep[0];
         const later = new Set<string>();
         for (const k of Object.keys(m)) {
-          if (!deferredKey(k)) continue;
+          if (!deferred(k)) continue;
           for (const f of closure(m, [k])) if (!worst.files.has(f)) later.add(f);
         }
         const after = sum(dir, later);
-        rows.push([`  ${page}#demo=…: before the first frame (largest: ${worst.demo})`, kb(worst.size.raw), kb(worst.size.gzip), `JS ${kb(worst.size.js)} + CSS ${kb(worst.size.css)}; smallest (${deep[deep.length - 1].demo}): JS ${kb(deep[deep.length - 1].size.js)}`]);
+        const best = deep[deep.length - 1];
+        rows.push([`  ${page}#demo=…: before the first frame (largest: ${worst.demo})`, kb(worst.size.raw), kb(worst.size.gzip), `JS ${kb(worst.size.js)} + CSS ${kb(worst.size.css)}; smallest (${best.demo}): JS ${kb(best.size.js)}`]);
         rows.push([`  ${page}#demo=…: after the first frame (KaTeX, lil-gui, the other demos)`, kb(after.raw), kb(after.gzip), `JS ${kb(after.js)} + CSS ${kb(after.css)}`]);
         const verdict = worst.size.js <= DEEP_LINK_GOAL_BYTES ? 'met' : 'NOT MET';
-        console.log(`${page}: a deep link loads at most ${kb(worst.size.js)} of JavaScript (gzipped; ${worst.demo}) before it draws its demo — goal ≤ ${kb(DEEP_LINK_GOAL_BYTES)}: ${verdict}`);
+        const over = deep.filter((d) => d.size.js > DEEP_LINK_GOAL_BYTES).length;
+        console.log(`${page}: a deep link loads ${kb(best.size.js)} (${best.demo}) to ${kb(worst.size.js)} (${worst.demo}) of JavaScript (gzipped) before it draws its demo, ${deep.length} demos (${over} over) — goal ≤ ${kb(DEEP_LINK_GOAL_BYTES)} each: ${verdict}`);
       }
       if (page === 'index.html') {
         console.log(`first page (the picker, ${page}): ${kb(s.gzip)} gzipped (+ the demo list, ${kb(sum(dir, [...closure(m, ['src/demos/registry.ts'])].filter((f) => !first.has(f))).gzip)}) — goal < ${kb(FIRST_PAGE_GOAL_BYTES)}: ${s.gzip < FIRST_PAGE_GOAL_BYTES ? 'met' : 'NOT MET'}`);
