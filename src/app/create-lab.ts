@@ -12,7 +12,7 @@
 import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance } from '../lib/types';
 import type { Catalogue } from './catalogue';
 import { Lab } from './lab';
-import { importStateText, scenePng, stateFile } from './lab-io';
+import { importStateText, scenePng, stateFile } from './state-io';
 import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from './link-options';
 import type { TaskSource } from './task-slot';
 

@@ -1,15 +1,18 @@
 /**
- * Sharing, exporting and importing one lab (`LabCore`), over its public API: the share link and the
- * embed code (link-options.ts), the scene as a PNG and the state as a JSON file (ui/export.ts),
- * and restoring such a file — every value validated like a link's, a bad file only a notice.
+ * The lab page's Share & export over one lab (`LabCore`, its public API): the share link and the
+ * embed code (link-options.ts), the scene saved as a PNG and the state as a JSON file, such a
+ * file opened (picked or dropped: state-io.ts restores it). Loaded with the share panel, after
+ * the first frame (lab.ts): nobody shares before the picture is there.
  */
-import { canvasToPng, download, fileName, makeStateFile, parseStateFile, pickFile, readFileText, type StateFile } from '../ui/export';
+import { download, fileName, pickFile, readFileText } from '../ui/export';
 import type { ShareCallbacks } from '../ui/share';
-import type { WorldOptions } from '../scene/world';
 import type { LabCore } from './lab-types';
-import { clip, formatLink, iframeSnippet, linkUrl, parseCamera, type EmbedLayout } from './link-options';
-import { defaultState, describeRejections, validatePartial } from './state';
+import { clip, formatLink, iframeSnippet, linkUrl, type EmbedLayout } from './link-options';
+import { importStateText, scenePng, stateFile } from './state-io';
 import { hasTracedImage } from './traced-demo';
+
+/** Files dropped on the lab open like picked ones (lab.ts starts listening with the share panel). */
+export { acceptDrops } from '../ui/export';
 
 /** The pages links point to: the lab and embed.html (by default, from `location`). */
 export interface LinkPages {
@@ -46,14 +49,6 @@ export function embedCode(lab: LabCore, pages: LinkPages = pagesFromLocation()):
   return iframeSnippet(embedLink(lab, pages), demo ? `${demo.title} — Vector Geometry Lab` : 'Vector Geometry Lab');
 }
 
-/** The scene as a PNG, exactly as drawn (labels included); null without a view. */
-export async function scenePng(lab: LabCore): Promise<Blob | null> {
-  const v = lab.sceneView;
-  if (!v || !lab.currentDemo) return null;
-  v.renderNow();
-  return canvasToPng(v.canvas);
-}
-
 /** Saves the scene as `<demo>.png`; returns what to tell the user. */
 export async function exportPng(lab: LabCore): Promise<string> {
   const blob = await scenePng(lab);
@@ -64,14 +59,6 @@ export async function exportPng(lab: LabCore): Promise<string> {
   return `Saved ${name}.`;
 }
 
-/** The state file of the current demo (demo id, state, world, camera), or null on the home page. */
-export function stateFile(lab: LabCore): StateFile | null {
-  const demo = lab.currentDemo;
-  const state = lab.getState();
-  if (!demo || !state) return null;
-  return makeStateFile(demo.id, state, { ...lab.getWorld() }, lab.getCamera());
-}
-
 /** Saves the state as `<demo>-state.json`; returns what to tell the user. */
 export function exportJson(lab: LabCore): string {
   const file = stateFile(lab);
@@ -79,46 +66,6 @@ export function exportJson(lab: LabCore): string {
   const name = fileName(file.demo, '-state.json');
   download(new Blob([JSON.stringify(file, null, 2) + '\n'], { type: 'application/json' }), name);
   return `Saved ${name}.`;
-}
-
-/**
- * Restores a state file's text: its demo, state, world and camera. Returns whether a state was
- * loaded (else the lab's notice says why).
- */
-export function importStateText(lab: LabCore, text: string, name = 'the file'): boolean {
-  const label = clip(name, 60);
-  const parsed = parseStateFile(text);
-  if (!parsed.ok) {
-    lab.notice.show(`Could not open ${label}: ${parsed.reason}.`);
-    return false;
-  }
-  const f = parsed.file;
-  if (!lab.demoList.some((d) => d.id === f.demo)) {
-    lab.notice.show(`Could not open ${label}: it is for a demo called “${clip(f.demo, 60)}”, which does not exist.`);
-    return false;
-  }
-  const current = lab.currentDemo;
-  if (lab.options.readonly && current?.id !== f.demo) return false;
-  const w = f.world as Partial<WorldOptions> | undefined;
-  if (w && typeof w === 'object') lab.setWorld(w);
-  const notes: string[] = [];
-  const cam = f.camera === undefined ? null : parseCamera(f.camera);
-  if (cam && !cam.ok) notes.push(`Ignored its camera (${cam.reason}).`);
-  if (current?.id === f.demo) {
-    // Like a link: the file's good values over the defaults (one undo entry).
-    const { values, rejected, clamped } = validatePartial(current, f.state);
-    lab.edit({ ...defaultState(current), ...values }, false);
-    if (clamped.length) notes.unshift(`Clamped ${describeRejections(clamped, 'value')}.`);
-    if (rejected.length) notes.unshift(`Ignored ${describeRejections(rejected)}.`);
-    if (cam?.ok) lab.setCamera(cam.value);
-    else lab.frameIfOutOfView();
-    if (notes.length) lab.notice.show(`Opened ${label}. ${notes.join(' ')}`);
-    else lab.notice.clear();
-  } else {
-    lab.show(f.demo, { state: f.state, push: true, camera: cam?.ok ? cam.value : undefined, notice: notes.join(' ') || undefined });
-  }
-  lab.live.announce(`Opened ${label}`);
-  return true;
 }
 
 /** Reads a picked or dropped file and restores it; returns what to tell the user. */

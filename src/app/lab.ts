@@ -19,7 +19,6 @@ import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/typ
 import type { Drawable } from '../scene/drawables';
 import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
-import { acceptDrops } from '../ui/export';
 import { LiveRegion } from '../ui/live-region';
 import type { PanelSection } from '../ui/panel-section';
 import { Notice } from '../ui/notice';
@@ -30,7 +29,7 @@ import { Activation } from './activation';
 import { CameraControl } from './camera-control';
 import { withContributions } from './contributions';
 import { HandleControl } from './handle-control';
-import { pagesFromLocation, shareCallbacks, type LinkPages } from './lab-io';
+import type { LinkPages } from './lab-io';
 import type { Catalogue } from './catalogue';
 import type { ChangeEvent, LabCore, LabOptions, OpenTaskOptions, SetStateResult, ShowOptions } from './lab-types';
 import { DEFAULT_LAYOUT, taskHashPart, type CameraView, type EmbedLayout } from './link-options';
@@ -154,7 +153,12 @@ export class Lab implements LabCore {
       scene.setOccluders?.([...this.toolbar.occluders, this.activation.doneButton, this.notice.element]);
     });
 
-    const share = embedded ? undefined : shareCallbacks(this, () => this.links ?? pagesFromLocation(), (t) => this.panels.share?.say(t));
+    // The lab page's Share & export (lab-io.ts) loads with its panel, after the first frame; files dropped on the lab open from then on.
+    const share = embedded ? undefined : () => import('./lab-io').then((io) => {
+      const callbacks = io.shareCallbacks(this, () => this.links ?? io.pagesFromLocation(), (t) => this.panels.share?.say(t));
+      if (!signal.aborted) io.acceptDrops(root, callbacks.importFile, signal);
+      return callbacks;
+    });
     this.panels = new Panels({
       layout: this.layout,
       options: this.options,
@@ -192,7 +196,6 @@ export class Lab implements LabCore {
     }, urlSync, signal);
     const keyTarget: EventTarget = options.globalKeys ?? true ? window : root;
     listenHistoryKeys(keyTarget, () => !!this.session.current && !this.options.readonly, () => this.undo(), () => this.redo(), signal);
-    if (share) acceptDrops(root, share.importFile, signal);
     this.renderPicker();
   }
 

@@ -29,8 +29,8 @@ export interface PanelsOptions {
   commit(): void;
   preset(): void;
   reset(): void;
-  /** The lab page's share & export section (none in embeds). */
-  readonly share?: ShareCallbacks;
+  /** The lab page's share & export section (none in embeds): its callbacks, loaded with it after the first frame. */
+  readonly share?: () => Promise<ShareCallbacks>;
   /** Companion panels shown with every demo (the lab page's task picker), besides those a demo asks for. */
   readonly companions?: readonly string[];
 }
@@ -62,6 +62,8 @@ export class Panels {
   private demo: DemoDefinition<any> | null = null;
   private last: PanelUpdate | null = null;
   private disposed = false;
+  /** Share & export being loaded (after the first frame). */
+  private shareLoad: Promise<void> | null = null;
 
   constructor(private readonly opts: PanelsOptions) {
     const embedded = opts.layout === 'embed';
@@ -103,9 +105,11 @@ export class Panels {
     if (share && !embedded) {
       const shareEl = section('Share and export', 'Share & export');
       // Nobody shares before the picture is there: its code loads after the first frame.
-      afterNextFrame(() => void import('../ui/share').then(({ SharePanel }) => {
-        if (!this.disposed) this.share = new SharePanel(shareEl, share);
-      }, () => undefined));
+      this.shareLoad = new Promise<void>((resolve) => afterNextFrame(resolve))
+        .then(() => Promise.all([import('../ui/share'), share()]))
+        .then(([{ SharePanel }, callbacks]) => {
+          if (!this.disposed) this.share = new SharePanel(shareEl, callbacks);
+        }, () => undefined);
       this.sections.push({ element: shareEl, open: () => this.share?.refresh() });
     }
 
@@ -177,8 +181,9 @@ export class Panels {
     return this.companions.get(name);
   }
 
-  /** Resolves when the formula is typeset and the fields are built for the last update (and the companions being loaded or working are done). */
+  /** Resolves when the formula is typeset and the fields are built for the last update (and Share & export and the companions being loaded or working are done). */
   async idle(): Promise<void> {
+    await this.shareLoad;
     await Promise.all(this.loading.values());
     await Promise.all([...this.companions.values()].filter((s) => !s.element.hidden).map((s) => s.idle?.()));
     await this.inputs.idle();
