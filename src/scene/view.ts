@@ -504,11 +504,15 @@ export class SceneView {
     for (const f of this.cameraListeners) f();
   }
 
-  /** After the first frame: the real OrbitControls (a lazy chunk) take over from the stand-in, with its settings. */
+  /**
+   * After the first frame: the real OrbitControls (a lazy chunk) take over from the stand-in, with
+   * its settings — requested in a task after the next animation frame, which draws the content
+   * (the view's very first render, in its constructor, has nothing to draw yet).
+   */
   private upgradeControls(): void {
     const first = this.controls;
     if (this.controlsLoad || !(first instanceof FirstFrameControls)) return;
-    this.controlsLoad = loadOrbitControls().then((Controls) => {
+    this.controlsLoad = new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))).then(loadOrbitControls).then((Controls) => {
       if (this.disposed) return;
       const c = first.upgrade(Controls, this.canvas);
       c.addEventListener('change', () => this.cameraMoved());
