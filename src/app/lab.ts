@@ -7,7 +7,8 @@
  * - {@link HandleControl} (handle-control.ts): handles, drags, keyboard nudges, announcements;
  * - {@link Panels} (panels.ts): intro, formula, values, companions, inputs, share & export;
  * - {@link UrlSync} (url-sync.ts): the address bar; {@link Activation} (activation.ts): embeds
- *   that leave the page's scrolling alone until used;
+ *   that leave the page's scrolling alone until used, and {@link CameraControl}
+ *   (camera-control.ts): the camera keys and buttons — both loaded just after the first frame;
  * - {@link TaskSlot} (task-slot.ts): the task being worked on, if any (issue 10) — the task bar
  *   above the figure, and the inputs it locks; its machinery (task-control.ts) is loaded the
  *   first time a task is opened.
@@ -20,13 +21,14 @@ import type { Drawable } from '../scene/drawables';
 import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import { LiveRegion } from '../ui/live-region';
+import { afterNextFrame } from '../ui/dom';
 import type { PanelSection } from '../ui/panel-section';
 import { Notice } from '../ui/notice';
 import { buildPicker } from '../ui/picker';
 import { Toolbar } from '../ui/toolbar';
 import '../ui/styles.css';
-import { Activation } from './activation';
-import { CameraControl } from './camera-control';
+import type { Activation } from './activation';
+import type { CameraControl } from './camera-control';
 import { withContributions } from './contributions';
 import { HandleControl } from './handle-control';
 import type { LinkPages } from './lab-io';
@@ -73,10 +75,14 @@ export class Lab implements LabCore {
   private readonly handles: HandleControl;
   /** The scene's text alternative (issue 11), read out when the state settles. */
   private readonly description: SceneDescription;
-  private readonly camera: CameraControl;
+  /** The camera keys and buttons (camera-control.ts): loaded after the first frame, null until then. */
+  private camera: CameraControl | null = null;
   private readonly panels: Panels;
   private readonly url: UrlSync;
-  private readonly activation: Activation;
+  /** Embeds leave the page's scrolling alone until used (activation.ts): loaded after the first frame, null until then. */
+  private activation: Activation | null = null;
+  /** Those two being loaded (idle() waits for them). */
+  private readonly afterFirstFrame: Promise<void>;
   /** The task being worked on (issue 10), if any. */
   readonly tasks: TaskSlot;
   private outputs: DemoOutputs = NO_OUTPUTS;
@@ -118,19 +124,13 @@ export class Lab implements LabCore {
     this.stage = new Stage(this.dom.canvasHost);
     this.description = new SceneDescription(this.live);
     this.dom.canvasHost.after(this.description.element);
-    this.camera = new CameraControl({
-      stage: this.stage,
-      live: this.live,
-      shown: () => this.session.current && { dim: this.session.current.dim, title: this.session.current.title },
-      fit: () => this.fitView(),
-    }, this.description.element.id, signal);
     this.toolbar = new Toolbar(this.dom.stage, {
       fit: () => this.fitView(),
       undo: () => this.undo(),
       redo: () => this.redo(),
       world: (w) => this.setWorld(w),
       changed: () => undefined,
-      camera: (c) => void this.camera.run(c),
+      camera: (c) => void this.camera?.run(c),
     });
     this.handles = new HandleControl({
       session: this.session,
@@ -143,15 +143,28 @@ export class Lab implements LabCore {
       refresh: () => this.update(),
       locked: () => this.tasks.locked,
     }, this.dom.stage);
-    this.activation = new Activation(root, this.dom.stage, options.activateOnClick ?? embedded, {
-      handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null,
-    }, signal);
-    this.stage.whenCreated((view) => {
-      this.activation.attach(view);
-      // The scene keeps its labels clear of what covers the canvas (a method of newer scenes).
-      const scene = view as SceneView & { setOccluders?: (items: readonly Element[]) => void };
-      scene.setOccluders?.([...this.toolbar.occluders, this.activation.doneButton, this.notice.element]);
-    });
+    this.stage.whenCreated((view) => this.placeOccluders(view));
+    // Nothing of the camera keys or of an embed's activation is needed to draw the first frame.
+    const activateOnClick = options.activateOnClick ?? embedded;
+    this.afterFirstFrame = new Promise<void>((resolve) => afterNextFrame(resolve))
+      .then(() => Promise.all([import('./camera-control'), import('./activation')]))
+      .then(([{ CameraControl }, { Activation }]) => {
+        if (this.disposed) return;
+        this.camera = new CameraControl({
+          stage: this.stage,
+          live: this.live,
+          shown: () => this.session.current && { dim: this.session.current.dim, title: this.session.current.title },
+          fit: () => this.fitView(),
+        }, this.description.element.id, signal);
+        const activation = new Activation(root, this.dom.stage, activateOnClick, {
+          handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null,
+        }, signal);
+        this.activation = activation;
+        this.stage.whenCreated((view) => {
+          activation.attach(view);
+          this.placeOccluders(view);
+        });
+      }, (e: unknown) => console.error('Vector Geometry Lab: the camera keys could not be loaded', e));
 
     // The lab page's Share & export (lab-io.ts) loads with its panel, after the first frame; files dropped on the lab open from then on.
     const share = embedded ? undefined : () => import('./lab-io').then((io) => {
@@ -268,7 +281,7 @@ export class Lab implements LabCore {
       this.dom.main.scrollTop = 0;
     }
     this.stage.open(demo.dim, switching, demo.view);
-    this.camera.label();
+    this.camera?.label();
     this.update({ fit: true });
     this.applyLocks();
     if (opts.camera) this.setCamera(opts.camera);
@@ -566,6 +579,7 @@ export class Lab implements LabCore {
 
   /** Resolves when the scene has been drawn and the formula typeset for the current state (after a move to a task's solution). */
   async idle(): Promise<void> {
+    await this.afterFirstFrame;
     await this.pendingCatalogue;
     await this.tasks.idle();
     await this.panels.idle();
@@ -622,7 +636,7 @@ export class Lab implements LabCore {
     this.abort.abort();
     this.url.dispose();
     this.tasks.dispose();
-    this.activation.dispose();
+    this.activation?.dispose();
     this.handles.dispose();
     this.stage.dispose();
     this.panels.dispose();
@@ -667,6 +681,13 @@ export class Lab implements LabCore {
     if (opts.quiet) return;
     this.url.schedule(this.session.inGesture);
     this.emit();
+  }
+
+  /** The scene keeps its labels clear of what covers the canvas: the toolbar, the notice, an embed's Done button. */
+  private placeOccluders(view: SceneView): void {
+    // A method of newer scenes.
+    const scene = view as SceneView & { setOccluders?: (items: readonly Element[]) => void };
+    scene.setOccluders?.([...this.toolbar.occluders, ...this.activation ? [this.activation.doneButton] : [], this.notice.element]);
   }
 
   /** The breadcrumb: the notes' part (once the catalogue has its title) › the demo. */
