@@ -9,7 +9,7 @@
  * It loads only the linked demo's module before drawing it (catalogue.ts); the other demos
  * follow after the first frame (for the demo list, shown when the link names no known demo).
  */
-import { createApi } from './api';
+import type * as ApiModule from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
 import { createLab } from './create-lab';
 import { FrameHeight } from './frame-size';
@@ -23,6 +23,8 @@ const host = document.getElementById('app') ?? document.body.appendChild(documen
 let stop: (() => void) | null = null;
 let generation = 0;
 let origin: string | undefined;
+/** The automation API's module, once loaded (just after the first frame of the first demo). */
+let api: typeof ApiModule | null = null;
 let lti = false;
 
 /** Posts the content height to the parent (and Canvas' message with lti=1). */
@@ -78,7 +80,14 @@ async function start(): Promise<void> {
   if (run !== generation) return;
   const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
   const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks });
-  window.vectorLab = createApi(lab);
+  if (api) window.vectorLab = api.createApi(lab);
+  else {
+    // Not needed to draw: `window.vectorLab` appears just after the first frame.
+    afterNextFrame(() => void import('./api').then((m) => {
+      api = m;
+      if (run === generation) window.vectorLab = m.createApi(lab);
+    }, (e: unknown) => console.error('Vector Geometry Lab: window.vectorLab could not be loaded', e)));
+  }
   const heading = document.getElementById('vgl-embed-title');
   if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;

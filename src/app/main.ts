@@ -4,7 +4,7 @@
  * The lab itself (three.js, the scene: most of the JavaScript) is a lazy chunk, and so are the
  * demos (catalogue.ts). Without a demo in the URL this entry first draws the picker — the same
  * markup the lab draws — while the lab chunk loads in the background, then the lab takes over the
- * page (and `window.vectorLab` appears); a card clicked before that is a plain `#demo=` link the
+ * page (and, once it has drawn, `window.vectorLab` appears); a card clicked before that is a plain `#demo=` link the
  * lab opens when it starts. With a demo in the URL (a deep link) it loads the lab and that one
  * demo's module, draws it, and only then the other demos (KaTeX and lil-gui also wait for the
  * first frame: ui/formula-panel.ts, ui/inputs-section.ts).
@@ -49,7 +49,7 @@ async function startLab(first: string | null): Promise<void> {
   const demo = first ? loadDemo(first) : Promise.resolve(null);
   // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the lab.
   const tasks = hashParams(location.hash).params.has('task') ? lazyTasks.load().catch(() => null) : null;
-  const [{ Lab }, { createApi }, linked] = await Promise.all([import('./lab'), import('./api'), demo, tasks]);
+  const [{ Lab }, linked] = await Promise.all([import('./lab'), demo, tasks]);
   // A deep link to a known demo starts with that demo alone; everything else with all of them.
   const catalogue: Catalogue = linked ? { demos: [linked], partTitles: {} } : await loadCatalogue();
   // Keep keyboard focus and the scroll position of the picker across the swap.
@@ -57,11 +57,14 @@ async function startLab(first: string | null): Promise<void> {
   const scrolled = root.querySelector('.vgl-home')?.scrollTop ?? 0;
   root.removeAttribute('aria-busy');
   const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles, tasks: lazyTasks });
-  window.vectorLab = createApi(lab);
   if (linked) lab.completeCatalogue(new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue));
   lab.start();
   // The Tasks section (loaded after the first frame) opens what it is asked at once when the task machinery is there.
   afterNextFrame(() => void lazyTasks.load().catch(() => undefined));
+  // The automation API (scripts, tests) is not needed to draw: `window.vectorLab` appears just after the first frame.
+  afterNextFrame(() => void import('./api').then(({ createApi }) => {
+    window.vectorLab = createApi(lab);
+  }, (e: unknown) => console.error('Vector Geometry Lab: window.vectorLab could not be loaded', e)));
   if (!lab.demoId) {
     const home = root.querySelector('.vgl-home');
     if (home && scrolled) home.scrollTop = scrolled;

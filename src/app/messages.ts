@@ -23,7 +23,7 @@
  * against the demo's inputs like a link's.
  */
 import type { TaskResultJSON, VectorLabInstance } from '../lib/types';
-import { buildXapiStatement, type XapiStatement } from '../tasks/api';
+import type { XapiStatement } from '../tasks/xapi';
 
 export type RequestId = string | number;
 
@@ -84,8 +84,13 @@ export interface ParentBridgeOptions {
   readonly errors?: readonly FrameError[];
 }
 
-/** The `vector-lab:task` message for a check's result: the result, its xAPI statement, and why it was sent. */
-export function taskMessage(result: TaskResultJSON, reason: 'check' | 'request', prompt?: string): Record<string, unknown> & { xapi: XapiStatement } {
+/**
+ * The `vector-lab:task` message for a check's result: the result, its xAPI statement, and why it
+ * was sent. The statement's builder loads with the first result (a frame without a task never
+ * needs it before its first frame, issue 7).
+ */
+export async function taskMessage(result: TaskResultJSON, reason: 'check' | 'request', prompt?: string): Promise<Record<string, unknown> & { xapi: XapiStatement }> {
+  const { buildXapiStatement } = await import('../tasks/xapi');
   return { type: 'vector-lab:task', reason, ...result, xapi: buildXapiStatement(result, prompt ? { prompt } : {}) };
 }
 
@@ -98,12 +103,26 @@ export function connectParent(instance: VectorLabInstance, opts: ParentBridgeOpt
   const parent = win.parent;
   if (!parent || parent === win) return () => undefined;
   const allowed = opts.origin;
-  const post = (msg: Record<string, unknown>, to: string = allowed ?? '*') => {
+  const send = (msg: Record<string, unknown>, to: string) => {
     try {
       parent.postMessage(msg, to);
     } catch {
       /* the parent went away */
     }
+  };
+  // Messages leave in the order they were made: behind a task message still being built, the others wait.
+  let queue: Promise<void> | null = null;
+  const post = (msg: Record<string, unknown> | Promise<Record<string, unknown>>, to: string = allowed ?? '*') => {
+    if (!queue && !(msg instanceof Promise)) {
+      send(msg, to);
+      return;
+    }
+    const next: Promise<void> = (queue ?? Promise.resolve()).then(() => msg).then((m) => send(m, to), (e: unknown) => {
+      console.error('vector-lab: a message to the page could not be made', e);
+    }).finally(() => {
+      if (queue === next) queue = null;
+    });
+    queue = next;
   };
   const onMessage = (e: MessageEvent) => {
     if (e.source !== parent) return;
@@ -122,7 +141,7 @@ export function connectParent(instance: VectorLabInstance, opts: ParentBridgeOpt
       } finally {
         requesting = false;
       }
-      if (result) post({ ...taskMessage(result, 'request', instance.getTask()?.prompt), ...id }, to);
+      if (result) post(taskMessage(result, 'request', instance.getTask()?.prompt).then((m) => ({ ...m, ...id })), to);
       else post({ type: 'vector-lab:error', reason: 'task', message: instance.taskError() ?? 'There is no task to check (the embed link has no task=).', ...id }, to);
     } else {
       const r = instance.setState(m.state);

@@ -136,9 +136,9 @@ describe('messages about tasks', () => {
     }
   });
 
-  it('vector-lab:task is the result, why it was sent, and the xAPI statement of that result', () => {
+  it('vector-lab:task is the result, why it was sent, and the xAPI statement of that result', async () => {
     const result = JSON.parse(JSON.stringify(checkTask('graze', 'ray-sphere', { v: [0, -2, 0] }, { attempt: 2 }))) as TaskResultJSON;
-    const m = taskMessage(result, 'check', 'Drag v until the ray just grazes the sphere.');
+    const m = await taskMessage(result, 'check', 'Drag v until the ray just grazes the sphere.');
     expect(m).toMatchObject({ type: 'vector-lab:task', reason: 'check', demo: 'ray-sphere', taskId: 'graze', passed: true, score: 1, attempts: 2 });
     expect(m.xapi).toMatchObject({
       verb: { id: 'http://adlnet.gov/expapi/verbs/completed' },

@@ -117,9 +117,16 @@ function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number;
   return { raw, gzip, js, css };
 }
 
-/** Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts): the demos, KaTeX, lil-gui. */
+/**
+ * Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts): the
+ * other demos, KaTeX, lil-gui, the automation API (`window.vectorLab`) and the xAPI statement of
+ * a task message (built with the first task result: messages.ts). tests/e2e/layout.test.ts
+ * checks in Chromium that these (and the lab's own lazy chunks: the task machinery, OrbitControls,
+ * Share & export) are requested only after the first draw call.
+ */
 function deferredKey(k: string, demos: ReadonlySet<string>): boolean {
-  return demos.has(k) || /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k) || k === 'src/ui/gui-panel.ts';
+  return demos.has(k) || /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k)
+    || k === 'src/ui/gui-panel.ts' || k === 'src/app/api.ts' || k === 'src/tasks/xapi.ts';
 }
 
 /** Every demo's id, in the registry's order (src/demos/registry.ts: one `import x from './<id>'` per demo). */
@@ -191,7 +198,7 @@ export const bundleSection: BenchSection = {
         const after = sum(dir, later);
         const best = deep[deep.length - 1];
         rows.push([`  ${page}#demo=…: before the first frame (largest: ${worst.demo})`, kb(worst.size.raw), kb(worst.size.gzip), `JS ${kb(worst.size.js)} + CSS ${kb(worst.size.css)}; smallest (${best.demo}): JS ${kb(best.size.js)}`]);
-        rows.push([`  ${page}#demo=…: after the first frame (KaTeX, lil-gui, the other demos)`, kb(after.raw), kb(after.gzip), `JS ${kb(after.js)} + CSS ${kb(after.css)}`]);
+        rows.push([`  ${page}#demo=…: after the first frame (KaTeX, lil-gui, the other demos, the API)`, kb(after.raw), kb(after.gzip), `JS ${kb(after.js)} + CSS ${kb(after.css)}`]);
         const verdict = worst.size.js <= DEEP_LINK_GOAL_BYTES ? 'met' : 'NOT MET';
         const over = deep.filter((d) => d.size.js > DEEP_LINK_GOAL_BYTES).length;
         console.log(`${page}: a deep link loads ${kb(best.size.js)} (${best.demo}) to ${kb(worst.size.js)} (${worst.demo}) of JavaScript (gzipped) before it draws its demo, ${deep.length} demos (${over} over) — goal ≤ ${kb(DEEP_LINK_GOAL_BYTES)} each: ${verdict}`);
