@@ -34,6 +34,15 @@ const appConfig: ViteUserConfig = {
     chunkSizeWarningLimit: 1024,
     rolldownOptions: {
       input: { index: resolve(root, 'index.html'), embed: resolve(root, 'embed.html') },
+      output: {
+        // The small modules every deep link loads (the lab and every demo use them) in one chunk
+        // instead of five tiny ones: fewer requests, and each chunk's import / export lines and
+        // gzip overhead once (issue 7: about 0.4 KB of a deep link's first frame).
+        codeSplitting: {
+          includeDependenciesRecursively: false,
+          groups: [{ name: 'shared', test: /src[\\/](core[\\/]tolerance|demos[\\/](types|format|state)|tasks[\\/]demo-lookup)\.ts$/ }],
+        },
+      },
     },
   },
   test: {
