@@ -9,19 +9,22 @@
  * It loads only the linked demo's module before drawing it (catalogue.ts); the other demos
  * follow after the first frame (for the demo list, shown when the link names no known demo).
  */
-import { createApi } from './api';
+import type * as ApiModule from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
 import { createLab } from './create-lab';
 import { FrameHeight } from './frame-size';
 import type { Lab } from './lab';
 import { clip, parseLink, type ParsedLink } from './link-options';
 import { connectParent, type FrameError } from './messages';
+import { lazyTasks } from './task-loader';
 import { afterNextFrame } from '../ui/dom';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
 let stop: (() => void) | null = null;
 let generation = 0;
 let origin: string | undefined;
+/** The automation API's module, once loaded (just after the first frame of the first demo). */
+let api: typeof ApiModule | null = null;
 let lti = false;
 
 /** Posts the content height to the parent (and Canvas' message with lti=1). */
@@ -69,19 +72,29 @@ async function start(): Promise<void> {
   if (link.task !== undefined) options.task = link.task;
   if (link.persist) options.persist = link.persist;
   if (!link.demo) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
-  const demo = link.demo ? await loadDemo(link.demo) : null;
+  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the demo.
+  const tasks = link.task !== undefined || link.persist ? lazyTasks.load().catch(() => null) : null;
+  const [demo] = await Promise.all([link.demo ? loadDemo(link.demo) : null, tasks]);
   if (run !== generation) return; // the hash changed while the demo was loading
   const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : await loadCatalogue();
   if (run !== generation) return;
   const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
-  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete });
-  window.vectorLab = createApi(lab);
+  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks });
+  if (api) window.vectorLab = api.createApi(lab);
+  else {
+    // Not needed to draw: `window.vectorLab` appears just after the first frame.
+    afterNextFrame(() => void import('./api').then((m) => {
+      api = m;
+      if (run === generation) window.vectorLab = m.createApi(lab);
+    }, (e: unknown) => console.error('Vector Geometry Lab: window.vectorLab could not be loaded', e)));
+  }
   const heading = document.getElementById('vgl-embed-title');
   if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;
   lti = link.lti;
   const disconnect = connectParent(instance, { window, origin: link.origin, errors: loadErrors(lab, link) });
-  frameHeight.watch([lab.tasks.panel.element]);
+  if (!lab.tasks.bar) frameHeight.watch([]);
+  lab.tasks.onBar((bar) => frameHeight.watch([bar]));
   stop = () => {
     disconnect();
     instance.destroy();

@@ -7,9 +7,11 @@
  * - {@link HandleControl} (handle-control.ts): handles, drags, keyboard nudges, announcements;
  * - {@link Panels} (panels.ts): intro, formula, values, companions, inputs, share & export;
  * - {@link UrlSync} (url-sync.ts): the address bar; {@link Activation} (activation.ts): embeds
- *   that leave the page's scrolling alone until used;
- * - {@link TaskControl} (task-control.ts): the task being worked on, if any (issue 10) — the
- *   task bar above the figure, and the inputs it locks.
+ *   that leave the page's scrolling alone until used, and {@link CameraControl}
+ *   (camera-control.ts): the camera keys and buttons — both loaded just after the first frame;
+ * - {@link TaskSlot} (task-slot.ts): the task being worked on, if any (issue 10) — the task bar
+ *   above the figure, and the inputs it locks; its machinery (task-control.ts) is loaded the
+ *   first time a task is opened.
  *
  * Every change runs {@link Lab.update}: the demo's compute → draw → formula → readouts
  * (run-demo.ts, guarded), then the scene, the handles and the panels.
@@ -18,18 +20,18 @@ import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/typ
 import type { Drawable } from '../scene/drawables';
 import type { SceneView } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
-import { acceptDrops } from '../ui/export';
 import { LiveRegion } from '../ui/live-region';
+import { afterNextFrame } from '../ui/dom';
 import type { PanelSection } from '../ui/panel-section';
 import { Notice } from '../ui/notice';
 import { buildPicker } from '../ui/picker';
 import { Toolbar } from '../ui/toolbar';
 import '../ui/styles.css';
-import { Activation } from './activation';
-import { CameraControl } from './camera-control';
+import type { Activation } from './activation';
+import type { CameraControl } from './camera-control';
 import { withContributions } from './contributions';
 import { HandleControl } from './handle-control';
-import { pagesFromLocation, shareCallbacks, type LinkPages } from './lab-io';
+import type { LinkPages } from './lab-io';
 import type { Catalogue } from './catalogue';
 import type { ChangeEvent, LabCore, LabOptions, OpenTaskOptions, SetStateResult, ShowOptions } from './lab-types';
 import { DEFAULT_LAYOUT, taskHashPart, type CameraView, type EmbedLayout } from './link-options';
@@ -40,8 +42,9 @@ import { DemoSession } from './session';
 import { buildSkeleton, listenHistoryKeys, type Skeleton } from './skeleton';
 import { Stage } from './stage';
 import { copyState, defaultState, describeRejections, sameValue, validatePartial, type MutableState } from './state';
-import { registerTaskDemos, taskState } from '../tasks/api';
-import { resolveTaskParam, TaskControl } from './task-control';
+import { registerTaskDemos } from '../tasks/demo-lookup';
+import type { TaskControl } from './task-control';
+import { TaskSlot, type TaskModule, type TaskSource } from './task-slot';
 import { linkTarget, UrlSync } from './url-sync';
 
 export type { ChangeEvent, LabOptions, SetStateResult } from './lab-types';
@@ -72,18 +75,23 @@ export class Lab implements LabCore {
   private readonly handles: HandleControl;
   /** The scene's text alternative (issue 11), read out when the state settles. */
   private readonly description: SceneDescription;
-  private readonly camera: CameraControl;
+  /** The camera keys and buttons (camera-control.ts): loaded after the first frame, null until then. */
+  private camera: CameraControl | null = null;
   private readonly panels: Panels;
   private readonly url: UrlSync;
-  private readonly activation: Activation;
+  /** Embeds leave the page's scrolling alone until used (activation.ts): loaded after the first frame, null until then. */
+  private activation: Activation | null = null;
+  /** Those two being loaded (idle() waits for them). */
+  private readonly afterFirstFrame: Promise<void>;
   /** The task being worked on (issue 10), if any. */
-  readonly tasks: TaskControl;
+  readonly tasks: TaskSlot;
   private outputs: DemoOutputs = NO_OUTPUTS;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
 
-  constructor(root: HTMLElement, options: LabOptions) {
+  /** `options.tasks`: where the task machinery comes from (task-slot.ts). */
+  constructor(root: HTMLElement, options: LabOptions & { readonly tasks: TaskSource }) {
     this.root = root;
     this.demos = [...options.demos];
     registerTaskDemos(this.demos); // the task functions find demos by id (src/tasks/demo-lookup.ts)
@@ -104,31 +112,25 @@ export class Lab implements LabCore {
     this.notice = new Notice(this.dom.noticeHost);
     this.live = new LiveRegion(root);
 
-    this.tasks = new TaskControl({
+    this.tasks = new TaskSlot({
       current: () => this.session.current,
       state: () => this.session.state,
       edit: (values, continuous) => this.edit(values, continuous),
       commit: () => this.commit(),
       locksChanged: () => this.applyLocks(),
-    }, signal);
-    this.dom.demoView.before(this.tasks.panel.element);
+      place: (bar) => this.dom.demoView.before(bar),
+    }, options.tasks, signal);
 
     this.stage = new Stage(this.dom.canvasHost);
     this.description = new SceneDescription(this.live);
     this.dom.canvasHost.after(this.description.element);
-    this.camera = new CameraControl({
-      stage: this.stage,
-      live: this.live,
-      shown: () => this.session.current && { dim: this.session.current.dim, title: this.session.current.title },
-      fit: () => this.fitView(),
-    }, this.description.element.id, signal);
     this.toolbar = new Toolbar(this.dom.stage, {
       fit: () => this.fitView(),
       undo: () => this.undo(),
       redo: () => this.redo(),
       world: (w) => this.setWorld(w),
       changed: () => undefined,
-      camera: (c) => void this.camera.run(c),
+      camera: (c) => void this.camera?.run(c),
     });
     this.handles = new HandleControl({
       session: this.session,
@@ -141,17 +143,35 @@ export class Lab implements LabCore {
       refresh: () => this.update(),
       locked: () => this.tasks.locked,
     }, this.dom.stage);
-    this.activation = new Activation(root, this.dom.stage, options.activateOnClick ?? embedded, {
-      handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null,
-    }, signal);
-    this.stage.whenCreated((view) => {
-      this.activation.attach(view);
-      // The scene keeps its labels clear of what covers the canvas (a method of newer scenes).
-      const scene = view as SceneView & { setOccluders?: (items: readonly Element[]) => void };
-      scene.setOccluders?.([...this.toolbar.occluders, this.activation.doneButton, this.notice.element]);
-    });
+    this.stage.whenCreated((view) => this.placeOccluders(view));
+    // Nothing of the camera keys or of an embed's activation is needed to draw the first frame.
+    const activateOnClick = options.activateOnClick ?? embedded;
+    this.afterFirstFrame = new Promise<void>((resolve) => afterNextFrame(resolve))
+      .then(() => Promise.all([import('./camera-control'), import('./activation')]))
+      .then(([{ CameraControl }, { Activation }]) => {
+        if (this.disposed) return;
+        this.camera = new CameraControl({
+          stage: this.stage,
+          live: this.live,
+          shown: () => this.session.current && { dim: this.session.current.dim, title: this.session.current.title },
+          fit: () => this.fitView(),
+        }, this.description.element.id, signal);
+        const activation = new Activation(root, this.dom.stage, activateOnClick, {
+          handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null,
+        }, signal);
+        this.activation = activation;
+        this.stage.whenCreated((view) => {
+          activation.attach(view);
+          this.placeOccluders(view);
+        });
+      }, (e: unknown) => console.error('Vector Geometry Lab: the camera keys could not be loaded', e));
 
-    const share = embedded ? undefined : shareCallbacks(this, () => this.links ?? pagesFromLocation(), (t) => this.panels.share?.say(t));
+    // The lab page's Share & export (lab-io.ts) loads with its panel, after the first frame; files dropped on the lab open from then on.
+    const share = embedded ? undefined : () => import('./lab-io').then((io) => {
+      const callbacks = io.shareCallbacks(this, () => this.links ?? io.pagesFromLocation(), (t) => this.panels.share?.say(t));
+      if (!signal.aborted) io.acceptDrops(root, callbacks.importFile, signal);
+      return callbacks;
+    });
     this.panels = new Panels({
       layout: this.layout,
       options: this.options,
@@ -189,7 +209,6 @@ export class Lab implements LabCore {
     }, urlSync, signal);
     const keyTarget: EventTarget = options.globalKeys ?? true ? window : root;
     listenHistoryKeys(keyTarget, () => !!this.session.current && !this.options.readonly, () => this.undo(), () => this.redo(), signal);
-    if (share) acceptDrops(root, share.importFile, signal);
     this.renderPicker();
   }
 
@@ -262,7 +281,7 @@ export class Lab implements LabCore {
       this.dom.main.scrollTop = 0;
     }
     this.stage.open(demo.dim, switching, demo.view);
-    this.camera.label();
+    this.camera?.label();
     this.update({ fit: true });
     this.applyLocks();
     if (opts.camera) this.setCamera(opts.camera);
@@ -280,27 +299,39 @@ export class Lab implements LabCore {
    * inputs keep their task values) — or, with `opts.persist`, in the attempt stored under that
    * key. A task that cannot be read leaves the demo usable and says why in the task bar. Without
    * a task (undefined / null) this is {@link show}, plus `persist` for the state alone.
+   *
+   * The first task of a page may wait for the task machinery to load (task-slot.ts): the task
+   * then opens a moment later, and {@link idle} waits for it. Returns false for an unknown demo.
    */
   openTask(id: string, task: unknown, opts: OpenTaskOptions = {}): boolean {
     const demo = this.demos.find((d) => d.id === id);
     if (!demo) return this.show(id, opts);
     this.tasks.stop();
-    const resolved = task === undefined || task === null ? null : resolveTaskParam(task, demo);
+    this.tasks.whenReady((control, m) => this.openTaskWith(control, m, demo, task, opts), (e) => {
+      console.error('Vector Geometry Lab: the task could not be loaded', e);
+      this.show(id, { ...opts, push: false, keepTask: true, notice: 'The task could not be loaded (a network problem?). Reload the page to try again.' });
+    });
+    return true;
+  }
+
+  /** {@link openTask} once the task machinery is there. */
+  private openTaskWith(control: TaskControl, m: TaskModule, demo: DemoDefinition<any>, task: unknown, opts: OpenTaskOptions): void {
+    control.stop();
+    const resolved = task === undefined || task === null ? null : m.resolveTaskParam(task, demo);
     const spec = resolved?.kind === 'ok' ? resolved.spec : null;
-    const saved = this.tasks.restore(opts.persist, demo.id, spec?.id ?? null);
+    const saved = control.restore(opts.persist, demo.id, spec?.id ?? null);
     let state = saved?.state ?? opts.state;
     const notes = opts.notice ? [opts.notice] : [];
     if (spec) {
-      const t = taskState(spec, demo, state ?? {});
+      const t = m.taskState(spec, demo, state ?? {});
       state = t.state;
       const locked = t.problems.filter((p) => p.endsWith('locked, kept at its task value'));
       if (locked.length) notes.push(`Ignored ${locked.length === 1 ? 'a value' : `${locked.length} values`} for what the task locks: ${locked.map((p) => p.split(':')[0]).join(', ')}.`);
     }
-    this.show(id, { ...opts, state, push: false, notice: notes.join(' ') || undefined, keepTask: true });
-    if (resolved?.kind === 'invalid') this.tasks.fail(`This task could not be opened: ${resolved.errors.join('; ')}`);
-    else if (resolved?.kind === 'ok') this.tasks.begin(resolved.spec, resolved.param, demo, saved?.session);
+    this.show(demo.id, { ...opts, state, push: false, notice: notes.join(' ') || undefined, keepTask: true });
+    if (resolved?.kind === 'invalid') control.fail(`This task could not be opened: ${resolved.errors.join('; ')}`);
+    else if (resolved?.kind === 'ok') control.begin(resolved.spec, resolved.param, demo, saved?.session);
     this.url.write(opts.push ? 'push' : 'replace');
-    return true;
   }
 
   /** Ends the task (its bar goes, its locks are lifted); the state stays. */
@@ -548,6 +579,7 @@ export class Lab implements LabCore {
 
   /** Resolves when the scene has been drawn and the formula typeset for the current state (after a move to a task's solution). */
   async idle(): Promise<void> {
+    await this.afterFirstFrame;
     await this.pendingCatalogue;
     await this.tasks.idle();
     await this.panels.idle();
@@ -604,7 +636,7 @@ export class Lab implements LabCore {
     this.abort.abort();
     this.url.dispose();
     this.tasks.dispose();
-    this.activation.dispose();
+    this.activation?.dispose();
     this.handles.dispose();
     this.stage.dispose();
     this.panels.dispose();
@@ -651,6 +683,13 @@ export class Lab implements LabCore {
     this.emit();
   }
 
+  /** The scene keeps its labels clear of what covers the canvas: the toolbar, the notice, an embed's Done button. */
+  private placeOccluders(view: SceneView): void {
+    // A method of newer scenes.
+    const scene = view as SceneView & { setOccluders?: (items: readonly Element[]) => void };
+    scene.setOccluders?.([...this.toolbar.occluders, ...this.activation ? [this.activation.doneButton] : [], this.notice.element]);
+  }
+
   /** The breadcrumb: the notes' part (once the catalogue has its title) › the demo. */
   private showCrumb(demo: DemoDefinition<any>): void {
     const part = this.partTitles[demo.part];
@@ -692,8 +731,10 @@ export class Lab implements LabCore {
       this.stopTask();
       return [];
     }
-    const resolved = resolveTaskParam(task, demo);
-    if (resolved.kind === 'invalid') return resolved.errors;
+    // The lab page loads the task machinery after its first frame (main.ts): the problems are
+    // then known at once; before that the task opens when it has loaded (and its bar says them).
+    const resolved = this.tasks.module?.resolveTaskParam(task, demo);
+    if (resolved?.kind === 'invalid') return resolved.errors;
     this.openTask(demo.id, task, { push: true });
     return [];
   }

@@ -4,7 +4,7 @@
  * The lab itself (three.js, the scene: most of the JavaScript) is a lazy chunk, and so are the
  * demos (catalogue.ts). Without a demo in the URL this entry first draws the picker — the same
  * markup the lab draws — while the lab chunk loads in the background, then the lab takes over the
- * page (and `window.vectorLab` appears); a card clicked before that is a plain `#demo=` link the
+ * page (and, once it has drawn, `window.vectorLab` appears); a card clicked before that is a plain `#demo=` link the
  * lab opens when it starts. With a demo in the URL (a deep link) it loads the lab and that one
  * demo's module, draws it, and only then the other demos (KaTeX and lil-gui also wait for the
  * first frame: ui/formula-panel.ts, ui/inputs-section.ts).
@@ -14,7 +14,8 @@ import { buildPicker } from '../ui/picker';
 import '../ui/styles.css';
 import type { VectorLabApi } from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
-import { parseHash } from './url-state';
+import { lazyTasks } from './task-loader';
+import { hashParams, parseHash } from './url-state';
 
 declare global {
   interface Window {
@@ -46,17 +47,24 @@ function drawHome(catalogue: Catalogue): void {
 
 async function startLab(first: string | null): Promise<void> {
   const demo = first ? loadDemo(first) : Promise.resolve(null);
-  const [{ Lab }, { createApi }, linked] = await Promise.all([import('./lab'), import('./api'), demo]);
+  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the lab.
+  const tasks = hashParams(location.hash).params.has('task') ? lazyTasks.load().catch(() => null) : null;
+  const [{ Lab }, linked] = await Promise.all([import('./lab'), demo, tasks]);
   // A deep link to a known demo starts with that demo alone; everything else with all of them.
   const catalogue: Catalogue = linked ? { demos: [linked], partTitles: {} } : await loadCatalogue();
   // Keep keyboard focus and the scroll position of the picker across the swap.
   const focused = (document.activeElement as HTMLElement | null)?.closest?.('[data-demo]')?.getAttribute('data-demo');
   const scrolled = root.querySelector('.vgl-home')?.scrollTop ?? 0;
   root.removeAttribute('aria-busy');
-  const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles });
-  window.vectorLab = createApi(lab);
+  const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles, tasks: lazyTasks });
   if (linked) lab.completeCatalogue(new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue));
   lab.start();
+  // The Tasks section (loaded after the first frame) opens what it is asked at once when the task machinery is there.
+  afterNextFrame(() => void lazyTasks.load().catch(() => undefined));
+  // The automation API (scripts, tests) is not needed to draw: `window.vectorLab` appears just after the first frame.
+  afterNextFrame(() => void import('./api').then(({ createApi }) => {
+    window.vectorLab = createApi(lab);
+  }, (e: unknown) => console.error('Vector Geometry Lab: window.vectorLab could not be loaded', e)));
   if (!lab.demoId) {
     const home = root.querySelector('.vgl-home');
     if (home && scrolled) home.scrollTop = scrolled;
