@@ -9,7 +9,7 @@
 import type { DemoDefinition, DemoState, Part } from '../demos/types';
 import { afterNextFrame, el } from '../ui/dom';
 import { stateScale } from '../ui/format';
-import { FormulaPanel } from '../ui/formula-panel';
+import { FormulaSlot } from '../ui/formula-slot';
 import { InputsSection } from '../ui/inputs-section';
 import type { PanelContext, PanelContribution, PanelSection, PanelUpdate } from '../ui/panel-section';
 import { ReadoutsPanel } from '../ui/readouts-panel';
@@ -42,7 +42,7 @@ function section(label: string, title?: string): HTMLElement {
 
 export class Panels {
   readonly element: HTMLElement;
-  readonly formula: FormulaPanel;
+  readonly formula: FormulaSlot;
   readonly inputs: InputsSection;
   /** The share & export buttons (loaded after the first frame; null until then and in embeds). */
   share: SharePanel | null = null;
@@ -80,7 +80,7 @@ export class Panels {
     this.topSlot = el('div', { class: 'vgl-companions' });
     this.sections.push({ element: this.topSlot });
     const formulaEl = section('Formula', 'Formula');
-    this.formula = new FormulaPanel(formulaEl);
+    this.formula = new FormulaSlot(formulaEl);
     this.sections.push({ element: formulaEl, update: (u) => this.formula.show(u.formula) });
 
     const valuesEl = section('Values', 'Values');
