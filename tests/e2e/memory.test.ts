@@ -1,4 +1,4 @@
-// Resources over time, in Chromium: switching through every demo 100 times leaves the GPU
+// Resources over time, in Chromium: switching through every demo 40 times leaves the GPU
 // objects (renderer.info.memory) at their first-cycle counts and the JS heap (after a forced GC,
 // through the DevTools protocol) within 20 % of it; the scene renders on demand only (no frames
 // while nothing changes); and the home page works before and after the lazy lab chunk arrives.
@@ -7,7 +7,12 @@ import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { baseUrl, launch, openLab, reload, type LabPage } from './harness';
 
-const CYCLES = 100;
+/**
+ * 40 cycles of 24 demos: a leak of about 2.5 KB per switch grows the ~11 MB heap past the bound
+ * below (the bench, `npm run bench -- browser`, reports 100 switches). 100 cycles here took a
+ * minute more of `npm test` for a bound twice as fine.
+ */
+const CYCLES = 40;
 /** Bound on the JS heap growth from the first cycle to the last, after a forced GC. */
 const HEAP_GROWTH = 0.2;
 
@@ -72,7 +77,7 @@ describe('memory across demo switches', () => {
 
     // Cycles 2 … CYCLES − 1 back to back (drawing thousands of frames in software GL takes
     // minutes), then the last cycle drawn again: whatever a drawn switch leaks shows up twice
-    // as often as in the reference, whatever any switch leaks shows up ~100 times.
+    // as often as in the reference, whatever any switch leaks shows up ~CYCLES times.
     await cycle(ids, false, CYCLES - 2);
     const later = await cycle(ids, true);
     const heapLast = await heapAfterGc();
