@@ -25,6 +25,7 @@ import { ParallelepipedObject, PolyhedronObject } from './objects/polyhedron';
 import { QuadricObject } from './objects/quadric';
 import { LineObject, SegmentObject } from './objects/segment';
 import type { DrawableObject, SceneContext } from './objects/types';
+import { sameData } from './same-data';
 
 type Factory = (ctx: SceneContext) => DrawableObject<any>;
 
@@ -201,26 +202,4 @@ export class Reconciler {
     live.obj.group.removeFromParent();
     live.obj.dispose();
   }
-}
-
-/**
- * Whether two drawables hold the same data: numbers compared with Object.is (NaN equals NaN),
- * arrays and plain objects entry by entry. Drawables are plain data (src/scene/drawables.ts).
- */
-export function sameData(a: unknown, b: unknown): boolean {
-  if (Object.is(a, b)) return true;
-  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
-  if (Array.isArray(a)) {
-    if (!Array.isArray(b) || a.length !== b.length) return false;
-    for (let i = 0; i < a.length; i++) if (!sameData(a[i], b[i])) return false;
-    return true;
-  }
-  if (Array.isArray(b)) return false;
-  const ka = Object.keys(a);
-  if (ka.length !== Object.keys(b).length) return false;
-  for (const k of ka) {
-    if (!Object.prototype.hasOwnProperty.call(b, k)) return false;
-    if (!sameData((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k])) return false;
-  }
-  return true;
 }

@@ -4,6 +4,7 @@
  * PageUp / PageDown in z (3D), by the step (Shift: ten steps).
  */
 import type { Vec } from '../core/types';
+import { sameData } from '../scene/same-data';
 import { formatTuple } from './format';
 import { el } from './dom';
 
@@ -50,7 +51,7 @@ export class HandleKeys {
     const keys = this.dim === 3 ? 'arrow keys: x and y, Page Up / Page Down: z' : 'arrow keys: x and y';
     items.forEach((item, i) => {
       const last = this.shown[i];
-      if (last && last.dim === this.dim && last.description === item.description && samePosition(last.position, item.position)) return;
+      if (last && last.dim === this.dim && last.description === item.description && sameData(last.position, item.position)) return;
       this.shown[i] = { dim: this.dim, description: item.description, position: item.position && [...item.position] };
       const pos = item.position ? formatTuple(item.position) : '(undefined)';
       const text = `${item.name} — ${item.description} ${pos}`;
@@ -75,9 +76,4 @@ export class HandleKeys {
     e.preventDefault();
     this.cb.nudge(name, axis, dir * (e.shiftKey ? 10 : 1));
   }
-}
-
-function samePosition(a: Vec | null, b: Vec | null): boolean {
-  if (a === null || b === null) return a === b;
-  return a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
 }

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { sameData } from '../../src/scene/reconcile';
+import { sameData } from '../../src/scene/same-data';
 
 // The reconciler skips an object's update when its drawable holds the same data as at its last
 // update; sameData decides that, so each way two drawables can differ must make it false.
-describe('sameData (reconcile.ts: when an object can skip its update)', () => {
+describe('sameData (same-data.ts: when a scene object can skip its update)', () => {
   const arrow = { kind: 'arrow', key: 'a', from: [0, 0, 0], to: [1, 2, 3], color: 'input', label: 'a' };
 
   it('equal: a fresh copy of the same drawable', () => {
