@@ -32,6 +32,8 @@ const appConfig: ViteUserConfig = {
     outDir: 'dist',
     emptyOutDir: true,
     chunkSizeWarningLimit: 1024,
+    // Every browser the lab supports preloads modules itself: no polyfill in the first chunk.
+    modulePreload: { polyfill: false },
     rolldownOptions: {
       input: { index: resolve(root, 'index.html'), embed: resolve(root, 'embed.html') },
       output: {

@@ -16,7 +16,7 @@ import { formatTuple } from '../ui/format';
 import { HandleKeys } from '../ui/handle-keys';
 import { cancelIdle, onIdle } from '../ui/idle';
 import type { LiveRegion } from '../ui/live-region';
-import type { Toolbar } from '../ui/toolbar';
+import type { ToolbarSlot } from '../ui/toolbar-slot';
 import type { DemoSession } from './session';
 import { isActive, isPlanar } from '../ui/inputs';
 import { handlePosition, valueForHandle, type MutableState } from './state';
@@ -25,7 +25,8 @@ import type { Stage } from './stage';
 export interface HandleControlHost {
   readonly session: DemoSession;
   readonly stage: Stage;
-  readonly toolbar: Toolbar;
+  /** The drag mode and snap step the user picked. */
+  readonly toolbar: Pick<ToolbarSlot, 'mode' | 'snap'>;
   readonly live: LiveRegion;
   /** No dragging, no nudging (an embed's `readonly`). */
   readonly readonly: boolean;

@@ -7,8 +7,9 @@
  * - {@link HandleControl} (handle-control.ts): handles, drags, keyboard nudges, announcements;
  * - {@link Panels} (panels.ts): intro, formula, values, companions, inputs, share & export;
  * - {@link UrlSync} (url-sync.ts): the address bar; {@link Activation} (activation.ts): embeds
- *   that leave the page's scrolling alone until used, and {@link CameraControl}
- *   (camera-control.ts): the camera keys and buttons — both loaded just after the first frame;
+ *   that leave the page's scrolling alone until used, {@link CameraControl}
+ *   (camera-control.ts): the camera keys and buttons, and the toolbar with its help
+ *   (ui/toolbar-slot.ts) — all three loaded just after the first frame;
  * - {@link TaskSlot} (task-slot.ts): the task being worked on, if any (issue 10) — the task bar
  *   above the figure, and the inputs it locks; its machinery (task-control.ts) is loaded the
  *   first time a task is opened.
@@ -25,7 +26,7 @@ import { afterNextFrame } from '../ui/dom';
 import type { PanelSection } from '../ui/panel-section';
 import { Notice } from '../ui/notice';
 import { buildPicker } from '../ui/picker';
-import { Toolbar } from '../ui/toolbar';
+import { ToolbarSlot } from '../ui/toolbar-slot';
 import '../ui/styles.css';
 import type { Activation } from './activation';
 import type { CameraControl } from './camera-control';
@@ -71,7 +72,8 @@ export class Lab implements LabCore {
   private readonly dom: Skeleton;
   private readonly session = new DemoSession();
   private readonly stage: Stage;
-  private readonly toolbar: Toolbar;
+  /** The toolbar and the help (toolbar-slot.ts): loaded just after the first frame. */
+  private readonly toolbar: ToolbarSlot;
   private readonly handles: HandleControl;
   /** The scene's text alternative (issue 11), read out when the state settles. */
   private readonly description: SceneDescription;
@@ -81,7 +83,7 @@ export class Lab implements LabCore {
   private readonly url: UrlSync;
   /** Embeds leave the page's scrolling alone until used (activation.ts): loaded after the first frame, null until then. */
   private activation: Activation | null = null;
-  /** Those two being loaded (idle() waits for them). */
+  /** Those three being loaded (idle() waits for them). */
   private readonly afterFirstFrame: Promise<void>;
   /** The task being worked on (issue 10), if any. */
   readonly tasks: TaskSlot;
@@ -124,7 +126,7 @@ export class Lab implements LabCore {
     this.stage = new Stage(this.dom.canvasHost);
     this.description = new SceneDescription(this.live);
     this.dom.canvasHost.after(this.description.element);
-    this.toolbar = new Toolbar(this.dom.stage, {
+    this.toolbar = new ToolbarSlot(this.dom.stage, {
       fit: () => this.fitView(),
       undo: () => this.undo(),
       redo: () => this.redo(),
@@ -147,9 +149,14 @@ export class Lab implements LabCore {
     // Nothing of the camera keys or of an embed's activation is needed to draw the first frame.
     const activateOnClick = options.activateOnClick ?? embedded;
     this.afterFirstFrame = new Promise<void>((resolve) => afterNextFrame(resolve))
-      .then(() => Promise.all([import('./camera-control'), import('./activation')]))
-      .then(([{ CameraControl }, { Activation }]) => {
+      .then(() => Promise.all([import('./camera-control'), import('./activation'), this.toolbar.load()]))
+      .then(([{ CameraControl }, { Activation }, toolbar]) => {
         if (this.disposed) return;
+        if (toolbar && this.stage.view) {
+          // The labels keep clear of the toolbar now; a phone's toolbar row may cover the top of the picture.
+          this.placeOccluders(this.stage.view);
+          this.frameIfOutOfView();
+        }
         this.camera = new CameraControl({
           stage: this.stage,
           live: this.live,

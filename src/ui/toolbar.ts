@@ -85,6 +85,10 @@ export class Toolbar {
   private hasHandles = true;
   private dim: 2 | 3 = 3;
 
+  /**
+   * Builds the toolbar and the help for the stage `host`; the caller puts {@link element} and
+   * {@link help} on it (toolbar-slot.ts, in their place among its children).
+   */
   constructor(host: HTMLElement, private readonly cb: ToolbarCallbacks) {
     const fit = el('button', { type: 'button', class: 'vgl-tool', title: 'Frame everything in the view', text: 'Fit view', 'data-action': 'fit' });
     fit.addEventListener('click', () => cb.fit());
@@ -165,7 +169,6 @@ export class Toolbar {
     this.helpToggle.addEventListener('click', () => this.setHelpFolded(!this.help.classList.contains('vgl-folded'), true));
     this.helpBody = el('div', { class: 'vgl-help-body', id: helpId });
     this.help = el('div', { class: 'vgl-help' }, [this.helpToggle, this.helpBody]);
-    host.append(this.element, this.help);
     this.setHelpFolded(readFolded(), false);
     this.syncButtons();
     this.labelCamera();
