@@ -12,9 +12,15 @@
 import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance } from '../lib/types';
 import type { Catalogue } from './catalogue';
 import { Lab } from './lab';
-import { importStateText, scenePng, stateFile } from './state-io';
 import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from './link-options';
+import type { ModuleSource } from './module-source';
 import type { TaskSource } from './task-slot';
+
+/** The state-file and PNG code (state-io.ts, over ui/export.ts): what the instance's toPNG, exportState and importState run. */
+export type IoModule = typeof import('./state-io');
+
+/** Where an instance gets its {@link IoModule}. */
+export type IoSource = ModuleSource<IoModule>;
 
 const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'];
 
@@ -30,6 +36,13 @@ export interface CreateExtras {
   readonly fill?: boolean;
   /** Where the task machinery comes from: lazy for embed.html (task-loader.ts), at once in the library (mount.ts). */
   readonly tasks: TaskSource;
+  /**
+   * Where the state-file and PNG code comes from: at once in the library (mount.ts), so there
+   * exportState and importState answer synchronously; lazy for embed.html, which loads it just
+   * after its first frame (embed.ts) — until it is in, toPNG waits for it, and exportState /
+   * importState (which cannot wait) start loading it and return null / false.
+   */
+  readonly io: IoSource;
 }
 
 /** Options after validation. */
@@ -148,6 +161,12 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
   else lab.home({ notice: notice ?? 'No demo was named (mount needs { demo: "<id>" }). Pick one below.' });
 
   const dead = () => lab.isDisposed;
+  /** The io module if it is in; else null, and it starts loading (see {@link CreateExtras.io}). */
+  const io = (): IoModule | null => {
+    const m = extras.io.module();
+    if (!m) extras.io.load().catch(() => undefined);
+    return m;
+  };
   const instance: VectorLabInstance = {
     element,
     get demo() {
@@ -175,18 +194,26 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     notice: () => (dead() ? null : lab.notice.message),
     getCamera: () => (dead() ? null : lab.getCamera()),
     setCamera: (c) => (dead() ? false : lab.setCamera(c)),
-    toPNG: () => (dead() ? Promise.resolve(null) : scenePng(lab)),
-    exportState: () => (dead() ? null : (stateFile(lab) as StateFileJSON | null)),
+    toPNG: () => {
+      if (dead()) return Promise.resolve(null);
+      const m = io();
+      return m ? m.scenePng(lab) : extras.io.load().then((l) => (dead() ? null : l.scenePng(lab)));
+    },
+    exportState: () => {
+      const m = dead() ? null : io();
+      return m ? (m.stateFile(lab) as StateFileJSON | null) : null;
+    },
     importState: (file) => {
-      if (dead()) return false;
-      if (typeof file === 'string') return importStateText(lab, file);
+      const m = dead() ? null : io();
+      if (!m) return false;
+      if (typeof file === 'string') return m.importStateText(lab, file);
       let text: string;
       try {
         text = JSON.stringify(file);
       } catch {
         return false;
       }
-      return typeof text === 'string' && importStateText(lab, text);
+      return typeof text === 'string' && m.importStateText(lab, text);
     },
     idle: () => (dead() ? Promise.resolve() : lab.idle()),
     handles: () => (dead() ? [] : lab.handleScreenPositions()),

@@ -16,6 +16,7 @@ import { FrameHeight } from './frame-size';
 import type { Lab } from './lab';
 import { clip, parseLink, type ParsedLink } from './link-options';
 import { connectParent, type FrameError } from './messages';
+import { lazyModule } from './module-source';
 import { lazyTasks } from './task-loader';
 import { afterNextFrame } from '../ui/dom';
 
@@ -26,6 +27,8 @@ let origin: string | undefined;
 /** The automation API's module, once loaded (just after the first frame of the first demo). */
 let api: typeof ApiModule | null = null;
 let lti = false;
+/** The instance's state-file and PNG code (create-lab.ts' io): not needed to draw, loaded just after the first frame. */
+const lazyIo = lazyModule(() => import('./state-io'));
 
 /** Posts the content height to the parent (and Canvas' message with lti=1). */
 const frameHeight = new FrameHeight({
@@ -79,7 +82,8 @@ async function start(): Promise<void> {
   const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : await loadCatalogue();
   if (run !== generation) return;
   const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
-  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks });
+  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks, io: lazyIo });
+  afterNextFrame(() => void lazyIo.load().catch(() => undefined)); // toPNG would wait for it; exportState cannot
   if (api) window.vectorLab = api.createApi(lab);
   else {
     // Not needed to draw: `window.vectorLab` appears just after the first frame.

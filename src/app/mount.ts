@@ -6,17 +6,20 @@ import { demos, partTitles } from '../demos/registry';
 import type { MountOptions, VectorLabInstance } from '../lib/types';
 import type { Catalogue } from './catalogue';
 import { createLab, type CreateExtras } from './create-lab';
+import { staticModule } from './module-source';
+import * as stateIo from './state-io';
 import * as taskControl from './task-control';
 
 /** Every demo of the registry, in the notes' order (what mount and <vector-lab> offer). */
 export const registryCatalogue: Catalogue = { demos, partTitles };
 
 /**
- * What the library's labs (mount, <vector-lab>) start with: every demo, and the task machinery
- * at once — the library is one download, so its tasks open synchronously, as a page expects
- * (`mount(el, { task })` then `getTask()`).
+ * What the library's labs (mount, <vector-lab>) start with: every demo, the task machinery and
+ * the state-file and PNG code at once — the library is one download, so its tasks open
+ * synchronously, as a page expects (`mount(el, { task })` then `getTask()`), and so do
+ * exportState and importState.
  */
-export const LIBRARY_EXTRAS: CreateExtras = { catalogue: registryCatalogue, tasks: { module: () => taskControl, load: () => Promise.resolve(taskControl) } };
+export const LIBRARY_EXTRAS: CreateExtras = { catalogue: registryCatalogue, tasks: staticModule(taskControl), io: staticModule(stateIo) };
 
 /**
  * Mounts a demo into `element` (its content is replaced, and given back by destroy()).

@@ -4,19 +4,8 @@
  * it beside the lab), a task opened later, the lab page's Tasks section (after the first frame).
  * A deep link without a task so never downloads it before its demo is drawn (issue 7).
  */
-import type { TaskModule, TaskSource } from './task-slot';
-
-let loaded: TaskModule | null = null;
-let loading: Promise<TaskModule> | null = null;
+import { lazyModule } from './module-source';
+import type { TaskSource } from './task-slot';
 
 /** The task machinery, loaded on demand (once per page; a failed load is tried again next time). */
-export const lazyTasks: TaskSource = {
-  module: () => loaded,
-  load: () => {
-    loading ??= import('./task-control').then((m) => (loaded = m), (e: unknown) => {
-      loading = null;
-      throw e;
-    });
-    return loading;
-  },
-};
+export const lazyTasks: TaskSource = lazyModule(() => import('./task-control'));

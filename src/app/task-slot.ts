@@ -16,6 +16,7 @@
 import type { TaskInfoJSON, TaskResultJSON } from '../lib/types';
 import type { TaskSpec } from '../tasks/api';
 import type { TaskPanel } from '../ui/task-panel';
+import type { ModuleSource } from './module-source';
 import type { MutableState } from './state';
 import type { TaskControl, TaskControlHost } from './task-control';
 
@@ -23,12 +24,7 @@ import type { TaskControl, TaskControlHost } from './task-control';
 export type TaskModule = typeof import('./task-control');
 
 /** Where a lab gets the task machinery. */
-export interface TaskSource {
-  /** The module if it is there (loaded, or imported statically), else null. */
-  module(): TaskModule | null;
-  /** Loads it (once per page); resolves with it. */
-  load(): Promise<TaskModule>;
-}
+export type TaskSource = ModuleSource<TaskModule>;
 
 /** What the slot needs of its lab: the task control's host, and where the task bar goes. */
 export interface TaskSlotHost extends TaskControlHost {

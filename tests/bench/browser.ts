@@ -119,14 +119,15 @@ function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number;
 
 /**
  * Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts): the
- * other demos, KaTeX, lil-gui, the automation API (`window.vectorLab`) and the xAPI statement of
- * a task message (built with the first task result: messages.ts). tests/e2e/layout.test.ts
+ * other demos, KaTeX, lil-gui, the automation API (`window.vectorLab`), the xAPI statement of
+ * a task message (built with the first task result: messages.ts) and the embed instance's
+ * state-file and PNG code (state-io.ts, loaded just after the first frame: embed.ts). tests/e2e/layout.test.ts
  * checks in Chromium that these (and the lab's own lazy chunks: the task machinery, OrbitControls,
  * Share & export) are requested only after the first draw call.
  */
 function deferredKey(k: string, demos: ReadonlySet<string>): boolean {
   return demos.has(k) || /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k)
-    || k === 'src/ui/gui-panel.ts' || k === 'src/app/api.ts' || k === 'src/tasks/xapi.ts';
+    || k === 'src/ui/gui-panel.ts' || k === 'src/app/api.ts' || k === 'src/tasks/xapi.ts' || k === 'src/app/state-io.ts';
 }
 
 /** Every demo's id, in the registry's order (src/demos/registry.ts: one `import x from './<id>'` per demo). */
