@@ -8,6 +8,10 @@
  *
  * It loads only the linked demo's module before drawing it (catalogue.ts); the other demos
  * follow after the first frame (for the demo list, shown when the link names no known demo).
+ * So do the postMessage code (messages.ts) and the instance's state-file and PNG code
+ * (state-io.ts): until the bridge to the parent is connected, the parent's messages wait in an
+ * inbox and what the demo does is recorded, so the parent gets what it would have got from a
+ * bridge connected at once — `ready`, the errors, the changes, in that order, then the answers.
  */
 import type * as ApiModule from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
@@ -15,7 +19,8 @@ import { createLab } from './create-lab';
 import { FrameHeight } from './frame-size';
 import type { Lab } from './lab';
 import { clip, parseLink, type ParsedLink } from './link-options';
-import { connectParent, type FrameError } from './messages';
+import type * as MessagesModule from './messages';
+import type { EarlyEvent, FrameError } from './messages';
 import { lazyModule } from './module-source';
 import { lazyTasks } from './task-loader';
 import { afterNextFrame } from '../ui/dom';
@@ -30,20 +35,57 @@ let lti = false;
 /** The instance's state-file and PNG code (create-lab.ts' io): not needed to draw, loaded just after the first frame. */
 const lazyIo = lazyModule(() => import('./state-io'));
 
+/** How long a frame that draws nothing waits before it connects to its parent anyway (see {@link soon}). */
+const UNDRAWN_MS = 1000;
+/** The postMessage code, once loaded (just after the first frame of the first demo). */
+let messages: typeof MessagesModule | null = null;
+const framed = window.parent !== window;
+/** True while a demo is connected to the parent (messages.ts' bridge answers then). */
+let connected = false;
+/** The parent's messages that came while no demo was connected (loading, or messages.ts not in yet): answered in order by the next. */
+const inbox: MessageEvent[] = [];
+/** While the demo shown waits for messages.ts: what it did, to be posted after its `ready`. */
+let early: EarlyEvent[] | null = null;
+if (framed) {
+  window.addEventListener('message', (e) => {
+    if (!connected && e.source === window.parent) inbox.push(e);
+  });
+}
+
 /** Posts the content height to the parent (and Canvas' message with lti=1). */
 const frameHeight = new FrameHeight({
   window,
   post: (height) => {
-    if (window.parent === window) return;
+    if (!framed) return;
     const to = origin ?? '*';
-    try {
-      window.parent.postMessage({ type: 'vector-lab:resize', height }, to);
-      if (lti) window.parent.postMessage({ subject: 'lti.frameResize', height }, to);
-    } catch {
-      /* the parent went away */
-    }
+    const withLti = lti;
+    const send = () => {
+      try {
+        window.parent.postMessage({ type: 'vector-lab:resize', height }, to);
+        if (withLti) window.parent.postMessage({ subject: 'lti.frameResize', height }, to);
+      } catch {
+        /* the parent went away */
+      }
+    };
+    if (early) early.push({ kind: 'post', send });
+    else send();
   },
 });
+
+/**
+ * Runs `f` once, after the next frame — or after `ms` when no frame comes first: a hidden frame
+ * (display: none, a background tab, an off-screen cross-origin iframe) draws none, and its
+ * parent must still hear `ready` and get its answers.
+ */
+function soon(f: () => void, ms: number): void {
+  let done = false;
+  const once = () => {
+    if (!done) f();
+    done = true;
+  };
+  afterNextFrame(once);
+  setTimeout(once, ms);
+}
 
 /** What went wrong while loading, for the parent page. */
 function loadErrors(lab: Lab, link: ParsedLink): FrameError[] {
@@ -96,10 +138,38 @@ async function start(): Promise<void> {
   if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;
   lti = link.lti;
-  const disconnect = connectParent(instance, { window, origin: link.origin, errors: loadErrors(lab, link) });
+  let disconnect: () => void = () => undefined;
+  let offEarly: (() => void)[] = [];
+  if (framed) {
+    const errors = loadErrors(lab, link);
+    const ready = { demo: instance.demo, state: instance.getState(), task: instance.getTask() };
+    const events: EarlyEvent[] = [];
+    const connect = (m: typeof MessagesModule) => {
+      for (const off of offEarly) off();
+      early = null;
+      connected = true;
+      disconnect = m.connectParent(instance, { window, origin: link.origin, errors, early: { ready, events, inbox: inbox.splice(0) } });
+    };
+    if (messages) connect(messages);
+    else {
+      // Not needed to draw: the bridge is connected just after the first frame, with what happened until then.
+      early = events;
+      offEarly = [
+        instance.on('change', (detail) => events.push({ kind: 'change', detail })),
+        instance.on('task', (result) => events.push({ kind: 'task', result, prompt: instance.getTask()?.prompt })),
+      ];
+      soon(() => void import('./messages').then((m) => {
+        messages = m;
+        if (run === generation) connect(m);
+      }, (e: unknown) => console.error('Vector Geometry Lab: the messages to the page could not be loaded', e)), UNDRAWN_MS);
+    }
+  }
   if (!lab.tasks.bar) frameHeight.watch([]);
   lab.tasks.onBar((bar) => frameHeight.watch([bar]));
   stop = () => {
+    for (const off of offEarly) off();
+    early = null;
+    connected = false;
     disconnect();
     instance.destroy();
   };

@@ -6,7 +6,8 @@
  *   { type: 'vector-lab:set-state', state: { r: 3 }, requestId? }
  *   { type: 'vector-lab:check', requestId? }                      check the task now (the host's Submit)
  * and receives
- *   { type: 'vector-lab:ready',  demo, state, task }                             once, at start
+ *   { type: 'vector-lab:ready',  demo, state, task }                             once, at start (embed.html:
+ *                                just after its first frame; what the parent sent before is answered after it)
  *   { type: 'vector-lab:state',  reason: 'change', demo, state }                 after every change
  *   { type: 'vector-lab:state',  reason: 'get', demo, state, camera, requestId } the answer to get-state
  *   { type: 'vector-lab:state',  reason: 'set', demo, state, applied, rejected, requestId }
@@ -22,7 +23,7 @@
  * Nothing in a message is ever evaluated or inserted as HTML; state values are validated
  * against the demo's inputs like a link's.
  */
-import type { TaskResultJSON, VectorLabInstance } from '../lib/types';
+import type { ChangeDetail, DemoStateJSON, TaskInfoJSON, TaskResultJSON, VectorLabInstance } from '../lib/types';
 import type { XapiStatement } from '../tasks/xapi';
 
 export type RequestId = string | number;
@@ -75,6 +76,27 @@ export interface FrameError {
   readonly message: string;
 }
 
+/** Something the frame did before its bridge was connected, to be posted after `ready` (see {@link EarlyStart}). */
+export type EarlyEvent =
+  | { readonly kind: 'change'; readonly detail: ChangeDetail }
+  | { readonly kind: 'task'; readonly result: TaskResultJSON; readonly prompt?: string }
+  /** A message of the frame's own (the resize messages, frame-size.ts), sent as it is. */
+  | { readonly kind: 'post'; readonly send: () => void };
+
+/**
+ * A bridge connected after the demo was shown (embed.html connects it just after its first
+ * frame, when this module is in): what the parent would have heard and said meanwhile, so that
+ * it gets the same messages, in the same order, as from a bridge connected at once.
+ */
+export interface EarlyStart {
+  /** The instance as it was shown: what `ready` says. */
+  readonly ready: { readonly demo: string | null; readonly state: DemoStateJSON | null; readonly task: TaskInfoJSON | null };
+  /** What it did since, in order: posted after `ready` and the errors. */
+  readonly events: readonly EarlyEvent[];
+  /** The parent's messages meanwhile (from its window; the origin is checked here): answered after those, in order. */
+  readonly inbox: readonly MessageEvent[];
+}
+
 export interface ParentBridgeOptions {
   /** The frame's window (embed.html's `window`). */
   readonly window: Window;
@@ -82,6 +104,8 @@ export interface ParentBridgeOptions {
   readonly origin?: string;
   /** What went wrong while loading: posted as `vector-lab:error` messages right after `ready`. */
   readonly errors?: readonly FrameError[];
+  /** What happened before this call, when the bridge is connected after the demo was shown. */
+  readonly early?: EarlyStart;
 }
 
 /**
@@ -154,13 +178,23 @@ export function connectParent(instance: VectorLabInstance, opts: ParentBridgeOpt
   /** True while answering a vector-lab:check (its answer is the request's, not a second message). */
   let requesting = false;
   win.addEventListener('message', onMessage);
-  const off = instance.on('change', (d) => post({ type: 'vector-lab:state', reason: 'change', demo: d.demo, state: d.state }));
-  const offTask = instance.on('task', (r) => {
-    if (!requesting) post(taskMessage(r, 'check', instance.getTask()?.prompt));
-  });
-  const task = instance.getTask();
-  post({ type: 'vector-lab:ready', demo: instance.demo, state: instance.getState(), task: task ? { id: task.id, prompt: task.prompt } : null });
+  const changed = (d: ChangeDetail) => post({ type: 'vector-lab:state', reason: 'change', demo: d.demo, state: d.state });
+  const checked = (r: TaskResultJSON, prompt = instance.getTask()?.prompt) => {
+    if (!requesting) post(taskMessage(r, 'check', prompt));
+  };
+  const off = instance.on('change', changed);
+  const offTask = instance.on('task', (r) => checked(r));
+  const early = opts.early;
+  const shown = early?.ready ?? { demo: instance.demo, state: instance.getState(), task: instance.getTask() };
+  const task = shown.task;
+  post({ type: 'vector-lab:ready', demo: shown.demo, state: shown.state, task: task ? { id: task.id, prompt: task.prompt } : null });
   for (const e of opts.errors ?? []) post({ type: 'vector-lab:error', reason: e.reason, message: e.message });
+  for (const e of early?.events ?? []) {
+    if (e.kind === 'change') changed(e.detail);
+    else if (e.kind === 'task') checked(e.result, e.prompt);
+    else e.send();
+  }
+  for (const e of early?.inbox ?? []) onMessage(e);
   return () => {
     win.removeEventListener('message', onMessage);
     off();

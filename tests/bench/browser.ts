@@ -127,7 +127,7 @@ function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number;
  */
 function deferredKey(k: string, demos: ReadonlySet<string>): boolean {
   return demos.has(k) || /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k)
-    || k === 'src/ui/gui-panel.ts' || k === 'src/app/api.ts' || k === 'src/tasks/xapi.ts' || k === 'src/app/state-io.ts';
+    || k === 'src/ui/gui-panel.ts' || k === 'src/app/api.ts' || k === 'src/tasks/xapi.ts' || k === 'src/app/state-io.ts' || k === 'src/app/messages.ts';
 }
 
 /** Every demo's id, in the registry's order (src/demos/registry.ts: one `import x from './<id>'` per demo). */

@@ -3,7 +3,8 @@
 // mount + slider) render and stay independent; a host page's setState moves the scene and the
 // readouts; destroy() leaves no canvas, WebGL context or listener behind (20 mounts); several
 // mounts on one page; the custom element follows its attributes; postMessage get / set / change
-// across the iframe with malformed messages ignored; the embed options; and an embed does not
+// across the iframe with malformed messages ignored, and those sent before its code is in answered
+// in order after ready; the embed options; and an embed does not
 // take the page's wheel until clicked.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -540,6 +541,55 @@ describe('embed.html and postMessage', () => {
     // Chromium warns about the messages addressed to course.example.org, which were not delivered here.
     expect(o.console.problems().filter((p) => !p.includes("target origin provided ('https://course.example.org')"))).toEqual([]);
     expect(o.foreign).toEqual([]);
+  });
+});
+
+describe('embed.html and postMessage before its code is in', () => {
+  it('messages sent as soon as the frame has loaded (before its demo, and its postMessage code, are in) are all answered, in order, after ready', async () => {
+    // The iframe's load event comes before its demo's module (and, after the first frame, messages.ts) is in.
+    const url = hostPage(env, 'host-early.html', html(`
+      <iframe id="f" src="./embed.html#demo=ray-sphere" style="width: 640px; height: 400px; border: 0"></iframe>
+      <script>
+        window.msgs = [];
+        const f = document.getElementById('f');
+        window.addEventListener('message', (e) => window.msgs.push({ data: e.data, fromFrame: e.source === f.contentWindow }));
+        f.addEventListener('load', () => {
+          window.readyBeforeLoad = window.msgs.some((m) => m.data?.type === 'vector-lab:ready');
+          const w = f.contentWindow;
+          w.postMessage({ type: 'vector-lab:get-state', requestId: 'early-get' }, '*');
+          w.postMessage({ type: 'vector-lab:set-state', state: { r: 3 }, requestId: 'early-set' }, '*');
+          w.postMessage({ type: 'vector-lab:bogus' }, '*');
+          w.postMessage({ type: 'vector-lab:get-state', requestId: 'early-get-2' }, '*');
+          w.postMessage({ type: 'vector-lab:check', requestId: 'early-check' }, '*');
+        }, { once: true });
+      </script>`));
+    const o = await open(url);
+    const { page } = o;
+    const frame = await embedFrame(page, '#f');
+    await page.waitForFunction(() => window.msgs.some((m) => m.data?.requestId === 'early-check'));
+    expect(await page.evaluate(() => (window as unknown as { readyBeforeLoad: boolean }).readyBeforeLoad)).toBe(false);
+    const got = await page.evaluate(() => window.msgs.filter((m) => m.fromFrame && m.data?.type !== 'vector-lab:resize').map((m) => m.data));
+    expect(got.map((m) => [m.type, m.reason ?? null, m.requestId ?? null])).toEqual([
+      ['vector-lab:ready', null, null],
+      ['vector-lab:state', 'get', 'early-get'],
+      ['vector-lab:state', 'change', null],
+      ['vector-lab:state', 'set', 'early-set'],
+      ['vector-lab:state', 'get', 'early-get-2'],
+      ['vector-lab:error', 'task', 'early-check'],
+    ]);
+    expect(got[0]).toMatchObject({ demo: 'ray-sphere', task: null });
+    expect(got[0].state.r).toBe(5); // the demo as it was first shown
+    expect(got[1].state.r).toBe(5);
+    expect(got[1].camera.position).toHaveLength(3);
+    expect(got[2].state.r).toBe(3);
+    expect(got[3]).toMatchObject({ applied: ['r'], rejected: [] });
+    expect(got[4].state).toEqual(await frame.evaluate(() => window.vectorLab.getState()));
+    expect(got[4].state.r).toBe(3);
+    // The content height came too (once, the frame's own height), after ready.
+    const all = await page.evaluate(() => window.msgs.filter((m) => m.fromFrame).map((m) => m.data.type));
+    expect(all.indexOf('vector-lab:resize')).toBeGreaterThan(all.indexOf('vector-lab:ready'));
+    expect(await page.evaluate(() => window.msgs.filter((m) => m.fromFrame && m.data.type === 'vector-lab:resize').map((m) => m.data.height))).toEqual([400]);
+    expectClean(o);
   });
 });
 

@@ -247,17 +247,19 @@ describe('the stage', () => {
     }
   });
 
-  it('a deep link without task= requests the task machinery, the orbit controls, the formula panel, Share & export, the state-file and PNG code and the API only after its first frame (the embed: no task chunk at all)', () => {
+  it('a deep link without task= requests the task machinery, the orbit controls, the formula panel, Share & export, the state-file and PNG code, the embed's postMessage code and the API only after its first frame (the embed: no task chunk at all)', () => {
     const file = (r: { name: string }) => r.name.split('/').pop()!;
     for (const [i, where] of ['lab page', 'embed'].entries()) {
       const { firstDraw, resources } = deepLink[i];
-      const chunk = /^(task-control|xapi|OrbitControls|formula-panel|lab-io|state-io|export|traced-image-api|api)-[\w-]+\.js$/;
+      const chunk = /^(task-control|xapi|OrbitControls|formula-panel|lab-io|state-io|export|messages|traced-image-api|api)-[\w-]+\.js$/;
       const deferred = resources.filter((r) => chunk.test(file(r)));
       for (const r of deferred) expect(r.start, `${where}: ${file(r)} requested after the first frame`).toBeGreaterThan(firstDraw!);
       const kinds = deferred.map((r) => file(r).match(chunk)![1]);
       // window.vectorLab (the API) was there, and its idle() waited for the orbit controls (and the lab page's Share & export): they came, after the frame.
-      // The state-file and PNG code (state-io, export) comes with Share & export on the lab page, and just after the first frame in the embed (its instance's toPNG / exportState / importState).
-      expect(kinds, where).toEqual(expect.arrayContaining(where === 'lab page' ? ['api', 'OrbitControls', 'formula-panel', 'lab-io', 'state-io', 'export'] : ['api', 'OrbitControls', 'formula-panel', 'state-io', 'export']));
+      // The state-file and PNG code (state-io, export) comes with Share & export on the lab page, and just after the first frame in the embed (its instance's toPNG / exportState / importState),
+      // as does the embed's postMessage code (its parent's messages wait until then).
+      expect(kinds, where).toEqual(expect.arrayContaining(where === 'lab page' ? ['api', 'OrbitControls', 'formula-panel', 'lab-io', 'state-io', 'export'] : ['api', 'OrbitControls', 'formula-panel', 'state-io', 'export', 'messages']));
+      if (where === 'lab page') expect(kinds, `${where}: no postMessage code`).not.toContain('messages');
       if (where === 'embed') expect(kinds.filter((k) => k === 'task-control' || k === 'xapi' || k === 'lab-io'), `${where}: no task, no Share & export`).toEqual([]);
       expect(kinds, `${where}: not the ray tracer's helpers`).not.toContain('traced-image-api');
     }
