@@ -247,7 +247,7 @@ describe('the stage', () => {
     }
   });
 
-  it('a deep link without task= requests the task machinery, the orbit controls, the formula panel, Share & export, the state-file and PNG code, the embed's postMessage code and the API only after its first frame (the embed: no task chunk at all)', () => {
+  it('a deep link without task= requests the task machinery, the orbit controls, the formula panel, Share & export, the state-file and PNG code, the embed’s postMessage code and the API only after its first frame (the embed: no task chunk at all)', () => {
     const file = (r: { name: string }) => r.name.split('/').pop()!;
     for (const [i, where] of ['lab page', 'embed'].entries()) {
       const { firstDraw, resources } = deepLink[i];
