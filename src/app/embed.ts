@@ -80,8 +80,9 @@ const frameHeight = new FrameHeight({
 function soon(f: () => void, ms: number): void {
   let done = false;
   const once = () => {
-    if (!done) f();
+    if (done) return;
     done = true;
+    f();
   };
   afterNextFrame(once);
   setTimeout(once, ms);
