@@ -23,6 +23,7 @@ import type * as MessagesModule from './messages';
 import type { EarlyEvent, FrameError } from './messages';
 import { lazyModule } from './module-source';
 import { lazyTasks } from './task-loader';
+import { afterNextFrameOr } from '../ui/after-frame';
 import { afterNextFrame } from '../ui/dom';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
@@ -35,7 +36,7 @@ let lti = false;
 /** The instance's state-file and PNG code (create-lab.ts' io): not needed to draw, loaded just after the first frame. */
 const lazyIo = lazyModule(() => import('./state-io'));
 
-/** How long a frame that draws nothing waits before it connects to its parent anyway (see {@link soon}). */
+/** How long a frame that draws nothing (a hidden one) waits before it connects to its parent anyway. */
 const UNDRAWN_MS = 1000;
 /** The postMessage code, once loaded (just after the first frame of the first demo). */
 let messages: typeof MessagesModule | null = null;
@@ -71,22 +72,6 @@ const frameHeight = new FrameHeight({
     else send();
   },
 });
-
-/**
- * Runs `f` once, after the next frame — or after `ms` when no frame comes first: a hidden frame
- * (display: none, a background tab, an off-screen cross-origin iframe) draws none, and its
- * parent must still hear `ready` and get its answers.
- */
-function soon(f: () => void, ms: number): void {
-  let done = false;
-  const once = () => {
-    if (done) return;
-    done = true;
-    f();
-  };
-  afterNextFrame(once);
-  setTimeout(once, ms);
-}
 
 /** What went wrong while loading, for the parent page. */
 function loadErrors(lab: Lab, link: ParsedLink): FrameError[] {
@@ -159,10 +144,10 @@ async function start(): Promise<void> {
         instance.on('change', (detail) => events.push({ kind: 'change', detail })),
         instance.on('task', (result) => events.push({ kind: 'task', result, prompt: instance.getTask()?.prompt })),
       ];
-      soon(() => void import('./messages').then((m) => {
+      afterNextFrameOr(UNDRAWN_MS, () => void import('./messages').then((m) => {
         messages = m;
         if (run === generation) connect(m);
-      }, (e: unknown) => console.error('Vector Geometry Lab: the messages to the page could not be loaded', e)), UNDRAWN_MS);
+      }, (e: unknown) => console.error('Vector Geometry Lab: the messages to the page could not be loaded', e)));
     }
   }
   if (!lab.tasks.bar) frameHeight.watch([]);
