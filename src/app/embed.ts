@@ -8,6 +8,10 @@
  *
  * It loads only the linked demo's module before drawing it (catalogue.ts); the other demos
  * follow after the first frame (for the demo list, shown when the link names no known demo).
+ * So do the postMessage code (messages.ts) and the instance's state-file and PNG code
+ * (state-io.ts): until the bridge to the parent is connected, the parent's messages wait in an
+ * inbox and what the demo does is recorded, so the parent gets what it would have got from a
+ * bridge connected at once — `ready`, the errors, the changes, in that order, then the answers.
  */
 import type * as ApiModule from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from './catalogue';
@@ -15,8 +19,11 @@ import { createLab } from './create-lab';
 import { FrameHeight } from './frame-size';
 import type { Lab } from './lab';
 import { clip, parseLink, type ParsedLink } from './link-options';
-import { connectParent, type FrameError } from './messages';
+import type * as MessagesModule from './messages';
+import type { EarlyEvent, FrameError } from './messages';
+import { lazyModule } from './module-source';
 import { lazyTasks } from './task-loader';
+import { afterNextFrameOr } from '../ui/after-frame';
 import { afterNextFrame } from '../ui/dom';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
@@ -26,19 +33,43 @@ let origin: string | undefined;
 /** The automation API's module, once loaded (just after the first frame of the first demo). */
 let api: typeof ApiModule | null = null;
 let lti = false;
+/** The instance's state-file and PNG code (create-lab.ts' io): not needed to draw, loaded just after the first frame. */
+const lazyIo = lazyModule(() => import('./state-io'));
+
+/** How long a frame that draws nothing (a hidden one) waits before it connects to its parent anyway. */
+const UNDRAWN_MS = 1000;
+/** The postMessage code, once loaded (just after the first frame of the first demo). */
+let messages: typeof MessagesModule | null = null;
+const framed = window.parent !== window;
+/** True while a demo is connected to the parent (messages.ts' bridge answers then). */
+let connected = false;
+/** The parent's messages that came while no demo was connected (loading, or messages.ts not in yet): answered in order by the next. */
+const inbox: MessageEvent[] = [];
+/** While the demo shown waits for messages.ts: what it did, to be posted after its `ready`. */
+let early: EarlyEvent[] | null = null;
+if (framed) {
+  window.addEventListener('message', (e) => {
+    if (!connected && e.source === window.parent) inbox.push(e);
+  });
+}
 
 /** Posts the content height to the parent (and Canvas' message with lti=1). */
 const frameHeight = new FrameHeight({
   window,
   post: (height) => {
-    if (window.parent === window) return;
+    if (!framed) return;
     const to = origin ?? '*';
-    try {
-      window.parent.postMessage({ type: 'vector-lab:resize', height }, to);
-      if (lti) window.parent.postMessage({ subject: 'lti.frameResize', height }, to);
-    } catch {
-      /* the parent went away */
-    }
+    const withLti = lti;
+    const send = () => {
+      try {
+        window.parent.postMessage({ type: 'vector-lab:resize', height }, to);
+        if (withLti) window.parent.postMessage({ subject: 'lti.frameResize', height }, to);
+      } catch {
+        /* the parent went away */
+      }
+    };
+    if (early) early.push({ kind: 'post', send });
+    else send();
   },
 });
 
@@ -79,7 +110,8 @@ async function start(): Promise<void> {
   const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : await loadCatalogue();
   if (run !== generation) return;
   const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
-  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks });
+  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks, io: lazyIo });
+  afterNextFrame(() => void lazyIo.load().catch(() => undefined)); // toPNG would wait for it; exportState cannot
   if (api) window.vectorLab = api.createApi(lab);
   else {
     // Not needed to draw: `window.vectorLab` appears just after the first frame.
@@ -92,10 +124,38 @@ async function start(): Promise<void> {
   if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;
   lti = link.lti;
-  const disconnect = connectParent(instance, { window, origin: link.origin, errors: loadErrors(lab, link) });
+  let disconnect: () => void = () => undefined;
+  let offEarly: (() => void)[] = [];
+  if (framed) {
+    const errors = loadErrors(lab, link);
+    const ready = { demo: instance.demo, state: instance.getState(), task: instance.getTask() };
+    const events: EarlyEvent[] = [];
+    const connect = (m: typeof MessagesModule) => {
+      for (const off of offEarly) off();
+      early = null;
+      connected = true;
+      disconnect = m.connectParent(instance, { window, origin: link.origin, errors, early: { ready, events, inbox: inbox.splice(0) } });
+    };
+    if (messages) connect(messages);
+    else {
+      // Not needed to draw: the bridge is connected just after the first frame, with what happened until then.
+      early = events;
+      offEarly = [
+        instance.on('change', (detail) => events.push({ kind: 'change', detail })),
+        instance.on('task', (result) => events.push({ kind: 'task', result, prompt: instance.getTask()?.prompt })),
+      ];
+      afterNextFrameOr(UNDRAWN_MS, () => void import('./messages').then((m) => {
+        messages = m;
+        if (run === generation) connect(m);
+      }, (e: unknown) => console.error('Vector Geometry Lab: the messages to the page could not be loaded', e)));
+    }
+  }
   if (!lab.tasks.bar) frameHeight.watch([]);
   lab.tasks.onBar((bar) => frameHeight.watch([bar]));
   stop = () => {
+    for (const off of offEarly) off();
+    early = null;
+    connected = false;
     disconnect();
     instance.destroy();
   };
