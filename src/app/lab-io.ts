@@ -7,7 +7,8 @@
 import { download, fileName, pickFile, readFileText } from '../ui/export';
 import type { ShareCallbacks } from '../ui/share';
 import type { LabCore } from './lab-types';
-import { clip, formatLink, iframeSnippet, linkUrl, type EmbedLayout } from './link-options';
+import { formatLink, iframeSnippet, linkUrl } from './link-format';
+import { clip, type EmbedLayout } from './link-options';
 import { importStateText, scenePng, stateFile } from './state-io';
 import { hasTracedImage } from './traced-demo';
 

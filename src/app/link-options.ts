@@ -6,12 +6,11 @@
  *   embed.html#demo=ray-sphere&state={…}&panel=none&controls=none&readonly&camera=…&origin=https://…
  *   embed.html#demo=ray-sphere&task=graze&persist=lesson3-q1&lti=1          (a task: issue 10)
  *
- * Everything here is pure and never throws: each problem becomes a plain-text line for the
+ * Writing links (Share & export) is link-format.ts's job. Everything here is pure and never throws: each problem becomes a plain-text line for the
  * notice ("Ignored …"), and the option keeps its default.
  */
-import type { WorldOptions } from '../scene/world';
 import type { CameraView } from '../ui/export';
-import { formatHash, hashParams, parseHash, type ParsedHash } from './url-state';
+import { hashParams, parseHash, type ParsedHash } from './url-state';
 
 export type { CameraView };
 
@@ -63,15 +62,6 @@ export function parseCamera(value: unknown): { ok: true; value: CameraView } | {
   const d = Math.hypot(position[0] - target[0], position[1] - target[1], position[2] - target[2]);
   if (!(d > 1e-6)) return { ok: false, reason: 'the position equals the target' };
   return { ok: true, value: { position: [...position], target: [...target] } };
-}
-
-/** The link form of a camera: six numbers, 4 decimals (a tenth of a micro-unit is invisible). */
-export function formatCamera(c: CameraView): string {
-  const r = (x: number) => {
-    const v = Math.round(x * 1e4) / 1e4;
-    return String(v === 0 ? 0 : v);
-  };
-  return [...c.position, ...c.target].map(r).join(',');
 }
 
 /** Everything a link (lab or embed) says, validated. */
@@ -182,43 +172,4 @@ export function parseLink(hash: string, kind: 'lab' | 'embed'): ParsedLink {
 /** The `&task=…` part of a link for a task parameter (a built-in id or a spec's JSON text); '' for none. */
 export function taskHashPart(task: string | null | undefined): string {
   return task ? `&task=${encodeURIComponent(task)}` : '';
-}
-
-/** What a link to a demo carries. */
-export interface LinkSpec {
-  readonly demo: string;
-  readonly state: unknown;
-  readonly world: WorldOptions;
-  readonly camera?: CameraView | null;
-  readonly layout?: Partial<EmbedLayout>;
-  /** The task shown (its link form: a built-in id or a spec's JSON text), if any. */
-  readonly task?: string | null;
-}
-
-/** The hash of a lab or embed link (default options are left out). */
-export function formatLink(spec: LinkSpec): string {
-  let h = formatHash(spec.demo, spec.state, spec.world);
-  const l = spec.layout;
-  if (l?.panel === false) h += '&panel=none';
-  if (l?.controls === false) h += '&controls=none';
-  if (l?.readonly === true) h += '&readonly';
-  if (spec.camera) h += `&camera=${formatCamera(spec.camera)}`;
-  return h + taskHashPart(spec.task);
-}
-
-/** The page a link opens: `page` (a URL of the lab or embed page) without its hash, plus the hash. */
-export function linkUrl(page: string, hash: string): string {
-  const i = page.indexOf('#');
-  return (i < 0 ? page : page.slice(0, i)) + hash;
-}
-
-/** Escapes text for an HTML attribute value in double or single quotes. */
-export function escapeAttribute(text: string): string {
-  return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/'/g, '&#39;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
-}
-
-/** The iframe snippet a course author pastes into a page. */
-export function iframeSnippet(embedUrl: string, title: string): string {
-  return `<iframe src="${escapeAttribute(embedUrl)}" title="${escapeAttribute(title)}" width="100%" height="480" `
-    + `style="border: 0; max-width: 960px" loading="lazy" allow="clipboard-write"></iframe>`;
 }

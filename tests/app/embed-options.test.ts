@@ -2,9 +2,8 @@
 // unknown keys), link formatting, the iframe snippet's escaping, postMessage validation,
 // state files, mount option checks and the value limits of states from outside.
 import { describe, expect, it } from 'vitest';
-import {
-  escapeAttribute, formatCamera, formatLink, iframeSnippet, linkUrl, parseCamera, parseLink, parseOrigin,
-} from '../../src/app/link-options';
+import { escapeAttribute, formatCamera, formatLink, iframeSnippet, linkUrl } from '../../src/app/link-format';
+import { parseCamera, parseLink, parseOrigin } from '../../src/app/link-options';
 import { parseParentMessage } from '../../src/app/messages';
 import { normalizeOptions } from '../../src/app/create-lab';
 import { validatePartial } from '../../src/app/state';

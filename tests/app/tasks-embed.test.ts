@@ -4,7 +4,8 @@
 // xAPI statement), task parameters resolved against a demo, and the frame's content height.
 import { describe, expect, it } from 'vitest';
 import { contentHeight, MIN_FIGURE } from '../../src/app/frame-size';
-import { formatLink, parseLink, parsePersistKey, taskHashPart } from '../../src/app/link-options';
+import { formatLink } from '../../src/app/link-format';
+import { parseLink, parsePersistKey, taskHashPart } from '../../src/app/link-options';
 import { parseParentMessage, taskMessage } from '../../src/app/messages';
 import { normalizeOptions } from '../../src/app/create-lab';
 import { resolveTaskParam } from '../../src/app/task-control';
