@@ -16,6 +16,7 @@
  * Every change runs {@link Lab.update}: the demo's compute → draw → formula → readouts
  * (run-demo.ts, guarded), then the scene, the handles and the panels.
  */
+import { isDemoLoaded, loadDemo } from '../demos/load';
 import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import type { SceneView } from '../scene/view';
@@ -37,7 +38,7 @@ import type { ChangeEvent, LabCore, LabOptions, OpenTaskOptions, SetStateResult,
 import { DEFAULT_LAYOUT, taskHashPart, type CameraView, type EmbedLayout } from './link-options';
 import { Panels } from './panels';
 import { SceneDescription, sceneSentence } from './scene-description';
-import { NO_OUTPUTS, plainReadouts, runDemo, type DemoOutputs } from './run-demo';
+import { errorText, NO_OUTPUTS, plainReadouts, runDemo, type DemoOutputs } from './run-demo';
 import { DemoSession } from './session';
 import { buildSkeleton, listenHistoryKeys, type Skeleton } from './skeleton';
 import { Stage } from './stage';
@@ -85,6 +86,9 @@ export class Lab implements LabCore {
   private readonly afterFirstFrame: Promise<void>;
   /** The task being worked on (issue 10), if any. */
   readonly tasks: TaskSlot;
+  /** Demos' deferred code being loaded after their first frame (DemoDefinition.load; idle() waits for it), and the loads that failed. */
+  private loading: Promise<unknown> = Promise.resolve();
+  private readonly loadErrors = new Map<DemoDefinition<any>, string>();
   private outputs: DemoOutputs = NO_OUTPUTS;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
@@ -283,6 +287,7 @@ export class Lab implements LabCore {
     this.stage.open(demo.dim, switching, demo.view);
     this.camera?.label();
     this.update({ fit: true });
+    this.loadAfterFirstFrame(demo);
     this.applyLocks();
     if (opts.camera) this.setCamera(opts.camera);
     if (this.layout === 'embed') {
@@ -307,10 +312,12 @@ export class Lab implements LabCore {
     const demo = this.demos.find((d) => d.id === id);
     if (!demo) return this.show(id, opts);
     this.tasks.stop();
+    // The task's checks need the demo's complete result: its deferred code first (types.ts `load`).
+    const needs = isDemoLoaded(demo) ? undefined : loadDemo(demo);
     this.tasks.whenReady((control, m) => this.openTaskWith(control, m, demo, task, opts), (e) => {
       console.error('Vector Geometry Lab: the task could not be loaded', e);
       this.show(id, { ...opts, push: false, keepTask: true, notice: 'The task could not be loaded (a network problem?). Reload the page to try again.' });
-    });
+    }, needs);
     return true;
   }
 
@@ -580,6 +587,7 @@ export class Lab implements LabCore {
   /** Resolves when the scene has been drawn and the formula typeset for the current state (after a move to a task's solution). */
   async idle(): Promise<void> {
     await this.afterFirstFrame;
+    await this.loading;
     await this.pendingCatalogue;
     await this.tasks.idle();
     await this.panels.idle();
@@ -663,7 +671,9 @@ export class Lab implements LabCore {
     if (!demo) return;
     const state = this.session.state;
     const t0 = performance.now();
-    const own = runDemo(demo, state);
+    const run = runDemo(demo, state);
+    const loadError = this.loadErrors.get(demo);
+    const own = loadError ? { ...run, error: loadError } : run;
     const out = withContributions(own, this.panels.contribute({ demo, state, result: own.result }));
     this.outputs = out;
     const tDemo = performance.now();
@@ -681,6 +691,23 @@ export class Lab implements LabCore {
     if (opts.quiet) return;
     this.url.schedule(this.session.inGesture);
     this.emit();
+  }
+
+  /**
+   * Just after the demo's first frame, its deferred code (DemoDefinition.load, types.ts); then
+   * the demo runs again if it is still shown, now with its complete result. A failed load is the
+   * demo's error in the panel (tried again the next time the demo is shown).
+   */
+  private loadAfterFirstFrame(demo: DemoDefinition<any>): void {
+    if (isDemoLoaded(demo)) return;
+    this.loadErrors.delete(demo);
+    const loaded = new Promise<void>((resolve) => afterNextFrame(resolve)).then(() => loadDemo(demo)).catch((e: unknown) => {
+      console.error(`Vector Geometry Lab: ${demo.id} could not load its code`, e);
+      this.loadErrors.set(demo, `This demo could not load the rest of its code (a network problem?): ${errorText(e)}. Reload the page to try again.`);
+    }).then(() => {
+      if (!this.disposed && this.session.current === demo) this.update({ quiet: true });
+    });
+    this.loading = Promise.all([this.loading, loaded]);
   }
 
   /** The scene keeps its labels clear of what covers the canvas: the toolbar, the notice, an embed's Done button. */
@@ -733,7 +760,7 @@ export class Lab implements LabCore {
     }
     // The lab page loads the task machinery after its first frame (main.ts): the problems are
     // then known at once; before that the task opens when it has loaded (and its bar says them).
-    const resolved = this.tasks.module?.resolveTaskParam(task, demo);
+    const resolved = isDemoLoaded(demo) ? this.tasks.module?.resolveTaskParam(task, demo) : undefined;
     if (resolved?.kind === 'invalid') return resolved.errors;
     this.openTask(demo.id, task, { push: true });
     return [];

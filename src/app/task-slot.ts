@@ -54,16 +54,17 @@ export class TaskSlot {
   /**
    * Runs `open` with the task control and its module: at once when the module has loaded (the
    * return value is then true), else once it has — unless a stop, another open or dispose comes
-   * first. `failed` runs when the module could not be loaded.
+   * first. `needs`: something else the open waits for (the demo's deferred code). `failed` runs
+   * when the module (or `needs`) could not be loaded.
    */
-  whenReady(open: (control: TaskControl, m: TaskModule) => void, failed: (e: unknown) => void): boolean {
+  whenReady(open: (control: TaskControl, m: TaskModule) => void, failed: (e: unknown) => void, needs?: Promise<unknown>): boolean {
     const ticket = ++this.ticket;
     const m = this.source.module();
-    if (m) {
+    if (m && !needs) {
       open(this.ensure(m), m);
       return true;
     }
-    this.pending = this.source.load().then((mod) => {
+    this.pending = Promise.all([this.source.load(), needs]).then(([mod]) => {
       if (ticket === this.ticket && !this.disposed) open(this.ensure(mod), mod);
     }, (e: unknown) => {
       if (ticket === this.ticket && !this.disposed) failed(e);

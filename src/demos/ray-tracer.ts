@@ -2,13 +2,31 @@
 // viewer axes (topic 12) send a ray through each pixel; the ray–sphere, –ellipsoid, –plane,
 // –polygon and –polyhedron intersections (topics 18–24) find what it hits; the outward normal
 // (topic 11) shades it, shadow rays test each light, and reflection rays (topic 17) bounce.
-import { add, scale, type Vec3 } from '../core';
-import { compileScene, tracePixel, type CameraFrame, type CompiledScene, type PixelTrace, type RayNode, type TraceOptions, type TraceScene } from '../trace';
+//
+// The first picture (the scene, the lights, the camera, its frame, the image plane, the picked
+// pixel) needs none of the intersection code: the ray tree of the picked pixel comes from
+// lib/tracer-trace.ts, which `load` brings in just after the first frame (issue 7). Only the
+// modules imported here are on a deep link's first-frame path.
+import type { Vec3 } from '../core/types';
+import { add, scale } from '../core/vectors';
+import { compileScene, primaryDirection, type CameraFrame, type CompiledScene } from '../trace/compile';
+import type { PixelTrace, RayNode, TraceOptions, TraceScene } from '../trace/types';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo, type FormulaView, type InputSpec } from './types';
 import { numText, ptText } from './format';
-import { IMAGE_HEIGHT, IMAGE_WIDTH, OBJECT, PICK, SCENE_DEFAULTS, optionsOf, pickedPixel, sceneOf } from './lib/tracer-scene';
-import { imagePlane, rayChain, stepLines, treeDrawables, treeText } from './lib/tracer-tree';
+import { IMAGE_HEIGHT, IMAGE_WIDTH, OBJECT, PICK, SCENE_DEFAULTS, imagePlane, optionsOf, pickedPixel, sceneOf } from './lib/tracer-scene';
+
+/**
+ * The tracing code (lib/tracer-trace.ts) once `load` has brought it in: a cache of loaded code,
+ * the same for every state (not state itself); null until then, and compute then leaves the ray
+ * tree out.
+ */
+let tracing: typeof import('./lib/tracer-trace') | null = null;
+
+/** Loads the tracing code (once; a failed load is tried again on the next call). */
+function loadTracing(): Promise<void> {
+  return tracing ? Promise.resolve() : import('./lib/tracer-trace').then((m) => void (tracing = m));
+}
 
 export interface RayTracerResult {
   readonly scene: TraceScene;
@@ -18,8 +36,12 @@ export interface RayTracerResult {
   /** Null when the camera has no frame (lookat = eye, or up along the view): `cameraMessage` says why. */
   readonly compiled: CompiledScene | null;
   readonly cameraMessage: string | null;
+  /** The primary ray's direction v through the picked pixel (from the eye), or null without a frame. */
+  readonly primary: Vec3 | null;
+  /** True while the tracing code is still loading (before `load` resolves): `trace` is null and `nodes` empty. */
+  readonly tracing: boolean;
   readonly trace: PixelTrace | null;
-  /** The picked pixel's rays: primary, then each reflection. */
+  /** The picked pixel's rays: primary, then each reflection (empty while `tracing`). */
   readonly nodes: readonly RayNode[];
   /** The bounce shown (the state's step, at most the last ray of the tree). */
   readonly step: number;
@@ -132,25 +154,31 @@ export default defineDemo<RayTracerResult>({
       solution: { E: [1.57, 0.37, -0.41] },
     },
   ],
+  load: loadTracing,
   compute(state) {
     const scene = sceneOf(state);
     const options = optionsOf(state);
     const pixel = pickedPixel(state);
     const c = compileScene(scene);
-    if (c.kind !== 'ok') return { scene, options, pixel, compiled: null, cameraMessage: c.message, trace: null, nodes: [], step: 0 };
-    const trace = tracePixel(c.value, pixel[0], pixel[1], IMAGE_WIDTH, IMAGE_HEIGHT, options);
-    const nodes = rayChain(trace.ray);
+    const none = { scene, options, pixel, trace: null, nodes: [], step: 0 };
+    if (c.kind !== 'ok') return { ...none, compiled: null, cameraMessage: c.message, primary: null, tracing: false };
+    const d = new Float64Array(3);
+    primaryDirection(c.value.frame, pixel[0], pixel[1], IMAGE_WIDTH, IMAGE_HEIGHT, d, 0);
+    const primary: Vec3 = [d[0], d[1], d[2]];
+    if (!tracing) return { ...none, compiled: c.value, cameraMessage: null, primary, tracing: true };
+    const trace = tracing.tracePixel(c.value, pixel[0], pixel[1], IMAGE_WIDTH, IMAGE_HEIGHT, options);
+    const nodes = tracing.rayChain(trace.ray);
     const asked = state[PICK.step];
     const s = typeof asked === 'number' && Number.isFinite(asked) ? Math.round(asked) : 0;
-    return { scene, options, pixel, compiled: c.value, cameraMessage: null, trace, nodes, step: Math.max(0, Math.min(nodes.length - 1, s)) };
+    return { scene, options, pixel, compiled: c.value, cameraMessage: null, primary, tracing: false, trace, nodes, step: Math.max(0, Math.min(nodes.length - 1, s)) };
   },
   draw(_state, r) {
     // The pixel on the image plane at distance 1 is the tip of v (v = Vz + s_x Vx + s_y Vy).
-    const pixelAt = r.nodes.length ? add(r.nodes[0].origin, r.nodes[0].direction) : null;
+    const pixelAt = r.compiled && r.primary ? add(r.compiled.frame.eye, r.primary) : null;
     return [
       ...sceneDrawables(r.scene),
       ...cameraDrawables(r.scene, r.compiled?.frame ?? null, pixelAt, r.pixel),
-      ...treeDrawables(r.scene, r.nodes, r.step),
+      ...(tracing && r.nodes.length ? tracing.treeDrawables(r.scene, r.nodes, r.step) : []),
     ];
   },
   formula(_state, r): FormulaView {
@@ -161,7 +189,8 @@ export default defineDemo<RayTracerResult>({
         tone: 'warn',
       };
     }
-    const lines = stepLines(r.scene, r.compiled, r.nodes, r.step, r.pixel, r.options);
+    if (!tracing || r.tracing) return { lines: [], tone: 'ok', message: `Tracing the picked pixel (${r.pixel[0]}, ${r.pixel[1]})…` };
+    const lines = tracing.stepLines(r.scene, r.compiled, r.nodes, r.step, r.pixel, r.options);
     const last = r.nodes.length - 1;
     const which = r.step === 0 ? 'the primary ray' : `reflection ${r.step}`;
     const more = r.step < last ? ` Step on to bounce ${r.step + 1} to follow its reflection.` : '';
@@ -178,7 +207,7 @@ export default defineDemo<RayTracerResult>({
     return {
       pixel: [...r.pixel],
       rgba: r.trace ? [...r.trace.rgba] : null,
-      v: n0 ? n0.direction : null,
+      v: r.primary,
       object: hit ? hit.index : null,
       t: hit ? hit.t : null,
       P: hit ? hit.point : null,
@@ -198,8 +227,9 @@ export default defineDemo<RayTracerResult>({
     const { eye, lookat } = r.scene.camera;
     const camera = `The camera at the eye ${ptText(eye)} looks at ${ptText(lookat)}`;
     if (!r.compiled) return `${camera}, but it has no frame: ${r.cameraMessage}. Nothing can be traced.`;
+    if (!tracing || r.tracing) return `${camera}. Tracing the picked pixel (${r.pixel[0]}, ${r.pixel[1]})…`;
     const how = `depth ${r.options.depth}, ${r.options.offsetOrigins ? 'secondary rays offset off the surface' : 'no offset, so shadow acne shows'}`;
     const rgba = r.trace ? r.trace.rgba.slice(0, 3).map((x) => numText(x)).join(', ') : '';
-    return `${camera}; the picked pixel (${r.pixel[0]}, ${r.pixel[1]}) is RGB (${rgba}). ${treeText(r.nodes)} The traced image (${IMAGE_WIDTH} × ${IMAGE_HEIGHT}, ${how}) shows the whole scene.`;
+    return `${camera}; the picked pixel (${r.pixel[0]}, ${r.pixel[1]}) is RGB (${rgba}). ${tracing.treeText(r.nodes)} The traced image (${IMAGE_WIDTH} × ${IMAGE_HEIGHT}, ${how}) shows the whole scene.`;
   },
 });

@@ -135,6 +135,22 @@ export interface DemoDefinition<R = unknown> {
    * task-spec.ts; src/tasks validates and checks them.
    */
   readonly tasks?: readonly TaskSpec[];
+  /**
+   * Code the demo needs for its complete result but not for its first picture (issue 7: a deep
+   * link draws before it is in), e.g. `() => import('./lib/tracer-trace')`; it resolves once
+   * that code is there (the demo keeps it in a module-level cache of loaded code) and may be
+   * called again (it then resolves at once).
+   *
+   * The contract: the shell calls it just after the demo's first frame. Until it resolves,
+   * `compute`, `draw`, `formula`, `readouts` and `describe` still work and give a first picture;
+   * the readouts that need the loaded code are null and the formula's message and `describe` say
+   * what is still being worked out (e.g. "Tracing the picked pixel…"). Once it resolves the shell
+   * runs the demo again (the panels, the scene, the readouts and the task checks show the full
+   * result) and `idle()` waits for that; a rejected load is shown as the demo's error in the
+   * panel. Anything else that needs the full result (the task checker, tests) awaits
+   * `loadDemo(demo)` (load.ts) first.
+   */
+  readonly load?: () => Promise<unknown>;
   /** Pure: computes the topic's result from the state with `src/core`. Must not throw for any finite state. */
   compute(state: DemoState): R;
   /** Pure: the picture. */

@@ -11,12 +11,16 @@
  * if (result.passed) { ... }  // result.score, result.goals[i].message ...
  * ```
  */
+import { loadDemos } from '../demos/load';
 import { demos } from '../demos/registry';
 import { registerTaskDemos } from '../tasks/api';
 
 // The task checker finds demos by id among those registered (src/tasks/demo-lookup.ts): here,
 // every demo. In this entry's own body, so that no build drops it as a side-effect-free import.
 registerTaskDemos(demos);
+// Every demo's deferred code (DemoDefinition.load, e.g. the ray tracer's ray tree) before the
+// first call: checkTask is synchronous, and needs each demo's complete readouts.
+await loadDemos(demos);
 
 export * from '../core/index';
 export { buildXapiStatement, builtInTasks, checkTask, parseTaskSpec } from '../tasks/index';

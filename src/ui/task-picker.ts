@@ -5,7 +5,6 @@
  * the address bar carries `task=`, and "Copy embed code" puts the task into the embed.
  */
 import type { DemoDefinition } from '../demos/types';
-import { builtInTasks } from '../tasks/api';
 import { el, uid } from './dom';
 import type { PanelContext, PanelFactory, PanelSection } from './panel-section';
 
@@ -69,7 +68,8 @@ class TaskPicker implements PanelSection {
   }
 
   open(demo: DemoDefinition<any>): void {
-    const tasks = builtInTasks(demo);
+    // The built-in tasks as declared (their id and prompt): validating them needs the demo's complete result, maybe not loaded yet (types.ts `load`).
+    const tasks = demo.tasks ?? [];
     this.select.replaceChildren(
       el('option', { value: '', text: tasks.length ? 'Choose a task…' : 'This demo has no tasks' }),
       ...tasks.map((t) => el('option', { value: t.id, text: `${t.id}: ${clipText(t.prompt, OPTION_TEXT)}` })),

@@ -1,11 +1,15 @@
 // The scene's text alternative as the shell builds it (src/app/scene-description.ts): the demo's
 // own describe() for the state, and a plain sentence (never an exception) when that fails.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { NO_OUTPUTS, runDemo } from '../../src/app/run-demo';
 import { sceneSentence } from '../../src/app/scene-description';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition } from '../../src/demos/types';
 import { defaults } from '../demos/arbitraries';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 describe('sceneSentence', () => {
   it("is every demo's describe() for its default state", () => {

@@ -1,11 +1,15 @@
 // Every registered demo, as a pure declaration: its inputs are well-formed, and for any state a
 // user can drag into (including zero vectors and coincident points) compute, draw, formula and
 // readouts never throw and never produce NaN.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { arbitraryState, defaults } from './arbitraries';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 const ids = [
   'handedness', 'points-vectors', 'determinant', 'add-scale', 'dot-product', 'projection',

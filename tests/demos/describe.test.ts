@@ -1,10 +1,14 @@
 // Each demo's text alternative (describe), for its default state and its preset: the sentences
 // are written by hand from the notes' numbers — they are the spec. The generic properties (never
 // throws, no noise) are in all-demos.test.ts.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { demos, findDemo } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf } from './arbitraries';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 function describeState(demo: DemoDefinition<unknown>, state: DemoState): string {
   return demo.describe!(state, demo.compute(state));

@@ -2,10 +2,14 @@
 // vectors, 1e−9 left over from inputs in the thousands) never reaches the formula panel, the
 // scene's labels or the description — for the states that produce it: every demo's defaults
 // and preset scaled up (lengths × 10⁴), and a few states chosen for their noise.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { demos, findDemo } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState, StateValue } from '../../src/demos/types';
 import { defaults, presetOf } from './arbitraries';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 const K = 1e4;
 /** Scalar inputs that are lengths (scaled with the points); the rest are counts, angles, parameters. */

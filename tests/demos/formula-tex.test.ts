@@ -1,11 +1,15 @@
 // Every demo's formula panel typesets: each TeX string of every row (symbolic, substituted,
 // result) goes through KaTeX with throwOnError, for the default state, the preset and seeded
 // random states a user can drag into. A KaTeX error shows as raw red TeX in the panel.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import katex from 'katex';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf, sampleStates } from './arbitraries';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 /** Every TeX string of the demo's formula panel in `state`. */
 function texOf(demo: DemoDefinition<unknown>, state: DemoState): string[] {

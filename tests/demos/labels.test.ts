@@ -1,11 +1,15 @@
 // The labels a demo asks the scene for: short, and never piled up at one spot in its default
 // and preset pictures (the scene's layout moves labels that collide on screen, but it cannot
 // untangle four labels anchored at one place). Anchors are where src/scene puts them.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf, sampleStates } from './arbitraries';
 import { labelAnchors, type Anchor } from './label-anchors';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 /** At most this many labels within PILE_RADIUS of any one label. */
 const MAX_TOGETHER = 3;

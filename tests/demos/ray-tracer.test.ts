@@ -3,8 +3,10 @@
 // scene, for the default pixel and for seeded random states and pixels; the formula shows each
 // step with the tree's own numbers (v = Vz + sx Vx + sy Vy, t = min t_i, N, the shadow rays,
 // R = L − 2 (L • N) N); the picture draws the tree up to the bounce step; the degenerate camera
-// and the acne preset are explained. (The generic properties are in all-demos.test.ts.)
-import { describe, expect, it } from 'vitest';
+// and the acne preset are explained. Before its `load` (the ray tree's code, loaded after a deep
+// link's first frame, issue 7) it gives the first picture without the tree; after it, the full
+// result. (The generic properties are in all-demos.test.ts.)
+import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import demo from '../../src/demos/ray-tracer';
 import { IMAGE_HEIGHT, IMAGE_WIDTH, OBJECT, optionsOf, PENTAGON_CENTRE, sceneOf } from '../../src/demos/lib/tracer-scene';
@@ -12,6 +14,7 @@ import { num, term, vec } from '../../src/demos/format';
 import type { StateValue } from '../../src/demos/types';
 import { add, dot, scale, type Vec3 } from '../../src/core';
 import { colourBytes, compileScene, DEFAULT_SCENE, tracePixel, type PixelTrace } from '../../src/trace';
+import { isDemoLoaded, loadDemo } from '../../src/demos/load';
 import { byKey, run, tex } from './rays-helpers';
 
 type State = Record<string, StateValue>;
@@ -48,7 +51,55 @@ function expectedReadouts(t: PixelTrace) {
   };
 }
 
+/** The readouts that need the ray tree (everything but the pixel and its primary direction v). */
+const TREE_READOUTS = ['rgba', 'object', 't', 'P', 'N', 'L1 lambert', 'L1 blocker', 'L2 lambert', 'L2 blocker', 'lighting', 'R', 'bounce object', 'bounce t', 'bounces'];
+
+/** Drawables of the first picture: the scene's objects and lights, the camera, its frame, the image plane, the pixel. */
+const FIRST_PICTURE = ['object-ground', 'light-0', 'light-1', 'eye', 'lookat', 'up', 'frame', 'image-plane', 'pixel'];
+
+// Runs first in this file: nothing has loaded the tracing code yet (each test file has its own modules).
+describe('ray-tracer demo before its load (the first frame of a deep link)', () => {
+  let before: ReturnType<typeof run<any>>;
+  let beforeText: string;
+
+  it('before load: the first picture without the ray tree, the tree’s readouts null, formula and text say it is tracing', () => {
+    expect(isDemoLoaded(demo)).toBe(false);
+    expect(typeof demo.load).toBe('function');
+    before = run(demo);
+    beforeText = demo.describe(before.state, before.result);
+    const keys = before.drawables.map((d) => d.key);
+    for (const k of FIRST_PICTURE) expect(keys, k).toContain(k);
+    expect(keys.some((k) => k?.startsWith('tree-'))).toBe(false);
+    for (const k of TREE_READOUTS) expect(before.readouts[k], k).toBeNull();
+    expect(before.readouts.pixel).toEqual([380, 245]);
+    expect(before.readouts.v).toEqual(pixelOf(before.state).ray.direction);
+    expect(before.formula).toEqual({ lines: [], tone: 'ok', message: 'Tracing the picked pixel (380, 245)…' });
+    expect(beforeText).toBe('The camera at the eye (0, 2.2, 7.5) looks at (0, 0.8, 0). Tracing the picked pixel (380, 245)…');
+    // A camera without a frame says so before the load as after it (it needs no tracing).
+    const flat = run(demo, { lookat: defaults().eye });
+    expect(flat.formula.tone).toBe('warn');
+    expect(flat.readouts.v).toBeNull();
+  });
+
+  it('after await loadDemo: the full result — the first picture’s drawables unchanged, plus the tree; tracePixel’s readouts', async () => {
+    await loadDemo(demo);
+    expect(isDemoLoaded(demo)).toBe(true);
+    await expect(demo.load!()).resolves.toBeUndefined(); // again: at once, nothing to do
+    const after = run(demo);
+    const t = pixelOf(after.state);
+    expect(after.readouts).toEqual({ ...expectedReadouts(t), bounces: 2 });
+    for (const d of before.drawables) expect(byKey(after.drawables, d.key!)).toEqual(d);
+    expect(after.drawables.filter((d) => d.key?.startsWith('tree-')).length).toBeGreaterThan(3);
+    expect(after.formula.message).toBe('Pixel (380, 245), bounce 0 of 2: the primary ray. Step on to bounce 1 to follow its reflection.');
+    const text = demo.describe(after.state, after.result);
+    expect(text.startsWith('The camera at the eye (0, 2.2, 7.5) looks at (0, 0.8, 0); the picked pixel (380, 245) is RGB (70, 89, 145).')).toBe(true);
+    expect(text).not.toBe(beforeText);
+  });
+});
+
 describe('ray-tracer demo', () => {
+  beforeAll(() => loadDemo(demo));
+
   it('its default state is the tracer’s DEFAULT_SCENE with the default options (two bounces, shadows, offsets)', () => {
     expect(sceneOf(defaults())).toEqual(DEFAULT_SCENE);
     expect(optionsOf(defaults())).toEqual({ depth: 2, shadows: true, offsetOrigins: true });

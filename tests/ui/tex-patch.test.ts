@@ -1,7 +1,7 @@
 // Live numbers in typeset formulas (src/ui/tex-patch.ts): a typeset row whose numbers are
 // rewritten by the probe's template is exactly what KaTeX gives for the new numbers — checked
 // string for string against KaTeX in Node, for every demo's rows along seeded drags.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import katex from 'katex';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState, StateValue } from '../../src/demos/types';
@@ -10,6 +10,10 @@ import {
 } from '../../src/ui/tex-patch';
 import { defaults, presetOf } from '../demos/arbitraries';
 import { rng } from '../bench/harness';
+import { loadDemos } from '../../src/demos/load';
+
+// The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
+beforeAll(() => loadDemos(demos));
 
 /** The formula panel's KaTeX call (formula-panel.ts). */
 const typeset = (tex: string) => katex.renderToString(tex, { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' });

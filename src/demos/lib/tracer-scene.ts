@@ -6,11 +6,14 @@
  * the pentagon and the cube moved as a whole by their centres. In the default state the scene
  * is DEFAULT_SCENE itself, number for number.
  */
-import { add, sub, type Vec3 } from '../../core';
+import { add, scale, sub } from '../../core/vectors';
+import type { Vec3 } from '../../core/types';
+import type { CameraFrame } from '../../trace/compile';
+import { DEFAULT_SCENE } from '../../trace/default-scene';
 import {
-  DEFAULT_OPTIONS, DEFAULT_SCENE,
+  DEFAULT_OPTIONS,
   type EllipsoidObject, type PolygonObject, type PolyhedronObject, type SceneObject, type SphereObject, type TraceOptions, type TraceScene,
-} from '../../trace';
+} from '../../trace/types';
 import type { DemoState } from '../types';
 
 /** The traced image's size: the picked pixel's coordinates are in this image (row 0 at the top). */
@@ -96,4 +99,11 @@ export function optionsOf(state: DemoState): TraceOptions {
 export function pickedPixel(state: DemoState): readonly [number, number] {
   const at = (v: unknown, size: number) => (typeof v === 'number' && Number.isFinite(v) ? Math.max(0, Math.min(size - 1, Math.round(v))) : 0);
   return [at(state[PICK.x], IMAGE_WIDTH), at(state[PICK.y], IMAGE_HEIGHT)];
+}
+
+/** The four corners of the image plane at distance 1 in front of the eye (top left, top right, bottom right, bottom left). */
+export function imagePlane(frame: CameraFrame): Vec3[] {
+  const h = frame.tanHalf, w = h * (IMAGE_WIDTH / IMAGE_HEIGHT);
+  const c = add(frame.eye, frame.z);
+  return [[-w, h], [w, h], [w, -h], [-w, -h]].map(([a, b]) => add(c, add(scale(frame.x, a), scale(frame.y, b))));
 }

@@ -6,7 +6,8 @@
  * tracer's own (src/trace tracePixel); nothing here recomputes a hit.
  */
 import { add, dot, isNegligible, length, normalize, scale, sub, type Vec3 } from '../../core';
-import type { CameraFrame, CompiledScene, RayNode, ShadowRay, TraceScene } from '../../trace';
+import type { CameraFrame, CompiledScene } from '../../trace/compile';
+import type { RayNode, ShadowRay, TraceScene } from '../../trace/types';
 import { intersectObject } from '../../trace/shade';
 import type { Drawable } from '../../scene/drawables';
 import type { FormulaLine } from '../types';
@@ -46,13 +47,6 @@ export function pixelOffsets(frame: CameraFrame, x: number, y: number): { sx: nu
   const sy = (1 - (2 * (y + 0.5)) / IMAGE_HEIGHT) * frame.tanHalf;
   const sx = ((2 * (x + 0.5)) / IMAGE_WIDTH - 1) * frame.tanHalf * (IMAGE_WIDTH / IMAGE_HEIGHT);
   return { sx, sy };
-}
-
-/** The four corners of the image plane at distance 1 in front of the eye (top left, top right, bottom right, bottom left). */
-export function imagePlane(frame: CameraFrame): Vec3[] {
-  const h = frame.tanHalf, w = h * (IMAGE_WIDTH / IMAGE_HEIGHT);
-  const c = add(frame.eye, frame.z);
-  return [[-w, h], [w, h], [w, -h], [-w, -h]].map(([a, b]) => add(c, add(scale(frame.x, a), scale(frame.y, b))));
 }
 
 /** A shadow ray that hits its own surface right at its start: the shadow acne of an origin not moved off the surface. */
