@@ -65,6 +65,8 @@ const sweeps = new Map<Size, Sweep>();
 let demoIds: string[] = [];
 /** What the lab page and the embed loaded, and when, up to the end of their deep link's start. */
 let deepLink: { firstDraw: number | null; resources: { name: string; start: number }[] }[] = [];
+/** The same for a deep link to the ray tracer (its ray tree's code comes after the first frame), with its readouts once idle. */
+let tracerLink: { firstDraw: number | null; resources: { name: string; start: number }[]; readouts: Record<string, unknown> | null } | null = null;
 
 /** Measures the panel as it is now (runs in the page). */
 function probePanel(): Probe {
@@ -135,12 +137,13 @@ beforeAll(async () => {
     <p style="height: 300px">Course text above the figure.</p>
     <iframe id="f" src="./embed.html#demo=handedness" style="width: 640px; height: 400px; border: 0"></iframe>
     <p style="height: 2000px">More course text.</p>`));
-  const [desktop, phone, embed] = await Promise.all([
+  const [desktop, phone, embed, tracer] = await Promise.all([
     open(`${env.base}index.html#demo=handedness`, { width: 1280, height: 800 }),
     open(`${env.base}index.html#demo=handedness`, { width: 390, height: 844 }, true),
     open(host, { width: 800, height: 700 }),
+    open(`${env.base}index.html#demo=ray-tracer`, { width: 1280, height: 800 }),
   ]);
-  for (const p of [desktop, phone]) {
+  for (const p of [desktop, phone, tracer]) {
     await p.waitForFunction(() => typeof window.vectorLab === 'object');
     await p.evaluate(() => window.vectorLab.idle());
   }
@@ -151,6 +154,12 @@ beforeAll(async () => {
     firstDraw: (window as unknown as { __firstDraw: number | null }).__firstDraw,
     resources: performance.getEntriesByType('resource').map((e) => ({ name: e.name, start: e.startTime })),
   }))));
+  tracerLink = await tracer.evaluate(() => ({
+    firstDraw: (window as unknown as { __firstDraw: number | null }).__firstDraw,
+    resources: performance.getEntriesByType('resource').map((e) => ({ name: e.name, start: e.startTime })),
+    readouts: window.vectorLab.readouts(),
+  }));
+  await tracer.context().close();
   demoIds = await desktop.evaluate(() => window.vectorLab.demos.map((d) => d.id));
   // The three pages are independent: sweep them at the same time (most of the time is spent waiting for frames).
   await Promise.all(SIZES.map(async (size) => sweeps.set(size, await sweep(size, targets.get(size)!))));
@@ -260,6 +269,16 @@ describe('the stage', () => {
       if (where === 'embed') expect(kinds.filter((k) => k === 'task-control' || k === 'xapi' || k === 'lab-io'), `${where}: no task, no Share & export`).toEqual([]);
       expect(kinds, `${where}: not the ray tracer's helpers`).not.toContain('traced-image-api');
     }
+  });
+
+  it('a deep link to the ray tracer requests its ray tree’s code (tracer-trace) only after its first frame; once idle, the readouts have the tree', () => {
+    const { firstDraw, resources, readouts } = tracerLink!;
+    expect(firstDraw, 'drew a frame').not.toBeNull();
+    const trace = resources.filter((r) => /\/tracer-trace-[\w-]+\.js$/.test(r.name));
+    expect(trace, 'the tracer-trace chunk was requested').toHaveLength(1);
+    expect(trace[0].start, 'tracer-trace requested after the first frame').toBeGreaterThan(firstDraw!);
+    expect(readouts?.object, 'the picked pixel’s hit (the mirror sphere)').toBe(2);
+    expect(readouts?.bounces).toBe(2);
   });
 
   it('the help can be folded away, and stays folded after a reload', async () => {
