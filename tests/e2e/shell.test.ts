@@ -282,6 +282,58 @@ describe('guards', () => {
     expectClean();
   });
 
+  it('a demo with deferred code (load): drawn first, loaded just after its first frame, then run again — idle() waits; a failed load is an error in the panel', async () => {
+    const r = await page.evaluate(async () => {
+      const lab = window.vectorLab;
+      let loaded = false, calls = 0, fails = 0;
+      let release = () => {};
+      const gate = new Promise<void>((done) => (release = done));
+      const base = { part: 1, topics: [0], explanation: 'Deferred code.', dim: 3, inputs: [], draw: () => [] };
+      const register = lab.debug.registerDemo as (d: unknown) => void;
+      register({
+        ...base, id: 'deferred', title: 'Deferred code (test demo)',
+        load: () => (calls++, gate.then(() => void (loaded = true))),
+        compute: () => loaded,
+        formula: (_s: unknown, done: boolean) => ({ lines: [], message: done ? 'complete' : 'loading…' }),
+        readouts: (_s: unknown, done: boolean) => ({ x: done ? 1 : null }),
+        describe: (_s: unknown, done: boolean) => (done ? 'Complete.' : 'Loading…'),
+      });
+      register({
+        ...base, id: 'deferred-fails', title: 'Deferred code that fails (test demo)',
+        load: () => (fails++ === 0 ? Promise.reject(new Error('offline')) : Promise.resolve()), // fails once (later tests show it too)
+        compute: () => null, formula: () => ({ lines: [] }), readouts: () => ({ x: null }), describe: () => 'Loading…',
+      });
+      lab.show('deferred');
+      const first = { x: lab.readouts()!.x, calls };
+      await new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)));
+      const afterFrame = calls;
+      const idle = lab.idle().then(() => ({ x: lab.readouts()!.x, message: lab.formula()?.message, text: lab.sceneDescription() }));
+      const waited = await Promise.race([idle.then(() => 'resolved'), new Promise((done) => setTimeout(() => done('waiting'), 150))]);
+      release();
+      const after = await idle;
+      lab.show('deferred');
+      await lab.idle();
+      const again = calls;
+      lab.show('deferred-fails');
+      await lab.idle();
+      const error = lab.error(), shown = document.querySelector<HTMLElement>('.vgl-error')?.checkVisibility() ?? false;
+      lab.show('deferred');
+      lab.show('deferred-fails'); // tried again
+      await lab.idle();
+      return { first, afterFrame, waited, after, again, error, shown, retried: lab.error() };
+    });
+    expect(r.first).toEqual({ x: null, calls: 0 }); // drawn before the load starts
+    expect(r.afterFrame).toBe(1);
+    expect(r.waited).toBe('waiting'); // idle() waits for the load…
+    expect(r.after).toEqual({ x: 1, message: 'complete', text: 'Complete.' }); // …and the demo ran again
+    expect(r.again).toBe(1); // loaded once per page
+    expect(r.error).toMatch(/could not load the rest of its code .*offline/);
+    expect(r.shown).toBe(true);
+    expect(r.retried).toBeNull();
+    expect(lab.console.problems().join('\n')).toContain('deferred-fails could not load its code');
+    lab.console.clear();
+  });
+
   it('a warning message is shown, styled as a warning', async () => {
     await kitchenSink();
     await page.evaluate(() => window.vectorLab.setState({ warn: true }));
