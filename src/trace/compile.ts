@@ -8,10 +8,13 @@
  * with lookat = eye or up ∥ the view is reported (`kind: 'degenerate'`, nothing can be traced);
  * a polygon without area or a flat ellipsoid is simply never hit, with a note saying why.
  */
-import {
-  faceOutwardNormal, normalize, polygonNormal, viewerAxes,
-  type Ellipsoid, type Plane, type Polyhedron, type Sphere, type Vec3,
-} from '../core';
+// From the core's own modules, not its index: this file is on the ray-tracer demo's first-frame
+// path (issue 7), which must not pull in the intersections.
+import { faceOutwardNormal } from '../core/polyhedra';
+import { polygonNormal } from '../core/polygons';
+import type { Ellipsoid, Plane, Polyhedron, Sphere, Vec3 } from '../core/types';
+import { normalize } from '../core/vectors';
+import { viewerAxes } from '../core/viewer';
 import type { Colour, Material, SceneObject, TraceScene } from './types';
 
 /** The camera frame: the eye and the viewer's unit axes (x right, y up, z into the view). */

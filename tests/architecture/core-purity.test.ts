@@ -94,3 +94,42 @@ describe('layering', () => {
     }
   }
 });
+
+/** Static value imports only (not `import type`, not `import()`): what a bundle must load with the file. */
+const staticValueImport = /^\s*(?:import|export)\s+(?!type\b)[^;]*?from\s+['"]([^'"]+)['"]|^\s*import\s+['"]([^'"]+)['"]/gm;
+
+/** Every src/ file `entry` loads through static value imports, transitively (relative to src/). */
+function staticClosure(entry: string): Set<string> {
+  const seen = new Set<string>();
+  const todo = [entry];
+  while (todo.length) {
+    const file = todo.pop()!;
+    if (seen.has(file)) continue;
+    seen.add(file);
+    for (const m of stripComments(readFileSync(file, 'utf8')).matchAll(staticValueImport)) {
+      const spec = m[1] ?? m[2];
+      if (!spec.startsWith('.')) continue;
+      const base = resolve(dirname(file), spec);
+      const target = [`${base}.ts`, join(base, 'index.ts'), base].find((p) => existsSync(p) && statSync(p).isFile());
+      if (target) todo.push(target);
+    }
+  }
+  return new Set([...seen].map((f) => relative(src, f).split('\\').join('/')));
+}
+
+describe('the ray tracer’s first picture (issue 7: a deep link draws before the intersection code loads)', () => {
+  const closure = staticClosure(join(src, 'demos', 'ray-tracer.ts'));
+  it('src/demos/ray-tracer.ts loads its scene and camera code statically', () => {
+    expect(closure).toContain('demos/lib/tracer-scene.ts');
+    expect(closure).toContain('trace/compile.ts');
+  });
+  it('…but not the ray tree: no trace/pixel, trace/shade, core intersection or kernel, nor an index that re-exports them', () => {
+    const forbidden = [...closure].filter((f) => /^(trace\/(pixel|shade|offset|index)|core\/(intersections\/|kernels\/|batch\/|index)|demos\/lib\/tracer-(tree|trace))/.test(f));
+    expect(forbidden).toEqual([]);
+  });
+  it('the rule itself sees through an index: the tracing module does load them', () => {
+    const lazy = staticClosure(join(src, 'demos', 'lib', 'tracer-trace.ts'));
+    expect(lazy).toContain('trace/pixel.ts');
+    expect(lazy).toContain('core/intersections/ray-sphere.ts');
+  });
+});
