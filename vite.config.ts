@@ -40,7 +40,7 @@ const appConfig: ViteUserConfig = {
         // gzip overhead once (issue 7: about 0.4 KB of a deep link's first frame).
         codeSplitting: {
           includeDependenciesRecursively: false,
-          groups: [{ name: 'shared', test: /src[\\/](core[\\/]tolerance|demos[\\/](types|format|state)|tasks[\\/]demo-lookup)\.ts$/ }],
+          groups: [{ name: 'shared', test: /src[\\/](core[\\/]tolerance|demos[\\/](types|format|state|load)|tasks[\\/]demo-lookup)\.ts$/ }],
         },
       },
     },
