@@ -17,7 +17,7 @@
  * Every change runs {@link Lab.update}: the demo's compute → draw → formula → readouts
  * (run-demo.ts, guarded), then the scene, the handles and the panels.
  */
-import { isDemoLoaded, loadDemo } from '../demos/load';
+import { isDemoCodeLoaded, loadDemoCode } from '../demos/load';
 import type { DemoDefinition, FormulaView, Part, StateValue } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import type { SceneView } from '../scene/view';
@@ -320,7 +320,7 @@ export class Lab implements LabCore {
     if (!demo) return this.show(id, opts);
     this.tasks.stop();
     // The task's checks need the demo's complete result: its deferred code first (types.ts `load`).
-    const needs = isDemoLoaded(demo) ? undefined : loadDemo(demo);
+    const needs = isDemoCodeLoaded(demo) ? undefined : loadDemoCode(demo);
     this.tasks.whenReady((control, m) => this.openTaskWith(control, m, demo, task, opts), (e) => {
       console.error('Vector Geometry Lab: the task could not be loaded', e);
       this.show(id, { ...opts, push: false, keepTask: true, notice: 'The task could not be loaded (a network problem?). Reload the page to try again.' });
@@ -706,9 +706,9 @@ export class Lab implements LabCore {
    * demo's error in the panel (tried again the next time the demo is shown).
    */
   private loadAfterFirstFrame(demo: DemoDefinition<any>): void {
-    if (isDemoLoaded(demo)) return;
+    if (isDemoCodeLoaded(demo)) return;
     this.loadErrors.delete(demo);
-    const loaded = new Promise<void>((resolve) => afterNextFrame(resolve)).then(() => loadDemo(demo)).catch((e: unknown) => {
+    const loaded = new Promise<void>((resolve) => afterNextFrame(resolve)).then(() => loadDemoCode(demo)).catch((e: unknown) => {
       console.error(`Vector Geometry Lab: ${demo.id} could not load its code`, e);
       this.loadErrors.set(demo, `This demo could not load the rest of its code (a network problem?): ${errorText(e)}. Reload the page to try again.`);
     }).then(() => {
@@ -767,7 +767,7 @@ export class Lab implements LabCore {
     }
     // The lab page loads the task machinery after its first frame (main.ts): the problems are
     // then known at once; before that the task opens when it has loaded (and its bar says them).
-    const resolved = isDemoLoaded(demo) ? this.tasks.module?.resolveTaskParam(task, demo) : undefined;
+    const resolved = isDemoCodeLoaded(demo) ? this.tasks.module?.resolveTaskParam(task, demo) : undefined;
     if (resolved?.kind === 'invalid') return resolved.errors;
     this.openTask(demo.id, task, { push: true });
     return [];

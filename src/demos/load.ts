@@ -8,8 +8,8 @@ import type { DemoDefinition } from './types';
 const loading = new WeakMap<DemoDefinition<any>, Promise<void>>();
 const loaded = new WeakSet<DemoDefinition<any>>();
 
-/** True when the demo's compute gives its complete result: it has no `load`, or {@link loadDemo} has resolved for it. */
-export function isDemoLoaded(demo: DemoDefinition<any>): boolean {
+/** True when the demo's compute gives its complete result: it has no `load`, or {@link loadDemoCode} has resolved for it. */
+export function isDemoCodeLoaded(demo: DemoDefinition<any>): boolean {
   return !demo.load || loaded.has(demo);
 }
 
@@ -17,8 +17,8 @@ export function isDemoLoaded(demo: DemoDefinition<any>): boolean {
  * Loads the demo's deferred code (its `load`), once: every caller gets the same promise; a
  * rejected load is tried again by the next call. Resolves at once for a demo without `load`.
  */
-export function loadDemo(demo: DemoDefinition<any>): Promise<void> {
-  if (isDemoLoaded(demo)) return Promise.resolve();
+export function loadDemoCode(demo: DemoDefinition<any>): Promise<void> {
+  if (isDemoCodeLoaded(demo)) return Promise.resolve();
   let p = loading.get(demo);
   if (!p) {
     p = Promise.resolve()
@@ -32,7 +32,7 @@ export function loadDemo(demo: DemoDefinition<any>): Promise<void> {
   return p;
 }
 
-/** {@link loadDemo} for each demo (the library's entries: every demo complete before its first call). */
-export async function loadDemos(demos: readonly DemoDefinition<any>[]): Promise<void> {
-  await Promise.all(demos.map(loadDemo));
+/** {@link loadDemoCode} for each demo (the library's entries: every demo complete before its first call). */
+export async function loadDemoCodes(demos: readonly DemoDefinition<any>[]): Promise<void> {
+  await Promise.all(demos.map(loadDemoCode));
 }

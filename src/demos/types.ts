@@ -148,7 +148,7 @@ export interface DemoDefinition<R = unknown> {
    * runs the demo again (the panels, the scene, the readouts and the task checks show the full
    * result) and `idle()` waits for that; a rejected load is shown as the demo's error in the
    * panel. Anything else that needs the full result (the task checker, tests) awaits
-   * `loadDemo(demo)` (load.ts) first.
+   * `loadDemoCode(demo)` (load.ts) first.
    */
   readonly load?: () => Promise<unknown>;
   /** Pure: computes the topic's result from the state with `src/core`. Must not throw for any finite state. */

@@ -11,7 +11,7 @@
  * if (result.passed) { ... }  // result.score, result.goals[i].message ...
  * ```
  */
-import { loadDemos } from '../demos/load';
+import { loadDemoCodes } from '../demos/load';
 import { demos } from '../demos/registry';
 import { registerTaskDemos } from '../tasks/api';
 
@@ -20,7 +20,7 @@ import { registerTaskDemos } from '../tasks/api';
 registerTaskDemos(demos);
 // Every demo's deferred code (DemoDefinition.load, e.g. the ray tracer's ray tree) before the
 // first call: checkTask is synchronous, and needs each demo's complete readouts.
-await loadDemos(demos);
+await loadDemoCodes(demos);
 
 export * from '../core/index';
 export { buildXapiStatement, builtInTasks, checkTask, parseTaskSpec } from '../tasks/index';

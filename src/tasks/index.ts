@@ -3,12 +3,12 @@
  * dist/lib/core.js use: `checkTask('graze', 'ray-sphere', state)`. The lab imports api.ts and
  * registers its own catalogue instead (a deep link must not load every demo first).
  */
-import { loadDemos } from '../demos/load';
+import { loadDemoCodes } from '../demos/load';
 import { demos } from '../demos/registry';
 import { registerTaskDemos } from './demo-lookup';
 
 registerTaskDemos(demos);
 // Every demo's deferred code (DemoDefinition.load) before the first check: the checks are synchronous.
-await loadDemos(demos);
+await loadDemoCodes(demos);
 
 export * from './api';

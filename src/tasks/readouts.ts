@@ -2,7 +2,7 @@
  * A demo's readouts for a state, computed through the demo's own `compute` and `readouts`, and
  * the readout names (with their shapes) a demo can produce, gathered from a few sample states.
  */
-import { isDemoLoaded } from '../demos/load';
+import { isDemoCodeLoaded } from '../demos/load';
 import { defaultState, validatePartial, type MutableState } from '../demos/state';
 import type { DemoDefinition, DemoState, Readout } from '../demos/types';
 
@@ -12,11 +12,11 @@ export type Readouts = Readonly<Record<string, Readout>>;
 /**
  * The demo's readouts in `state` (a full, valid state), or null when the demo fails on it.
  * Throws when the demo's deferred code has not loaded (DemoDefinition.load): its readouts would
- * not be complete yet, so a check or a spec's validation would be wrong — `await loadDemo(demo)`
+ * not be complete yet, so a check or a spec's validation would be wrong — `await loadDemoCode(demo)`
  * first (the lab does before it opens a task; the library's core entry before its first call).
  */
 export function computeReadouts(demo: DemoDefinition<any>, state: DemoState): Readouts | null {
-  if (!isDemoLoaded(demo)) throw new Error(`${demo.id}: its code is still loading (await loadDemo(demo) before its tasks are checked)`);
+  if (!isDemoCodeLoaded(demo)) throw new Error(`${demo.id}: its code is still loading (await loadDemoCode(demo) before its tasks are checked)`);
   try {
     return demo.readouts(state, demo.compute(state));
   } catch {

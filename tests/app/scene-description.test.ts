@@ -6,10 +6,10 @@ import { sceneSentence } from '../../src/app/scene-description';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition } from '../../src/demos/types';
 import { defaults } from '../demos/arbitraries';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 describe('sceneSentence', () => {
   it("is every demo's describe() for its default state", () => {

@@ -6,10 +6,10 @@ import fc from 'fast-check';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { arbitraryState, defaults } from './arbitraries';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 const ids = [
   'handedness', 'points-vectors', 'determinant', 'add-scale', 'dot-product', 'projection',

@@ -5,10 +5,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { demos, findDemo } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf } from './arbitraries';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 function describeState(demo: DemoDefinition<unknown>, state: DemoState): string {
   return demo.describe!(state, demo.compute(state));

@@ -6,10 +6,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { demos, findDemo } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState, StateValue } from '../../src/demos/types';
 import { defaults, presetOf } from './arbitraries';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 const K = 1e4;
 /** Scalar inputs that are lengths (scaled with the points); the rest are counts, angles, parameters. */

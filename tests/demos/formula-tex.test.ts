@@ -6,10 +6,10 @@ import katex from 'katex';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf, sampleStates } from './arbitraries';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 /** Every TeX string of the demo's formula panel in `state`. */
 function texOf(demo: DemoDefinition<unknown>, state: DemoState): string[] {

@@ -6,10 +6,10 @@ import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf, sampleStates } from './arbitraries';
 import { labelAnchors, type Anchor } from './label-anchors';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 /** At most this many labels within PILE_RADIUS of any one label. */
 const MAX_TOGETHER = 3;

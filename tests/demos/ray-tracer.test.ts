@@ -14,7 +14,7 @@ import { num, term, vec } from '../../src/demos/format';
 import type { StateValue } from '../../src/demos/types';
 import { add, dot, scale, type Vec3 } from '../../src/core';
 import { colourBytes, compileScene, DEFAULT_SCENE, tracePixel, type PixelTrace } from '../../src/trace';
-import { isDemoLoaded, loadDemo } from '../../src/demos/load';
+import { isDemoCodeLoaded, loadDemoCode } from '../../src/demos/load';
 import { byKey, run, tex } from './rays-helpers';
 
 type State = Record<string, StateValue>;
@@ -63,7 +63,7 @@ describe('ray-tracer demo before its load (the first frame of a deep link)', () 
   let beforeText: string;
 
   it('before load: the first picture without the ray tree, the tree’s readouts null, formula and text say it is tracing', () => {
-    expect(isDemoLoaded(demo)).toBe(false);
+    expect(isDemoCodeLoaded(demo)).toBe(false);
     expect(typeof demo.load).toBe('function');
     before = run(demo);
     beforeText = demo.describe(before.state, before.result);
@@ -81,9 +81,9 @@ describe('ray-tracer demo before its load (the first frame of a deep link)', () 
     expect(flat.readouts.v).toBeNull();
   });
 
-  it('after await loadDemo: the full result — the first picture’s drawables unchanged, plus the tree; tracePixel’s readouts', async () => {
-    await loadDemo(demo);
-    expect(isDemoLoaded(demo)).toBe(true);
+  it('after await loadDemoCode: the full result — the first picture’s drawables unchanged, plus the tree; tracePixel’s readouts', async () => {
+    await loadDemoCode(demo);
+    expect(isDemoCodeLoaded(demo)).toBe(true);
     await expect(demo.load!()).resolves.toBeUndefined(); // again: at once, nothing to do
     const after = run(demo);
     const t = pixelOf(after.state);
@@ -98,7 +98,7 @@ describe('ray-tracer demo before its load (the first frame of a deep link)', () 
 });
 
 describe('ray-tracer demo', () => {
-  beforeAll(() => loadDemo(demo));
+  beforeAll(() => loadDemoCode(demo));
 
   it('its default state is the tracer’s DEFAULT_SCENE with the default options (two bounces, shadows, offsets)', () => {
     expect(sceneOf(defaults())).toEqual(DEFAULT_SCENE);

@@ -11,7 +11,7 @@ import {
   intersectRayPolygon, intersectRaySphere, length, matMul, pointInConvexPolygon, projectOnto, reflect, scale, sub,
   type Matrix, type Vec, type Vec3,
 } from '../../src/core';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState, Readout, StateValue } from '../../src/demos/types';
 import { mkdirSync } from 'node:fs';
@@ -31,7 +31,7 @@ let lab: LabPage;
 let page: Page;
 
 // The full result in Node too (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 beforeAll(async () => {
   browser = await launch();

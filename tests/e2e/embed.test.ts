@@ -13,7 +13,7 @@ import type { Frame, Page } from 'playwright-core';
 import { outDir } from './global-setup';
 import { serveStatic } from './static-server';
 import { defaultState } from '../../src/app/state';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
 import { formatReadout } from '../../src/ui/format';
@@ -35,7 +35,7 @@ vi.setConfig({ testTimeout: 300_000, hookTimeout: 300_000 });
 const suite = embedSuite();
 let env: EmbedEnv;
 // The full result in Node too (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 beforeAll(() => {
   env = suite.env();

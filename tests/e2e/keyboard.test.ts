@@ -7,7 +7,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { length, sub } from '../../src/core/vectors';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 import { demos, findDemo } from '../../src/demos/registry';
 import type { DemoDefinition, DemoState } from '../../src/demos/types';
 import { defaults, presetOf } from '../demos/arbitraries';
@@ -17,7 +17,7 @@ let browser: Browser;
 let lab: LabPage;
 let page: Page;
 // The full result in Node too (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 // One browser for the file; closing it closes the lab's context and the phone's.
 beforeAll(async () => void ({ page } = lab = await openLab(browser = await launch())));
 afterAll(() => browser?.close());

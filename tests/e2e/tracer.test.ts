@@ -13,7 +13,7 @@ import { resolve } from 'node:path';
 import { build } from 'esbuild';
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { loadDemo } from '../../src/demos/load';
+import { loadDemoCode } from '../../src/demos/load';
 import demo from '../../src/demos/ray-tracer';
 import { IMAGE_HEIGHT, IMAGE_WIDTH, optionsOf, sceneOf } from '../../src/demos/lib/tracer-scene';
 import type { DemoState, Readout, StateValue } from '../../src/demos/types';
@@ -29,7 +29,7 @@ let lab: LabPage;
 let page: Page;
 
 beforeAll(async () => {
-  await loadDemo(demo); // the full result in Node too (DemoDefinition.load: the ray tree)
+  await loadDemoCode(demo); // the full result in Node too (DemoDefinition.load: the ray tree)
   browser = await launch();
   lab = await openLab(browser, '#demo=ray-tracer');
   page = lab.page;

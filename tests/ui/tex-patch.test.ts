@@ -10,10 +10,10 @@ import {
 } from '../../src/ui/tex-patch';
 import { defaults, presetOf } from '../demos/arbitraries';
 import { rng } from '../bench/harness';
-import { loadDemos } from '../../src/demos/load';
+import { loadDemoCodes } from '../../src/demos/load';
 
 // The full result of every demo (DemoDefinition.load: the ray tracer's ray tree).
-beforeAll(() => loadDemos(demos));
+beforeAll(() => loadDemoCodes(demos));
 
 /** The formula panel's KaTeX call (formula-panel.ts). */
 const typeset = (tex: string) => katex.renderToString(tex, { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' });
