@@ -92,6 +92,8 @@ export class Lab implements LabCore {
   private loading: Promise<unknown> = Promise.resolve();
   private readonly loadErrors = new Map<DemoDefinition<any>, string>();
   private outputs: DemoOutputs = NO_OUTPUTS;
+  /** The camera as the framing of the demo last opened left it (null before one opened). */
+  private framedCamera: CameraView | null = null;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
@@ -157,9 +159,10 @@ export class Lab implements LabCore {
       .then(([{ CameraControl }, { Activation }, toolbar]) => {
         if (this.disposed) return;
         if (toolbar && this.stage.view) {
-          // The labels keep clear of the toolbar now; a phone's toolbar row may cover the top of the picture.
+          // The labels keep clear of the toolbar now; a phone's toolbar row may cover the top of
+          // the picture: framed again if so, unless the camera was moved or set (a link's camera).
           this.placeOccluders(this.stage.view);
-          this.frameIfOutOfView();
+          if (this.framedCamera && sameCamera(this.framedCamera, this.stage.getCamera())) this.frameIfOutOfView();
         }
         this.camera = new CameraControl({
           stage: this.stage,
@@ -294,6 +297,7 @@ export class Lab implements LabCore {
     this.stage.open(demo.dim, switching, demo.view);
     this.camera?.label();
     this.update({ fit: true });
+    this.framedCamera = this.stage.getCamera();
     this.loadAfterFirstFrame(demo);
     this.applyLocks();
     if (opts.camera) this.setCamera(opts.camera);
@@ -799,3 +803,8 @@ export class Lab implements LabCore {
 }
 
 export type { StateValue };
+
+/** Whether two cameras are the same (position and orbit target). */
+function sameCamera(a: CameraView, b: CameraView | null): boolean {
+  return !!b && a.position.every((x, i) => x === b.position[i]) && a.target.every((x, i) => x === b.target[i]);
+}
