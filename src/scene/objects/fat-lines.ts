@@ -8,6 +8,7 @@ import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import type { SharedResources } from '../resources';
+import { SINGLE_PASS } from './materials';
 
 export class FatLines {
   readonly object: LineSegments2;
@@ -24,6 +25,7 @@ export class FatLines {
     // The line quads are built in screen space; under the mirrored (left-handed) root three.js
     // flips the front face of meshes, which would cull them. Lines have no back.
     this.material.side = DoubleSide;
+    this.material.forceSinglePass = SINGLE_PASS;
     // Every line of the view shares one resolution vector (set by the view before rendering).
     this.material.uniforms.resolution.value = resources.lineResolution;
     this.geometry = new LineSegmentsGeometry();

@@ -8,6 +8,7 @@ import { LabelSlot } from '../labels';
 import { lift, perpendicular } from '../vec';
 import { DynamicMesh } from './dynamic-mesh';
 import { FatLines } from './fat-lines';
+import { SINGLE_PASS } from './materials';
 import type { DrawableObject, DrawableOf, SceneContext } from './types';
 
 const at = new Vector3();
@@ -61,7 +62,7 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
   readonly group = new Group();
   private readonly arc: FatLines;
   private readonly sector = new DynamicMesh();
-  private readonly material = new MeshBasicMaterial({ transparent: true, opacity: 0.16, side: DoubleSide, depthWrite: false });
+  private readonly material = new MeshBasicMaterial({ transparent: true, opacity: 0.16, side: DoubleSide, forceSinglePass: SINGLE_PASS, depthWrite: false });
   private readonly label: LabelSlot;
 
   constructor(private readonly ctx: SceneContext) {
