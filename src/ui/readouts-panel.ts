@@ -15,10 +15,22 @@ export interface ReadoutsView {
   readonly matrices?: readonly string[];
 }
 
+/** One row of the table and what it shows. */
+interface ReadoutRow {
+  readonly row: HTMLTableRowElement;
+  readonly value: HTMLElement;
+  /** The value's text node (a plain readout), or null. */
+  node: Text | null;
+  /** A matrix readout's entries, row by row, as their text nodes (null: not a matrix). */
+  cells: Text[][] | null;
+  text: string;
+  undefined: boolean;
+}
+
 export class ReadoutsPanel {
   readonly element: HTMLElement;
   private readonly body: HTMLTableSectionElement;
-  private readonly rows = new Map<string, { row: HTMLTableRowElement; value: HTMLElement; node: Text | null; text: string; undefined: boolean }>();
+  private readonly rows = new Map<string, ReadoutRow>();
   /** The names shown, in order. */
   private order: readonly string[] = [];
 
@@ -50,7 +62,7 @@ export class ReadoutsPanel {
       if (!r) {
         const value = el('td', { class: 'vgl-readout-value' });
         const row = el('tr', { 'data-name': name }, [el('th', { scope: 'row', text: name }), value]);
-        r = { row, value, node: null, text: '', undefined: false };
+        r = { row, value, node: null, cells: null, text: '', undefined: false };
         this.rows.set(name, r);
       }
       if (reorder && this.body.children[i] !== r.row) this.body.insertBefore(r.row, this.body.children[i] ?? null);
@@ -61,11 +73,19 @@ export class ReadoutsPanel {
         r.text = text;
         if (rows) {
           r.node = null;
-          r.value.replaceChildren(matrixTable(rows));
-        } else if (r.node) r.node.data = text; // one text node rewritten: cheaper than textContent's new node
-        else {
-          r.node = document.createTextNode(text);
-          r.value.replaceChildren(r.node);
+          // A matrix of the same size (a drag) keeps its table: only the entries that changed are rewritten.
+          if (!patchMatrix(r.cells, rows)) {
+            const table = matrixTable(rows);
+            r.cells = table.cells;
+            r.value.replaceChildren(table.element);
+          }
+        } else {
+          r.cells = null;
+          if (r.node) r.node.data = text; // one text node rewritten: cheaper than textContent's new node
+          else {
+            r.node = document.createTextNode(text);
+            r.value.replaceChildren(r.node);
+          }
         }
         if (r.undefined !== (value === null)) {
           r.undefined = value === null;
@@ -77,9 +97,24 @@ export class ReadoutsPanel {
   }
 }
 
-/** A matrix as a small table in brackets, one row per matrix row. */
-function matrixTable(rows: readonly (readonly string[])[]): HTMLElement {
-  return el('table', { class: 'vgl-matrix' }, [
-    el('tbody', {}, rows.map((row) => el('tr', {}, row.map((x) => el('td', { text: x }))))),
+/** A matrix as a small table in brackets, one row per matrix row; with the entries' text nodes. */
+function matrixTable(rows: readonly (readonly string[])[]): { element: HTMLElement; cells: Text[][] } {
+  const cells = rows.map((row) => row.map((x) => document.createTextNode(x)));
+  const element = el('table', { class: 'vgl-matrix' }, [
+    el('tbody', {}, cells.map((row) => el('tr', {}, row.map((t) => el('td', {}, [t]))))),
   ]);
+  return { element, cells };
+}
+
+/**
+ * Writes `rows` into a matrix table's text nodes (only those whose text changed); false when
+ * there is no table or it has another size.
+ */
+export function patchMatrix(cells: readonly (readonly { data: string }[])[] | null, rows: readonly (readonly string[])[]): boolean {
+  if (!cells || cells.length !== rows.length) return false;
+  for (let i = 0; i < rows.length; i++) if (cells[i].length !== rows[i].length) return false;
+  for (let i = 0; i < rows.length; i++) {
+    for (let j = 0; j < rows[i].length; j++) if (cells[i][j].data !== rows[i][j]) cells[i][j].data = rows[i][j];
+  }
+  return true;
 }
