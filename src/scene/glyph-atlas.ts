@@ -59,12 +59,12 @@ export interface TextLayout {
   readonly glyphs: Glyph[];
   /** Pen x and baseline y of each glyph (atlas px, from the box's top-left). */
   readonly pos: number[];
-  readonly width: number;
-  readonly height: number;
+  width: number;
+  height: number;
   /** The atlas generation the glyphs belong to. */
-  readonly generation: number;
+  generation: number;
   /** Characters other than spaces that drew nothing (a font without them): 0 when all show. */
-  readonly missing: number;
+  missing: number;
 }
 
 /** Splits "P0" into "P" + subscript "0" (the notes' symbols), other text stays whole. */
@@ -266,39 +266,55 @@ export function wrapText(atlas: GlyphAtlas, text: string, maxWidth: number): str
   return lines.join('\n');
 }
 
-/** Lays out `text` (lines split at \n; a one-line "P0" gets its subscript) over the atlas. */
-export function layoutText(atlas: GlyphAtlas, text: string): TextLayout {
-  const lines = text.split('\n');
+/**
+ * Lays out `text` (lines split at \n; a one-line "P0" gets its subscript) over the atlas — into
+ * `into` when given (its arrays are reused: a label whose text changes on every move of a drag
+ * lays it out without allocating), else into a new layout.
+ */
+export function layoutText(atlas: GlyphAtlas, text: string, into?: TextLayout): TextLayout {
+  const out = into ?? { glyphs: [], pos: [], width: 0, height: 0, generation: 0, missing: 0 };
+  const { glyphs, pos } = out;
+  glyphs.length = 0;
+  pos.length = 0;
+  const lines = text.includes('\n') ? text.split('\n') : null;
+  const count = lines ? lines.length : 1;
   const pad = PAD * SCALE;
-  const glyphs: Glyph[] = [];
-  const pos: number[] = [];
-  let missing = 0;
   let width = 0;
-  let x = pad;
-  const run = (str: string, f: FontIndex, y: number) => {
-    for (let i = 0; i < str.length;) {
-      const cp = str.codePointAt(i)!;
-      i += cp > 0xffff ? 2 : 1;
-      const next = i < str.length ? str.codePointAt(i)! : -1;
-      const g = atlas.glyph(cp, f);
-      if (!g.ink && cp !== 0x20) missing++;
-      glyphs.push(g);
-      pos.push(x, y);
-      x += atlas.advance(cp, next, f);
-    }
-  };
-  lines.forEach((ln, row) => {
+  pen.missing = 0;
+  for (let row = 0; row < count; row++) {
+    const ln = lines ? lines[row] : text;
     const base = pad + FONT_PX * SCALE * 0.95 + row * LINE;
-    const [main, sub] = lines.length === 1 ? splitSubscript(ln) : [ln, ''];
-    x = pad;
-    run(main, 0, base);
+    const split = lines ? null : splitSubscript(ln);
+    const main = split ? split[0] : ln;
+    const sub = split ? split[1] : '';
+    pen.x = pad;
+    layoutRun(atlas, main, 0, base, glyphs, pos);
     if (sub) {
-      x += 1 * SCALE;
-      run(sub, 1, base + FONT_PX * SCALE * 0.22);
+      pen.x += 1 * SCALE;
+      layoutRun(atlas, sub, 1, base + FONT_PX * SCALE * 0.22, glyphs, pos);
     }
-    width = Math.max(width, x);
-  });
-  const w = Math.ceil(width + pad);
-  const h = Math.ceil(LINE * lines.length + 2 * pad);
-  return { glyphs, pos, width: w / SCALE, height: h / SCALE, generation: atlas.generation, missing };
+    width = Math.max(width, pen.x);
+  }
+  out.width = Math.ceil(width + pad) / SCALE;
+  out.height = Math.ceil(LINE * count + 2 * pad) / SCALE;
+  out.generation = atlas.generation;
+  out.missing = pen.missing;
+  return out;
+}
+
+/** The pen of {@link layoutText}'s runs: its x and the characters that drew nothing so far. */
+const pen = { x: 0, missing: 0 };
+
+/** Adds the glyphs of `str` in font `f` on the baseline `y` from the pen's x, moving the pen. */
+function layoutRun(atlas: GlyphAtlas, str: string, f: FontIndex, y: number, glyphs: Glyph[], pos: number[]): void {
+  for (let i = 0; i < str.length;) {
+    const cp = str.codePointAt(i)!;
+    i += cp > 0xffff ? 2 : 1;
+    const next = i < str.length ? str.codePointAt(i)! : -1;
+    const g = atlas.glyph(cp, f);
+    if (!g.ink && cp !== 0x20) pen.missing++;
+    glyphs.push(g);
+    pos.push(pen.x, y);
+    pen.x += atlas.advance(cp, next, f);
+  }
 }

@@ -129,6 +129,8 @@ export class LabelCache {
   readonly slots = new Set<LabelSlot>();
   /** The last main-view layout, in placement order. */
   readonly boxes: LabelBox[] = [];
+  /** The objects of {@link boxes}, kept from frame to frame. */
+  private readonly boxPool: { -readonly [K in keyof LabelBox]: LabelBox[K] }[] = [];
   private readonly layouts = new Map<string, TextLayout>();
   private readonly v = new Vector3();
   private readonly w = new Vector3();
@@ -244,7 +246,7 @@ export class LabelCache {
       const off = !(v.z >= -1 && v.z <= 1 && ax >= 0 && ax <= W && ay >= 0 && ay <= H);
       if (off) {
         s.hideIn(pass);
-        if (main) this.boxes.push({ text: s.shown, x: ax, y: ay, width: 0, height: 0, ax, ay, leader: false, hidden: true, missingGlyphs: s.missing });
+        if (main) this.pushBox(s.shown, ax, ay, 0, 0, ax, ay, false, true, s.missing);
         continue;
       }
       const r = requests[shown.length] ?? (requests[shown.length] = { ax: 0, ay: 0, w: 0, h: 0, px: 0, py: 0, onAnchor: false, prev: -1 });
@@ -279,16 +281,30 @@ export class LabelCache {
       const p = placed[i];
       s.placeIn(pass, r, p);
       if (main) {
-        this.boxes.push({
-          text: s.shown, x: p.x, y: p.y, width: r.w, height: r.h, ax: r.ax, ay: r.ay,
-          leader: p.leader, hidden: false, missingGlyphs: s.missing,
-        });
+        this.pushBox(s.shown, p.x, p.y, r.w, r.h, r.ax, r.ay, p.leader, false, s.missing);
       }
     }
     for (const s of this.ordered) s.apply(pass);
     // Glyphs seen for the first time (in updates or just above) go up with this frame.
     this.atlas.flush();
     if (this.mapUniform.value !== this.atlas.texture) this.mapUniform.value = this.atlas.texture;
+  }
+
+  /** Appends a box to {@link boxes}, reusing the object that had its place in the last frame (a layout per frame allocates none). */
+  private pushBox(text: string, x: number, y: number, width: number, height: number, ax: number, ay: number, leader: boolean, hidden: boolean, missingGlyphs: number): void {
+    const i = this.boxes.length;
+    const b = this.boxPool[i] ?? (this.boxPool[i] = { text, x, y, width, height, ax, ay, leader, hidden, missingGlyphs });
+    b.text = text;
+    b.x = x;
+    b.y = y;
+    b.width = width;
+    b.height = height;
+    b.ax = ax;
+    b.ay = ay;
+    b.leader = leader;
+    b.hidden = hidden;
+    b.missingGlyphs = missingGlyphs;
+    this.boxes.push(b);
   }
 
   /** Puts back the uniforms of an earlier layout of `pass` (after the inset was drawn). */
@@ -342,6 +358,8 @@ export class LabelSlot {
   private written = NaN;
   private generation = -1;
   private capacity = 0; // quads
+  /** The layout of `drawn`, the slot's own (rewritten in place when the text changes). */
+  private readonly layout: TextLayout = { glyphs: [], pos: [], width: 0, height: 0, generation: -1, missing: 0 };
 
   /**
    * `centred`: the text is centred on its anchor instead of sitting up and to the right of it.
@@ -400,7 +418,9 @@ export class LabelSlot {
   fitWidth(maxWidth: number): void {
     const w = Math.floor(maxWidth);
     if (w === this.wrapWidth || (this.wrapWidth === Infinity && this.width <= maxWidth)) return;
-    this.wrapWidth = this.cache.layoutOf(this.text).width > maxWidth ? w : Infinity;
+    // Unwrapped, the slot's own layout is the text's (only a wrapped label asks the cache).
+    const oneLine = this.drawn === this.text ? this.layout.width : this.cache.layoutOf(this.text).width;
+    this.wrapWidth = oneLine > maxWidth ? w : Infinity;
     this.write(true);
   }
 
@@ -511,10 +531,12 @@ export class LabelSlot {
     if (!force && drawn === this.drawn && this.generation === atlas.generation && this.offsetPx === this.written) return;
     this.drawn = drawn;
     this.written = this.offsetPx;
-    const layout = this.cache.layoutOf(drawn);
+    // Laid out into the slot's own arrays: the cache would keep every text of a drag (a new
+    // one per move) until it was pushed out, long enough for the collector to promote them.
+    const layout = layoutText(atlas, drawn, this.layout);
     this.generation = atlas.generation;
     let inked = 0;
-    for (const g of layout.glyphs) if (g.ink) inked++;
+    for (let i = 0; i < layout.glyphs.length; i++) if (layout.glyphs[i].ink) inked++;
     const quads = 1 + inked * 2;
     if (quads > this.capacity) {
       let cap = this.capacity;
