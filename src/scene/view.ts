@@ -110,6 +110,8 @@ export class SceneView {
   private readonly labelOccluded: number[] = [];
   private captionHeight = CAPTION_PX;
   private captionText = '';
+  /** The caption's position and width as last written (right | bottom | width, px). */
+  private captionBox = '';
   private disposed = false;
   /** The real orbit controls being loaded (null until the first frame). */
   private controlsLoad: Promise<void> | null = null;
@@ -564,8 +566,10 @@ export class SceneView {
 
   private renderInset(w: number, h: number): void {
     const inset = this.reconciler.insets[0];
+    // The caption's DOM is written only when it changes: the scene is drawn on every move of a
+    // drag, and each write (even of the same value) is work for the page's style and layout.
     if (!inset) {
-      this.caption.hidden = true;
+      if (!this.caption.hidden) this.caption.hidden = true;
       return;
     }
     const iw = Math.round(Math.min(w * 0.36, 340));
@@ -573,15 +577,20 @@ export class SceneView {
     const m = INSET_MARGIN;
     const x = w - iw - m;
     const y = m;
-    this.caption.hidden = false;
-    this.caption.style.right = `${m}px`;
-    this.caption.style.bottom = `${m + ih + 2}px`;
-    this.caption.style.width = `${iw}px`;
-    this.caption.textContent = inset.valid
+    if (this.caption.hidden) this.caption.hidden = false;
+    const box = `${m}|${m + ih + 2}|${iw}`;
+    if (box !== this.captionBox) {
+      this.captionBox = box;
+      this.caption.style.right = `${m}px`;
+      this.caption.style.bottom = `${m + ih + 2}px`;
+      this.caption.style.width = `${iw}px`;
+    }
+    const text = inset.valid
       ? inset.label ?? 'The view from the eye'
       : 'No view: the eye equals lookat, or up is parallel to the view direction';
-    if (this.caption.textContent !== this.captionText) {
-      this.captionText = this.caption.textContent;
+    if (text !== this.captionText) {
+      this.caption.textContent = text;
+      this.captionText = text;
       this.captionHeight = this.caption.offsetHeight || CAPTION_PX;
     }
     const r = this.renderer;

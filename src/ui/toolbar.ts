@@ -218,8 +218,9 @@ export class Toolbar {
   }
 
   setUndo(canUndo: boolean, canRedo: boolean): void {
-    this.undoButton.disabled = !canUndo;
-    this.redoButton.disabled = !canRedo;
+    // Called on every update (each move of a drag): the buttons are written only when they change.
+    if (this.undoButton.disabled === canUndo) this.undoButton.disabled = !canUndo;
+    if (this.redoButton.disabled === canRedo) this.redoButton.disabled = !canRedo;
   }
 
   /** The parts of the stage the toolbar and the help cover (for the scene's label layout). */
