@@ -91,7 +91,21 @@ interface Row {
   clean: boolean;
   /** Undefined: not looked at yet; null: its digits cannot be rewritten (they are typeset). */
   live: LiveRow | null | undefined;
+  /**
+   * A symbolic row's earlier typesets (KaTeX's own), by TeX, most recent last: a case that comes
+   * and goes during a drag (a hit, then skew lines, then a hit) puts its nodes back instead of
+   * parsing KaTeX's HTML again.
+   */
+  readonly kept: Map<string, DocumentFragment>;
+  /**
+   * A live row's earlier structures (a sign that came and went), by skeleton, with their bound
+   * text nodes: put back and their digits rewritten, instead of filling a probe's HTML again.
+   */
+  readonly keptLive: Map<Skeleton, { readonly frag: DocumentFragment; readonly live: LiveRow; readonly clean: boolean }>;
 }
+
+/** Earlier typesets a symbolic row keeps. */
+const KEPT_PER_ROW = 3;
 
 export class FormulaPanel {
   readonly element: HTMLElement;
@@ -104,7 +118,10 @@ export class FormulaPanel {
   private quiet = 0;
   /** The idle callback that checks rewritten rows and readies rows for rewriting, 0 when none is due. */
   private idleWork = 0;
+  /** The rows of every formula line made so far; the first {@link shownLines} are in the list, the others kept for when a line comes back. */
   private readonly lines: Row[][] = [];
+  private readonly lineElements: HTMLElement[] = [];
+  private shownLines = 0;
   private messageText = '';
   private readonly cache = new Map<string, string>();
   private readonly skeletons = new Map<string, Skeleton>();
@@ -226,8 +243,8 @@ export class FormulaPanel {
   private check(deadline: IdleDeadline | number): boolean {
     if (!this.katex) return true;
     let fixed = false;
-    for (const line of this.lines) {
-      for (const row of line) {
+    for (let i = 0; i < this.shownLines; i++) {
+      for (const row of this.lines[i]) {
         if (row.kind !== 'katex' || row.clean || row.element.hidden) continue;
         if (typeof deadline !== 'number' && deadline.timeRemaining() < 4) return false;
         const html = this.katexHtml(row.tex);
@@ -250,13 +267,16 @@ export class FormulaPanel {
 
   private render(view: FormulaView): void {
     const lines = view.lines ?? [];
-    while (this.lines.length > lines.length) {
-      this.lines.pop();
-      this.list.lastElementChild!.remove();
-    }
+    // Lines that go (a case with fewer steps) are taken out of the list but kept, with their
+    // typeset rows, for when they come back (the case changes back and forth during a drag).
+    while (this.shownLines > lines.length) this.lineElements[--this.shownLines].remove();
     lines.forEach((line, i) => {
-      const rows = this.lines[i] ?? this.addLine();
-      for (const row of rows) this.showRow(row, line[row.key] ?? '');
+      if (i >= this.shownLines) {
+        if (i < this.lines.length) this.list.append(this.lineElements[i]);
+        else this.addLine();
+        this.shownLines = i + 1;
+      }
+      for (const row of this.lines[i]) this.showRow(row, line[row.key] ?? '');
     });
     const text = view.message ?? '';
     if (text !== this.messageText) {
@@ -280,10 +300,11 @@ export class FormulaPanel {
         cell,
       ]);
       li.append(element);
-      return { key, element, cell, tex: '', kind: 'none', clean: true, live: undefined } satisfies Row;
+      return { key, element, cell, tex: '', kind: 'none', clean: true, live: undefined, kept: new Map(), keptLive: new Map() } satisfies Row;
     });
     this.list.append(li);
     this.lines.push(rows);
+    this.lineElements.push(li);
     return rows;
   }
 
@@ -335,6 +356,19 @@ export class FormulaPanel {
    * numbers, so a structure met again during a drag (a sign that comes and goes) costs no KaTeX run.
    */
   private typeset(row: Row, tex: string): void {
+    if (row.key === 'symbolic') {
+      this.keep(row);
+      const kept = row.kept.get(tex);
+      if (kept) {
+        row.kept.delete(tex);
+        row.tex = tex;
+        row.kind = 'katex';
+        row.live = undefined;
+        row.cell.replaceChildren(kept);
+        row.clean = true;
+        return;
+      }
+    } else if (this.restoreLive(row, tex)) return;
     row.tex = tex;
     row.kind = 'katex';
     row.live = undefined;
@@ -352,6 +386,43 @@ export class FormulaPanel {
     }
     row.cell.innerHTML = cached ?? this.katexHtml(tex);
     row.clean = true;
+  }
+
+  /** Keeps a symbolic row's typeset (KaTeX's own, clean) before it is replaced; the oldest kept goes beyond {@link KEPT_PER_ROW}. */
+  private keep(row: Row): void {
+    if (row.kind !== 'katex' || !row.clean || row.tex === '' || !row.cell.firstChild) return;
+    const frag = document.createDocumentFragment();
+    while (row.cell.firstChild) frag.appendChild(row.cell.firstChild);
+    row.kept.delete(row.tex);
+    row.kept.set(row.tex, frag);
+    if (row.kept.size > KEPT_PER_ROW) row.kept.delete(row.kept.keys().next().value as string);
+  }
+
+  /**
+   * Keeps a live row's nodes (its structure is about to change) and puts back those of `tex`'s
+   * structure when the row had it before, its digits rewritten to `tex`'s; false when it had not.
+   */
+  private restoreLive(row: Row, tex: string): boolean {
+    const live = row.live;
+    if (row.kind === 'katex' && live && live.skeleton.template && row.cell.firstChild) {
+      const frag = document.createDocumentFragment();
+      while (row.cell.firstChild) frag.appendChild(row.cell.firstChild);
+      row.keptLive.delete(live.skeleton);
+      row.keptLive.set(live.skeleton, { frag, live, clean: row.clean });
+      if (row.keptLive.size > KEPT_PER_ROW) row.keptLive.delete(row.keptLive.keys().next().value as Skeleton);
+      row.live = undefined;
+    }
+    const skeleton = this.skeletons.get(splitNumbers(tex).skeleton);
+    const kept = skeleton && row.keptLive.get(skeleton);
+    if (!kept) return false;
+    row.keptLive.delete(skeleton);
+    row.cell.replaceChildren(kept.frag);
+    row.kind = 'katex';
+    row.live = kept.live;
+    row.clean = kept.clean;
+    if (this.rewrite(row, tex)) return true;
+    row.live = undefined;
+    return false;
   }
 
   /** KaTeX's typeset of `tex`, cached. */
@@ -401,8 +472,8 @@ export class FormulaPanel {
   /** In idle time: the probes of the rows shown, so that the first frame of a drag only rewrites digits. False when the idle period ran out first. */
   private prepareRows(deadline: IdleDeadline): boolean {
     if (!this.katex) return true;
-    for (const line of this.lines) {
-      for (const row of line) {
+    for (let i = 0; i < this.shownLines; i++) {
+      for (const row of this.lines[i]) {
         if (row.kind !== 'katex' || row.key === 'symbolic' || row.live !== undefined || row.element.hidden) continue;
         if (deadline.timeRemaining() < 4) return false;
         row.live = this.bind(row);
@@ -414,6 +485,7 @@ export class FormulaPanel {
   /** Makes each formula row that overflows a focusable, labelled scrolling region (and only those). */
   private markScrollable(): void {
     this.lines.forEach((line, i) => {
+      if (i >= this.shownLines) return;
       for (const row of line) {
         const cell = row.cell;
         const scrolls = !row.element.hidden && cell.scrollWidth > cell.clientWidth + 1;
