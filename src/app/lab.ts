@@ -446,6 +446,8 @@ export class Lab implements LabCore {
 
   /** Ends a continuous edit (one undo entry for the whole gesture); then writes the URL. */
   commit(writeUrl = true): void {
+    // What the gesture left out of sight in the panel is shown its last state.
+    this.panels.catchUp();
     if (this.session.commit()) {
       this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
       if (writeUrl) this.description.settle(); // the end of a drag
@@ -696,7 +698,7 @@ export class Lab implements LabCore {
     this.lastUpdate = { demo: tDemo - t0, sync: t1 - tDemo };
 
     this.description.set(() => sceneSentence(demo, state, out), this.session.inGesture);
-    this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error });
+    this.panels.update({ demo, state, result: out.result, readouts: out.readouts, formula: out.formula, error: out.error }, this.session.inGesture);
     this.tasks.stateChanged();
     this.toolbar.setUndo(this.session.canUndo, this.session.canRedo);
     if (opts.quiet) return;

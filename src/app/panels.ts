@@ -11,6 +11,7 @@ import { afterNextFrame, el } from '../ui/dom';
 import { stateScale } from '../ui/format';
 import { FormulaSlot } from '../ui/formula-slot';
 import { InputsSection } from '../ui/inputs-section';
+import { OnScreen } from '../ui/on-screen';
 import type { PanelContext, PanelContribution, PanelSection, PanelUpdate } from '../ui/panel-section';
 import { ReadoutsPanel } from '../ui/readouts-panel';
 import type { SharePanel, ShareCallbacks } from '../ui/share';
@@ -64,6 +65,12 @@ export class Panels {
   private disposed = false;
   /** Share & export being loaded (after the first frame). */
   private shareLoad: Promise<void> | null = null;
+  /**
+   * The sections a gesture's updates skipped because they were off screen, with the latest
+   * update each should show (issue 12: a drag rewrites only what can be seen; see on-screen.ts).
+   */
+  private readonly behind = new Map<PanelSection, PanelUpdate>();
+  private readonly screen = new OnScreen(() => this.catchUp(), () => this.element);
 
   constructor(private readonly opts: PanelsOptions) {
     const embedded = opts.layout === 'embed';
@@ -117,12 +124,15 @@ export class Panels {
       intro, this.errorEl, ...this.sections.map((s) => s.element),
     ]);
     this.element.hidden = !options.panel;
+    // The sections, and what above them may change size and move them into view (the error).
+    for (const e of this.element.children) this.screen.observe(e);
   }
 
   /** A demo opens: its intro, and every section rebuilt for it. */
   open(demo: DemoDefinition<any>, state: DemoState): void {
     this.demo = demo;
     this.last = null;
+    this.behind.clear();
     this.partEl.textContent = this.opts.partTitle(demo.part);
     this.titleEl.textContent = demo.title;
     // The panel is the lab's landmark: named after its demo, so that several labs on a page differ.
@@ -158,8 +168,12 @@ export class Panels {
     return out;
   }
 
-  /** Shows the results of an update in every section. */
-  update(u: PanelUpdate): void {
+  /**
+   * Shows the results of an update in every section. During a `gesture` (a drag), a section out
+   * of sight is left as it is, to be brought up to date by {@link catchUp}: when the gesture ends,
+   * or as soon as it may come into view.
+   */
+  update(u: PanelUpdate, gesture = false): void {
     this.last = u;
     this.state = u.state;
     this.openCompanions(u.demo, u.state, true);
@@ -168,13 +182,29 @@ export class Panels {
       this.errorEl.hidden = !error;
       this.errorEl.textContent = error;
     }
-    for (const s of this.allSections()) s.update?.(u);
+    for (const s of this.allSections()) {
+      if (!s.update) continue;
+      if (gesture && !this.screen.onScreen(s.element)) this.behind.set(s, u);
+      else {
+        this.behind.delete(s);
+        s.update(u);
+      }
+    }
+  }
+
+  /** Shows the last update in the sections a gesture left behind (see {@link update}). */
+  catchUp(): void {
+    if (this.behind.size === 0) return;
+    const behind = [...this.behind];
+    this.behind.clear();
+    for (const [s, u] of behind) if (!s.element.hidden || this.sections.includes(s)) s.update?.(u);
   }
 
   /** The home page: nothing shown. */
   close(): void {
     this.demo = null;
     this.last = null;
+    this.behind.clear();
     this.openCompanions(null, {});
     for (const s of this.sections) s.close?.();
   }
@@ -186,6 +216,7 @@ export class Panels {
 
   /** Resolves when the formula is typeset and the fields are built for the last update (and Share & export and the companions being loaded or working are done). */
   async idle(): Promise<void> {
+    this.catchUp();
     await this.shareLoad;
     await Promise.all(this.loading.values());
     await Promise.all([...this.companions.values()].filter((s) => !s.element.hidden).map((s) => s.idle?.()));
@@ -195,6 +226,8 @@ export class Panels {
 
   dispose(): void {
     this.disposed = true;
+    this.behind.clear();
+    this.screen.dispose();
     for (const s of [...this.sections, ...this.companions.values()]) s.dispose?.();
     this.formula.dispose();
   }
@@ -232,6 +265,7 @@ export class Panels {
         if (this.disposed || this.companions.has(name)) return;
         const s = createPanel(this.opts.context);
         this.companions.set(name, s);
+        if (s.update) this.screen.observe(s.element);
         (s.placement === 'top' ? this.topSlot : this.companionSlot).append(s.element);
         const current = this.demo;
         s.element.hidden = !this.wants(name, current, this.state);

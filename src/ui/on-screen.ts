@@ -1,0 +1,93 @@
+/**
+ * Which parts of the panel are on screen, so that a drag rewrites only those (issue 12).
+ *
+ * During a drag of a handle the panel beside the scene is mostly out of sight: on a phone it is
+ * below the picture, on a desktop the values and the fields are below the fold of its scroll
+ * box. Rewriting their numbers on every move is most of a drag frame's DOM work, and nobody sees
+ * it. {@link OnScreen} tells {@link Panels} (src/app/panels.ts) which sections are known to be
+ * off screen; those are brought up to date when the gesture ends, and at once whenever one may
+ * come into view:
+ * - a scroll (of the page or of the panel) and a resize: their events run in the frame's
+ *   rendering steps, before its animation frames and its paint;
+ * - a section changing size (a formula with one case more pushes the next section up):
+ *   ResizeObserver runs after layout and before paint, so the sections it brings into view are
+ *   caught up in the frame it lays out (their boxes are read there, where layout is clean);
+ * - IntersectionObserver saying that a section is now on screen (the safety net: it runs after
+ *   the frame, for anything the three above did not foresee).
+ *
+ * "Off screen" is IntersectionObserver's view (the viewport, clipped by the scroll boxes between):
+ * an element it has not reported on yet, or where it does not exist (Node), counts as on screen.
+ */
+export class OnScreen {
+  private readonly intersecting = new WeakMap<Element, boolean>();
+  private readonly watched = new Set<Element>();
+  private readonly io: IntersectionObserver | null = null;
+  private readonly ro: ResizeObserver | null = null;
+  private readonly onEvent = (): void => this.mayReveal();
+
+  /**
+   * `mayReveal` is called whenever an element watched may have come into view; `clip` is the
+   * scroll box they are in (the panel: on a desktop it scrolls, on a phone the page does).
+   */
+  constructor(private readonly mayReveal: () => void, private readonly clip: () => Element | null = () => null) {
+    if (typeof IntersectionObserver === 'undefined' || typeof ResizeObserver === 'undefined') return;
+    this.io = new IntersectionObserver((entries) => {
+      let shown = false;
+      for (const e of entries) {
+        this.intersecting.set(e.target, e.isIntersecting);
+        shown ||= e.isIntersecting;
+      }
+      if (shown) mayReveal();
+    });
+    this.ro = new ResizeObserver(() => this.resized());
+    // Scroll events do not bubble: a capturing listener on the document hears every scroll box.
+    document.addEventListener('scroll', this.onEvent, { capture: true, passive: true });
+    window.addEventListener('resize', this.onEvent, { passive: true });
+  }
+
+  /** Watches `element` (a panel section). */
+  observe(element: Element): void {
+    this.watched.add(element);
+    this.io?.observe(element);
+    this.ro?.observe(element);
+  }
+
+  unobserve(element: Element): void {
+    this.watched.delete(element);
+    this.io?.unobserve(element);
+    this.ro?.unobserve(element);
+  }
+
+  /** False only while `element` is known to be out of sight (hidden, scrolled away, or clipped by its scroll box). */
+  onScreen(element: Element): boolean {
+    return this.intersecting.get(element) ?? true;
+  }
+
+  /** Something changed size: the elements known to be off screen that are now in view are said to be (layout is clean in a ResizeObserver callback). */
+  private resized(): void {
+    let shown = false;
+    const clip = this.clip()?.getBoundingClientRect();
+    for (const e of this.watched) {
+      if (this.intersecting.get(e) !== false || !inView(e.getBoundingClientRect(), clip)) continue;
+      this.intersecting.set(e, true);
+      shown = true;
+    }
+    if (shown) this.mayReveal();
+  }
+
+  dispose(): void {
+    this.watched.clear();
+    this.io?.disconnect();
+    this.ro?.disconnect();
+    if (!this.io) return;
+    document.removeEventListener('scroll', this.onEvent, { capture: true });
+    window.removeEventListener('resize', this.onEvent);
+  }
+}
+
+/** Whether box `r` shows in the viewport, within `clip` (a scroll box) when given. */
+function inView(r: DOMRect, clip: DOMRect | undefined): boolean {
+  const top = Math.max(0, clip?.top ?? 0), bottom = Math.min(window.innerHeight, clip?.bottom ?? Infinity);
+  const left = Math.max(0, clip?.left ?? 0), right = Math.min(window.innerWidth, clip?.right ?? Infinity);
+  return r.bottom > top && r.top < bottom && r.right > left && r.left < right;
+}
