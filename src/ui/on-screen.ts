@@ -15,9 +15,21 @@
  * - IntersectionObserver saying that a section is now on screen (the safety net: it runs after
  *   the frame, for anything the three above did not foresee).
  *
- * "Off screen" is IntersectionObserver's view (the viewport, clipped by the scroll boxes between):
- * an element it has not reported on yet, or where it does not exist (Node), counts as on screen.
+ * "Off screen" is IntersectionObserver's view (the viewport, clipped by the scroll boxes between),
+ * less {@link HEADROOM_PX} at the bottom: a section that only peeks in by its top padding and
+ * heading shows none of its numbers yet. An element it has not reported on yet, or where it does
+ * not exist (Node), counts as on screen.
  */
+
+/**
+ * How far a section may peek in at the bottom of the screen and still count as out of sight: no
+ * number of the panel starts this close to its section's top (the formula's first row is 35 px
+ * down, the values' 25 px, the first field below the preset buttons; the formula-live e2e test
+ * checks it in every demo).
+ */
+export const HEADROOM_PX = 20;
+
+/** Tells which watched elements are known to be out of sight, and calls back when one may have come into view. */
 export class OnScreen {
   private readonly intersecting = new WeakMap<Element, boolean>();
   private readonly watched = new Set<Element>();
@@ -38,7 +50,7 @@ export class OnScreen {
         shown ||= e.isIntersecting;
       }
       if (shown) mayReveal();
-    });
+    }, { rootMargin: `0px 0px -${HEADROOM_PX}px 0px` });
     this.ro = new ResizeObserver(() => this.resized());
     // Scroll events do not bubble: a capturing listener on the document hears every scroll box.
     document.addEventListener('scroll', this.onEvent, { capture: true, passive: true });
@@ -85,9 +97,9 @@ export class OnScreen {
   }
 }
 
-/** Whether box `r` shows in the viewport, within `clip` (a scroll box) when given. */
+/** Whether box `r` shows in the viewport (less the headroom at its bottom), within `clip` (a scroll box) when given. */
 function inView(r: DOMRect, clip: DOMRect | undefined): boolean {
-  const top = Math.max(0, clip?.top ?? 0), bottom = Math.min(window.innerHeight, clip?.bottom ?? Infinity);
+  const top = Math.max(0, clip?.top ?? 0), bottom = Math.min(window.innerHeight - HEADROOM_PX, clip?.bottom ?? Infinity);
   const left = Math.max(0, clip?.left ?? 0), right = Math.min(window.innerWidth, clip?.right ?? Infinity);
   return r.bottom > top && r.top < bottom && r.right > left && r.left < right;
 }

@@ -19,6 +19,9 @@
  *
  * `BENCH_BASELINE_DIST=<a built dist/> npm run bench -- browser` also measures that build (say,
  * the previous commit's) in the same run, demo by demo, and prints both side by side.
+ * `BENCH_VIEWPORT=390x844` measures at another viewport (a phone's: the panel is below the
+ * picture), `BENCH_DEMOS=a,b` only those demos. After the throttled drags, the floor
+ * (browser-floor.ts): a bare page that only writes numbers, measured the same way.
  *
  * The page is served cross-origin isolated (COOP / COEP), so performance.now() has 5 µs
  * resolution instead of 100 µs. Timings share 2 CPU cores with the software GPU (SwiftShader)
@@ -31,6 +34,7 @@ import { gzipSync } from 'node:zlib';
 import { chromium, type CDPSession, type Page } from 'playwright-core';
 import type { BenchFigures, BenchSection } from './harness';
 import { printTable } from './harness';
+import { measureFloor } from './browser-floor';
 import { measureTracer } from './browser-tracer';
 
 /** The update budget of issue 3 (ms, main thread, every demo). */
@@ -43,6 +47,11 @@ export const FIRST_PAGE_GOAL_BYTES = 200 * 1024;
 export const DEEP_LINK_GOAL_BYTES = 200 * 1024;
 const MOVES = 60;
 const WARMUP_MOVES = 12;
+/** The page's viewport: 1280 × 800 unless BENCH_VIEWPORT says (e.g. 390x844). */
+const VIEWPORT = (() => {
+  const m = /^(\d+)x(\d+)$/.exec(process.env.BENCH_VIEWPORT ?? '');
+  return m ? { width: Number(m[1]), height: Number(m[2]) } : { width: 1280, height: 800 };
+})();
 const SWITCHES = 100;
 /** Same as tests/e2e/harness.ts (that module needs vitest's inject, so it is not imported here). */
 const CHROMIUM_ARGS = [
@@ -489,7 +498,7 @@ export const browserSection: BenchSection = {
     try {
       const problems: string[] = [];
       const open = async (url: string, tag: string): Promise<Page> => {
-        const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+        const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
         const p = await context.newPage();
         p.on('console', (m) => {
           if (m.type() === 'error' || m.type() === 'warning') problems.push(`${tag} ${m.type()}: ${m.text()}`);
@@ -566,7 +575,7 @@ export const browserSection: BenchSection = {
       // Issue 12: the same drags with the CPU throttled 4× (a mid-range phone).
       const loadT = fmtLoad();
       const throttled = await pass(THROTTLE_RATE);
-      console.log(`\nCPU throttled ${THROTTLE_RATE}× (CDP Emulation.setCPUThrottlingRate); load average ${loadT} before, ${fmtLoad()} after:`);
+      console.log(`\nCPU throttled ${THROTTLE_RATE}× (CDP Emulation.setCPUThrottlingRate), viewport ${VIEWPORT.width} × ${VIEWPORT.height}; load average ${loadT} before, ${fmtLoad()} after:`);
       const stat = (xs: readonly number[]) => [ms(q(xs, 0.5)), ms(q(xs, 0.95)), ms(xs.length ? Math.max(...xs) : NaN)];
       printTable(
         ['demo', 'frames', 'frame p50', 'p95', 'max', 'handler p50', 'p95', 'max', 'typeset p50', 'p95', 'max', 'url writes', 'render p50', `frame p95 ≤ ${FRAME_BUDGET_MS} ms`],
@@ -594,6 +603,11 @@ export const browserSection: BenchSection = {
         const bt = [...throttled.baseline.values()].flatMap((r) => r.frame);
         console.log(`all demos, throttled: baseline frame p95 ${ms(q(bt, 0.95))} ms; this build ${ms(q(tall((r) => r.frame), 0.95))} ms`);
       }
+      // The floor: a bare page that only writes numbers, timed the same way (browser-floor.ts).
+      console.log('\nthe floor: a bare page whose pointermove handler only writes numbers (no scene, no math), same drag, same timing:');
+      const floorContext = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+      const floor = await measureFloor(await floorContext.newPage(), server.url, [1, THROTTLE_RATE], throttle, drag, MOVES, WARMUP_MOVES, q);
+      await floorContext.close();
       const perDemo = (f: (id: string) => Record<string, number>) => Object.fromEntries(ids.map((id) => [id, f(id)]));
       const figures: BenchFigures = { drag: {
         loadAverage: loadavg(),
@@ -606,6 +620,8 @@ export const browserSection: BenchSection = {
         },
         throttled4x: {
           rate: THROTTLE_RATE, frameP95Ms: q(tworst.frame, 0.95), frameP95Demo: tworst.id, frameP95AllMs: q(tall((r) => r.frame), 0.95),
+          viewport: `${VIEWPORT.width}x${VIEWPORT.height}`,
+          floor: Object.fromEntries(floor.map((f) => [`${f.texts}texts+${f.fields}fields@${f.rate}x`, { p50Ms: f.p50Ms, p95Ms: f.p95Ms, maxMs: f.maxMs }])),
           perDemo: perDemo((id) => {
             const r = throttled.results.find((x) => x.id === id)!;
             return {

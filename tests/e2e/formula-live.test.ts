@@ -8,6 +8,7 @@ import katex from 'katex';
 import type { Browser, Page } from 'playwright-core';
 import { demos } from '../../src/demos/registry';
 import { formatReadout } from '../../src/ui/format';
+import { HEADROOM_PX } from '../../src/ui/on-screen';
 import { launch, openLab, type LabPage } from './harness';
 
 const MOVES = 4;
@@ -60,6 +61,33 @@ async function mismatches(page: Page): Promise<string[]> {
   }, expected);
 }
 
+/**
+ * The panel's sections whose first number (a digit in the formula or the values, a field of the
+ * inputs) starts less than {@link HEADROOM_PX} below the section's top: a section peeking in by
+ * that much counts as out of sight during a drag (src/ui/on-screen.ts), so none may show a number there.
+ */
+function headroomProblems(page: Page): Promise<string[]> {
+  return page.evaluate((headroom) => {
+    const out: string[] = [];
+    for (const s of document.querySelectorAll<HTMLElement>('.vgl-panel > .vgl-section')) {
+      if (s.hidden) continue;
+      const top = s.getBoundingClientRect().top;
+      let first = Infinity;
+      const walker = document.createTreeWalker(s, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const box = n.parentElement?.closest('button') ? null : n.parentElement?.getBoundingClientRect();
+        if (box && box.height > 0 && /\d/.test((n as Text).data)) first = Math.min(first, box.top);
+      }
+      for (const f of s.querySelectorAll('input, select, textarea')) {
+        const box = f.getBoundingClientRect();
+        if (box.height > 0) first = Math.min(first, box.top);
+      }
+      if (first - top < headroom) out.push(`${s.getAttribute('aria-label')}: a number ${Math.round(first - top)} px below its top`);
+    }
+    return out;
+  }, HEADROOM_PX);
+}
+
 const nextFrames = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 
 describe('formula panel during a drag: always KaTeX\'s typeset of the current numbers', () => {
@@ -73,6 +101,7 @@ describe('formula panel during a drag: always KaTeX\'s typeset of the current nu
       const handle = (await page.evaluate(() => window.vectorLab.handles())).find((h) => h.visible);
       if (!handle) return;
       expect(await mismatches(page), 'before the drag').toEqual([]);
+      expect(await headroomProblems(page), 'no number in the top of a section').toEqual([]);
       const before = JSON.stringify(await page.evaluate(() => window.vectorLab.getState()));
       await page.mouse.move(handle.x, handle.y);
       await page.mouse.down();
