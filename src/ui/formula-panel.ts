@@ -116,6 +116,13 @@ export class FormulaPanel {
   private frame = 0;
   /** The pass after the changes stopped (a timer id), 0 when none is due. */
   private quiet = 0;
+  /** When the last view was shown (performance.now()), for the quiet pass. */
+  private lastShown = 0;
+  private readonly whenQuiet = (): void => {
+    const rest = this.lastShown + QUIET_MS - performance.now();
+    if (rest > 1) this.quiet = window.setTimeout(this.whenQuiet, rest);
+    else this.settle(false);
+  };
   /** The idle callback that checks rewritten rows and readies rows for rewriting, 0 when none is due. */
   private idleWork = 0;
   /** The rows of every formula line made so far; the first {@link shownLines} are in the list, the others kept for when a line comes back. */
@@ -207,9 +214,10 @@ export class FormulaPanel {
         this.typesetStarts.shift();
       }
     }
-    // The quiet pass once the changes stop (every new view pushes it back).
-    window.clearTimeout(this.quiet);
-    this.quiet = window.setTimeout(() => this.settle(false), QUIET_MS);
+    // The quiet pass once the changes stop: every new view pushes it back — by the time it was
+    // shown, not by a new timer per frame (one timer waits, and waits again for the rest).
+    this.lastShown = performance.now();
+    if (!this.quiet) this.quiet = window.setTimeout(this.whenQuiet, QUIET_MS);
     this.release();
   }
 
