@@ -1,5 +1,6 @@
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { dirname, join, relative, resolve } from 'node:path';
 import type { Plugin, UserConfig } from 'vite';
 import { defineConfig, type ViteUserConfig } from 'vitest/config';
@@ -24,6 +25,15 @@ const root = import.meta.dirname;
  *    `./style.css` is dist/lib/style.css).
  */
 export default defineConfig(({ mode }) => (mode === 'lib' || mode === 'npm' ? libConfig(mode) : appConfig));
+
+/**
+ * Workers for the Node projects (core, shell): one per core. vitest's default leaves one core
+ * free (cores − 1), which is a single worker on a 2-core machine: there most of those projects'
+ * time is each file's module loading, one file after another (measured on 2 cores: ~160 s with
+ * one worker, ~70 s with two). The e2e project stays one file at a time (fileParallelism), after
+ * these two.
+ */
+const UNIT_WORKERS = Math.max(1, availableParallelism());
 
 const appConfig: ViteUserConfig = {
   base: './',
@@ -55,6 +65,7 @@ const appConfig: ViteUserConfig = {
           name: 'core',
           include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
           environment: 'node',
+          maxWorkers: UNIT_WORKERS,
         },
       },
       {
@@ -64,6 +75,7 @@ const appConfig: ViteUserConfig = {
           name: 'shell',
           include: ['tests/scene/**/*.test.ts', 'tests/app/**/*.test.ts', 'tests/ui/**/*.test.ts'],
           environment: 'node',
+          maxWorkers: UNIT_WORKERS,
         },
       },
       {
