@@ -7,19 +7,9 @@ import { resolve } from 'node:path';
 import { chromium, type Browser, type BrowserContext, type ConsoleMessage, type Frame, type Page } from 'playwright-core';
 import { inject } from 'vitest';
 
-/**
- * WebGL (the demos' canvases) and the compositor run on SwiftShader. `--disable-gpu-rasterization`
- * has Skia draw the page's own content (text, panels, KaTeX) on the CPU and the compositor
- * upload it, instead of rasterising it through SwiftShader too: the WebGL renderer is the same,
- * nothing is read back (no console message), and booting the lab and switching demos took
- * ~15–20 % less time on 2 cores (alternating launches, same build). (`--disable-gpu-compositing`
- * was faster still, but reads every WebGL frame back, and Chromium then warns "GPU stall due to
- * ReadPixels" in the console, which every e2e file rightly counts as a problem.)
- */
 export const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
   '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-  '--disable-gpu-rasterization',
 ];
 
 export const screenshotDir = resolve(import.meta.dirname, 'screenshots');
