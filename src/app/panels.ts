@@ -209,8 +209,12 @@ export class Panels {
     for (const s of this.sections) s.close?.();
   }
 
-  /** The companion panel `name` once it has loaded (shown or not), else undefined. */
+  /**
+   * The companion panel `name` once it has loaded (shown or not), else undefined — brought up to
+   * date first if a drag left it behind out of sight (whoever asks for it reads the current state).
+   */
   companion(name: string): PanelSection | undefined {
+    this.catchUp();
     return this.companions.get(name);
   }
 

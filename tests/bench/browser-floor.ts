@@ -33,12 +33,14 @@ export async function measureFloor(
   q: (xs: readonly number[], p: number) => number,
 ): Promise<FloorFigures[]> {
   await page.goto(url);
+  // Where the drag goes: the middle of the pad (the left 60 % of the viewport), whatever its size.
+  const { x, y } = await page.evaluate(() => ({ x: Math.round(innerWidth * 0.3), y: Math.round(innerHeight / 2) }));
   const out: FloorFigures[] = [];
   for (const [texts, fields] of FLOOR_CASES) {
     await page.evaluate(([n, k]) => {
       document.open();
-      document.write(`<!doctype html><body style="margin:0;display:flex;font:14px sans-serif"><div id="pad" style="width:800px;height:800px;background:#f1f5f9"></div>`
-        + `<div id="panel" style="width:400px">${Array.from({ length: n }, (_, i) => `<span>${i}.00</span> `).join('')}${Array.from({ length: k }, () => '<input type="number" value="1">').join('')}</div></body>`);
+      document.write(`<!doctype html><body style="margin:0;display:flex;font:14px sans-serif"><div id="pad" style="width:60vw;height:100vh;background:#f1f5f9"></div>`
+        + `<div id="panel" style="width:40vw">${Array.from({ length: n }, (_, i) => `<span>${i}.00</span> `).join('')}${Array.from({ length: k }, () => '<input type="number" value="1">').join('')}</div></body>`);
       document.close();
       const nodes = [...document.querySelectorAll('#panel span')].map((s) => s.firstChild as Text);
       const inputs = [...document.querySelectorAll<HTMLInputElement>('#panel input')];
@@ -57,18 +59,19 @@ export async function measureFloor(
     }, [texts, fields] as const);
     for (const rate of rates) {
       await throttle(page, rate);
-      await drag(page, 400, 400, warmup, 20);
+      await drag(page, x, y, warmup, 20);
       await page.evaluate(() => {
         const b = (window as unknown as { __floor: { on: boolean; handler: number[] } }).__floor;
         b.on = true;
         b.handler = [];
       });
-      await drag(page, 400, 400, moves);
+      await drag(page, x, y, moves);
       const h = await page.evaluate(() => {
         const b = (window as unknown as { __floor: { on: boolean; handler: number[] } }).__floor;
         b.on = false;
         return b.handler;
       });
+      if (h.length < moves) throw new Error(`bench floor: ${h.length} of ${moves} pointer moves reached the pad`);
       out.push({ texts, fields, rate, p50Ms: q(h, 0.5), p95Ms: q(h, 0.95), maxMs: h.length ? Math.max(...h) : NaN });
     }
     await throttle(page, 1);
