@@ -11,7 +11,7 @@ import { afterNextFrame, el } from '../ui/dom';
 import { stateScale } from '../ui/format';
 import { FormulaSlot } from '../ui/formula-slot';
 import { InputsSection } from '../ui/inputs-section';
-import { OnScreen } from '../ui/on-screen';
+import type { SectionGate } from '../ui/on-screen';
 import type { PanelContext, PanelContribution, PanelSection, PanelUpdate } from '../ui/panel-section';
 import { ReadoutsPanel } from '../ui/readouts-panel';
 import type { SharePanel, ShareCallbacks } from '../ui/share';
@@ -66,11 +66,11 @@ export class Panels {
   /** Share & export being loaded (after the first frame). */
   private shareLoad: Promise<void> | null = null;
   /**
-   * The sections a gesture's updates skipped because they were off screen, with the latest
-   * update each should show (issue 12: a drag rewrites only what can be seen; see on-screen.ts).
+   * Holds, during a gesture, the latest update of the sections out of sight (issue 12: a drag
+   * rewrites only what can be seen; see on-screen.ts).
    */
-  private readonly behind = new Map<PanelSection, PanelUpdate>();
-  private readonly screen = new OnScreen(() => this.catchUp(), () => this.element);
+  /** Loaded after the first frame (a deep link's budget); until then every section counts as on screen. */
+  private gate: SectionGate | null = null;
 
   constructor(private readonly opts: PanelsOptions) {
     const embedded = opts.layout === 'embed';
@@ -124,15 +124,19 @@ export class Panels {
       intro, this.errorEl, ...this.sections.map((s) => s.element),
     ]);
     this.element.hidden = !options.panel;
-    // The sections, and what above them may change size and move them into view (the error).
-    for (const e of this.element.children) this.screen.observe(e);
+    new Promise<void>((resolve) => afterNextFrame(resolve)).then(() => import('../ui/on-screen')).then(({ SectionGate }) => {
+      if (this.disposed) return;
+      // Watches the sections, and what above them may change size and move them into view (the error).
+      this.gate = new SectionGate(this.element, (s) => !s.element.hidden || this.sections.includes(s));
+      for (const c of this.companions.values()) if (c.update) this.gate.observe(c.element);
+    }, () => undefined);
   }
 
   /** A demo opens: its intro, and every section rebuilt for it. */
   open(demo: DemoDefinition<any>, state: DemoState): void {
     this.demo = demo;
     this.last = null;
-    this.behind.clear();
+    this.gate?.clear();
     this.partEl.textContent = this.opts.partTitle(demo.part);
     this.titleEl.textContent = demo.title;
     // The panel is the lab's landmark: named after its demo, so that several labs on a page differ.
@@ -182,29 +186,19 @@ export class Panels {
       this.errorEl.hidden = !error;
       this.errorEl.textContent = error;
     }
-    for (const s of this.allSections()) {
-      if (!s.update) continue;
-      if (gesture && !this.screen.onScreen(s.element)) this.behind.set(s, u);
-      else {
-        this.behind.delete(s);
-        s.update(u);
-      }
-    }
+    for (const s of this.allSections()) if (s.update && !this.gate?.hold(s, u, gesture)) s.update(u);
   }
 
   /** Shows the last update in the sections a gesture left behind (see {@link update}). */
   catchUp(): void {
-    if (this.behind.size === 0) return;
-    const behind = [...this.behind];
-    this.behind.clear();
-    for (const [s, u] of behind) if (!s.element.hidden || this.sections.includes(s)) s.update?.(u);
+    this.gate?.catchUp();
   }
 
   /** The home page: nothing shown. */
   close(): void {
     this.demo = null;
     this.last = null;
-    this.behind.clear();
+    this.gate?.clear();
     this.openCompanions(null, {});
     for (const s of this.sections) s.close?.();
   }
@@ -230,8 +224,7 @@ export class Panels {
 
   dispose(): void {
     this.disposed = true;
-    this.behind.clear();
-    this.screen.dispose();
+    this.gate?.dispose();
     for (const s of [...this.sections, ...this.companions.values()]) s.dispose?.();
     this.formula.dispose();
   }
@@ -269,7 +262,7 @@ export class Panels {
         if (this.disposed || this.companions.has(name)) return;
         const s = createPanel(this.opts.context);
         this.companions.set(name, s);
-        if (s.update) this.screen.observe(s.element);
+        if (s.update) this.gate?.observe(s.element);
         (s.placement === 'top' ? this.topSlot : this.companionSlot).append(s.element);
         const current = this.demo;
         s.element.hidden = !this.wants(name, current, this.state);

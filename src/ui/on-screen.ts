@@ -29,6 +29,55 @@
  */
 export const HEADROOM_PX = 20;
 
+import type { PanelSection, PanelUpdate } from './panel-section';
+
+/**
+ * The panel's gate during a drag: holds the latest update of each section out of sight, and
+ * hands them over when one may have come into view ({@link OnScreen}) or {@link catchUp} is called.
+ */
+export class SectionGate {
+  private readonly behind = new Map<PanelSection, PanelUpdate>();
+  private readonly screen: OnScreen;
+
+  /** `panel` is the panel element (its children are watched); `shown` says whether a held section still wants updates. */
+  constructor(panel: Element, private readonly shown: (s: PanelSection) => boolean) {
+    this.screen = new OnScreen(() => this.catchUp(), () => panel);
+    for (const e of panel.children) this.screen.observe(e);
+  }
+
+  /** During a `gesture`, keeps `u` for `s` when `s` is out of sight (true: held); else forgets what it held for `s`. */
+  hold(s: PanelSection, u: PanelUpdate, gesture: boolean): boolean {
+    if (gesture && !this.screen.onScreen(s.element)) {
+      this.behind.set(s, u);
+      return true;
+    }
+    this.behind.delete(s);
+    return false;
+  }
+
+  /** Shows each held section its last update. */
+  catchUp(): void {
+    if (this.behind.size === 0) return;
+    const behind = [...this.behind];
+    this.behind.clear();
+    for (const [s, u] of behind) if (this.shown(s)) s.update?.(u);
+  }
+
+  /** Forgets what it held (a demo opened or closed). */
+  clear(): void {
+    this.behind.clear();
+  }
+
+  observe(element: Element): void {
+    this.screen.observe(element);
+  }
+
+  dispose(): void {
+    this.behind.clear();
+    this.screen.dispose();
+  }
+}
+
 /** Tells which watched elements are known to be out of sight, and calls back when one may have come into view. */
 export class OnScreen {
   private readonly intersecting = new WeakMap<Element, boolean>();
