@@ -67,9 +67,9 @@ export class Panels {
   private shareLoad: Promise<void> | null = null;
   /**
    * Holds, during a gesture, the latest update of the sections out of sight (issue 12: a drag
-   * rewrites only what can be seen; see on-screen.ts).
+   * rewrites only what can be seen; see on-screen.ts). Loaded after the first frame (a deep
+   * link's budget); until then every section counts as on screen.
    */
-  /** Loaded after the first frame (a deep link's budget); until then every section counts as on screen. */
   private gate: SectionGate | null = null;
 
   constructor(private readonly opts: PanelsOptions) {

@@ -4,9 +4,9 @@
  * During a drag of a handle the panel beside the scene is mostly out of sight: on a phone it is
  * below the picture, on a desktop the values and the fields are below the fold of its scroll
  * box. Rewriting their numbers on every move is most of a drag frame's DOM work, and nobody sees
- * it. {@link OnScreen} tells {@link Panels} (src/app/panels.ts) which sections are known to be
- * off screen; those are brought up to date when the gesture ends, and at once whenever one may
- * come into view:
+ * it. {@link SectionGate} holds the updates of the sections {@link OnScreen} knows to be off
+ * screen, for Panels (src/app/panels.ts); they are brought up to date when the gesture ends, and
+ * at once whenever one may come into view:
  * - a scroll (of the page or of the panel) and a resize: their events run in the frame's
  *   rendering steps, before its animation frames and its paint;
  * - a section changing size (a formula with one case more pushes the next section up):
@@ -20,6 +20,7 @@
  * heading shows none of its numbers yet. An element it has not reported on yet, or where it does
  * not exist (Node), counts as on screen.
  */
+import type { PanelSection, PanelUpdate } from './panel-section';
 
 /**
  * How far a section may peek in at the bottom of the screen and still count as out of sight: no
@@ -28,8 +29,6 @@
  * checks it in every demo).
  */
 export const HEADROOM_PX = 20;
-
-import type { PanelSection, PanelUpdate } from './panel-section';
 
 /**
  * The panel's gate during a drag: holds the latest update of each section out of sight, and
@@ -41,7 +40,7 @@ export class SectionGate {
 
   /** `panel` is the panel element (its children are watched); `shown` says whether a held section still wants updates. */
   constructor(panel: Element, private readonly shown: (s: PanelSection) => boolean) {
-    this.screen = new OnScreen(() => this.catchUp(), () => panel);
+    this.screen = new OnScreen(() => this.catchUp(), panel);
     for (const e of panel.children) this.screen.observe(e);
   }
 
@@ -90,7 +89,7 @@ export class OnScreen {
    * `mayReveal` is called whenever an element watched may have come into view; `clip` is the
    * scroll box they are in (the panel: on a desktop it scrolls, on a phone the page does).
    */
-  constructor(private readonly mayReveal: () => void, private readonly clip: () => Element | null = () => null) {
+  constructor(private readonly mayReveal: () => void, private readonly clip: Element) {
     if (typeof IntersectionObserver === 'undefined' || typeof ResizeObserver === 'undefined') return;
     this.io = new IntersectionObserver((entries) => {
       let shown = false;
@@ -113,12 +112,6 @@ export class OnScreen {
     this.ro?.observe(element);
   }
 
-  unobserve(element: Element): void {
-    this.watched.delete(element);
-    this.io?.unobserve(element);
-    this.ro?.unobserve(element);
-  }
-
   /** False only while `element` is known to be out of sight (hidden, scrolled away, or clipped by its scroll box). */
   onScreen(element: Element): boolean {
     return this.intersecting.get(element) ?? true;
@@ -127,7 +120,7 @@ export class OnScreen {
   /** Something changed size: the elements known to be off screen that are now in view are said to be (layout is clean in a ResizeObserver callback). */
   private resized(): void {
     let shown = false;
-    const clip = this.clip()?.getBoundingClientRect();
+    const clip = this.clip.getBoundingClientRect();
     for (const e of this.watched) {
       if (this.intersecting.get(e) !== false || !inView(e.getBoundingClientRect(), clip)) continue;
       this.intersecting.set(e, true);
@@ -146,9 +139,9 @@ export class OnScreen {
   }
 }
 
-/** Whether box `r` shows in the viewport (less the headroom at its bottom), within `clip` (a scroll box) when given. */
-function inView(r: DOMRect, clip: DOMRect | undefined): boolean {
-  const top = Math.max(0, clip?.top ?? 0), bottom = Math.min(window.innerHeight - HEADROOM_PX, clip?.bottom ?? Infinity);
-  const left = Math.max(0, clip?.left ?? 0), right = Math.min(window.innerWidth, clip?.right ?? Infinity);
+/** Whether box `r` shows in the viewport (less the headroom at its bottom), within `clip` (a scroll box). */
+function inView(r: DOMRect, clip: DOMRect): boolean {
+  const top = Math.max(0, clip.top), bottom = Math.min(window.innerHeight - HEADROOM_PX, clip.bottom);
+  const left = Math.max(0, clip.left), right = Math.min(window.innerWidth, clip.right);
   return r.bottom > top && r.top < bottom && r.right > left && r.left < right;
 }

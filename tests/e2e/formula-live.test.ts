@@ -126,10 +126,20 @@ describe('formula panel during a drag: always KaTeX\'s typeset of the current nu
   });
 });
 
+/** Gives `page` a `shownValues()`: the values table as shown (name → text), read in the page at the moment a check needs. */
+async function installValuesReader(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    (window as unknown as { shownValues(): Record<string, string> }).shownValues = () => Object.fromEntries(
+      [...document.querySelectorAll<HTMLElement>('.vgl-readouts tr[data-name]')].map((tr) => [tr.dataset.name!, tr.querySelector('td')?.textContent ?? '']),
+    );
+  });
+}
+declare function shownValues(): Record<string, string>;
+
 /** The values table as shown (name → text), and as the core's current readouts would show it. */
 async function valuesTable(page: Page): Promise<{ shown: Record<string, string>; current: Record<string, string> }> {
   const r = await page.evaluate(() => ({
-    shown: Object.fromEntries([...document.querySelectorAll<HTMLElement>('.vgl-readouts tr[data-name]')].map((tr) => [tr.dataset.name!, tr.querySelector('td')?.textContent ?? ''])),
+    shown: shownValues(),
     readouts: window.vectorLab.readouts(),
   }));
   const current = Object.fromEntries(Object.keys(r.shown).map((k) => [k, formatReadout(r.readouts?.[k] as never)]));
@@ -142,6 +152,8 @@ describe('panel sections out of sight during a drag (a phone: the panel is below
   let phone: LabPage;
   beforeAll(async () => {
     phone = await openLab(browser, '#demo=dot-product', { width: 390, height: 844 });
+    await installValuesReader(phone.page);
+    await installValuesReader(lab.page);
   });
   afterAll(() => phone?.context.close());
 
@@ -164,7 +176,7 @@ describe('panel sections out of sight during a drag (a phone: the panel is below
     // Scrolled into view mid-drag: the scroll event runs before the frame's animation callbacks and paint.
     const inFrame = await page.evaluate(() => new Promise<Record<string, string>>((resolve) => {
       document.querySelector('.vgl-readouts')!.scrollIntoView({ block: 'center' });
-      requestAnimationFrame(() => resolve(Object.fromEntries([...document.querySelectorAll<HTMLElement>('.vgl-readouts tr[data-name]')].map((tr) => [tr.dataset.name!, tr.querySelector('td')?.textContent ?? '']))));
+      requestAnimationFrame(() => resolve(shownValues()));
     }));
     expect(inFrame, 'in the first frame it is in view').toEqual(during.current);
 
@@ -218,7 +230,7 @@ describe('panel sections out of sight during a drag (a phone: the panel is below
         // The first call reports the intro's size as it is; hide it in the next frame.
         if (entry.contentRect.height > 0) return void requestAnimationFrame(() => { intro.style.display = 'none'; });
         ro.disconnect();
-        resolve(Object.fromEntries([...document.querySelectorAll<HTMLElement>('.vgl-readouts tr[data-name]')].map((tr) => [tr.dataset.name!, tr.querySelector('td')?.textContent ?? ''])));
+        resolve(shownValues());
       });
       ro.observe(intro);
     }));
