@@ -23,6 +23,7 @@
  */
 import type { FormulaView } from '../demos/types';
 import { afterNextFrame, el } from './dom';
+import { breakableTex, fitRows } from './formula-fit';
 import { cancelIdle, onIdle } from './idle';
 import {
   bindTemplate, fillProbe, htmlPieces, htmlTexts, patchTexts, probeTex, readProbe, skeletonDigits, splitNumbers, type HtmlPieces, type ProbeTemplate, type TexNumbers,
@@ -317,7 +318,8 @@ export class FormulaPanel {
   }
 
   /** Shows `tex` in `row`: its digits rewritten when the structure allows, else typeset. */
-  private showRow(row: Row, tex: string): void {
+  private showRow(row: Row, texIn: string): void {
+    const tex = breakableTex(texIn);
     if (tex === row.tex && (row.kind === 'katex' || !this.katex)) {
       if (tex !== '' && row.element.hidden) row.element.hidden = false;
       return;
@@ -492,23 +494,32 @@ export class FormulaPanel {
 
   /** Makes each formula row that overflows a focusable, labelled scrolling region (and only those). */
   private markScrollable(): void {
+    const cells: HTMLElement[] = [];
+    const where = new Map<HTMLElement, string>();
     this.lines.forEach((line, i) => {
       if (i >= this.shownLines) return;
       for (const row of line) {
-        const cell = row.cell;
-        const scrolls = !row.element.hidden && cell.scrollWidth > cell.clientWidth + 1;
+        if (row.element.hidden) continue;
+        cells.push(row.cell);
+        where.set(row.cell, `Line ${i + 1}, ${row.element.dataset.caption ?? 'formula'} (scrolls sideways)`);
+      }
+    });
+    const scrolling = new Set(fitRows(cells));
+    for (const line of this.lines) {
+      for (const { cell } of line) {
+        const scrolls = scrolling.has(cell);
         if (scrolls === (cell.getAttribute('role') === 'region')) continue;
         if (scrolls) {
           cell.tabIndex = 0;
           cell.setAttribute('role', 'region');
-          cell.setAttribute('aria-label', `Line ${i + 1}, ${row.element.dataset.caption ?? 'formula'} (scrolls sideways)`);
+          cell.setAttribute('aria-label', where.get(cell)!);
         } else {
           cell.removeAttribute('tabindex');
           cell.removeAttribute('role');
           cell.removeAttribute('aria-label');
         }
       }
-    });
+    }
   }
 
   /** KaTeX arrived: the rows that show TeX source are typeset. */
