@@ -1,69 +1,24 @@
 /**
- * Number and TeX formatting for formula panels and labels: 3 decimals, exact where exact
- * (integers print without decimals, `−0` prints as 0), no rounding noise (see
- * {@link cleanNumber}), and a real minus sign (−, U+2212) in plain text. Shared by every demo
- * and by the shell's readouts, so a number reads the same in the scene, the formula and the table.
+ * Number and TeX formatting for formula panels and labels, by the lab's one display rule
+ * (src/core/display.ts: 3 decimals, exact where exact, no rounding noise, no "−0") and a real
+ * minus sign (−, U+2212) in plain text. Shared by every demo; the shell's values table and the
+ * scene's drag label follow the same rule, so a number reads the same everywhere.
  */
+import { decimalParts, minusSign, numberText, scaleOf } from '../core/display';
 import type { Vec } from '../core/types';
 
-/**
- * Rounding noise, relative to the magnitude of the quantities a value came from: about 70 000
- * ulps of that magnitude. Far below anything a 3- or 4-decimal display shows, far above the
- * error of the few dozen operations a demo's numbers go through (6.123e−17 for cos 90°).
- */
-export const DISPLAY_NOISE = 2 ** -36;
+export { cleanNumber, DISPLAY_NOISE, minusSign, scaleOf } from '../core/display';
 
-/**
- * `x` as a person writes it: a value within {@link DISPLAY_NOISE} × `scale` of zero is 0, and a
- * value within a few ulps of a number of 12 significant digits is that number
- * (0.30000000000000004 → 0.3, 0.9999999999999999 → 1). `scale` is the magnitude of the inputs
- * `x` was computed from (default 1, the lab's unit scenes); non-finite values pass through.
- * Display only: readouts and results keep the raw doubles.
- */
-export function cleanNumber(x: number, scale = 1): number {
-  if (!Number.isFinite(x)) return x;
-  const s = Number.isFinite(scale) ? Math.abs(scale) : 1;
-  if (Math.abs(x) <= DISPLAY_NOISE * s) return 0;
-  const round = Number(x.toPrecision(12));
-  return Math.abs(round - x) <= 8 * Number.EPSILON * Math.max(Math.abs(x), s) ? round + 0 : x;
-}
-
-/** The magnitude of a tuple (its largest |component|, at least `floor`), as a {@link cleanNumber} scale. */
-export function scaleOf(v: readonly number[], floor = 1): number {
-  let m = floor;
-  for (const x of v) if (Number.isFinite(x) && Math.abs(x) > m) m = Math.abs(x);
-  return m;
-}
-
-/** ASCII hyphen-minus → the typographic minus sign (−), for plain text shown to people. */
-export function minusSign(text: string): string {
-  return text.replace(/-/g, '\u2212');
-}
-
-/** Integers below this are written out in full; larger ones (1.8e308 is an integer too) in powers of ten. */
-const EXACT_INTEGERS = 1e15;
-
-/** A number to at most 3 decimals, trailing zeros dropped; integers exact; −0 → "0"; noise cleaned relative to `scale`. */
+/** A number by the display rule (src/core/display.ts), in TeX: `1.414`, `-2`, `3.5\times10^{-7}`, `\infty`. */
 export function num(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return x > 0 ? '\\infty' : x < 0 ? '-\\infty' : '\\text{NaN}';
-  x = cleanNumber(x, scale);
-  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return String(x + 0);
-  if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) {
-    const [m, e] = x.toExponential(3).split('e');
-    return `${String(Number(m))}\\times10^{${Number(e)}}`;
-  }
-  const s = x.toFixed(3).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s;
+  const { digits, exponent } = decimalParts(x, scale);
+  return exponent === null ? digits : `${digits}\\times10^{${exponent}}`;
 }
 
 /** Plain-text version of {@link num} (for labels and messages, not TeX), with a real minus sign. */
 export function numText(x: number, scale = 1): string {
-  if (!Number.isFinite(x)) return Number.isNaN(x) ? 'NaN' : x > 0 ? '∞' : '−∞';
-  x = cleanNumber(x, scale);
-  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return minusSign(String(x + 0));
-  if (Math.abs(x) >= 1e6 || (Math.abs(x) < 1e-3 && x !== 0)) return minusSign(x.toExponential(3));
-  const s = x.toFixed(3).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : minusSign(s);
+  return numberText(x, scale);
 }
 
 /** A number for substitution into a formula: negative numbers and powers of ten (`2\times10^{7}`) in parentheses, so a following `^2` or product reads right. */

@@ -10,7 +10,7 @@
 import type { Line, Vec3 } from '../core/types';
 import { exactClosestPoints, exactDecimal, qDistance, qVec3, surdToDouble, type ExactLinesResult, type QVec3 } from '../core/exact';
 import lineLineDemo from '../demos/line-line';
-import { numText } from '../demos/format';
+import { numberText } from '../core/display';
 import type { DemoState } from '../demos/types';
 import { addScaled3, cross3, dot3, F32, F64, load, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
@@ -89,12 +89,12 @@ export function linesVerdict(method: MethodId, m: LinesOutcome, exact: ExactLine
   if (ek === 'degenerate' || m.kind === 'degenerate') return null;
   if (ek === 'hit') {
     if (m.kind === 'hit') return null;
-    if (m.kind === 'behind-origin') return v('false-miss', `${name} finds the crossing behind a ray's origin (t = ${numText(m.t)}, s = ${numText(m.s)}), but exactly it is in front: t = ${'t' in exact ? exactDecimal(exact.t, 12) : ''}.`, 'rounding');
-    if (m.kind === 'skew-only') return v('false-miss', `${name} calls the lines skew (${numText(m.distance)} apart), but exactly they meet, at t = ${'t' in exact ? exactDecimal(exact.t, 12) : ''}.`, 'rounding');
+    if (m.kind === 'behind-origin') return v('false-miss', `${name} finds the crossing behind a ray's origin (t = ${numberText(m.t)}, s = ${numberText(m.s)}), but exactly it is in front: t = ${'t' in exact ? exactDecimal(exact.t, 12) : ''}.`, 'rounding');
+    if (m.kind === 'skew-only') return v('false-miss', `${name} calls the lines skew (${numberText(m.distance)} apart), but exactly they meet, at t = ${'t' in exact ? exactDecimal(exact.t, 12) : ''}.`, 'rounding');
     return v('false-miss', `${name} calls the lines ${m.kind}, but exactly N = v0 × v1 ≠ 0 and they meet at t = ${'t' in exact ? exactDecimal(exact.t, 12) : ''}.`);
   }
   if (ek === 'behind-origin') {
-    return m.kind === 'hit' ? v('behind-origin', `${name} reports a crossing at t = ${numText(m.t)}, s = ${numText(m.s)}, but exactly it lies behind a ray's origin (t = ${'t' in exact ? exactDecimal(exact.t, 8) : ''}, s = ${'s' in exact ? exactDecimal(exact.s, 8) : ''}).`, 'rounding') : null;
+    return m.kind === 'hit' ? v('behind-origin', `${name} reports a crossing at t = ${numberText(m.t)}, s = ${numberText(m.s)}, but exactly it lies behind a ray's origin (t = ${'t' in exact ? exactDecimal(exact.t, 8) : ''}, s = ${'s' in exact ? exactDecimal(exact.s, 8) : ''}).`, 'rounding') : null;
   }
   if (ek === 'skew') {
     // Only the core tests coplanarity: the notes' formula gives the closest points of skew lines.
@@ -103,15 +103,15 @@ export function linesVerdict(method: MethodId, m: LinesOutcome, exact: ExactLine
       : null;
   }
   // Exactly parallel or coincident.
-  if (crossing) return v('false-hit', `${name} finds a crossing at t = ${numText(m.t)}, but exactly N = v0 × v1 = 0: the lines are ${ek}.`, 'rounding');
+  if (crossing) return v('false-hit', `${name} finds a crossing at t = ${numberText(m.t)}, but exactly N = v0 × v1 = 0: the lines are ${ek}.`, 'rounding');
   if (m.kind !== ek && (m.kind === 'parallel' || m.kind === 'coincident')) return v('wrong-side', `${name} calls the lines ${m.kind}, but exactly they are ${ek}.`);
   return null;
 }
 
 function describe(m: LinesOutcome): string {
-  if (m.kind === 'hit') return `cross at t = ${numText(m.t)}, s = ${numText(m.s)}`;
-  if (m.kind === 'behind-origin') return `miss: the crossing (t = ${numText(m.t)}, s = ${numText(m.s)}) is behind a ray's origin`;
-  if (m.kind === 'skew-only') return `skew, ${numText(m.distance)} apart (no t)`;
+  if (m.kind === 'hit') return `cross at t = ${numberText(m.t)}, s = ${numberText(m.s)}`;
+  if (m.kind === 'behind-origin') return `miss: the crossing (t = ${numberText(m.t)}, s = ${numberText(m.s)}) is behind a ray's origin`;
+  if (m.kind === 'skew-only') return `skew, ${numberText(m.distance)} apart (no t)`;
   return `${m.kind}: ${m.why}`;
 }
 

@@ -9,7 +9,7 @@ import type { Vec2, Vec3 } from '../core/types';
 import { dot, sub } from '../core/vectors';
 import { exactDecimal, exactHalfSpaceSigns, qToDouble, type ExactContainment, type ExactHalfSpaceTest, type ExactNormalRule } from '../core/exact';
 import pointInPolygonDemo from '../demos/point-in-polygon';
-import { minusSign, numText } from '../demos/format';
+import { minusSign, numberText } from '../core/display';
 import type { DemoState } from '../demos/types';
 import { F32, F64, load, type Arith } from './arith';
 import { exactView, report, who, type MethodFinding } from './measure';

@@ -12,7 +12,7 @@ import {
   type ExactPlane, type ExactRayPlaneResult, type Rational,
 } from '../core/exact';
 import rayPlaneDemo from '../demos/ray-plane';
-import { numText } from '../demos/format';
+import { numberText } from '../core/display';
 import type { DemoState } from '../demos/types';
 import { addScaled3, dot3, F32, F64, load, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
@@ -40,7 +40,7 @@ export function textbookRayPlane(ar: Arith, ray: Ray, normal: Vec3, D: number): 
   if (Nv === 0) {
     return gap === 0
       ? { kind: 'in-plane', why: 'N • v and D − N • P0 came out 0: the formula divides 0 by 0' }
-      : { kind: 'parallel', why: `N • v came out 0 (D − N • P0 = ${numText(gap)})` };
+      : { kind: 'parallel', why: `N • v came out 0 (D − N • P0 = ${numberText(gap)})` };
   }
   const t = r(gap / Nv);
   if (!Number.isFinite(t)) return { kind: 'degenerate', why: 't overflowed' };
@@ -84,20 +84,20 @@ export function planeVerdict(method: MethodId, m: PlaneOutcome, exact: ExactRayP
   if (ek === 'degenerate' || (m.kind === 'degenerate' && ek !== 'hit')) return null;
   if (ek === 'hit') {
     if (m.kind === 'hit') return null;
-    if (m.kind === 'behind-origin') return v('false-miss', `${name} finds t = ${numText(m.t)} < 0 (${what} behind P0), but exactly t = ${exactT} ≥ 0: the ray hits it.`);
+    if (m.kind === 'behind-origin') return v('false-miss', `${name} finds t = ${numberText(m.t)} < 0 (${what} behind P0), but exactly t = ${exactT} ≥ 0: the ray hits it.`);
     const because = cause === 'tolerance' ? `calls the ray parallel to ${what} (|N̂ • v̂| is within its tolerance of 1e−12)` : `reports no crossing (${whyOf(m)})`;
     return v('false-miss', `${name} ${because}, but exactly N • v ≠ 0 and the ray meets ${what} at t = ${exactT}.`);
   }
   if (ek === 'behind-origin') {
-    return m.kind === 'hit' ? v('behind-origin', `${name} reports a hit at t = ${numText(m.t)} ≥ 0, but exactly t = ${exactT} < 0: ${what} is behind P0.`) : null;
+    return m.kind === 'hit' ? v('behind-origin', `${name} reports a hit at t = ${numberText(m.t)} ≥ 0, but exactly t = ${exactT} < 0: ${what} is behind P0.`) : null;
   }
   if (ek === 'parallel') {
-    if (m.kind === 'hit') return v('false-hit', `${name} reports a hit at t = ${numText(m.t)}, but exactly N • v = 0: the ray runs parallel to ${what} and never meets it.`);
+    if (m.kind === 'hit') return v('false-hit', `${name} reports a hit at t = ${numberText(m.t)}, but exactly N • v = 0: the ray runs parallel to ${what} and never meets it.`);
     return m.kind === 'in-plane' ? v('wrong-side', `${name} says the ray lies in ${what}, but exactly P0 is off it (N • P0 ≠ D): parallel, no hit.`) : null;
   }
   // Exactly in the plane.
   if (m.kind === 'parallel') return v('wrong-side', `${name} says the ray runs beside ${what}, but exactly P0 lies on it (N • P0 = D): the ray lies in ${what}.`);
-  if (m.kind === 'hit' || m.kind === 'behind-origin') return v('wrong-side', `${name} finds one crossing at t = ${numText(m.t)}, but exactly N • v = 0 and N • P0 = D: the whole ray lies in ${what}.`);
+  if (m.kind === 'hit' || m.kind === 'behind-origin') return v('wrong-side', `${name} finds one crossing at t = ${numberText(m.t)}, but exactly N • v = 0 and N • P0 = D: the whole ray lies in ${what}.`);
   return null;
 }
 
@@ -106,8 +106,8 @@ function whyOf(m: PlaneOutcome): string {
 }
 
 function describe(m: PlaneOutcome): string {
-  if (m.kind === 'hit') return `hit at t = ${numText(m.t)}`;
-  if (m.kind === 'behind-origin') return `miss: t = ${numText(m.t)} < 0 (behind P0)`;
+  if (m.kind === 'hit') return `hit at t = ${numberText(m.t)}`;
+  if (m.kind === 'behind-origin') return `miss: t = ${numberText(m.t)} < 0 (behind P0)`;
   return m.kind === 'parallel' ? 'miss: parallel (N • v = 0)' : m.kind === 'in-plane' ? 'the ray lies in the plane' : `no answer: ${m.why}`;
 }
 

@@ -11,7 +11,7 @@ import {
   type ExactContainment, type ExactPlane, type ExactRayPolygonResult,
 } from '../core/exact';
 import rayPolygonDemo from '../demos/ray-polygon';
-import { numText } from '../demos/format';
+import { numberText } from '../core/display';
 import type { DemoState } from '../demos/types';
 import { dot3, F32, F64, load, sign, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
@@ -73,7 +73,7 @@ export function polygonVerdict(method: MethodId, m: PolygonOutcome, exact: Exact
     const tolerance = method === 'stable' && withinEdgeTolerance(e, m.plane.point, vertices[i]);
     const cause: LensVerdict['cause'] = tolerance ? 'tolerance' : 'rounding';
     if (exactInside) {
-      const why = m.tests ? ` (${edgeName(i, 'P')} fails: ${numText(m.tests[i].value)} > ${numText(m.tests[i].limit)})` : '';
+      const why = m.tests ? ` (${edgeName(i, 'P')} fails: ${numberText(m.tests[i].value)} > ${numberText(m.tests[i].limit)})` : '';
       return { method, kind: 'false-miss', cause, message: `${name} finds the plane point outside the polygon${why}, but exactly it is ${insideText(exact.tests)}: the ray hits the polygon.` };
     }
     const why = tolerance ? ` (within its tolerance of edge ${i})` : '';
@@ -84,10 +84,10 @@ export function polygonVerdict(method: MethodId, m: PolygonOutcome, exact: Exact
 }
 
 function describe(m: PolygonOutcome): string {
-  if (m.inPlaneHit) return `hit at t = ${numText(m.inPlaneHit.t)} (in the plane: edge method)`;
+  if (m.inPlaneHit) return `hit at t = ${numberText(m.inPlaneHit.t)} (in the plane: edge method)`;
   const p = m.plane;
-  if (p.kind === 'hit') return m.inside ? `hit at t = ${numText(p.t)}` : `miss: the plane point (t = ${numText(p.t)}) is outside`;
-  if (p.kind === 'behind-origin') return `miss: the plane is behind P0 (t = ${numText(p.t)})`;
+  if (p.kind === 'hit') return m.inside ? `hit at t = ${numberText(p.t)}` : `miss: the plane point (t = ${numberText(p.t)}) is outside`;
+  if (p.kind === 'behind-origin') return `miss: the plane is behind P0 (t = ${numberText(p.t)})`;
   if (p.kind === 'in-plane') return 'no answer: the ray lies in the plane (0 / 0)';
   return p.kind === 'parallel' ? 'miss: parallel to the plane' : `no answer: ${p.why}`;
 }

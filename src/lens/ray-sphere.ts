@@ -12,7 +12,7 @@ import {
   type ExactRaySphereResult, type Surd,
 } from '../core/exact';
 import raySphereDemo from '../demos/ray-sphere';
-import { numText } from '../demos/format';
+import { numberText } from '../core/display';
 import type { DemoState } from '../demos/types';
 import { addScaled3, dot3, F32, F64, load, scale3, sub3, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
@@ -26,7 +26,7 @@ export type SphereOutcome =
 /** The smallest of two sorted roots that is ≥ 0, as an outcome. */
 function pick(ar: Arith, o: Vec3, v: Vec3, near: number, far: number): SphereOutcome {
   if (!Number.isFinite(near) || !Number.isFinite(far)) return { kind: 'miss', reason: 'degenerate', why: 'its numbers overflowed' };
-  if (far < 0) return { kind: 'miss', reason: 'behind-origin', why: `both roots came out negative (${numText(near)}, ${numText(far)})` };
+  if (far < 0) return { kind: 'miss', reason: 'behind-origin', why: `both roots came out negative (${numberText(near)}, ${numberText(far)})` };
   const t = near >= 0 ? near : far;
   return { kind: 'hit', t, root: near >= 0 ? 'near' : 'far', point: addScaled3(ar, o, v, t) };
 }
@@ -44,7 +44,7 @@ export function textbookQuadratic(ar: Arith, ray: Ray, sphere: Sphere): SphereOu
   const cc = r(dot3(ar, A, A) - r(rad * rad));
   const disc = r(r(b * b) - r(a * cc));
   if (a === 0) return { kind: 'miss', reason: 'degenerate', why: 'v = 0' };
-  if (disc < 0) return { kind: 'miss', reason: 'no-real-roots', why: `its discriminant Δ = (A • v)² − |v|² (|A|² − r²) came out ${numText(disc)} < 0` };
+  if (disc < 0) return { kind: 'miss', reason: 'no-real-roots', why: `its discriminant Δ = (A • v)² − |v|² (|A|² − r²) came out ${numberText(disc)} < 0` };
   const sq = r(Math.sqrt(disc));
   return pick(ar, o, v, r(r(b - sq) / a), r(r(b + sq) / a));
 }
@@ -64,7 +64,7 @@ export function textbookGeometric(ar: Arith, ray: Ray, sphere: Sphere): SphereOu
   const R = scale3(ar, v, r(Av / vv));
   const q2 = r(dot3(ar, A, A) - dot3(ar, R, R));
   const r2 = r(rad * rad);
-  if (q2 > r2) return { kind: 'miss', reason: 'no-real-roots', why: `its q² = |A|² − |R|² came out ${numText(q2)} > r² = ${numText(r2)}` };
+  if (q2 > r2) return { kind: 'miss', reason: 'no-real-roots', why: `its q² = |A|² − |R|² came out ${numberText(q2)} > r² = ${numberText(r2)}` };
   const h = r(Math.sqrt(r(r2 - q2)));
   const lv = r(Math.sqrt(vv));
   const s = r(Av / lv);
@@ -90,20 +90,20 @@ export function sphereVerdict(method: MethodId, m: SphereOutcome, exact: ExactRa
     return v('false-miss', `${name} reports no hit (${m.why}), but exactly the ray hits the sphere at t = ${exactDecimal(exact.t, 8)}.`);
   }
   if (exact.kind === 'miss') {
-    if (exact.reason === 'behind-origin') return v('behind-origin', `${name} reports a hit at t = ${numText(m.t)}, but exactly both roots are negative: the sphere is behind P0.`);
-    return v('false-hit', `${name} reports a hit at t = ${numText(m.t)}, but exactly Δ < 0: the ray's line passes outside the sphere.`);
+    if (exact.reason === 'behind-origin') return v('behind-origin', `${name} reports a hit at t = ${numberText(m.t)}, but exactly both roots are negative: the sphere is behind P0.`);
+    return v('false-hit', `${name} reports a hit at t = ${numberText(m.t)}, but exactly Δ < 0: the ray's line passes outside the sphere.`);
   }
   const exactRoot = exact.inside ? 'far' : 'near';
   if (m.root === exactRoot) return null;
   if (m.root === 'far') {
-    return v('wrong-side', `${name} takes the far root t = ${numText(m.t)}, as if P0 were inside the sphere (its near root came out negative); exactly the near root is ≥ 0 and the ray enters at t = ${exactDecimal(exact.t, 8)}.`);
+    return v('wrong-side', `${name} takes the far root t = ${numberText(m.t)}, as if P0 were inside the sphere (its near root came out negative); exactly the near root is ≥ 0 and the ray enters at t = ${exactDecimal(exact.t, 8)}.`);
   }
-  return v('behind-origin', `${name} reports the near root t = ${numText(m.t)} ≥ 0, but exactly that root is negative (P0 is inside the sphere): that hit is behind the origin; the ray exits at t = ${exactDecimal(exact.t, 8)}.`);
+  return v('behind-origin', `${name} reports the near root t = ${numberText(m.t)} ≥ 0, but exactly that root is negative (P0 is inside the sphere): that hit is behind the origin; the ray exits at t = ${exactDecimal(exact.t, 8)}.`);
 }
 
 function describe(m: SphereOutcome): string {
   if (m.kind === 'miss') return m.reason === 'no-real-roots' ? 'miss: no real roots' : m.reason === 'behind-origin' ? 'miss: behind P0' : `no answer: ${m.why}`;
-  return `hit at t = ${numText(m.t)}${m.root === 'far' ? ' (the far root: P0 inside)' : ''}`;
+  return `hit at t = ${numberText(m.t)}${m.root === 'far' ? ' (the far root: P0 inside)' : ''}`;
 }
 
 function finding(method: MethodId, m: SphereOutcome, exact: ExactRaySphereResult, sphere: Sphere): MethodFinding {

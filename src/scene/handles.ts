@@ -10,6 +10,7 @@
  * toolbar's mode) = along that axis. Escape cancels a drag.
  */
 import { Mesh, MeshStandardMaterial, Ray, Vector3 } from 'three';
+import { numberText, scaleOf } from '../core/display';
 import type { Vec } from '../core/types';
 import { constrainedPoint, snapPoint, type DragFrame, type DragMode } from './drag';
 import { LabelSlot } from './labels';
@@ -339,15 +340,11 @@ export class HandleLayer {
   }
 }
 
-/** A coordinate for the drag label: at most 2 decimals, no "−0", a real minus sign (U+2212). */
-function fmt(x: number): string {
-  const s = (Math.round(x * 100) / 100).toFixed(2).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s.replace('-', '\u2212');
-}
-
-/** What a dragged handle's label says: "v = ⟨1, −2, 0.5⟩" for a vector's tip, "P0 (1, 2, 3)" for a point. */
+/** What a dragged handle's label says, by the lab's display rule: "v = ⟨1, −2, 0.5⟩" for a vector's tip, "P0 (1, 2, 3)" for a point. */
 export function dragText(h: { name: string; position: Vector3; vector?: Vec }, dim: 2 | 3): string {
   const p = h.position;
-  if (h.vector) return `${h.name} = ⟨${h.vector.slice(0, dim).map(fmt).join(', ')}⟩`;
-  return dim === 2 ? `${h.name} (${fmt(p.x)}, ${fmt(p.y)})` : `${h.name} (${fmt(p.x)}, ${fmt(p.y)}, ${fmt(p.z)})`;
+  const v = h.vector ? h.vector.slice(0, dim) : [p.x, p.y, p.z].slice(0, dim);
+  const s = scaleOf(v);
+  const text = v.map((x) => numberText(x, s)).join(', ');
+  return h.vector ? `${h.name} = ⟨${text}⟩` : `${h.name} (${text})`;
 }

@@ -26,7 +26,6 @@ import {
   type FartherSeries, type LensDemoId, type LensMethod, type LensReport,
 } from '../lens';
 import { el, uid } from './dom';
-import { formatNumber } from './format';
 import { verdictMarks, VERDICT_WORDS } from './lens-marks';
 import { drawPlot, plotDescription, plotModel, PLOT_STYLES } from './lens-plot';
 import type { PanelContext, PanelContribution, PanelFactory, PanelSection, PanelUpdate } from './panel-section';
@@ -84,14 +83,14 @@ export function answerWords(answer: string): string {
   return /^hit at t = [^\s]+$/.test(answer) ? '' : answer;
 }
 
-/** "0 ulps (correctly rounded)", "31 415 ulps · 15.0 of 53 bits lost". */
+/** "0 ulps: correctly rounded", "31415 ulps · 15 of 53 bits lost", "4.4e18 ulps · all 53 bits lost". */
 export function errorText(m: Pick<LensMethod, 'ulps' | 'bitsLost' | 'format' | 'ulps64'>): string {
   if (m.ulps === null || m.bitsLost === null) return 'no value to compare';
   if (m.ulps === 0) return '0 ulps: correctly rounded';
   const of = m.format === 'float32' ? 24 : 53;
   const also = m.format === 'float32' && m.ulps64 !== null ? ` (${numText(m.ulps64)} float64 ulps)` : '';
   // More bits than the format has: the error is as large as the value itself (often a wrong sign).
-  const bits = m.bitsLost >= of ? `all ${of} bits lost` : `${formatNumber(m.bitsLost, 1)} of ${of} bits lost`;
+  const bits = m.bitsLost >= of ? `all ${of} bits lost` : `${Math.round(m.bitsLost * 10) / 10} of ${of} bits lost`;
   return `${numText(m.ulps)} ${m.ulps === 1 ? 'ulp' : 'ulps'}${also} · ${bits}`;
 }
 

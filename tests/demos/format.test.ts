@@ -38,7 +38,7 @@ describe('formatting uses it everywhere', () => {
   });
   it('a huge integer (1.8e308 is one) is written as a power of ten, not in 17 digits', () => {
     expect(num(1.7974840128779562e308)).toBe('1.797\\times10^{308}');
-    expect(numText(-1.7974840128779562e308)).toBe('−1.797e+308');
+    expect(numText(-1.7974840128779562e308)).toBe('−1.797e308');
     expect(numText(123456789)).toBe('123456789');
   });
   it('plain text uses the minus sign U+2212', () => {
@@ -48,7 +48,7 @@ describe('formatting uses it everywhere', () => {
   });
   it('readouts: no noise, minus signs, a tuple cleaned by its own magnitude', () => {
     expect(formatNumber(Math.cos(Math.PI / 2))).toBe('0');
-    expect(formatNumber(-1e-5)).toBe('−1.000e−5');
+    expect(formatNumber(-1e-5)).toBe('−1e−5');
     expect(formatTuple([0, 6.123e-17, 1])).toBe('(0, 0, 1)');
   });
 });

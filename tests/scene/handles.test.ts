@@ -12,8 +12,9 @@ describe('dragText', () => {
     expect(dragText({ name: 'u', position: new Vector3(1, 2, 0), vector: [1, 2] }, 2)).toBe('u = ⟨1, 2⟩');
   });
 
-  it('a point shows its position, with a real minus sign and no −0', () => {
-    expect(dragText({ name: 'P0', position: new Vector3(-1.256, -0.001, 3) }, 3)).toBe('P0 (−1.26, 0, 3)');
+  it('a point shows its position by the lab\'s display rule (3 decimals), with a real minus sign and no −0', () => {
+    expect(dragText({ name: 'P0', position: new Vector3(-1.2564, -0.001, 3) }, 3)).toBe('P0 (−1.256, −0.001, 3)');
+    expect(dragText({ name: 'P0', position: new Vector3(-1.2564, -0.0001, -0) }, 3)).toBe('P0 (−1.256, −1e−4, 0)');
     expect(dragText({ name: 'p', position: new Vector3(0.5, -2, 0) }, 2)).toBe('p (0.5, −2)');
   });
 });

@@ -6,7 +6,7 @@ import { formatNumber, formatReadout, formatTuple, matrixRows, stateScale } from
 describe('formatReadout', () => {
   it('cleans a scalar relative to the state scale: noise of a big state is 0, a real small value is kept', () => {
     expect(formatReadout(7.1e-15, 180)).toBe('0');
-    expect(formatReadout(0.0003, 1)).toBe('0.0003');
+    expect(formatReadout(0.0003, 1)).toBe('3e−4');
     expect(formatReadout(-2.5)).toBe('−2.5');
     expect(formatReadout(null)).toBe('— (not defined)');
   });

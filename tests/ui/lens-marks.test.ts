@@ -59,7 +59,7 @@ describe('the lens panel\'s number texts', () => {
     expect(errorText({ ulps: 1, bitsLost: 1, format: 'float64', ulps64: 1 })).toBe('1 ulp · 1 of 53 bits lost');
     expect(errorText({ ulps: 12797169, bitsLost: 23.609, format: 'float64', ulps64: 12797169 })).toBe('12797169 ulps · 23.6 of 53 bits lost');
     expect(errorText({ ulps: 3, bitsLost: 2, format: 'float32', ulps64: 3 * 2 ** 29 })).toBe('3 ulps (1610612736 float64 ulps) · 2 of 24 bits lost');
-    expect(errorText({ ulps: 4.4e18, bitsLost: 61.9, format: 'float64', ulps64: 4.4e18 })).toBe('4.400e+18 ulps · all 53 bits lost');
+    expect(errorText({ ulps: 4.4e18, bitsLost: 61.9, format: 'float64', ulps64: 4.4e18 })).toBe('4.4e18 ulps · all 53 bits lost');
     expect(errorText({ ulps: null, bitsLost: null, format: 'float64', ulps64: null })).toBe('no value to compare');
   });
   it('answerWords drops an answer that only repeats the value', () => {
