@@ -9,12 +9,21 @@
  */
 import type { FartherSeries, MethodId, VerdictKind } from '../lens';
 
-/** The methods in the plot's order, with how each is drawn. */
-export const PLOT_STYLES: readonly { readonly method: MethodId; readonly label: string; readonly color: string; readonly dash: readonly number[]; readonly marker: 'circle' | 'square' | 'triangle'; readonly key: string }[] = [
-  { method: 'textbook', label: 'textbook formula, float64', color: '#dc2626', dash: [], marker: 'circle', key: '●━━' },
-  { method: 'float32', label: 'textbook formula, float32 (GPU)', color: '#7c3aed', dash: [6, 4], marker: 'square', key: '■╍╍' },
-  { method: 'stable', label: 'stable form (our core)', color: '#15803d', dash: [2, 3], marker: 'triangle', key: '▲┅┅' },
+/**
+ * The methods in the plot's order, with how each is drawn, and the bits of their format's
+ * significand: a method cannot lose more than those (an error as large as the value itself, a
+ * wrong sign, is "all 24 bits lost" in the lens's words), so that is where its line stops rising.
+ */
+export const PLOT_STYLES: readonly { readonly method: MethodId; readonly label: string; readonly color: string; readonly dash: readonly number[]; readonly marker: 'circle' | 'square' | 'triangle'; readonly key: string; readonly bits: 53 | 24 }[] = [
+  { method: 'textbook', label: 'textbook formula, float64', color: '#dc2626', dash: [], marker: 'circle', key: '●━━', bits: 53 },
+  { method: 'float32', label: 'textbook formula, float32 (GPU)', color: '#7c3aed', dash: [6, 4], marker: 'square', key: '■╍╍', bits: 24 },
+  { method: 'stable', label: 'stable form (our core)', color: '#15803d', dash: [2, 3], marker: 'triangle', key: '▲┅┅', bits: 53 },
 ];
+
+/** Bits lost as plotted and described: at most the format's own bits. */
+function plotted(bits: number, style: { readonly bits: number }): number {
+  return Math.min(bits, style.bits);
+}
 
 /** A point of the plot in canvas CSS pixels. */
 export interface PlotPoint {
@@ -60,7 +69,7 @@ export function plotModel(series: Pick<FartherSeries, 'k' | 'bitsLost' | 'verdic
   const kMin = ks[0] ?? 0, kMax = ks[ks.length - 1] ?? 9;
   const xOf = (kk: number) => area.x0 + ((kk - kMin) / Math.max(1, kMax - kMin)) * (area.x1 - area.x0);
   let max = 0;
-  for (const s of PLOT_STYLES) for (const b of series.bitsLost[s.method]) if (b !== null && Number.isFinite(b)) max = Math.max(max, b);
+  for (const s of PLOT_STYLES) for (const b of series.bitsLost[s.method]) if (b !== null && Number.isFinite(b)) max = Math.max(max, plotted(b, s));
   const { step, top } = bitsAxis(max);
   const yOf = (bits: number) => area.y1 - (Math.min(bits, top) / top) * (area.y1 - area.y0);
   const lines = {} as Record<MethodId, PlotPoint[][]>;
@@ -80,7 +89,7 @@ export function plotModel(series: Pick<FartherSeries, 'k' | 'bitsLost' | 'verdic
         if (verdict) ws.push({ x: xOf(kk), y: area.y0, k: kk, kind: verdict });
         return;
       }
-      const p = { x: xOf(kk), y: yOf(b), k: kk };
+      const p = { x: xOf(kk), y: yOf(plotted(b, s)), k: kk };
       run.push(p);
       ps.push(p);
       if (verdict) ws.push({ ...p, kind: verdict });
@@ -107,7 +116,7 @@ export function plotDescription(series: Pick<FartherSeries, 'k' | 'bitsLost' | '
     const vals = series.k.map((_, i) => {
       const b = series.bitsLost[s.method][i];
       const v = series.verdicts[s.method][i];
-      return v ? `✗ ${v.replace('-', ' ')}` : b === null ? '—' : (Math.round(b * 10) / 10).toString();
+      return v ? `✗ ${v.replace('-', ' ')}` : b === null ? '—' : b >= s.bits ? `all ${s.bits}` : (Math.round(b * 10) / 10).toString();
     });
     return `${s.label}: ${vals.join(', ')}`;
   });

@@ -77,6 +77,24 @@ describe('plotModel', () => {
   });
 });
 
+describe('a format\'s own bits are the most it can lose', () => {
+  // float32 with an error larger than its value: 30 "bits" by log₂(ulps + 1), all 24 in the lens's words.
+  const over = { ...series, bitsLost: { ...series.bitsLost, float32: [1, 2, 4, 8, 12, 16, 20, 24, 30, 31.5] } };
+  it('the float32 line stops at 24 bits, where the lens text says "all 24 bits lost"', () => {
+    const m = plotModel(over, 300, 160, null);
+    const at24 = m.area.y1 - (24 / m.yMax) * (m.area.y1 - m.area.y0);
+    const f32 = m.points.float32;
+    expect(f32[8].y).toBeCloseTo(at24, 9);
+    expect(f32[9].y).toBeCloseTo(at24, 9);
+    expect(Math.min(...f32.map((p) => p.y))).toBeCloseTo(at24, 9);
+    // The float64 line still rises to its 31 bits.
+    expect(m.points.textbook.at(-1)!.y).toBeLessThan(at24);
+  });
+  it('the text alternative says "all 24" there too', () => {
+    expect(plotDescription(over)).toMatch(/float32 \(GPU\): 1, 2, 4, 8, 12, 16, 20, all 24, all 24, all 24/);
+  });
+});
+
 describe('plotDescription', () => {
   it('says every value and every ✗ in words, for the canvas\'s text alternative', () => {
     const d = plotDescription(series);
