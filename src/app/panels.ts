@@ -229,6 +229,17 @@ export class Panels {
     this.formula.dispose();
   }
 
+  /**
+   * A companion the reader just turned on (the lens's toggle, far below it in the inputs) is
+   * scrolled into view once laid out: shown above the part of the panel in sight, the panel
+   * would keep the toggle in place and the companion would appear nowhere the reader looks.
+   */
+  private reveal(s: PanelSection): void {
+    afterNextFrame(() => {
+      if (!this.disposed && !s.element.hidden) s.element.scrollIntoView({ block: 'start' });
+    });
+  }
+
   /** The built-in sections and the companions the open demo asked for. */
   private allSections(): PanelSection[] {
     return [...this.sections, ...[...this.companions.values()].filter((s) => !s.element.hidden)];
@@ -250,6 +261,7 @@ export class Panels {
       if (show && s.element.hidden && reopen && demo) {
         s.element.hidden = false;
         s.open?.(demo, state);
+        if (name in COMPANION_CONDITIONS) this.reveal(s);
       } else if (s.element.hidden !== !show) s.element.hidden = !show;
     }
     for (const name of [...(demo ? this.opts.companions ?? [] : []), ...(demo?.panels ?? [])]) {
@@ -269,6 +281,7 @@ export class Panels {
         if (current && !s.element.hidden) {
           s.open?.(current, this.state);
           if (this.last) s.update?.(this.last);
+          if (reopen && name in COMPANION_CONDITIONS) this.reveal(s);
           // Its contribution to the scene and the readouts joins in a new round.
           if (s.contribute) this.opts.context.refresh?.();
         }

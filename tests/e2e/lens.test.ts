@@ -60,6 +60,17 @@ async function lensScripts(scripts: { url: string; body: Promise<string> }[]): P
   return out;
 }
 
+/** Whether the lens's heading and the start of its content are inside the panel's visible part (and the window). */
+function lensInView(page: Page): Promise<boolean> {
+  return page.evaluate(() => {
+    const lens = document.querySelector('.vgl-lens')!.getBoundingClientRect();
+    const panel = document.querySelector('.vgl-panel')!.getBoundingClientRect();
+    const top = Math.max(panel.top, 0);
+    const bottom = Math.min(panel.bottom, innerHeight);
+    return lens.top >= top - 1 && lens.top + 60 <= bottom;
+  });
+}
+
 const lensReadouts = (r: Record<string, unknown> | null) => Object.fromEntries(Object.entries(r ?? {}).filter(([k]) => /^(ulps|bits lost) /.test(k)));
 
 describe('the precision lens on the lab page (1280×800)', () => {
@@ -93,6 +104,8 @@ describe('the precision lens on the lab page (1280×800)', () => {
     await page.waitForSelector('.vgl-lens');
     await idle(page);
     expect((await state()).lens).toBe(true);
+    // The lens is far above the toggle in the panel: it is brought into view, where the reader looks.
+    expect(await lensInView(page)).toBe(true);
     expect((await lensScripts(scripts)).length).toBeGreaterThan(0);
     // Its readouts are there, as src/lens computes them for the same state.
     const s = await state();
@@ -105,6 +118,14 @@ describe('the precision lens on the lab page (1280×800)', () => {
     expect(await page.evaluate(() => window.vectorLab.redo())).toBe(true);
     await idle(page);
     expect(await page.locator('.vgl-lens').isVisible()).toBe(true);
+    // Loaded already, ticked again from the bottom of the panel: in view again.
+    await page.locator('.lil-gui [data-input="lens"] input[type="checkbox"]').click();
+    await idle(page);
+    expect((await state()).lens).toBe(false);
+    await page.locator('.lil-gui [data-input="lens"] input[type="checkbox"]').click();
+    await idle(page);
+    expect((await state()).lens).toBe(true);
+    expect(await lensInView(page)).toBe(true);
   });
 
   it('a unit sphere 1e7 away: stable ≤ 4 ulps, textbook ≥ 10^4 ulps, in words and in readouts, equal to lensReport', async () => {
