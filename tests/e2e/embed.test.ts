@@ -732,3 +732,45 @@ describe("the README's snippets", () => {
     }
   });
 });
+
+describe('in a sandboxed frame (sandbox="allow-scripts", no allow-same-origin): an opaque origin', () => {
+  /** A host page with the embed in a sandboxed iframe; it records the frame's messages. */
+  function sandboxHost(name: string, hash: string): string {
+    return hostPage(env, name, html(
+      `<iframe id="box" sandbox="allow-scripts" src="embed.html${hash}" width="640" height="400"></iframe>`,
+      '<script>window.msgs = []; addEventListener("message", (e) => window.msgs.push(e.data));</script>',
+    ));
+  }
+
+  it('without Access-Control-Allow-Origin the scripts cannot load, and the frame says so, and why, a few seconds on', async () => {
+    const o = await open(sandboxHost('sandbox-blank.html', '#demo=dot-product'));
+    const frame = (await (await o.page.waitForSelector('#box')).contentFrame())!;
+    const note = frame.locator('.vgl-boot-failed');
+    await note.waitFor({ state: 'attached' });
+    expect(await note.isVisible()).toBe(false); // not at once: a page that loads never shows it
+    await frame.waitForFunction(() => getComputedStyle(document.querySelector('.vgl-boot-failed')!).visibility === 'visible', null, { timeout: 15_000 });
+    expect(await note.textContent()).toMatch(/scripts did not load.*sandbox.*allow-same-origin.*Access-Control-Allow-Origin/s);
+    expect(await frame.evaluate(() => typeof (window as { vectorLab?: unknown }).vectorLab)).toBe('undefined');
+    await o.context.close();
+  });
+
+  it('with it, the demo and its task work, though the frame has no storage', async () => {
+    env.server.headers.set('access-control-allow-origin', '*');
+    try {
+      const o = await open(sandboxHost('sandbox-cors.html', '#demo=ray-sphere&task=graze&persist=sandboxed'));
+      const frame = (await (await o.page.waitForSelector('#box')).contentFrame())!;
+      await frame.waitForSelector('canvas.vgl-canvas');
+      await frame.waitForSelector('[data-task="check"]');
+      expect(await frame.evaluate(() => { try { return typeof localStorage.length; } catch (e) { return (e as Error).name; } })).toBe('SecurityError');
+      await frame.click('[data-task="check"]');
+      await o.page.waitForFunction(() => (window as unknown as { msgs: { type?: string }[] }).msgs.some((m) => m?.type === 'vector-lab:task'));
+      const m = await o.page.evaluate(() => (window as unknown as { msgs: { type?: string }[] }).msgs.find((x) => x?.type === 'vector-lab:task'));
+      expect(m).toMatchObject({ demo: 'ray-sphere', taskId: 'graze', passed: false, attempts: 1 });
+      expect(await frame.isVisible('.vgl-boot-failed')).toBe(false);
+      expect(o.console.problems()).toEqual([]);
+      await o.context.close();
+    } finally {
+      env.server.headers.clear();
+    }
+  });
+});

@@ -29,6 +29,8 @@ export interface StaticServer {
   readonly requests: string[];
   /** Pages served from memory: path → HTML. */
   readonly pages: Map<string, string>;
+  /** Headers added to every file served from `dir` (e.g. Access-Control-Allow-Origin); empty by default. */
+  readonly headers: Map<string, string>;
   close(): Promise<void>;
 }
 
@@ -37,6 +39,7 @@ export async function serveStatic(dir: string, prefix: string): Promise<StaticSe
   const rootDir = resolve(dir);
   const requests: string[] = [];
   const pages = new Map<string, string>();
+  const headers = new Map<string, string>();
   const server: Server = createServer((req, res) => {
     const url = new URL(req.url ?? '/', 'http://x');
     const path = decodeURIComponent(url.pathname);
@@ -61,7 +64,7 @@ export async function serveStatic(dir: string, prefix: string): Promise<StaticSe
       res.writeHead(404).end('not found');
       return;
     }
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    res.writeHead(200, { ...Object.fromEntries(headers), 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
     createReadStream(file).pipe(res);
   });
   await new Promise<void>((ok) => server.listen(0, '127.0.0.1', ok));
@@ -70,6 +73,7 @@ export async function serveStatic(dir: string, prefix: string): Promise<StaticSe
     origin: `http://127.0.0.1:${port}`,
     requests,
     pages,
+    headers,
     close: () => new Promise<void>((ok) => {
       server.closeAllConnections();
       server.close(() => ok());
