@@ -18,6 +18,12 @@ interface Probe {
   katex: string[];
   /** Text cut off: a formula row that overflows without being a focusable scrolling region, a \text wider than its row. */
   clipped: string[];
+  /** Formula rows wider than the panel, even when they scroll (the lab page must fit them all). */
+  wide: string[];
+  /** Numbers in the values table that break across lines. */
+  broken: string[];
+  /** The lab page taller than its window (it must never scroll as a whole). */
+  page: string[];
 }
 
 interface Sweep {
@@ -70,9 +76,25 @@ let tracerLink: { firstDraw: number | null; resources: { name: string; start: nu
 
 /** Measures the panel as it is now (runs in the page). */
 function probePanel(): Probe {
-  const out: Probe = { controls: [], noise: [], katex: [], clipped: [] };
+  const out: Probe = { controls: [], noise: [], katex: [], clipped: [], wide: [], broken: [], page: [] };
+  if (!document.querySelector('.vgl-embedded')) {
+    const extra = document.documentElement.scrollHeight - innerHeight;
+    if (extra > 0) out.page.push(`the page is ${extra} px taller than the window`);
+  }
   const panel = document.querySelector<HTMLElement>('.vgl-panel');
   if (!panel || panel.hidden) return out;
+  for (const value of panel.querySelectorAll<HTMLElement>('.vgl-readout-value')) {
+    const walker = document.createTreeWalker(value, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      for (const m of (n.textContent ?? '').matchAll(/[−-]?\d[\d.]*(?:e[−-]?\d+)?/g)) {
+        const range = document.createRange();
+        range.setStart(n, m.index!);
+        range.setEnd(n, m.index! + m[0].length);
+        const tops = new Set([...range.getClientRects()].filter((r) => r.width > 0).map((r) => Math.round(r.top)));
+        if (tops.size > 1) out.broken.push(`“${m[0]}” in ${value.closest('tr')?.dataset.name ?? '?'} breaks over ${tops.size} lines`);
+      }
+    }
+  }
   const pb = panel.getBoundingClientRect();
   const left = pb.left + panel.clientLeft - 0.5;
   const right = pb.left + panel.clientLeft + panel.clientWidth + 0.5;
@@ -99,6 +121,7 @@ function probePanel(): Probe {
     if (cell.closest('[hidden]')) continue;
     const focusable = cell.tabIndex === 0 && cell.getAttribute('role') === 'region' && !!cell.getAttribute('aria-label');
     if (cell.scrollWidth > cell.clientWidth + 1 && !focusable) out.clipped.push(`formula row overflows (${cell.scrollWidth} > ${cell.clientWidth}): ${cell.textContent?.slice(0, 60)}`);
+    if (cell.scrollWidth > cell.clientWidth + 1) out.wide.push(`formula row ${cell.scrollWidth} px wide in ${cell.clientWidth}: ${cell.textContent?.slice(0, 60)}`);
     const cr = cell.getBoundingClientRect();
     for (const t of cell.querySelectorAll<HTMLElement>('.katex-html .mord.text')) {
       // Words must wrap; only text inside a table (which scrolls as a whole) may reach past the edge.
@@ -190,6 +213,18 @@ describe.each(SIZES)('the panel, %s', (size) => {
   it('long text wraps; a formula that must scroll sideways is a focusable, labelled region', () => {
     expect(report(size, 'clipped')).toEqual([]);
   });
+
+  it('a number in the values table never breaks across lines (a matrix\'s entries neither)', () => {
+    expect(report(size, 'broken')).toEqual([]);
+  });
+
+  it.skipIf(size === 'embed')('every formula row fits the panel: it wraps at its operators or is typeset smaller, nothing hides sideways', () => {
+    expect(report(size, 'wide')).toEqual([]);
+  });
+
+  it.skipIf(size === 'embed')('the page never scrolls as a whole, whatever the demo (its panel scrolls inside itself)', () => {
+    expect(report(size, 'page')).toEqual([]);
+  });
 });
 
 describe('panel details', () => {
@@ -206,6 +241,61 @@ describe('panel details', () => {
       });
       expect(top.scrolled, size).toBeGreaterThan(100);
       expect(top.after, size).toEqual([0, 0]);
+    }
+  });
+
+  it('after a real drag, every formula row still fits its panel (desktop and phone)', async () => {
+    for (const size of ['desktop', 'phone'] as const) {
+      const page = targets.get(size) as Page;
+      await page.evaluate(() => {
+        window.vectorLab.show('projection');
+        return window.vectorLab.idle();
+      });
+      for (const name of ['B', 'A']) {
+        const h = await page.evaluate((n) => window.vectorLab.handles().find((x) => x.name === n)!, name);
+        expect(h.visible, `${size}: ${name} on screen`).toBe(true);
+        await page.mouse.move(h.x, h.y);
+        await page.mouse.down();
+        for (let i = 1; i <= 8; i++) await page.mouse.move(h.x - 9 * i, h.y + 4 * i);
+        await page.mouse.up();
+      }
+      await page.evaluate(() => window.vectorLab.idle());
+      const p = await page.evaluate(probePanel);
+      expect(p.wide, size).toEqual([]);
+      expect(p.broken, size).toEqual([]);
+    }
+  });
+
+  it('wheeling the panel past its end, or Space with nothing focused, never scrolls the page (the header stays)', async () => {
+    const page = targets.get('desktop') as Page;
+    await page.evaluate(() => {
+      window.vectorLab.show('ray-tracer');
+      return window.vectorLab.idle();
+    });
+    const panel = (await page.locator('.vgl-panel').boundingBox())!;
+    await page.mouse.move(panel.x + panel.width / 2, panel.y + panel.height / 2);
+    for (let i = 0; i < 12; i++) await page.mouse.wheel(0, 900);
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    await page.keyboard.press('Space');
+    await page.waitForTimeout(200);
+    const r = await page.evaluate(() => ({
+      y: scrollY,
+      header: Math.round(document.querySelector('.vgl-header')!.getBoundingClientRect().top),
+      panel: (() => { const p = document.querySelector('.vgl-panel')!; return p.scrollTop + p.clientHeight >= p.scrollHeight - 1; })(),
+    }));
+    expect(r).toEqual({ y: 0, header: 0, panel: true });
+  });
+
+  it('two rotations by 0.5 rad: no matrix entry breaks across lines (desktop and phone)', async () => {
+    for (const size of ['desktop', 'phone'] as const) {
+      const page = targets.get(size) as Page;
+      await page.evaluate(() => {
+        window.vectorLab.show('matrix-transform', { T1: 'rotateX', a1: 0.5, T2: 'rotateZ', a2: 0.5 });
+        return window.vectorLab.idle();
+      });
+      const p = await page.evaluate(probePanel);
+      expect(p.broken, size).toEqual([]);
+      expect(p.page, size).toEqual([]);
     }
   });
 
@@ -239,7 +329,7 @@ describe('panel details', () => {
       const shown = Object.fromEntries([...document.querySelectorAll('.vgl-readouts tr')].map((tr) => [tr.getAttribute('data-name'), tr.querySelector('td')?.textContent]));
       return { raw: window.vectorLab.readouts()!, shown };
     });
-    expect(r.shown).toEqual({ 'θ°': '0', 'x′': '(0, 0, −1)', small: '0.0003' });
+    expect(r.shown).toEqual({ 'θ°': '0', 'x′': '(0, 0, −1)', small: '3e−4' });
     expect(r.raw['θ°']).toBe(1e-9);
     expect((r.raw['x′'] as number[])[0]).toBe(6.123233995736766e-17);
   });
