@@ -18,6 +18,7 @@ import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { baseUrl, launch, openLab, screenshotDir, type LabPage } from './harness';
 import { crop, decodePng, pixelStats } from './png';
+import { formatTuple } from '../../src/ui/format';
 
 type State = Record<string, StateValue>;
 type Readouts = Record<string, Readout>;
@@ -391,7 +392,7 @@ for (const demo of demos) {
       expect(a.slice(1)).toEqual(b.slice(1));
       const said = await page.evaluate(() => window.vectorLab.debug.announcement());
       expect(said).toContain(`${h.name} (`);
-      expect(said.replace(/\u2212/g, '-')).toContain(`(${a.map((x) => String(Number(x.toFixed(4)))).join(', ')})`);
+      expect(said).toContain(formatTuple(a)); // by the lab's one display rule
       expect(await page.textContent('.vgl-handle-key[data-handle="' + h.name + '"]')).toContain(h.name);
       await idle();
       const readouts = await getReadouts();

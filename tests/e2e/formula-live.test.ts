@@ -10,6 +10,7 @@ import { demos } from '../../src/demos/registry';
 import { formatReadout } from '../../src/ui/format';
 import { HEADROOM_PX } from '../../src/ui/on-screen';
 import { launch, openLab, type LabPage } from './harness';
+import { breakableTex } from '../../src/ui/formula-fit';
 
 const MOVES = 4;
 const KATEX_OPTIONS = { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' } as const;
@@ -38,7 +39,8 @@ async function mismatches(page: Page): Promise<string[]> {
   for (const line of view?.lines ?? []) {
     for (const key of ROW_KEYS) {
       const tex = line[key];
-      if (tex) expected.push({ tex, html: katex.renderToString(tex, KATEX_OPTIONS) });
+      // The panel typesets each row with its list commas breakable (formula-fit.ts).
+      if (tex) expected.push({ tex, html: katex.renderToString(breakableTex(tex), KATEX_OPTIONS) });
     }
   }
   return page.evaluate((want) => {
