@@ -95,7 +95,8 @@ export type DegenerateReason =
   | 'coplanar'
   | 'parallel'
   | 'too-few-vertices'
-  | 'zero-radius';
+  | 'zero-radius'
+  | 'zero-divisor';
 
 /** Every reason an intersection can miss. */
 export type MissReason =
