@@ -63,7 +63,7 @@ const appConfig: ViteUserConfig = {
         extends: true,
         test: {
           name: 'core',
-          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
+          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/construct/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
           environment: 'node',
           maxWorkers: UNIT_WORKERS,
         },
@@ -100,6 +100,7 @@ const LIB_ENTRIES = {
   element: resolve(root, 'src/lib/element.ts'),
   core: resolve(root, 'src/lib/core.ts'),
   exact: resolve(root, 'src/core/exact/index.ts'),
+  construct: resolve(root, 'src/lib/construct.ts'),
 };
 
 /** The packages the npm build leaves as imports (and the package lists as dependencies). */
@@ -208,7 +209,7 @@ function libTypes(): Plugin {
       rmSync(typesDir, { recursive: true, force: true });
       const tsc = resolve(root, 'node_modules/typescript/bin/tsc');
       execFileSync(process.execPath, [tsc, '-p', resolve(root, 'src/lib/tsconfig.json'), '--outDir', typesDir], { stdio: 'inherit' });
-      const entries = { index: 'lib/index', element: 'lib/element', core: 'lib/core', exact: 'core/exact/index' };
+      const entries = { index: 'lib/index', element: 'lib/element', core: 'lib/core', exact: 'core/exact/index', construct: 'lib/construct' };
       const keep = reachable(Object.values(entries).map((e) => join(typesDir, `${e}.d.ts`)));
       for (const file of listFiles(typesDir)) if (!keep.has(file)) rmSync(file);
       removeEmptyDirs(typesDir);

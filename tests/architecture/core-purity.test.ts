@@ -3,6 +3,8 @@
 //   core (with core/exact, which the rest of core never imports)
 //   → trace (the ray tracer: core only) → scene (three.js) → demos (pure declarations)
 //   → tasks, lens (pure, over the demos) → ui → app.
+// construct (the construction model) is pure too and imports the core only: no three.js, no DOM,
+// no demo (its demo conversions know demo ids and state keys as data); tasks may use it.
 import { describe, expect, it } from 'vitest';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
@@ -74,12 +76,22 @@ describe('src/core purity', () => {
   }
 });
 
+describe('src/construct purity', () => {
+  const files = existsSync(join(src, 'construct')) ? sourceFiles(join(src, 'construct')) : [];
+  for (const file of files) {
+    it(`${relative(root, file)} uses no DOM global`, () => {
+      expect(stripComments(readFileSync(file, 'utf8')).match(domGlobals)?.[0] ?? null).toBeNull();
+    });
+  }
+});
+
 describe('layering', () => {
   const allowed: Record<string, string[]> = {
     trace: ['core', 'trace'],
     scene: ['core', 'scene', 'package:three'],
     demos: ['core', 'trace', 'scene', 'demos'],
-    tasks: ['core', 'demos', 'tasks'],
+    tasks: ['core', 'demos', 'construct', 'tasks'],
+    construct: ['core', 'construct'],
     lens: ['core', 'demos', 'lens'],
   };
   for (const [layer, ok] of Object.entries(allowed)) {

@@ -3,26 +3,27 @@
  * Sections print in order; append new ones (e.g. browser figures) to `sections`.
  * `npm run bench -- speed size` runs only the named sections.
  * `npm run bench -- --json` prints one JSON object instead of the readable report: the figures of
- * the Node sections (speed, batch, tracer, accuracy, size; name others to add them), measured in
+ * the Node sections (speed, batch, tracer, accuracy, size, construct; name others to add them), measured in
  * the same run, with the machine's load average before and after.
  */
 import { cpus, loadavg } from 'node:os';
 import { accuracySection } from './accuracy';
 import { batchSection } from './batch';
 import { browserSection, bundleSection } from './browser';
+import { constructSection } from './construct';
 import { speedSection } from './core';
 import { exactSection } from './exact';
 import { checksum, mergeFigures, type BenchContext, type BenchFigures, type BenchSection } from './harness';
 import { sizeSection } from './size';
 import { tracerSection } from './tracer';
 
-export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, exactSection, sizeSection, bundleSection, browserSection];
+export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, exactSection, sizeSection, constructSection, bundleSection, browserSection];
 
 /**
  * The sections `--json` runs when none is named: the ones that need no build and no browser,
  * and the browser's drag frames (issue 12: `drag.throttled4x.frameP95Ms`, `drag.unthrottled.updateP95Ms`).
  */
-const JSON_DEFAULT = ['speed', 'batch', 'tracer', 'accuracy', 'size', 'browser'];
+const JSON_DEFAULT = ['speed', 'batch', 'tracer', 'accuracy', 'size', 'construct', 'browser'];
 
 export async function main({ root, only: args }: BenchContext & { only: readonly string[] }): Promise<void> {
   const json = args.includes('--json');

@@ -154,7 +154,7 @@ describe('the packed tarball', () => {
     expect(paths.filter((p) => /(^|\/)(src|tests)\/|\.ts$/.test(p) && !p.endsWith('.d.ts'))).toEqual([]);
 
     // Every target of the exports map, in the installed package.
-    expect(Object.keys(pkg.exports)).toEqual(['.', './element', './core', './exact', './style.css', './embed', './embed/*', './package.json']);
+    expect(Object.keys(pkg.exports)).toEqual(['.', './element', './core', './exact', './construct', './style.css', './embed', './embed/*', './package.json']);
     const targets = Object.values(pkg.exports).flatMap((t) => (typeof t === 'string' ? [t] : Object.values(t)));
     for (const t of targets) {
       const path = join(installed, t.replace('/*', ''));
