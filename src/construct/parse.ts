@@ -7,24 +7,13 @@
  * no expression is evaluated. The construction it returns is deeply frozen.
  */
 import { graphOf, topologicalOrder } from './graph';
-import {
-  COLOR_PATTERN, FORBIDDEN_KEYS, ID_PATTERN, MAX_LABEL, MAX_OBJECTS, MAX_PROBLEMS, MAX_TEXT,
-} from './limits';
+import { ID_PATTERN, MAX_OBJECTS, MAX_TEXT } from './limits';
 import { accepts, arity, opRow, slotOf, slotWords } from './ops/table';
-import { OBJECT_TYPES, type Camera, type ConstructObject, type Construction, type ObjectType } from './types';
-import { kindOf, readFreeValue, readNumber, readTuple } from './values';
+import { checkKeys, isPlainObject, own, Problems, quote, readCamera, readDisplay, type ConstructionError } from './parse-common';
+import { OBJECT_TYPES, type ConstructObject, type Construction, type ObjectType } from './types';
+import { kindOf, readFreeValue, readNumber } from './values';
 
-/** One problem of a construction: where (`objects[3]`, its id when it has one) and what. */
-export interface ConstructionError {
-  /** The place: "version", "objects[3].args[1]", "camera.position". */
-  readonly path: string;
-  /** The id of the object it is about, when there is one. */
-  readonly id?: string;
-  /** What is wrong ("unknown op “crosss”"). */
-  readonly message: string;
-  /** Place and problem in one line: "objects[3] “n”: unknown op “crosss”". */
-  readonly text: string;
-}
+export type { ConstructionError } from './parse-common';
 
 /** The outcome of {@link parseConstruction}. */
 export type ParsedConstruction =
@@ -35,63 +24,6 @@ const TOP_KEYS = ['version', 'dimension', 'objects', 'camera', 'answer'];
 const DISPLAY_KEYS = ['label', 'color', 'hidden'];
 const FREE_KEYS = ['id', 'type', 'value', ...DISPLAY_KEYS];
 const DERIVED_KEYS = ['id', 'op', 'args', 'type', ...DISPLAY_KEYS];
-
-function isPlainObject(v: unknown): v is Record<string, unknown> {
-  if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
-  const proto = Object.getPrototypeOf(v);
-  return proto === Object.prototype || proto === null;
-}
-
-const own = (o: Record<string, unknown>, k: string): unknown => (Object.prototype.hasOwnProperty.call(o, k) ? o[k] : undefined);
-const quote = (s: string, max = 30) => `“${s.length > max ? `${s.slice(0, max)}…` : s}”`;
-
-class Problems {
-  readonly list: ConstructionError[] = [];
-  private extra = 0;
-  add(path: string, message: string, id?: string): void {
-    if (this.list.length >= MAX_PROBLEMS) {
-      this.extra++;
-      return;
-    }
-    const where = id === undefined ? path : `${path} ${quote(id)}`.trim();
-    const text = where ? `${where}: ${message}` : message;
-    this.list.push(id === undefined ? { path, message, text } : { path, id, message, text });
-  }
-  done(): readonly ConstructionError[] {
-    if (this.extra > 0) this.list.push({ path: '', message: `… and ${this.extra} more problems`, text: `… and ${this.extra} more problems` });
-    return this.list;
-  }
-}
-
-function checkKeys(o: Record<string, unknown>, allowed: readonly string[], path: string, p: Problems, id?: string): void {
-  for (const k of Object.keys(o)) {
-    if (FORBIDDEN_KEYS.has(k)) p.add(path, `the key ${quote(k)} is not allowed`, id);
-    else if (!allowed.includes(k)) p.add(path, `unknown key ${quote(k)} (expected one of ${allowed.join(', ')})`, id);
-  }
-}
-
-/** The display fields of `o`, checked, as stored. */
-function readDisplay(o: Record<string, unknown>, path: string, id: string, p: Problems): Record<string, unknown> {
-  const out: Record<string, unknown> = {};
-  const label = own(o, 'label');
-  if (label !== undefined) {
-    // eslint-disable-next-line no-control-regex
-    if (typeof label !== 'string' || label.length > MAX_LABEL || /[\u0000-\u001f\u007f]/.test(label)) {
-      p.add(`${path}.label`, `expected plain text of at most ${MAX_LABEL} characters, got ${typeof label === 'string' ? `${label.length} characters or control characters` : kindOf(label)}`, id);
-    } else out.label = label;
-  }
-  const color = own(o, 'color');
-  if (color !== undefined) {
-    if (typeof color !== 'string' || !COLOR_PATTERN.test(color)) p.add(`${path}.color`, `expected a palette name or #rrggbb, got ${typeof color === 'string' ? quote(color) : kindOf(color)}`, id);
-    else out.color = color;
-  }
-  const hidden = own(o, 'hidden');
-  if (hidden !== undefined) {
-    if (typeof hidden !== 'boolean') p.add(`${path}.hidden`, `expected true or false, got ${kindOf(hidden)}`, id);
-    else if (hidden) out.hidden = true;
-  }
-  return out;
-}
 
 interface Entry {
   readonly path: string;
@@ -225,23 +157,6 @@ function findCycle(entries: readonly Entry[], p: Problems): void {
     const ids = sorted.cycle.map((i) => entries[i].id);
     p.add(entries[sorted.cycle[0]].path, `a cycle: ${[...ids, ids[0]].join(' → ')} (an object cannot depend on itself)`, ids[0]);
   }
-}
-
-function readCamera(v: unknown, p: Problems): Camera | undefined {
-  if (v === undefined) return undefined;
-  if (!isPlainObject(v)) {
-    p.add('camera', `expected an object, got ${kindOf(v)}`);
-    return undefined;
-  }
-  checkKeys(v, ['position', 'target'], 'camera', p);
-  const out: { position?: unknown; target?: unknown } = {};
-  for (const k of ['position', 'target'] as const) {
-    if (own(v, k) === undefined) continue;
-    const t = readTuple(own(v, k), 3);
-    if (!t.ok) p.add(`camera.${k}`, t.message);
-    else out[k] = t.value;
-  }
-  return Object.freeze(out) as Camera;
 }
 
 function readJson(input: unknown, p: Problems): unknown {

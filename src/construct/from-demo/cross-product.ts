@@ -2,6 +2,7 @@
 // parallelogram's area), the angle, and a • (a × b), b • (a × b).
 import { DEGREES, derived, free, type DemoConversion } from './types';
 
+/** The cross-product demo as a construction. */
 export const crossProduct: DemoConversion = {
   demoId: 'cross-product',
   defaults: { a: [2, 0, 1], b: [1, 1, -1] },

@@ -2,6 +2,7 @@
 // normal N, and p's projection, signed distance, distance and foot.
 import { derived, free, type DemoConversion } from './types';
 
+/** The distance-point-plane demo as a construction. */
 export const distancePointPlane: DemoConversion = {
   demoId: 'distance-point-plane',
   defaults: { a: [1, 0, 1], N: [1, 2, 0], p: [2, 3, 2] },

@@ -1,6 +1,7 @@
 // The dot-product demo (SPEC topic 5) as a construction: u • v, |u|, |v| and the angle θ.
 import { DEGREES, derived, free, type DemoConversion } from './types';
 
+/** The dot-product demo as a construction. */
 export const dotProduct: DemoConversion = {
   demoId: 'dot-product',
   defaults: { u: [3, 1, 0], v: [1, 2, 2] },

@@ -2,6 +2,7 @@
 // normal N and D in N • P = D, and the notes' normal (P1 − P2) × (P3 − P1).
 import { derived, free, type DemoConversion } from './types';
 
+/** The plane demo as a construction. */
 export const plane: DemoConversion = {
   demoId: 'plane',
   defaults: { P1: [2, 0, 0], P2: [0, 2, 0], P3: [0, 0, 2] },

@@ -2,6 +2,7 @@
 // r = B − p), or onto the plane through the origin with normal N (r = proj_N B, p = B − r).
 import { derived, free, type DemoConversion } from './types';
 
+/** The projection demo as a construction. */
 export const projection: DemoConversion = {
   demoId: 'projection',
   defaults: { onto: 'A', A: [4, 0, 2], B: [1, 3, 3], N: [0, 2, 1] },

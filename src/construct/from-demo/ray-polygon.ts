@@ -2,6 +2,7 @@
 // p2 = p0 + α (p1 − p0) + β (p3 − p0), its normal and D, and the hit: t and P.
 import { derived, free, type DemoConversion } from './types';
 
+/** The ray-polygon demo as a construction. */
 export const rayPolygon: DemoConversion = {
   demoId: 'ray-polygon',
   defaults: { P0: [0.5, 0.5, 5], v: [-0.25, 0.25, -2], p0: [-2, -2, 0], p1: [2, -2, 0.5], p3: [-2, 2, 0.5], α: 1.2, β: 1 },

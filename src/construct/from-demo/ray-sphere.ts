@@ -2,6 +2,7 @@
 // (C, r), A = C − P0, A • v, |v|², and the hit: t and P.
 import { derived, free, type DemoConversion } from './types';
 
+/** The ray-sphere demo as a construction. */
 export const raySphere: DemoConversion = {
   demoId: 'ray-sphere',
   defaults: { P0: [-4, 3, 0], v: [2, 0, 0], C: [1, 0, 0], r: 5 },

@@ -2,6 +2,7 @@
 // their lengths and the angles of L and R with N.
 import { DEGREES, derived, free, type DemoConversion } from './types';
 
+/** The reflection demo as a construction. */
 export const reflection: DemoConversion = {
   demoId: 'reflection',
   defaults: { L: [-2, 2, 1], N: [0, 1.5, 0] },

@@ -8,6 +8,7 @@ import { built, defineOp, ok } from './define';
 
 const ZERO_ANGLE = 'a zero vector ({a} or {b}) makes no angle';
 
+/** The arithmetic and measure rows. */
 export const ARITHMETIC_OPS = [
   defineOp({
     name: 'sum', title: 'sum of two vectors a + b', group: 'arithmetic', result: 'vector', core: ['add'],

@@ -19,6 +19,7 @@ function along(origin: Vec3, direction: Vec3): OpOutcome<Line<Vec3>> {
   return length(direction) === 0 ? fail('zero-vector', 'the direction is the zero vector') : ok({ origin, direction });
 }
 
+/** The rows that build objects, and the accessors. */
 export const BUILDER_OPS = [
   defineOp({
     name: 'line', title: 'line through P along v', group: 'build', result: 'line', core: ['length'],

@@ -10,6 +10,7 @@ import { built, defineOp, fail, ok } from './define';
 
 const ZERO_NORMAL = { 'zero-vector': '{π} has a zero normal: it is no plane' };
 
+/** The distance and orientation rows. */
 export const DISTANCE_OPS = [
   defineOp({
     name: 'distance-point-line', title: 'distance from point p to a line', group: 'distance', result: 'scalar', core: ['distancePointLine'],

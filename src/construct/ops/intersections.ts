@@ -22,6 +22,7 @@ const RAY_POLYGON_MISSES = {
 const lineWords = (words: Readonly<Record<string, string>>) =>
   Object.fromEntries(Object.entries(words).filter(([k]) => k !== 'behind-origin').map(([k, w]) => [k, w.replace(/\{r\}/g, '{l}')]));
 
+/** The intersection rows. */
 export const INTERSECTION_OPS = [
   defineOp({
     name: 'intersect-ray-plane', title: 'where ray r hits plane π', group: 'intersection', result: 'point', core: ['intersectRayPlane'], dimensions: [3],

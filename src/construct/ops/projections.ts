@@ -31,6 +31,7 @@ const RAY_SPHERE_MISSES = {
   'zero-vector': '{s} has radius 0: it has no normal at the hit',
 };
 
+/** The projection and reflection rows. */
 export const PROJECTION_OPS = [
   defineOp({
     name: 'project', title: 'projection of b onto a', group: 'projection', result: 'vector', core: ['projectOnto'],
@@ -103,4 +104,5 @@ export const PROJECTION_OPS = [
   }),
 ];
 
+/** The words for a ray's misses of a plane and a sphere (the intersection rows share them). */
 export { RAY_PLANE_MISSES, RAY_SPHERE_MISSES };
