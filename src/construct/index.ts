@@ -43,3 +43,4 @@ export { formulaOf, texValue, type ObjectFormula } from './formula';
 export { texName } from './tex';
 export { constructionFromDemo, demoConversion, demosWithConstructions, type DemoConversion, type ReadoutLink } from './from-demo/index';
 export { MAX_OBJECTS, NUMBER_LIMIT } from './limits';
+export { matchModesFor, sameValue, type MatchMode } from './compare';

@@ -2,7 +2,9 @@
  * Tasks a course page can pose with any demo, and check (issue 10): the spec (plain JSON), its
  * validation, the pure check (also for servers: dist/lib/core.js exports it), the session state
  * machine the Task panel renders, and the xAPI statement a host forwards to an LRS.
- * Pure: imports src/core and src/demos only; no DOM. Demos are found by id among those
+ * Construction tasks (kind `construct`, construct-*.ts) grade a construction of the student's own
+ * (src/construct) against a hidden reference at seeded positions.
+ * Pure: imports src/core, src/demos and src/construct only; no DOM. Demos are found by id among those
  * registered (demo-lookup.ts); the lab imports this module, Node and servers index.ts, which
  * registers every demo of the registry.
  */
@@ -17,6 +19,11 @@ export {
   restoreTaskSession, saveTaskSession, showNextHint, showSolution, shownHints, startTaskSession, tryAgain, sessionStartState,
   type RefusalReason, type SavedTaskSession, type SessionCheck, type TaskSession, type TaskStatus,
 } from './session';
-export { buildXapiStatement, XAPI_EXTENSIONS, type XapiOptions, type XapiStatement } from './xapi';
+export { buildXapiStatement, XAPI_EXTENSIONS, type XapiOptions, type XapiStatement, type XapiTaskResult } from './xapi';
 export { DEFAULT_TOL, MAX_GOALS, MAX_HINTS, MAX_SPEC_TEXT, NUMBER_LIMIT } from './limits';
 export { registerTaskDemos } from './demo-lookup';
+export { checkConstructionTask, constructTaskSolution, constructTaskStart } from './construct-check';
+export { parseConstructTaskSpec, DEFAULT_TRIALS, MAX_TRIALS, type ParsedConstructTaskSpec } from './construct-spec';
+export { CONSTRUCT_TASKS, builtInConstructTask } from './construct-builtins';
+export { seededRandom } from './seeded';
+export type { ConstructCounterexample, ConstructRange, ConstructTaskResult, ConstructTaskSpec } from './construct-task';

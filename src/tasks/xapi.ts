@@ -67,8 +67,13 @@ export interface XapiStatement {
   readonly timestamp?: string;
 }
 
+/** What a statement is built from: a demo task's result or a construction task's (any `state` JSON). */
+export type XapiTaskResult = Pick<TaskResult, 'demo' | 'taskId' | 'passed' | 'score' | 'maxScore' | 'attempts' | 'attemptsLeft' | 'hintsShown' | 'solutionShown' | 'goals'> & {
+  readonly state: unknown;
+};
+
 /** The xAPI statement for one check's result. */
-export function buildXapiStatement(result: TaskResult, options: XapiOptions = {}): XapiStatement {
+export function buildXapiStatement(result: XapiTaskResult, options: XapiOptions = {}): XapiStatement {
   const demo = options.demo ?? result.demo;
   const taskId = options.taskId ?? result.taskId;
   const lang = options.language ?? 'en';

@@ -1,0 +1,165 @@
+/**
+ * `checkConstructionTask(spec, submitted)`: the check of a construction task, pure and
+ * Node-friendly — the lab's Check button and a server re-checking a submission agree. The
+ * submission is read like any construction file; locked given objects are put back; the tools
+ * are checked; then the answer is compared with the hidden reference at the submitted position
+ * and at the task's seeded positions (construct-trials.ts). A failure carries the position
+ * where they differ, for the UI to load into the scene.
+ */
+import { isDerived, opRow, parseConstruction, serialize, setValue, type Construction, type ObjectResult, type Value } from '../construct';
+import { numText, vecText } from '../demos/format';
+import type { CheckOptions } from './check';
+import { builtInConstructTask } from './construct-builtins';
+import { compiledConstructTask, parseConstructTaskSpec } from './construct-spec';
+import type { CompiledConstructTask, ConstructCounterexample, ConstructTaskResult, ConstructTaskSpec } from './construct-task';
+import { runTrials } from './construct-trials';
+import type { GoalResult } from './goals';
+
+/** The compiled task for a spec, a validated spec or a built-in id; misuse throws, naming `fn`. */
+export function resolveConstructTask(fn: string, spec: ConstructTaskSpec | string): CompiledConstructTask {
+  const s = typeof spec === 'string' ? builtInConstructTask(spec) : spec;
+  if (!s) throw new Error(`${fn}: ${JSON.stringify(String(spec)).slice(0, 60)} is not a built-in construction task`);
+  const known = compiledConstructTask(s);
+  if (known) return known;
+  const parsed = parseConstructTaskSpec(s);
+  if (parsed.kind === 'invalid') throw new Error(`${fn}: invalid construction task: ${parsed.errors.join('; ')}`);
+  return compiledConstructTask(parsed.spec)!;
+}
+
+/** A value in words: 2.5, ⟨1, 0, 2⟩, a plane… */
+function valueWords(r: ObjectResult): string {
+  if (r.kind !== 'ok') return 'undefined';
+  if (r.type === 'scalar') return numText(r.value as number);
+  if (r.type === 'point' || r.type === 'vector') return vecText(r.value as readonly number[]);
+  return `a ${r.type}`;
+}
+
+function readoutValue(r: ObjectResult | undefined): number | readonly number[] | null {
+  if (!r || r.kind !== 'ok') return null;
+  return r.type === 'scalar' || r.type === 'point' || r.type === 'vector' ? (r.value as number | readonly number[]) : null;
+}
+
+function givenWords(given: Readonly<Record<string, Value>>): string {
+  return Object.entries(given).map(([id, v]) => `${id} = ${typeof v === 'number' ? numText(v) : vecText(v as readonly number[])}`).join(', ');
+}
+
+/** Why the answer at a position differs, in words. */
+function differs(answer: string, c: ConstructCounterexample): string {
+  const where = c.position === 0 ? 'as you submitted it' : `at position ${c.position} (${givenWords(c.given)})`;
+  const s = c.student, r = c.reference;
+  if (s.kind === 'ok' && r.kind !== 'ok') return `${where}, ${answer} = ${valueWords(s)}, but there it should not exist: ${r.words}`;
+  if (s.kind !== 'ok' && r.kind === 'ok') return `${where}, ${answer} is undefined (${s.message}), but it should be ${valueWords(r)}`;
+  return `${where}, ${answer} = ${valueWords(s)}, but it should be ${valueWords(r)}`;
+}
+
+interface Verdict {
+  readonly goals: GoalResult[];
+  readonly problems: string[];
+  readonly state: Construction | null;
+  readonly positions: number;
+  readonly counterexample: ConstructCounterexample | null;
+}
+
+const goal = (readout: string, passed: boolean, message: string, value: number | readonly number[] | null = null): GoalResult => ({ readout, passed, value, message });
+
+/** The submission with the locked given objects put back, or why it cannot be checked. */
+function asGiven(task: CompiledConstructTask, c: Construction, problems: string[]): { construction: Construction } | { refusal: string } {
+  if (c.dimension !== task.start.dimension) return { refusal: `the construction is ${c.dimension}D, the task ${task.start.dimension}D` };
+  let cur = c;
+  for (const given of task.start.objects) {
+    const mine = cur.objects.find((o) => o.id === given.id);
+    if (!mine) return { refusal: `the given object ${given.id} is missing` };
+    if (isDerived(given)) {
+      if (!isDerived(mine) || mine.op !== given.op || mine.args.join() !== given.args.join()) return { refusal: `the given object ${given.id} was changed: it must stay ${given.op}(${given.args.join(', ')})` };
+      continue;
+    }
+    if (isDerived(mine) || mine.type !== given.type) return { refusal: `the given object ${given.id} must stay a free ${given.type}` };
+    if (task.locked.has(given.id) && JSON.stringify(mine.value) !== JSON.stringify(given.value)) {
+      const r = setValue(cur, given.id, given.value);
+      if (r.kind === 'ok') cur = r.construction;
+      problems.push(`${given.id}: locked, kept at its task value`);
+    }
+  }
+  return { construction: cur };
+}
+
+function verdict(task: CompiledConstructTask, submitted: unknown): Verdict {
+  const problems: string[] = [];
+  const parsed = parseConstruction(submitted);
+  const none = (readout: string, message: string, state: Construction | null = null): Verdict => ({
+    goals: [goal(readout, false, message)], problems, state, positions: 0, counterexample: null,
+  });
+  if (parsed.kind === 'invalid') {
+    problems.push(...parsed.errors.map((e) => e.text));
+    return none('construction', `the construction cannot be read: ${parsed.errors[0].text}`);
+  }
+  const given = asGiven(task, parsed.construction, problems);
+  if ('refusal' in given) return none('construction', given.refusal, parsed.construction);
+  const c = given.construction;
+  const startIds = new Set(task.start.objects.map((o) => o.id));
+  const banned = [...new Set(c.objects.filter((o) => isDerived(o) && !startIds.has(o.id) && !task.allowed.has(o.op)).map((o) => (o as { op: string }).op))];
+  const tools = banned.length === 0
+    ? goal('tools', true, 'every step uses a tool the task allows')
+    : goal('tools', false, `${banned.join(', ')}: not allowed in this task (its tools: ${[...task.allowed].join(', ')})`);
+  if (!tools.passed) return { goals: [tools], problems, state: c, positions: 0, counterexample: null };
+  const answer = c.answer ?? (c.objects.some((o) => o.id === task.spec.answer) ? task.spec.answer : null);
+  if (answer === null) return { goals: [tools, goal('answer', false, 'no object is marked as the answer')], problems, state: c, positions: 0, counterexample: null };
+  const obj = c.objects.find((o) => o.id === answer)!;
+  const answerType = isDerived(obj) ? opRow(obj.op)!.result : obj.type;
+  if (answerType !== task.answerType) {
+    return { goals: [tools, goal('answer', false, `${answer} is a ${answerType}, but the task asks for a ${task.answerType}`)], problems, state: c, positions: 0, counterexample: null };
+  }
+  const answerGoal = goal('answer', true, `${answer} is a ${task.answerType}, as asked`);
+  const trials = runTrials(task, c, answer);
+  const first = trials.counterexample;
+  const total = task.trials + 1;
+  const valueGoal = first === null
+    ? goal(answer, true, `right at all ${total} positions: as submitted, and with the given objects moved ${task.trials} times`)
+    : goal(answer, false, differs(answer, first), readoutValue(first.student));
+  return { goals: [tools, answerGoal, valueGoal], problems, state: c, positions: trials.positions, counterexample: first };
+}
+
+/**
+ * Checks a construction a student submitted (JSON text or data, as parseConstruction reads it)
+ * against a construction task (a spec, one from {@link parseConstructTaskSpec}, or a built-in
+ * task's id). The student's answer is the construction's `answer`, else the object with the
+ * reference answer's id. Pure and deterministic: the same seed gives the same verdict. Throws
+ * only on misuse (an unknown task id, an invalid spec) — never because of the submission.
+ */
+export function checkConstructionTask(spec: ConstructTaskSpec | string, submitted: unknown, options: CheckOptions = {}): ConstructTaskResult {
+  const task = resolveConstructTask('checkConstructionTask', spec);
+  const v = verdict(task, submitted);
+  const passed = v.goals.length === 3 && v.goals.every((g) => g.passed);
+  const attempts = Math.max(1, Math.floor(options.attempt ?? 1));
+  const failing = v.goals.find((g) => !g.passed);
+  return {
+    demo: 'construct',
+    taskId: task.spec.id,
+    passed,
+    score: passed ? 1 : 0,
+    maxScore: 1,
+    attempts,
+    attemptsLeft: task.spec.attempts === undefined ? null : Math.max(0, task.spec.attempts - attempts),
+    hintsShown: options.hintsShown ?? 0,
+    solutionShown: options.solutionShown ?? false,
+    goals: v.goals,
+    message: passed ? `Solved: ${v.goals[2].message}.` : `Not yet: ${failing?.message ?? 'the answer is not checked'}.`,
+    state: v.state ? serialize(v.state) : null,
+    problems: v.problems,
+    positions: v.positions,
+    counterexample: v.counterexample,
+  };
+}
+
+/** The construction a task begins with (the given objects). */
+export function constructTaskStart(spec: ConstructTaskSpec | string): Construction {
+  return resolveConstructTask('constructTaskStart', spec).start;
+}
+
+/** The construction "Show solution" loads (the start and the solution, its answer marked), or null when the task has none. */
+export function constructTaskSolution(spec: ConstructTaskSpec | string): Construction | null {
+  const task = resolveConstructTask('constructTaskSolution', spec);
+  if (!task.solution) return null;
+  const r = parseConstruction({ ...serialize(task.solution), answer: task.spec.answer });
+  return r.kind === 'ok' ? r.construction : null;
+}
