@@ -16,8 +16,16 @@ const PLANE_AND_POINT = start(
   free('a', 'point', [1, 0, 1]), free('N', 'vector', [1, 2, 2], { tail: 'a' }), op('π', 'plane', 'a', 'N'), free('p', 'point', [2, 3, 3], { color: 'input2' }),
 );
 
-/** The eight built-in construction tasks. */
-export const CONSTRUCT_TASKS: readonly ConstructTaskSpec[] = Object.freeze([
+function deepFreeze<T>(v: T): T {
+  if (v && typeof v === 'object') {
+    for (const x of Object.values(v)) deepFreeze(x);
+    Object.freeze(v);
+  }
+  return v;
+}
+
+/** The eight built-in construction tasks (deeply frozen). */
+export const CONSTRUCT_TASKS: readonly ConstructTaskSpec[] = deepFreeze([
   {
     kind: 'construct', id: 'projection-dot-scale',
     prompt: 'Build the projection of v onto u, proj_u v, with dot products, a ratio and scaling only.',

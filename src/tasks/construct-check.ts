@@ -15,15 +15,21 @@ import type { CompiledConstructTask, ConstructCounterexample, ConstructTaskResul
 import { runTrials } from './construct-trials';
 import type { GoalResult } from './goals';
 
+/** Specs checked before (built-in tasks, and any frozen spec object): compiled once. */
+const resolved = new WeakMap<object, CompiledConstructTask>();
+
 /** The compiled task for a spec, a validated spec or a built-in id; misuse throws, naming `fn`. */
 export function resolveConstructTask(fn: string, spec: ConstructTaskSpec | string): CompiledConstructTask {
   const s = typeof spec === 'string' ? builtInConstructTask(spec) : spec;
   if (!s) throw new Error(`${fn}: ${JSON.stringify(String(spec)).slice(0, 60)} is not a built-in construction task`);
-  const known = compiledConstructTask(s);
+  const known = compiledConstructTask(s) ?? resolved.get(s);
   if (known) return known;
   const parsed = parseConstructTaskSpec(s);
   if (parsed.kind === 'invalid') throw new Error(`${fn}: invalid construction task: ${parsed.errors.join('; ')}`);
-  return compiledConstructTask(parsed.spec)!;
+  const task = compiledConstructTask(parsed.spec)!;
+  // Only a frozen spec stays as it was checked; a mutable one is checked again next time.
+  if (Object.isFrozen(s)) resolved.set(s, task);
+  return task;
 }
 
 /** A value in words: 2.5, ⟨1, 0, 2⟩, a plane… */

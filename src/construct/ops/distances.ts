@@ -5,7 +5,7 @@
 import {
   closestPointsOfLines, distanceLineLine, distancePointLine, distancePointPlane, sideOfPlane, signedDistancePointPlane, turnSign,
 } from '../../core';
-import { texLine, texPlane, texPoint, texVec } from '../tex';
+import { texLine, texPlane, texPoint, texTerm, texVec } from '../tex';
 import { built, defineOp, fail, ok } from './define';
 
 const ZERO_NORMAL = { 'zero-vector': '{π} has a zero normal: it is no plane' };
@@ -25,7 +25,7 @@ export const DISTANCE_OPS = [
     args: [{ name: 'p', type: 'point' }, { name: 'π', type: 'plane' }],
     compute: ([p, pl]) => built(distancePointPlane(p, pl)),
     symbol: ([p, pl]) => `\\dfrac{|N \\bullet ${p} - d|}{|N|} \\quad (${pl}: N \\bullet P = d)`,
-    tex: ([p, pl]) => `\\dfrac{|${texVec(pl.normal)} \\bullet ${texPoint(p)} - ${pl.d}|}{|${texVec(pl.normal)}|}`,
+    tex: ([p, pl]) => `\\dfrac{|${texVec(pl.normal)} \\bullet ${texPoint(p)} - ${texTerm(pl.d)}|}{|${texVec(pl.normal)}|}`,
     reasons: ZERO_NORMAL,
   }),
   defineOp({
@@ -34,7 +34,7 @@ export const DISTANCE_OPS = [
     args: [{ name: 'p', type: 'point' }, { name: 'π', type: 'plane' }],
     compute: ([p, pl]) => built(signedDistancePointPlane(p, pl)),
     symbol: ([p, pl]) => `\\dfrac{N \\bullet ${p} - d}{|N|} \\quad (${pl}: N \\bullet P = d)`,
-    tex: ([p, pl]) => `\\dfrac{${texVec(pl.normal)} \\bullet ${texPoint(p)} - ${pl.d}}{|${texVec(pl.normal)}|}`,
+    tex: ([p, pl]) => `\\dfrac{${texVec(pl.normal)} \\bullet ${texPoint(p)} - ${texTerm(pl.d)}}{|${texVec(pl.normal)}|}`,
     reasons: ZERO_NORMAL,
   }),
   defineOp({
@@ -64,7 +64,7 @@ export const DISTANCE_OPS = [
     args: [{ name: 'p', type: 'point' }, { name: 'π', type: 'plane' }],
     compute: ([p, pl]) => built(sideOfPlane(p, pl)),
     symbol: ([p, pl]) => `\\operatorname{sign}(N \\bullet ${p} - d) \\quad (${pl}: N \\bullet P = d)`,
-    tex: ([p, pl]) => `\\operatorname{sign}(${texVec(pl.normal)} \\bullet ${texPoint(p)} - ${pl.d})`,
+    tex: ([p, pl]) => `\\operatorname{sign}(${texVec(pl.normal)} \\bullet ${texPoint(p)} - ${texTerm(pl.d)})`,
     reasons: ZERO_NORMAL,
   }),
   defineOp({
@@ -73,6 +73,6 @@ export const DISTANCE_OPS = [
     args: [{ name: 'u', type: 'vector' }, { name: 'v', type: 'vector' }],
     compute: ([u, v]) => ok(turnSign(u, v)),
     symbol: ([u, v]) => `\\operatorname{sign} \\det \\begin{bmatrix} ${u}_x & ${u}_y \\\\ ${v}_x & ${v}_y \\end{bmatrix}`,
-    tex: ([u, v]) => `\\operatorname{sign}(${u[0]} \\cdot ${v[1]} - ${u[1]} \\cdot ${v[0]})`,
+    tex: ([u, v]) => `\\operatorname{sign}(${texTerm(u[0])} \\cdot ${texTerm(v[1])} - ${texTerm(u[1])} \\cdot ${texTerm(v[0])})`,
   }),
 ];
