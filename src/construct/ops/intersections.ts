@@ -19,6 +19,10 @@ const RAY_POLYGON_MISSES = {
   degenerate: '{Q} has no area, or {r} has a zero direction',
 };
 
+/** The ray–sphere words without the reflection's own ("radius 0: no normal at the hit"). */
+const SPHERE_MISSES = Object.fromEntries(Object.entries(RAY_SPHERE_MISSES).filter(([k]) => k !== 'zero-vector'));
+
+/** A ray row's words for the whole-line row: no 'behind-origin', and the line named {l}. */
 const lineWords = (words: Readonly<Record<string, string>>) =>
   Object.fromEntries(Object.entries(words).filter(([k]) => k !== 'behind-origin').map(([k, w]) => [k, w.replace(/\{r\}/g, '{l}')]));
 
@@ -47,7 +51,7 @@ export const INTERSECTION_OPS = [
     compute: ([r, s]) => hit(intersectRaySphere(r, s), (h) => h.point),
     symbol: ([r, s]) => `P_0 + t\\,v,\\ |v|^2 t^2 - 2 (A \\bullet v)\\, t + |A|^2 - r^2 = 0 \\quad (${r} \\cap ${s})`,
     tex: ([r, s]) => `${texLine(r)} \\cap ${texSphere(s)}`,
-    reasons: RAY_SPHERE_MISSES,
+    reasons: SPHERE_MISSES,
   }),
   defineOp({
     name: 'intersect-ray-sphere-t', title: 't along ray r where it first hits sphere s', group: 'intersection', result: 'scalar', core: ['intersectRaySphere'],
@@ -55,7 +59,7 @@ export const INTERSECTION_OPS = [
     compute: ([r, s]) => hit(intersectRaySphere(r, s), (h) => h.t),
     symbol: ([r, s]) => `t = \\dfrac{(A \\bullet v) \\mp \\sqrt{\\Delta}}{|v|^2},\\ A = C - P_0 \\quad (${r} \\cap ${s})`,
     tex: ([r, s]) => `t:\\ ${texLine(r)} \\cap ${texSphere(s)}`,
-    reasons: RAY_SPHERE_MISSES,
+    reasons: SPHERE_MISSES,
   }),
   defineOp({
     name: 'intersect-ray-polygon', title: 'where ray r hits convex polygon Q', group: 'intersection', result: 'point', core: ['intersectRayPolygon'],
@@ -87,7 +91,7 @@ export const INTERSECTION_OPS = [
     compute: ([l, s]) => hit(intersectLineSphere(l, s), (h) => h.point),
     symbol: ([l, s]) => `${l} \\cap ${s}`,
     tex: ([l, s]) => `${texLine(l)} \\cap ${texSphere(s)}`,
-    reasons: lineWords(RAY_SPHERE_MISSES),
+    reasons: lineWords(SPHERE_MISSES),
   }),
   defineOp({
     name: 'intersect-line-polygon', title: 'where a line crosses convex polygon Q', group: 'intersection', result: 'point', core: ['intersectLinePolygon'],
