@@ -22,9 +22,12 @@ const root = import.meta.dirname;
  * 3. `--mode npm`: the same four entries in dist/npm/ for the npm package's `exports` (see
  *    package.json): three.js, lil-gui and KaTeX stay imports, so that a site's bundler keeps one
  *    copy of each; not minified (the site's bundler minifies); no CSS (the package's
- *    `./style.css` is dist/lib/style.css).
+ *    `./style.css` is dist/lib/style.css);
+ * 4. `--mode cli`: the package's command (`npx vector-geometry-lab pack …`, package.json's
+ *    `bin`) in dist/cli/, for Node 20: it packs a course with the site's files of dist/ (the
+ *    course player, course.html, listed in dist/course-files.json by the site build).
  */
-export default defineConfig(({ mode }) => (mode === 'lib' || mode === 'npm' ? libConfig(mode) : appConfig));
+export default defineConfig(({ mode }) => (mode === 'lib' || mode === 'npm' ? libConfig(mode) : mode === 'cli' ? cliConfig() : appConfig));
 
 /**
  * Workers for the Node projects (core, shell): one per core. vitest's default leaves one core
@@ -45,7 +48,7 @@ const appConfig: ViteUserConfig = {
     // Every browser the lab supports preloads modules itself: no polyfill in the first chunk.
     modulePreload: { polyfill: false },
     rolldownOptions: {
-      input: { index: resolve(root, 'index.html'), embed: resolve(root, 'embed.html') },
+      input: { index: resolve(root, 'index.html'), embed: resolve(root, 'embed.html'), course: resolve(root, 'course.html') },
       output: {
         // The small modules every deep link loads (the lab and every demo use them) in one chunk
         // instead of five tiny ones: fewer requests, and each chunk's import / export lines and
@@ -57,13 +60,14 @@ const appConfig: ViteUserConfig = {
       },
     },
   },
+  plugins: [courseFileList()],
   test: {
     projects: [
       {
         extends: true,
         test: {
           name: 'core',
-          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
+          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/course/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
           environment: 'node',
           maxWorkers: UNIT_WORKERS,
         },
@@ -93,6 +97,80 @@ const appConfig: ViteUserConfig = {
     ],
   },
 };
+
+/**
+ * Writes dist/course-files.json after the site build (its shape: src/course/package/site-files.ts):
+ * course.html and every file it loads, which the CLI and the player's "Download for your LMS"
+ * zip with a course.
+ */
+function courseFileList(): Plugin {
+  let outDir = '';
+  return {
+    name: 'vector-lab-course-files',
+    apply: 'build',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir);
+    },
+    closeBundle() {
+      const all = listFiles(outDir).map((f) => relative(outDir, f).split('\\').join('/'));
+      const read = (p: string) => (existsSync(join(outDir, p)) ? readFileSync(join(outDir, p), 'utf8') : null);
+      const files = siteClosure(['course.html', 'favicon.svg', 'LICENSE.txt'], all, read);
+      if (!files.includes('course.html')) throw new Error('course files: the build has no course.html');
+      writeFileSync(join(outDir, 'course-files.json'), `${JSON.stringify({ format: 'vector-geometry-lab-course-files', version: 1, files }, null, 1)}\n`);
+    },
+  };
+}
+
+/**
+ * The files reachable from `roots` (paths relative to the site's folder): each HTML, JS, CSS or
+ * SVG file's mentions of an asset's file name (assets/ holds the build's hashed files: scripts,
+ * lazy chunks, workers, styles, KaTeX's fonts) add that asset. Roots first, then in order found.
+ */
+function siteClosure(roots: readonly string[], all: readonly string[], read: (path: string) => string | null): string[] {
+  const assets = new Map(all.filter((p) => /^assets\/[^/]+$/.test(p)).map((p) => [p.slice('assets/'.length), p] as const));
+  const found = new Set(roots.filter((r) => all.includes(r)));
+  const todo = [...found];
+  while (todo.length) {
+    const path = todo.shift()!;
+    const text = /\.(html|js|mjs|css|svg)$/.test(path) ? read(path) : null;
+    for (const m of text?.matchAll(/[\w.-]+\.(?:js|mjs|css|woff2?|ttf|otf|svg|png|jpe?g|gif|webp|wasm|json)\b/g) ?? []) {
+      const hit = assets.get(m[0]);
+      if (hit && !found.has(hit)) {
+        found.add(hit);
+        todo.push(hit);
+      }
+    }
+  }
+  return [...found];
+}
+
+/**
+ * The CLI (src/course/cli/main.ts → dist/cli/vector-geometry-lab.js): an ES module for Node 20
+ * with a shebang; Node's modules and KaTeX (a dependency of the package) stay imports, the rest
+ * (the course parser, the demos' declarations, the task checker, fflate) is bundled.
+ */
+function cliConfig(): UserConfig {
+  return {
+    publicDir: false,
+    build: {
+      target: 'node20',
+      outDir: 'dist/cli',
+      emptyOutDir: true,
+      minify: false,
+      ssr: resolve(root, 'src/course/cli/main.ts'),
+      rolldownOptions: {
+        external: (id: string) => id.startsWith('node:') || /^katex(\/|$)/.test(id),
+        output: {
+          entryFileNames: 'vector-geometry-lab.js',
+          chunkFileNames: 'chunks/[name]-[hash].js',
+          banner: '#!/usr/bin/env node',
+          format: 'es',
+        },
+      },
+    },
+    ssr: { noExternal: true, external: ['katex'] },
+  };
+}
 
 /** The library's entries (the npm package's `.`, `./element`, `./core`, `./exact`). */
 const LIB_ENTRIES = {

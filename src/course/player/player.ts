@@ -1,0 +1,126 @@
+/**
+ * The course player: one step at a time (its text, its demo mounted through lab-port.ts, its
+ * task), Previous / Next and the step buttons, each check's result kept, the progress saved to
+ * the LMS session (connect.ts) after every check and step, and a summary at the end. Leaving the
+ * page (pagehide) ends the LMS session.
+ */
+import type { Course } from '../format';
+import type { LmsCheck, LmsReport, LmsSession } from '../lms/types';
+import { goTo, keepState, recordCheck, standing, startProgress, type CourseProgress } from '../progress';
+import { decodeProgress, encodeProgress } from '../suspend';
+import { el } from './dom';
+import type { TaskResultJSON, VectorLabInstance } from './lab-port';
+import { buildView, showProgress, showStep, showSummary, showTaskLine, type PlayerView } from './view';
+
+/** What the player is given: the course, its file's text (for the download), the LMS session, the lab's mount. */
+export interface PlayerOptions {
+  readonly course: Course;
+  readonly courseJson: string;
+  readonly session: LmsSession;
+  readonly mount: (element: HTMLElement, options: import('./lab-port').MountOptions) => VectorLabInstance;
+  /** The summary's extra controls (the download button, standalone), built on demand. */
+  readonly summaryExtras?: () => HTMLElement[];
+}
+
+/** A running player (for tests and the page's script). */
+export interface CoursePlayer {
+  readonly view: PlayerView;
+  progress(): CourseProgress;
+  show(index: number): void;
+  /** The demo shown now, or null (summary). */
+  lab(): VectorLabInstance | null;
+}
+
+/** Starts the player in `host`, at the step the saved progress left off (or the first). */
+export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlayer {
+  const { course, session } = opts;
+  const passing = session.masteryScore ?? course.passingScore;
+  const view = buildView(host, course);
+  const resumed = decodeProgress(course, session.saved) ?? startProgress(course);
+  let progress = goTo(resumed, resumed.current);
+  let lab: VectorLabInstance | null = null;
+  const n = course.steps.length;
+
+  const report = (): LmsReport => ({
+    progress: encodeProgress(course, progress, session.suspendLimit),
+    location: String(progress.current),
+    standing: standing(course, progress, passing),
+  });
+
+  const leaveStep = (): void => {
+    if (!lab) return;
+    if (progress.current < n) progress = keepState(progress, progress.current, lab.getState());
+    lab.destroy();
+    lab = null;
+  };
+
+  const onTask = (index: number, line: HTMLElement) => (r: TaskResultJSON): void => {
+    if (r.refused) return;
+    const step = course.steps[index];
+    const finished = r.passed || r.attemptsLeft === 0 || r.solutionShown;
+    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: r.state });
+    const check: LmsCheck = { stepId: step.id, stepIndex: index, title: step.title, passed: r.passed, score: r.score, response: JSON.stringify(r.state), at: new Date() };
+    if (session.judges) session.save(report(), check);
+    else session.save(report());
+    showTaskLine(line, step, progress.steps[index]);
+    refresh();
+    view.announce.textContent = r.passed ? `Step ${index + 1} solved.` : '';
+  };
+
+  const refresh = (): void => showProgress(view, course, progress, standing(course, progress, passing));
+
+  const show = (index: number): void => {
+    leaveStep();
+    progress = goTo(progress, index);
+    refresh();
+    if (progress.current >= n) {
+      showSummary(view, course, progress, standing(course, progress, passing), passing, opts.summaryExtras?.() ?? []);
+    } else {
+      const step = course.steps[progress.current];
+      const { figure, result } = showStep(view, step, progress.steps[progress.current]);
+      if (step.content.kind === 'demo') {
+        const saved = progress.steps[progress.current].state;
+        lab = opts.mount(figure, {
+          demo: step.content.demo,
+          state: { ...step.content.state, ...(saved ?? {}) },
+          ...(step.content.camera ? { camera: step.content.camera } : {}),
+          ...(step.content.panel ? {} : { panel: 'none' as const }),
+          ...(step.task ? { task: step.task.spec } : {}),
+        });
+        lab.on('task', onTask(progress.current, result));
+      }
+    }
+    session.save(report());
+  };
+
+  view.prev.addEventListener('click', () => show(progress.current - 1));
+  view.next.addEventListener('click', () => show(progress.current + 1));
+  const jump = (e: Event): void => {
+    const b = (e.target as HTMLElement).closest<HTMLElement>('[data-step]');
+    if (b && b.tagName === 'BUTTON') show(Number(b.dataset.step));
+  };
+  view.stepList.addEventListener('click', jump);
+  view.main.addEventListener('click', (e) => {
+    if ((e.target as HTMLElement).closest('.vgc-summary')) jump(e);
+  });
+
+  let ended = false;
+  const end = (): void => {
+    if (ended) return;
+    ended = true;
+    if (lab && progress.current < n) progress = keepState(progress, progress.current, lab.getState());
+    void session.finish(report());
+  };
+  // pagehide, not unload: it fires in every current browser (an LMS frame closing included) and
+  // keeps the page eligible for the back-forward cache.
+  window.addEventListener('pagehide', end);
+
+  show(progress.current);
+  return { view, progress: () => progress, show, lab: () => lab };
+}
+
+/** The notice line above the step (what the LMS refused, or that progress stays in this browser). */
+export function showNotice(view: PlayerView, message: string): void {
+  view.notice.hidden = false;
+  view.notice.replaceChildren(el('span', { text: message }));
+}
