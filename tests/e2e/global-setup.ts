@@ -4,7 +4,8 @@
  * Like `npm run build`, it then builds the library into <dist>/lib (`--mode lib`: ES modules,
  * stylesheets, KaTeX fonts and .d.ts), for the embed tests, which serve the whole dist/ from a
  * sub-folder themselves (static-server.ts), and into <dist>/npm (`--mode npm`: the npm package's
- * entries, for tests/package).
+ * entries, for tests/package), and the CLI into <dist>/cli (`--mode cli`: the course packer, for
+ * tests/e2e/course-*.test.ts).
  * Set E2E_SKIP_BUILD=1 to reuse the last build while iterating on tests.
  */
 import { existsSync } from 'node:fs';
@@ -36,7 +37,7 @@ function freePort(): Promise<number> {
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   const configFile = resolve(root, 'vite.config.ts');
-  if (!(process.env.E2E_SKIP_BUILD && existsSync(resolve(outDir, 'index.html')) && existsSync(resolve(outDir, 'lib/index.js')) && existsSync(resolve(outDir, 'npm/index.js')))) {
+  if (!(process.env.E2E_SKIP_BUILD && existsSync(resolve(outDir, 'index.html')) && existsSync(resolve(outDir, 'lib/index.js')) && existsSync(resolve(outDir, 'npm/index.js')) && existsSync(resolve(outDir, 'cli/vector-geometry-lab.js')))) {
     // vitest sets NODE_ENV=test, which would make vite build a development bundle.
     const nodeEnv = process.env.NODE_ENV;
     process.env.NODE_ENV = 'production';
@@ -44,6 +45,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
       await build({ root, configFile, mode: 'production', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
       await build({ root, configFile, mode: 'lib', logLevel: 'warn', build: { outDir: resolve(outDir, 'lib'), emptyOutDir: true } });
       await build({ root, configFile, mode: 'npm', logLevel: 'warn', build: { outDir: resolve(outDir, 'npm'), emptyOutDir: true } });
+      await build({ root, configFile, mode: 'cli', logLevel: 'warn', build: { outDir: resolve(outDir, 'cli'), emptyOutDir: true } });
     } finally {
       process.env.NODE_ENV = nodeEnv;
     }
