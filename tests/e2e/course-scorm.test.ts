@@ -41,7 +41,11 @@ function hostPage(version: '1.2' | '2004'): string {
     api.on(name, function () {
       window.lmsCalls.push(name);
       if (name !== '${v12 ? 'LMSInitialize' : 'Initialize'}') keep();
-      if (name === '${v12 ? 'LMSFinish' : 'Terminate'}') localStorage.setItem(KEY + '-finished', ${v12 ? 'api.cmi.core.exit' : 'api.cmi.exit'} || '(empty)');
+      if (name === '${v12 ? 'LMSFinish' : 'Terminate'}') {
+        // cmi.exit is write-only to the content: read as the LMS stores it.
+        var stored = JSON.parse(api.renderCMIToJSONString()).cmi;
+        localStorage.setItem(KEY + '-finished', ${v12 ? 'stored.core.exit' : 'stored.exit'} || '(empty)');
+      }
     });
   });
 </script></head><body style="margin:0">

@@ -128,7 +128,7 @@ class Cmi5Session implements LmsSession {
       ...extra,
     };
     const statement = buildStatement(this.launch, this.data.contextTemplate, input);
-    this.queue = this.queue.then(async () => {
+    const post = async (): Promise<void> => {
       try {
         const res = await this.deps.fetch(`${this.launch.endpoint}statements`, {
           method: 'POST', keepalive, headers: { ...this.headers, 'Content-Type': 'application/json' }, body: JSON.stringify(statement),
@@ -137,13 +137,18 @@ class Cmi5Session implements LmsSession {
       } catch {
         this.deps.problem(`The LMS could not be reached to record “${verb}”.`);
       }
-    });
+    };
+    // On leaving (keepalive) the request goes out at once: a page being hidden runs no more
+    // promise callbacks, so a queued one would never leave. Its timestamp still orders it last,
+    // which is the order cmi5 goes by.
+    if (keepalive) return post();
+    this.queue = this.queue.then(post);
     return this.queue;
   }
 
   private putProgress(progress: string, keepalive = false): void {
     const doc: ProgressDoc = { progress, completedSent: this.completedSent, passedSent: this.passedSent };
-    this.queue = this.queue.then(async () => {
+    const put = async (): Promise<void> => {
       try {
         const res = await this.deps.fetch(this.progressUrl, {
           method: 'PUT', keepalive, headers: { ...this.headers, 'Content-Type': 'application/json' }, body: JSON.stringify(doc),
@@ -152,7 +157,9 @@ class Cmi5Session implements LmsSession {
       } catch {
         this.deps.problem('The LMS could not be reached to save the progress.');
       }
-    });
+    };
+    if (keepalive) void put();
+    else this.queue = this.queue.then(put);
   }
 
   /** Passed / failed (once per session, never failed after passed, passed once per registration), then completed (once per registration). */
