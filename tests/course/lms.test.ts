@@ -7,8 +7,9 @@ import { startStandalone } from '../../src/course/lms/standalone';
 import type { CourseStanding } from '../../src/course/progress';
 
 (globalThis as { window?: unknown }).window ??= globalThis;
-const { Scorm12API } = await import('scorm-again/scorm12');
-const { Scorm2004API } = await import('scorm-again/scorm2004');
+// The ES modules export the classes by name (their .d.ts says default): read them as they are.
+const { Scorm12API } = (await import('scorm-again/scorm12')) as unknown as { Scorm12API: typeof import('scorm-again/scorm12').default };
+const { Scorm2004API } = (await import('scorm-again/scorm2004')) as unknown as { Scorm2004API: typeof import('scorm-again/scorm2004').default };
 
 const METHODS12 = SCORM12.methods;
 const fakeApi = () => Object.fromEntries(METHODS12.map((m) => [m, () => 'true']));
