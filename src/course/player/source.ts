@@ -47,6 +47,10 @@ export async function loadCourseSource(page: PageUrl, fetchFn: typeof fetch): Pr
   try {
     const res = await fetchFn(where.url, { credentials: 'same-origin' });
     if (!res.ok) return { kind: 'error', message: `the course file could not be loaded (HTTP ${res.status})` };
+    // A server that answers every path with its home page (a single-page app's fallback) gives HTML.
+    if ((res.headers.get('content-type') ?? '').includes('text/html')) {
+      return { kind: 'error', message: 'the course address gives a web page, not a course file (is the path right?)' };
+    }
     const length = Number(res.headers.get('content-length'));
     if (Number.isFinite(length) && length > COURSE_LIMITS.fileChars * 4) return { kind: 'error', message: 'the course file is too large' };
     const text = await res.text();
