@@ -18,6 +18,7 @@ export function buildPicker(host: HTMLElement, opts: PickerOptions): void {
         text: 'The vector geometry under computer graphics, live: points and vectors, dot and cross products, '
           + 'planes, normals and ray intersections. Pick a topic, drag the handles and watch the formulas follow.',
       }),
+      el('p', {}, [el('a', { class: 'vgl-home-course', href: './course.html?src=courses/vector-geometry-basics.json', text: 'Or take the course: ten steps from vectors to rays, each with a task →' })]),
     ]),
   );
   for (const part of [1, 2, 3, 4] as const) {
