@@ -23,11 +23,18 @@ const root = import.meta.dirname;
  *    package.json): three.js, lil-gui and KaTeX stay imports, so that a site's bundler keeps one
  *    copy of each; not minified (the site's bundler minifies); no CSS (the package's
  *    `./style.css` is dist/lib/style.css);
- * 4. `--mode cli`: the package's command (`npx vector-geometry-lab pack …`, package.json's
+ * 4. `--mode course`: the course player (course.html) into the same dist/, after the site — a
+ *    build of its own, so that its modules (the library's mount, every demo, KaTeX) do not change
+ *    how the lab's and the embed page's first chunks are split; it writes dist/course-files.json;
+ * 5. `--mode cli`: the package's command (`npx vector-geometry-lab pack …`, package.json's
  *    `bin`) in dist/cli/, for Node 20: it packs a course with the site's files of dist/ (the
  *    course player, course.html, listed in dist/course-files.json by the site build).
  */
-export default defineConfig(({ mode }) => (mode === 'lib' || mode === 'npm' ? libConfig(mode) : mode === 'cli' ? cliConfig() : appConfig));
+export default defineConfig(({ mode }) => {
+  if (mode === 'lib' || mode === 'npm') return libConfig(mode);
+  if (mode === 'course') return courseConfig();
+  return mode === 'cli' ? cliConfig() : appConfig;
+});
 
 /**
  * Workers for the Node projects (core, shell): one per core. vitest's default leaves one core
@@ -48,7 +55,7 @@ const appConfig: ViteUserConfig = {
     // Every browser the lab supports preloads modules itself: no polyfill in the first chunk.
     modulePreload: { polyfill: false },
     rolldownOptions: {
-      input: { index: resolve(root, 'index.html'), embed: resolve(root, 'embed.html'), course: resolve(root, 'course.html') },
+      input: { index: resolve(root, 'index.html'), embed: resolve(root, 'embed.html') },
       output: {
         // The small modules every deep link loads (the lab and every demo use them) in one chunk
         // instead of five tiny ones: fewer requests, and each chunk's import / export lines and
@@ -60,7 +67,6 @@ const appConfig: ViteUserConfig = {
       },
     },
   },
-  plugins: [courseFileList()],
   test: {
     projects: [
       {
@@ -118,6 +124,21 @@ function courseFileList(): Plugin {
       if (!files.includes('course.html')) throw new Error('course files: the build has no course.html');
       writeFileSync(join(outDir, 'course-files.json'), `${JSON.stringify({ format: 'vector-geometry-lab-course-files', version: 1, files }, null, 1)}\n`);
     },
+  };
+}
+
+/** The course player's build: the site's settings, course.html as the only page, added to dist/ (see the top). */
+function courseConfig(): UserConfig {
+  const build = appConfig.build!;
+  return {
+    base: './',
+    publicDir: false,
+    build: {
+      ...build,
+      emptyOutDir: false,
+      rolldownOptions: { ...build.rolldownOptions, input: { course: resolve(root, 'course.html') } },
+    },
+    plugins: [courseFileList()],
   };
 }
 

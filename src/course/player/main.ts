@@ -38,6 +38,9 @@ function showErrors(host: HTMLElement, title: string, errors: readonly string[])
 
 async function main(): Promise<void> {
   const host = document.getElementById('course')!;
+  // The lab's code (three.js and the shell) starts loading at once, beside the course file.
+  const modules = Promise.all([import('./lab-port'), import('./download')]);
+  modules.catch(() => {});
   const source = await loadCourseSource(location, fetch.bind(window));
   if (source.kind === 'error') return showErrors(host, 'This course cannot be opened', [source.message]);
   const parsed = await readCourseText(source.text);
@@ -60,7 +63,13 @@ async function main(): Promise<void> {
     window: window as unknown as import('../lms/scorm-find').WindowLike,
     search: location.search, fetch: fetch.bind(window), storage, now: () => new Date(), uuid, problem,
   });
-  const [{ mount }, { downloadControls }] = await Promise.all([import('./lab-port'), import('./download')]);
+  let loaded: Awaited<typeof modules>;
+  try {
+    loaded = await modules;
+  } catch {
+    return showErrors(host, 'This course cannot be opened', ['the lab\'s code could not be loaded (no connection?)']);
+  }
+  const [{ mount }, { downloadControls }] = loaded;
   player = startPlayer(host, {
     course, courseJson: source.text, session, mount,
     summaryExtras: () => (session.kind === 'standalone' ? [downloadControls(course, source.text)] : []),
