@@ -44,7 +44,7 @@ afterAll(async () => {
 });
 
 /** Launches the AU for a new session (its own session id and token), as the LMS would. */
-async function launchAu(session: string): Promise<{ page: Page; console: ConsoleCollector; close: () => Promise<void> }> {
+async function launchAu(session: string, returnURL?: string): Promise<{ page: Page; console: ConsoleCollector; close: () => Promise<void> }> {
   lrs.launchData = {
     contextTemplate: {
       contextActivities: { grouping: [{ id: PUBLISHER_ID }] },
@@ -53,6 +53,7 @@ async function launchAu(session: string): Promise<{ page: Page; console: Console
     launchMode: 'Normal',
     masteryScore: 0.7,
     moveOn: 'CompletedAndPassed',
+    ...(returnURL ? { returnURL } : {}),
   };
   const q = new URLSearchParams({
     endpoint: `${lrs.origin}/xapi/`, fetch: lrs.fetchUrl(session, Buffer.from(`au:${session}`).toString('base64')),
@@ -139,9 +140,10 @@ describe('cmi5', () => {
     expect(completed.result.success).toBeUndefined();
   });
 
-  it('resumes in a new session of the same registration, and sends passed but no second completed', async () => {
+  it('resumes in a new session of the same registration, sends passed but no second completed, and returns to the LMS on Finish', async () => {
     const before = lrs.statements.length;
-    const au = await launchAu('session-2');
+    server.pages.set('/lms/returned.html', '<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Back</title></head><body><p id="back">Back in the LMS</p></body></html>');
+    const au = await launchAu('session-2', `${server.origin}/lms/returned.html`);
     const frame = await playerFrame(au.page);
     const resumed = await frame.evaluate(() => window.vectorCourse!.progress().steps.map((s) => [s.visited, s.passed, s.checks]));
     expect(resumed).toEqual([[true, true, 1], [true, false, 1], [true, false, 0]]);
@@ -149,7 +151,10 @@ describe('cmi5', () => {
     await frame.waitForFunction(() => window.vectorCourse!.progress().current === 1);
     await solveWith(frame, { v: [0, -2, 0] }); // the graze solution
     await until('passed', () => lrs.statements.slice(before).some((s) => VERB(s) === 'passed'));
-    await au.page.goto('about:blank');
+    await frame.click('.vgc-step-sum');
+    await frame.click('.vgc-finish');
+    await frame.waitForURL(/\/lms\/returned\.html$/);
+    expect(await frame.textContent('#back')).toBe('Back in the LMS');
     await until('terminated', () => lrs.statements.slice(before).some((s) => VERB(s) === 'terminated'));
     expect(au.console.problems()).toEqual([]);
     await au.close();

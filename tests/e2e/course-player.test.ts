@@ -4,6 +4,7 @@
 // "Download for your LMS" zip, and course input that is malformed or hostile: it gets a clear
 // error, and nothing of it runs.
 import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { resolve } from 'node:path';
 import { unzipSync, strFromU8 } from 'fflate';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
@@ -12,6 +13,17 @@ import { outDir } from './global-setup';
 import { baseUrl, ConsoleCollector, launch } from './harness';
 
 const EXAMPLE = 'course.html?src=courses/vector-geometry-basics.json';
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+/** axe-core's WCAG 2 A / AA and best-practice violations of the page, one line per node. */
+async function audit(page: Page): Promise<string[]> {
+  await page.addScriptTag({ content: AXE });
+  return page.evaluate(async () => {
+    const axe = (window as unknown as { axe: typeof import('axe-core') }).axe;
+    const r = await axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'] }, resultTypes: ['violations'] });
+    return r.violations.flatMap((v) => v.nodes.map((n) => `${v.id}: ${n.target.join(' ')} — ${n.html.slice(0, 120)}`));
+  });
+}
 
 let browser: Browser;
 beforeAll(async () => {
@@ -112,6 +124,20 @@ describe('the course player, standalone', () => {
     expect(console.problems()).toEqual([]);
     await context.close();
   });
+});
+
+describe('the course player\'s accessibility (axe-core)', () => {
+  for (const [name, viewport, touch] of [['desktop', { width: 1280, height: 800 }, false], ['phone', { width: 390, height: 844 }, true]] as const) {
+    it(`has no violations on a step and on the summary (${name})`, async () => {
+      const { context, page } = await open(EXAMPLE, viewport, touch);
+      await page.evaluate(() => window.vectorCourse!.lab()!.idle());
+      expect(await audit(page)).toEqual([]);
+      await page.click('.vgc-step-sum');
+      await page.waitForSelector('.vgc-summary');
+      expect(await audit(page)).toEqual([]);
+      await context.close();
+    });
+  }
 });
 
 describe('bad course input', () => {

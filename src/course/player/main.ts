@@ -36,6 +36,22 @@ function showErrors(host: HTMLElement, title: string, errors: readonly string[])
   host.dataset.state = 'error';
 }
 
+/**
+ * The summary's "Finish" for a course in an LMS: ends the session and goes where the LMS asks
+ * (cmi5's returnURL), or says the window can be closed.
+ */
+function finishControls(finish: () => Promise<string | null>): HTMLElement {
+  const button = el('button', { type: 'button', class: 'vgc-finish', text: 'Finish the course' });
+  const status = el('span', { class: 'vgc-download-status', role: 'status' });
+  button.addEventListener('click', async () => {
+    button.disabled = true;
+    const url = await finish();
+    if (url) location.assign(url);
+    else status.textContent = 'Your results are recorded: you can close this window now.';
+  });
+  return el('p', { class: 'vgc-pack-row' }, [button, ' ', status]);
+}
+
 async function main(): Promise<void> {
   const host = document.getElementById('course')!;
   // The lab's code (three.js and the shell) starts loading at once, beside the course file.
@@ -72,7 +88,7 @@ async function main(): Promise<void> {
   const [{ mount }, { downloadControls }] = loaded;
   player = startPlayer(host, {
     course, courseJson: source.text, session, mount,
-    summaryExtras: () => (session.kind === 'standalone' ? [downloadControls(course, source.text)] : []),
+    summaryExtras: () => (session.kind === 'standalone' ? [downloadControls(course, source.text)] : [finishControls(() => player!.finish())]),
   });
   for (const m of problems) showNotice(player.view, m);
   host.dataset.state = 'ready';

@@ -29,6 +29,8 @@ export interface CoursePlayer {
   show(index: number): void;
   /** The demo shown now, or null (summary). */
   lab(): VectorLabInstance | null;
+  /** Ends the LMS session now (as leaving the page does): resolves to the URL the LMS asks to return to, or null. */
+  finish(): Promise<string | null>;
 }
 
 /** Starts the player in `host`, at the step the saved progress left off (or the first). */
@@ -64,7 +66,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     else session.save(report());
     showTaskLine(line, step, progress.steps[index]);
     refresh();
-    view.announce.textContent = r.passed ? `Step ${index + 1} solved.` : '';
+    view.announce.textContent = r.passed ? `Step ${index + 1} solved.` : `Step ${index + 1}: best score ${Math.round(progress.steps[index].score * 100)} %.`;
   };
 
   const refresh = (): void => showProgress(view, course, progress, standing(course, progress, passing));
@@ -91,6 +93,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
       }
     }
     session.save(report());
+    view.announce.textContent = progress.current < n ? `Step ${progress.current + 1} of ${n}: ${course.steps[progress.current].title}` : 'Summary';
   };
 
   view.prev.addEventListener('click', () => show(progress.current - 1));
@@ -104,19 +107,20 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     if ((e.target as HTMLElement).closest('.vgc-summary')) jump(e);
   });
 
-  let ended = false;
-  const end = (): void => {
-    if (ended) return;
-    ended = true;
+  let ended: Promise<string | null> | null = null;
+  const finish = (): Promise<string | null> => {
+    if (ended) return ended;
     if (lab && progress.current < n) progress = keepState(progress, progress.current, lab.getState());
-    void session.finish(report());
+    ended = session.finish(report());
+    return ended;
   };
+  const end = (): void => void finish();
   // pagehide, not unload: it fires in every current browser (an LMS frame closing included) and
   // keeps the page eligible for the back-forward cache.
   window.addEventListener('pagehide', end);
 
   show(progress.current);
-  return { view, progress: () => progress, show, lab: () => lab };
+  return { view, progress: () => progress, show, lab: () => lab, finish };
 }
 
 /** The notice line above the step (what the LMS refused, or that progress stays in this browser). */
