@@ -27,7 +27,7 @@ function allFiles(dir: string): string[] {
 
 describe('the site build', () => {
   it('has the lab, the embed page and the sample course page, with relative URLs only', () => {
-    for (const page of ['index.html', 'embed.html', 'examples/course-page.html', 'examples/course-tasks.html']) {
+    for (const page of ['index.html', 'embed.html', 'course.html', 'examples/course-page.html', 'examples/course-tasks.html']) {
       const text = readFileSync(join(outDir, page), 'utf8');
       const urls = [...text.matchAll(/\b(?:src|href)\s*=\s*"([^"]+)"/g)].map((m) => m[1]);
       expect(urls.length, page).toBeGreaterThan(0);

@@ -9,6 +9,7 @@
 //    KaTeX without bundling them;
 // 2. Node 20 runs the README's "Using the core from Node" snippet verbatim and prints what its
 //    comments say; the library and the element entries import in Node (server-side rendering);
+//    the package's command (`bin`) packs the shipped example course;
 // 3. tsc --noEmit type-checks a site's code (mount, the element, the core; "bundler") and a
 //    Node file (the core, "nodenext", no DOM types);
 // 4. a Vite app whose main.js is the README's bundler snippet builds (the repo's vite, invoked
@@ -211,6 +212,13 @@ describe('in Node 20', () => {
     `);
     const r = JSON.parse(await sh('node ssr.mjs', node, ['ssr.mjs'], site));
     expect(r).toEqual({ lib: ['defineVectorLab', 'demos', 'mount'], element: ['defineVectorLab', 'demos', 'mount'], define: null, demos: demos.length, same: true });
+  });
+
+  it('the installed `bin` packs the shipped example course for an LMS (npx vector-geometry-lab pack)', async () => {
+    const example = `node_modules/${pkg.name}/dist/courses/vector-geometry-basics.json`;
+    const out = await sh('npx vector-geometry-lab pack', 'npx', ['--no-install', 'vector-geometry-lab', 'pack', example, '--format', 'cmi5', '-o', 'example-cmi5.zip'], site);
+    expect(out).toContain('10 steps, 9 tasks, as a cmi5 package');
+    expect(statSync(join(site, 'example-cmi5.zip')).size).toBeGreaterThan(100_000);
   });
 });
 
