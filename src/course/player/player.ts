@@ -118,6 +118,10 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
   // pagehide, not unload: it fires in every current browser (an LMS frame closing included) and
   // keeps the page eligible for the back-forward cache.
   window.addEventListener('pagehide', end);
+  // Back from the back-forward cache the session is over: a fresh load starts a new one.
+  window.addEventListener('pageshow', (e) => {
+    if (e.persisted && ended) location.reload();
+  });
 
   show(progress.current);
   return { view, progress: () => progress, show, lab: () => lab, finish };
