@@ -128,7 +128,7 @@ export default defineDemo<RayTracerResult>({
   dim: 3,
   view: [1, 0.55, 1.07], // from the front right, above: the camera and its image plane in front, the scene behind
   inputs,
-  panels: ['tracer'], // the traced image (src/ui/traced-image-panel.ts)
+  panels: ['tracer'], // the traced image (src/features/tracer/traced-image-panel.ts)
   preset: {
     label: 'Instructive: shadow acne — without the offset, this pixel’s shadow rays hit the red sphere itself',
     state: { acne: true, px: 238, py: 189 },

@@ -1,5 +1,5 @@
 /**
- * What a demo is: a declaration. The shell (src/ui, src/app) turns the declared inputs into
+ * What a demo is: a declaration. The shell (src/shell) turns the declared inputs into
  * draggable handles, lil-gui fields, URL state, keyboard nudging and undo — once, for every
  * demo alike. A demo only says what it computes with the core, what it draws and what its
  * formula panel shows. Everything here is pure (no three.js, no DOM), so demos are tested in
@@ -175,7 +175,7 @@ export interface DemoDefinition<R = unknown> {
   /**
    * Companion panels this demo asks for, by name (e.g. 'task'): the shell loads each one lazily
    * and shows it as a section of the demo's panel, between the values and the inputs. The names
-   * are those of src/app/companions.ts; an unknown name is skipped.
+   * are those of src/surfaces/companions.ts; an unknown name is skipped.
    */
   readonly panels?: readonly string[];
 }

@@ -20,11 +20,11 @@
  * `element.ts` is the entry that defines `<vector-lab>` on import. The math core alone, without
  * three.js, is `core.ts`.
  */
-import { defineVectorLabElement } from '../app/element';
-import { demoList, mount as mountInPage } from '../app/mount';
-import type { MountOptions, VectorLabElementClass, VectorLabInstance } from './types';
+import { defineVectorLabElement } from '../surfaces/element';
+import { demoList, mount as mountInPage } from '../surfaces/mount';
+import type { MountOptions, VectorLabElementClass, VectorLabInstance } from '../surfaces/types';
 
-export type * from './types';
+export type * from '../surfaces/types';
 
 /**
  * Whether this build links its own stylesheet: only the self-contained copied-folder build

@@ -73,7 +73,7 @@ describe('src/core/exact is only imported from inside it (the core bundle does n
 
 describe('the lens adds nothing to the first load', () => {
   const lensDir = join(src, 'lens');
-  const entries = [join(src, 'app', 'main.ts'), join(src, 'app', 'embed.ts'), join(src, 'lib', 'index.ts')].filter((f) => existsSync(f));
+  const entries = [join(src, 'surfaces', 'page', 'main.ts'), join(src, 'surfaces', 'embed', 'embed.ts'), join(src, 'lib', 'index.ts')].filter((f) => existsSync(f));
   it('the pages and the library have entries to start from', () => {
     expect(entries.length).toBe(3);
   });

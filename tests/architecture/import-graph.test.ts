@@ -78,9 +78,9 @@ describe('the cycle finder itself', () => {
     expect(cycles(g)).toEqual([['a', 'b'], ['c']]);
   });
   it('reads type-only, re-export and dynamic imports', () => {
-    const file = join(src, 'app', 'x.ts');
-    const text = "import type { Lab } from './lab';\nexport { a } from './state';\nconst m = import('./api');\n// import { no } from './mount';";
-    expect(localImports(text, file).map((f) => relative(src, f))).toEqual(['app/lab.ts', 'app/state.ts', 'app/api.ts']);
+    const file = join(src, 'shell', 'lab', 'x.ts');
+    const text = "import type { Lab } from './lab';\nexport { a } from './state';\nconst m = import('../../surfaces/page/api');\n// import { no } from '../../surfaces/mount';";
+    expect(localImports(text, file).map((f) => relative(src, f))).toEqual(['shell/lab/lab.ts', 'shell/lab/state.ts', 'surfaces/page/api.ts']);
   });
 });
 
@@ -89,7 +89,7 @@ describe('the import graph of src/', () => {
   const graph = new Map(files.map((f) => [f, localImports(readFileSync(f, 'utf8'), f)]));
 
   it('has the shell in it', () => {
-    expect(files.some((f) => f.endsWith(join('app', 'lab.ts')))).toBe(true);
+    expect(files.some((f) => f.endsWith(join('shell', 'lab', 'lab.ts')))).toBe(true);
     expect([...graph.values()].flat().length).toBeGreaterThan(100);
   });
 

@@ -1,6 +1,6 @@
 /**
  * The browser bench's tracer part (issue 8): on the built lab in Chromium, the ray-tracer demo's
- * traced image (the tracer pool's Web Workers, src/ui/traced-image-panel.ts) after a drag.
+ * traced image (the tracer pool's Web Workers, src/features/tracer/traced-image-panel.ts) after a drag.
  *
  * - Each of DRAGS drags is a real pointer drag of the red sphere's centre (page.mouse: down on its
  *   handle, one move, up), waiting for the full image before the next. Measured from the

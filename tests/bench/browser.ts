@@ -130,13 +130,13 @@ function sum(dir: string, files: Iterable<string>): { raw: number; gzip: number;
  * Manifest keys of what a deep link loads only after its first frame (see main.ts, embed.ts): the
  * other demos, KaTeX, lil-gui, the automation API (`window.vectorLab`), the xAPI statement of
  * a task message (built with the first task result: messages.ts) and the embed instance's
- * state-file and PNG code (state-io.ts, loaded just after the first frame: embed.ts). tests/e2e/layout.test.ts
+ * state-file and PNG code (lab-files.ts, loaded just after the first frame: embed.ts). tests/e2e/layout.test.ts
  * checks in Chromium that these (and the lab's own lazy chunks: the task machinery, OrbitControls,
  * Share & export) are requested only after the first draw call.
  */
 function deferredKey(k: string, demos: ReadonlySet<string>): boolean {
   return demos.has(k) || /^src\/demos\/[a-z0-9-]+\.ts$/.test(k) || /^node_modules\/katex\/dist\/katex\.(mjs|min\.css)$/.test(k)
-    || k === 'src/ui/gui-panel.ts' || k === 'src/app/api.ts' || k === 'src/tasks/xapi.ts' || k === 'src/app/state-io.ts' || k === 'src/app/messages.ts';
+    || k === 'src/shell/panel/gui-panel.ts' || k === 'src/surfaces/page/api.ts' || k === 'src/tasks/xapi.ts' || k === 'src/shell/links/lab-files.ts' || k === 'src/surfaces/embed/messages.ts';
 }
 
 /** Every demo's id, in the registry's order (src/demos/registry.ts: one `import x from './<id>'` per demo). */
@@ -217,10 +217,10 @@ export const bundleSection: BenchSection = {
         console.log(`first page (the picker, ${page}): ${kb(s.gzip)} gzipped (+ the demo list, ${kb(sum(dir, [...closure(m, ['src/demos/registry.ts'])].filter((f) => !first.has(f))).gzip)}) — goal < ${kb(FIRST_PAGE_GOAL_BYTES)}: ${s.gzip < FIRST_PAGE_GOAL_BYTES ? 'met' : 'NOT MET'}`);
       }
     }
-    for (const k of ['src/demos/registry.ts', 'src/ui/gui-panel.ts', 'node_modules/katex/dist/katex.mjs', 'node_modules/katex/dist/katex.min.css']) {
+    for (const k of ['src/demos/registry.ts', 'src/shell/panel/gui-panel.ts', 'node_modules/katex/dist/katex.mjs', 'node_modules/katex/dist/katex.min.css']) {
       if (!m[k]) continue;
       const files = closure(m, [k]);
-      for (const f of closure(m, ['src/app/lab.ts', ...Object.keys(m).filter((x) => m[x].file.includes('/lab-'))])) files.delete(f);
+      for (const f of closure(m, ['src/shell/lab/lab.ts', ...Object.keys(m).filter((x) => m[x].file.includes('/lab-'))])) files.delete(f);
       const ls = sum(dir, files);
       rows.push([`after the first frame: ${k}`, kb(ls.raw), kb(ls.gzip), short(files)]);
     }

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { cleanNumber, decimalParts, DISPLAY_DECIMALS, numberText } from '../../src/core/display';
 import { num, numText } from '../../src/demos/format';
-import { formatReadout, formatTuple } from '../../src/ui/format';
+import { formatReadout, formatTuple } from '../../src/shell/panel/format';
 import { dragText } from '../../src/scene/handles';
 import { Vector3 } from 'three';
 

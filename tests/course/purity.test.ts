@@ -1,5 +1,5 @@
 // src/course is a pure room: the course format, the parser, the runtimes and the packaging
-// import neither the shell (src/app, src/ui, src/scene) nor three.js, and touch no DOM — the
+// import neither the shell (src/shell, src/features, src/surfaces, src/scene) nor three.js, and touch no DOM — the
 // runtimes take their window and fetch as parameters, so they run in Node. Only the player
 // (src/course/player) reaches the lab, through lab-port.ts alone; the CLI (src/course/cli) uses Node.
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
@@ -34,7 +34,7 @@ describe('src/course', () => {
   it('outside the player imports no shell, no three.js, and uses no DOM global', () => {
     for (const f of pure) {
       const text = code(f);
-      const shell = localImports(text, f).map((i) => relative(src, i)).filter((i) => /^(app|ui|scene|lib)[\\/]/.test(i) || i.startsWith('course/player'));
+      const shell = localImports(text, f).map((i) => relative(src, i)).filter((i) => /^(shell|features|surfaces|scene|lib)[\\/]/.test(i) || i.startsWith('course/player'));
       expect(shell, relative(src, f)).toEqual([]);
       expect(text, relative(src, f)).not.toMatch(/from ['"]three|from ['"]node:|\b(document|localStorage|location|navigator)\./);
       expect(text, relative(src, f)).not.toMatch(/\bwindow\.(?!\w+\s*[:=])/);
@@ -44,7 +44,7 @@ describe('src/course', () => {
 
   it('reaches the lab from the player through lab-port.ts alone', () => {
     for (const f of files(join(room, 'player'))) {
-      const shell = localImports(code(f), f).map((i) => relative(src, i)).filter((i) => /^(app|ui|scene|lib)[\\/]/.test(i));
+      const shell = localImports(code(f), f).map((i) => relative(src, i)).filter((i) => /^(shell|features|surfaces|scene|lib)[\\/]/.test(i));
       expect(shell, relative(src, f)).toEqual(f.endsWith('lab-port.ts') ? ['lib/index.ts', 'lib/types.ts'] : []);
     }
   });

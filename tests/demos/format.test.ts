@@ -2,7 +2,7 @@
 // noise, real minus signs, exact where exact.
 import { describe, expect, it } from 'vitest';
 import { cleanNumber, num, numText, pt, vec, vecText, scaleOf, minusSign } from '../../src/demos/format';
-import { formatNumber, formatTuple } from '../../src/ui/format';
+import { formatNumber, formatTuple } from '../../src/shell/panel/format';
 
 describe('cleanNumber', () => {
   it('shows cos 90° (6.123e−17) as 0', () => {

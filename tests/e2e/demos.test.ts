@@ -18,7 +18,7 @@ import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { baseUrl, launch, openLab, screenshotDir, type LabPage } from './harness';
 import { crop, decodePng, pixelStats } from './png';
-import { formatTuple } from '../../src/ui/format';
+import { formatTuple } from '../../src/shell/panel/format';
 
 type State = Record<string, StateValue>;
 type Readouts = Record<string, Readout>;

@@ -12,11 +12,11 @@ import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { outDir } from './global-setup';
 import { serveStatic } from './static-server';
-import { defaultState } from '../../src/app/state';
+import { defaultState } from '../../src/shell/lab/state';
 import { loadDemoCodes } from '../../src/demos/load';
 import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
-import { formatReadout } from '../../src/ui/format';
+import { formatReadout } from '../../src/shell/panel/format';
 import { decodePng, pixelStats } from './png';
 import { embedFrame, embedSuite, hostPage, html, idleAll, openPage, PREFIX, type EmbedEnv, type OpenPage } from './embed-harness';
 

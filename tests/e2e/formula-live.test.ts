@@ -1,16 +1,16 @@
 // The formula panel during a real pointer drag, in every demo with a handle: after each move
 // (and one frame), every row shows exactly KaTeX's typeset of the demo's current formula — the
 // numbers shown are the current ones, though the panel only rewrote their digits
-// (src/ui/tex-patch.ts) — and after the drag (idle) too. KaTeX runs here in Node with the
+// (src/shell/panel/tex-patch.ts) — and after the drag (idle) too. KaTeX runs here in Node with the
 // panel's options; the page serializes both sides, so escaping cannot differ.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import katex from 'katex';
 import type { Browser, Page } from 'playwright-core';
 import { demos } from '../../src/demos/registry';
-import { formatReadout } from '../../src/ui/format';
-import { HEADROOM_PX } from '../../src/ui/on-screen';
+import { formatReadout } from '../../src/shell/panel/format';
+import { HEADROOM_PX } from '../../src/shell/panel/on-screen';
 import { launch, openLab, type LabPage } from './harness';
-import { breakableTex } from '../../src/ui/formula-fit';
+import { breakableTex } from '../../src/shell/panel/formula-fit';
 
 const MOVES = 4;
 const KATEX_OPTIONS = { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' } as const;
@@ -66,7 +66,7 @@ async function mismatches(page: Page): Promise<string[]> {
 /**
  * The panel's sections whose first number (a digit in the formula or the values, a field of the
  * inputs) starts less than {@link HEADROOM_PX} below the section's top: a section peeking in by
- * that much counts as out of sight during a drag (src/ui/on-screen.ts), so none may show a number there.
+ * that much counts as out of sight during a drag (src/shell/panel/on-screen.ts), so none may show a number there.
  */
 function headroomProblems(page: Page): Promise<string[]> {
   return page.evaluate((headroom) => {

@@ -350,16 +350,16 @@ describe('the stage', () => {
     const file = (r: { name: string }) => r.name.split('/').pop()!;
     for (const [i, where] of ['lab page', 'embed'].entries()) {
       const { firstDraw, resources } = deepLink[i];
-      const chunk = /^(task-control|xapi|OrbitControls|toolbar|formula-panel|lab-io|state-io|export|messages|traced-image-api|api)-[\w-]+\.js$/;
+      const chunk = /^(task-control|xapi|OrbitControls|toolbar|formula-panel|share-actions|lab-files|files|messages|traced-image-api|api)-[\w-]+\.js$/;
       const deferred = resources.filter((r) => chunk.test(file(r)));
       for (const r of deferred) expect(r.start, `${where}: ${file(r)} requested after the first frame`).toBeGreaterThan(firstDraw!);
       const kinds = deferred.map((r) => file(r).match(chunk)![1]);
       // window.vectorLab (the API) was there, and its idle() waited for the orbit controls (and the lab page's Share & export): they came, after the frame.
       // The state-file and PNG code (state-io, export) comes with Share & export on the lab page, and just after the first frame in the embed (its instance's toPNG / exportState / importState),
       // as does the embed's postMessage code (its parent's messages wait until then).
-      expect(kinds, where).toEqual(expect.arrayContaining(where === 'lab page' ? ['api', 'OrbitControls', 'toolbar', 'formula-panel', 'lab-io', 'state-io', 'export'] : ['api', 'OrbitControls', 'toolbar', 'formula-panel', 'state-io', 'export', 'messages']));
+      expect(kinds, where).toEqual(expect.arrayContaining(where === 'lab page' ? ['api', 'OrbitControls', 'toolbar', 'formula-panel', 'share-actions', 'lab-files', 'files'] : ['api', 'OrbitControls', 'toolbar', 'formula-panel', 'lab-files', 'files', 'messages']));
       if (where === 'lab page') expect(kinds, `${where}: no postMessage code`).not.toContain('messages');
-      if (where === 'embed') expect(kinds.filter((k) => k === 'task-control' || k === 'xapi' || k === 'lab-io'), `${where}: no task, no Share & export`).toEqual([]);
+      if (where === 'embed') expect(kinds.filter((k) => k === 'task-control' || k === 'xapi' || k === 'share-actions'), `${where}: no task, no Share & export`).toEqual([]);
       expect(kinds, `${where}: not the ray tracer's helpers`).not.toContain('traced-image-api');
     }
   });

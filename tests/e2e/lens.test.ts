@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, BrowserContext, Page, Response } from 'playwright-core';
 import { fartherState, lensReport, pointInPolygonUlpMap, ulpMapCell, type LensDemoId } from '../../src/lens';
 import type { DemoState } from '../../src/demos/types';
-import { cellAt } from '../../src/ui/ulp-map-view';
+import { cellAt } from '../../src/features/lens/ulp-map-view';
 import { baseUrl, ConsoleCollector, launch, screenshot } from './harness';
 
 /** A unit sphere `distance` away along d, the ray's line passing `q` from its centre (as tests/lens/ray-sphere.test.ts). */
@@ -19,7 +19,7 @@ function farSphere(dir: readonly number[], distance: number, q: number) {
   return { P0: [0, 0, 0], v: d, C: d.map((x, i) => distance * x + q * w[i]), r: 1, method: 'algebraic' };
 }
 
-/** Strings only the lens's modules hold (src/lens, src/core/exact, src/ui/lens-panel.ts): a chunk with one of them is a lens chunk. */
+/** Strings only the lens's modules hold (src/lens, src/core/exact, src/features/lens/lens-panel.ts): a chunk with one of them is a lens chunk. */
 const LENS_MARKERS = ['textbook formula, float64', 'vgl-lens-rows', 'exactRaySphere'];
 
 let browser: Browser;

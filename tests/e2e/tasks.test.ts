@@ -17,7 +17,7 @@ import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { demos } from '../../src/demos/registry';
 import { builtInTasks, checkTask, taskSolutionState } from '../../src/tasks/index';
-import type { TaskResultJSON } from '../../src/lib/types';
+import type { TaskResultJSON } from '../../src/surfaces/types';
 import { embedFrame, embedSuite, hostPage, html, openPage, type EmbedEnv, type OpenPage } from './embed-harness';
 import { outDir } from './global-setup';
 import { screenshotDir } from './harness';

@@ -1,6 +1,6 @@
 // task=<id or URI-encoded JSON> (issue 10): a built-in id or a JSON spec, never a throw.
 import { describe, expect, it } from 'vitest';
-import { hashParams } from '../../src/app/url-state';
+import { hashParams } from '../../src/shell/links/hash';
 import { MAX_SPEC_TEXT, parseTaskParam } from '../../src/tasks';
 
 const spec = { id: 'mine', prompt: 'Make u and v perpendicular.', goals: [{ readout: 'u•v', equals: 0, tol: 0.1 }], lock: ['u'] };

@@ -1,0 +1,190 @@
+/**
+ * The task bar above the figure (issue 10): the prompt, Check, hints one at a time, Show
+ * solution, Try again, the checks left, and the feedback of the last check in words. A view
+ * only: src/features/tasks/task-control.ts owns the task session and calls {@link TaskPanel.show} with
+ * what to show; the buttons call back. Everything is real buttons; the feedback and the hints
+ * are polite live regions; after a button that disappears or becomes disabled, focus moves to
+ * what it produced (the feedback, the new hint, Try again) instead of being lost.
+ * Text only: nothing here is ever inserted as HTML.
+ */
+import { el, uid } from '../../shell/dom/dom';
+
+/** The feedback of the last check (or why a check was refused). */
+export interface TaskFeedback {
+  /** ok: solved; bad: a goal fails; info: a refusal, the solution shown. */
+  readonly tone: 'ok' | 'bad' | 'info';
+  /** "Not yet: 1 of 2 goals holds." */
+  readonly title: string;
+  /** One line per goal that matters ("Δ = 1.3: the ray still cuts the sphere twice"), and what of the state was ignored. */
+  readonly lines: readonly string[];
+}
+
+/** What the bar shows. */
+export interface TaskView {
+  readonly prompt: string;
+  /** "2 of 3 checks left"; empty for unlimited checks. */
+  readonly attempts: string;
+  /** Inputs the student cannot change (named in the bar). */
+  readonly locked: readonly string[];
+  readonly canCheck: boolean;
+  /** The hints shown so far. */
+  readonly hints: readonly string[];
+  /** How many hints the task has. */
+  readonly hintCount: number;
+  readonly canShowSolution: boolean;
+  readonly hasSolution: boolean;
+  readonly canTryAgain: boolean;
+  readonly feedback: TaskFeedback | null;
+  /** The figure changed since the check the feedback is about. */
+  readonly stale: boolean;
+}
+
+/** What the bar's buttons do (the task control's actions). */
+export interface TaskPanelCallbacks {
+  check(): void;
+  hint(): void;
+  solution(): void;
+  tryAgain(): void;
+}
+
+type Action = keyof TaskPanelCallbacks;
+
+/** "P0", "P0 and r", "P0, C and r". */
+export function listText(names: readonly string[]): string {
+  if (names.length <= 1) return names.join('');
+  return `${names.slice(0, -1).join(', ')} and ${names[names.length - 1]}`;
+}
+
+/** Sets an element's text only when it differs (show() runs on every change of the figure). */
+function setText(e: HTMLElement, text: string): void {
+  if (e.textContent !== text) e.textContent = text;
+}
+
+/** The task bar: a `<section aria-label="Task">` the lab places above the figure. */
+export class TaskPanel {
+  readonly element: HTMLElement;
+  private readonly prompt: HTMLElement;
+  private readonly meta: HTMLElement;
+  private readonly buttons: Record<Action, HTMLButtonElement>;
+  private readonly feedback: HTMLElement;
+  private readonly hints: HTMLOListElement;
+  private readonly errorEl: HTMLElement;
+  private readonly body: HTMLElement;
+  private lastFeedback: TaskFeedback | null = null;
+  private shownHints = 0;
+
+  constructor(private readonly cb: TaskPanelCallbacks) {
+    const promptId = uid('vgl-task-prompt');
+    this.prompt = el('p', { class: 'vgl-task-prompt', id: promptId });
+    const button = (action: Action, text: string, primary = false) => {
+      const b = el('button', { type: 'button', class: primary ? 'vgl-button vgl-primary' : 'vgl-button', 'data-task': action, text });
+      b.addEventListener('click', () => this.run(action));
+      return b;
+    };
+    this.buttons = {
+      check: button('check', 'Check', true),
+      hint: button('hint', 'Hint'),
+      solution: button('solution', 'Show solution'),
+      tryAgain: button('tryAgain', 'Try again'),
+    };
+    this.buttons.check.setAttribute('aria-describedby', promptId);
+    this.meta = el('p', { class: 'vgl-task-meta' });
+    const actions = el('div', { class: 'vgl-task-actions' }, [this.buttons.check, this.buttons.hint, this.buttons.solution, this.buttons.tryAgain]);
+    // Live regions stay in the page (empty when there is nothing to say): a region that appears
+    // together with its text is not always read out.
+    this.feedback = el('div', { class: 'vgl-task-feedback', role: 'status', 'aria-live': 'polite', tabindex: '-1' });
+    this.hints = el('ol', { class: 'vgl-task-hints', 'aria-label': 'Hints', 'aria-live': 'polite' });
+    this.body = el('div', { class: 'vgl-task-body' }, [
+      el('div', { class: 'vgl-task-head' }, [el('p', { class: 'vgl-task-kicker', text: 'Task' }), el('div', { class: 'vgl-task-text' }, [this.prompt, this.meta])]),
+      actions, this.feedback, this.hints,
+    ]);
+    this.errorEl = el('p', { class: 'vgl-task-error', role: 'alert', hidden: true });
+    this.element = el('section', { class: 'vgl-task', role: 'group', 'aria-label': 'Task', hidden: true }, [this.body, this.errorEl]);
+  }
+
+  /** Shows a task (the bar appears, or updates in place: focus stays where it is). */
+  show(view: TaskView): void {
+    this.element.hidden = false;
+    this.element.classList.remove('vgl-task-failed');
+    this.body.hidden = false;
+    this.errorEl.hidden = true;
+    setText(this.prompt, view.prompt);
+    const meta = [view.attempts];
+    if (view.locked.length) meta.push(`${listText(view.locked)} ${view.locked.length === 1 ? 'is' : 'are'} fixed`);
+    setText(this.meta, meta.filter(Boolean).join(' · '));
+
+    const { check, hint, solution, tryAgain } = this.buttons;
+    check.disabled = !view.canCheck;
+    hint.hidden = view.hintCount === 0;
+    hint.disabled = view.hints.length >= view.hintCount;
+    setText(hint, view.hints.length >= view.hintCount && view.hintCount > 0
+      ? (view.hintCount === 1 ? 'Hint shown' : 'All hints shown')
+      : view.hintCount > 1 ? `Hint ${view.hints.length + 1} of ${view.hintCount}` : 'Hint');
+    solution.hidden = !view.hasSolution;
+    solution.disabled = !view.canShowSolution;
+    tryAgain.hidden = !view.canTryAgain;
+
+    this.renderHints(view.hints);
+    this.renderFeedback(view.feedback);
+    this.feedback.classList.toggle('vgl-task-stale', view.stale);
+  }
+
+  /** The task could not be opened: say why, in the bar (a polite alert), with nothing to press. */
+  showError(message: string): void {
+    this.element.hidden = false;
+    this.element.classList.add('vgl-task-failed');
+    this.body.hidden = true;
+    this.errorEl.hidden = false;
+    this.errorEl.textContent = message;
+    this.lastFeedback = null;
+    this.shownHints = 0;
+  }
+
+  /** No task: the bar goes away. */
+  hide(): void {
+    this.element.hidden = true;
+    this.lastFeedback = null;
+    this.shownHints = 0;
+    this.hints.replaceChildren();
+    this.feedback.replaceChildren();
+  }
+
+  private renderHints(hints: readonly string[]): void {
+    if (hints.length < this.shownHints) {
+      this.hints.replaceChildren();
+      this.shownHints = 0;
+    }
+    for (let i = this.shownHints; i < hints.length; i++) {
+      this.hints.append(el('li', { class: 'vgl-task-hint', tabindex: '-1', text: hints[i] }));
+    }
+    this.shownHints = hints.length;
+  }
+
+  private renderFeedback(f: TaskFeedback | null): void {
+    if (f === this.lastFeedback) return;
+    this.lastFeedback = f;
+    this.feedback.dataset.tone = f?.tone ?? '';
+    if (!f) {
+      this.feedback.replaceChildren();
+      return;
+    }
+    // New nodes each time, so that a screen reader announces a repeated verdict too.
+    const title = el('p', { class: 'vgl-task-verdict', text: f.title });
+    const lines = f.lines.length ? el('ul', { class: 'vgl-task-goals' }, f.lines.map((t) => el('li', { text: t }))) : null;
+    const stale = el('p', { class: 'vgl-task-stale-note', text: 'You have changed the figure since this check.' });
+    this.feedback.replaceChildren(title, ...(lines ? [lines] : []), stale);
+  }
+
+  /** A button was pressed: run it, then keep the keyboard focus somewhere useful. */
+  private run(action: Action): void {
+    const pressed = this.buttons[action];
+    this.cb[action]();
+    if (this.element.hidden || (!pressed.disabled && !pressed.hidden)) return;
+    let next: HTMLElement | null = null;
+    if (action === 'hint') next = this.hints.lastElementChild as HTMLElement | null;
+    else if (action === 'tryAgain') next = this.buttons.check.disabled ? null : this.buttons.check;
+    else if (action === 'solution' && !this.buttons.tryAgain.hidden) next = this.buttons.tryAgain;
+    if (!next && this.lastFeedback) next = this.feedback;
+    next?.focus();
+  }
+}

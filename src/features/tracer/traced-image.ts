@@ -1,0 +1,52 @@
+/**
+ * What the rest of the shell may ask of the ray tracer's companion panel (traced-image-panel.ts,
+ * loaded lazily): its name in companions.ts, the image once the current scene's is complete, its
+ * PNG, and its render timings. Types and tiny helpers only, so that the shell and the surfaces (the API, Share &
+ * export) can use the panel without loading it, the tracer pool or the workers up front.
+ */
+import type { TracedImage } from '../../trace';
+import type { PanelSection } from '../../shell/panel/panel-section';
+
+/** The companion's name (a demo asks for it with `panels: ['tracer']`). */
+export const TRACER_PANEL = 'tracer';
+
+/** The timings of one render of the traced image, in ms from the state change that started it. */
+export interface TraceTiming {
+  /** performance.now() when the render started (in the update of the state change). */
+  readonly startedAt: number;
+  /** The coarse pass's last band arrived, and the frame that shows it was drawn. */
+  readonly coarseMs: number | null;
+  readonly coarseShownMs: number | null;
+  /** The full image's last band arrived (and was drawn). */
+  readonly fullMs: number | null;
+  readonly fullShownMs: number | null;
+  /** Rays traced for the render (primary, shadow, reflection) and their rate over all workers. */
+  readonly rays: number;
+  readonly raysPerSecond: number;
+  /** True when a newer scene cut the render short. */
+  readonly superseded: boolean;
+}
+
+/** The traced-image companion, as the shell sees it. */
+export interface TracedImageSection extends PanelSection {
+  readonly kind: 'traced-image';
+  /** The current scene's full image, once complete; rejects when there is none (no camera frame). */
+  image(): Promise<TracedImage>;
+  /** That image as a PNG. */
+  png(): Promise<Blob | null>;
+  /** The last renders' timings, oldest first (at most 100), and the number of workers. */
+  timings(): { readonly renders: readonly TraceTiming[]; readonly workers: number };
+}
+
+/** True for the traced-image companion. */
+export function isTracedImageSection(s: PanelSection | undefined | null): s is TracedImageSection {
+  return !!s && (s as Partial<TracedImageSection>).kind === 'traced-image';
+}
+
+/** RGBA bytes as base64 (what `vectorLab.tracedImage()` returns: a string survives page.evaluate). */
+export function bytesToBase64(data: Uint8ClampedArray | Uint8Array): string {
+  let s = '';
+  const CHUNK = 0x8000;
+  for (let i = 0; i < data.length; i += CHUNK) s += String.fromCharCode(...data.subarray(i, i + CHUNK));
+  return btoa(s);
+}

@@ -1,0 +1,117 @@
+/**
+ * The lab page's address bar: `#demo=<id>&state=…&world=…` (hash.ts) follows the lab, and
+ * the lab follows it. Writes are trailing and throttled; during a gesture (a drag, a slider) the
+ * address is written when it ends (Lab.commit flushes) or pauses for {@link GESTURE_PAUSE_MS}, not
+ * while it moves: history.replaceState costs several milliseconds (tens on a phone), more than
+ * a drag frame's whole budget (issue 12). A demo switch or the home link pushes a history entry, everything else replaces
+ * the current one; back / forward (hashchange) re-open what the address says.
+ */
+import type { DemoDefinition, DemoState } from '../../demos/types';
+import { DEFAULT_WORLD, type WorldOptions } from '../../scene/world';
+import { parseLink, type CameraView } from './parse-link';
+import { formatHash } from './hash';
+
+const URL_DELAY_MS = 200;
+/** A gesture that stops moving (the button still held) for this long writes the address. */
+export const GESTURE_PAUSE_MS = 1000;
+
+export interface UrlSyncHost {
+  /** The open demo and its state, or null on the home page. */
+  current(): { demo: DemoDefinition<any>; state: DemoState } | null;
+  world(): WorldOptions;
+  /** More of the address after the demo, state and world (the task: `&task=…`). */
+  extraHash?(): string;
+  /** The address changed from outside (back / forward, an edited hash): open what it says. */
+  follow(hash: string): void;
+}
+
+export class UrlSync {
+  private lastHash = '';
+  private timer = 0;
+  /** When the gesture last moved (performance.now()). */
+  private lastMove = 0;
+
+  /** `enabled` false: every method is a no-op (embeds, mount). */
+  constructor(private readonly host: UrlSyncHost, readonly enabled: boolean, signal: AbortSignal) {
+    if (!enabled) return;
+    // hashchange only: it also fires on back / forward between our entries (they differ by
+    // hash), after the URL changed; Chrome fires popstate for a fragment navigation before.
+    window.addEventListener('hashchange', () => {
+      const hash = location.hash;
+      if (hash !== this.lastHash) host.follow(hash);
+    }, { signal });
+  }
+
+  /**
+   * Writes the address soon: trailing and throttled, or, `inGesture`, once the gesture has not
+   * moved for {@link GESTURE_PAUSE_MS} (each move pushes it back; its end flushes).
+   */
+  schedule(inGesture = false): void {
+    if (!this.enabled) return;
+    if (inGesture) {
+      // One timer per pause, not one per move: it checks when it fires whether the gesture has
+      // moved since, and waits the rest of the pause if so.
+      this.lastMove = performance.now();
+      if (!this.timer) this.timer = window.setTimeout(() => this.pauseEnded(), GESTURE_PAUSE_MS);
+      return;
+    }
+    if (this.timer) return;
+    this.timer = window.setTimeout(() => this.flush(), URL_DELAY_MS);
+  }
+
+  private pauseEnded(): void {
+    const rest = this.lastMove + GESTURE_PAUSE_MS - performance.now();
+    if (rest > 1) this.timer = window.setTimeout(() => this.pauseEnded(), rest);
+    else this.flush();
+  }
+
+  /** Writes a scheduled change now. */
+  flush(): void {
+    window.clearTimeout(this.timer);
+    this.timer = 0;
+    if (this.enabled) this.write('replace');
+  }
+
+  /** Writes the address now, as a new history entry (`push`) or over the current one. */
+  write(mode: 'push' | 'replace'): void {
+    if (!this.enabled) return;
+    window.clearTimeout(this.timer);
+    this.timer = 0;
+    const shown = this.host.current();
+    const hash = shown ? formatHash(shown.demo.id, shown.state, this.host.world()) + (this.host.extraHash?.() ?? '') : '';
+    const url = hash ? hash : location.pathname + location.search;
+    if (hash === this.lastHash && (hash !== '' || location.hash === '')) return;
+    this.lastHash = hash;
+    try {
+      if (mode === 'push') history.pushState(null, '', url);
+      else history.replaceState(null, '', url);
+    } catch {
+      /* e.g. a sandboxed frame: the lab still works without the URL */
+    }
+  }
+
+  dispose(): void {
+    window.clearTimeout(this.timer);
+    this.timer = 0;
+  }
+}
+
+/** What a lab page's address asks for: the world, and a demo to show or the home page, with a notice. */
+export type LinkTarget =
+  | { readonly kind: 'home'; readonly world: WorldOptions; readonly notice?: string; readonly unknown?: string }
+  | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string; readonly task?: string };
+
+/** Reads the lab page's hash against the demos there are (never throws). */
+export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]): LinkTarget {
+  const p = parseLink(hash, 'lab');
+  const notes: string[] = [];
+  const ignored = [...p.worldErrors, ...p.problems];
+  if (ignored.length) notes.push(`Ignored ${ignored.join(', ')}.`);
+  const world = { ...DEFAULT_WORLD, ...p.world };
+  if (!p.demo) return { kind: 'home', world, notice: notes.join(' ') || undefined };
+  if (!demos.some((d) => d.id === p.demo)) {
+    return { kind: 'home', world, unknown: p.demo, notice: `The link asks for a demo called “${p.demo.slice(0, 80)}”, which does not exist. Pick one below.` };
+  }
+  if (p.stateError) notes.push(`The link's state could not be read (${p.stateError}); showing the default values.`);
+  return { kind: 'demo', world, id: p.demo, state: p.stateError ? undefined : p.state, camera: p.camera, notice: notes.join(' ') || undefined, ...(p.task ? { task: p.task } : {}) };
+}

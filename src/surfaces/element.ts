@@ -1,0 +1,242 @@
+/**
+ * `<vector-lab demo="ray-sphere" state='{"r": 2}'></vector-lab>`: the custom element over
+ * {@link createLab}. Attributes: demo, state (JSON), panel="none", controls="none", readonly,
+ * camera="px,py,pz,tx,ty,tz", world="left", up="z". It follows attribute changes (several in
+ * one task are applied together): demo / state / camera / world / up re-show the demo, panel /
+ * controls / readonly rebuild it keeping the state and the view. It fires a `change` event
+ * (detail: { demo, state }) after every state change, and has the instance's methods
+ * (getState, setState, readouts, …). A bad attribute shows a notice; nothing ever throws.
+ * Light DOM (no shadow root): KaTeX's fonts must be declared in the document.
+ *
+ * Tasks (issue 10): `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
+ * `persist="key"` keeps the attempt across reloads; a new task / persist / demo starts the task
+ * afresh, a new state is applied within it (locked inputs stay). After each check the element
+ * fires a `task` event (detail: the result), and it has check(), getScore(), getMaxScore(),
+ * resetTask(), showSolution(), getTask() and taskError().
+ */
+import type {
+  ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
+} from './types';
+import type { Lab } from '../shell/lab/lab';
+import { clip, parseCamera, parseLayout, parsePersistKey } from '../shell/links/parse-link';
+import { createLab } from './create-lab';
+import { LIBRARY_EXTRAS } from './mount';
+
+export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'] as const;
+const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
+/** Attributes that start the task afresh when they change. */
+const TASK_ATTRIBUTES = ['demo', 'task', 'persist'];
+
+export interface ElementHooks {
+  /** Runs before each mount (the library injects its stylesheet here). */
+  readonly beforeMount?: (element: HTMLElement) => void;
+}
+
+/** The interface of a `<vector-lab>` element (besides HTMLElement's); the task methods are the instance's. */
+export interface VectorLabElementApi
+  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError'> {
+  getState(): DemoStateJSON | null;
+  setState(partial: Record<string, unknown>): SetStateResult;
+  readouts(): Record<string, number | number[] | null> | null;
+  notice(): string | null;
+  getCamera(): PublicCamera | null;
+  setCamera(camera: PublicCamera | string): boolean;
+  toPNG(): Promise<Blob | null>;
+  exportState(): StateFileJSON | null;
+  importState(file: string | object): boolean;
+  idle(): Promise<void>;
+  /** The mounted instance (null while not connected). */
+  readonly instance: VectorLabInstance | null;
+}
+
+/** Defines `<name>` (default vector-lab) once per page; returns its class (undefined without custom elements). */
+export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks = {}): CustomElementConstructor | undefined {
+  if (typeof customElements === 'undefined' || typeof HTMLElement === 'undefined') return undefined;
+  const existing = customElements.get(name);
+  if (existing) return existing;
+
+  class VectorLabElement extends HTMLElement implements VectorLabElementApi {
+    static get observedAttributes(): readonly string[] {
+      return ELEMENT_ATTRIBUTES;
+    }
+
+    #instance: VectorLabInstance | null = null;
+    #lab: Lab | null = null;
+    #off: (() => void) | null = null;
+    #offTask: (() => void) | null = null;
+    #pending = new Set<string>();
+    #scheduled = false;
+
+    connectedCallback(): void {
+      this.#schedule();
+    }
+
+    disconnectedCallback(): void {
+      // Moving the element (remove + insert in one task) keeps it mounted.
+      queueMicrotask(() => {
+        if (!this.isConnected) this.#unmount();
+      });
+    }
+
+    attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+      if (old === value || !this.#instance) return;
+      this.#pending.add(name);
+      this.#schedule();
+    }
+
+    get instance(): VectorLabInstance | null {
+      return this.#instance;
+    }
+
+    getState() { return this.#instance?.getState() ?? null; }
+    setState(partial: Record<string, unknown>): SetStateResult {
+      return this.#instance?.setState(partial) ?? { applied: [], rejected: [{ name: '(state)', reason: 'the element is not connected' }] };
+    }
+    readouts() { return this.#instance?.readouts() ?? null; }
+    notice() { return this.#instance?.notice() ?? null; }
+    getCamera() { return this.#instance?.getCamera() ?? null; }
+    setCamera(c: PublicCamera | string) { return this.#instance?.setCamera(c) ?? false; }
+    toPNG() { return this.#instance?.toPNG() ?? Promise.resolve(null); }
+    exportState() { return this.#instance?.exportState() ?? null; }
+    importState(file: string | object) { return this.#instance?.importState(file) ?? false; }
+    idle() { return this.#instance?.idle() ?? Promise.resolve(); }
+    handles() { return this.#instance?.handles() ?? []; }
+    check() { return this.#instance?.check() ?? null; }
+    getScore() { return this.#instance?.getScore() ?? 0; }
+    getMaxScore() { return this.#instance?.getMaxScore() ?? 0; }
+    resetTask() { this.#instance?.resetTask(); }
+    showSolution() { return this.#instance?.showSolution() ?? false; }
+    getTask() { return this.#instance?.getTask() ?? null; }
+    taskError() { return this.#instance?.taskError() ?? null; }
+
+    #schedule(): void {
+      if (this.#scheduled) return;
+      this.#scheduled = true;
+      queueMicrotask(() => {
+        this.#scheduled = false;
+        try {
+          this.#flush();
+        } catch (e) {
+          // Never let a page see an exception from an attribute; say it in the element instead.
+          this.#unmount();
+          const p = this.ownerDocument.createElement('p');
+          p.className = 'vgl-error';
+          p.textContent = `This demo could not start: ${clip(e instanceof Error ? e.message : String(e), 200)}`;
+          this.replaceChildren(p);
+        }
+      });
+    }
+
+    /** The mount options the attributes say, and what was ignored. */
+    #options(): { options: Record<string, unknown>; notes: string[] } {
+      const problems: string[] = [];
+      const layout = parseLayout((k) => this.getAttribute(k), problems);
+      const options: Record<string, unknown> = { demo: this.getAttribute('demo') ?? '', ...layout };
+      const state = this.getAttribute('state');
+      if (state !== null) options.state = state;
+      for (const key of ['camera', 'world', 'up', 'task', 'persist'] as const) {
+        const v = this.getAttribute(key);
+        if (v !== null) options[key] = v;
+      }
+      if (options.demo === '') problems.push('an empty demo attribute (expected demo="<id>")');
+      return { options, notes: problems.length ? [`Ignored ${problems.join(', ')}.`] : [] };
+    }
+
+    #flush(): void {
+      if (!this.isConnected) return;
+      const pending = [...this.#pending];
+      this.#pending.clear();
+      if (!this.#instance) {
+        this.#mount();
+        return;
+      }
+      if (pending.some((k) => LAYOUT_ATTRIBUTES.includes(k))) {
+        // A new layout: rebuild, keeping what the reader did (the state and the view).
+        const keepState = pending.includes('demo') || pending.includes('state') ? undefined : this.#instance.getState();
+        const keepCamera = pending.includes('demo') || pending.includes('camera') ? undefined : this.#instance.getCamera();
+        this.#unmount();
+        this.#mount(keepState ?? undefined, keepCamera ?? undefined);
+        return;
+      }
+      const lab = this.#lab!;
+      const { options, notes } = this.#options();
+      if (pending.includes('world') || pending.includes('up')) {
+        const w = options.world;
+        const u = options.up;
+        const bad: string[] = [];
+        if (w !== undefined && w !== 'left' && w !== 'right') bad.push(`world=“${clip(String(w), 40)}” (expected left or right)`);
+        if (u !== undefined && u !== 'y' && u !== 'z') bad.push(`up=“${clip(String(u), 40)}” (expected y or z)`);
+        lab.setWorld({ handedness: (w as 'left' | 'right' | undefined) ?? 'right', up: (u as 'y' | 'z' | undefined) ?? 'y' });
+        if (bad.length) lab.notice.show(`Ignored ${bad.join(', ')}.`);
+      }
+      if (pending.some((k) => k === 'demo' || k === 'state' || k === 'camera' || k === 'task' || k === 'persist')) {
+        let camera: PublicCamera | undefined;
+        const camText = options.camera;
+        const extra = [...notes];
+        if (typeof camText === 'string') {
+          const c = parseCamera(camText);
+          if (c.ok) camera = c.value;
+          else extra.push(`Ignored the camera (${c.reason}).`);
+        } else if (!pending.includes('demo')) {
+          camera = lab.getCamera() ?? undefined;
+        }
+        let state: unknown;
+        if (typeof options.state === 'string' && options.state.trim() !== '') {
+          try {
+            state = JSON.parse(options.state);
+          } catch {
+            extra.push('The state attribute could not be read (it is not valid JSON); showing the default values.');
+          }
+        }
+        const demo = String(options.demo);
+        const notice = extra.join(' ') || undefined;
+        const persist = typeof options.persist === 'string' ? options.persist : undefined;
+        const taskChanged = pending.some((k) => TASK_ATTRIBUTES.includes(k));
+        if (demo && lab.tasks.spec && !taskChanged) {
+          // The same task: the new state within it (locked inputs keep their task values).
+          lab.setState({ ...lab.tasks.startState(), ...(state && typeof state === 'object' ? state : {}) });
+          if (camera) lab.setCamera(camera);
+          if (notice) lab.notice.show(notice);
+        } else if (demo && taskChanged && (options.task !== undefined || persist)) {
+          lab.openTask(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) });
+        } else if (demo) lab.show(demo, { state, camera, notice });
+        else lab.home({ notice });
+      }
+    }
+
+    #mount(state?: DemoStateJSON, camera?: PublicCamera): void {
+      hooks.beforeMount?.(this);
+      const { options, notes } = this.#options();
+      if (state) options.state = state;
+      if (camera) options.camera = camera;
+      const { lab, instance } = createLab(this, options, { ...LIBRARY_EXTRAS, notes });
+      this.#lab = lab;
+      this.#instance = instance;
+      this.#off = instance.on('change', (detail: ChangeDetail) => {
+        this.dispatchEvent(new CustomEvent<ChangeDetail>('change', { detail, bubbles: true }));
+      });
+      this.#offTask = instance.on('task', (detail: TaskResultJSON) => {
+        this.dispatchEvent(new CustomEvent<TaskResultJSON>('task', { detail, bubbles: true }));
+      });
+    }
+
+    /** A valid persist key, or undefined (a bad one was already reported by the mount options). */
+    #persistKey(text: string | undefined): string | undefined {
+      const p = text === undefined ? null : parsePersistKey(text);
+      return p?.ok ? p.value : undefined;
+    }
+
+    #unmount(): void {
+      this.#off?.();
+      this.#off = null;
+      this.#offTask?.();
+      this.#offTask = null;
+      this.#instance?.destroy();
+      this.#instance = null;
+      this.#lab = null;
+    }
+  }
+
+  customElements.define(name, VectorLabElement);
+  return VectorLabElement;
+}
