@@ -33,15 +33,15 @@ export function closestPointOnLine<V extends Vec>(p: V, line: Line<V>): Built<Cl
   const lv = lengthUnchecked(v);
   if (lv === 0) return degenerate('zero-vector', 'the line direction v is the zero vector');
   const w = p.map((x, i) => x - line.origin[i]);
-  // Fix: t used to be `(w • u) / |v|` through the unit vector u, which is not the notes' formula
-  // and is not exact on small integers (p = <1, 0, 0>, v = <1, 1, 0> gave t = 0.49999999999999994
-  // instead of 1/2). The notes' `(w • v) / |v|²` is used whenever |v| and |w| are in range; the
-  // unit-vector form only near overflow or underflow.
+  // The notes' `(w • v) / |v|²` is used whenever |v| and |w| are in range, because the form
+  // through the unit vector u, `(w • u) / |v|`, is not the notes' formula and is not exact on small
+  // integers (p = <1, 0, 0>, v = <1, 1, 0> gives t = 0.49999999999999994 instead of 1/2). The
+  // unit-vector form is taken only near overflow or underflow.
   const lw = lengthUnchecked(w);
   const u = v.map((x) => x / lv);
   const t = inSafeRange(lv) && inSafeRange(lw) ? dotUnchecked(w, v) / dotUnchecked(v, v) : dotUnchecked(w, u) / lv;
   let point = line.origin.map((x, i) => x + t * v[i]);
-  // Fix: for a very short v, t (≈ |w| / |v|) overflows and `origin + t v` was NaN (∞ · 0), though
+  // For a very short v, t (≈ |w| / |v|) overflows and `origin + t v` is NaN (∞ · 0), though
   // the foot of the perpendicular is representable: then it is `origin + (w • u) u`.
   if (!point.every(Number.isFinite)) {
     const k = dotUnchecked(w, u);
@@ -63,8 +63,8 @@ export function distancePointLine(p: Vec, line: Line<Vec>): Built<number, 'zero-
   const lv = lengthUnchecked(v);
   if (lv === 0) return degenerate('zero-vector', 'the line direction v is the zero vector, so there is no line');
   const w = p.map((x, i) => x - line.origin[i]);
-  // Fix: the notes' `|v × w| / |v|` whenever |v| and |w| are in range (it is exact on small
-  // integers: p = <0, 0, 2>, v = <1, 1, 0> gives 2, where the unit-vector form gave
+  // The notes' `|v × w| / |v|` whenever |v| and |w| are in range (it is exact on small
+  // integers: p = <0, 0, 2>, v = <1, 1, 0> gives 2, where the unit-vector form gives
   // 1.9999999999999998); through the unit vector u only near overflow or underflow.
   if (inSafeRange(lv) && inSafeRange(lengthUnchecked(w))) {
     if (p.length === 3) return { kind: 'ok', value: lengthUnchecked(crossUnchecked(v, w)) / lv };
@@ -111,7 +111,7 @@ export function distancePointPlane(p: Vec3, plane: Plane): Built<number, 'zero-v
 
 /** The point of the plane nearest p: `p − signedDistance · N / |N|`. */
 export function closestPointOnPlane(p: Vec3, plane: Plane): Built<Vec3, 'zero-vector'> {
-  // Fix: misuse used to be reported under signedDistancePointPlane's name.
+  // Validated here, not only inside signedDistancePointPlane, so misuse names this function.
   assertVec3('closestPointOnPlane', 'p', p);
   assertPlane('closestPointOnPlane', plane);
   const s = signedDistancePointPlane(p, plane);
@@ -119,8 +119,8 @@ export function closestPointOnPlane(p: Vec3, plane: Plane): Built<Vec3, 'zero-ve
   const ln = lengthUnchecked(plane.normal);
   const plain = p.map((x, i) => x - (s.value * plane.normal[i]) / ln);
   if (plain.every(Number.isFinite)) return { kind: 'ok', value: plain as unknown as Vec3 };
-  // Fix: `s · N` overflowed (to −Infinity components, or NaN) for long normals although the
-  // foot is representable: go through the unit normal, and keep p's coordinate where N has none.
+  // `s · N` overflows (to −Infinity components, or NaN) for long normals although the foot is
+  // representable: then go through the unit normal, and keep p's coordinate where N has none.
   return {
     kind: 'ok',
     value: p.map((x, i) => (plane.normal[i] === 0 ? x : x - s.value * (plane.normal[i] / ln))) as unknown as Vec3,

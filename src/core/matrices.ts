@@ -18,9 +18,9 @@ export function det(m: Matrix): number {
 }
 
 /**
- * @internal The determinant of a validated square matrix. Fix: the cofactor and elimination
- * formulas alone return NaN when products overflow (`det [[1e300, 1e300], [1e300, 1e300]]` was
- * `Infinity − Infinity`, though the true 0 is representable). When the plain value is not finite,
+ * @internal The determinant of a validated square matrix. The cofactor and elimination
+ * formulas alone return NaN when products overflow (`det [[1e300, 1e300], [1e300, 1e300]]` is
+ * `Infinity − Infinity` for them, though the true 0 is representable). When the plain value is not finite,
  * the determinant is recomputed from the rows scaled to unit max-norm (finite, by Hadamard's
  * bound) and scaled back by the product of the row scales: finite when the true value is
  * representable, ±Infinity when it is not. Ordinary matrices take the plain formulas unchanged.
@@ -161,7 +161,7 @@ function multiply(fn: string, nameA: string, a: Matrix, nameB: string, b: Matrix
         row.push(sum);
       }
     }
-    // Fix: an entry whose products overflowed (possibly to Infinity − Infinity = NaN) is
+    // An entry whose products overflowed (possibly to Infinity − Infinity = NaN) is
     // recomputed as an overflow-safe dot product of row i and column j.
     for (let j = 0; j < p; j++) {
       const x = row[j];
@@ -201,8 +201,8 @@ export function applyTransform<V extends Vec>(x: V, t: Matrix): V {
     const w = y[rows - 1];
     if (w === 0) throw new RangeError('applyTransform: T sends x to infinity (homogeneous w = 0)');
     const out = y.slice(0, -1).map((c) => (w === 1 ? c : c / w));
-    // Fix: `c / w` was `Infinity / Infinity = NaN` when both homogeneous products overflowed,
-    // though their ratio may well be representable. Such an entry is recomputed from x and from
+    // `c / w` is `Infinity / Infinity = NaN` when both homogeneous products overflow, though
+    // their ratio may well be representable. Such an entry is recomputed from x and from
     // its column and the w column of T, each scaled to unit max-norm (the ratio is unchanged
     // by scaling the point, and is rescaled by the ratio of the column scales).
     for (let i = 0; i < out.length; i++) {
@@ -226,7 +226,7 @@ export function applyTransform<V extends Vec>(x: V, t: Matrix): V {
 
 /** `T1 T2`: the single matrix that applies T1 first, then T2, to row vectors (SPEC topic 8). */
 export function compose(t1: Matrix, t2: Matrix): Matrix {
-  // Fix: misuse used to be reported as `matMul: a …`; it names compose and t1 / t2 now.
+  // Misuse names compose and t1 / t2, not the shared multiply's generic names.
   return multiply('compose', 't1', t1, 't2', t2);
 }
 
@@ -301,7 +301,8 @@ export interface ShearFactors {
 
 /** Homogeneous 4 × 4 shear, row-vector form: `x' = x + xy·y + xz·z`, `y' = y + yx·x + yz·z`, `z' = z + zx·x + zy·y`. */
 export function shear(f: ShearFactors): Matrix {
-  // Fix: shear(undefined) used to fail inside the destructuring with a message naming neither.
+  // Checked before the destructuring, which would fail on shear(undefined) with a message naming
+  // neither the function nor its argument.
   if (typeof f !== 'object' || f === null) throw new TypeError(`shear: f must be an object of shear factors, got ${f === null ? 'null' : typeof f}`);
   const { xy = 0, xz = 0, yx = 0, yz = 0, zx = 0, zy = 0 } = f;
   Object.entries({ xy, xz, yx, yz, zx, zy }).forEach(([k, v]) => assertFinite('shear', k, v));
@@ -316,7 +317,7 @@ export function shear(f: ShearFactors): Matrix {
 
 /** `det [x; y; z]` with the three vectors as rows (the scalar triple product `x • (y × z)`). */
 export function det3(x: Vec3, y: Vec3, z: Vec3): number {
-  // Fix: det3 is public but did not validate, so det3([1, 2], …) returned NaN instead of throwing.
+  // det3 is public, so it validates: unchecked, det3([1, 2], …) would return NaN instead of throwing.
   assertVec3('det3', 'x', x);
   assertVec3('det3', 'y', y);
   assertVec3('det3', 'z', z);

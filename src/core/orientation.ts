@@ -32,10 +32,10 @@ export function handedness(x: Vec3, y: Vec3, z: Vec3): Handedness {
   if (lx === 0 || ly === 0 || lz === 0) {
     return degenerate('coplanar', 'the three axes lie in one plane (det [x; y; z] = 0), so they have no handedness');
   }
-  // Fix: the decision used to compare det [x; y; z] with |x| |y| |z|, and that product
-  // overflows to Infinity for long axes (every frame of axes 1e200 long was "coplanar") and
-  // underflows to 0 for short ones (axes 1e-200 long, likewise). The determinant of the unit
-  // axes is the same ratio, and it is always in range.
+  // The decision is taken on the unit axes, not by comparing det [x; y; z] with |x| |y| |z|:
+  // that product overflows to Infinity for long axes (every frame of axes 1e200 long would be
+  // "coplanar") and underflows to 0 for short ones (axes 1e-200 long, likewise). The determinant
+  // of the unit axes is the same ratio, and it is always in range.
   const du = detUnchecked([x.map((c) => c / lx), y.map((c) => c / ly), z.map((c) => c / lz)]);
   if (isNegligible(du, 1)) {
     return degenerate('coplanar', 'the three axes lie in one plane (det [x; y; z] = 0), so they have no handedness');
@@ -53,8 +53,8 @@ export function handedness(x: Vec3, y: Vec3, z: Vec3): Handedness {
 export function signedParallelogramArea(u: Vec, v: Vec): number {
   assertVec('signedParallelogramArea', 'u', u, 2);
   assertVec('signedParallelogramArea', 'v', v, 2);
-  // Fix: the plain `u₁v₂ − u₂v₁` was NaN when both products overflowed; detUnchecked falls back
-  // to an overflow-safe evaluation (and is the same formula otherwise).
+  // Not the plain `u₁v₂ − u₂v₁`, which is NaN when both products overflow: detUnchecked falls
+  // back to an overflow-safe evaluation (and is the same formula otherwise).
   return detUnchecked([u, v]);
 }
 
@@ -68,7 +68,7 @@ export function parallelogramArea(u: Vec, v: Vec): number {
     throw new TypeError(`parallelogramArea: u must have 2 or 3 components, got ${u.length}`);
   }
   assertVec('parallelogramArea', 'v', v, u.length);
-  // Fix: overflow-safe forms (the plain ones gave NaN when products overflowed).
+  // Overflow-safe forms, because the plain ones give NaN when products overflow.
   if (u.length === 2) return Math.abs(detUnchecked([u, v]));
   return lengthUnchecked(crossSafe(u, v));
 }
@@ -86,7 +86,7 @@ export function signedParallelepipedVolume(u: Vec3, v: Vec3, w: Vec3): number {
 
 /** The volume `|det [u; v; w]|` of the parallelepiped spanned by u, v, w (SPEC topic 3). */
 export function parallelepipedVolume(u: Vec3, v: Vec3, w: Vec3): number {
-  // Fix: misuse used to be reported under signedParallelepipedVolume's name.
+  // Validated here, not through signedParallelepipedVolume, so misuse names this function.
   assertVec3('parallelepipedVolume', 'u', u);
   assertVec3('parallelepipedVolume', 'v', v);
   assertVec3('parallelepipedVolume', 'w', w);

@@ -15,7 +15,7 @@ export function planeFromPointNormal(point: Vec3, normal: Vec3): Built<Plane, 'z
   assertVec3('planeFromPointNormal', 'point', point);
   assertVec3('planeFromPointNormal', 'normal', normal);
   if (lengthUnchecked(normal) === 0) return degenerate('zero-vector', 'the normal N is the zero vector, so it defines no plane');
-  // Fix: dotSafe, not the plain sum, which was NaN when N • a overflowed with mixed signs.
+  // dotSafe, not the plain sum, which is NaN when N • a overflows with mixed signs.
   return { kind: 'ok', value: { normal, d: dotSafe(normal, point) } };
 }
 
@@ -43,8 +43,8 @@ export function planeFromPoints(a: Vec3, b: Vec3, c: Vec3): Built<Plane, 'coinci
   if (isNegligible(lengthUnchecked(normal), normalScale(lab, lac))) {
     return degenerate('collinear', 'the three points lie on one line (their edges are parallel), so they define no plane');
   }
-  // Fix: `N • a` could overflow (N up to 1e280 for edges in range, a up to the float limit), and
-  // came out NaN. When it does, the plane is stated with the unit normal, whose d is at most |a|.
+  // `N • a` can overflow (N up to 1e280 for edges in range, a up to the float limit). When it
+  // does, the plane is stated with the unit normal, whose d is at most |a|.
   const d = dotSafe(normal, a);
   if (Number.isFinite(d)) return { kind: 'ok', value: { normal, d } };
   const ln = lengthUnchecked(normal);

@@ -107,7 +107,7 @@ export function polygonNormal(polygon: Polygon<Vec>): Built<Vec3, 'too-few-verti
  * normals are 2D. Degenerate polygons as in {@link polygonNormal}.
  */
 export function edgeOutwardNormals<V extends Vec>(polygon: Polygon<V>): Built<V[], 'too-few-vertices' | 'collinear'> {
-  // Fix: misuse used to be reported under polygonNormal's name.
+  // Validated here, not only inside polygonNormal, so misuse names this function.
   assertPolygon('edgeOutwardNormals', 'polygon', polygon);
   const n = polygonNormal(polygon);
   if (n.kind !== 'ok') return n;
@@ -115,7 +115,7 @@ export function edgeOutwardNormals<V extends Vec>(polygon: Polygon<V>): Built<V[
   const normals = pts.map((p, i) => {
     const q = pts[(i + 1) % pts.length];
     const e: Vec3 = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
-    // Fix: crossSafe (the plain cross product was NaN when e × N overflowed).
+    // crossSafe, because the plain cross product is NaN when e × N overflows.
     const m = crossSafe(e, n.value);
     return (polygon[0].length === 2 ? [m[0], m[1]] : m) as unknown as V;
   });
@@ -180,13 +180,14 @@ function unitOrZero(v: Vec3): Vec3 {
  * @internal The test `normal • p ≤ normal • onPlane`, decided as `n̂ • (p − onPlane) ≤ 0` up to
  * the tolerance relative to `|p| + |onPlane|`, n̂ the unit normal (`unit`, or normal / |normal|).
  *
- * Fix: the decision used to be `normal • (p − onPlane) ≤ tol · |normal| (|p| + |onPlane|)` in raw
- * units. That side value is of the order size³ for a polygon (size² for a polyhedron face normal
- * times size), so for small shapes it underflowed to 0 and every point passed (a square 1e-90
- * across, a cube 1e-110 across "contained" everything), and for large ones the tolerance
- * overflowed to Infinity and again every point passed (square 1e90, cube 1e110), or the side
- * became NaN and inside points failed (square 1e130). The unit form is the same inequality
- * divided by |normal| > 0, and stays in range. `value` and `limit` are still `n • p` and
+ * The unit form is used because the same test in raw units,
+ * `normal • (p − onPlane) ≤ tol · |normal| (|p| + |onPlane|)`, leaves the floating-point range.
+ * Its side value is of the order size³ for a polygon (size² for a polyhedron face normal times
+ * size), so for small shapes it underflows to 0 and every point passes (a square 1e-90 across, a
+ * cube 1e-110 across "contains" everything), and for large ones the tolerance overflows to
+ * Infinity and again every point passes (square 1e90, cube 1e110), or the side becomes NaN and
+ * inside points fail (square 1e130). The unit form is the same inequality divided by
+ * |normal| > 0, and stays in range. `value` and `limit` are still `n • p` and
  * `n • p(i)` with the given normal (overflow-safe: ±Infinity, never NaN, when not representable).
  */
 export function halfSpaceTest(index: number, normal: Vec3, p: Vec3, onPlane: Vec3, unit: Vec3 = unitOrZero(normal)): HalfSpaceTest {

@@ -119,7 +119,7 @@ export function lengthUnchecked(v: Vec): number {
   let max = 0;
   for (let i = 0; i < v.length; i++) max = Math.max(max, Math.abs(v[i]));
   if (max === 0) return 0;
-  // Fix: an overflowed intermediate (crossSafe's ±Infinity) has length Infinity, not ∞/∞ = NaN.
+  // An overflowed intermediate (crossSafe's ±Infinity) has length Infinity, not ∞/∞ = NaN.
   if (max === Infinity) return Infinity;
   if (max > 1e150 || max < 1e-150) {
     let s = 0;
@@ -163,7 +163,7 @@ export function vectorBetween<V extends Vec>(p: V, q: V): V {
 /** `a • b = Σ aᵢ bᵢ` (SPEC topic 5): `<1, 2, 3> • <4, 5, 6> = 32`. */
 export function dot(a: Vec, b: Vec): number {
   assertSameDim('dot', 'a', a, 'b', b);
-  // Fix: was dotUnchecked, which returns NaN when products of opposite signs overflow.
+  // dotSafe, not dotUnchecked, which returns NaN when products of opposite signs overflow.
   return dotSafe(a, b);
 }
 
@@ -255,7 +255,7 @@ export function cross(a: Vec3, b: Vec3): Vec3 {
   }
   assertVec3('cross', 'a', a);
   assertVec3('cross', 'b', b);
-  // Fix: was crossUnchecked, which returns NaN for e.g. a × a with a = <1e300, 1e300, 0>.
+  // crossSafe, not crossUnchecked, which returns NaN for e.g. a × a with a = <1e300, 1e300, 0>.
   return crossSafe(a, b);
 }
 
@@ -265,8 +265,8 @@ export function cross(a: Vec3, b: Vec3): Vec3 {
  */
 export function crossMatrix(a: Vec3): Matrix {
   assertVec3('crossMatrix', 'a', a);
-  // `+ 0` as in crossUnchecked: a zero component gives 0, not −0 (crossMatrix(<1, 0, 0>) used to
-  // print a −0 entry).
+  // `+ 0` as in crossUnchecked: a zero component gives 0, not −0 (without it, crossMatrix(<1, 0, 0>)
+  // would print a −0 entry).
   return [
     [0, -a[2] + 0, a[1] + 0],
     [a[2] + 0, 0, -a[0] + 0],
@@ -292,9 +292,8 @@ export function projectOnto<V extends Vec>(b: V, a: V): Built<V, 'zero-vector'> 
  * @internal
  */
 export function projectUnchecked(b: Vec, a: Vec, la: number): number[] {
-  // Fix: the plain formula used to be taken whenever |a| was in range, whatever |b| was, so
-  // a • b overflowed for a huge b (NaN components) or underflowed for a tiny one (a zero
-  // projection). Both lengths must be in range now.
+  // The plain formula needs both lengths in range, not only |a|: a • b overflows for a huge b
+  // (NaN components) and underflows for a tiny one (a zero projection).
   if (la > 1e-140 && la < 1e140 && inSafeRange(lengthUnchecked(b))) {
     const k = dotUnchecked(a, b) / dotUnchecked(a, a);
     return a.map((x) => k * x);

@@ -42,7 +42,7 @@ export function viewerAxes(eye: Vec3, lookat: Vec3, up: Vec3): Built<ViewerAxes,
   const lx = lengthUnchecked(ux0);
   const ux: Vec3 = [ux0[0] / lx, ux0[1] / lx, ux0[2] / lx];
   const uy = crossUnchecked(ux, uz);
-  // Fix: the raw products used to be plain cross products, NaN (Infinity − Infinity) for long
+  // The raw products are not plain cross products, which are NaN (Infinity − Infinity) for long
   // inputs. crossSafe gives the plain value whenever it is finite, ±Infinity when |Vx| itself is
   // beyond the floating-point range; Vy is then built from its unit vector and its length
   // |Vx| |Vz| = sin θ |Vz|² |up|, component by component, so that no 0 · Infinity appears.

@@ -80,7 +80,7 @@ export function intersectLines<V extends Vec>(first: Line<V>, second: Line<V>, o
     return { kind: 'miss', reason: 'behind-origin', message: `the lines cross behind the origin of the ${which}`, t, s };
   }
   const q = first.origin.map((x, i) => x + t * first.direction[i]) as unknown as V;
-  // Fix: finite t and s could still give an infinite point (inputs near ±1.8e308): report it.
+  // Finite t and s can still give an infinite point (inputs near ±1.8e308): report it.
   if (!isFinitePoint(q)) return miss('degenerate', POINT_OVERFLOW_MESSAGE);
   return { kind: 'hit', t, s, point: q };
 }

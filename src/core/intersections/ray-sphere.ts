@@ -177,8 +177,9 @@ export function intersectRaySphereGeometric(ray: Ray, sphere: Sphere, options: G
   // cannot overflow, nor underflow while r is within ~1e-150 of the scene's size.
   const e = Math.max(Math.abs(A[0]), Math.abs(A[1]), Math.abs(A[2]), r);
   const k = rangeScale(e);
-  // Fix: h = sqrt((r − q)(r + q)) unscaled overflowed to Infinity for r ≳ 1e154 (a finite hit was
-  // reported as "t overflows") and underflowed to 0 for r ≲ 1e-154 (the chord collapsed).
+  // h is taken on the scaled inputs because sqrt((r − q)(r + q)) unscaled overflows to Infinity
+  // for r ≳ 1e154 (a finite hit would be reported as "t overflows") and underflows to 0 for
+  // r ≲ 1e-154 (the chord would collapse).
   const h = Math.sqrt((r * k - q * k) * (r * k + q * k)) / k;
   const steps: GeometricSteps = { A, R, s, q, h };
   // Distances along u: s − h and s + h. The one of larger magnitude is added without

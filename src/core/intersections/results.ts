@@ -77,8 +77,8 @@ export function length3(v: Vec3): number {
  * below a power of two, that power (so `x / p` lies in [0.5, 2)): scaling by it is exact, so it
  * keeps squares of huge or tiny inputs inside the floating-point range without adding rounding.
  * The exponent is clamped to [−1000, 1000] so that `1 / powerOfTwoBelow(x)` is always a finite,
- * normal number (fix: for x < 2^-1023, e.g. a subnormal `C − P0`, the reciprocal overflowed to
- * Infinity and the scaled inputs became NaN). Below 2^-1000, `x / powerOfTwoBelow(x)` is < 1 but
+ * normal number (unclamped, for x < 2^-1023, e.g. a subnormal `C − P0`, the reciprocal would
+ * overflow to Infinity and the scaled inputs become NaN). Below 2^-1000, `x / powerOfTwoBelow(x)` is < 1 but
  * still ≥ 2^-74, far from underflow when squared.
  */
 export function powerOfTwoBelow(x: number): number {
