@@ -1,5 +1,5 @@
 /**
- * Tasks a course page can pose with any demo, and check (issue 10): the spec (plain JSON), its
+ * Tasks a course page can pose with any demo, and check: the spec (plain JSON), its
  * validation, the pure check (also for servers: dist/lib/core.js exports it), the session state
  * machine the Task panel renders, and the xAPI statement a host forwards to an LRS.
  * Construction tasks (kind `construct`, construct-*.ts) grade a construction of the student's own

@@ -1,5 +1,5 @@
 /**
- * `checkTask(spec, demoId, state)`: the one check of a task, pure and Node-friendly (issue 10) —
+ * `checkTask(spec, demoId, state)`: the one check of a task, pure and Node-friendly —
  * the lab's Check button, the embed's `vector-lab:task` message and a server re-checking a
  * submitted state all call it, so they agree. The state is validated and merged over the task's
  * start as the lab does (src/demos/state.ts); locked inputs keep their start values whatever the

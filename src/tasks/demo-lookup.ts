@@ -1,5 +1,5 @@
 /**
- * How the task functions find a demo by its id (issue 10). The task API takes demo ids, as a
+ * How the task functions find a demo by its id. The task API takes demo ids, as a
  * server does (`checkTask('graze', 'ray-sphere', state)`), but the lab must not import the
  * registry of every demo just to look one up: a deep link loads only its own demo before its
  * first frame. So the demos are registered here — the public barrel (index.ts) registers the

@@ -1,5 +1,5 @@
 /**
- * Goal evaluation (issue 10): does one readout of a demo do what a task's goal asks, and the
+ * Goal evaluation: does one readout of a demo do what a task's goal asks, and the
  * feedback in words ("Δ = 1.3: the ray still cuts the sphere twice"). Pure: readouts in, a
  * verdict and a message out; numbers are shown with the lab's one display rule (src/demos/format.ts).
  */

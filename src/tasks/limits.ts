@@ -1,5 +1,5 @@
 /**
- * The limits a task spec from outside must keep (issue 10): anything beyond them is a broken or
+ * The limits a task spec from outside must keep: anything beyond them is a broken or
  * hostile spec and is refused with a message, before anything runs.
  */
 

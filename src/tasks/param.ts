@@ -1,6 +1,6 @@
 /**
- * `task=<id or URI-encoded JSON>` in a link or hash, `<vector-lab task='…'>`, `mount(el, { task })`
- * (issue 10): a built-in task's id, or a spec as JSON text. Never throws.
+ * `task=<id or URI-encoded JSON>` in a link or hash, `<vector-lab task='…'>`, `mount(el, { task })`:
+ * a built-in task's id, or a spec as JSON text. Never throws.
  */
 import { lookupDemo as findDemo } from './demo-lookup';
 import type { TaskSpec } from '../demos/task-spec';

@@ -1,6 +1,6 @@
 /**
  * A task being worked on: a pure state machine the Task panel renders and the embedding API
- * drives (issue 10). Every transition returns a new session; nothing here touches the page.
+ * drives. Every transition returns a new session; nothing here touches the page.
  *
  *   open ──check, all goals hold──▶ solved ──tryAgain──▶ open
  *   open ──check, a goal fails, no checks left──▶ out-of-attempts   (only resetTaskSession leaves it)

@@ -1,6 +1,6 @@
 /**
  * `parseTaskSpec`: a task spec from outside (parsed JSON from a link, an attribute, `mount`
- * options, a server) checked against its demo before anything runs (issue 10). Wrong types,
+ * options, a server) checked against its demo before anything runs. Wrong types,
  * unknown or prototype keys, non-finite or huge numbers, too-long texts, too many goals or
  * hints, unknown readout or input names, and a solution that is not a valid state of the demo
  * (or does not solve the task) are refused with plain-text messages that name the place

@@ -1,5 +1,5 @@
 /**
- * An xAPI statement for a task check (issue 10), for a host page to forward to its LRS: verb
+ * An xAPI statement for a task check, for a host page to forward to its LRS: verb
  * "answered" (or "completed" once the task is solved or out of checks), `result.score.scaled`,
  * `result.success`, and the checked state as `result.response`. Pure: the host adds what only it
  * knows (the actor, usually; its own activity IRI, a timestamp).
