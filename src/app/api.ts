@@ -86,7 +86,7 @@ export interface VectorLabApi {
   /** Puts the camera at a saved view (validated); false when refused. */
   setCamera(camera: { position: readonly number[]; target: readonly number[] }): boolean;
   /**
-   * The scene's text alternative (issue 11): the demo's own sentence for the current state (its
+   * The scene's text alternative: the demo's own sentence for the current state (its
    * `describe`), as the canvas's description holds it; '' on the home page.
    */
   sceneDescription(): string;
@@ -120,7 +120,7 @@ export interface VectorLabApi {
   /** Listens to every check's result; returns the unsubscribe function. */
   onTask(fn: (r: TaskResultJSON) => void): () => void;
   /**
-   * The ray tracer's image (demo `ray-tracer`, issue 8): resolves once the image of the current
+   * The ray tracer's image (demo `ray-tracer`): resolves once the image of the current
    * scene is complete (when the scene changes meanwhile, the newer scene's image) as
    * `{ width, height, data }`, `data` the RGBA bytes (4 per pixel, rows from the top) in base64 —
    * a string survives page.evaluate and postMessage; decode it with

@@ -1,5 +1,5 @@
 /**
- * The camera without a mouse (issue 11): keys on the focused view (see src/ui/camera-keys.ts)
+ * The camera without a mouse: keys on the focused view (see src/ui/camera-keys.ts)
  * and the toolbar's camera buttons both run a {@link CameraCommand} here — one orbit, pan or
  * zoom step of the scene's camera (src/scene/camera-moves.ts), or a fit — and the live region
  * says what happened. The view becomes focusable (Tab reaches it) and is named after the demo,

@@ -2,7 +2,7 @@
  * The companion panels a demo can ask for with `panels: ['<name>']` (src/demos/types.ts): each
  * name maps to a lazy import of a module exporting `createPanel` (src/ui/panel-section.ts says
  * how to write one). Loaded the first time a demo asks for it, so demos without companions never
- * download them. Add one line per panel, e.g. `task: () => import('../ui/task-panel'),`.
+ * download them. Add one line per panel, e.g. `task: () => import('../ui/task-picker'),`.
  */
 import type { DemoState } from '../demos/types';
 import type { PanelFactory } from '../ui/panel-section';

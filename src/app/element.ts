@@ -8,7 +8,7 @@
  * (getState, setState, readouts, …). A bad attribute shows a notice; nothing ever throws.
  * Light DOM (no shadow root): KaTeX's fonts must be declared in the document.
  *
- * Tasks (issue 10): `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
+ * Tasks: `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
  * `persist="key"` keeps the attempt across reloads; a new task / persist / demo starts the task
  * afresh, a new state is applied within it (locked inputs stay). After each check the element
  * fires a `task` event (detail: the result), and it has check(), getScore(), getMaxScore(),

@@ -1,5 +1,5 @@
 /**
- * embed.html's content height, for a host page that lets the iframe follow it (issue 10): a
+ * embed.html's content height, for a host page that lets the iframe follow it: a
  * `vector-lab:resize` message — and, with `lti=1`, Canvas' `lti.frameResize` — whenever it
  * changes (a ResizeObserver on the task bar: a hint, the feedback of a check, a narrower frame).
  *

@@ -38,7 +38,7 @@ export interface HandleControlHost {
   refresh(): void;
   /** A drag began or ended (the embed activation re-applies its rules after it). */
   dragged?(phase: 'start' | 'end'): void;
-  /** Inputs a task locks (issue 10): they get no handle, so they cannot be dragged or nudged. */
+  /** Inputs a task locks: they get no handle, so they cannot be dragged or nudged. */
   locked?(): ReadonlySet<string>;
 }
 

@@ -1,5 +1,8 @@
 /**
- * The lab: one instance per root element (no module-level state, so a page can mount several).
+ * The lab: one instance per root element, so a page can mount several. A lab keeps its state on
+ * the instance; the one page-wide thing it touches is the task checker's demo lookup
+ * (src/tasks/demo-lookup.ts), a module-level registry in which every lab registers the demos it
+ * shows, so that the task functions find a demo by its id.
  * It turns ANY DemoDefinition into a live page by composing the shell's parts, each with one job:
  *
  * - {@link DemoSession} (session.ts): the open demo, its state, undo / redo;
@@ -10,7 +13,7 @@
  *   that leave the page's scrolling alone until used, {@link CameraControl}
  *   (camera-control.ts): the camera keys and buttons, and the toolbar with its help
  *   (ui/toolbar-slot.ts) — all three loaded just after the first frame;
- * - {@link TaskSlot} (task-slot.ts): the task being worked on, if any (issue 10) — the task bar
+ * - {@link TaskSlot} (task-slot.ts): the task being worked on, if any — the task bar
  *   above the figure, and the inputs it locks; its machinery (task-control.ts) is loaded the
  *   first time a task is opened.
  *
@@ -76,7 +79,7 @@ export class Lab implements LabCore {
   /** The toolbar and the help (toolbar-slot.ts): loaded just after the first frame. */
   private readonly toolbar: ToolbarSlot;
   private readonly handles: HandleControl;
-  /** The scene's text alternative (issue 11), read out when the state settles. */
+  /** The scene's text alternative, read out when the state settles. */
   private readonly description: SceneDescription;
   /** The camera keys and buttons (camera-control.ts): loaded after the first frame, null until then. */
   private camera: CameraControl | null = null;
@@ -86,7 +89,7 @@ export class Lab implements LabCore {
   private activation: Activation | null = null;
   /** Those three being loaded (idle() waits for them). */
   private readonly afterFirstFrame: Promise<void>;
-  /** The task being worked on (issue 10), if any. */
+  /** The task being worked on, if any. */
   readonly tasks: TaskSlot;
   /** Demos' deferred code being loaded after their first frame (DemoDefinition.load; idle() waits for it), and the loads that failed. */
   private loading: Promise<unknown> = Promise.resolve();
@@ -310,7 +313,7 @@ export class Lab implements LabCore {
   }
 
   /**
-   * Shows demo `id` with a task (issue 10): `task` is a built-in task's id, a spec's JSON text or
+   * Shows demo `id` with a task: `task` is a built-in task's id, a spec's JSON text or
    * a spec object. The demo starts in the task's start state with `opts.state` over it (locked
    * inputs keep their task values) — or, with `opts.persist`, in the attempt stored under that
    * key. A task that cannot be read leaves the demo usable and says why in the task bar. Without

@@ -4,7 +4,7 @@
  *
  *   index.html#demo=ray-sphere&state={…}&camera=4.1,3.2,6.7,0,0,0
  *   embed.html#demo=ray-sphere&state={…}&panel=none&controls=none&readonly&camera=…&origin=https://…
- *   embed.html#demo=ray-sphere&task=graze&persist=lesson3-q1&lti=1          (a task: issue 10)
+ *   embed.html#demo=ray-sphere&task=graze&persist=lesson3-q1&lti=1          (a task)
  *
  * Writing links (Share & export) is link-format.ts's job. Everything here is pure and never throws: each problem becomes a plain-text line for the
  * notice ("Ignored …"), and the option keeps its default.

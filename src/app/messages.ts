@@ -111,7 +111,7 @@ export interface ParentBridgeOptions {
 /**
  * The `vector-lab:task` message for a check's result: the result, its xAPI statement, and why it
  * was sent. The statement's builder loads with the first result (a frame without a task never
- * needs it before its first frame, issue 7).
+ * needs it before its first frame).
  */
 export async function taskMessage(result: TaskResultJSON, reason: 'check' | 'request', prompt?: string): Promise<Record<string, unknown> & { xapi: XapiStatement }> {
   const { buildXapiStatement } = await import('../tasks/xapi');

@@ -1,7 +1,10 @@
 /**
- * Where a lab gets code it needs only sometimes (issue 7: a deep link loads at most 200 KB of
- * JavaScript before its demo is drawn): the pages load it lazily, with `import()`, the first time
- * it is needed or just after the first frame; the library (mount.ts), one download anyway,
+ * Where a lab gets code it needs only sometimes. This module owns the first-frame budget: a deep
+ * link loads at most 200 KB of JavaScript before its demo is drawn (the bench measures it:
+ * DEEP_LINK_GOAL_BYTES in tests/bench/browser.ts), so code the first frame does not need is
+ * loaded after it — what the rest of src/ means by "loaded after the first frame". The pages
+ * load such code lazily, with `import()`, the first time it is needed or just after the first
+ * frame; the library (mount.ts), one download anyway,
  * imports it statically, so that there everything answers synchronously. The lab's task
  * machinery ({@link TaskSource}, task-slot.ts) and the instance's state files and PNG
  * ({@link IoSource}, create-lab.ts) come from such a source.

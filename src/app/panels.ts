@@ -66,9 +66,9 @@ export class Panels {
   /** Share & export being loaded (after the first frame). */
   private shareLoad: Promise<void> | null = null;
   /**
-   * Holds, during a gesture, the latest update of the sections out of sight (issue 12: a drag
-   * rewrites only what can be seen; see on-screen.ts). Loaded after the first frame (a deep
-   * link's budget); until then every section counts as on screen.
+   * Holds, during a gesture, the latest update of the sections out of sight (a drag
+   * rewrites only what can be seen; see on-screen.ts). Loaded after the first frame (see
+   * module-source.ts); until then every section counts as on screen.
    */
   private gate: SectionGate | null = null;
 

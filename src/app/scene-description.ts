@@ -1,5 +1,5 @@
 /**
- * The scene's text alternative (issue 11): the open demo's own sentence for the current state
+ * The scene's text alternative: the open demo's own sentence for the current state
  * (its `describe`, tested in Node for every demo's default and preset), in a visually hidden
  * paragraph beside the canvas that the canvas names as its description (aria-describedby). It is
  * kept up to date on every update, and read out politely in the lab's live region only once the

@@ -3,7 +3,8 @@
  * the state goes through here — a user edit (field, drag, nudge), an undo, a state from outside —
  * so the rules live in one place: continuous edits (a drag, a slider) become one undo entry when
  * the gesture is committed, discrete edits get their own, and inputs declared `planar` are kept
- * in z = 0. No DOM: the Lab calls {@link DemoSession.onChange}'s listener and redraws.
+ * in z = 0. No DOM and no listeners: each change returns whether the state changed ({@link
+ * DemoSession.edit}, undo, redo, commit, cancelGesture), and the Lab redraws when it did.
  */
 import type { DemoDefinition } from '../demos/types';
 import { copyState, copyValue, defaultState, enforcePlanar, sameState, type MutableState } from './state';

@@ -1,5 +1,5 @@
 /**
- * The task being worked on in one lab (issue 10): it holds the pure task session (src/tasks),
+ * The task being worked on in one lab: it holds the pure task session (src/tasks),
  * renders it in the task bar (src/ui/task-panel.ts), and is what Check, the hints, Show
  * solution, Try again and the embedding API (`check()`, `getScore()`, `resetTask()`,
  * `showSolution()`, the `task` event) act on. It also says which inputs are locked (the lab

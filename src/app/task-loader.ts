@@ -2,7 +2,7 @@
  * The pages' {@link TaskSource} (index.html, embed.html): the task machinery (task-control.ts)
  * as a lazy chunk, loaded the first time a page needs it — a task link (its entry starts loading
  * it beside the lab), a task opened later, the lab page's Tasks section (after the first frame).
- * A deep link without a task so never downloads it before its demo is drawn (issue 7).
+ * A deep link without a task so never downloads it before its demo is drawn (see module-source.ts).
  */
 import { lazyModule } from './module-source';
 import type { TaskSource } from './task-slot';

@@ -1,5 +1,5 @@
 /**
- * `persist=<key>` (issue 10): the student's attempt — the state and, with a task, its session
+ * `persist=<key>`: the student's attempt — the state and, with a task, its session
  * (checks used, hints shown, status, score) — kept in this browser's localStorage so that a
  * reload resumes it. One entry per key, demo and task, under a namespaced storage key; what is
  * read back is only a suggestion: the state is validated like a link's (locked inputs at their

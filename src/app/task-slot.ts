@@ -1,8 +1,8 @@
 /**
- * The lab's place for a task (issue 10), always loaded — a small stand-in for the task machinery
+ * The lab's place for a task, always loaded — a small stand-in for the task machinery
  * (task-control.ts: the spec's validation, the goals, the checks, the session, the task bar,
- * storage), which a deep link without a task never needs before its first frame (issue 7: at
- * most 200 KB of JavaScript before the demo is drawn). The real {@link TaskControl} is loaded
+ * storage), which a deep link without a task never needs before its first frame (see
+ * module-source.ts). The real {@link TaskControl} is loaded
  * with `import()` the first time a task is opened — a link with `task=` (main.ts and embed.ts
  * start loading it beside the lab), `openTask`, the lab page's Tasks section (companions.ts
  * loads it with the picker) — and from then on everything here is passed on to it. Until then

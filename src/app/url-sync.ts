@@ -3,7 +3,7 @@
  * the lab follows it. Writes are trailing and throttled; during a gesture (a drag, a slider) the
  * address is written when it ends (Lab.commit flushes) or pauses for {@link GESTURE_PAUSE_MS}, not
  * while it moves: history.replaceState costs several milliseconds (tens on a phone), more than
- * a drag frame's whole budget (issue 12). A demo switch or the home link pushes a history entry, everything else replaces
+ * a drag frame's whole budget. A demo switch or the home link pushes a history entry, everything else replaces
  * the current one; back / forward (hashchange) re-open what the address says.
  */
 import type { DemoDefinition, DemoState } from '../demos/types';
