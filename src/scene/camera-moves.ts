@@ -1,5 +1,5 @@
 /**
- * Camera moves by steps, for the keyboard and the camera buttons (issue 11: everything a mouse
+ * Camera moves by steps, for the keyboard and the camera buttons (everything a mouse
  * does to the view, without a mouse): orbit the camera around its target, pan it sideways, zoom
  * it in or out. Each move is one discrete step, applied at once (no animation, so nothing moves
  * by itself for a reader who prefers reduced motion), and goes through the orbit controls'

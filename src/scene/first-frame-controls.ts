@@ -1,6 +1,6 @@
 /**
- * The view's orbit controls until three.js's OrbitControls has loaded (issue 7: a deep link's
- * JavaScript before its first frame stays under 200 KB, and drawing a frame needs no mouse).
+ * The view's orbit controls until three.js's OrbitControls has loaded: they are loaded after the
+ * first frame (see src/app/module-source.ts), since drawing a frame needs no mouse.
  * This stand-in holds what the shell sets and reads — the orbit target, the zoom limits, which
  * gestures are on — and does what `update()` does without a gesture: keep the distance within
  * the limits, look at the target, and say when the camera moved. So fit, getCamera / setCamera

@@ -1,7 +1,7 @@
 /**
  * Waiting for the first frame without hanging on it: a hidden page or frame (display: none, a
  * background tab, an off-screen cross-origin iframe) draws no frame, and what waits for its
- * first one — embed.html's connection to its parent page (issue 7) — must still run. (Its own
+ * first one — embed.html's connection to its parent page — must still run. (Its own
  * module, not ui/dom.ts: only embed.html needs it, and dom.ts is in the lab page's first bytes.)
  */
 import { afterNextFrame } from './dom';

@@ -1,5 +1,5 @@
 /**
- * The formula panel's place in the lab's first chunk (issue 7): what the lab asks of the formula
+ * The formula panel's place in the lab's first chunk: what the lab asks of the formula
  * panel — show a view, wait until it is typeset, the typesetting times — while the panel itself
  * (src/ui/formula-panel.ts, with its digit patching, src/ui/tex-patch.ts) loads just after the
  * first frame, as KaTeX does: a deep link draws its demo first and typesets after. The last view

@@ -1,5 +1,5 @@
 /**
- * The precision lens's marks in the scene (issue 9): where a method gets the answer
+ * The precision lens's marks in the scene: where a method gets the answer
  * qualitatively wrong — a false miss, a false hit, a hit behind P0, the wrong side, the wrong
  * sign — a red point with a short label ("textbook: false miss ✗") at the place the mistake is
  * about: the true hit a method missed, the point a method wrongly reports, or the test point p.

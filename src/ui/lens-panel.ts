@@ -1,5 +1,5 @@
 /**
- * The precision lens's companion panel (issue 9): for the current state of ray-sphere,
+ * The precision lens's companion panel: for the current state of ray-sphere,
  * ray-plane, ray-polygon, point-in-polygon or line-line, the main result three ways — the notes'
  * textbook formula in float64, the same in float32 (what a GPU shader gets) and our stable core —
  * next to the exact value, each with its error in ulps and bits lost (and, for a hit point, its

@@ -1,5 +1,5 @@
 /**
- * Which parts of the panel are on screen, so that a drag rewrites only those (issue 12).
+ * Which parts of the panel are on screen, so that a drag rewrites only those.
  *
  * During a drag of a handle the panel beside the scene is mostly out of sight: on a phone it is
  * below the picture, on a desktop the values and the fields are below the fold of its scroll

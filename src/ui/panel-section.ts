@@ -5,7 +5,7 @@
  *
  * A new companion panel (a task with a Check button, a precision lens, a traced image…) is
  *  1. a module in src/ui (or a layer it may import) exporting `createPanel: PanelFactory`;
- *  2. one line in src/app/companions.ts naming it, e.g. `task: () => import('../ui/task-panel')`;
+ *  2. one line in src/app/companions.ts naming it, e.g. `task: () => import('../ui/task-picker')`;
  *  3. in a demo's declaration, `panels: ['task']`.
  * The shell loads it lazily the first time a demo asks for it, and shows it between the values
  * and the inputs. It gets the state, the result and the readouts after every update, and may
@@ -52,7 +52,7 @@ export interface PanelContext {
    */
   refresh?(): void;
   /**
-   * The lab page's task picker (issue 10): opens a task of the demo shown — a built-in task's id
+   * The lab page's task picker: opens a task of the demo shown — a built-in task's id
    * or a spec's JSON text; null ends the task. Returns the problems when the task is refused
    * (nothing changes then), else an empty list. Absent where tasks cannot be picked.
    */

@@ -1,5 +1,5 @@
 /**
- * The task bar above the figure (issue 10): the prompt, Check, hints one at a time, Show
+ * The task bar above the figure: the prompt, Check, hints one at a time, Show
  * solution, Try again, the checks left, and the feedback of the last check in words. A view
  * only: src/app/task-control.ts owns the task session and calls {@link TaskPanel.show} with
  * what to show; the buttons call back. Everything is real buttons; the feedback and the hints

@@ -1,5 +1,5 @@
 /**
- * The lab page's "Tasks" section (issue 10), a companion panel (panel-section.ts) loaded the
+ * The lab page's "Tasks" section, a companion panel (panel-section.ts) loaded the
  * first time a demo is shown: pick one of the demo's built-in tasks, or paste a task spec (JSON)
  * to try it — its prompt, Check button and feedback then appear above the figure, the link in
  * the address bar carries `task=`, and "Copy embed code" puts the task into the embed.

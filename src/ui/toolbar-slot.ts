@@ -1,6 +1,6 @@
 /**
- * The scene's toolbar and help (toolbar.ts) are not needed to draw a demo's first frame (issue 7:
- * a deep link loads at most 200 KB of JavaScript before it draws), so they load just after it.
+ * The scene's toolbar and help (toolbar.ts) are not needed to draw a demo's first frame, so they load
+ * just after it (the first-frame budget: see src/app/module-source.ts).
  * Until then this stand-in keeps what the lab tells the toolbar (the dimension, the world, the
  * undo state, whether there are handles) and hands it over when the toolbar arrives; the drag
  * mode and the snap step are the toolbar's defaults (free drag, no snap) until the user picks

@@ -1,5 +1,5 @@
 /**
- * The ulp map on a canvas (issue 9; Kettner et al.'s "classroom examples" picture): 256 × 256
+ * The ulp map on a canvas (Kettner et al.'s "classroom examples" picture): 256 × 256
  * cells, each a pair of adjacent doubles (x, y) around a point of an edge, coloured by the sign
  * the naive float formula gives — and, since nothing may be told by colour alone, a cell whose
  * naive sign differs from the exact one is dark with a white ×; the exact sign's boundary (the
