@@ -1,5 +1,5 @@
 /**
- * The shape of a task a course page poses with a demo (issue 10): plain JSON, data only. A demo
+ * The shape of a task a course page poses with a demo: plain JSON, data only. A demo
  * declares its built-in tasks with these types (`tasks` in types.ts); src/tasks validates specs
  * from outside (`parseTaskSpec`), checks states against them (`checkTask`) and re-exports these
  * types. Types only: nothing here runs.

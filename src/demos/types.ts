@@ -130,14 +130,14 @@ export interface DemoDefinition<R = unknown> {
   /** The notes' worked example, as a partial state (merged over the defaults); `view` as above, for it (default: the demo's). */
   readonly preset?: { readonly label: string; readonly state: DemoState; readonly view?: Vec };
   /**
-   * Built-in tasks (issue 10; at least two per demo, ids unique): what a course page can ask the
+   * Built-in tasks (at least two per demo, ids unique): what a course page can ask the
    * student to do with this demo, in the notes' terms, checked against the readouts below. See
    * task-spec.ts; src/tasks validates and checks them.
    */
   readonly tasks?: readonly TaskSpec[];
   /**
-   * Code the demo needs for its complete result but not for its first picture (issue 7: a deep
-   * link draws before it is in), e.g. `() => import('./lib/tracer-trace')`; it resolves once
+   * Code the demo needs for its complete result but not for its first picture (a deep link
+   * draws before it is in: see src/app/module-source.ts), e.g. `() => import('./lib/tracer-trace')`; it resolves once
    * that code is there (the demo keeps it in a module-level cache of loaded code) and may be
    * called again (it then resolves at once).
    *
@@ -161,7 +161,7 @@ export interface DemoDefinition<R = unknown> {
   readouts(state: DemoState, result: R): Readonly<Record<string, Readout>>;
   /**
    * Pure: the picture in words, for the current state — the scene's text alternative for a
-   * reader who cannot see the canvas (issue 11). One to three plain-text sentences in the demo's
+   * reader who cannot see the canvas. One to three plain-text sentences in the demo's
    * own words, e.g. "The ray from P0 (−4, 3, 0) along v = ⟨2, 0, 0⟩ enters the sphere at t = 0.5,
    * P = (−3, 3, 0), and leaves at t = 4.5."; numbers through `numText` / `ptText` / `vecText`
    * (format.ts); a degenerate state is explained as in the formula's message.

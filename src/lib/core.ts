@@ -1,6 +1,6 @@
 /**
  * The library's math-only entry (`vector-geometry-lab/core`; dist/lib/core.js in the copied
- * folder): the core (src/core, pure math) plus the pure task checker (src/tasks, issue 10) — no
+ * folder): the core (src/core, pure math) plus the pure task checker (src/tasks) — no
  * three.js, no DOM, no runtime dependency at all, so it runs in Node 20 and in browsers. A
  * server (an LMS, a STACK question) re-checks a student's submitted state with the page's own
  * verdict:

@@ -44,7 +44,7 @@ export interface MountOptions {
   /** Which math axis points up on screen (default y). */
   up?: 'y' | 'z';
   /**
-   * A task to pose (issue 10): the id of one of the demo's built-in tasks (e.g. "graze"), a task
+   * A task to pose: the id of one of the demo's built-in tasks (e.g. "graze"), a task
    * spec object, or its JSON text. The demo then starts in the task's start state (with `state`
    * over it), shows the prompt and a Check button, and keeps the task's locked inputs fixed.
    */

@@ -1,5 +1,5 @@
 /**
- * The precision lens's declaration in a demo (issue 9): the `lens` toggle — an ordinary input, so
+ * The precision lens's declaration in a demo: the `lens` toggle — an ordinary input, so
  * links, undo and the fields treat it as any other — and the companion panel it opens. While it
  * is on, the state's numbers may reach ±1e15 (far scenes are the lens's point; see valueLimit in
  * src/demos/state.ts). The lens itself (src/lens, src/ui/lens-panel.ts) loads only once it is on.
