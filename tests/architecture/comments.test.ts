@@ -1,0 +1,81 @@
+// Comments in src/ explain why the code is as it is, in the present tense; the history of a
+// change (its issue, what the code used to do) belongs in the commit message. This test keeps
+// issue numbers out of src/: no file may contain "issue 7", "(issue 10)", "issue #12"… anywhere,
+// comments and strings included.
+import { describe, expect, it } from 'vitest';
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { join, relative, resolve } from 'node:path';
+
+const root = resolve(import.meta.dirname, '..', '..');
+const src = join(root, 'src');
+
+/** An issue reference: "issue 7", "Issue #10", "issue12". */
+const ISSUE_REFERENCE = /\bissue\s*#?\d+/i;
+
+/**
+ * Files other engineers are editing while this rule was brought in, skipped for now so that
+ * their branches merge cleanly: an entry is a path from the repository root, or a prefix ending
+ * in `*`. The lead empties this list once those branches are merged and the files cleaned.
+ */
+const PENDING_FILES: readonly string[] = [
+  'src/core/intersections/ray-polygon.ts',
+  'src/core/kernels/polygon.ts',
+  'src/core/batch/*',
+  'src/trace/*',
+  'src/ui/traced-image-panel.ts',
+  'src/ui/traced-image.ts',
+  'src/app/traced-image-api.ts',
+  'src/app/traced-demo.ts',
+  'src/scene/label-layout.ts',
+  'src/scene/labels.ts',
+  'src/scene/view.ts',
+  'src/scene/framing.ts',
+  'src/demos/ray-tracer.ts',
+  'src/demos/lib/tracer-*',
+  'src/lens/*',
+];
+
+function isPending(path: string): boolean {
+  return PENDING_FILES.some((entry) => (entry.endsWith('*') ? path.startsWith(entry.slice(0, -1)) : path === entry));
+}
+
+/** Every file under `dir`, as a path from the repository root with forward slashes. */
+function allFiles(dir: string): string[] {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    return statSync(path).isDirectory() ? allFiles(path) : [relative(root, path).split('\\').join('/')];
+  });
+}
+
+/** `path:line: text` for each line of the file that cites an issue. */
+function issueReferences(path: string): string[] {
+  return readFileSync(join(root, path), 'utf8')
+    .split('\n')
+    .flatMap((line, i) => (ISSUE_REFERENCE.test(line) ? [`${path}:${i + 1}: ${line.trim()}`] : []));
+}
+
+describe('comments in src/', () => {
+  it('recognises the forms an issue reference takes', () => {
+    for (const text of ['(issue 7)', 'issue 10: tasks', 'Issue #12', 'see issue#3', '// issue12']) {
+      expect(ISSUE_REFERENCE.test(text), text).toBe(true);
+    }
+    for (const text of ['an issue with overflow', 'tissue 7', 'issues', 'the issue: 7 ulps']) {
+      expect(ISSUE_REFERENCE.test(text), text).toBe(false);
+    }
+  });
+
+  it('skips only files that exist or folders of src/ (so a typo does not hide a file)', () => {
+    const files = allFiles(src);
+    for (const entry of PENDING_FILES) {
+      const prefix = entry.endsWith('*') ? entry.slice(0, -1) : null;
+      expect(prefix === null ? files.includes(entry) : files.some((f) => f.startsWith(prefix)), entry).toBe(true);
+    }
+  });
+
+  it('cite no issue numbers (history goes in commit messages)', () => {
+    const files = allFiles(src);
+    expect(files.length).toBeGreaterThan(100);
+    const found = files.filter((f) => !isPending(f)).flatMap(issueReferences);
+    expect(found).toEqual([]);
+  });
+});
