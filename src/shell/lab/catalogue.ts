@@ -14,7 +14,7 @@ export interface Catalogue {
 
 // One lazy chunk per demo module (the registry imports the same modules: they are shared).
 const demoModules = import.meta.glob<{ default?: DemoDefinition<any> }>([
-  '../demos/*.ts', '!../demos/registry.ts', '!../demos/types.ts', '!../demos/format.ts',
+  '../../demos/*.ts', '!../../demos/registry.ts', '!../../demos/types.ts', '!../../demos/format.ts',
 ]);
 
 let registry: Promise<Catalogue> | null = null;
@@ -31,7 +31,7 @@ export function loadCatalogue(): Promise<Catalogue> {
  * there is none.
  */
 export async function loadDemo(id: string): Promise<DemoDefinition<any> | null> {
-  const load = /^[a-z0-9-]+$/.test(id) ? demoModules[`../demos/${id}.ts`] : undefined;
+  const load = /^[a-z0-9-]+$/.test(id) ? demoModules[`../../demos/${id}.ts`] : undefined;
   if (load) {
     try {
       const demo = (await load()).default;
