@@ -7,10 +7,10 @@
  * `e(0) × e(1)`; for more vertices it does not fail when three consecutive vertices happen to be
  * collinear. Edge i's outward normal in the plane is `n(i) = e(i) × N`, `e(i) = p(i+1) − p(i)`.
  */
-import type { Vec, Vec3, Polygon, Built, Degenerate } from './types';
+import type { Vec, Vec2, Vec3, Polygon, Built, Degenerate } from './types';
 import { assertVec } from './validate';
 import { isAtMost, isNegligible } from './tolerance';
-import { crossSafe, crossUnchecked, degenerate, dotSafe, dotUnchecked, lengthUnchecked } from './vectors';
+import { cross, crossSafe, crossUnchecked, degenerate, dot, dotSafe, dotUnchecked, length, lengthUnchecked, vectorBetween } from './vectors';
 
 /** @internal Lifts a 2D point to z = 0; leaves 3D points alone. */
 export function lift(p: Vec): Vec3 {
@@ -199,5 +199,58 @@ export function halfSpaceTest(index: number, normal: Vec3, p: Vec3, onPlane: Vec
     value: dotSafe(normal, p),
     limit: dotSafe(normal, onPlane),
     passes: isAtMost(side, 0, scale),
+  };
+}
+
+/** {@link pointInConvexPolygonNotes}'s answer: the notes' normal N, every edge's n(i), and the tests. */
+export interface NotesContainment {
+  /** `N = e(0) × e(1)`. */
+  readonly N: Built<Vec3, 'too-few-vertices' | 'collinear'>;
+  /** `n(i) = e(i) × N`, in the polygon's plane (2D). */
+  readonly n: Built<Vec2[], 'too-few-vertices' | 'collinear'>;
+  readonly test: Containment;
+}
+
+/** Why e(0) × e(1) vanishes: a zero edge, or p(0), p(1), p(2) on one line (named P0, P1, P2 as in the notes). */
+function notesNormalProblem(P: readonly Vec2[]): string {
+  if (length(vectorBetween(P[0], P[1])) === 0) return 'P0 and P1 coincide, so e(0) = 0';
+  if (length(vectorBetween(P[1], P[2])) === 0) return 'P1 and P2 coincide, so e(1) = 0';
+  return 'P0, P1 and P2 lie on one line, so e(0) and e(1) are parallel';
+}
+
+/**
+ * The notes' own point-in-polygon test of a 2D polygon (SPEC topic 15), their normal and all:
+ * `N = e(0) × e(1)`, `n(i) = e(i) × N`, p inside iff `n(i) • p ≤ n(i) • p(i)` for every edge,
+ * each comparison up to the tolerance relative to `|n(i)| (|p| + |p(i)|)`. Unlike
+ * {@link pointInConvexPolygon} (the fan-sum normal, decided with unit normals) it fails when the
+ * first two edges are parallel (`reason: 'collinear'`), and a reflex corner at p(1) turns N
+ * against the vertex order and so every n(i) inward — both what the notes' formula does.
+ */
+export function pointInConvexPolygonNotes(p: Vec2, polygon: Polygon<Vec2>): NotesContainment {
+  assertPolygon('pointInConvexPolygonNotes', 'polygon', polygon);
+  if (polygon[0].length !== 2) throw new TypeError('pointInConvexPolygonNotes: polygon must hold 2D points (the notes test a polygon in the plane)');
+  assertVec('pointInConvexPolygonNotes', 'p', p, 2);
+  if (polygon.length < 3) {
+    const none = degenerate('too-few-vertices', 'a polygon needs at least 3 vertices');
+    return { N: none, n: none, test: none };
+  }
+  const P = polygon;
+  const e = P.map((q, i) => lift(vectorBetween(q, P[(i + 1) % P.length])));
+  const N = cross(e[0], e[1]);
+  if (isNegligible(length(N), length(e[0]) * length(e[1])) || length(N) === 0) {
+    const none = degenerate('collinear', `${notesNormalProblem(P)}, and the notes' normal N = e(0) × e(1) is the zero vector`);
+    return { N: none, n: none, test: none };
+  }
+  const normals = e.map((ei) => cross(ei, N));
+  const tests: HalfSpaceTest[] = normals.map((normal, index) => {
+    const value = dot(normal, lift(p));
+    const limit = dot(normal, lift(P[index]));
+    const size = length(normal) * (length(p) + length(P[index]));
+    return { index, normal, value, limit, passes: isAtMost(value, limit, size) };
+  });
+  return {
+    N: { kind: 'ok', value: N },
+    n: { kind: 'ok', value: normals.map((m): Vec2 => [m[0], m[1]]) },
+    test: { kind: tests.every((t) => t.passes) ? 'inside' : 'outside', tests },
   };
 }

@@ -1,9 +1,9 @@
 // SPEC topic 15: is a point inside a convex polygon? One half-plane test per edge.
 import {
-  add, normalize, scale, angleBetween, cross, dot, edgeOutwardNormals, isAtMost, isNegligible, length, pointInConvexPolygon,
-  polygonNormal, signedParallelogramArea, vectorBetween,
+  add, normalize, scale, angleBetween, edgeOutwardNormals, isNegligible, length, pointInConvexPolygon,
+  pointInConvexPolygonNotes, polygonNormal, signedParallelogramArea, vectorBetween,
 } from '../core';
-import type { Built, Containment, HalfSpaceTest, Vec2, Vec3 } from '../core';
+import type { Built, Containment, Vec2, Vec3 } from '../core';
 import type { Drawable } from '../scene/drawables';
 import { defineDemo } from './types';
 import type { FormulaLine } from './types';
@@ -43,38 +43,6 @@ interface PolygonResult {
 }
 
 const lift = (v: Vec2): Vec3 => [v[0], v[1], 0];
-
-/** Why e(0) × e(1) vanishes: a zero edge, or P0, P1, P2 on one line. */
-function notesNormalProblem(P: readonly Vec2[]): string {
-  if (length(vectorBetween(P[0], P[1])) === 0) return 'P0 and P1 coincide, so e(0) = 0';
-  if (length(vectorBetween(P[1], P[2])) === 0) return 'P1 and P2 coincide, so e(1) = 0';
-  return 'P0, P1 and P2 lie on one line, so e(0) and e(1) are parallel';
-}
-
-/**
- * The notes' test (SPEC topic 15) with their normal: N = e(0) × e(1), n(i) = e(i) × N, p inside
- * iff n(i) • p ≤ n(i) • P(i) for every edge (up to the core tolerance), all with core cross and dot.
- */
-function notesTest(P: readonly Vec2[], p: Vec2): Pick<PolygonResult, 'N' | 'n' | 'test'> {
-  const e = P.map((q, i) => lift(vectorBetween(q, P[(i + 1) % P.length])));
-  const N = cross(e[0], e[1]);
-  if (isNegligible(length(N), length(e[0]) * length(e[1])) || length(N) === 0) {
-    const none = { kind: 'degenerate', reason: 'collinear', message: `${notesNormalProblem(P)}, and the notes' normal N = e(0) × e(1) is the zero vector` } as const;
-    return { N: none, n: none, test: none };
-  }
-  const normals = e.map((ei) => cross(ei, N));
-  const tests: HalfSpaceTest[] = normals.map((normal, index) => {
-    const value = dot(normal, lift(p));
-    const limit = dot(normal, lift(P[index]));
-    const size = length(normal) * (length(p) + length(P[index]));
-    return { index, normal, value, limit, passes: isAtMost(value, limit, size) };
-  });
-  return {
-    N: { kind: 'ok', value: N },
-    n: { kind: 'ok', value: normals.map((m): Vec2 => [m[0], m[1]]) },
-    test: { kind: tests.every((t) => t.passes) ? 'inside' : 'outside', tests },
-  };
-}
 
 /** Orientation, reflex corners and winding of the vertex order, from core signed areas and angles. */
 export function polygonShape(P: readonly Vec2[], Nz: number): PolygonShape {
@@ -197,7 +165,7 @@ export default defineDemo<PolygonResult>({
     if (state.N === 'fan') {
       return { mode: 'fan', P, N: fan, n: edgeOutwardNormals(P), test: pointInConvexPolygon(p, P), shape, flipped: false };
     }
-    const notes = notesTest(P, p);
+    const notes = pointInConvexPolygonNotes(p, P);
     const flipped = notes.N.kind === 'ok' && fan.kind === 'ok' && Math.sign(notes.N.value[2]) !== Math.sign(fan.value[2]);
     return { mode: 'notes', P, ...notes, shape, flipped };
   },

@@ -2,8 +2,8 @@
 // a convex polygon — against an independent crossing-number test on random convex polygons.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { polygonNormal, edgeOutwardNormals, pointInConvexPolygon } from '../../src/core';
-import type { Vec, Vec3, Polygon } from '../../src/core';
+import { polygonNormal, edgeOutwardNormals, pointInConvexPolygon, pointInConvexPolygonNotes } from '../../src/core';
+import type { Vec, Vec2, Vec3, Polygon } from '../../src/core';
 import {
   ok, expectMisuse, NON_FINITE, seeded, norm, dotOf, crossOf, subOf, rotation3, rowTimes, vec3,
   extreme, extremeVec3, expectNoNaN, expectAllFinite, expectCloseVec,
@@ -193,12 +193,50 @@ describe('pointInConvexPolygon', () => {
   );
 });
 
+describe("pointInConvexPolygonNotes: the notes' normal N = e(0) × e(1)", () => {
+  const sq = square as Vec2[];
+  it("decides as pointInConvexPolygon for a counter-clockwise convex polygon, with the notes' n(i) and values", () => {
+    const r = pointInConvexPolygonNotes([3, 1], sq);
+    expect(r.N).toEqual({ kind: 'ok', value: [0, 0, 4] });
+    expect(r.n).toEqual({ kind: 'ok', value: [[0, -8], [8, 0], [0, 8], [-8, 0]] });
+    if (r.test.kind === 'degenerate') throw new Error('unexpected degenerate');
+    expect(r.test.kind).toBe('outside');
+    expect(r.test.tests[1]).toEqual({ index: 1, normal: [8, 0, 0], value: 24, limit: 16, passes: false });
+    expect(pointInConvexPolygonNotes([1, 1], sq).test.kind).toBe('inside');
+    expect(pointInConvexPolygonNotes([2, 1], sq).test.kind).toBe('inside'); // on the edge: ≤
+  });
+  it('agrees with the crossing-number test on random counter-clockwise convex polygons (points away from the boundary)', () => {
+    fc.assert(fc.property(convexCase, ({ poly, p, inside }) => {
+      const r = pointInConvexPolygonNotes(p as Vec2, poly as Vec2[]);
+      expect(r.test.kind).toBe(inside ? 'inside' : 'outside');
+    }), { ...seeded(6010), numRuns: 300 });
+  });
+  it('a clockwise polygon works too (e(i) and N both turn); a reflex corner at P1 turns every n(i) inward, as the formula does', () => {
+    expect(pointInConvexPolygonNotes([1, 1], [...sq].reverse()).test.kind).toBe('inside');
+    expect(pointInConvexPolygonNotes([3, 1], [...sq].reverse()).test.kind).toBe('outside');
+    const r = pointInConvexPolygonNotes([1, 1.5], [[0, 0], [1, 0.5], [2, 0], [2, 2], [0, 2]]);
+    expect(r.N).toEqual({ kind: 'ok', value: [0, 0, -1] });
+    if (r.test.kind === 'degenerate') throw new Error('unexpected degenerate');
+    expect(r.test.tests.every((t) => !t.passes)).toBe(true);
+  });
+  it("fails when e(0) × e(1) = 0, saying why (where the fan sum would not)", () => {
+    const r = pointInConvexPolygonNotes([1, 1], [[0, 0], [1, 0], [2, 0], [2, 2], [0, 2]]);
+    expect(r.test).toEqual({ kind: 'degenerate', reason: 'collinear', message: "P0, P1 and P2 lie on one line, so e(0) and e(1) are parallel, and the notes' normal N = e(0) × e(1) is the zero vector" });
+    expect(r.N).toBe(r.test);
+    expect(pointInConvexPolygon([1, 1], [[0, 0], [1, 0], [2, 0], [2, 2], [0, 2]]).kind).toBe('inside');
+    expect(pointInConvexPolygonNotes([1, 1], [[0, 0], [0, 0], [2, 0], [2, 2]]).test).toMatchObject({ message: /^P0 and P1 coincide/ });
+    expect(pointInConvexPolygonNotes([1, 1], [[0, 0], [2, 0], [2, 0], [2, 2]]).test).toMatchObject({ message: /^P1 and P2 coincide/ });
+    expect(pointInConvexPolygonNotes([0, 0], [[0, 0], [1, 1]]).test).toMatchObject({ kind: 'degenerate', reason: 'too-few-vertices' });
+  });
+});
+
 describe('misuse throws, naming the function and the argument', () => {
   const cases: [string, string, () => unknown][] = [];
   const fns = {
     polygonNormal: (poly: Polygon<Vec>) => polygonNormal(poly),
     edgeOutwardNormals: (poly: Polygon<Vec>) => edgeOutwardNormals(poly),
     pointInConvexPolygon: (poly: Polygon<Vec>) => pointInConvexPolygon(poly?.[0] ?? [0, 0], poly),
+    pointInConvexPolygonNotes: (poly: Polygon<Vec>) => pointInConvexPolygonNotes([0, 0], poly as Polygon<Vec2>),
   };
   for (const [fn, f] of Object.entries(fns)) {
     cases.push([fn, 'polygon', () => f([])]);
@@ -214,6 +252,9 @@ describe('misuse throws, naming the function and the argument', () => {
   cases.push(['pointInConvexPolygon', 'p', () => pointInConvexPolygon([1, 1, 1], square)]);
   cases.push(['pointInConvexPolygon', 'p', () => pointInConvexPolygon([1, 1], square3)]);
   for (const bad of NON_FINITE) cases.push(['pointInConvexPolygon', 'p', () => pointInConvexPolygon([bad, 1], square)]);
+  cases.push(['pointInConvexPolygonNotes', 'polygon', () => pointInConvexPolygonNotes([1, 1], square3 as unknown as Polygon<Vec2>)]);
+  cases.push(['pointInConvexPolygonNotes', 'p', () => pointInConvexPolygonNotes([1, 1, 1] as unknown as Vec2, square as unknown as Polygon<Vec2>)]);
+  for (const bad of NON_FINITE) cases.push(['pointInConvexPolygonNotes', 'p', () => pointInConvexPolygonNotes([bad, 1], square as unknown as Polygon<Vec2>)]);
   it.each(cases.map(([fn, arg, thunk], i) => ({ i, fn, arg, thunk })))('#$i $fn names $arg', ({ fn, arg, thunk }) => {
     expectMisuse(thunk, fn, arg);
   });
