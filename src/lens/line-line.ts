@@ -9,9 +9,8 @@
  */
 import type { Line, Vec3 } from '../core/types';
 import { exactClosestPoints, exactDecimal, qDistance, qVec3, surdToDouble, type ExactLinesResult, type QVec3 } from '../core/exact';
-import lineLineDemo from '../demos/line-line';
+import { intersectLines } from '../core/intersections/line-line';
 import { numberText } from '../core/display';
-import type { DemoState } from '../demos/types';
 import { addScaled3, cross3, dot3, F32, F64, load, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import type { LensReport, LensVerdict, MethodId } from './types';
@@ -42,6 +41,12 @@ interface Rays {
   readonly secondIsRay: boolean;
 }
 
+/** What the line-line lens measures: `P0 + t v0` and `P1 + s v1`, each a line or a ray (t ≥ 0, s ≥ 0). */
+export interface LineLineLensInput extends Rays {
+  readonly first: Line<Vec3>;
+  readonly second: Line<Vec3>;
+}
+
 /**
  * The notes' formula (SPEC topic 23) verbatim in the format of `ar`: `N = v0 × v1`,
  * `n1 = v1 × N`, `t = (n1 • P1 − n1 • P0) / (n1 • v0)`, `n0 = v0 × N`,
@@ -65,12 +70,12 @@ export function textbookLines(ar: Arith, first: Line<Vec3>, second: Line<Vec3>, 
   return (rays.firstIsRay && t < 0) || (rays.secondIsRay && s < 0) ? { kind: 'behind-origin', t, s, point } : { kind: 'hit', t, s, point };
 }
 
-/** The core's answer (the demo's own compute). */
-function stableOutcome(d: ReturnType<typeof lineLineDemo.compute>): LinesOutcome {
-  const res = d.result;
+/** The core's answer: the line-line demo's call. */
+function stableOutcome({ first, second, firstIsRay, secondIsRay }: LineLineLensInput): LinesOutcome {
+  const res = intersectLines(first, second, { firstIsRay, secondIsRay });
   if (res.kind === 'hit') return { kind: 'hit', t: res.t, s: res.s, point: res.point };
   if (res.reason === 'behind-origin') {
-    const o = d.first.origin, v = d.first.direction, t = res.t;
+    const o = first.origin, v = first.direction, t = res.t;
     return { kind: 'behind-origin', t, s: res.s, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]] };
   }
   if (res.reason === 'skew') return { kind: 'skew-only', distance: res.distance };
@@ -120,11 +125,11 @@ function finding(method: MethodId, m: LinesOutcome, exact: ExactLinesResult, exa
   return findingOf(method, describe(m), m.kind === 'hit' || m.kind === 'behind-origin' ? m : null, distance, linesVerdict(method, m, exact));
 }
 
-/** The lens of the line-line demo for a state (its flattening and ray toggles included). */
-export function lineLineLens(state: DemoState): LensReport {
-  const d = lineLineDemo.compute(state);
-  const rays: Rays = { firstIsRay: d.firstIsRay, secondIsRay: d.secondIsRay };
-  const exact = exactClosestPoints(d.first, d.second, rays);
+/** The lens of two lines (or rays). */
+export function lineLineLens(input: LineLineLensInput): LensReport {
+  const { first, second } = input;
+  const rays: Rays = { firstIsRay: input.firstIsRay, secondIsRay: input.secondIsRay };
+  const exact = exactClosestPoints(first, second, rays);
   const has = 't' in exact;
   let answer: string;
   if (exact.kind === 'hit') answer = `cross at t = ${exactDecimal(exact.t, 12)}, s = ${exactDecimal(exact.s, 12)}`;
@@ -140,9 +145,9 @@ export function lineLineLens(state: DemoState): LensReport {
       exact: exactView(answer, has ? exact.t : null, point),
     },
     [
-      finding('textbook', textbookLines(F64, d.first, d.second, rays), exact, point),
-      finding('float32', textbookLines(F32, d.first, d.second, rays), exact, point),
-      finding('stable', stableOutcome(d), exact, point),
+      finding('textbook', textbookLines(F64, first, second, rays), exact, point),
+      finding('float32', textbookLines(F32, first, second, rays), exact, point),
+      finding('stable', stableOutcome(input), exact, point),
     ],
     has ? exact.t : null,
   );

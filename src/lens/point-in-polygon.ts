@@ -5,17 +5,24 @@
  * with its own inside decision and 1e-12 tolerance) — against the exact value; every edge's
  * sign; verdicts for a wrong side (inside called outside or back) and a wrong sign.
  */
-import type { Vec2, Vec3 } from '../core/types';
+import type { Built, Vec2, Vec3 } from '../core/types';
 import { dot, sub } from '../core/vectors';
 import { exactDecimal, exactHalfSpaceSigns, qToDouble, type ExactContainment, type ExactHalfSpaceTest, type ExactNormalRule } from '../core/exact';
-import pointInPolygonDemo from '../demos/point-in-polygon';
+import { edgeOutwardNormals, pointInConvexPolygon, pointInConvexPolygonNotes, type Containment } from '../core/polygons';
 import { minusSign, numberText } from '../core/display';
-import type { DemoState } from '../demos/types';
 import { F32, F64, load, type Arith } from './arith';
 import { exactView, report, who, type MethodFinding } from './measure';
 import { edgeTable, fanNormal, firstEdgesNormal, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
 import type { LensReport, LensVerdict, MethodId } from './types';
 import { edgeMapCentre, ulpMap, type UlpMap } from './ulp-map';
+
+/** What the point-in-polygon lens measures: p, the convex polygon, and how N is found. */
+export interface PointInPolygonLensInput {
+  readonly p: Vec2;
+  readonly polygon: readonly Vec2[];
+  /** The notes' N = e(0) × e(1) (`'first-edges'`) or the fan sum (`'fan'`): the textbook formula, the core and the exact test all use it. */
+  readonly normal: ExactNormalRule;
+}
 
 /**
  * The notes' tests of p against the polygon (SPEC topic 15) in the format of `ar`, with the
@@ -26,9 +33,11 @@ export function textbookPointInPolygon(ar: Arith, p: Vec2, polygon: readonly Vec
   return floatEdgeTests(ar, load(ar, p), pts, normal === 'fan' ? fanNormal(ar, pts) : firstEdgesNormal(ar, pts));
 }
 
-/** The normal rule the demo's state asks for (its choice `N`: 'notes' or 'fan'). */
-function normalRule(state: DemoState): ExactNormalRule {
-  return state.N === 'fan' ? 'fan' : 'first-edges';
+/** The core's edge normals and test, with the same N (the point-in-polygon demo's calls for its two choices). */
+function coreTest({ p, polygon, normal }: PointInPolygonLensInput): { n: Built<Vec2[], string>; test: Containment } {
+  if (normal === 'fan') return { n: edgeOutwardNormals(polygon), test: pointInConvexPolygon(p, polygon) };
+  const notes = pointInConvexPolygonNotes(p, polygon);
+  return { n: notes.n, test: notes.test };
 }
 
 /** The edge whose line p is nearest on the inner side, or farthest outside: max of `side / |n(i)|` (exact, rounded for the choice). */
@@ -81,12 +90,10 @@ export function pointVerdict(
   };
 }
 
-/** The lens of the point-in-polygon demo for a state. */
-export function pointInPolygonLens(state: DemoState): LensReport {
-  const d = pointInPolygonDemo.compute(state);
-  const p = state.p as unknown as Vec2;
-  const P = d.P;
-  const rule = normalRule(state);
+/** The lens of a point and a convex polygon. */
+export function pointInPolygonLens(input: PointInPolygonLensInput): LensReport {
+  const { p, polygon: P, normal: rule } = input;
+  const d = coreTest(input);
   const exact = exactHalfSpaceSigns(p, P, { normal: rule });
   const quantityOf = (k: number | string) => `n(${k}) • p − n(${k}) • P${k}, the half-plane test of edge ${k}, the edge nearest p (> 0: outside it)`;
   const quantity = quantityOf('k');
@@ -134,7 +141,7 @@ export function pointInPolygonLens(state: DemoState): LensReport {
   );
 }
 
-/** Options of {@link pointInPolygonUlpMap}. */
+/** Options of {@link pointInPolygonUlpMapOf}. */
 export interface PolygonUlpMapOptions {
   /** The edge (default: the one nearest p, as the lens's main result). */
   readonly edge?: number;
@@ -145,13 +152,11 @@ export interface PolygonUlpMapOptions {
 }
 
 /**
- * The ulp map of the point-in-polygon demo: the grid of adjacent doubles around the point of an
+ * The ulp map of a point-in-polygon lens input: the grid of adjacent doubles around the point of an
  * edge nearest p, each cell's naive and exact sign (see ulpMap). Null when the polygon has no area.
  */
-export function pointInPolygonUlpMap(state: DemoState, options: PolygonUlpMapOptions = {}): (UlpMap & { readonly edge: number }) | null {
-  const P = pointInPolygonDemo.compute(state).P;
-  const p = state.p as unknown as Vec2;
-  const rule = normalRule(state);
+export function pointInPolygonUlpMapOf(input: PointInPolygonLensInput, options: PolygonUlpMapOptions = {}): (UlpMap & { readonly edge: number }) | null {
+  const { p, polygon: P, normal: rule } = input;
   const exact = exactHalfSpaceSigns(p, P, { normal: rule });
   if (exact.kind === 'degenerate') return null;
   const edge = options.edge ?? decisiveEdge(exact.tests);

@@ -11,12 +11,21 @@ import {
   exactDecimal, exactPlaneDistance, exactPlaneThrough, exactRayPlane, qToDouble, surdToDouble,
   type ExactPlane, type ExactRayPlaneResult, type Rational,
 } from '../core/exact';
-import rayPlaneDemo from '../demos/ray-plane';
+import { planeFromPointNormal } from '../core/planes';
+import { intersectRayPlane } from '../core/intersections/ray-plane';
 import { numberText } from '../core/display';
-import type { DemoState } from '../demos/types';
 import { addScaled3, dot3, F32, F64, load, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import type { LensReport, LensVerdict, MethodId } from './types';
+
+/** What the ray-plane lens measures: the ray, and the plane through a point Q with normal N (`D = N • Q`). */
+export interface RayPlaneLensInput {
+  readonly ray: Ray;
+  /** Q. */
+  readonly point: Vec3;
+  /** N, as given (not normalized). */
+  readonly normal: Vec3;
+}
 
 /** A method's answer to "where does the ray meet the plane": t (also when negative) or why not. */
 export type PlaneOutcome =
@@ -133,14 +142,18 @@ function finding(method: MethodId, m: PlaneOutcome, exact: ExactRayPlaneResult, 
   return findingOf(method, describe(m), crossingOf(m), planeDistance(plane), planeVerdict(method, m, exact, 'the plane', tolerance));
 }
 
-/** The lens of the ray-plane demo for a state. */
-export function rayPlaneLens(state: DemoState): LensReport {
-  const d = rayPlaneDemo.compute(state);
-  const ray = d.ray;
-  const Q = state.Q as unknown as Vec3, N = state.N as unknown as Vec3;
+/** The core's answer: the plane through Q, then the ray meets it (the ray-plane demo's two calls). */
+function stableOutcome({ ray, point, normal }: RayPlaneLensInput): PlaneOutcome {
+  const built = planeFromPointNormal(point, normal);
+  return built.kind === 'ok' ? planeOutcomeOf(intersectRayPlane(ray, built.value), ray) : { kind: 'degenerate', why: 'N = 0: no plane' };
+}
+
+/** The lens of a ray and the plane through Q with normal N. */
+export function rayPlaneLens(input: RayPlaneLensInput): LensReport {
+  const { ray, point: Q, normal: N } = input;
   const plane = exactPlaneThrough(Q, N);
   const exact = exactRayPlane(ray, plane);
-  const stable: PlaneOutcome = d.result ? planeOutcomeOf(d.result, ray) : { kind: 'degenerate', why: 'N = 0: no plane' };
+  const stable = stableOutcome(input);
   const tb = (ar: Arith) => {
     const p = textbookPlane(ar, Q, N);
     return textbookRayPlane(ar, ray, p.normal, p.D);

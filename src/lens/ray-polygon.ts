@@ -10,14 +10,25 @@ import {
   exactDecimal, exactFanNormal, exactRayPolygon, qDot, qToDouble, qVec3, qVIsZero,
   type ExactContainment, type ExactPlane, type ExactRayPolygonResult,
 } from '../core/exact';
-import rayPolygonDemo from '../demos/ray-polygon';
+import { pointInConvexPolygon, polygonNormal, type Containment } from '../core/polygons';
+import { planeFromPointNormal } from '../core/planes';
+import { intersectRayPlane, type RayPlaneResult } from '../core/intersections/ray-plane';
+import { intersectRayPolygon, type RayPolygonResult } from '../core/intersections/ray-polygon';
 import { numberText } from '../core/display';
-import type { DemoState } from '../demos/types';
 import { dot3, F32, F64, load, sign, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import { edgeName, edgeTable, fanNormal, firstWrongEdge, floatEdgeTests, withinEdgeTolerance, type FloatEdgeTest } from './polygon-tests';
 import { crossingOf, exactPlaneAnswer, planeDistance, planeOutcomeOf, planeVerdict, textbookRayPlane, withinParallelTolerance, type PlaneOutcome } from './ray-plane';
 import type { LensReport, LensVerdict, MethodId } from './types';
+
+/** What the ray-polygon lens measures: the ray and a planar convex polygon. */
+export interface RayPolygonLensInput {
+  readonly ray: Ray;
+  /** The polygon's vertices, in order. */
+  readonly vertices: readonly Vec3[];
+  /** The core's option: a ray lying in the polygon's plane is intersected with its edges. */
+  readonly reportInPlane: boolean;
+}
 
 /** A method's answer: its plane step, and (when the plane is hit) its edge tests. */
 export interface PolygonOutcome {
@@ -39,11 +50,35 @@ export function textbookRayPolygon(ar: Arith, ray: Ray, vertices: readonly Vec3[
   return { plane, tests, inside: tests.every((t) => t.passes) };
 }
 
-/** The core's answer (the demo's own compute). */
-function stableOutcome(d: ReturnType<typeof rayPolygonDemo.compute>): PolygonOutcome {
-  const onPlane: PlaneOutcome = d.plane ? planeOutcomeOf(d.plane, d.ray) : { kind: 'degenerate', why: d.result.kind === 'miss' ? d.result.message : 'no plane' };
-  // A hit reports the polygon's own t (computed relative to its first vertex, issue 8), which can
-  // differ in the last bits from the t of the ray–plane step the demo shows beside it.
+/** The core's results: the intersection, its plane step and the edge tests of the point it found. */
+interface CoreRayPolygon {
+  readonly result: RayPolygonResult;
+  /** Null when the polygon has no plane. */
+  readonly plane: RayPlaneResult | null;
+  readonly tests: Containment | null;
+}
+
+/** The core's calls, as the ray-polygon demo makes them. */
+function coreRayPolygon({ ray, vertices, reportInPlane }: RayPolygonLensInput): CoreRayPolygon {
+  const n = polygonNormal(vertices);
+  // As in the demo: a normal that is not finite (a polygon below the floating-point range) counts as no polygon.
+  const broken = n.kind === 'ok' && !n.value.every(Number.isFinite);
+  const result: RayPolygonResult = broken
+    ? { kind: 'miss', reason: 'degenerate', message: 'the polygon is too small for the floating-point range: its normal cannot be computed' }
+    : intersectRayPolygon(ray, vertices, { reportInPlane });
+  const built = n.kind === 'ok' && !broken ? planeFromPointNormal(vertices[0], n.value) : null;
+  const plane = built?.kind === 'ok' ? intersectRayPlane(ray, built.value) : null;
+  // The hit point when there is one (the core decides relative to the polygon, so it can differ
+  // from the plane point in the last bits), else the plane point that missed.
+  const at = result.kind === 'hit' ? result.point : plane?.kind === 'hit' ? plane.point : null;
+  return { result, plane, tests: at ? pointInConvexPolygon(at, vertices) : null };
+}
+
+/** The core's answer as an outcome. */
+function stableOutcome(d: CoreRayPolygon, ray: Ray): PolygonOutcome {
+  const onPlane: PlaneOutcome = d.plane ? planeOutcomeOf(d.plane, ray) : { kind: 'degenerate', why: d.result.kind === 'miss' ? d.result.message : 'no plane' };
+  // A hit reports the polygon's own t (computed relative to its first vertex), which can differ
+  // in the last bits from the t of the ray–plane step.
   const hit = d.result.kind === 'hit' && !d.result.inPlane ? d.result : null;
   const plane: PlaneOutcome = hit && onPlane.kind === 'hit' ? { kind: 'hit', t: hit.t, point: hit.point } : onPlane;
   const tests = d.tests && d.tests.kind !== 'degenerate' && plane.kind === 'hit'
@@ -104,11 +139,11 @@ function polygonPlane(vertices: readonly Vec3[]): ExactPlane | null {
   return qVIsZero(normal) ? null : { normal, d: qDot(normal, pts[0]) };
 }
 
-/** The lens of the ray-polygon demo for a state. */
-export function rayPolygonLens(state: DemoState): LensReport {
-  const d = rayPolygonDemo.compute(state);
-  const { ray, vertices } = d;
-  const exact = exactRayPolygon(ray, vertices, { reportInPlane: state.reportInPlane === true });
+/** The lens of a ray and a convex polygon. */
+export function rayPolygonLens(input: RayPolygonLensInput): LensReport {
+  const { ray, vertices } = input;
+  const d = coreRayPolygon(input);
+  const exact = exactRayPolygon(ray, vertices, { reportInPlane: input.reportInPlane });
   const ep = exact.plane;
   const value = exact.kind === 'hit' ? exact.t : ep && 't' in ep ? ep.t : null;
   const point = exact.kind === 'hit' ? exact.point : ep && 'point' in ep ? ep.point : null;
@@ -120,7 +155,7 @@ export function rayPolygonLens(state: DemoState): LensReport {
   else answer = ep ? exactPlaneAnswer(ep, "the polygon's plane") : exact.message;
   const tb64 = textbookRayPolygon(F64, ray, vertices);
   const tb32 = textbookRayPolygon(F32, ray, vertices);
-  const stable = stableOutcome(d);
+  const stable = stableOutcome(d, ray);
   const edges = c && c.kind !== 'degenerate' && tb64.tests && tb32.tests && stable.tests && ep?.kind === 'hit'
     ? edgeTable(c.tests, tb64.tests, tb32.tests, d.tests && d.tests.kind !== 'degenerate' ? d.tests.tests : [])
     : undefined;

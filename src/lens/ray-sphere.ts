@@ -11,12 +11,19 @@ import {
   exactDecimal, exactRaySphere, exactSphereSurfaceDistance, qFromDouble, surdAddRational, surdScale, surdToDouble,
   type ExactRaySphereResult, type Surd,
 } from '../core/exact';
-import raySphereDemo from '../demos/ray-sphere';
+import { intersectRaySphere, intersectRaySphereGeometric } from '../core/intersections/ray-sphere';
 import { numberText } from '../core/display';
-import type { DemoState } from '../demos/types';
 import { addScaled3, dot3, F32, F64, load, scale3, sub3, type Arith } from './arith';
 import { exactView, findingOf, report, who, type MethodFinding } from './measure';
 import type { LensReport, LensVerdict, MethodId } from './types';
+
+/** What the ray-sphere lens measures: the ray, the sphere, and which of the notes' methods (the core runs the same one). */
+export interface RaySphereLensInput {
+  readonly ray: Ray;
+  readonly sphere: Sphere;
+  /** The quadratic (SPEC topic 18) or the geometric method (topic 19). */
+  readonly method: 'algebraic' | 'geometric';
+}
 
 /** A method's answer: the smallest root t ≥ 0 (and which root it is), or why it has none. */
 export type SphereOutcome =
@@ -71,14 +78,12 @@ export function textbookGeometric(ar: Arith, ray: Ray, sphere: Sphere): SphereOu
   return pick(ar, o, v, r(r(s - h) / lv), r(r(s + h) / lv));
 }
 
-/** The core's answer (the demo's own compute) as an outcome. */
-function stableOutcome(state: DemoState): { outcome: SphereOutcome; ray: Ray; sphere: Sphere; geometric: boolean } {
-  const d = raySphereDemo.compute(state);
-  const res = d.result;
-  const outcome: SphereOutcome = res.kind === 'hit'
+/** The core's answer as an outcome: the same call the ray-sphere demo makes for its method. */
+function stableOutcome({ ray, sphere, method }: RaySphereLensInput): SphereOutcome {
+  const res = method === 'geometric' ? intersectRaySphereGeometric(ray, sphere) : intersectRaySphere(ray, sphere);
+  return res.kind === 'hit'
     ? { kind: 'hit', t: res.t, root: res.inside ? 'far' : 'near', point: res.point }
     : { kind: 'miss', reason: res.reason, why: res.message };
-  return { outcome, ray: d.ray, sphere: d.sphere, geometric: d.method === 'geometric' };
 }
 
 /** What is qualitatively wrong with a method's outcome, or null. */
@@ -111,10 +116,11 @@ function finding(method: MethodId, m: SphereOutcome, exact: ExactRaySphereResult
   return findingOf(method, describe(m), m.kind === 'hit' ? m : null, distance, sphereVerdict(method, m, exact));
 }
 
-/** The lens of the ray-sphere demo for a state (the demo's own inputs and method choice). */
-export function raySphereLens(state: DemoState): LensReport {
-  const { outcome, ray, sphere, geometric } = stableOutcome(state);
-  const textbook = geometric ? textbookGeometric : textbookQuadratic;
+/** The lens of a ray and a sphere, with the notes' method the ray-sphere demo has chosen. */
+export function raySphereLens(input: RaySphereLensInput): LensReport {
+  const { ray, sphere } = input;
+  const outcome = stableOutcome(input);
+  const textbook = input.method === 'geometric' ? textbookGeometric : textbookQuadratic;
   const exact = exactRaySphere(ray, sphere);
   const hit = exact.kind === 'hit' ? exact : null;
   let answer: string;

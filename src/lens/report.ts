@@ -1,15 +1,25 @@
 /**
- * The lens of any demo it knows: one entry point for the lens UI (`lensReport(demo, state)`).
+ * The lens of any demo it knows: one entry point ({@link lensReportOf}), each lens with its own
+ * plain input (the geometry and the demo's method choices). Reading those inputs from a demo's
+ * state is the caller's business (src/ui/lens-states.ts), so the lens depends on src/core only.
  */
-import type { DemoState } from '../demos/types';
-import { lineLineLens } from './line-line';
-import { pointInPolygonLens } from './point-in-polygon';
-import { rayPlaneLens } from './ray-plane';
-import { rayPolygonLens } from './ray-polygon';
-import { raySphereLens } from './ray-sphere';
+import { lineLineLens, type LineLineLensInput } from './line-line';
+import { pointInPolygonLens, type PointInPolygonLensInput } from './point-in-polygon';
+import { rayPlaneLens, type RayPlaneLensInput } from './ray-plane';
+import { rayPolygonLens, type RayPolygonLensInput } from './ray-polygon';
+import { raySphereLens, type RaySphereLensInput } from './ray-sphere';
 import type { LensDemoId, LensReport } from './types';
 
-const LENSES: Readonly<Record<LensDemoId, (state: DemoState) => LensReport>> = {
+/** Each demo's lens input. */
+export interface LensInputs {
+  readonly 'ray-sphere': RaySphereLensInput;
+  readonly 'ray-plane': RayPlaneLensInput;
+  readonly 'ray-polygon': RayPolygonLensInput;
+  readonly 'point-in-polygon': PointInPolygonLensInput;
+  readonly 'line-line': LineLineLensInput;
+}
+
+const LENSES: { readonly [D in LensDemoId]: (input: LensInputs[D]) => LensReport } = {
   'ray-sphere': raySphereLens,
   'ray-plane': rayPlaneLens,
   'ray-polygon': rayPolygonLens,
@@ -25,10 +35,7 @@ export function hasLens(demo: string): demo is LensDemoId {
   return Object.prototype.hasOwnProperty.call(LENSES, demo);
 }
 
-/**
- * The lens report for a demo state (a complete state: the demo's defaults merged with its
- * inputs, as the shell holds it). Pure; never throws for a finite state.
- */
-export function lensReport(demo: LensDemoId, state: DemoState): LensReport {
-  return LENSES[demo](state);
+/** The lens report of a demo's input. Pure; never throws for finite inputs. */
+export function lensReportOf<D extends LensDemoId>(demo: D, input: LensInputs[D]): LensReport {
+  return LENSES[demo](input);
 }

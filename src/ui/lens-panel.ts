@@ -22,9 +22,9 @@ import { LENS_VALUE_LIMIT, namesBeyond, sameValue } from '../demos/state';
 import type { DemoDefinition, DemoState } from '../demos/types';
 import { minusSign, numText } from '../demos/format';
 import {
-  FARTHER_STEPS, fartherSeries, fartherState, hasLens, lensReport, ulpMapCell,
-  type FartherSeries, type LensDemoId, type LensMethod, type LensReport,
+  FARTHER_STEPS, hasLens, ulpMapCell, type FartherSeries, type LensDemoId, type LensMethod, type LensReport,
 } from '../lens';
+import { fartherSeries, fartherState, lensReport } from './lens-states';
 import { el, uid } from './dom';
 import { verdictMarks, VERDICT_WORDS } from './lens-marks';
 import { drawPlot, plotDescription, plotModel, PLOT_STYLES } from './lens-plot';

@@ -1,7 +1,7 @@
 /**
  * The precision lens's small plot (issue 9): the error of each method — bits lost,
  * `log₂(ulps + 1)`, so a log scale of ulps — against k, the object moved 10^k times farther
- * (`fartherSeries` in src/lens). Drawn on a plain 2D canvas: axes with labelled ticks, one line
+ * (a `FartherSeries`, src/lens/farther.ts). Drawn on a plain 2D canvas: axes with labelled ticks, one line
  * per method told apart by colour AND dash AND marker (circle, square, triangle), a ✗ at the top
  * where a method's answer is qualitatively wrong (a false miss has no value to plot), and a
  * dashed line at the current k. {@link plotModel} does the layout (pure, tested in Node);

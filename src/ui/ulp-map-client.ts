@@ -7,6 +7,7 @@
 import type { DemoState } from '../demos/types';
 import type { PolygonUlpMapOptions } from '../lens';
 import { answer, type UlpMapReply, type UlpMapRequest } from '../lens/ulp-map.worker';
+import { lensInput } from './lens-states';
 
 /** What a request ends with: the reply, or `superseded` when a newer request took its place. */
 export type UlpMapOutcome = UlpMapReply | { readonly superseded: true };
@@ -25,10 +26,10 @@ export class UlpMapClient {
   private idleWaiters: (() => void)[] = [];
   private disposed = false;
 
-  /** Asks for the map of `state`; resolves with the reply, or superseded by a later request. */
+  /** Asks for the map of a point-in-polygon `state`; resolves with the reply, or superseded by a later request. */
   request(state: DemoState, options: PolygonUlpMapOptions): Promise<UlpMapOutcome> {
     return new Promise((resolve) => {
-      const w: Waiting = { request: { id: ++this.seq, state, options }, resolve };
+      const w: Waiting = { request: { id: ++this.seq, input: lensInput('point-in-polygon', state), options }, resolve };
       this.queued?.resolve({ superseded: true });
       this.queued = w;
       if (!this.running) this.next();

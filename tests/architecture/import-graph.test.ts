@@ -1,9 +1,10 @@
 // The import graph of src/: no cycles anywhere (type-only imports included: a cycle of types is
-// still two modules that cannot be understood one without the other), and the shell's two
-// layers in order — src/ui imports nothing from src/app.
+// still two modules that cannot be understood one without the other), the shell's two layers in
+// order — src/ui imports nothing from src/app — and the precision lens (src/lens) a pure room on
+// src/core alone: it computes on plain inputs, and reading them from a demo's state is its caller's.
 import { describe, expect, it } from 'vitest';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
-import { dirname, join, relative, resolve } from 'node:path';
+import { dirname, join, relative, resolve, sep } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..', '..');
 const src = join(root, 'src');
@@ -104,6 +105,16 @@ describe('the import graph of src/', () => {
       if (!relative(src, file).startsWith(`ui`)) continue;
       for (const d of deps) if (relative(src, d).startsWith('app')) bad.push(`${relative(root, file)} imports ${relative(root, d)}`);
     }
+    expect(bad).toEqual([]);
+  });
+
+  it('src/lens imports only src/lens and src/core (type-only imports included)', () => {
+    const room = (f: string) => relative(src, f).split(sep)[0];
+    const lens = [...graph].filter(([file]) => room(file) === 'lens');
+    expect(lens.length).toBeGreaterThan(10);
+    // The rule sees real imports: the lens does reach into the core.
+    expect(lens.some(([, deps]) => deps.some((d) => room(d) === 'core'))).toBe(true);
+    const bad = lens.flatMap(([file, deps]) => deps.filter((d) => room(d) !== 'lens' && room(d) !== 'core').map((d) => `${relative(root, file)} imports ${relative(root, d)}`));
     expect(bad).toEqual([]);
   });
 });

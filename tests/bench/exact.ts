@@ -8,7 +8,8 @@ import { intersectRaySphere, type Vec2, type Vec3 } from '../../src/core';
 import { exactRaySphere, orient2dExact, orient2dSign, qSign, surdToDouble } from '../../src/core/exact';
 import { demos } from '../../src/demos/registry';
 import type { DemoState, StateValue } from '../../src/demos/types';
-import { fartherSeries, LENS_DEMOS, lensReport, ulpMap } from '../../src/lens';
+import { LENS_DEMOS, ulpMap } from '../../src/lens';
+import { fartherSeries, lensReport } from '../../src/ui/lens-states';
 import { formatOps, measure, printTable, rng, type BenchCase, type BenchSection } from './harness';
 
 const N = 1024;

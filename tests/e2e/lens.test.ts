@@ -3,7 +3,8 @@
 // ±1e15 limit, the ulp map and its clicks, the verdict drawn in the scene; phone and embed sizes.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, BrowserContext, Page, Response } from 'playwright-core';
-import { fartherState, lensReport, pointInPolygonUlpMap, ulpMapCell, type LensDemoId } from '../../src/lens';
+import { ulpMapCell, type LensDemoId } from '../../src/lens';
+import { fartherState, lensReport, pointInPolygonUlpMap } from '../../src/ui/lens-states';
 import type { DemoState } from '../../src/demos/types';
 import { cellAt } from '../../src/ui/ulp-map-view';
 import { baseUrl, ConsoleCollector, launch, screenshot } from './harness';

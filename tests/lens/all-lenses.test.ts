@@ -2,7 +2,8 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { demos } from '../../src/demos/registry';
 import type { DemoState, StateValue } from '../../src/demos/types';
-import { fartherState, hasLens, LENS_DEMOS, lensReport, type LensReport } from '../../src/lens';
+import { hasLens, LENS_DEMOS, type LensReport } from '../../src/lens';
+import { fartherState, lensReport } from '../../src/ui/lens-states';
 import { seeded } from '../core/exact/support';
 import { stateFor } from './support';
 

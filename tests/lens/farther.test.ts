@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { add, cross, dot, length, sub, type Vec2, type Vec3 } from '../../src/core';
 import rayPolygonDemo from '../../src/demos/ray-polygon';
-import { FARTHER_STEPS, fartherSeries, fartherState, lensReport } from '../../src/lens';
+import { FARTHER_STEPS } from '../../src/lens';
+import { fartherSeries, fartherState, lensReport } from '../../src/ui/lens-states';
 import { stateFor } from './support';
 
 const OBLIQUE_SPHERE = stateFor('ray-sphere', { P0: [-4.3, 3.1, 0.7], v: [2.2, -0.3, 0.1], C: [1.1, 0.2, -0.3], r: 5.2 });

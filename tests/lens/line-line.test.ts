@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { intersectLines, type Vec3 } from '../../src/core';
 import { exactClosestPoints, qToDouble, ulpsBetween } from '../../src/core/exact';
-import { lensReport } from '../../src/lens';
+import { lensReport } from '../../src/ui/lens-states';
 import { stateFor } from './support';
 
 /** The notes' t = (n1 • P1 − n1 • P0) / (n1 • v0) verbatim in doubles. */

@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import type { Vec2 } from '../../src/core';
 import pointInPolygonDemo from '../../src/demos/point-in-polygon';
 import { exactHalfSpaceSigns, qToDouble, ulpsBetween } from '../../src/core/exact';
-import { lensReport, ulpMap, ulpMapCell } from '../../src/lens';
+import { ulpMap, ulpMapCell } from '../../src/lens';
+import { lensReport } from '../../src/ui/lens-states';
 import { stateFor } from './support';
 
 const NAMES = ['P0', 'P1', 'P2', 'P3', 'P4'];

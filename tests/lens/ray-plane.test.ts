@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { intersectRayPlane, planeFromPointNormal, type Vec3 } from '../../src/core';
 import { exactPlaneDistance, exactPlaneThrough, exactRayPlane, FLOAT32, qToDouble, surdToDouble, ulpsBetween } from '../../src/core/exact';
-import { lensReport } from '../../src/lens';
+import { lensReport } from '../../src/ui/lens-states';
 import { stateFor } from './support';
 
 /** t = (D − N • P0) / (N • v), D = N • Q, verbatim in doubles, or in float32 with `f = Math.fround`. */

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { intersectRayPolygon, type Vec3 } from '../../src/core';
 import { exactRayPolygon, qToDouble, ulpsBetween } from '../../src/core/exact';
 import rayPolygonDemo from '../../src/demos/ray-polygon';
-import { lensReport } from '../../src/lens';
+import { lensReport } from '../../src/ui/lens-states';
 import { stateFor } from './support';
 
 /** The notes' ray–polygon in doubles, written again: fan-sum N, D = N • p0, t, then n(i) • P ≤ n(i) • p(i). */

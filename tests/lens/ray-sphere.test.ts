@@ -4,7 +4,7 @@ import {
   bitsLost, exactRaySphere, exactSphereSurfaceDistance, FLOAT32, FLOAT64, relativeError, surdToDouble, ulpsBetween,
   type ExactRaySphereResult,
 } from '../../src/core/exact';
-import { lensReport } from '../../src/lens';
+import { lensReport } from '../../src/ui/lens-states';
 import { sphereVerdict, textbookQuadratic } from '../../src/lens/ray-sphere';
 import { F64 } from '../../src/lens/arith';
 import { stateFor, unit } from './support';

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec2 } from '../../src/core';
 import { exactHalfSpaceSigns, orient2dSign, stepFloat } from '../../src/core/exact';
-import { edgeMapCentre, pointInPolygonUlpMap, ulpMap, ulpMapCell } from '../../src/lens';
+import { edgeMapCentre, ulpMap, ulpMapCell } from '../../src/lens';
+import { pointInPolygonUlpMap } from '../../src/ui/lens-states';
 import { stateFor } from './support';
 import { lcg } from '../core/exact/support';
 

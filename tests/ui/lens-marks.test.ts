@@ -1,6 +1,7 @@
 // The lens's marks in the scene (src/ui/lens-marks.ts) and its number texts (src/ui/lens-panel.ts).
 import { describe, expect, it } from 'vitest';
-import { lensReport, pointInPolygonUlpMap, ulpMapCell } from '../../src/lens';
+import { ulpMapCell } from '../../src/lens';
+import { lensReport, pointInPolygonUlpMap } from '../../src/ui/lens-states';
 import { MARK_PREFIX, verdictMarks } from '../../src/ui/lens-marks';
 import { answerWords, errorSize, errorText, fullDigits } from '../../src/ui/lens-panel';
 import { stateFor, unit } from '../lens/support';

@@ -1,7 +1,7 @@
 // The lens plot's layout (src/ui/lens-plot.ts): axes that cover the data, k placed left to
 // right, lines broken where a method has no value, ✗ where its answer is wrong.
 import { describe, expect, it } from 'vitest';
-import { fartherSeries } from '../../src/lens';
+import { fartherSeries } from '../../src/ui/lens-states';
 import { bitsAxis, plotDescription, plotModel, PLOT_STYLES } from '../../src/ui/lens-plot';
 import { stateFor } from '../lens/support';
 
