@@ -4,7 +4,7 @@
  * what to do when a demo opens and after each update. src/shell/panel/panels.ts keeps them in order.
  *
  * A new companion panel (a task with a Check button, a precision lens, a traced image…) is
- *  1. a module in src/ui (or a layer it may import) exporting `createPanel: PanelFactory`;
+ *  1. a module of a feature room (src/features/<name>/) exporting `createPanel: PanelFactory`;
  *  2. one line in src/surfaces/companions.ts naming it, e.g. `task: () => import('../ui/task-picker')`;
  *  3. in a demo's declaration, `panels: ['task']`.
  * The shell loads it lazily the first time a demo asks for it, and shows it between the values

@@ -1,6 +1,7 @@
 // The lens's marks in the scene (src/features/lens/lens-marks.ts) and its number texts (src/features/lens/lens-panel.ts).
 import { describe, expect, it } from 'vitest';
-import { lensReport, pointInPolygonUlpMap, ulpMapCell } from '../../../src/lens';
+import { ulpMapCell } from '../../../src/lens';
+import { lensReport, pointInPolygonUlpMap } from '../../../src/features/lens/lens-states';
 import { MARK_PREFIX, verdictMarks } from '../../../src/features/lens/lens-marks';
 import { answerWords, errorSize, errorText, fullDigits } from '../../../src/features/lens/lens-panel';
 import { stateFor, unit } from '../../lens/support';
