@@ -83,7 +83,7 @@ const appConfig: ViteUserConfig = {
         test: {
           // The shell's pure parts (drag math, display mapping, URL state, validation) in Node.
           name: 'shell',
-          include: ['tests/scene/**/*.test.ts', 'tests/app/**/*.test.ts', 'tests/ui/**/*.test.ts'],
+          include: ['tests/scene/**/*.test.ts', 'tests/app/**/*.test.ts', 'tests/ui/**/*.test.ts', 'tests/features/construct/**/*.test.ts'],
           environment: 'node',
           maxWorkers: UNIT_WORKERS,
         },
