@@ -13,7 +13,7 @@ import { evaluate, formulaOf, isDerived, reevaluate, setValue, type Construction
 import type { Line, Plane, Sphere, Vec, Vec3 } from '../../core/types';
 import type { DemoDefinition, DemoState, FormulaLine, FormulaView, InputSpec, Readout } from '../../demos/types';
 import { constructionDrawables } from './drawables';
-import { handleParts, handlesOf, handleValues, sliderOf, valueFromHandles } from './handles';
+import { handleParts, handlesOf, handleValues, intoPlaneOf, sliderOf, valueFromHandles } from './handles';
 import { objectColor, valueText } from './style';
 
 /** A free object whose state the format refused: it keeps its construction's value. */
@@ -79,7 +79,8 @@ export function constructionFromState(base: Construction, state: DemoState): { c
       handleParts(o).forEach((p, i) => {
         const v = tupleOf(state[p.name]);
         if (v && !sameTuple(v, values[i])) {
-          values[i] = base.dimension === 2 ? [v[0], v[1], 0] : v;
+          // A polygon's vertex moves within its plane, as its handle does (handles.ts).
+          values[i] = base.dimension === 2 ? [v[0], v[1], 0] : o.type === 'polygon' ? intoPlaneOf(o.value, v) : v;
           moved = true;
         }
       });

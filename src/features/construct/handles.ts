@@ -37,7 +37,7 @@ export interface Handle {
   readonly baseHandle?: string;
   /**
    * `c` with this handle moved to `position` (z set to 0 in 2D), the object's other handles
-   * staying put. A move the format refuses (two points of a line on top of each other, a zero
+   * staying put (a plane's normal turns about the point this handle was made at). A move the format refuses (two points of a line on top of each other, a zero
    * normal, a polygon bent out of its plane) returns `c` itself.
    */
   apply(c: Construction, position: Vec3): Construction;
@@ -128,7 +128,7 @@ function baseOf(o: FreeObject, values: readonly Vec3[], tail: () => Vec3): Vec3 
 }
 
 /** `p` moved into the plane of the polygon `vertices` (3D), so that a dragged vertex keeps it flat. */
-function intoPlaneOf(vertices: readonly Vec3[], p: Vec3): Vec3 {
+export function intoPlaneOf(vertices: readonly Vec3[], p: Vec3): Vec3 {
   const n = polygonNormal(vertices);
   if (n.kind !== 'ok') return p;
   const plane = planeFromPointNormal(vertices[0], n.value);
@@ -163,7 +163,13 @@ function handleOf(e: Evaluation, o: FreeObject, parts: readonly HandlePart[], i:
     const vals = handleValues(cur).slice();
     let p = flat(to, c.dimension);
     if (cur.type === 'polygon' && c.dimension === 3) p = intoPlaneOf(vals, p);
-    if (part.kind === 'tip') {
+    if (part.kind === 'tip' && cur.type === 'plane') {
+      // A plane stores no point of its own, and the point its handle shows (the one nearest the
+      // origin) slides when the plane turns: the normal turns about the point this handle was
+      // made at (a drag's start), else each move of a drag would start from another point.
+      vals[0] = base!;
+      p = flat(sub(p, base!), c.dimension);
+    } else if (part.kind === 'tip') {
       // A vector's tail is read in `c` when it is a free point there (it may have moved); a derived tail is the one of `e`.
       const tail = () => (tailId !== undefined ? (freeIn(c, tailId)?.value as Vec3 | undefined) : undefined) ?? tailNow();
       p = flat(sub(p, baseOf(cur, vals, tail)), c.dimension);

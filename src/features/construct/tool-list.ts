@@ -18,8 +18,10 @@ export type SlotKind = { readonly kind: 'place' } | { readonly kind: 'tail' } | 
 export interface ToolSlot {
   readonly name: string;
   readonly takes: SlotKind;
-  /** "a point or a vector", "a place or a point". */
+  /** What it takes: "a point or a vector", "a place or a point". */
   readonly words: string;
+  /** The same without articles, after an ordinal: "point or vector", "place or point". */
+  readonly noun: string;
   /** True when a click on the ground fills it (a new point, or a place). */
   readonly ground: boolean;
 }
@@ -61,7 +63,7 @@ const GROUP_LABELS: Readonly<Record<ToolGroupId, string>> = {
 };
 
 const PLACE: SlotKind = { kind: 'place' };
-const place = (name: string): ToolSlot => ({ name, takes: PLACE, words: 'a place or a point', ground: true });
+const place = (name: string): ToolSlot => ({ name, takes: PLACE, words: 'a place or a point', noun: 'place or point', ground: true });
 const BOTH: readonly (2 | 3)[] = [2, 3];
 
 function free(type: ObjectType, label: string, title: string, slots: readonly ToolSlot[], extra: Partial<Tool> = {}): Tool {
@@ -72,7 +74,7 @@ function free(type: ObjectType, label: string, title: string, slots: readonly To
 const FREE_TOOLS: readonly Tool[] = [
   free('point', 'point', 'a free point: click a place', [place('P')]),
   free('vector', 'vector', 'a free vector: pick its tail (a point, or a place for a new one), then its tip', [
-    { name: 'tail', takes: { kind: 'tail' }, words: 'a point or a place', ground: true }, place('tip'),
+    { name: 'tail', takes: { kind: 'tail' }, words: 'a point or a place', noun: 'point or place', ground: true }, place('tip'),
   ]),
   free('line', 'free line', 'a free line through two places', [place('p'), place('q')]),
   free('ray', 'free ray', 'a free ray from a place through another', [place('p'), place('q')]),
@@ -85,8 +87,8 @@ const FREE_TOOLS: readonly Tool[] = [
 
 function slotOfArg(a: { readonly name: string; readonly type: ArgType }): ToolSlot {
   const points = a.type === 'point' || a.type === 'vec';
-  const words = slotWords(a.type).replace(/^an? /, '');
-  return { name: a.name, takes: { kind: 'arg', type: a.type }, words, ground: points };
+  const noun = a.type === 'vec' ? 'point or vector' : a.type === 'linear' ? 'line, ray or segment' : a.type;
+  return { name: a.name, takes: { kind: 'arg', type: a.type }, words: slotWords(a.type), noun, ground: points };
 }
 
 function opTool(row: OpRow): Tool {

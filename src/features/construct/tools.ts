@@ -53,8 +53,8 @@ export function promptOf(session: ToolSession): string {
     const done = i >= tool.variadic.min ? ', or finish' : '';
     return `${tool.label}: pick ${slot.name} ${i + 1} (${slot.words}${ground})${done}`;
   }
-  const which = tool.slots.length > 1 ? `the ${ORDINALS[i] ?? `next`} ` : /^[aeiou]/.test(slot.words) ? 'an ' : 'a ';
-  return `${tool.label}: pick ${which}${slot.words} (${slot.name})${ground}`;
+  const what = tool.slots.length > 1 ? `the ${ORDINALS[i] ?? 'next'} ${slot.noun}` : slot.words;
+  return `${tool.label}: pick ${what} (${slot.name})${ground}`;
 }
 
 const waiting = (session: ToolSession): ToolStep => ({ kind: 'waiting', session, prompt: promptOf(session) });
@@ -209,5 +209,5 @@ export function finish(c: Construction, session: ToolSession): ToolStep {
   const v = session.tool.variadic;
   const n = session.picks.length;
   if (!v) return n >= session.tool.slots.length ? complete(c, session) : refuse(session, `${session.tool.slots.length - n} more to pick`);
-  return n >= v.min ? complete(c, session) : refuse(session, `a ${session.tool.result} needs at least ${v.min} ${session.tool.slots[0].name}s, ${n} picked`);
+  return n >= v.min ? complete(c, session) : refuse(session, `at least ${v.min} picks are needed, ${n} so far`);
 }

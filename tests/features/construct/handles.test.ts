@@ -107,14 +107,14 @@ describe('apply', () => {
         expect(again.toJSON()).toEqual(evaluate(next).toJSON());
         const moved = handlesOf(again).find((x) => x.name === h.name)!;
         const target: Vec3 = dim === 2 ? [to[0], to[1], 0] : to;
-        // A plane's point moves only across the plane; a polygon's vertex only within it.
-        if (h.role === 'point' || (h.role === 'vertex' && dim === 3)) return;
-        // A sphere's surface handle sits on +x from the centre: only its distance follows.
-        if (h.role === 'surface') {
-          expect(Math.hypot(...moved.value)).toBeCloseTo(Math.hypot(...target.map((x, i) => x - moved.base![i])), 9);
-          return;
-        }
-        moved.position.forEach((x, i) => expect(x).toBeCloseTo(target[i], 9));
+        const near = (a: readonly number[], b: readonly number[]) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], 9));
+        const plane = valueOf(next, h.objectId) as { normal: Vec3; d: number };
+        const onPlane = (p: Vec3) => expect(plane.normal[0] * p[0] + plane.normal[1] * p[1] + plane.normal[2] * p[2]).toBeCloseTo(plane.d, 9);
+        if (h.role === 'point') onPlane(target); // the plane moves across to the place
+        else if (h.role === 'normal') { onPlane(h.base!); near(plane.normal, target.map((x, i) => x - h.base![i])); }
+        else if (h.role === 'surface') expect(Math.hypot(...moved.value)).toBeCloseTo(Math.hypot(...target.map((x, i) => x - moved.base![i])), 9);
+        else if (h.role === 'vertex' && dim === 3) return; // moved within the polygon's plane
+        else near(moved.position, target);
       }), { numRuns: 150 });
     }
   });
