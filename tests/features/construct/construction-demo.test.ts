@@ -139,7 +139,8 @@ describe('constructionDemo over any construction', () => {
   });
 
   it('property: drags of random handles give the same as apply + evaluate (2D and 3D)', () => {
-    const move = fc.record({ which: fc.nat(), to: fc.tuple(...[0, 1, 2].map(() => fc.integer({ min: -20, max: 20 }).map((n) => n / 4))) as fc.Arbitrary<Vec3> });
+    const x = fc.integer({ min: -20, max: 20 }).map((n) => n / 4);
+    const move = fc.record({ which: fc.nat(), to: fc.tuple(x, x, x) as fc.Arbitrary<Vec3> });
     for (const dim of [2, 3] as const) {
       fc.assert(fc.property(constructionArb(dim), fc.array(move, { minLength: 1, maxLength: 4 }), (k, moves) => checkDrags(k, moves)), { numRuns: 80 });
     }

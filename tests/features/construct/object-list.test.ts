@@ -52,7 +52,7 @@ describe('deletePlan', () => {
     const plan = deletePlan(c, 'u')!;
     expect(plan.dependents).toEqual(['n', 'ku', 'hidden']);
     expect(plan.message).toBe('Delete u and the 3 objects built from it: n, ku, hidden?');
-    expect(removeWithDependents(c, 'u').removed.sort()).toEqual(['u', ...plan.dependents].sort());
+    expect([...removeWithDependents(c, 'u').removed].sort()).toEqual(['u', ...plan.dependents].sort());
     expect(deletePlan(c, 'S')!.message).toBe('Delete S and the object built from it: H?');
     expect(deletePlan(c, 'n')!.message).toBe('Delete n?');
     expect(deletePlan(c, 'nope')).toBeNull();
