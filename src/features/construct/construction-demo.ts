@@ -130,12 +130,15 @@ function inputsOf(e: Evaluation): InputSpec[] {
       continue;
     }
     const color = objectColor(o, o.type).name;
+    // A hidden object's handles are not shown; its fields stay.
+    const hidden = o.hidden ? { inactive: () => true } : {};
     for (const h of handles.filter((x) => x.objectId === o.id)) {
-      if (h.kind === 'point') inputs.push({ kind: 'point', name: h.name, description: h.description, default: toDim(h.value, dim), color });
+      if (h.kind === 'point') inputs.push({ kind: 'point', name: h.name, description: h.description, default: toDim(h.value, dim), color, ...hidden });
       else {
         const base = h.base ?? [0, 0, 0];
+        // A derived tail is where it is now: the shell's `from` is an input's name or a fixed point.
         const from = h.baseHandle ?? (sameTuple(base, [0, 0, 0]) ? undefined : toDim(base, dim));
-        inputs.push({ kind: 'vector', name: h.name, description: h.description, default: toDim(h.value, dim), color, ...(from === undefined ? {} : { from }) });
+        inputs.push({ kind: 'vector', name: h.name, description: h.description, default: toDim(h.value, dim), color, ...hidden, ...(from === undefined ? {} : { from }) });
       }
     }
   }
@@ -172,7 +175,8 @@ function describeRun(run: ConstructionRun): string {
   if (c.objects.length === 0) return `${head} It is empty.`;
   const values = c.objects.slice(0, DESCRIBED).map((o) => {
     const r = e.get(o.id)!;
-    return `${o.id} = ${r.kind === 'ok' ? valueText(r.type, r.value, dim) : 'undefined'}`;
+    const name = o.label && o.label !== o.id ? `${o.id} (${o.label})` : o.id;
+    return `${name} = ${r.kind === 'ok' ? valueText(r.type, r.value, dim) : 'undefined'}`;
   });
   const rest = c.objects.length > DESCRIBED ? `, and ${c.objects.length - DESCRIBED} more` : '';
   const roots = c.objects.filter((o) => { const r = e.get(o.id)!; return r.kind !== 'ok' && r.root === o.id; });

@@ -35,6 +35,8 @@ export interface Handle {
   readonly base?: Vec3;
   /** The name of the handle at a tip's base, when that is a handle (a plane's point; a vector's tail that is a free point). */
   readonly baseHandle?: string;
+  /** True when its object is hidden: the scene shows no handle for it (its value can still be typed). */
+  readonly hidden: boolean;
   /**
    * `c` with this handle moved to `position` (z set to 0 in 2D), the object's other handles
    * staying put (a plane's normal turns about the point this handle was made at). A move the format refuses (two points of a line on top of each other, a zero
@@ -179,7 +181,7 @@ function handleOf(e: Evaluation, o: FreeObject, parts: readonly HandlePart[], i:
     return r.kind === 'ok' ? r.construction : c;
   };
   return {
-    name: part.name, objectId: o.id, role: part.role, description: part.description, kind: part.kind,
+    name: part.name, objectId: o.id, role: part.role, description: part.description, kind: part.kind, hidden: o.hidden === true,
     position: flat(position, dim), value: values[i], ...(base ? { base } : {}), ...(baseHandle ? { baseHandle } : {}), apply,
   };
 }

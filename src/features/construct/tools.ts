@@ -51,7 +51,8 @@ export function promptOf(session: ToolSession): string {
   const ground = slot.ground && slot.takes.kind === 'arg' ? ', or a place for a new point' : '';
   if (tool.variadic) {
     const done = i >= tool.variadic.min ? ', or finish' : '';
-    return `${tool.label}: pick ${slot.name} ${i + 1} (${slot.words}${ground})${done}`;
+    // Only a polygon repeats its last slot: its vertices.
+    return `${tool.label}: pick vertex ${i + 1} (${slot.words}${ground})${done}`;
   }
   const what = tool.slots.length > 1 ? `the ${ORDINALS[i] ?? 'next'} ${slot.noun}` : slot.words;
   return `${tool.label}: pick ${what} (${slot.name})${ground}`;
@@ -92,32 +93,30 @@ export function cancel(session: ToolSession): ToolStep {
   return { kind: 'cancelled', message: `${session.tool.label} cancelled` };
 }
 
-/** The objects a complete session makes, and the id of its result. */
+/** The free value a free tool's places make (a vector's is its tip minus its tail). */
+function freeValue(c: Construction, s: ToolSession, places: readonly Vec3[], ids: readonly string[]): unknown {
+  switch (s.tool.result) {
+    case 'point': return places[0];
+    case 'vector': { const tail = pointValue(c, s, ids[0]); return places[1].map((x, i) => x - tail[i]); }
+    case 'line':
+    case 'ray':
+    case 'segment':
+    case 'plane': return { points: places };
+    case 'sphere': return { center: places[0], radius: Math.hypot(...places[1].map((x, i) => x - places[0][i])) };
+    case 'polygon': return places;
+    case 'scalar': return 1;
+  }
+}
+
+/** The objects a complete session makes (its new points and numbers, then the result), and the result's id. */
 function resultObjects(c: Construction, s: ToolSession): { objects: Json[]; id: string } {
   const { tool, picks } = s;
   const id = fresh(c, s.pending, PREFIX[tool.result]);
   const ids = picks.map((p) => ('id' in p ? p.id : ''));
   const places = picks.map((p) => ('place' in p ? p.place : ([0, 0, 0] as Vec3)));
   if (tool.kind === 'op') return { objects: [...s.pending, { id, op: tool.op, args: ids }], id };
-  const value = (): unknown => {
-    switch (tool.result) {
-      case 'point': return places[0];
-      case 'vector': return places[1];
-      case 'line':
-      case 'ray':
-      case 'segment':
-      case 'plane': return { points: places };
-      case 'sphere': return { center: places[0], radius: Math.hypot(...places[1].map((x, i) => x - places[0][i])) };
-      case 'polygon': return places;
-      case 'scalar': return 1;
-    }
-  };
-  if (tool.result === 'scalar') return { objects: [{ id, type: 'scalar', value: 1, min: -10, max: 10, step: 0.1 }], id };
-  if (tool.result === 'vector') {
-    const tail = pointValue(c, s, ids[0]);
-    return { objects: [...s.pending, { id, type: 'vector', value: places[1].map((x, i) => x - tail[i]), tail: ids[0] }], id };
-  }
-  return { objects: [...s.pending, { id, type: tool.result, value: value() }], id };
+  const extra = tool.result === 'scalar' ? { min: -10, max: 10, step: 0.1 } : tool.result === 'vector' ? { tail: ids[0] } : {};
+  return { objects: [...s.pending, { id, type: tool.result, value: freeValue(c, s, places, ids), ...extra }], id };
 }
 
 /** The position of the point `id`: a new one's value, or an existing one's evaluated value (the origin when undefined). */

@@ -53,6 +53,17 @@ function checkDrags(c: Construction, moves: readonly { which: number; to: Vec3 }
   }
 }
 
+describe('readoutOf', () => {
+  it('numbers as they are, everything else as one flat tuple (2D: two coordinates per point)', () => {
+    expect(readoutOf('scalar', 2.5)).toBe(2.5);
+    expect(readoutOf('vector', [1, 2, 0], 2)).toEqual([1, 2]);
+    expect(readoutOf('segment', { origin: [1, 2, 3], direction: [4, 5, 6] })).toEqual([1, 2, 3, 4, 5, 6]);
+    expect(readoutOf('plane', { normal: [0, 0, 2], d: 4 })).toEqual([0, 0, 2, 4]);
+    expect(readoutOf('sphere', { center: [1, 1, 0], radius: 3 }, 2)).toEqual([1, 1, 3]);
+    expect(readoutOf('polygon', [[0, 0, 0], [1, 0, 0], [0, 1, 0]], 2)).toEqual([0, 0, 1, 0, 0, 1]);
+  });
+});
+
 describe('constructionDemo over the demos’ constructions', () => {
   for (const id of demosWithConstructions()) {
     const parsed = constructionFromDemo(id);
@@ -88,6 +99,17 @@ describe('constructionDemo over any construction', () => {
     expect(by.get('k')).toMatchObject({ kind: 'scalar', default: 2.5, min: 0, max: 5, step: 0.5 });
     expect(by.has('n')).toBe(false);
     expect(demo.dim).toBe(3);
+  });
+
+  it('a hidden free object’s inputs are inactive (no handle; the field stays); a derived tail is a fixed base', () => {
+    const k = constructionDemo(build([
+      { id: 'A', type: 'point', value: [0, 0, 0], hidden: true }, { id: 'w', type: 'vector', value: [1, 0, 0] },
+      { id: 'T', op: 'translate', args: ['A', 'w'] }, { id: 'x', type: 'vector', value: [0, 1, 0], tail: 'T' },
+    ]));
+    const a = k.inputs.find((i) => i.name === 'A')!;
+    expect(a.inactive?.({})).toBe(true);
+    expect(k.inputs.find((i) => i.name === 'w')!.inactive).toBeUndefined();
+    expect(k.inputs.find((i) => i.name === 'x')).toMatchObject({ kind: 'vector', from: [1, 0, 0] });
   });
 
   it('formula: one line per derived object; an undefined one says why, and the message names its root', () => {

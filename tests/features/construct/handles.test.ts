@@ -39,6 +39,11 @@ describe('handlesOf', () => {
     expect(named('g.end').description).toBe('end of segment g');
   });
 
+  it('marks the handles of a hidden object', () => {
+    const k = build([{ id: 'A', type: 'point', value: [0, 0, 0], hidden: true }, { id: 'B', type: 'point', value: [1, 0, 0] }]);
+    expect(handlesOf(evaluate(k)).map((h) => [h.name, h.hidden])).toEqual([['A', true], ['B', false]]);
+  });
+
   it('sliders for free scalars: their own range, or one around the value', () => {
     expect(slidersOf(c)).toEqual([
       { id: 'k', description: 'number k', value: 2.5, min: 0, max: 5, step: 0.5 },

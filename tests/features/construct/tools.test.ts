@@ -133,6 +133,7 @@ describe('a session', () => {
     expect(added(pick(c, three.session, [0, 0, 0]))[0]).toMatchObject({ id: 'Q1', type: 'polygon', value: [[0, 0, 0], [1, 0, 0], [1, 1, 0]] });
     const op = session(c, 'op:polygon', ['P', 'Q', [0, 0, 0]]);
     if (op.kind !== 'waiting') throw new Error('not waiting');
+    expect(op.prompt).toBe('polygon: pick vertex 4 (a point, or a place for a new point), or finish');
     expect(added(pick(c, op.session, 'P')).at(-1)).toEqual({ id: 'Q1', op: 'polygon', args: ['P', 'Q', 'P1'] });
     const two = session(c, 'op:polygon', ['P', 'Q']);
     if (two.kind !== 'waiting') throw new Error('not waiting');
