@@ -22,9 +22,9 @@
  */
 import { defineVectorLabElement } from '../surfaces/element';
 import { demoList, mount as mountInPage } from '../surfaces/mount';
-import type { MountOptions, VectorLabElementClass, VectorLabInstance } from '../surfaces/types';
+import type { MountOptions, VectorLabElementClass, VectorLabInstance } from './types';
 
-export type * from '../surfaces/types';
+export type * from './types';
 
 /**
  * Whether this build links its own stylesheet: only the self-contained copied-folder build

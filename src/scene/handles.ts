@@ -29,6 +29,8 @@ export interface HandleSpec {
    * the origin): the drag label then shows "v = ⟨…⟩" instead of the tip's position.
    */
   readonly vector?: Vec;
+  /** The handle stays in the plane z = 0 of a 3D scene: a drag goes to the point of that plane under the pointer. */
+  readonly planar?: boolean;
 }
 
 export interface HandleCallbacks {
@@ -58,6 +60,7 @@ interface Handle {
   valid: boolean;
   title: string;
   vector: Vec | undefined;
+  planar: boolean;
   /** The colour the material was given (hex), NaN before the first. */
   color: number;
 }
@@ -78,6 +81,7 @@ export class HandleLayer {
   private readonly keys = new Set<string>();
   private shift = false;
   private readonly ray = new Ray();
+  private readonly groundRay = new Ray();
   private readonly hit = new Vector3();
   private readonly scratch: ClientPoint = { x: 0, y: 0, visible: false };
   private readonly abort = new AbortController();
@@ -122,12 +126,13 @@ export class HandleLayer {
         mesh.renderOrder = 5;
         mesh.frustumCulled = false;
         this.view.root.add(mesh);
-        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '', vector: undefined, color: NaN };
+        h = { name: '', mesh, material, position: new Vector3(), valid: false, title: '', vector: undefined, planar: false, color: NaN };
         this.handles.push(h);
       }
       h.name = specs[i].name;
       h.title = specs[i].title ?? specs[i].name;
       h.vector = specs[i].vector;
+      h.planar = specs[i].planar === true;
       h.valid = lift(specs[i].position, h.position);
       h.mesh.visible = h.valid;
       h.mesh.position.copy(h.position);
@@ -266,8 +271,28 @@ export class HandleLayer {
     p.add(drag.offset);
     snapPoint(p, mode, this.options.snap(), frame);
     if (frame.dim === 2) p.z = 0;
-    if (p.equals(drag.handle.position)) return;
-    this.callbacks.move(drag.handle.name, p);
+    else if (drag.handle.planar) this.ontoGround(p);
+    const h = drag.handle;
+    if (p.equals(h.position)) return;
+    // The handle follows the pointer at once; the lab's update then puts it where the state says.
+    h.position.copy(p);
+    h.mesh.position.copy(p);
+    this.view.requestRender();
+    this.callbacks.move(h.name, p);
+  }
+
+  /**
+   * Moves `p` to the point of the plane z = 0 seen where it is (through the eye), so a planar
+   * handle stays under the pointer; keeps its x and y where that plane is seen edge-on.
+   */
+  private ontoGround(p: Vector3): void {
+    if (p.z === 0) return;
+    const screen = this.view.toClient(p, this.scratch);
+    const ray = this.view.rayFromClient(screen.x, screen.y, this.groundRay);
+    const dz = ray.direction.z;
+    const t = Math.abs(dz) > 1e-3 ? -ray.origin.z / dz : NaN;
+    if (t > 0 && Number.isFinite(t)) ray.at(t, p);
+    p.z = 0;
   }
 
   private onUp(e: PointerEvent, cancelled: boolean): void {

@@ -14,7 +14,9 @@ import type { Catalogue } from '../shell/lab/catalogue';
 import { Lab } from '../shell/lab/lab';
 import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from '../shell/links/parse-link';
 import type { ModuleSource } from '../shell/lab/module-source';
-import type { TaskSource } from '../shell/lab/task-slot';
+import type { TaskSource } from '../shell/lab/lab-tasks';
+import { labFeatures } from './features';
+import { handlePositions, readouts, taskMachine } from './lab-queries';
 
 /** The state-file and PNG code (lab-files.ts, over shell/links/files.ts): what the instance's toPNG, exportState and importState run. */
 export type IoModule = typeof import('../shell/links/lab-files');
@@ -151,12 +153,14 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     globalKeys: extras.fill ?? false,
     fill: extras.fill ?? false,
     embed: n.layout,
-    tasks: extras.tasks,
+    features: labFeatures(extras.tasks),
   });
-  if (extras.complete) lab.completeCatalogue(extras.complete);
+  if (extras.complete) lab.parts.track(lab.catalogue.complete(extras.complete, () => !lab.isDisposed));
   lab.setWorld(n.world);
   const notice = notes.join(' ') || undefined;
-  if (n.demo && (n.task !== undefined || n.persist)) lab.openTask(n.demo, n.task, { state: n.state, camera: n.camera, notice, persist: n.persist });
+  if (n.demo && (n.task !== undefined || n.persist)) {
+    if (!lab.tasks.open(n.demo, n.task, { state: n.state, camera: n.camera, notice, persist: n.persist })) lab.show(n.demo, { notice });
+  }
   else if (n.demo) lab.show(n.demo, { state: n.state, camera: n.camera, notice });
   else lab.home({ notice: notice ?? 'No demo was named (mount needs { demo: "<id>" }). Pick one below.' });
 
@@ -180,7 +184,7 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
       if (event !== 'change' && event !== 'task') throw new TypeError(`vector-lab on(): unknown event "${String(event)}" (only "change" and "task")`);
       if (typeof fn !== 'function') throw new TypeError('vector-lab on(): the listener must be a function');
       if (dead()) return () => undefined;
-      if (event === 'task') return lab.tasks.on((r: TaskResultJSON) => fn(r));
+      if (event === 'task') return lab.tasks.onResult((r) => fn(r as unknown as TaskResultJSON));
       const off = lab.on('change', (e) => fn({ demo: e.demo, state: e.state } satisfies ChangeDetail));
       return () => void off();
     },
@@ -190,7 +194,7 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
       root.remove();
       if (element.childNodes.length === 0) element.append(...saved);
     },
-    readouts: () => (dead() ? null : lab.readouts()),
+    readouts: () => (dead() ? null : readouts(lab)),
     notice: () => (dead() ? null : lab.notice.message),
     getCamera: () => (dead() ? null : lab.getCamera()),
     setCamera: (c) => (dead() ? false : lab.setCamera(c)),
@@ -216,16 +220,16 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
       return typeof text === 'string' && m.importStateText(lab, text);
     },
     idle: () => (dead() ? Promise.resolve() : lab.idle()),
-    handles: () => (dead() ? [] : lab.handleScreenPositions()),
-    check: () => (dead() ? null : lab.tasks.check()),
-    getScore: () => (dead() ? 0 : lab.tasks.getScore()),
-    getMaxScore: () => (dead() ? 0 : lab.tasks.getMaxScore()),
+    handles: () => (dead() ? [] : handlePositions(lab)),
+    check: () => (dead() ? null : taskMachine(lab)?.check() ?? null),
+    getScore: () => (dead() ? 0 : taskMachine(lab)?.getScore() ?? 0),
+    getMaxScore: () => (dead() ? 0 : taskMachine(lab)?.getMaxScore() ?? 0),
     resetTask: () => {
-      if (!dead()) lab.tasks.reset();
+      if (!dead()) taskMachine(lab)?.reset();
     },
-    showSolution: () => !dead() && lab.tasks.showSolution(),
-    getTask: () => (dead() ? null : lab.tasks.info()),
-    taskError: () => (dead() ? null : lab.tasks.error),
+    showSolution: () => !dead() && (taskMachine(lab)?.showSolution() ?? false),
+    getTask: () => (dead() ? null : taskMachine(lab)?.info() ?? null),
+    taskError: () => (dead() ? null : taskMachine(lab)?.error ?? null),
   };
   return { lab, instance };
 }

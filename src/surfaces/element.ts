@@ -21,6 +21,7 @@ import type { Lab } from '../shell/lab/lab';
 import { clip, parseCamera, parseLayout, parsePersistKey } from '../shell/links/parse-link';
 import { createLab } from './create-lab';
 import { LIBRARY_EXTRAS } from './mount';
+import { taskMachine } from './lab-queries';
 
 export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'] as const;
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
@@ -192,13 +193,13 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         const notice = extra.join(' ') || undefined;
         const persist = typeof options.persist === 'string' ? options.persist : undefined;
         const taskChanged = pending.some((k) => TASK_ATTRIBUTES.includes(k));
-        if (demo && lab.tasks.spec && !taskChanged) {
+        if (demo && taskMachine(lab)?.spec && !taskChanged) {
           // The same task: the new state within it (locked inputs keep their task values).
           lab.setState({ ...lab.tasks.startState(), ...(state && typeof state === 'object' ? state : {}) });
           if (camera) lab.setCamera(camera);
           if (notice) lab.notice.show(notice);
         } else if (demo && taskChanged && (options.task !== undefined || persist)) {
-          lab.openTask(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) });
+          if (!lab.tasks.open(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) })) lab.show(demo, { notice });
         } else if (demo) lab.show(demo, { state, camera, notice });
         else lab.home({ notice });
       }

@@ -28,12 +28,14 @@ import { fartherSeries, fartherState, lensReport } from './lens-states';
 import { el, uid } from '../../shell/dom/dom';
 import { verdictMarks, VERDICT_WORDS } from './lens-marks';
 import { drawPlot, plotDescription, plotModel, PLOT_STYLES } from './lens-plot';
-import type { PanelContext, PanelContribution, PanelFactory, PanelSection, PanelUpdate } from '../../shell/panel/panel-section';
+import type { LabCore, PanelFactory } from '../../shell/lab/lab-types';
+import type { Snapshot } from '../../shell/lab/snapshot';
+import type { ContributionInput, PanelContribution, PanelSection } from '../../shell/panel/panel-section';
 import { UlpMapClient } from './ulp-map-client';
 import { UlpMapView, type EdgeUlpMap, type MapTest } from './ulp-map-view';
 
 /** The companion's factory (src/surfaces/companions.ts loads this module). */
-export const createPanel: PanelFactory = (ctx) => new LensPanel(ctx);
+export const createPanel: PanelFactory = (lab) => new LensPanel(lab);
 
 /** What the farther control moves, per demo. */
 const FARTHER_WORDS: Readonly<Record<LensDemoId, string>> = {
@@ -172,7 +174,7 @@ class LensPanel implements PanelSection {
   private mapKey = '';
   private mapWanted = '';
 
-  constructor(private readonly ctx: PanelContext) {
+  constructor(private readonly ctx: LabCore) {
     this.quantity = el('p', { class: 'vgl-lens-quantity' });
     const row = (method: keyof LensPanel['rows'], name: string): Row => {
       const r: Row = {
@@ -242,7 +244,7 @@ class LensPanel implements PanelSection {
       })
       : null;
     this.resize?.observe(this.plotFigure);
-    if (ctx.readonly) {
+    if (ctx.options.readonly) {
       // A read-only embed shows the lens but offers no way to change the state.
       this.range.disabled = true;
       this.mapView.readonly = true;
@@ -251,7 +253,8 @@ class LensPanel implements PanelSection {
 
   // ------------------------------------------------------------ the section's life
 
-  open(demo: DemoDefinition<any>, state: DemoState): void {
+  open(s: Snapshot): void {
+    const { demo, state } = s;
     if (demo !== this.demo) {
       this.moves.clear();
       this.shownSeries = null;
@@ -266,14 +269,14 @@ class LensPanel implements PanelSection {
     this.fartherWords.textContent = hasLens(demo.id) ? `k ${FARTHER_WORDS[demo.id]}` : '';
   }
 
-  contribute(u: Pick<PanelUpdate, 'demo' | 'state' | 'result'>): PanelContribution | null {
+  contribute(u: ContributionInput): PanelContribution | null {
     const r = this.reportFor(u.demo, u.state);
     if (!r) return null;
     return { readouts: { ...r.readouts }, drawables: verdictMarks(r, u.state) };
   }
 
-  update(u: PanelUpdate): void {
-    if (u.demo !== this.demo) this.open(u.demo, u.state);
+  show(u: Snapshot): void {
+    if (u.demo !== this.demo) this.open(u);
     this.state = u.state;
     const r = this.reportFor(u.demo, u.state);
     this.showReport(r);
@@ -349,7 +352,7 @@ class LensPanel implements PanelSection {
     const summary = r.verdicts.map((v) => `${v.method}: ${VERDICT_WORDS[v.kind]}`).join('; ');
     if (summary !== this.verdictSummary) {
       this.verdictSummary = summary;
-      if (summary) this.ctx.announce(`Precision lens: ${summary}.`);
+      if (summary) this.ctx.live.announce(`Precision lens: ${summary}.`);
     }
   }
 
@@ -406,7 +409,7 @@ class LensPanel implements PanelSection {
     const partial: Record<string, unknown> = {};
     for (const [name, v] of Object.entries(next)) if (!sameValue(v, this.state[name])) partial[name] = v;
     this.ctx.setState(partial);
-    this.ctx.announce(`Moved ${factorText(k)} farther (k = ${k})`);
+    this.ctx.live.announce(`Moved ${factorText(k)} farther (k = ${k})`);
   }
 
   /** The series for the current base: at once when known, else computed after the state rests a moment (drags). */
@@ -471,7 +474,7 @@ class LensPanel implements PanelSection {
     if (!map) return;
     const p = ulpMapCell(map, i, j);
     this.ctx.setState({ p: [p[0], p[1]] });
-    this.ctx.announce(`p moved to the cell (${i}, ${j}): (${p[0]}, ${p[1]})`);
+    this.ctx.live.announce(`p moved to the cell (${i}, ${j}): (${p[0]}, ${p[1]})`);
   }
 
   /** Shows the map for the state: the one shown while p is one of its cells and the polygon is the same, else a new one from the worker. */

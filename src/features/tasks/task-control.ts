@@ -13,31 +13,26 @@ import {
   resetTaskSession, restoreTaskSession, saveTaskSession, sessionStartState, showNextHint, showSolution, shownHints,
   startTaskSession, tryAgain, type TaskResult, type TaskSession, type TaskSpec,
 } from '../../tasks/api';
+import { taskState } from '../../tasks/api';
+import type { TaskHost, TaskMachine, TaskOpening } from '../../shell/lab/lab-tasks';
 import type { TaskInfoJSON, TaskResultJSON } from '../../surfaces/types';
 import { TaskPanel, type TaskFeedback } from './task-panel';
 import { copyState, sameState, type MutableState } from '../../shell/lab/state';
+import { SolutionMove } from './solution-move';
 import { readAttempt, writeAttempt, type PersistedAttempt } from './task-persist';
 
-/** Opening a task puts the demo in its start state: the lab takes this with the control (task-slot.ts loads both). */
-export { taskState } from '../../tasks/api';
-
-/** How long the move to the solution takes (ms). */
-const SOLUTION_MS = 700;
 /** How long after the last change the attempt is written to storage (ms). */
 const SAVE_DELAY_MS = 250;
 
-/** What the task control needs of its lab. */
-export interface TaskControlHost {
-  /** The open demo, or null. */
-  current(): DemoDefinition<any> | null;
-  /** The live state. */
-  state(): MutableState;
-  /** An edit the task makes (Try again, the frames of the move to the solution). */
-  edit(values: MutableState, continuous: boolean): void;
-  /** Ends a continuous edit (one undo entry). */
-  commit(): void;
-  /** The locked inputs changed: the fields and the handles follow. */
-  locksChanged(): void;
+/** What the task control needs of its lab: the seam's host, the live state and the seam itself (it passes the results on). */
+export type TaskControlHost = TaskHost & {
+  readonly session: { readonly state: MutableState };
+  readonly tasks: { report(r: Record<string, unknown>): void };
+};
+
+/** The task module's factory (lab-tasks.ts): the machine of one lab. */
+export function createTaskMachine(lab: TaskHost): TaskMachine {
+  return new TaskControl(lab as TaskControlHost);
 }
 
 /** A task parameter resolved against a demo: the spec and its link form, or the problems. */
@@ -67,34 +62,9 @@ function plain(r: TaskResult): TaskResultJSON {
   return JSON.parse(JSON.stringify(r)) as TaskResultJSON;
 }
 
-function prefersReducedMotion(): boolean {
-  try {
-    return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
-  } catch {
-    return false;
-  }
-}
-
-/** Cubic ease in and out, 0 → 1. */
-function ease(t: number): number {
-  return t < 0.5 ? 4 * t * t * t : 1 - (-2 * t + 2) ** 3 / 2;
-}
-
-/** The state `k` of the way from `from` to `to`: numbers and tuples interpolated, other values at `to` at once. */
-function between(from: MutableState, to: MutableState, k: number): MutableState {
-  const out: MutableState = {};
-  for (const [name, b] of Object.entries(to)) {
-    const a = from[name];
-    if (typeof a === 'number' && typeof b === 'number') out[name] = a + (b - a) * k;
-    else if (Array.isArray(a) && Array.isArray(b) && a.length === b.length) out[name] = b.map((x, i) => a[i] + (x - a[i]) * k);
-    else out[name] = b;
-  }
-  return out;
-}
-
 /** The task of one lab: its session, its bar, its locks, its storage (see the file's header). */
-export class TaskControl {
-  /** The task bar (the lab places its element above the figure). */
+export class TaskControl implements TaskMachine {
+  /** The task bar (the seam places its element above the figure). */
   readonly panel: TaskPanel;
   private session: TaskSession | null = null;
   private param: string | null = null;
@@ -106,20 +76,65 @@ export class TaskControl {
   private persistKey: string | null = null;
   private persistDemo: string | null = null;
   private saveTimer = 0;
-  private readonly listeners = new Set<(r: TaskResultJSON) => void>();
-  private frame = 0;
-  private applying = false;
-  private animationDone: (() => void) | null = null;
-  private animation: Promise<void> = Promise.resolve();
+  private readonly move: SolutionMove;
+  /** What {@link prepare} read, for {@link begin}. */
+  private opening: { readonly resolved: ResolvedTask | null; readonly demo: DemoDefinition<any>; readonly saved: PersistedAttempt | null } | null = null;
+  private readonly abort = new AbortController();
 
-  constructor(private readonly host: TaskControlHost, signal: AbortSignal) {
+  constructor(private readonly host: TaskControlHost) {
+    this.move = new SolutionMove({ state: () => host.session.state, edit: (v, c) => host.edit(v, c), commit: () => host.commit() });
     this.panel = new TaskPanel({
       check: () => void this.check(),
       hint: () => void this.hint(),
       solution: () => void this.showSolution(),
       tryAgain: () => this.tryAgain(),
     });
-    if (typeof window !== 'undefined') window.addEventListener('pagehide', () => this.flush(), { signal });
+    if (typeof window !== 'undefined') window.addEventListener('pagehide', () => this.flush(), { signal: this.abort.signal });
+  }
+
+  /** The task bar's element. */
+  get bar(): HTMLElement {
+    return this.panel.element;
+  }
+
+  /** The id of the task being worked on, or null. */
+  get taskId(): string | null {
+    return this.session?.spec.id ?? null;
+  }
+
+  /** The problems with `task` for `demo` (the lab page's picker refuses it at once), or none. */
+  problems(task: unknown, demo: DemoDefinition<any>): readonly string[] {
+    const r = resolveTaskParam(task, demo);
+    return r.kind === 'invalid' ? r.errors : [];
+  }
+
+  /**
+   * Reads `task` for `demo` — and, with `persist`, the attempt kept under that key — and says
+   * how the demo opens: the task's start state with `opts.state` over it (its locked inputs at
+   * their task values), or the kept attempt's state. {@link begin} follows once it is shown.
+   */
+  prepare(demo: DemoDefinition<any>, task: unknown, opts: { state?: unknown; persist?: string; notice?: string }): TaskOpening {
+    const resolved = task === undefined || task === null ? null : resolveTaskParam(task, demo);
+    const spec = resolved?.kind === 'ok' ? resolved.spec : null;
+    const saved = this.restore(opts.persist, demo.id, spec?.id ?? null);
+    let state = saved?.state ?? opts.state;
+    const notes = opts.notice ? [opts.notice] : [];
+    if (spec) {
+      const t = taskState(spec, demo, state ?? {});
+      state = t.state;
+      const locked = t.problems.filter((p) => p.endsWith('locked, kept at its task value'));
+      if (locked.length) notes.push(`Ignored ${locked.length === 1 ? 'a value' : `${locked.length} values`} for what the task locks: ${locked.map((p) => p.split(':')[0]).join(', ')}.`);
+    }
+    this.opening = { resolved, demo, saved };
+    return { state, notice: notes.join(' ') || undefined };
+  }
+
+  /** The demo shows what {@link prepare} said: the task begins (or its bar says why it cannot). */
+  begin(): void {
+    const o = this.opening;
+    this.opening = null;
+    if (o?.resolved?.kind === 'invalid') this.fail(`This task could not be opened: ${o.resolved.errors.join('; ')}`);
+    else if (o?.resolved?.kind === 'ok') this.start(o.resolved.spec, o.resolved.param, o.demo, o.saved?.session);
   }
 
   // ---------------------------------------------------------------- what is on
@@ -153,15 +168,15 @@ export class TaskControl {
    * The attempt stored under `persist` for `demo` and `task` (task id or null), if persisting
    * (remembered for the saves that follow); null otherwise.
    */
-  restore(persist: string | null | undefined, demo: string, task: string | null): PersistedAttempt | null {
+  private restore(persist: string | null | undefined, demo: string, task: string | null): PersistedAttempt | null {
     this.persistKey = persist ?? null;
     this.persistDemo = demo;
     return persist ? readAttempt(persist, demo, task) : null;
   }
 
   /** A task begins (the lab already shows its state): a fresh session, or `saved` restored. */
-  begin(spec: TaskSpec, param: string, demo: DemoDefinition<any>, saved?: unknown): void {
-    this.cancelAnimation();
+  private start(spec: TaskSpec, param: string, demo: DemoDefinition<any>, saved?: unknown): void {
+    this.move.finish(false);
     this.failure = null;
     this.session = saved ? restoreTaskSession(saved, spec, demo.id) : startTaskSession(spec, demo.id);
     this.param = param;
@@ -169,12 +184,12 @@ export class TaskControl {
     this.feedback = this.restoredFeedback(this.session);
     this.checkedState = null;
     this.render();
-    this.host.locksChanged();
+    this.host.lock(this.lockedSet);
     this.save();
   }
 
   /** The task could not be opened: the bar says why (the demo stays usable, nothing locked). */
-  fail(message: string): void {
+  private fail(message: string): void {
     this.stop();
     this.failure = message;
     this.panel.showError(message);
@@ -182,7 +197,7 @@ export class TaskControl {
 
   /** No task any more (another demo, the home page, the task attribute removed). */
   stop(): void {
-    this.cancelAnimation();
+    this.move.finish(false);
     this.flush();
     const hadLocks = this.lockedSet.size > 0;
     this.session = null;
@@ -193,7 +208,7 @@ export class TaskControl {
     this.checkedState = null;
     // The persist key stays: the state alone is still kept (restore() sets it for the next task).
     this.panel.hide();
-    if (hadLocks) this.host.locksChanged();
+    if (hadLocks) this.host.lock(this.lockedSet);
   }
 
   /** What `getTask()` returns. */
@@ -227,12 +242,6 @@ export class TaskControl {
     return this.session ? 1 : 0;
   }
 
-  /** Calls `fn` with every check's result (not with refused checks); returns the unsubscribe function. */
-  on(fn: (r: TaskResultJSON) => void): () => void {
-    this.listeners.add(fn);
-    return () => void this.listeners.delete(fn);
-  }
-
   // ---------------------------------------------------------------- actions
 
   /**
@@ -242,8 +251,8 @@ export class TaskControl {
   check(): TaskResultJSON | null {
     const s = this.session;
     if (!s) return null;
-    this.finishAnimation();
-    const state = this.host.state();
+    this.move.finish(true);
+    const state = this.host.session.state;
     const out = checkSession(s, state);
     if (out.kind === 'refused') {
       this.feedback = { tone: 'info', title: out.message, lines: [] };
@@ -268,13 +277,7 @@ export class TaskControl {
     this.render();
     this.save();
     const result = plain(out.result);
-    for (const fn of [...this.listeners]) {
-      try {
-        fn(plain(out.result));
-      } catch (err) {
-        console.error('vector-lab task listener threw', err);
-      }
-    }
+    this.host.tasks.report(result as unknown as Record<string, unknown>);
     return result;
   }
 
@@ -302,7 +305,7 @@ export class TaskControl {
     };
     this.checkedState = null;
     this.render();
-    this.animateTo(state);
+    this.move.to(state);
     this.save();
     return true;
   }
@@ -319,33 +322,33 @@ export class TaskControl {
 
   // ---------------------------------------------------------------- the lab tells
 
-  /** The state changed (any edit): the feedback may now be about an older state; storage follows. */
-  stateChanged(): void {
+  /** A snapshot (any edit): the feedback may now be about an older state; storage follows. */
+  show(): void {
     if (this.session) this.render();
     this.scheduleSave();
   }
 
   /** A user edit: a move to the solution in progress stops where it is. */
   interrupt(): void {
-    if (!this.applying) this.finishAnimation(false);
+    if (!this.move.editing) this.move.finish(false);
   }
 
   /** Resolves when no move to the solution is in progress. */
   idle(): Promise<void> {
-    return this.animation;
+    return this.move.idle();
   }
 
   dispose(): void {
-    this.cancelAnimation();
+    this.move.finish(false);
     this.flush();
-    this.listeners.clear();
+    this.abort.abort();
   }
 
   // ---------------------------------------------------------------- internals
 
   /** Goes on with session `next` from the task's start state, without feedback. */
   private restart(next: TaskSession): void {
-    this.cancelAnimation();
+    this.move.finish(false);
     this.session = next;
     this.feedback = null;
     this.checkedState = null;
@@ -358,7 +361,7 @@ export class TaskControl {
     const s = this.session;
     if (!s) return;
     const left = attemptsLeft(s);
-    const stale = !!this.checkedState && !sameState(this.checkedState, this.host.state());
+    const stale = !!this.checkedState && !sameState(this.checkedState, this.host.session.state);
     this.panel.show({
       prompt: s.spec.prompt,
       attempts: left === null ? '' : attemptsText(s),
@@ -391,57 +394,6 @@ export class TaskControl {
     return null;
   }
 
-  private animateTo(target: MutableState): void {
-    this.cancelAnimation();
-    if (prefersReducedMotion() || typeof requestAnimationFrame !== 'function') {
-      this.apply(target, false);
-      return;
-    }
-    const from = copyState(this.host.state());
-    const t0 = performance.now();
-    this.animation = new Promise<void>((done) => (this.animationDone = done));
-    const step = (now: number) => {
-      const k = Math.min(1, (now - t0) / SOLUTION_MS);
-      if (k >= 1) {
-        this.finishAnimation(true, target);
-        return;
-      }
-      this.apply(between(from, target, ease(k)), true);
-      this.frame = requestAnimationFrame(step);
-    };
-    this.apply(between(from, target, 0), true);
-    this.frame = requestAnimationFrame(step);
-  }
-
-  /** Ends a move in progress: at `target` (its end) or where it is, as one undo entry. */
-  private finishAnimation(toEnd = true, target?: MutableState): void {
-    if (!this.animationDone) return;
-    cancelAnimationFrame(this.frame);
-    this.frame = 0;
-    if (toEnd && target) this.apply(target, true);
-    else if (toEnd) {
-      const s = this.session && showSolution(this.session).state;
-      if (s) this.apply(s, true);
-    }
-    this.host.commit();
-    const done = this.animationDone;
-    this.animationDone = null;
-    done();
-  }
-
-  private cancelAnimation(): void {
-    this.finishAnimation(false);
-  }
-
-  private apply(values: MutableState, continuous: boolean): void {
-    this.applying = true;
-    try {
-      this.host.edit(values, continuous);
-    } finally {
-      this.applying = false;
-    }
-  }
-
   private scheduleSave(): void {
     if (!this.persistKey || this.saveTimer) return;
     this.saveTimer = window.setTimeout(() => this.save(), SAVE_DELAY_MS);
@@ -454,9 +406,9 @@ export class TaskControl {
   private save(): void {
     if (this.saveTimer) window.clearTimeout(this.saveTimer);
     this.saveTimer = 0;
-    const demo = this.host.current();
+    const demo = this.host.currentDemo;
     if (!this.persistKey || !demo || demo.id !== this.persistDemo) return;
     const s = this.session;
-    writeAttempt(this.persistKey, { demo: demo.id, task: s?.spec.id ?? null, state: copyState(this.host.state()), session: s ? saveTaskSession(s) : null });
+    writeAttempt(this.persistKey, { demo: demo.id, task: s?.spec.id ?? null, state: copyState(this.host.session.state), session: s ? saveTaskSession(s) : null });
   }
 }

@@ -6,7 +6,9 @@
  */
 import type { DemoDefinition } from '../../demos/types';
 import { el, uid } from '../../shell/dom/dom';
-import type { PanelContext, PanelFactory, PanelSection } from '../../shell/panel/panel-section';
+import type { LabCore, PanelFactory } from '../../shell/lab/lab-types';
+import type { Snapshot } from '../../shell/lab/snapshot';
+import type { PanelSection } from '../../shell/panel/panel-section';
 
 /** The longest prompt shown in the list (the whole prompt appears above the figure). */
 const OPTION_TEXT = 90;
@@ -27,7 +29,7 @@ class TaskPicker implements PanelSection {
   private readoutKey = '';
   private shownParam: string | null = null;
 
-  constructor(private readonly ctx: PanelContext) {
+  constructor(private readonly lab: LabCore) {
     const selectId = uid('vgl-task-select');
     this.select = el('select', { id: selectId, class: 'vgl-task-select' });
     this.start = el('button', { type: 'button', class: 'vgl-button vgl-primary', 'data-action': 'start-task', text: 'Start' });
@@ -67,7 +69,8 @@ class TaskPicker implements PanelSection {
     ]);
   }
 
-  open(demo: DemoDefinition<any>): void {
+  open(s: Snapshot): void {
+    const demo = s.demo;
     // The built-in tasks as declared (their id and prompt): validating them needs the demo's complete result, maybe not loaded yet (types.ts `load`).
     const tasks = demo.tasks ?? [];
     this.select.replaceChildren(
@@ -82,7 +85,7 @@ class TaskPicker implements PanelSection {
     this.showCurrent();
   }
 
-  update(u: { readonly readouts: Readonly<Record<string, unknown>> }): void {
+  show(u: Snapshot): void {
     const names = Object.keys(u.readouts);
     const key = names.join('\u0000');
     if (key !== this.readoutKey) {
@@ -94,7 +97,7 @@ class TaskPicker implements PanelSection {
 
   /** Shows which task is on (a task opened by a link, or from here). */
   private showCurrent(): void {
-    const task = this.ctx.currentTask?.() ?? null;
+    const task = this.lab.tasks.current();
     const param = task?.param ?? null;
     if (param === this.shownParam) return;
     this.shownParam = param;
@@ -106,14 +109,14 @@ class TaskPicker implements PanelSection {
   }
 
   private choose(task: string | null): void {
-    this.ctx.openTask?.(task);
+    this.lab.tasks.pick(task);
     this.showCurrent();
   }
 
   private openCustom(): void {
     const text = this.custom.value.trim();
     const problems = text.startsWith('{')
-      ? this.ctx.openTask?.(text) ?? ['tasks cannot be opened here']
+      ? this.lab.tasks.pick(text)
       : ['paste a task spec: a JSON object starting with “{”'];
     this.customError.hidden = problems.length === 0;
     this.customError.textContent = problems.join(' · ');
@@ -122,4 +125,4 @@ class TaskPicker implements PanelSection {
 }
 
 /** The companion's factory (companions.ts names this module). */
-export const createPanel: PanelFactory = (ctx) => new TaskPicker(ctx);
+export const createPanel: PanelFactory = (lab) => new TaskPicker(lab);

@@ -15,7 +15,8 @@ import { IMAGE_HEIGHT, IMAGE_WIDTH, PICK } from '../../demos/lib/tracer-scene';
 import { createTracerPool, inProcessWorker, type TracedImage, type TracerPool, type TraceProgress } from '../../trace';
 import { el } from '../../shell/dom/dom';
 import { canvasToPng } from '../../shell/links/files';
-import type { PanelContext, PanelFactory, PanelUpdate } from '../../shell/panel/panel-section';
+import type { LabCore, PanelFactory } from '../../shell/lab/lab-types';
+import type { Snapshot } from '../../shell/lab/snapshot';
 import type { TracedImageSection, TraceTiming } from './traced-image';
 import './traced-image.css';
 
@@ -78,7 +79,7 @@ export class TracedImagePanel implements TracedImageSection {
   private noImage: string | null = null;
   private disposed = false;
 
-  constructor(private readonly ctxPanel: PanelContext) {
+  constructor(private readonly ctxPanel: LabCore) {
     this.canvas = el('canvas', {
       class: 'vgl-traced-canvas', width: IMAGE_WIDTH, height: IMAGE_HEIGHT, tabindex: 0, role: 'img',
       'aria-label': 'The scene ray traced from the camera. Click a pixel to see its rays; arrow keys move the picked pixel.',
@@ -101,7 +102,7 @@ export class TracedImagePanel implements TracedImageSection {
     this.prev = button('bounce-prev', '◀', 'previous bounce', -1);
     this.next = button('bounce-next', '▶', 'next bounce', 1);
     this.stepText = el('span', { class: 'vgl-traced-step-text' });
-    const readonly = (ctxPanel as { readonly?: boolean }).readonly === true;
+    const readonly = ctxPanel.options.readonly;
     this.element = el('section', { class: 'vgl-section vgl-traced', role: 'group', 'aria-label': 'Traced image' }, [
       el('h2', { text: 'Traced image' }),
       frame,
@@ -120,7 +121,7 @@ export class TracedImagePanel implements TracedImageSection {
 
   // ------------------------------------------------------------ the panel seam
 
-  update(u: PanelUpdate): void {
+  show(u: Snapshot): void {
     const r = u.result;
     if (!isTracerResult(r)) return this.none('The traced image needs the ray tracer demo’s scene.');
     this.pixel = r.pixel;
@@ -279,7 +280,7 @@ export class TracedImagePanel implements TracedImageSection {
 
   private pick(px: number, py: number): void {
     this.ctxPanel.setState({ [PICK.x]: px, [PICK.y]: py });
-    this.ctxPanel.announce(`Picked pixel (${px}, ${py})`);
+    this.ctxPanel.live.announce(`Picked pixel (${px}, ${py})`);
   }
 
   private key(e: KeyboardEvent): void {

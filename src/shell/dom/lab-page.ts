@@ -5,7 +5,7 @@
  */
 import { el } from './dom';
 
-export interface Skeleton {
+export interface LabPageParts {
   readonly crumb: HTMLElement;
   /** Below the header: the home or the demo view (on a phone it scrolls, scene and panel together). */
   readonly main: HTMLElement;
@@ -18,8 +18,8 @@ export interface Skeleton {
   readonly canvasHost: HTMLElement;
 }
 
-/** Fills `root` with the skeleton; `onHome` runs on a plain click on the brand link. */
-export function buildSkeleton(root: HTMLElement, embedded: boolean, onHome: () => void): Skeleton {
+/** Fills `root` with the page's structure; `onHome` runs on a plain click on the brand link. */
+function buildParts(root: HTMLElement, embedded: boolean, onHome: () => void): LabPageParts {
   root.replaceChildren();
   const brand = el('a', { class: 'vgl-brand', href: '#', text: 'Vector Geometry Lab' });
   brand.addEventListener('click', (e) => {
@@ -40,21 +40,59 @@ export function buildSkeleton(root: HTMLElement, embedded: boolean, onHome: () =
   return { crumb, main, noticeHost, homeView, demoView, stage, canvasHost };
 }
 
-/** Undo / redo keys (Ctrl / ⌘ + Z, Ctrl + Shift + Z, Ctrl + Y) on `target`, except while typing. */
-export function listenHistoryKeys(target: EventTarget, enabled: () => boolean, undo: () => void, redo: () => void, signal: AbortSignal): void {
-  target.addEventListener('keydown', (ev) => {
-    const e = ev as KeyboardEvent;
-    if (!enabled() || e.defaultPrevented) return;
-    const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
-    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
-    const k = e.key.toLowerCase();
-    if (k === 'z' && !e.shiftKey) {
-      e.preventDefault();
-      undo();
-    } else if ((k === 'z' && e.shiftKey) || (k === 'y' && !e.shiftKey)) {
-      e.preventDefault();
-      redo();
+/**
+ * One lab's page: its structure, and which view it shows (the home page's cards, or a demo with
+ * its breadcrumb, the document's title and, in an embed, the region's name).
+ */
+export class LabPage implements LabPageParts {
+  readonly crumb: HTMLElement;
+  readonly main: HTMLElement;
+  readonly noticeHost: HTMLElement;
+  readonly homeView: HTMLElement;
+  readonly demoView: HTMLElement;
+  readonly stage: HTMLElement;
+  readonly canvasHost: HTMLElement;
+
+  /** `setTitle`: the lab owns the document's title (the lab page). */
+  constructor(private readonly root: HTMLElement, private readonly embedded: boolean, private readonly setTitle: boolean, onHome: () => void) {
+    const p = buildParts(root, embedded, onHome);
+    this.crumb = p.crumb;
+    this.main = p.main;
+    this.noticeHost = p.noticeHost;
+    this.homeView = p.homeView;
+    this.demoView = p.demoView;
+    this.stage = p.stage;
+    this.canvasHost = p.canvasHost;
+  }
+
+  /** Shows the demo view for `demo` (`part`: its part of the notes, '' while unknown); `switching` to another demo starts at the top. */
+  showDemo(demo: { readonly id: string; readonly title: string }, part: string, switching: boolean): void {
+    this.homeView.hidden = true;
+    this.demoView.hidden = false;
+    this.root.dataset.view = 'demo';
+    this.root.dataset.demo = demo.id;
+    this.crumb.textContent = part ? `${part} › ${demo.title}` : demo.title;
+    if (this.setTitle) document.title = `${demo.title} — Vector Geometry Lab`;
+    if (this.embedded) {
+      this.root.setAttribute('role', 'region');
+      this.root.setAttribute('aria-label', `${demo.title} — Vector Geometry Lab`);
     }
-  }, { signal });
+    // A new demo starts at the top of the page (on a phone the main column scrolls).
+    if (switching) this.main.scrollTop = 0;
+  }
+
+  /** The breadcrumb again (the parts' titles arrived after the demo opened). */
+  retitle(demo: { readonly title: string }, part: string): void {
+    this.crumb.textContent = part ? `${part} › ${demo.title}` : demo.title;
+  }
+
+  /** Shows the home page. */
+  showHome(): void {
+    this.homeView.hidden = false;
+    this.demoView.hidden = true;
+    this.root.dataset.view = 'home';
+    delete this.root.dataset.demo;
+    this.crumb.textContent = '';
+    if (this.setTitle) document.title = 'Vector Geometry Lab';
+  }
 }

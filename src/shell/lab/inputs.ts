@@ -23,3 +23,8 @@ export function isActive(input: InputSpec, state: DemoState): boolean {
     return true;
   }
 }
+
+/** The point and vector inputs that have a handle in `state`: active, and not locked by a task. */
+export function handleInputs(demo: DemoDefinition<any>, state: DemoState, locked: ReadonlySet<string>): InputSpec[] {
+  return demo.inputs.filter((i) => (i.kind === 'point' || i.kind === 'vector') && !locked.has(i.name) && isActive(i, state));
+}

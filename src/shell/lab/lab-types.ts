@@ -1,20 +1,54 @@
 /**
- * The lab's public types, apart from the Lab class itself, so that the modules around it
- * (share-actions.ts, api.ts, mount.ts) can name what they use without importing lab.ts back.
+ * The lab's types, apart from the Lab class itself: its options, what its parts may use of it
+ * ({@link LabCore}: the headless lab the parts subscribe to and act on), and the results of its
+ * calls — so that the modules around it can name them without importing lab.ts back.
  */
-import type { DemoDefinition, Part } from '../../demos/types';
+import type { DemoDefinition, DemoState, Part as NotesPart } from '../../demos/types';
 import type { SceneView } from '../../scene/view';
 import type { WorldOptions } from '../../scene/world';
 import type { LiveRegion } from '../dom/live-region';
 import type { Notice } from '../dom/notice';
-import type { PanelSection } from '../panel/panel-section';
 import type { CameraView, EmbedLayout } from '../links/parse-link';
+import type { ShareCallbacks } from '../links/share-panel';
+import type { PanelSection } from '../panel/panel-section';
+import type { Stage } from '../stage/stage';
+import type { ActionName } from './actions';
+import type { LabTasks, TaskSource } from './lab-tasks';
+import type { Parts } from './parts';
+import type { DemoSession } from './session';
+import type { Snapshot } from './snapshot';
 import type { MutableState, Rejection } from './state';
+
+/** What a companion panel's module exports as `createPanel`: its section, for one lab. */
+export type PanelFactory = (lab: LabCore) => PanelSection;
+
+/** A companion panel's module, loaded the first time a demo asks for it by name (`panels: [...]`). */
+export type CompanionLoader = () => Promise<{ readonly createPanel: PanelFactory }>;
+
+/**
+ * The optional parts a lab is assembled with (src/surfaces says which): the shell imports none
+ * of them, it loads them through these.
+ */
+export interface LabFeatures {
+  /** Companion panels by name (the task picker, the precision lens, the traced image). */
+  readonly companions: Readonly<Record<string, CompanionLoader>>;
+  /** Companions shown only in some states (the lens while its toggle is on): loaded when first shown. */
+  readonly conditions?: Readonly<Record<string, (state: DemoState) => boolean>>;
+  /** Companions of every demo, besides those a demo asks for (the lab page's Tasks). */
+  readonly everyDemo?: readonly string[];
+  /** Where the task machinery comes from. */
+  readonly tasks: TaskSource;
+  /** The lab page's Share & export: its callbacks, loaded with it after the first frame (none in embeds). */
+  readonly share?: (lab: LabCore) => Promise<ShareCallbacks>;
+  /** Files dropped on the lab open as state files (the lab page). */
+  readonly drops?: (lab: LabCore, signal: AbortSignal) => void;
+}
 
 export interface LabOptions {
   readonly demos: readonly DemoDefinition<any>[];
   /** The titles of the notes' parts (missing ones: the breadcrumb shows the demo's title alone). */
-  readonly partTitles: Readonly<Partial<Record<Part, string>>>;
+  readonly partTitles: Readonly<Partial<Record<NotesPart, string>>>;
+  readonly features: LabFeatures;
   /** Keep `location.hash` in sync and follow it (the lab's own page). Default true. */
   readonly urlSync?: boolean;
   /** Undo / redo keys anywhere on the page, not only inside the root element. Default true. */
@@ -57,36 +91,63 @@ export interface ShowOptions {
   readonly push?: boolean;
   readonly notice?: string;
   readonly camera?: CameraView;
-  /** Keep the task being worked on (internal: {@link Lab.openTask} shows its demo). */
+  /** Keep the task being worked on (the task seam shows its demo with it). */
   readonly keepTask?: boolean;
+  /** Do not write the address (the caller writes it once it is done). */
+  readonly noAddress?: boolean;
 }
 
-/** Options of `Lab.openTask`: those of show, and a persist key. */
+/** Options of opening a task: those of show, and a persist key. */
 export interface OpenTaskOptions extends ShowOptions {
   /** Keep the attempt in localStorage under this key (already validated). */
   readonly persist?: string;
 }
 
-/** What sharing, exporting and importing (share-actions.ts) need of a lab. */
+/**
+ * The lab as its parts see it: the session and the stage to read, the snapshot of the last
+ * update, and the calls that change it. The Lab implements it; every part, section and feature
+ * takes it instead of a bag of callbacks.
+ */
 export interface LabCore {
-  readonly demoList: readonly DemoDefinition<any>[];
-  readonly currentDemo: DemoDefinition<any> | null;
+  readonly root: HTMLElement;
+  readonly layout: 'page' | 'embed';
   readonly options: EmbedLayout;
   readonly notice: Notice;
   readonly live: LiveRegion;
+  readonly session: DemoSession;
+  readonly stage: Stage;
+  readonly parts: Parts;
+  readonly tasks: LabTasks;
+  /** The snapshot of the last update (null on the home page). */
+  readonly snapshot: Snapshot | null;
+  readonly demoList: readonly DemoDefinition<any>[];
+  readonly currentDemo: DemoDefinition<any> | null;
   readonly sceneView: SceneView | null;
   readonly isDisposed: boolean;
   /** The task being worked on, in its link form (a built-in id or a spec's JSON), or null: links and embed code carry it. */
-  readonly taskLink?: string | null;
+  readonly taskLink: string | null;
   getState(): MutableState | null;
+  /** Applies a partial state from outside (validated; one undo entry). */
+  setState(partial: unknown): SetStateResult;
+  /** A user edit (`continuous`: part of a gesture, one undo entry until {@link commit}); returns the inputs refused as locked. */
+  edit(values: MutableState, continuous: boolean): readonly string[];
+  /** Typed fields: validated, what is refused said in the notice. */
+  editFields(values: MutableState, continuous: boolean): void;
+  /** Ends a continuous edit. */
+  commit(): void;
+  /** Runs the update again for the same state (a companion's contribution is ready): no undo entry, no change event. */
+  refresh(): void;
+  /** Runs one of the lab's actions (undo, redo, fit, preset, reset); false when it cannot run now. */
+  run(action: ActionName): boolean;
   getWorld(): WorldOptions;
   setWorld(w: Partial<WorldOptions>): WorldOptions;
   getCamera(): CameraView | null;
   setCamera(camera: unknown): boolean;
-  edit(values: MutableState, continuous: boolean): void;
   /** Frames the picture again when a state from outside moved it out of view. */
   frameIfOutOfView(): void;
   show(id: string, opts?: ShowOptions): boolean;
-  /** The companion panel `name` (src/surfaces/companions.ts) once it has loaded, else undefined. */
+  /** The companion panel `name` once it has loaded, else undefined. */
   companion(name: string): PanelSection | undefined;
+  /** The panel's section `name` (a companion, 'formula panel', 'fields', 'share') once it has loaded, else undefined. */
+  section<S extends PanelSection>(name: string): S | undefined;
 }

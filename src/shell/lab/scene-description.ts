@@ -11,7 +11,9 @@ import type { DemoDefinition, DemoState } from '../../demos/types';
 import { el, uid } from '../dom/dom';
 import { cancelIdle, onIdle } from '../dom/idle';
 import type { LiveRegion } from '../dom/live-region';
+import type { Part } from './parts';
 import { errorText, type DemoOutputs } from './run-demo';
+import type { Snapshot } from './snapshot';
 
 /** How long the state must stay still before its description is read out (ms). */
 export const SETTLE_MS = 1000;
@@ -32,17 +34,33 @@ export function sceneSentence(demo: DemoDefinition<any>, state: DemoState, outpu
   }
 }
 
-export class SceneDescription {
+/** A part of the lab: the scene's sentence follows each snapshot. */
+export class SceneDescription implements Part {
   /** The paragraph (visually hidden; the canvas's aria-describedby points at its id). */
   readonly element: HTMLElement;
   private timer = 0;
   /** The sentence shown, and the one still to make (a drag's, made in idle time). */
   private shown = '';
   private pending: (() => string) | null = null;
-  private idle = 0;
+  private idleWork = 0;
 
   constructor(private readonly live: LiveRegion, private readonly delay = SETTLE_MS) {
     this.element = el('p', { class: 'vgl-visually-hidden vgl-scene-description', id: uid('vgl-scene-description') });
+  }
+
+  /** The snapshot's sentence: made at once, or in idle time during a drag. */
+  show(s: Snapshot): void {
+    this.set(() => sceneSentence(s.demo, s.state, s), s.gesture);
+  }
+
+  /** The home page: no sentence, nothing to read out. */
+  close(): void {
+    this.cancel();
+    this.set('');
+  }
+
+  dispose(): void {
+    this.cancel();
   }
 
   /** The current sentence ('' on the home page). */
@@ -59,8 +77,8 @@ export class SceneDescription {
   set(text: string | (() => string), later = false): void {
     if (later && typeof text === 'function') {
       this.pending = text;
-      this.idle ||= onIdle(() => {
-        this.idle = 0;
+      this.idleWork ||= onIdle(() => {
+        this.idleWork = 0;
         this.flush();
       });
       return;
@@ -71,8 +89,8 @@ export class SceneDescription {
 
   /** Writes a sentence made later now. */
   private flush(): void {
-    if (this.idle) cancelIdle(this.idle);
-    this.idle = 0;
+    if (this.idleWork) cancelIdle(this.idleWork);
+    this.idleWork = 0;
     const f = this.pending;
     this.pending = null;
     if (f) this.write(f());
@@ -98,8 +116,8 @@ export class SceneDescription {
   cancel(): void {
     window.clearTimeout(this.timer);
     this.timer = 0;
-    if (this.idle) cancelIdle(this.idle);
-    this.idle = 0;
+    if (this.idleWork) cancelIdle(this.idleWork);
+    this.idleWork = 0;
     this.pending = null;
   }
 }

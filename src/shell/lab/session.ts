@@ -2,12 +2,13 @@
  * The lab's state and history: which demo is open, its state, and undo / redo. Every change to
  * the state goes through here — a user edit (field, drag, nudge), an undo, a state from outside —
  * so the rules live in one place: continuous edits (a drag, a slider) become one undo entry when
- * the gesture is committed, discrete edits get their own, and inputs declared `planar` are kept
- * in z = 0. No DOM and no listeners: each change returns whether the state changed ({@link
+ * the gesture is committed, discrete edits get their own, inputs declared `planar` are kept
+ * in z = 0, and the inputs a task locks keep their values whoever asks (a drag, a field, a
+ * script's setState, a message from the host page: this is the one place that refuses them). No DOM and no listeners: each change returns whether the state changed ({@link
  * DemoSession.edit}, undo, redo, commit, cancelGesture), and the Lab redraws when it did.
  */
 import type { DemoDefinition } from '../../demos/types';
-import { copyState, copyValue, defaultState, enforcePlanar, sameState, type MutableState } from './state';
+import { copyState, copyValue, defaultState, enforcePlanar, sameState, sameValue, type MutableState } from './state';
 import { UndoStack } from './undo';
 
 export class DemoSession {
@@ -16,6 +17,17 @@ export class DemoSession {
   private readonly history = new UndoStack();
   /** The state when the current continuous gesture began, or null outside one. */
   private gestureStart: MutableState | null = null;
+  private lockedSet: ReadonlySet<string> = new Set();
+
+  /** The inputs no edit may change (a task's locks); they keep their values until unlocked. */
+  get locked(): ReadonlySet<string> {
+    return this.lockedSet;
+  }
+
+  /** Locks these inputs (replacing the locks before); an empty set unlocks them all. */
+  lock(names: ReadonlySet<string>): void {
+    this.lockedSet = names;
+  }
 
   /** Whether a continuous gesture (a drag, a slider) is going on. */
   get inGesture(): boolean {
@@ -44,6 +56,7 @@ export class DemoSession {
   /** Opens `demo` with `state` (already validated); the history starts empty. */
   open(demo: DemoDefinition<any>, state: MutableState): void {
     this.demo = demo;
+    this.lockedSet = new Set();
     this.values = enforcePlanar(demo, state);
     this.history.clear();
     this.gestureStart = null;
@@ -52,30 +65,41 @@ export class DemoSession {
   /** Back to no demo. */
   close(): void {
     this.demo = null;
+    this.lockedSet = new Set();
     this.values = {};
     this.history.clear();
     this.gestureStart = null;
   }
 
   /**
-   * A user edit of some inputs. `continuous` edits are merged into one undo entry, closed by
-   * {@link commit}; a discrete edit gets its own. Returns whether the state changed.
+   * An edit of some inputs. `continuous` edits are merged into one undo entry, closed by
+   * {@link commit}; a discrete edit gets its own. Values of locked inputs are not applied: they
+   * are returned in `refused` (when they differ from the locked value). `changed`: whether the
+   * state changed.
    */
-  edit(values: MutableState, continuous: boolean): boolean {
+  edit(values: MutableState, continuous: boolean): { changed: boolean; refused: string[] } {
     const demo = this.demo;
-    if (!demo) return false;
+    const refused: string[] = [];
+    if (!demo) return { changed: false, refused };
     const before = copyState(this.values);
     const next = copyState(this.values);
-    for (const [k, v] of Object.entries(values)) if (k in next) next[k] = copyValue(v);
+    for (const [k, v] of Object.entries(values)) {
+      if (!(k in next)) continue;
+      if (this.lockedSet.has(k)) {
+        if (!sameValue(v, next[k])) refused.push(k);
+        continue;
+      }
+      next[k] = copyValue(v);
+    }
     const fixed = enforcePlanar(demo, next);
-    if (sameState(fixed, this.values)) return false;
+    if (sameState(fixed, this.values)) return { changed: false, refused };
     this.values = fixed;
     if (continuous) this.gestureStart ??= before;
     else {
       this.commit();
       this.history.push(before);
     }
-    return true;
+    return { changed: true, refused };
   }
 
   /** Starts a gesture (a drag): everything until {@link commit} or {@link cancelGesture} is one entry. */

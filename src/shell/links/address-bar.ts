@@ -8,38 +8,48 @@
  */
 import type { DemoDefinition, DemoState } from '../../demos/types';
 import { DEFAULT_WORLD, type WorldOptions } from '../../scene/world';
-import { parseLink, type CameraView } from './parse-link';
+import type { Part } from '../lab/parts';
+import type { Snapshot } from '../lab/snapshot';
+import { parseLink, taskHashPart, type CameraView } from './parse-link';
 import { formatHash } from './hash';
 
 const URL_DELAY_MS = 200;
 /** A gesture that stops moving (the button still held) for this long writes the address. */
 export const GESTURE_PAUSE_MS = 1000;
 
-export interface UrlSyncHost {
+/** What the address bar reads of the lab, and asks of it. */
+export interface AddressHost {
   /** The open demo and its state, or null on the home page. */
-  current(): { demo: DemoDefinition<any>; state: DemoState } | null;
-  world(): WorldOptions;
-  /** More of the address after the demo, state and world (the task: `&task=…`). */
-  extraHash?(): string;
+  readonly currentDemo: DemoDefinition<any> | null;
+  getState(): DemoState | null;
+  getWorld(): WorldOptions;
+  /** The task being worked on, in its link form (it goes into the address), or null. */
+  readonly taskLink: string | null;
   /** The address changed from outside (back / forward, an edited hash): open what it says. */
-  follow(hash: string): void;
+  followAddress(hash: string): void;
 }
 
-export class UrlSync {
+/** A part of the lab page: the address follows each snapshot (and the lab follows the address). */
+export class AddressBar implements Part {
   private lastHash = '';
   private timer = 0;
   /** When the gesture last moved (performance.now()). */
   private lastMove = 0;
 
   /** `enabled` false: every method is a no-op (embeds, mount). */
-  constructor(private readonly host: UrlSyncHost, readonly enabled: boolean, signal: AbortSignal) {
+  constructor(private readonly host: AddressHost, readonly enabled: boolean, signal: AbortSignal) {
     if (!enabled) return;
     // hashchange only: it also fires on back / forward between our entries (they differ by
     // hash), after the URL changed; Chrome fires popstate for a fragment navigation before.
     window.addEventListener('hashchange', () => {
       const hash = location.hash;
-      if (hash !== this.lastHash) host.follow(hash);
+      if (hash !== this.lastHash) host.followAddress(hash);
     }, { signal });
+  }
+
+  /** A change of the state is written soon (not a refresh: the address is the same). */
+  show(s: Snapshot): void {
+    if (!s.quiet) this.schedule(s.gesture);
   }
 
   /**
@@ -77,8 +87,9 @@ export class UrlSync {
     if (!this.enabled) return;
     window.clearTimeout(this.timer);
     this.timer = 0;
-    const shown = this.host.current();
-    const hash = shown ? formatHash(shown.demo.id, shown.state, this.host.world()) + (this.host.extraHash?.() ?? '') : '';
+    const demo = this.host.currentDemo;
+    const state = this.host.getState();
+    const hash = demo && state ? formatHash(demo.id, state, this.host.getWorld()) + taskHashPart(this.host.taskLink) : '';
     const url = hash ? hash : location.pathname + location.search;
     if (hash === this.lastHash && (hash !== '' || location.hash === '')) return;
     this.lastHash = hash;

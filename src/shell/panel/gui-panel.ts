@@ -16,11 +16,14 @@ import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../../dem
 import { formatNumber } from './format';
 import { el, uid } from '../dom/dom';
 import { isPlanar } from '../lab/inputs';
+import type { Snapshot } from '../lab/snapshot';
+import type { PanelSection } from './panel-section';
 import { parseNumberField } from './number-field';
 
-export interface GuiCallbacks {
-  /** A field changed. `continuous` while a slider / number drag is in progress (commit follows). */
-  edit(name: string, value: StateValue, continuous: boolean): void;
+/** What the fields change: the lab. */
+export interface FieldsHost {
+  /** Fields changed. `continuous` while a slider / number drag is in progress (commit follows). */
+  editFields(values: Record<string, StateValue>, continuous: boolean): void;
   /** The continuous edit is finished (one undo entry). */
   commit(): void;
 }
@@ -45,7 +48,8 @@ interface Bound {
   readonly controllers: Controller[];
 }
 
-export class GuiPanel {
+/** The inputs section's fields: a section of the panel (built for each demo, shown each snapshot). */
+export class GuiPanel implements PanelSection {
   private gui: GUI | null = null;
   private demo: DemoDefinition<any> | null = null;
   private bound: Bound[] = [];
@@ -58,7 +62,26 @@ export class GuiPanel {
   /** Field messages currently shown (for tests / the API): controller label → message. */
   readonly errors = new Map<string, string>();
 
-  constructor(private readonly host: HTMLElement, private readonly cb: GuiCallbacks) {}
+  /** `element` is the inputs section, `host` the fields' place in it. */
+  constructor(readonly element: HTMLElement, private readonly host: HTMLElement, private readonly lab: FieldsHost) {}
+
+  open(s: Snapshot): void {
+    this.build(s.demo, s.state);
+    this.setLocked(s.locked);
+  }
+
+  show(s: Snapshot): void {
+    if (s.locked !== this.locked) this.setLocked(s.locked);
+    this.refresh(s.state);
+  }
+
+  close(): void {
+    this.destroy();
+  }
+
+  dispose(): void {
+    this.destroy();
+  }
 
   build(demo: DemoDefinition<any>, state: DemoState): void {
     this.destroy();
@@ -87,8 +110,8 @@ export class GuiPanel {
           c.name(axis);
           nameWidget(c, `${input.name} ${axis}`);
           this.guard(c, `${input.name}.${axis}`, () => proxy[axis] as number);
-          c.onChange(() => this.cb.edit(input.name, AXES.slice(0, n).map((a) => proxy[a] as number), true));
-          c.onFinishChange(() => this.cb.commit());
+          c.onChange(() => this.lab.editFields({ [input.name]: AXES.slice(0, n).map((a) => proxy[a] as number) }, true));
+          c.onFinishChange(() => this.lab.commit());
           controllers.push(c);
         }
       } else {
@@ -96,18 +119,18 @@ export class GuiPanel {
         if (input.kind === 'scalar') {
           proxy.value = state[input.name] as number;
           c = gui.add(proxy, 'value', input.min, input.max, input.step);
-          c.onChange((v: number) => this.cb.edit(input.name, v, true));
-          c.onFinishChange(() => this.cb.commit());
+          c.onChange((v: number) => this.lab.editFields({ [input.name]: v }, true));
+          c.onFinishChange(() => this.lab.commit());
         } else if (input.kind === 'choice') {
           proxy.value = state[input.name] as string;
           const options: Record<string, string> = {};
           for (const o of input.options) options[o.label] = o.value;
           c = gui.add(proxy, 'value', options);
-          c.onChange((v: string) => this.cb.edit(input.name, v, false));
+          c.onChange((v: string) => this.lab.editFields({ [input.name]: v }, false));
         } else {
           proxy.value = state[input.name] as boolean;
           c = gui.add(proxy, 'value');
-          c.onChange((v: boolean) => this.cb.edit(input.name, v, false));
+          c.onChange((v: boolean) => this.lab.editFields({ [input.name]: v }, false));
         }
         this.label(c, input);
         if (input.kind === 'scalar') this.guard(c, input.name, () => proxy.value as number);

@@ -20,7 +20,8 @@
  * heading shows none of its numbers yet. An element it has not reported on yet, or where it does
  * not exist (Node), counts as on screen.
  */
-import type { PanelSection, PanelUpdate } from './panel-section';
+import type { Snapshot } from '../lab/snapshot';
+import type { PanelSection } from './panel-section';
 
 /**
  * How far a section may peek in at the bottom of the screen and still count as out of sight: no
@@ -34,18 +35,18 @@ export const HEADROOM_PX = 20;
  * The panel's gate during a drag: holds the latest update of each section out of sight, and
  * hands them over when one may have come into view ({@link OnScreen}) or {@link catchUp} is called.
  */
-export class SectionGate {
-  private readonly behind = new Map<PanelSection, PanelUpdate>();
+export class SectionGate implements PanelSection {
+  private readonly behind = new Map<PanelSection, Snapshot>();
   private readonly screen: OnScreen;
 
-  /** `panel` is the panel element (its children are watched); `shown` says whether a held section still wants updates. */
-  constructor(panel: Element, private readonly shown: (s: PanelSection) => boolean) {
-    this.screen = new OnScreen(() => this.catchUp(), panel);
-    for (const e of panel.children) this.screen.observe(e);
+  /** `element` is the panel (its children are watched); `shown` says whether a held section still wants updates. */
+  constructor(readonly element: HTMLElement, private readonly shown: (s: PanelSection) => boolean) {
+    this.screen = new OnScreen(() => this.catchUp(), element);
+    for (const e of element.children) this.screen.observe(e);
   }
 
   /** During a `gesture`, keeps `u` for `s` when `s` is out of sight (true: held); else forgets what it held for `s`. */
-  hold(s: PanelSection, u: PanelUpdate, gesture: boolean): boolean {
+  hold(s: PanelSection, u: Snapshot, gesture: boolean): boolean {
     if (gesture && !this.screen.onScreen(s.element)) {
       this.behind.set(s, u);
       return true;
@@ -59,7 +60,7 @@ export class SectionGate {
     if (this.behind.size === 0) return;
     const behind = [...this.behind];
     this.behind.clear();
-    for (const [s, u] of behind) if (this.shown(s)) s.update?.(u);
+    for (const [s, u] of behind) if (this.shown(s)) s.show?.(u);
   }
 
   /** Forgets what it held (a demo opened or closed). */

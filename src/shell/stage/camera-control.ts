@@ -7,44 +7,49 @@
  */
 import { moveCamera } from '../../scene/camera-moves';
 import type { SceneView } from '../../scene/view';
+import type { LabCore } from '../lab/lab-types';
+import type { Part } from '../lab/parts';
 import { cameraCommand, cameraCommandText, cameraKeysText, type CameraCommand } from './camera-keys';
-import type { LiveRegion } from '../dom/live-region';
-import type { Stage } from './stage';
 
-export interface CameraControlHost {
-  readonly stage: Stage;
-  readonly live: LiveRegion;
-  /** The open demo's dimension and title, or null on the home page. */
-  shown(): { dim: 2 | 3; title: string } | null;
-  /** Frames everything (the Fit view button). */
-  fit(): void;
-}
+/** What the camera control sees of the open demo. */
+type Shown = { readonly dim: 2 | 3; readonly title: string };
 
-export class CameraControl {
-  constructor(private readonly host: CameraControlHost, describedBy: string, signal: AbortSignal) {
-    host.stage.whenCreated((view) => this.attach(view, describedBy, signal));
+export class CameraControl implements Part {
+  constructor(private readonly lab: LabCore, describedBy: string, signal: AbortSignal) {
+    lab.stage.whenCreated((view) => this.attach(view, describedBy, signal));
+  }
+
+  /** Names the view after the demo shown. */
+  show(): void {
+    this.label();
   }
 
   /** Runs one command; false when nothing moved (a limit reached, no view, the home page). */
   run(c: CameraCommand): boolean {
-    const shown = this.host.shown();
-    const view = this.host.stage.view;
+    const shown = this.shown();
+    const view = this.lab.stage.view;
     if (!shown || !view) return false;
     // The 2D view looks straight down: its "orbit" is a pan.
     const cmd: CameraCommand = c.kind === 'orbit' && shown.dim === 2 ? { ...c, kind: 'pan' } : c;
     let moved = true;
-    if (cmd.kind === 'fit') this.host.fit();
+    if (cmd.kind === 'fit') this.lab.run('fit');
     else moved = moveCamera(view.camera, view.controls, cmd);
-    this.host.live.announce(moved ? cameraCommandText(cmd) : 'The view is at its limit');
+    this.lab.live.announce(moved ? cameraCommandText(cmd) : 'The view is at its limit');
     return moved;
   }
 
+  private shown(): Shown | null {
+    const demo = this.lab.currentDemo;
+    return demo && { dim: demo.dim, title: demo.title };
+  }
+
   /** Names the view after the demo shown (its dimension and the camera keys). */
-  label(): void {
-    const view = this.host.stage.view;
-    const shown = this.host.shown();
+  private label(): void {
+    const view = this.lab.stage.view;
+    const shown = this.shown();
     if (!view || !shown) return;
-    view.canvas.setAttribute('aria-label', `${shown.title}: the ${shown.dim}D view (${cameraKeysText(shown.dim)})`);
+    const label = `${shown.title}: the ${shown.dim}D view (${cameraKeysText(shown.dim)})`;
+    if (view.canvas.getAttribute('aria-label') !== label) view.canvas.setAttribute('aria-label', label);
   }
 
   private attach(view: SceneView, describedBy: string, signal: AbortSignal): void {
@@ -53,7 +58,7 @@ export class CameraControl {
     canvas.setAttribute('aria-describedby', describedBy);
     this.label();
     canvas.addEventListener('keydown', (e) => {
-      const shown = this.host.shown();
+      const shown = this.shown();
       const c = shown ? cameraCommand(e, shown.dim) : null;
       if (!c) return;
       e.preventDefault();

@@ -7,6 +7,7 @@
 import { Vector3 } from 'three';
 import type { Drawable } from '../../scene/drawables';
 import { drawableBounds } from '../../scene/bounds';
+import type { DragMode } from '../../scene/drag';
 import { SceneView } from '../../scene/view';
 import { DEFAULT_WORLD, type WorldOptions } from '../../scene/world';
 import { el } from '../dom/dom';
@@ -22,7 +23,11 @@ export class Stage {
   world: WorldOptions = DEFAULT_WORLD;
   /** The direction the camera looks from when the view is framed afresh (the demo's or its preset's `view`). */
   viewHint: readonly number[] | undefined;
+  /** How a drag moves a handle (the toolbar sets it): the constraint and the snapping step (0: none). */
+  readonly drag: { mode: DragMode; snap: number } = { mode: 'view', snap: 0 };
   private readonly created: ((view: SceneView) => void)[] = [];
+  /** What covers the canvas (the toolbar, the help, the notice, an embed's Done button): labels keep clear of it. */
+  private readonly covers = new Set<Element>();
 
   constructor(readonly host: HTMLElement) {}
 
@@ -43,8 +48,15 @@ export class Stage {
       this.host.append(el('p', { class: 'vgl-error vgl-no-webgl', text: this.error }));
       return false;
     }
+    this.view.setOccluders([...this.covers]);
     for (const f of this.created) f(this.view);
     return true;
+  }
+
+  /** `elements` cover part of the canvas from now on: the labels keep clear of them. */
+  cover(elements: readonly Element[]): void {
+    for (const e of elements) this.covers.add(e);
+    this.view?.setOccluders([...this.covers]);
   }
 
   /** A demo of dimension `dim` opens (`switching`: another demo than before, so the old picture goes). */
@@ -68,25 +80,10 @@ export class Stage {
     if (fit) v.fit(drawables, fit, true, this.viewHint);
   }
 
-  /**
-   * Whether `drawables` and `points` are all inside the canvas (the scene's own check where it
-   * has one, else the corners of their box projected by the camera).
-   */
+  /** Whether `drawables` and `points` are all inside the canvas (true without a view or before it has a size). */
   contentInView(drawables: readonly Drawable[], points: readonly Vector3[]): boolean {
-    const v = this.view as (SceneView & { contentInView?: (d: readonly Drawable[], extra?: readonly Vector3[]) => boolean }) | null;
-    if (!v || v.width === 0 || v.height === 0) return true;
-    if (v.contentInView) return v.contentInView(drawables, points);
-    const box = drawableBounds(drawables);
-    for (const p of points) box.expandByPoint(p);
-    if (box.isEmpty()) return true;
-    v.camera.updateMatrixWorld();
-    const c = new Vector3();
-    for (let i = 0; i < 8; i++) {
-      c.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
-      c.applyMatrix4(v.root.matrix).project(v.camera);
-      if (!(Math.abs(c.x) <= 1 && Math.abs(c.y) <= 1 && c.z > -1 && c.z < 1)) return false;
-    }
-    return true;
+    const v = this.view;
+    return !v || v.width === 0 || v.height === 0 || v.contentInView(drawables, points);
   }
 
   /** Frames `drawables` and `points` keeping the viewing direction (the Fit view button). */

@@ -14,13 +14,14 @@ import type { DragMode } from '../../scene/drag';
 import type { WorldOptions } from '../../scene/world';
 import type { CameraCommand } from './camera-keys';
 import { el, uid } from '../dom/dom';
+import type { Part } from '../lab/parts';
+import type { Snapshot } from '../lab/snapshot';
 
-export interface ToolbarCallbacks {
-  fit(): void;
-  undo(): void;
-  redo(): void;
-  world(w: Partial<WorldOptions>): void;
-  changed(): void;
+/** What the toolbar acts on: the lab's actions and world, the stage's drag settings, the camera. */
+export interface ToolbarHost {
+  run(action: 'fit' | 'undo' | 'redo'): boolean;
+  setWorld(w: Partial<WorldOptions>): WorldOptions;
+  readonly stage: { readonly drag: { mode: DragMode; snap: number } };
   /** A camera button (orbit / pan / zoom) was pressed. */
   camera(c: CameraCommand): void;
 }
@@ -65,11 +66,10 @@ function writeFolded(folded: boolean): void {
   }
 }
 
-export class Toolbar {
+/** The toolbar and the help: a part of the lab that shows the demo's dimension, the world, undo / redo and whether it has handles. */
+export class Toolbar implements Part {
   readonly element: HTMLElement;
   readonly help: HTMLElement;
-  mode: DragMode = 'view';
-  snap = 0;
   private readonly modeButtons: HTMLButtonElement[] = [];
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
@@ -83,22 +83,22 @@ export class Toolbar {
   private readonly helpBody: HTMLElement;
   private readonly cameraButtons: HTMLButtonElement[] = [];
   private hasHandles = true;
-  private dim: 2 | 3 = 3;
+  private dim: 2 | 3 | null = null;
 
   /**
    * Builds the toolbar and the help for the stage `host`; the caller puts {@link element} and
-   * {@link help} on it (toolbar-slot.ts, in their place among its children).
+   * {@link help} on it, in their place among its children.
    */
-  constructor(host: HTMLElement, private readonly cb: ToolbarCallbacks) {
+  constructor(host: HTMLElement, private readonly lab: ToolbarHost) {
+    const drag = lab.stage.drag;
     const fit = el('button', { type: 'button', class: 'vgl-tool', title: 'Frame everything in the view', text: 'Fit view', 'data-action': 'fit' });
-    fit.addEventListener('click', () => cb.fit());
+    fit.addEventListener('click', () => void lab.run('fit'));
     const modes = el('div', { class: 'vgl-segmented', role: 'group', 'aria-label': 'Drag constraint' });
     for (const m of MODES) {
       const b = el('button', { type: 'button', class: 'vgl-tool', title: m.title, text: m.label, 'data-mode': m.mode, 'aria-pressed': 'false' });
       b.addEventListener('click', () => {
-        this.mode = m.mode;
+        drag.mode = m.mode;
         this.syncButtons();
-        cb.changed();
       });
       this.modeButtons.push(b);
       modes.append(b);
@@ -106,19 +106,18 @@ export class Toolbar {
     const snap = el('select', { class: 'vgl-select', 'aria-label': 'Snap to grid', title: 'Snap dragged coordinates to a grid step' });
     for (const s of SNAPS) snap.append(el('option', { value: String(s), text: s === 0 ? 'Snap: off' : `Snap: ${s}` }));
     snap.addEventListener('change', () => {
-      this.snap = Number(snap.value);
-      cb.changed();
+      drag.snap = Number(snap.value);
     });
     this.undoButton = el('button', { type: 'button', class: 'vgl-tool', title: 'Undo (Ctrl+Z)', 'aria-label': 'Undo', text: '↶', 'data-action': 'undo' });
     this.redoButton = el('button', { type: 'button', class: 'vgl-tool', title: 'Redo (Ctrl+Shift+Z or Ctrl+Y)', 'aria-label': 'Redo', text: '↷', 'data-action': 'redo' });
-    this.undoButton.addEventListener('click', () => cb.undo());
-    this.redoButton.addEventListener('click', () => cb.redo());
+    this.undoButton.addEventListener('click', () => void lab.run('undo'));
+    this.redoButton.addEventListener('click', () => void lab.run('redo'));
     this.handed = el('select', { class: 'vgl-select', 'aria-label': 'Handedness of the world', title: 'Show the world right- or left-handed' });
     this.handed.append(el('option', { value: 'right', text: 'Right-handed' }), el('option', { value: 'left', text: 'Left-handed' }));
     this.up = el('select', { class: 'vgl-select', 'aria-label': 'Up axis', title: 'Which math axis points up on screen' });
     this.up.append(el('option', { value: 'y', text: 'y up' }), el('option', { value: 'z', text: 'z up' }));
-    this.handed.addEventListener('change', () => cb.world({ handedness: this.handed.value as WorldOptions['handedness'] }));
-    this.up.addEventListener('change', () => cb.world({ up: this.up.value as WorldOptions['up'] }));
+    this.handed.addEventListener('change', () => void lab.setWorld({ handedness: this.handed.value as WorldOptions['handedness'] }));
+    this.up.addEventListener('change', () => void lab.setWorld({ up: this.up.value as WorldOptions['up'] }));
     this.worldGroup = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'World', 'data-group': 'world' }, [this.handed, this.up]);
     this.dragGroup = el('div', { class: 'vgl-toolgroup', 'data-group': 'drag' }, [el('span', { class: 'vgl-tool-label', text: 'Drag' }), modes]);
 
@@ -126,7 +125,7 @@ export class Toolbar {
     const camera = el('div', { class: 'vgl-toolgroup', role: 'group', 'aria-label': 'Camera', 'data-group': 'camera' });
     for (const c of CAMERA) {
       const b = el('button', { type: 'button', class: 'vgl-tool vgl-camera-button', text: c.text, 'data-camera': c.id });
-      b.addEventListener('click', () => cb.camera(c.zoom
+      b.addEventListener('click', () => lab.camera(c.zoom
         ? { kind: 'zoom', steps: c.zoom }
         : { kind: this.dim === 3 ? 'orbit' : 'pan', dx: c.dx ?? 0, dy: c.dy ?? 0 }));
       this.cameraButtons.push(b);
@@ -173,11 +172,21 @@ export class Toolbar {
     this.syncButtons();
     this.labelCamera();
     this.setUndo(false, false);
+    this.setDim(3);
   }
 
-  setDim(dim: 2 | 3): void {
+  /** Shows where the lab stands: the demo's dimension, the world, undo / redo, whether there are handles. */
+  show(s: Snapshot): void {
+    if (s.demo.dim !== this.dim) this.setDim(s.demo.dim);
+    this.setWorld(s.world);
+    this.setUndo(s.canUndo, s.canRedo);
+    this.setHandles(s.handles.length > 0);
+  }
+
+  private setDim(dim: 2 | 3): void {
     this.dim = dim;
-    if (dim === 2 && (this.mode === 'ground' || this.mode === 'z')) this.mode = 'view';
+    const drag = this.lab.stage.drag;
+    if (dim === 2 && (drag.mode === 'ground' || drag.mode === 'z')) drag.mode = 'view';
     this.modeButtons.forEach((b, i) => (b.hidden = dim === 2 && !!MODES[i].only3d));
     this.worldGroup.hidden = dim === 2;
     this.syncButtons();
@@ -205,19 +214,19 @@ export class Toolbar {
   }
 
   /** Whether the demo has a handle now: the drag tools and the help show only then. */
-  setHandles(any: boolean): void {
+  private setHandles(any: boolean): void {
     if (any === this.hasHandles) return;
     this.hasHandles = any;
     this.dragGroup.hidden = !any;
     this.help.hidden = !any;
   }
 
-  setWorld(w: WorldOptions): void {
-    this.handed.value = w.handedness;
-    this.up.value = w.up;
+  private setWorld(w: WorldOptions): void {
+    if (this.handed.value !== w.handedness) this.handed.value = w.handedness;
+    if (this.up.value !== w.up) this.up.value = w.up;
   }
 
-  setUndo(canUndo: boolean, canRedo: boolean): void {
+  private setUndo(canUndo: boolean, canRedo: boolean): void {
     // Called on every update (each move of a drag): the buttons are written only when they change.
     if (this.undoButton.disabled === canUndo) this.undoButton.disabled = !canUndo;
     if (this.redoButton.disabled === canRedo) this.redoButton.disabled = !canRedo;
@@ -252,7 +261,8 @@ export class Toolbar {
   }
 
   private syncButtons(): void {
-    this.modeButtons.forEach((b, i) => b.setAttribute('aria-pressed', String(MODES[i].mode === this.mode)));
+    const mode = this.lab.stage.drag.mode;
+    this.modeButtons.forEach((b, i) => b.setAttribute('aria-pressed', String(MODES[i].mode === mode)));
   }
 }
 

@@ -25,6 +25,8 @@ import { lazyModule } from '../../shell/lab/module-source';
 import { lazyTasks } from '../lazy-tasks';
 import { afterNextFrameOr } from '../../shell/dom/after-frame';
 import { afterNextFrame } from '../../shell/dom/dom';
+import type { TaskMachine } from '../../shell/lab/lab-tasks';
+import { taskMachine } from '../lab-queries';
 
 const host = document.getElementById('app') ?? document.body.appendChild(document.createElement('main'));
 let stop: (() => void) | null = null;
@@ -78,8 +80,9 @@ function loadErrors(lab: Lab, link: ParsedLink): FrameError[] {
   const errors: FrameError[] = [];
   if (!link.demo) errors.push({ reason: 'demo', message: 'The link names no demo (embed.html#demo=<id>).' });
   else if (!lab.demoId) errors.push({ reason: 'demo', message: `There is no demo called “${clip(link.demo, 80)}”.` });
-  if (lab.viewError) errors.push({ reason: 'webgl', message: lab.viewError });
-  if (lab.tasks.error) errors.push({ reason: 'task', message: lab.tasks.error });
+  if (lab.stage.error) errors.push({ reason: 'webgl', message: lab.stage.error });
+  const taskError = taskMachine(lab)?.error;
+  if (taskError) errors.push({ reason: 'task', message: taskError });
   return errors;
 }
 
@@ -150,8 +153,8 @@ async function start(): Promise<void> {
       }, (e: unknown) => console.error('Vector Geometry Lab: the messages to the page could not be loaded', e)));
     }
   }
-  if (!lab.tasks.bar) frameHeight.watch([]);
-  lab.tasks.onBar((bar) => frameHeight.watch([bar]));
+  if (!taskMachine(lab)) frameHeight.watch([]);
+  void lab.parts.when<TaskMachine>('task').then((m) => frameHeight.watch([m.bar]));
   stop = () => {
     for (const off of offEarly) off();
     early = null;

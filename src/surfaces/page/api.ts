@@ -20,6 +20,7 @@ import type { TaskInfoJSON, TaskResultJSON } from '../types';
 import { TRACER_PANEL, type TraceTiming } from '../../features/tracer/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
+import { drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
 
 /** One entry of {@link VectorLabApi.demos}. */
 export interface DemoSummary {
@@ -193,15 +194,15 @@ export function createApi(lab: Lab): VectorLabApi {
     getState: () => lab.getState(),
     setState: (partial) => lab.setState(partial),
     on: (event, fn) => lab.on(event, fn),
-    readouts: () => lab.readouts(),
+    readouts: () => readouts(lab),
     formula: () => {
-      const f = lab.formula();
+      const f = formula(lab);
       return f ? JSON.parse(JSON.stringify(f)) : null;
     },
-    message: () => lab.formula()?.message ?? null,
-    error: () => lab.error(),
+    message: () => formula(lab)?.message ?? null,
+    error: () => labError(lab),
     notice: () => lab.notice.message,
-    handles: () => lab.handleScreenPositions(),
+    handles: () => handlePositions(lab),
     getWorld: () => ({ ...lab.getWorld() }),
     setWorld: (w) => ({ ...lab.setWorld(w) }),
     undo: () => lab.undo(),
@@ -212,27 +213,30 @@ export function createApi(lab: Lab): VectorLabApi {
       return c ? { position: [...c.position], target: [...c.target] } : null;
     },
     setCamera: (camera) => lab.setCamera(camera),
-    sceneDescription: () => lab.sceneDescription(),
+    sceneDescription: () => sceneSentence(lab),
     idle: () => lab.idle(),
     startTask: async (task, options = {}) => {
       const demo = options.demo ?? lab.demoId;
       if (!demo) return false;
       const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
-      lab.openTask(String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined });
+      if (!lab.tasks.open(String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined })) {
+        lab.show(String(demo));
+        return false;
+      }
       await lab.tasks.opened(); // the first task of a page waits for the task machinery to load
-      return lab.tasks.spec !== null;
+      return !!taskMachine(lab)?.spec;
     },
-    stopTask: () => lab.stopTask(),
-    getTask: () => lab.tasks.info(),
-    taskError: () => lab.tasks.error,
-    check: () => lab.tasks.check(),
-    hint: () => lab.tasks.hint(),
-    showSolution: () => lab.tasks.showSolution(),
-    tryAgain: () => lab.tasks.tryAgain(),
-    resetTask: () => lab.tasks.reset(),
-    getScore: () => lab.tasks.getScore(),
-    getMaxScore: () => lab.tasks.getMaxScore(),
-    onTask: (fn) => lab.tasks.on(fn),
+    stopTask: () => lab.tasks.pick(null),
+    getTask: () => taskMachine(lab)?.info() ?? null,
+    taskError: () => taskMachine(lab)?.error ?? null,
+    check: () => taskMachine(lab)?.check() ?? null,
+    hint: () => taskMachine(lab)?.hint() ?? false,
+    showSolution: () => taskMachine(lab)?.showSolution() ?? false,
+    tryAgain: () => taskMachine(lab)?.tryAgain(),
+    resetTask: () => taskMachine(lab)?.reset(),
+    getScore: () => taskMachine(lab)?.getScore() ?? 0,
+    getMaxScore: () => taskMachine(lab)?.getMaxScore() ?? 0,
+    onTask: (fn) => lab.tasks.onResult((r) => fn(r as unknown as TaskResultJSON)),
     // The ray tracer's helpers load when first asked for (a deep link does not wait for them).
     tracedImage: async () => {
       const t = await import('../../features/tracer/traced-image-api');
@@ -242,8 +246,8 @@ export function createApi(lab: Lab): VectorLabApi {
     debug: {
       memory: () => lab.sceneView?.memory() ?? null,
       updateTimes: () => [...lab.updateTimes],
-      typesetTimes: () => [...lab.typesetTimes],
-      typesetStarts: () => [...lab.typesetStarts],
+      typesetTimes: () => [...typesetTimes(lab).times],
+      typesetStarts: () => [...typesetTimes(lab).starts],
       lastUpdate: () => ({ ...lab.lastUpdate }),
       renderCount: () => lab.sceneView?.renderCount ?? 0,
       contextLost: () => lab.sceneView?.contextLost ?? false,
@@ -252,13 +256,13 @@ export function createApi(lab: Lab): VectorLabApi {
         return v ? { position: v.camera.position.toArray(), target: v.controls.target.toArray(), up: v.camera.up.toArray() } : null;
       },
       objectCount: () => lab.sceneView?.reconciler.size ?? 0,
-      drawables: () => JSON.parse(JSON.stringify(lab.drawables())),
+      drawables: () => JSON.parse(JSON.stringify(drawables(lab))),
       snapshot: () => lab.sceneView?.toDataURL() ?? null,
       announcement: () => lab.live.text,
-      fieldErrors: () => Object.fromEntries(lab.fieldErrors()),
+      fieldErrors: () => Object.fromEntries(fieldErrors(lab)),
       labelRects: () => lab.sceneView?.labelRects() ?? [],
-      contentInView: () => lab.sceneView?.contentInView(lab.drawables()) ?? true,
-      registerDemo: (demo) => lab.registerDemo(demo),
+      contentInView: () => lab.sceneView?.contentInView(drawables(lab)) ?? true,
+      registerDemo: (demo) => lab.catalogue.register(demo),
       tracer: () => {
         const s = lab.companion(TRACER_PANEL);
         return s && 'timings' in s ? JSON.parse(JSON.stringify((s as { timings(): unknown }).timings())) : null;

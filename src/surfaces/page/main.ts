@@ -15,6 +15,10 @@ import '../../shell/dom/styles.css';
 import type { VectorLabApi } from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from '../../shell/lab/catalogue';
 import { lazyTasks } from '../lazy-tasks';
+import { labFeatures } from '../features';
+import { nextFrame } from '../../shell/lab/parts';
+import type { LabCore } from '../../shell/lab/lab-types';
+import type { ShareSection } from '../../shell/panel/panels';
 import { hashParams, parseHash } from '../../shell/links/hash';
 
 declare global {
@@ -56,8 +60,19 @@ async function startLab(first: string | null): Promise<void> {
   const focused = (document.activeElement as HTMLElement | null)?.closest?.('[data-demo]')?.getAttribute('data-demo');
   const scrolled = root.querySelector('.vgl-home')?.scrollTop ?? 0;
   root.removeAttribute('aria-busy');
-  const lab = new Lab(root, { demos: catalogue.demos, partTitles: catalogue.partTitles, tasks: lazyTasks });
-  if (linked) lab.completeCatalogue(new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue));
+  const lab = new Lab(root, {
+    demos: catalogue.demos,
+    partTitles: catalogue.partTitles,
+    features: labFeatures(lazyTasks, {
+      everyDemo: ['task'],
+      // Share & export loads with its section, after the first frame; files dropped on the lab open from then on.
+      share: (l) => import('./share-actions').then((io) => io.shareCallbacks(l, io.pagesFromLocation, (t) => say(l, t))),
+      drops: (l, signal) => void nextFrame().then(() => import('./share-actions')).then((io) => {
+        if (!signal.aborted) io.acceptDrops(l.root, (f) => void io.importStateFile(l, f).then((t) => t && say(l, t)), signal);
+      }),
+    }),
+  });
+  if (linked) lab.parts.track(lab.catalogue.complete(nextFrame().then(loadCatalogue), () => !lab.isDisposed));
   lab.start();
   // The Tasks section (loaded after the first frame) opens what it is asked at once when the task machinery is there.
   afterNextFrame(() => void lazyTasks.load().catch(() => undefined));
@@ -83,3 +98,8 @@ startLab(first).catch((e: unknown) => {
     text: 'The lab could not be loaded (a network problem?). Reload the page to try again.',
   }));
 });
+
+/** Says the outcome of a share or export in the Share & export section. */
+function say(lab: LabCore, text: string): void {
+  lab.section<ShareSection>('share')?.panel.say(text);
+}

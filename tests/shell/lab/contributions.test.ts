@@ -1,7 +1,7 @@
 // The companion seam (src/shell/lab/contributions.ts, src/surfaces/companions.ts): what a companion adds
 // to a demo's outputs, and when the lens companion is shown.
 import { describe, expect, it } from 'vitest';
-import { COMPANION_CONDITIONS, COMPANIONS } from '../../../src/surfaces/companions';
+import { COMPANION_CONDITIONS, COMPANIONS } from '../../../src/surfaces/features';
 import { withContributions } from '../../../src/shell/lab/contributions';
 import { NO_OUTPUTS } from '../../../src/shell/lab/run-demo';
 import { demos } from '../../../src/demos/registry';

@@ -22,13 +22,31 @@ describe('DemoSession', () => {
   it('a discrete edit is one undo entry; undo and redo walk it', () => {
     const s = new DemoSession();
     s.open(demo, defaultState(demo));
-    expect(s.edit({ p: [1, 1, 1] }, false)).toBe(true);
+    expect(s.edit({ p: [1, 1, 1] }, false).changed).toBe(true);
     expect(s.canUndo).toBe(true);
     expect(s.undo()).toBe(true);
     expect(s.state.p).toEqual([0, 0, 1]);
     expect(s.redo()).toBe(true);
     expect(s.state.p).toEqual([1, 1, 1]);
-    expect(s.edit({ p: [1, 1, 1] }, false), 'no change, no entry').toBe(false);
+    expect(s.edit({ p: [1, 1, 1] }, false).changed, 'no change, no entry').toBe(false);
+  });
+
+  it('a locked input keeps its value whoever edits it: refused (and said), the other values applied', () => {
+    const s = new DemoSession();
+    s.open(demo, defaultState(demo));
+    const before = s.state.p;
+    s.lock(new Set(['p']));
+    const r = s.edit({ p: [9, 9, 9], u: [4, 5, 0] }, false);
+    expect(r).toEqual({ changed: true, refused: ['p'] });
+    expect(s.state.p).toEqual(before);
+    expect(s.state.u).toEqual([4, 5, 0]);
+    // Its own value again is no refusal (a whole state sent back with the locked value in it).
+    expect(s.edit({ p: before, u: [4, 5, 0] }, false)).toEqual({ changed: false, refused: [] });
+    // A gesture cannot move it either, and the locks go with the demo.
+    s.edit({ p: [7, 7, 7] }, true);
+    expect(s.state.p).toEqual(before);
+    s.open(demo, defaultState(demo));
+    expect(s.locked.size).toBe(0);
   });
 
   it('a gesture of continuous edits is one entry; a cancelled gesture puts the start back', () => {

@@ -1,7 +1,7 @@
 // The address bar during a gesture (src/shell/links/address-bar.ts, issue 12): written when the gesture ends
 // or pauses for GESTURE_PAUSE_MS, never while it moves — with one timer per pause, not one per move.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { GESTURE_PAUSE_MS, UrlSync } from '../../../src/shell/links/address-bar';
+import { AddressBar, GESTURE_PAUSE_MS } from '../../../src/shell/links/address-bar';
 import { defineDemo } from '../../../src/demos/types';
 
 const demo = defineDemo({
@@ -13,10 +13,10 @@ const demo = defineDemo({
   readouts: () => ({}),
 } as never);
 
-describe('UrlSync during a gesture', () => {
+describe('the address bar during a gesture', () => {
   let writes: string[];
   let state: { k: number };
-  let sync: UrlSync;
+  let sync: AddressBar;
   /** window.setTimeout calls. */
   let started = 0;
 
@@ -36,7 +36,7 @@ describe('UrlSync during a gesture', () => {
     };
     g.location = { hash: '', pathname: '/', search: '' };
     g.history = { replaceState: (_: unknown, __: string, url: string) => writes.push(url), pushState: (_: unknown, __: string, url: string) => writes.push(url) };
-    sync = new UrlSync({ current: () => ({ demo: demo as never, state }), world: () => ({ handedness: 'right', up: 'y' }) as never, follow: () => undefined }, true, new AbortController().signal);
+    sync = new AddressBar({ currentDemo: demo as never, getState: () => state, getWorld: () => ({ handedness: 'right', up: 'y' }) as never, taskLink: null, followAddress: () => undefined }, true, new AbortController().signal);
   });
 
   afterEach(() => {

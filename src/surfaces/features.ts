@@ -1,0 +1,32 @@
+/**
+ * The optional parts the surfaces assemble their labs with (the shell imports none of them, it
+ * loads them through {@link LabFeatures}): the companion panels a demo can ask for with
+ * `panels: ['<name>']` — each a lazy import of a feature's module exporting `createPanel` (see
+ * src/shell/panel/panel-section.ts), so demos without companions never download them — the
+ * states some of them are shown in, and where the task machinery comes from.
+ */
+import type { DemoState } from '../demos/types';
+import type { CompanionLoader, LabFeatures } from '../shell/lab/lab-types';
+import type { TaskSource } from '../shell/lab/lab-tasks';
+
+/** The companion panels by name: one line each. */
+export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
+  task: () => import('../features/tasks/task-picker'),
+  lens: () => import('../features/lens/lens-panel'),
+  tracer: () => import('../features/tracer/traced-image-panel'),
+};
+
+/**
+ * Companions shown only in some states: loaded the first time a demo that asks for one is in a
+ * state where its condition holds, hidden (and asked nothing) while it does not. The precision
+ * lens (src/features/lens, src/lens, src/core/exact) so adds nothing to a page until its toggle
+ * is first turned on, or a link opens with `lens: true`.
+ */
+export const COMPANION_CONDITIONS: Readonly<Record<string, (state: DemoState) => boolean>> = {
+  lens: (state) => state.lens === true,
+};
+
+/** The features of a lab whose task machinery comes from `tasks`, with `more` (the lab page's Tasks section, Share & export). */
+export function labFeatures(tasks: TaskSource, more: Partial<LabFeatures> = {}): LabFeatures {
+  return { companions: COMPANIONS, conditions: COMPANION_CONDITIONS, tasks, ...more };
+}
