@@ -156,7 +156,7 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     features: labFeatures(extras.tasks),
   });
   if (extras.complete) lab.parts.track(lab.catalogue.complete(extras.complete, () => !lab.isDisposed));
-  lab.setWorld(n.world);
+  lab.view.setWorld(n.world);
   const notice = notes.join(' ') || undefined;
   if (n.demo && (n.task !== undefined || n.persist)) {
     if (!lab.tasks.open(n.demo, n.task, { state: n.state, camera: n.camera, notice, persist: n.persist })) lab.show(n.demo, { notice });
@@ -196,8 +196,8 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     },
     readouts: () => (dead() ? null : readouts(lab)),
     notice: () => (dead() ? null : lab.notice.message),
-    getCamera: () => (dead() ? null : lab.getCamera()),
-    setCamera: (c) => (dead() ? false : lab.setCamera(c)),
+    getCamera: () => (dead() ? null : lab.view.getCamera()),
+    setCamera: (c) => (dead() ? false : lab.view.setCamera(c)),
     toPNG: () => {
       if (dead()) return Promise.resolve(null);
       const m = io();

@@ -167,7 +167,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         const bad: string[] = [];
         if (w !== undefined && w !== 'left' && w !== 'right') bad.push(`world=“${clip(String(w), 40)}” (expected left or right)`);
         if (u !== undefined && u !== 'y' && u !== 'z') bad.push(`up=“${clip(String(u), 40)}” (expected y or z)`);
-        lab.setWorld({ handedness: (w as 'left' | 'right' | undefined) ?? 'right', up: (u as 'y' | 'z' | undefined) ?? 'y' });
+        lab.view.setWorld({ handedness: (w as 'left' | 'right' | undefined) ?? 'right', up: (u as 'y' | 'z' | undefined) ?? 'y' });
         if (bad.length) lab.notice.show(`Ignored ${bad.join(', ')}.`);
       }
       if (pending.some((k) => k === 'demo' || k === 'state' || k === 'camera' || k === 'task' || k === 'persist')) {
@@ -179,7 +179,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
           if (c.ok) camera = c.value;
           else extra.push(`Ignored the camera (${c.reason}).`);
         } else if (!pending.includes('demo')) {
-          camera = lab.getCamera() ?? undefined;
+          camera = lab.view.getCamera() ?? undefined;
         }
         let state: unknown;
         if (typeof options.state === 'string' && options.state.trim() !== '') {
@@ -196,7 +196,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         if (demo && taskMachine(lab)?.spec && !taskChanged) {
           // The same task: the new state within it (locked inputs keep their task values).
           lab.setState({ ...lab.tasks.startState(), ...(state && typeof state === 'object' ? state : {}) });
-          if (camera) lab.setCamera(camera);
+          if (camera) lab.view.setCamera(camera);
           if (notice) lab.notice.show(notice);
         } else if (demo && taskChanged && (options.task !== undefined || persist)) {
           if (!lab.tasks.open(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) })) lab.show(demo, { notice });

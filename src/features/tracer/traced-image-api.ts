@@ -16,11 +16,11 @@ import { hasTracedImage } from './traced-demo';
 const LOAD_MS = 30_000;
 
 /** The traced-image panel of the current demo, once loaded; rejects on a demo without one. */
-export async function tracedSection(lab: Pick<LabCore, 'currentDemo'> & { companion(name: string): PanelSection | undefined }): Promise<TracedImageSection> {
+export async function tracedSection(lab: Pick<LabCore, 'currentDemo' | 'section'>): Promise<TracedImageSection> {
   const end = performance.now() + LOAD_MS;
   for (;;) {
     if (!hasTracedImage(lab)) throw new Error(`vectorLab.tracedImage: the demo ${lab.currentDemo ? `“${lab.currentDemo.id}”` : '(none: the home page)'} has no traced image; open ray-tracer`);
-    const s = lab.companion(TRACER_PANEL);
+    const s = lab.section(TRACER_PANEL);
     if (isTracedImageSection(s)) return s;
     if (performance.now() > end) throw new Error('vectorLab.tracedImage: the traced-image panel did not load');
     await new Promise((r) => setTimeout(r, 20));

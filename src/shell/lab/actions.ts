@@ -10,16 +10,12 @@ export type ActionName = 'undo' | 'redo' | 'fit' | 'preset' | 'reset';
 
 /** What the actions act on (the lab). */
 export interface ActionHost {
-  readonly hasDemo: boolean;
-  readonly readonly: boolean;
-  readonly canUndo: boolean;
-  readonly canRedo: boolean;
-  readonly hasPreset: boolean;
+  readonly session: { readonly current: { readonly preset?: unknown } | null; readonly canUndo: boolean; readonly canRedo: boolean };
+  readonly options: { readonly readonly: boolean };
   undo(): boolean;
   redo(): boolean;
-  fitView(): void;
-  applyPreset(): void;
-  reset(): void;
+  readonly view: { fit(): void };
+  readonly edits: { preset(): void; reset(): void };
 }
 
 /** One command. */
@@ -34,15 +30,15 @@ export interface LabAction {
   run(host: ActionHost): void;
 }
 
-const editable = (h: ActionHost) => h.hasDemo && !h.readonly;
+const editable = (h: ActionHost) => !!h.session.current && !h.options.readonly;
 
 /** The lab's actions. */
 export const ACTIONS: Readonly<Record<ActionName, LabAction>> = {
-  undo: { name: 'undo', label: 'Undo (Ctrl+Z)', keys: ['mod+z'], enabled: (h) => editable(h) && h.canUndo, run: (h) => void h.undo() },
-  redo: { name: 'redo', label: 'Redo (Ctrl+Shift+Z or Ctrl+Y)', keys: ['mod+shift+z', 'mod+y'], enabled: (h) => editable(h) && h.canRedo, run: (h) => void h.redo() },
-  fit: { name: 'fit', label: 'Frame everything in the view', keys: [], enabled: (h) => h.hasDemo, run: (h) => h.fitView() },
-  preset: { name: 'preset', label: 'Load the notes\' worked example', keys: [], enabled: (h) => editable(h) && h.hasPreset, run: (h) => h.applyPreset() },
-  reset: { name: 'reset', label: 'Back to the defaults', keys: [], enabled: editable, run: (h) => h.reset() },
+  undo: { name: 'undo', label: 'Undo (Ctrl+Z)', keys: ['mod+z'], enabled: (h) => editable(h) && h.session.canUndo, run: (h) => void h.undo() },
+  redo: { name: 'redo', label: 'Redo (Ctrl+Shift+Z or Ctrl+Y)', keys: ['mod+shift+z', 'mod+y'], enabled: (h) => editable(h) && h.session.canRedo, run: (h) => void h.redo() },
+  fit: { name: 'fit', label: 'Frame everything in the view', keys: [], enabled: (h) => !!h.session.current, run: (h) => h.view.fit() },
+  preset: { name: 'preset', label: 'Load the notes\' worked example', keys: [], enabled: (h) => editable(h) && !!h.session.current?.preset, run: (h) => h.edits.preset() },
+  reset: { name: 'reset', label: 'Back to the defaults', keys: [], enabled: editable, run: (h) => h.edits.reset() },
 };
 
 /** A key press as a shortcut (`mod+shift+z`), or null when it has no Ctrl / ⌘ (or has Alt). */

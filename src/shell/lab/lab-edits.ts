@@ -9,7 +9,7 @@ import type { LabCore, SetStateResult } from './lab-types';
 import { defaultState, describeRejections, validatePartial, type MutableState, type Rejection } from './state';
 
 /** What the edits need of the lab. */
-export type EditsHost = Pick<LabCore, 'session' | 'stage' | 'notice' | 'live' | 'tasks' | 'edit' | 'refresh' | 'frameIfOutOfView'> & {
+export type EditsHost = Pick<LabCore, 'session' | 'stage' | 'notice' | 'live' | 'tasks' | 'edit' | 'refresh' | 'view'> & {
   /** Runs the demo again; `fit`: a new picture, framed. */
   update(opts: { fit?: boolean }): void;
 };
@@ -38,7 +38,7 @@ export class LabEdits {
     const { values, rejected } = validatePartial(demo, partial, session.state);
     const refused = this.lab.edit(values, false);
     const locked: Rejection[] = refused.map((name) => ({ name, reason: 'locked by the task' }));
-    this.lab.frameIfOutOfView();
+    this.lab.view.frameIfOutOfView();
     return { applied: Object.keys(values).filter((k) => !session.locked.has(k)), rejected: [...rejected, ...locked] };
   }
 

@@ -62,15 +62,14 @@ export interface TaskHost {
   commit(): void;
   /** Keeps these inputs fixed (an empty set: none). */
   lock(names: ReadonlySet<string>): void;
-  /** Shows the demo as a task opening says (the seam's part of opening). */
-  showForTask(id: string, opening: TaskOpening, opts: { camera?: unknown; push?: boolean }): void;
-  /** Writes the address (the task is part of it). */
-  writeAddress(push: boolean): void;
-  /** Puts the task bar in the page. */
-  placeTaskBar(bar: HTMLElement): void;
-  /** The task machinery could not be loaded: the demo opens without it, with this notice. */
-  taskFailed(id: string, notice: string): void;
-  readonly demos: readonly DemoDefinition<any>[];
+  readonly catalogue: { find(id: string): DemoDefinition<any> | undefined };
+  readonly navigation: {
+    /** Shows the demo as a task opening says (the seam's part of opening). */
+    showForTask(id: string, opening: TaskOpening, opts: { camera?: unknown; push?: boolean }): void;
+    show(id: string, opts: { keepTask?: boolean; notice?: string }): boolean;
+  };
+  /** The task is part of the lab page's address. */
+  readonly address: { write(mode: 'push' | 'replace'): void };
 }
 
 /** A task check's result, as the machine reports it (the feature's JSON; the seam only passes it on). */
@@ -84,7 +83,8 @@ export class LabTasks {
   private loading: Promise<TaskMachine> | null = null;
   private readonly listeners = new Set<(r: TaskReport) => void>();
 
-  constructor(private readonly lab: TaskHost, private readonly source: TaskSource) {}
+  /** `placeBar` puts a task bar in the page (above the figure). */
+  constructor(private readonly lab: TaskHost, private readonly source: TaskSource, private readonly placeBar: (bar: HTMLElement) => void) {}
 
   /** The machine, once it has loaded (there is a task only then). */
   get machine(): TaskMachine | undefined {
@@ -113,16 +113,16 @@ export class LabTasks {
    * an unknown demo.
    */
   open(id: string, task: unknown, opts: { state?: unknown; persist?: string; notice?: string; camera?: unknown; push?: boolean } = {}): boolean {
-    const demo = this.lab.demos.find((d) => d.id === id);
+    const demo = this.lab.catalogue.find(id);
     if (!demo) return false;
     this.stop();
     const ticket = ++this.ticket;
     const go = (m: TaskMachine) => {
       if (ticket !== this.ticket) return;
       m.stop();
-      this.lab.showForTask(demo.id, m.prepare(demo, task, opts), { camera: opts.camera, push: opts.push });
+      this.lab.navigation.showForTask(demo.id, m.prepare(demo, task, opts), { camera: opts.camera, push: opts.push });
       m.begin();
-      this.lab.writeAddress(!!opts.push);
+      this.lab.address.write(opts.push ? 'push' : 'replace');
     };
     const ready = this.machineNow();
     if (ready && isDemoCodeLoaded(demo)) {
@@ -132,7 +132,7 @@ export class LabTasks {
     this.opening = Promise.all([this.load(), isDemoCodeLoaded(demo) ? null : loadDemoCode(demo)]).then(([m]) => go(m), (e: unknown) => {
       if (ticket !== this.ticket) return;
       console.error('Vector Geometry Lab: the task could not be loaded', e);
-      this.lab.taskFailed(demo.id, 'The task could not be loaded (a network problem?). Reload the page to try again.');
+      this.lab.navigation.show(demo.id, { keepTask: true, notice: 'The task could not be loaded (a network problem?). Reload the page to try again.' });
     });
     this.lab.parts.track(this.opening);
     return true;
@@ -147,7 +147,7 @@ export class LabTasks {
     if (!demo) return ['no demo is shown'];
     if (task === null) {
       this.stop();
-      this.lab.writeAddress(false);
+      this.lab.address.write('replace');
       return [];
     }
     const problems = isDemoCodeLoaded(demo) ? this.machine?.problems(task, demo) ?? [] : [];
@@ -214,7 +214,7 @@ export class LabTasks {
   /** A new machine, its bar placed. */
   private made(mod: TaskModule): TaskMachine {
     const machine = mod.createTaskMachine(this.lab);
-    this.lab.placeTaskBar(machine.bar);
+    this.placeBar(machine.bar);
     return machine;
   }
 }

@@ -4,13 +4,13 @@
  * calls — so that the modules around it can name them without importing lab.ts back.
  */
 import type { DemoDefinition, DemoState, Part as NotesPart } from '../../demos/types';
-import type { SceneView } from '../../scene/view';
 import type { WorldOptions } from '../../scene/world';
 import type { LiveRegion } from '../dom/live-region';
 import type { Notice } from '../dom/notice';
 import type { CameraView, EmbedLayout } from '../links/parse-link';
 import type { ShareCallbacks } from '../links/share-panel';
 import type { PanelSection } from '../panel/panel-section';
+import type { LabView } from '../stage/lab-view';
 import type { Stage } from '../stage/stage';
 import type { ActionName } from './actions';
 import type { LabTasks, TaskSource } from './lab-tasks';
@@ -120,9 +120,9 @@ export interface LabCore {
   readonly tasks: LabTasks;
   /** The snapshot of the last update (null on the home page). */
   readonly snapshot: Snapshot | null;
-  readonly demoList: readonly DemoDefinition<any>[];
+  /** The demos the lab offers. */
+  readonly catalogue: { readonly all: readonly DemoDefinition<any>[]; find(id: string): DemoDefinition<any> | undefined };
   readonly currentDemo: DemoDefinition<any> | null;
-  readonly sceneView: SceneView | null;
   readonly isDisposed: boolean;
   /** The task being worked on, in its link form (a built-in id or a spec's JSON), or null: links and embed code carry it. */
   readonly taskLink: string | null;
@@ -131,23 +131,21 @@ export interface LabCore {
   setState(partial: unknown): SetStateResult;
   /** A user edit (`continuous`: part of a gesture, one undo entry until {@link commit}); returns the inputs refused as locked. */
   edit(values: MutableState, continuous: boolean): readonly string[];
-  /** Typed fields: validated, what is refused said in the notice. */
-  editFields(values: MutableState, continuous: boolean): void;
+  /** The edits with values to check: typed fields, the notes' preset, Reset (lab-edits.ts). */
+  readonly edits: {
+    fields(values: MutableState, continuous: boolean): void;
+    preset(): void;
+    reset(): void;
+  };
   /** Ends a continuous edit. */
   commit(): void;
   /** Runs the update again for the same state (a companion's contribution is ready): no undo entry, no change event. */
   refresh(): void;
   /** Runs one of the lab's actions (undo, redo, fit, preset, reset); false when it cannot run now. */
   run(action: ActionName): boolean;
-  getWorld(): WorldOptions;
-  setWorld(w: Partial<WorldOptions>): WorldOptions;
-  getCamera(): CameraView | null;
-  setCamera(camera: unknown): boolean;
-  /** Frames the picture again when a state from outside moved it out of view. */
-  frameIfOutOfView(): void;
+  /** The world, the camera, the framing. */
+  readonly view: LabView;
   show(id: string, opts?: ShowOptions): boolean;
-  /** The companion panel `name` once it has loaded, else undefined. */
-  companion(name: string): PanelSection | undefined;
   /** The panel's section `name` (a companion, 'formula panel', 'fields', 'share') once it has loaded, else undefined. */
   section<S extends PanelSection>(name: string): S | undefined;
 }

@@ -22,7 +22,7 @@ export interface AddressHost {
   /** The open demo and its state, or null on the home page. */
   readonly currentDemo: DemoDefinition<any> | null;
   getState(): DemoState | null;
-  getWorld(): WorldOptions;
+  readonly view: { readonly world: WorldOptions };
   /** The task being worked on, in its link form (it goes into the address), or null. */
   readonly taskLink: string | null;
   /** The address changed from outside (back / forward, an edited hash): open what it says. */
@@ -89,7 +89,7 @@ export class AddressBar implements Part {
     this.timer = 0;
     const demo = this.host.currentDemo;
     const state = this.host.getState();
-    const hash = demo && state ? formatHash(demo.id, state, this.host.getWorld()) + taskHashPart(this.host.taskLink) : '';
+    const hash = demo && state ? formatHash(demo.id, state, this.host.view.world) + taskHashPart(this.host.taskLink) : '';
     const url = hash ? hash : location.pathname + location.search;
     if (hash === this.lastHash && (hash !== '' || location.hash === '')) return;
     this.lastHash = hash;

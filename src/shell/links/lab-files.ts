@@ -13,7 +13,7 @@ import { defaultState, describeRejections, validatePartial } from '../lab/state'
 
 /** The scene as a PNG, exactly as drawn (labels included); null without a view. */
 export async function scenePng(lab: LabCore): Promise<Blob | null> {
-  const v = lab.sceneView;
+  const v = lab.stage.view;
   if (!v || !lab.currentDemo) return null;
   v.renderNow();
   return canvasToPng(v.canvas);
@@ -24,7 +24,7 @@ export function stateFile(lab: LabCore): StateFile | null {
   const demo = lab.currentDemo;
   const state = lab.getState();
   if (!demo || !state) return null;
-  return makeStateFile(demo.id, state, { ...lab.getWorld() }, lab.getCamera());
+  return makeStateFile(demo.id, state, { ...lab.view.world }, lab.view.getCamera());
 }
 
 /**
@@ -39,14 +39,14 @@ export function importStateText(lab: LabCore, text: string, name = 'the file'): 
     return false;
   }
   const f = parsed.file;
-  if (!lab.demoList.some((d) => d.id === f.demo)) {
+  if (!lab.catalogue.all.some((d) => d.id === f.demo)) {
     lab.notice.show(`Could not open ${label}: it is for a demo called “${clip(f.demo, 60)}”, which does not exist.`);
     return false;
   }
   const current = lab.currentDemo;
   if (lab.options.readonly && current?.id !== f.demo) return false;
   const w = f.world as Partial<WorldOptions> | undefined;
-  if (w && typeof w === 'object') lab.setWorld(w);
+  if (w && typeof w === 'object') lab.view.setWorld(w);
   const notes: string[] = [];
   const cam = f.camera === undefined ? null : parseCamera(f.camera);
   if (cam && !cam.ok) notes.push(`Ignored its camera (${cam.reason}).`);
@@ -56,8 +56,8 @@ export function importStateText(lab: LabCore, text: string, name = 'the file'): 
     lab.edit({ ...defaultState(current), ...values }, false);
     if (clamped.length) notes.unshift(`Clamped ${describeRejections(clamped, 'value')}.`);
     if (rejected.length) notes.unshift(`Ignored ${describeRejections(rejected)}.`);
-    if (cam?.ok) lab.setCamera(cam.value);
-    else lab.frameIfOutOfView();
+    if (cam?.ok) lab.view.setCamera(cam.value);
+    else lab.view.frameIfOutOfView();
     if (notes.length) lab.notice.show(`Opened ${label}. ${notes.join(' ')}`);
     else lab.notice.clear();
   } else {

@@ -23,7 +23,7 @@ import { parseNumberField } from './number-field';
 /** What the fields change: the lab. */
 export interface FieldsHost {
   /** Fields changed. `continuous` while a slider / number drag is in progress (commit follows). */
-  editFields(values: Record<string, StateValue>, continuous: boolean): void;
+  readonly edits: { fields(values: Record<string, StateValue>, continuous: boolean): void };
   /** The continuous edit is finished (one undo entry). */
   commit(): void;
 }
@@ -110,7 +110,7 @@ export class GuiPanel implements PanelSection {
           c.name(axis);
           nameWidget(c, `${input.name} ${axis}`);
           this.guard(c, `${input.name}.${axis}`, () => proxy[axis] as number);
-          c.onChange(() => this.lab.editFields({ [input.name]: AXES.slice(0, n).map((a) => proxy[a] as number) }, true));
+          c.onChange(() => this.lab.edits.fields({ [input.name]: AXES.slice(0, n).map((a) => proxy[a] as number) }, true));
           c.onFinishChange(() => this.lab.commit());
           controllers.push(c);
         }
@@ -119,18 +119,18 @@ export class GuiPanel implements PanelSection {
         if (input.kind === 'scalar') {
           proxy.value = state[input.name] as number;
           c = gui.add(proxy, 'value', input.min, input.max, input.step);
-          c.onChange((v: number) => this.lab.editFields({ [input.name]: v }, true));
+          c.onChange((v: number) => this.lab.edits.fields({ [input.name]: v }, true));
           c.onFinishChange(() => this.lab.commit());
         } else if (input.kind === 'choice') {
           proxy.value = state[input.name] as string;
           const options: Record<string, string> = {};
           for (const o of input.options) options[o.label] = o.value;
           c = gui.add(proxy, 'value', options);
-          c.onChange((v: string) => this.lab.editFields({ [input.name]: v }, false));
+          c.onChange((v: string) => this.lab.edits.fields({ [input.name]: v }, false));
         } else {
           proxy.value = state[input.name] as boolean;
           c = gui.add(proxy, 'value');
-          c.onChange((v: boolean) => this.lab.editFields({ [input.name]: v }, false));
+          c.onChange((v: boolean) => this.lab.edits.fields({ [input.name]: v }, false));
         }
         this.label(c, input);
         if (input.kind === 'scalar') this.guard(c, input.name, () => proxy.value as number);

@@ -175,12 +175,13 @@ export class Panels implements Part {
   }
 
   /**
-   * The companion panel `name` once it has loaded (shown or not), else undefined — brought up to
-   * date first if a drag left it behind out of sight (whoever asks for it reads the current state).
+   * The section `name` (a companion, 'formula panel', 'fields', 'share') once it has loaded
+   * (shown or not), else undefined — brought up to date first if a drag left it behind out of
+   * sight (whoever asks for it reads the current state).
    */
-  companion(name: string): PanelSection | undefined {
+  section<S extends PanelSection>(name: string): S | undefined {
     this.catchUp();
-    return this.companionNames.has(name) ? this.sections.get(name) : undefined;
+    return this.sections.get<S>(name);
   }
 
   /** Resolves when every section shows the last snapshot (typeset, fields built, companions loaded and done). */

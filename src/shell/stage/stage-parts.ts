@@ -43,7 +43,7 @@ export function loadStageParts(h: StagePartsHost): void {
   void lab.parts.later('toolbar', () => import('./toolbar').then(({ Toolbar }) => {
     const t = new Toolbar(h.stageElement, {
       run: (a) => lab.run(a),
-      setWorld: (w) => lab.setWorld(w),
+      setWorld: (w) => lab.view.setWorld(w),
       stage: lab.stage,
       camera: (c) => void lab.parts.get<CameraControl>('camera keys')?.run(c),
     });
@@ -52,7 +52,7 @@ export function loadStageParts(h: StagePartsHost): void {
     // picture: framed again if so, unless the camera was moved or set (a link's camera).
     lab.stage.cover(t.occluders);
     const framed = h.framedCamera();
-    if (framed && sameCamera(framed, lab.getCamera())) lab.frameIfOutOfView();
+    if (framed && sameCamera(framed, lab.view.getCamera())) lab.view.frameIfOutOfView();
     return t;
   }));
   void lab.parts.later('activation', () => import('./activation').then(({ Activation }) => {

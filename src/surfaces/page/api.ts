@@ -183,7 +183,7 @@ export interface VectorLabApi {
 export function createApi(lab: Lab): VectorLabApi {
   return {
     get demos() {
-      return lab.demoList.map((d) => ({ id: d.id, title: d.title, part: d.part, dim: d.dim, topics: [...d.topics] }));
+      return lab.catalogue.all.map((d) => ({ id: d.id, title: d.title, part: d.part, dim: d.dim, topics: [...d.topics] }));
     },
     get demo() {
       return lab.demoId;
@@ -203,16 +203,16 @@ export function createApi(lab: Lab): VectorLabApi {
     error: () => labError(lab),
     notice: () => lab.notice.message,
     handles: () => handlePositions(lab),
-    getWorld: () => ({ ...lab.getWorld() }),
-    setWorld: (w) => ({ ...lab.setWorld(w) }),
+    getWorld: () => ({ ...lab.view.world }),
+    setWorld: (w) => ({ ...lab.view.setWorld(w) }),
     undo: () => lab.undo(),
     redo: () => lab.redo(),
-    fitView: () => lab.fitView(),
+    fitView: () => lab.view.fit(),
     getCamera: () => {
-      const c = lab.getCamera();
+      const c = lab.view.getCamera();
       return c ? { position: [...c.position], target: [...c.target] } : null;
     },
-    setCamera: (camera) => lab.setCamera(camera),
+    setCamera: (camera) => lab.view.setCamera(camera),
     sceneDescription: () => sceneSentence(lab),
     idle: () => lab.idle(),
     startTask: async (task, options = {}) => {
@@ -244,27 +244,27 @@ export function createApi(lab: Lab): VectorLabApi {
     },
     pickPixel: async (x, y) => (await import('../../features/tracer/traced-image-api')).pickTracedPixel(lab, x, y),
     debug: {
-      memory: () => lab.sceneView?.memory() ?? null,
+      memory: () => lab.stage.view?.memory() ?? null,
       updateTimes: () => [...lab.updateTimes],
       typesetTimes: () => [...typesetTimes(lab).times],
       typesetStarts: () => [...typesetTimes(lab).starts],
       lastUpdate: () => ({ ...lab.lastUpdate }),
-      renderCount: () => lab.sceneView?.renderCount ?? 0,
-      contextLost: () => lab.sceneView?.contextLost ?? false,
+      renderCount: () => lab.stage.view?.renderCount ?? 0,
+      contextLost: () => lab.stage.view?.contextLost ?? false,
       camera: () => {
-        const v = lab.sceneView;
+        const v = lab.stage.view;
         return v ? { position: v.camera.position.toArray(), target: v.controls.target.toArray(), up: v.camera.up.toArray() } : null;
       },
-      objectCount: () => lab.sceneView?.reconciler.size ?? 0,
+      objectCount: () => lab.stage.view?.reconciler.size ?? 0,
       drawables: () => JSON.parse(JSON.stringify(drawables(lab))),
-      snapshot: () => lab.sceneView?.toDataURL() ?? null,
+      snapshot: () => lab.stage.view?.toDataURL() ?? null,
       announcement: () => lab.live.text,
       fieldErrors: () => Object.fromEntries(fieldErrors(lab)),
-      labelRects: () => lab.sceneView?.labelRects() ?? [],
-      contentInView: () => lab.sceneView?.contentInView(drawables(lab)) ?? true,
+      labelRects: () => lab.stage.view?.labelRects() ?? [],
+      contentInView: () => lab.stage.view?.contentInView(drawables(lab)) ?? true,
       registerDemo: (demo) => lab.catalogue.register(demo),
       tracer: () => {
-        const s = lab.companion(TRACER_PANEL);
+        const s = lab.section(TRACER_PANEL);
         return s && 'timings' in s ? JSON.parse(JSON.stringify((s as { timings(): unknown }).timings())) : null;
       },
     },

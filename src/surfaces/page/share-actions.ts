@@ -29,7 +29,7 @@ export function pagesFromLocation(): LinkPages {
 function linkHash(lab: LabCore, layout?: Partial<EmbedLayout>): string | null {
   const demo = lab.currentDemo;
   if (!demo) return null;
-  return formatLink({ demo: demo.id, state: lab.getState(), world: lab.getWorld(), camera: lab.getCamera(), layout, task: lab.taskLink });
+  return formatLink({ demo: demo.id, state: lab.getState(), world: lab.view.world, camera: lab.view.getCamera(), layout, task: lab.taskLink });
 }
 
 /** The URL of the lab page showing the current demo, state, world and camera. */

@@ -36,7 +36,7 @@ describe('the address bar during a gesture', () => {
     };
     g.location = { hash: '', pathname: '/', search: '' };
     g.history = { replaceState: (_: unknown, __: string, url: string) => writes.push(url), pushState: (_: unknown, __: string, url: string) => writes.push(url) };
-    sync = new AddressBar({ currentDemo: demo as never, getState: () => state, getWorld: () => ({ handedness: 'right', up: 'y' }) as never, taskLink: null, followAddress: () => undefined }, true, new AbortController().signal);
+    sync = new AddressBar({ currentDemo: demo as never, getState: () => state, view: { world: { handedness: 'right', up: 'y' } } as never, taskLink: null, followAddress: () => undefined }, true, new AbortController().signal);
   });
 
   afterEach(() => {
