@@ -7,7 +7,7 @@
  */
 
 import type { TaskSpec } from '../demos/task-spec';
-import type { GoalResult, TaskResult } from '../tasks/index';
+import type { TaskInfoJSON, TaskResultJSON } from '../features/tasks/task-json';
 
 export type { EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
 
@@ -65,49 +65,7 @@ export interface ChangeDetail {
   readonly state: DemoStateJSON | null;
 }
 
-/** Where a task stands: open (being worked on), solved, out of checks, or its solution shown. */
-export type TaskStatusJSON = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
-
-/** The verdict on one goal of a task: its readout, passed, the value compared, and feedback in words ("Δ = 1.3: the ray still cuts the sphere twice"). */
-export type TaskGoalResultJSON = GoalResult;
-
-/**
- * The result of a check (`check()`, the `task` event, the iframe's `vector-lab:task` message):
- * the object `checkTask(spec, demo, state)` of lib/core.js returns for the same state — passed,
- * score (0 or 1) and maxScore (1), attempts and attemptsLeft, hintsShown, solutionShown, one
- * verdict per goal, a message, the state checked and what of it was ignored.
- */
-export interface TaskResultJSON extends TaskResult {
-  /**
-   * Only when the check was refused and nothing was counted (solved already, no checks left,
-   * the solution shown): `passed` and `score` are then the task's standing (its last check), and
-   * the other fields describe that last check (or, before any, the current state).
-   */
-  readonly refused?: 'solved' | 'no-attempts-left' | 'solution-shown';
-}
-
-/** The task being worked on (`getTask()`). */
-export interface TaskInfoJSON {
-  readonly demo: string;
-  readonly id: string;
-  readonly prompt: string;
-  readonly status: TaskStatusJSON;
-  readonly attempts: number;
-  /** Checks left (null: unlimited). */
-  readonly attemptsLeft: number | null;
-  readonly hintsShown: number;
-  /** Hints the task has. */
-  readonly hints: number;
-  /** The task has a solution to show. */
-  readonly hasSolution: boolean;
-  readonly solutionShown: boolean;
-  /** The last check's score (0 before any). */
-  readonly score: number;
-  /** Inputs the student cannot change. */
-  readonly locked: readonly string[];
-  /** The persist key in use, if any. */
-  readonly persist: string | null;
-}
+export type { TaskGoalResultJSON, TaskInfoJSON, TaskResultJSON, TaskStatusJSON } from '../features/tasks/task-json';
 
 /** What setState did: the names it applied and the values it refused, with the reason. */
 export interface SetStateResult {

@@ -85,6 +85,74 @@ describe('the cycle finder itself', () => {
   });
 });
 
+/**
+ * The rooms of src/ and what each may import (besides itself), from the bottom up. A file's room
+ * is the longest prefix of its path listed here. `lib` holds the package's entries (re-exports).
+ */
+export const ROOMS: Readonly<Record<string, readonly string[]>> = {
+  core: [],
+  trace: ['core'],
+  construct: ['core'],
+  lens: ['core'],
+  scene: ['core'],
+  demos: ['core', 'scene', 'trace'],
+  tasks: ['core', 'demos', 'construct'],
+  course: ['core', 'demos', 'tasks', 'construct'],
+  shell: ['core', 'scene', 'demos', 'tasks'],
+  features: ['core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell'],
+  surfaces: ['core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell', 'features'],
+  lib: ['core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'course', 'shell', 'features', 'surfaces'],
+  // The course player and its command line are surfaces of the course room: a page, a CLI.
+  'course/player': ['core', 'demos', 'tasks', 'construct', 'course', 'lib'],
+  'course/cli': ['core', 'demos', 'tasks', 'construct', 'course'],
+};
+
+/** The room of a path relative to src/ (forward slashes), or null outside every room. */
+export function roomOf(path: string, rooms: Readonly<Record<string, readonly string[]>> = ROOMS): string | null {
+  let best: string | null = null;
+  for (const r of Object.keys(rooms)) if ((path === r || path.startsWith(`${r}/`)) && (!best || r.length > best.length)) best = r;
+  return best;
+}
+
+/** Every import that goes to a room its file's room may not import, as "from → to" (paths relative to src/). */
+export function upwardImports(graph: ReadonlyMap<string, readonly string[]>, rooms: Readonly<Record<string, readonly string[]>> = ROOMS): string[] {
+  const bad: string[] = [];
+  for (const [file, deps] of graph) {
+    const from = roomOf(file, rooms);
+    for (const d of deps) {
+      const to = roomOf(d, rooms);
+      if (from && to && from !== to && !rooms[from].includes(to)) bad.push(`${file} (${from}) → ${d} (${to})`);
+    }
+  }
+  return bad;
+}
+
+describe('the room rule itself', () => {
+  it('flags an import that goes up, and none that goes down or stays in its room', () => {
+    const g = new Map<string, string[]>([
+      ['core/vectors.ts', ['core/types.ts']],
+      ['shell/lab/lab.ts', ['core/vectors.ts', 'demos/types.ts', 'shell/dom/dom.ts']],
+      ['core/bad.ts', ['shell/lab/lab.ts']],
+      ['shell/panel/panels.ts', ['features/lens/lens-panel.ts']],
+      ['lens/ray-sphere.ts', ['demos/ray-sphere.ts']],
+      ['course/player/view.ts', ['lib/index.ts', 'course/format.ts']],
+      ['course/parse.ts', ['lib/index.ts']],
+    ]);
+    expect(upwardImports(g)).toEqual([
+      'core/bad.ts (core) → shell/lab/lab.ts (shell)',
+      'shell/panel/panels.ts (shell) → features/lens/lens-panel.ts (features)',
+      'lens/ray-sphere.ts (lens) → demos/ray-sphere.ts (demos)',
+      'course/parse.ts (course) → lib/index.ts (lib)',
+    ]);
+  });
+  it('knows every room of src/, and no room imports one above it in the table', () => {
+    const dirs = readdirSync(src).filter((n) => statSync(join(src, n)).isDirectory()).sort();
+    expect(dirs.filter((d) => !(d in ROOMS))).toEqual([]);
+    const order = Object.keys(ROOMS);
+    for (const [room, below] of Object.entries(ROOMS)) for (const b of below) expect(order.indexOf(b), `${room} → ${b}`).toBeLessThan(order.indexOf(room));
+  });
+});
+
 describe('the import graph of src/', () => {
   const files = sourceFiles(src);
   const graph = new Map(files.map((f) => [f, localImports(readFileSync(f, 'utf8'), f)]));
@@ -99,13 +167,11 @@ describe('the import graph of src/', () => {
     expect(found).toEqual([]);
   });
 
-  it('src/ui imports nothing from src/app', () => {
-    const bad: string[] = [];
-    for (const [file, deps] of graph) {
-      if (!relative(src, file).startsWith(`ui`)) continue;
-      for (const d of deps) if (relative(src, d).startsWith('app')) bad.push(`${relative(root, file)} imports ${relative(root, d)}`);
-    }
-    expect(bad).toEqual([]);
+  it('every room imports only the rooms below it (the pure rooms never the shell, the shell neither features nor surfaces)', () => {
+    const rel = new Map([...graph].map(([f, deps]) => [relative(src, f).split(sep).join('/'), deps.map((d) => relative(src, d).split(sep).join('/'))]));
+    // The rule sees real imports across rooms.
+    expect([...rel].some(([f, deps]) => roomOf(f) === 'shell' && deps.some((d) => roomOf(d) === 'demos'))).toBe(true);
+    expect(upwardImports(rel)).toEqual([]);
   });
 
   it('src/lens imports only src/lens and src/core (type-only imports included)', () => {

@@ -15,7 +15,7 @@ import {
 } from '../../tasks/api';
 import { taskState } from '../../tasks/api';
 import type { TaskHost, TaskMachine, TaskOpening } from '../../shell/lab/lab-tasks';
-import type { TaskInfoJSON, TaskResultJSON } from '../../surfaces/types';
+import type { TaskInfoJSON, TaskResultJSON } from './task-json';
 import { TaskPanel, type TaskFeedback } from './task-panel';
 import { copyState, sameState, type MutableState } from '../../shell/lab/state';
 import { SolutionMove } from './solution-move';
