@@ -92,11 +92,26 @@ const appConfig: ViteUserConfig = {
         extends: true,
         test: {
           name: 'e2e',
-          include: ['tests/e2e/**/*.test.ts', 'tests/package/**/*.test.ts'],
+          include: ['tests/e2e/**/*.test.ts'],
+          exclude: ['**/*.release.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/global-setup.ts'],
           testTimeout: 120_000,
           hookTimeout: 180_000,
+          fileParallelism: false,
+        },
+      },
+      {
+        extends: true,
+        test: {
+          // Slow release checks (npm run test:release, also run by .ci/run): the packed tarball
+          // installed in a fresh project, the 40-cycle memory check.
+          name: 'release',
+          include: ['tests/e2e/**/*.release.test.ts', 'tests/package/**/*.test.ts'],
+          environment: 'node',
+          globalSetup: ['tests/e2e/global-setup.ts'],
+          testTimeout: 300_000,
+          hookTimeout: 300_000,
           fileParallelism: false,
         },
       },

@@ -6,9 +6,16 @@ import { RELATIVE_TOLERANCE, isNegligible, isAtMost } from '../../src/core';
 import { seeded, extreme, uniform } from './helpers';
 
 describe('RELATIVE_TOLERANCE', () => {
-  it('is 1e-12: thousands of ulps of 1, far below anything visible', () => {
-    expect(RELATIVE_TOLERANCE).toBe(1e-12);
+  it('absorbs the rounding of a few operations, and nothing a reader could see', () => {
+    // Rounding at scale 1: thousands of ulps of slack.
     expect(RELATIVE_TOLERANCE / Number.EPSILON).toBeGreaterThan(4000);
+    expect(isNegligible(0.1 + 0.2 - 0.3, 1)).toBe(true);
+    expect(isNegligible(Math.cos(Math.PI / 2), 1)).toBe(true);
+    expect(isNegligible(1 - 3 * (1 / 3), 1)).toBe(true);
+    // A millionth of the smallest step the lab displays (1e-3) is still not zero.
+    expect(isNegligible(1e-9, 1)).toBe(false);
+    // The same rounding at scale 1e8 (a scene far away) is absorbed relative to that scale.
+    expect(isNegligible(1e8 * (0.1 + 0.2) - 1e8 * 0.3, 1e8)).toBe(true);
   });
 });
 

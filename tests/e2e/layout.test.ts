@@ -435,8 +435,7 @@ describe('the stage', () => {
     for (const size of ['desktop', 'phone'] as const) {
       const page = targets.get(size) as Page;
       const r = await page.evaluate(async () => {
-        const debug = window.vectorLab.debug as unknown as { labelRects?: () => { text: string; x: number; y: number; width: number; height: number; hidden?: boolean }[] };
-        if (typeof debug.labelRects !== 'function') return null; // a scene without label reports
+        const debug = window.vectorLab.debug;
         const covered = [...document.querySelectorAll<HTMLElement>('.vgl-toolbar > .vgl-toolgroup, .vgl-toolbar-more > .vgl-toolgroup, .vgl-help')]
           .filter((e) => e.offsetParent !== null).map((e) => e.getBoundingClientRect());
         const bad: string[] = [];
@@ -452,7 +451,7 @@ describe('the stage', () => {
         }
         return bad;
       });
-      if (r !== null) expect(r, size).toEqual([]);
+      expect(r, size).toEqual([]);
     }
   });
 

@@ -156,7 +156,8 @@ describe('a patched row is what KaTeX typesets for the new numbers, in every dem
         }
       }
       // Today 92–100 % per demo: a drag frame typesets a row only when its structure changes.
-      if (changed > 0) expect(patched / changed, `${demo.id}: ${patched} of ${changed} changed rows patched`).toBeGreaterThan(0.8);
+      expect(changed, `${demo.id}: the drag changes some rows`).toBeGreaterThan(0);
+      expect(patched / changed, `${demo.id}: ${patched} of ${changed} changed rows patched`).toBeGreaterThan(0.8);
     });
   }
 });
