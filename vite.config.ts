@@ -73,7 +73,7 @@ const appConfig: ViteUserConfig = {
         extends: true,
         test: {
           name: 'core',
-          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/construct/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/course/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
+          include: ['tests/util/**/*.test.ts', 'tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/construct/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/course/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
           environment: 'node',
           maxWorkers: UNIT_WORKERS,
         },

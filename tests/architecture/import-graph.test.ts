@@ -90,18 +90,19 @@ describe('the cycle finder itself', () => {
  * is the longest prefix of its path listed here. `lib` holds the package's entries (re-exports).
  */
 export const ROOMS: Readonly<Record<string, readonly string[]>> = {
+  util: [],
   core: [],
   trace: ['core'],
   construct: ['core'],
   lens: ['core'],
-  scene: ['core'],
+  scene: ['util', 'core'],
   demos: ['core', 'scene', 'trace'],
   tasks: ['core', 'demos', 'construct'],
   course: ['core', 'demos', 'tasks', 'construct'],
-  shell: ['core', 'scene', 'demos', 'tasks'],
-  features: ['core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell'],
-  surfaces: ['core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell', 'features'],
-  lib: ['core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'course', 'shell', 'features', 'surfaces'],
+  shell: ['util', 'core', 'scene', 'demos', 'tasks'],
+  features: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell'],
+  surfaces: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell', 'features'],
+  lib: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'course', 'shell', 'features', 'surfaces'],
   // The course player and its command line are surfaces of the course room: a page, a CLI.
   'course/player': ['core', 'demos', 'tasks', 'construct', 'course', 'lib'],
   'course/cli': ['core', 'demos', 'tasks', 'construct', 'course'],

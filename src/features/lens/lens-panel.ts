@@ -25,6 +25,7 @@ import {
   FARTHER_STEPS, hasLens, ulpMapCell, type FartherSeries, type LensDemoId, type LensMethod, type LensReport,
 } from '../../lens';
 import { fartherSeries, fartherState, lensReport } from './lens-states';
+import { LruMap } from '../../util/lru-map';
 import { el, uid } from '../../shell/dom/dom';
 import { verdictMarks, VERDICT_WORDS } from './lens-marks';
 import { drawPlot, plotDescription, plotModel, PLOT_STYLES } from './lens-plot';
@@ -101,35 +102,6 @@ function stateKey(state: DemoState): string {
   return JSON.stringify(Object.keys(state).filter((k) => k !== 'lens').sort().map((k) => [k, state[k]]));
 }
 
-/** A small LRU of computed things. */
-class Memo<T> {
-  private readonly items = new Map<string, T>();
-  constructor(private readonly limit: number) {}
-  get(key: string, make: () => T): T {
-    const hit = this.items.get(key);
-    if (hit !== undefined) {
-      this.items.delete(key);
-      this.items.set(key, hit);
-      return hit;
-    }
-    const v = make();
-    this.items.set(key, v);
-    if (this.items.size > this.limit) this.items.delete(this.items.keys().next().value as string);
-    return v;
-  }
-  peek(key: string): T | undefined {
-    return this.items.get(key);
-  }
-  set(key: string, v: T): void {
-    this.items.delete(key);
-    this.items.set(key, v);
-    if (this.items.size > this.limit) this.items.delete(this.items.keys().next().value as string);
-  }
-  clear(): void {
-    this.items.clear();
-  }
-}
-
 /** One row of the side-by-side list. */
 interface Row {
   readonly li: HTMLLIElement;
@@ -157,10 +129,10 @@ class LensPanel implements PanelSection {
 
   private demo: DemoDefinition<any> | null = null;
   private state: DemoState = {};
-  private readonly reports = new Memo<LensReport | null>(12);
-  private readonly series = new Memo<FartherSeries | null>(6);
+  private readonly reports = new LruMap<string, LensReport | null>(12);
+  private readonly series = new LruMap<string, FartherSeries | null>(6);
   /** States the farther control made: their base state and k. */
-  private readonly moves = new Memo<{ base: DemoState; k: number }>(300);
+  private readonly moves = new LruMap<string, { base: DemoState; k: number }>(300);
   private seriesTimer: ReturnType<typeof setTimeout> | null = null;
   private seriesWaiters: (() => void)[] = [];
   private shownSeries: FartherSeries | null = null;
@@ -310,7 +282,7 @@ class LensPanel implements PanelSection {
   private reportFor(demo: DemoDefinition<any>, state: DemoState): LensReport | null {
     const id = demo.id;
     if (!hasLens(id)) return null;
-    return this.reports.get(`${id}|${stateKey(state)}`, () => {
+    return this.reports.getOr(`${id}|${stateKey(state)}`, () => {
       try {
         return lensReport(id, state);
       } catch (e) {
@@ -427,7 +399,7 @@ class LensPanel implements PanelSection {
     this.seriesTimer = setTimeout(() => {
       this.seriesTimer = null;
       const id = demo.id as LensDemoId;
-      this.shownSeries = this.series.get(key, () => {
+      this.shownSeries = this.series.getOr(key, () => {
         try {
           return fartherSeries(id, base, FARTHER_STEPS);
         } catch (e) {

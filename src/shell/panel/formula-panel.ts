@@ -17,21 +17,16 @@
  * yet is compared with KaTeX's own typeset (and replaced by it, should they differ).
  * {@link FormulaPanel.idle} does all of that at once.
  *
- * Inline math wraps at its relations and operators, and \text{…} wraps at its spaces (styles.css);
- * what still cannot fit (a wide matrix, a table) scrolls sideways in a region that is then
- * keyboard-focusable and labelled, so it can be scrolled without a mouse.
+ * How each row is typeset (the cache, the live digits, the probes) is formula-rows.ts. Inline
+ * math wraps at its relations and operators, and \text{…} wraps at its spaces (styles.css); what
+ * still cannot fit (a wide matrix, a table) is typeset smaller (formula-fit.ts), and only what is
+ * too wide even then scrolls sideways, in a region that is then keyboard-focusable and labelled.
  */
 import type { FormulaView } from '../../demos/types';
 import { afterNextFrame, el } from '../dom/dom';
-import { breakableTex, fitRows } from './formula-fit';
 import { cancelIdle, onIdle } from '../dom/idle';
-import {
-  bindTemplate, fillProbe, htmlPieces, htmlTexts, patchTexts, probeTex, readProbe, skeletonDigits, splitNumbers, type HtmlPieces, type ProbeTemplate, type TexNumbers,
-} from './tex-patch';
-
-type Katex = typeof import('katex').default;
-
-const CACHE_LIMIT = 600;
+import { fitRows } from './formula-fit';
+import { ROWS, RowTypesetter, type Katex, type Row } from './formula-rows';
 
 /**
  * Loads KaTeX once per page (shared by every mounted lab; it is a pure typesetter) — only after
@@ -45,74 +40,15 @@ function loadKatex(): Promise<Katex> {
   return katexPromise;
 }
 
-const ROWS = [
-  ['symbolic', 'formula'],
-  ['substituted', 'numbers'],
-  ['result', 'result'],
-] as const;
-type RowKey = (typeof ROWS)[number][0];
-
 /** Milliseconds without a new view before the overflowing rows are marked and the rewritten rows checked (in idle time). */
 export const QUIET_MS = 150;
-const TEMPLATE_LIMIT = 400;
-
-const KATEX_OPTIONS = { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' } as const;
-
-/** A typeset row whose digits can be rewritten: its numbers as shown, its text nodes and where the numbers are in them. */
-interface LiveRow {
-  readonly skeleton: Skeleton;
-  numbers: readonly string[];
-  readonly nodes: readonly Text[];
-  /** The nodes' texts as last written (reading Text.data back from the DOM costs more than keeping them). */
-  texts: string[];
-  /** The MathML annotation's text (the TeX source), or null. */
-  readonly annotation: Text | null;
-}
-
-/** What is known of one structure (a skeleton, tex-patch.ts): its probe's template and typeset. */
-interface Skeleton {
-  /** Null: its numbers cannot be rewritten (rows of this structure are typeset). */
-  readonly template: ProbeTemplate | null;
-  readonly probe: HtmlPieces | null;
-  /** A row of this structure, rewritten or filled, was compared with KaTeX's own typeset and was the same. */
-  verified: boolean;
-}
-
-/** One row (symbolic, substituted or result) of one formula line. */
-interface Row {
-  readonly key: RowKey;
-  readonly element: HTMLElement;
-  /** Where the formula goes. */
-  readonly cell: HTMLElement;
-  /** The TeX shown ('' when hidden). */
-  tex: string;
-  /** What the cell holds: nothing, the TeX source (KaTeX not loaded), or KaTeX's output. */
-  kind: 'none' | 'source' | 'katex';
-  /** The cell is KaTeX's typeset of `tex`, or numbers rewritten in a structure already checked against it; false: to check (when idle). */
-  clean: boolean;
-  /** Undefined: not looked at yet; null: its digits cannot be rewritten (they are typeset). */
-  live: LiveRow | null | undefined;
-  /**
-   * A symbolic row's earlier typesets (KaTeX's own), by TeX, most recent last: a case that comes
-   * and goes during a drag (a hit, then skew lines, then a hit) puts its nodes back instead of
-   * parsing KaTeX's HTML again.
-   */
-  readonly kept: Map<string, DocumentFragment>;
-  /**
-   * A live row's earlier structures (a sign that came and went), by skeleton, with their bound
-   * text nodes: put back and their digits rewritten, instead of filling a probe's HTML again.
-   */
-  readonly keptLive: Map<Skeleton, { readonly frag: DocumentFragment; readonly live: LiveRow; readonly clean: boolean }>;
-}
-
-/** Earlier typesets a symbolic row keeps. */
-const KEPT_PER_ROW = 3;
 
 export class FormulaPanel {
   readonly element: HTMLElement;
   private readonly list: HTMLElement;
   private readonly message: HTMLElement;
-  private katex: Katex | null = null;
+  /** The rows' typesetting (KaTeX, its caches, the live digits). */
+  private readonly rows = new RowTypesetter();
   private pending: FormulaView | null = null;
   private frame = 0;
   /** The pass after the changes stopped (a timer id), 0 when none is due. */
@@ -131,8 +67,6 @@ export class FormulaPanel {
   private readonly lineElements: HTMLElement[] = [];
   private shownLines = 0;
   private messageText = '';
-  private readonly cache = new Map<string, string>();
-  private readonly skeletons = new Map<string, Skeleton>();
   private waiters: (() => void)[] = [];
   private readonly resizeObserver: ResizeObserver | null;
   private disposed = false;
@@ -153,7 +87,7 @@ export class FormulaPanel {
     this.resizeObserver?.observe(this.list);
     document.fonts?.ready.then(() => this.markScrollable(), () => undefined);
     loadKatex().then((k) => {
-      this.katex = k;
+      this.rows.katex = k;
       if (!this.pending && this.lines.length) this.typesetSources();
     }, () => {
       this.katexFailed = true;
@@ -194,7 +128,7 @@ export class FormulaPanel {
 
   /** Resolves the idle() waiters once the frame's pass is done. */
   private release(): void {
-    if (this.frame || this.pending || (!this.katex && !this.katexFailed)) return;
+    if (this.frame || this.pending || (!this.rows.katex && !this.katexFailed)) return;
     const w = this.waiters;
     this.waiters = [];
     for (const f of w) f();
@@ -250,24 +184,13 @@ export class FormulaPanel {
    * the idle period runs out; returns whether every row was checked.
    */
   private check(deadline: IdleDeadline | number): boolean {
-    if (!this.katex) return true;
+    if (!this.rows.katex) return true;
     let fixed = false;
     for (let i = 0; i < this.shownLines; i++) {
       for (const row of this.lines[i]) {
         if (row.kind !== 'katex' || row.clean || row.element.hidden) continue;
         if (typeof deadline !== 'number' && deadline.timeRemaining() < 4) return false;
-        const html = this.katexHtml(row.tex);
-        const live = row.live;
-        if (serialized(html) !== row.cell.innerHTML) {
-          if (import.meta.env?.DEV) console.warn('formula panel: a rewritten row differs from KaTeX\'s typeset', row.tex);
-          const split = splitNumbers(row.tex);
-          this.skeletons.set(split.skeleton, { template: null, probe: null, verified: false });
-          row.cell.innerHTML = html;
-          row.live = undefined;
-          fixed = true;
-        } else if (live) live.skeleton.verified = true;
-        else this.skeletonOf(splitNumbers(row.tex)).verified = true;
-        row.clean = true;
+        fixed = this.rows.check(row) || fixed;
       }
     }
     if (fixed) this.markScrollable();
@@ -285,7 +208,7 @@ export class FormulaPanel {
         else this.addLine();
         this.shownLines = i + 1;
       }
-      for (const row of this.lines[i]) this.showRow(row, line[row.key] ?? '');
+      for (const row of this.lines[i]) this.rows.show(row, line[row.key] ?? '');
     });
     const text = view.message ?? '';
     if (text !== this.messageText) {
@@ -302,191 +225,21 @@ export class FormulaPanel {
 
   private addLine(): Row[] {
     const li = el('li', { class: 'vgl-formula-line' });
-    const rows = ROWS.map(([key, caption]) => {
-      const cell = el('span', { class: 'vgl-formula-tex' });
-      const element = el('div', { class: `vgl-formula-row vgl-${key}`, 'data-row': key, 'data-caption': caption, hidden: true }, [
-        el('span', { class: 'vgl-formula-caption', text: caption, 'aria-hidden': 'true' }),
-        cell,
-      ]);
-      li.append(element);
-      return { key, element, cell, tex: '', kind: 'none', clean: true, live: undefined, kept: new Map(), keptLive: new Map() } satisfies Row;
-    });
+    const rows = ROWS.map(([key, caption]) => this.rows.makeRow(li, key, caption));
     this.list.append(li);
     this.lines.push(rows);
     this.lineElements.push(li);
     return rows;
   }
 
-  /** Shows `tex` in `row`: its digits rewritten when the structure allows, else typeset. */
-  private showRow(row: Row, texIn: string): void {
-    const tex = breakableTex(texIn);
-    if (tex === row.tex && (row.kind === 'katex' || !this.katex)) {
-      if (tex !== '' && row.element.hidden) row.element.hidden = false;
-      return;
-    }
-    if (tex === '') {
-      row.tex = '';
-      row.element.hidden = true;
-      return;
-    }
-    if (row.element.hidden) row.element.hidden = false;
-    if (!this.katex) {
-      row.tex = tex;
-      row.kind = 'source';
-      row.live = undefined;
-      row.cell.replaceChildren(el('code', { class: 'vgl-tex-source', text: tex }));
-      return;
-    }
-    // The symbolic row changes with the case shown (a miss, a degenerate input), not with the numbers.
-    if (row.kind === 'katex' && row.key !== 'symbolic' && this.rewrite(row, tex)) return;
-    this.typeset(row, tex);
-  }
-
-  /** Rewrites the digits of `row` to show `tex`; false when its structure differs (or cannot be rewritten). */
-  private rewrite(row: Row, tex: string): boolean {
-    if (row.live === undefined) row.live = this.bind(row);
-    const live = row.live;
-    if (!live || !live.skeleton.template) return false;
-    const next = splitNumbers(tex);
-    if (this.skeletons.get(next.skeleton) !== live.skeleton) return false;
-    const texts = patchTexts(live.skeleton.template, live.numbers, next.numbers, live.texts);
-    if (!texts) return false;
-    for (let j = 0; j < texts.length; j++) if (texts[j] !== live.texts[j]) live.nodes[j].data = texts[j];
-    live.texts = texts;
-    if (live.annotation) live.annotation.data = tex;
-    live.numbers = next.numbers;
-    row.tex = tex;
-    row.clean &&= live.skeleton.verified;
-    return true;
-  }
-
-  /**
-   * Puts `tex` into `row`: KaTeX's typeset (cached per TeX string), or — for the rows with live
-   * numbers, when KaTeX's typeset is not cached — the probe of its structure filled with its
-   * numbers, so a structure met again during a drag (a sign that comes and goes) costs no KaTeX run.
-   */
-  private typeset(row: Row, tex: string): void {
-    if (row.key === 'symbolic') {
-      this.keep(row);
-      const kept = row.kept.get(tex);
-      if (kept) {
-        row.kept.delete(tex);
-        row.tex = tex;
-        row.kind = 'katex';
-        row.live = undefined;
-        row.cell.replaceChildren(kept);
-        row.clean = true;
-        return;
-      }
-    } else if (this.restoreLive(row, tex)) return;
-    row.tex = tex;
-    row.kind = 'katex';
-    row.live = undefined;
-    const cached = this.cache.get(tex);
-    if (cached === undefined && row.key !== 'symbolic') {
-      const split = splitNumbers(tex);
-      const skeleton = split.numbers.length ? this.skeletonOf(split) : null;
-      const html = skeleton?.template && skeleton.probe ? fillProbe(skeleton.probe, skeleton.template, split.numbers, tex) : null;
-      if (html !== null) {
-        row.cell.innerHTML = html;
-        row.clean = skeleton!.verified;
-        row.live = this.bind(row);
-        return;
-      }
-    }
-    row.cell.innerHTML = cached ?? this.katexHtml(tex);
-    row.clean = true;
-  }
-
-  /** Keeps a symbolic row's typeset (KaTeX's own, clean) before it is replaced; the oldest kept goes beyond {@link KEPT_PER_ROW}. */
-  private keep(row: Row): void {
-    if (row.kind !== 'katex' || !row.clean || row.tex === '' || !row.cell.firstChild) return;
-    const frag = document.createDocumentFragment();
-    while (row.cell.firstChild) frag.appendChild(row.cell.firstChild);
-    row.kept.delete(row.tex);
-    row.kept.set(row.tex, frag);
-    if (row.kept.size > KEPT_PER_ROW) row.kept.delete(row.kept.keys().next().value as string);
-  }
-
-  /**
-   * Keeps a live row's nodes (its structure is about to change) and puts back those of `tex`'s
-   * structure when the row had it before, its digits rewritten to `tex`'s; false when it had not.
-   */
-  private restoreLive(row: Row, tex: string): boolean {
-    const live = row.live;
-    if (row.kind === 'katex' && live && live.skeleton.template && row.cell.firstChild) {
-      const frag = document.createDocumentFragment();
-      while (row.cell.firstChild) frag.appendChild(row.cell.firstChild);
-      row.keptLive.delete(live.skeleton);
-      row.keptLive.set(live.skeleton, { frag, live, clean: row.clean });
-      if (row.keptLive.size > KEPT_PER_ROW) row.keptLive.delete(row.keptLive.keys().next().value as Skeleton);
-      row.live = undefined;
-    }
-    const skeleton = this.skeletons.get(splitNumbers(tex).skeleton);
-    const kept = skeleton && row.keptLive.get(skeleton);
-    if (!kept) return false;
-    row.keptLive.delete(skeleton);
-    row.cell.replaceChildren(kept.frag);
-    row.kind = 'katex';
-    row.live = kept.live;
-    row.clean = kept.clean;
-    if (this.rewrite(row, tex)) return true;
-    row.live = undefined;
-    return false;
-  }
-
-  /** KaTeX's typeset of `tex`, cached. */
-  private katexHtml(tex: string): string {
-    let html = this.cache.get(tex);
-    if (html === undefined) {
-      // TeX comes from the demo modules (never from the URL); KaTeX escapes text and trust is off.
-      html = breakableText(this.katex!.renderToString(tex, KATEX_OPTIONS));
-      if (this.cache.size > CACHE_LIMIT) this.cache.delete(this.cache.keys().next().value as string);
-      this.cache.set(tex, html);
-    }
-    return html;
-  }
-
-  /** The structure of `split`: its probe typeset and read once. */
-  private skeletonOf(split: TexNumbers): Skeleton {
-    let skeleton = this.skeletons.get(split.skeleton);
-    if (skeleton === undefined) {
-      const probe = probeTex(split);
-      const html = probe === null ? null : this.katex!.renderToString(probe, KATEX_OPTIONS);
-      const template = html === null ? null : readProbe(htmlTexts(html), split.numbers.length, skeletonDigits(split));
-      skeleton = { template, probe: template && html !== null ? htmlPieces(breakableText(html)) : null, verified: false };
-      if (this.skeletons.size > TEMPLATE_LIMIT) this.skeletons.delete(this.skeletons.keys().next().value as string);
-      this.skeletons.set(split.skeleton, skeleton);
-    }
-    return skeleton;
-  }
-
-  /** Where the numbers of `row`'s typeset are (its skeleton's probe, checked against its text nodes), or null. */
-  private bind(row: Row): LiveRow | null {
-    const split = splitNumbers(row.tex);
-    if (split.numbers.length === 0) return null;
-    const skeleton = this.skeletonOf(split);
-    if (!skeleton.template) return null;
-    const nodes: Text[] = [];
-    let annotation: Text | null = null;
-    const walker = document.createTreeWalker(row.cell, NodeFilter.SHOW_TEXT);
-    for (let n = walker.nextNode() as Text | null; n; n = walker.nextNode() as Text | null) {
-      if (n.parentElement?.localName === 'annotation') annotation = n;
-      else nodes.push(n);
-    }
-    const texts = nodes.map((n) => n.data);
-    if (!bindTemplate(skeleton.template, split.numbers, texts)) return null;
-    return { skeleton, numbers: split.numbers, nodes, texts, annotation };
-  }
-
   /** In idle time: the probes of the rows shown, so that the first frame of a drag only rewrites digits. False when the idle period ran out first. */
   private prepareRows(deadline: IdleDeadline): boolean {
-    if (!this.katex) return true;
+    if (!this.rows.katex) return true;
     for (let i = 0; i < this.shownLines; i++) {
       for (const row of this.lines[i]) {
         if (row.kind !== 'katex' || row.key === 'symbolic' || row.live !== undefined || row.element.hidden) continue;
         if (deadline.timeRemaining() < 4) return false;
-        row.live = this.bind(row);
+        this.rows.prepare(row);
       }
     }
     return true;
@@ -524,32 +277,9 @@ export class FormulaPanel {
 
   /** KaTeX arrived: the rows that show TeX source are typeset. */
   private typesetSources(): void {
-    for (const line of this.lines) for (const row of line) if (row.kind === 'source') this.typeset(row, row.tex);
+    for (const line of this.lines) for (const row of line) this.rows.typesetSource(row);
     this.markScrollable();
     this.release();
   }
 }
 
-/** `html` as the DOM serializes it (to compare it with a cell's innerHTML). */
-function serialized(html: string): string {
-  const t = document.createElement('template');
-  t.innerHTML = html;
-  return t.innerHTML;
-}
-
-/**
- * KaTeX writes the spaces of \text{…} as no-break spaces, so a long verdict could never wrap:
- * in the visible (HTML) part, outside tables, they become ordinary spaces (the MathML for
- * screen readers is left as it is).
- */
-function breakableText(html: string): string {
-  if (!html.includes('mord text')) return html;
-  const t = document.createElement('template');
-  t.innerHTML = html;
-  for (const span of t.content.querySelectorAll('.katex-html .mord.text')) {
-    if (span.closest('.mtable')) continue;
-    const walker = document.createTreeWalker(span, NodeFilter.SHOW_TEXT);
-    for (let n = walker.nextNode(); n; n = walker.nextNode()) n.nodeValue = (n.nodeValue ?? '').replace(/\u00a0/g, ' ');
-  }
-  return t.innerHTML;
-}
