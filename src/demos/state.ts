@@ -1,7 +1,7 @@
 /**
  * A demo's state as plain JSON, and the validation of every value that comes from outside (a
  * link, the API, a text field, a task spec) against the demo's input declarations. Pure: used
- * by the shell (src/shell/lab/state.ts re-exports it) and by the tasks layer, which checks states in Node.
+ * by the shell (src/shell/state/state.ts re-exports it) and by the tasks layer, which checks states in Node.
  */
 import type { DemoDefinition, DemoState, InputSpec, StateValue } from './types';
 

@@ -6,7 +6,7 @@
 import type { FormulaView } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import type { Lab } from '../shell/lab/lab';
-import { plainReadouts } from '../shell/lab/run-demo';
+import { plainReadouts } from '../shell/state/run-demo';
 import type { GuiPanel } from '../shell/panel/gui-panel';
 import type { FormulaSection } from '../shell/panel/panels';
 import type { TaskControl } from '../features/tasks/task-control';

@@ -5,7 +5,7 @@
 // of what was ignored, no console error, and nothing from the URL in the page as HTML or code.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { defaultState } from '../../src/shell/lab/state';
+import { defaultState } from '../../src/shell/state/state';
 import { demos } from '../../src/demos/registry';
 import { openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
 

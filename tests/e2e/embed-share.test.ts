@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
-import { defaultState } from '../../src/shell/lab/state';
+import { defaultState } from '../../src/shell/state/state';
 import { demos } from '../../src/demos/registry';
 import { crop, decodePng, pixelStats, type DecodedPng } from './png';
 import { embedFrame, hostPage, html, openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';

@@ -12,7 +12,7 @@ import { beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { outDir } from './global-setup';
 import { serveStatic } from './static-server';
-import { defaultState } from '../../src/shell/lab/state';
+import { defaultState } from '../../src/shell/state/state';
 import { loadDemoCodes } from '../../src/demos/load';
 import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';

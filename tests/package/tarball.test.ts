@@ -29,7 +29,7 @@ import { promisify } from 'node:util';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { VectorLabElementApi } from '../../src/surfaces/element';
-import { defaultState } from '../../src/shell/lab/state';
+import { defaultState } from '../../src/shell/state/state';
 import { demos } from '../../src/demos/registry';
 import type { DemoState } from '../../src/demos/types';
 import type { VectorLabElement } from '../../src/surfaces/types';

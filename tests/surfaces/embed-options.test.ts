@@ -6,7 +6,7 @@ import { escapeAttribute, formatCamera, formatLink, iframeSnippet, linkUrl } fro
 import { parseCamera, parseLink, parseOrigin } from '../../src/shell/links/parse-link';
 import { parseParentMessage } from '../../src/surfaces/embed/messages';
 import { normalizeOptions } from '../../src/surfaces/create-lab';
-import { validatePartial } from '../../src/shell/lab/state';
+import { validatePartial } from '../../src/shell/state/state';
 import type { DemoDefinition } from '../../src/demos/types';
 import { fileName, makeStateFile, parseStateFile } from '../../src/shell/links/files';
 

@@ -3,7 +3,7 @@
  * over {@link SOLUTION_MS} (at once for a reader who prefers reduced motion), as one undo entry.
  * A user edit stops it where it is; a check finishes it first.
  */
-import type { MutableState } from '../../shell/lab/state';
+import type { MutableState } from '../../shell/state/state';
 
 /** How long the move to the solution takes (ms). */
 export const SOLUTION_MS = 700;

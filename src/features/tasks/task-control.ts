@@ -17,7 +17,7 @@ import { taskState } from '../../tasks/api';
 import type { TaskHost, TaskMachine, TaskOpening } from '../../shell/lab/lab-tasks';
 import type { TaskInfoJSON, TaskResultJSON } from './task-json';
 import { TaskPanel, type TaskFeedback } from './task-panel';
-import { copyState, sameState, type MutableState } from '../../shell/lab/state';
+import { copyState, sameState, type MutableState } from '../../shell/state/state';
 import { SolutionMove } from './solution-move';
 import { readAttempt, writeAttempt, type PersistedAttempt } from './task-persist';
 

@@ -6,7 +6,7 @@
  */
 import type { DemoDefinition } from '../../demos/types';
 import type { LabCore, SetStateResult } from './lab-types';
-import { defaultState, describeRejections, validatePartial, type MutableState, type Rejection } from './state';
+import { defaultState, describeRejections, validatePartial, type MutableState, type Rejection } from '../state/state';
 
 /** What the edits need of the lab. */
 export type EditsHost = Pick<LabCore, 'session' | 'stage' | 'notice' | 'live' | 'tasks' | 'edit' | 'refresh' | 'view'> & {

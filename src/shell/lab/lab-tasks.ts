@@ -15,7 +15,7 @@ import type { DemoDefinition } from '../../demos/types';
 import { isDemoCodeLoaded, loadDemoCode } from '../../demos/load';
 import type { ModuleSource } from './module-source';
 import type { Part, Parts } from './parts';
-import type { MutableState } from './state';
+import type { MutableState } from '../state/state';
 
 /** How a task opens: the state the demo is shown in, and what the notice says. */
 export interface TaskOpening {

@@ -15,9 +15,9 @@ import type { Stage } from '../stage/stage';
 import type { ActionName } from './actions';
 import type { LabTasks, TaskSource } from './lab-tasks';
 import type { Parts } from './parts';
-import type { DemoSession } from './session';
+import type { DemoSession } from '../state/session';
 import type { Snapshot } from './snapshot';
-import type { MutableState, Rejection } from './state';
+import type { MutableState, Rejection } from '../state/state';
 
 /** What a companion panel's module exports as `createPanel`: its section, for one lab. */
 export type PanelFactory = (lab: LabCore) => PanelSection;

@@ -24,19 +24,19 @@ import { Stage } from '../stage/stage';
 import { LabView } from '../stage/lab-view';
 import { loadStageParts, scenePart } from '../stage/stage-parts';
 import { ActionTable, type ActionHost, type ActionName } from './actions';
-import { withContributions } from './contributions';
+import { withContributions } from '../state/contributions';
 import { DemoList } from './demo-list';
-import { handleInputs } from './inputs';
+import { handleInputs } from '../state/inputs';
 import { LabEdits } from './lab-edits';
 import { LabTasks, type TaskHost } from './lab-tasks';
 import type { ChangeEvent, LabCore, LabOptions, SetStateResult, ShowOptions } from './lab-types';
 import { Navigation, type NavigationHost } from './navigation';
 import { Parts } from './parts';
-import { runDemo } from './run-demo';
-import { SceneDescription } from './scene-description';
-import { DemoSession } from './session';
+import { runDemo } from '../state/run-demo';
+import { SceneDescription } from '../stage/scene-description';
+import { DemoSession } from '../state/session';
 import type { Snapshot } from './snapshot';
-import { copyState, type MutableState } from './state';
+import { copyState, type MutableState } from '../state/state';
 
 export type { ChangeEvent, LabOptions, SetStateResult } from './lab-types';
 

@@ -16,7 +16,7 @@ import type { LabEdits } from './lab-edits';
 import type { LabTasks, TaskOpening } from './lab-tasks';
 import type { LabCore, ShowOptions } from './lab-types';
 import { nextFrame } from './parts';
-import { errorText } from './run-demo';
+import { errorText } from '../state/run-demo';
 
 /** What navigating needs of the lab (its own parts: the lab hands them over). */
 export interface NavigationHost extends LabCore {

@@ -9,7 +9,7 @@ import type { WorldOptions } from '../../scene/world';
 import { canvasToPng, makeStateFile, parseStateFile, type StateFile } from './files';
 import type { LabCore } from '../lab/lab-types';
 import { clip, parseCamera } from './parse-link';
-import { defaultState, describeRejections, validatePartial } from '../lab/state';
+import { defaultState, describeRejections, validatePartial } from '../state/state';
 
 /** The scene as a PNG, exactly as drawn (labels included); null without a view. */
 export async function scenePng(lab: LabCore): Promise<Blob | null> {

@@ -15,7 +15,7 @@ import GUI, { type Controller, type NumberController } from 'lil-gui';
 import type { DemoDefinition, DemoState, InputSpec, StateValue } from '../../demos/types';
 import { formatNumber } from './format';
 import { el, uid } from '../dom/dom';
-import { isPlanar } from '../lab/inputs';
+import { isPlanar } from '../state/inputs';
 import type { Snapshot } from '../lab/snapshot';
 import type { PanelSection } from './panel-section';
 import { parseNumberField } from './number-field';

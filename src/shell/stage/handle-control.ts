@@ -15,10 +15,10 @@ import { colorHex } from '../../scene/palette';
 import type { SceneView } from '../../scene/view';
 import { cancelIdle, onIdle } from '../dom/idle';
 import type { LabCore } from '../lab/lab-types';
-import { isActive, isPlanar } from '../lab/inputs';
+import { isActive, isPlanar } from '../state/inputs';
 import type { Part } from '../lab/parts';
 import type { Snapshot } from '../lab/snapshot';
-import { handlePosition, valueForHandle } from '../lab/state';
+import { handlePosition, valueForHandle } from '../state/state';
 import { formatTuple } from '../panel/format';
 import { HandleKeys } from './handle-keys';
 

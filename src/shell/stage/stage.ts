@@ -12,7 +12,7 @@ import { SceneView } from '../../scene/view';
 import { DEFAULT_WORLD, type WorldOptions } from '../../scene/world';
 import { el } from '../dom/dom';
 import { parseCamera, type CameraView } from '../links/parse-link';
-import { errorText } from '../lab/run-demo';
+import { errorText } from '../state/run-demo';
 
 export class Stage {
   /** The scene, or null before the first demo / without WebGL. */

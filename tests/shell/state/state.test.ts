@@ -1,7 +1,7 @@
 // Validation of states from outside, and handle positions of point / vector inputs.
 import { describe, expect, it } from 'vitest';
 import type { DemoDefinition } from '../../../src/demos/types';
-import { defaultState, handlePosition, validatePartial, valueForHandle } from '../../../src/shell/lab/state';
+import { defaultState, handlePosition, validatePartial, valueForHandle } from '../../../src/shell/state/state';
 
 const demo: DemoDefinition<null> = {
   id: 't', title: 't', part: 1, topics: [], explanation: '', dim: 3,

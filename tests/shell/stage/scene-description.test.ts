@@ -1,8 +1,8 @@
-// The scene's text alternative as the shell builds it (src/shell/lab/scene-description.ts): the demo's
+// The scene's text alternative as the shell builds it (src/shell/stage/scene-description.ts): the demo's
 // own describe() for the state, and a plain sentence (never an exception) when that fails.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { NO_OUTPUTS, runDemo } from '../../../src/shell/lab/run-demo';
-import { sceneSentence } from '../../../src/shell/lab/scene-description';
+import { NO_OUTPUTS, runDemo } from '../../../src/shell/state/run-demo';
+import { sceneSentence } from '../../../src/shell/stage/scene-description';
 import { demos } from '../../../src/demos/registry';
 import type { DemoDefinition } from '../../../src/demos/types';
 import { defaults } from '../../demos/arbitraries';

@@ -1,9 +1,9 @@
-// The lab's state and history (src/shell/lab/session.ts): one undo entry per gesture or edit, and
+// The lab's state and history (src/shell/state/session.ts): one undo entry per gesture or edit, and
 // planar inputs kept in z = 0 whatever the edit.
 import { describe, expect, it } from 'vitest';
 import type { DemoDefinition } from '../../../src/demos/types';
-import { DemoSession } from '../../../src/shell/lab/session';
-import { defaultState, enforcePlanar } from '../../../src/shell/lab/state';
+import { DemoSession } from '../../../src/shell/state/session';
+import { defaultState, enforcePlanar } from '../../../src/shell/state/state';
 
 // describe() is required of demos on newer branches; spread in, it fits either contract.
 const text = { describe: () => 'a test demo' };

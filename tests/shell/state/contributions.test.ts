@@ -1,9 +1,9 @@
-// The companion seam (src/shell/lab/contributions.ts, src/surfaces/companions.ts): what a companion adds
+// The companion seam (src/shell/state/contributions.ts, src/surfaces/companions.ts): what a companion adds
 // to a demo's outputs, and when the lens companion is shown.
 import { describe, expect, it } from 'vitest';
 import { COMPANION_CONDITIONS, COMPANIONS } from '../../../src/surfaces/features';
-import { withContributions } from '../../../src/shell/lab/contributions';
-import { NO_OUTPUTS } from '../../../src/shell/lab/run-demo';
+import { withContributions } from '../../../src/shell/state/contributions';
+import { NO_OUTPUTS } from '../../../src/shell/state/run-demo';
 import { demos } from '../../../src/demos/registry';
 import { LENS_DEMOS } from '../../../src/lens';
 

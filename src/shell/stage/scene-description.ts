@@ -11,9 +11,9 @@ import type { DemoDefinition, DemoState } from '../../demos/types';
 import { el, uid } from '../dom/dom';
 import { cancelIdle, onIdle } from '../dom/idle';
 import type { LiveRegion } from '../dom/live-region';
-import type { Part } from './parts';
-import { errorText, type DemoOutputs } from './run-demo';
-import type { Snapshot } from './snapshot';
+import type { Part } from '../lab/parts';
+import { errorText, type DemoOutputs } from '../state/run-demo';
+import type { Snapshot } from '../lab/snapshot';
 
 /** How long the state must stay still before its description is read out (ms). */
 export const SETTLE_MS = 1000;
