@@ -81,7 +81,7 @@ describe('the cycle finder itself', () => {
   it('reads type-only, re-export and dynamic imports', () => {
     const file = join(src, 'shell', 'lab', 'x.ts');
     const text = "import type { Lab } from './lab';\nexport { a } from './parts';\nconst m = import('../../surfaces/page/api');\n// import { no } from '../../surfaces/mount';";
-    expect(localImports(text, file).map((f) => relative(src, f))).toEqual(['shell/lab/lab.ts', 'shell/state/state.ts', 'surfaces/page/api.ts']);
+    expect(localImports(text, file).map((f) => relative(src, f))).toEqual(['shell/lab/lab.ts', 'shell/lab/parts.ts', 'surfaces/page/api.ts']);
   });
 });
 
