@@ -24,6 +24,7 @@
  * - Every object may have `label` (plain text), `color` (a palette name or #rrggbb), `hidden`.
  * - At most 500 objects; ids are short plain text (a letter, then letters, digits, _, ′);
  *   numbers finite and within ±1e15; no cycles. `answer` marks one object (a task's answer).
+ * May import: src/core only.
  */
 export type {
   Camera, ConstructObject, Construction, DefinedResult, DerivedObject, Display, FreeObject, FreeScalar, FreeVector, ObjectResult,

@@ -1,6 +1,7 @@
 /**
  * The public API of the Vector Geometry Lab math core. Pure functions on readonly tuples;
  * no three.js, no DOM. See SPEC.md for the topic numbers cited in each function's TSDoc.
+ * May import: nothing outside src/core (no three.js, no DOM: a test enforces it).
  */
 export * from './types';
 export * from './tolerance';

@@ -6,6 +6,7 @@
  * words ({@link lensReportOf}); the error series of the "farther" control
  * ({@link fartherSeriesOf}); the ulp map ({@link ulpMap}). Reading the inputs from a demo's
  * state, and moving a state farther, is src/features/lens/lens-states.ts.
+ * May import: src/core only.
  */
 export * from './types';
 export { lensReportOf, hasLens, LENS_DEMOS, type LensInputs } from './report';

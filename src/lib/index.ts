@@ -19,6 +19,7 @@
  *   katex/katex.min.css, fonts in katex/fonts/) on the first mount.
  * `element.ts` is the entry that defines `<vector-lab>` on import. The math core alone, without
  * three.js, is `core.ts`.
+ * May import: anything (the package's entries re-export the rooms).
  */
 import { defineVectorLabElement } from '../surfaces/element';
 import { demoList, mount as mountInPage } from '../surfaces/mount';

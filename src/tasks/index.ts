@@ -2,6 +2,7 @@
  * The task API (api.ts) with every demo of the registry findable by id — what Node, servers and
  * dist/lib/core.js use: `checkTask('graze', 'ray-sphere', state)`. The lab imports api.ts and
  * registers its own catalogue instead (a deep link must not load every demo first).
+ * May import: src/core, src/demos, src/construct.
  */
 import { loadDemoCodes } from '../demos/load';
 import { demos } from '../demos/registry';

@@ -2,6 +2,7 @@
  * The ray tracer (issue 8), built on the math core only: scene data and the default scene,
  * compiling a scene, the ray tree of one pixel, the fast renderer, and the worker pool that
  * renders progressively off the main thread.
+ * May import: src/core only.
  */
 export * from './types';
 export { DEFAULT_SCENE } from './default-scene';

@@ -5,6 +5,7 @@
  * share links (link-codec) and undo / redo (history). Pure TypeScript over src/construct and
  * src/core: no three.js, no DOM (only the types of the scene's drawables and the demos'
  * declarations), so all of it runs in Node.
+ * May import: what src/features may import.
  */
 export { constructionDrawables, drawableKey, objectIdOfKey, type ConstructDrawable } from './drawables';
 export { handleParts, handleValues, handlesOf, sliderOf, slidersOf, valueFromHandles, type Handle, type HandlePart, type HandleRole, type Slider } from './handles';

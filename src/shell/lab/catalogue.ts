@@ -14,7 +14,7 @@ export interface Catalogue {
 
 // One lazy chunk per demo module (the registry imports the same modules: they are shared).
 const demoModules = import.meta.glob<{ default?: DemoDefinition<any> }>([
-  '../../demos/*.ts', '!../../demos/registry.ts', '!../../demos/types.ts', '!../../demos/format.ts',
+  '../../demos/*.ts', '!../../demos/registry.ts', '!../../demos/types.ts', '!../../demos/format.ts', '!../../demos/index.ts',
 ]);
 
 let registry: Promise<Catalogue> | null = null;
