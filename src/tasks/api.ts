@@ -22,8 +22,8 @@ export {
 export { buildXapiStatement, XAPI_EXTENSIONS, type XapiOptions, type XapiStatement, type XapiTaskResult } from './xapi';
 export { DEFAULT_TOL, MAX_GOALS, MAX_HINTS, MAX_SPEC_TEXT, NUMBER_LIMIT } from './limits';
 export { registerTaskDemos } from './demo-lookup';
-export { checkConstructionTask, constructTaskSolution, constructTaskStart } from './construct-check';
-export { parseConstructTaskSpec, DEFAULT_TRIALS, MAX_TRIALS, type ParsedConstructTaskSpec } from './construct-spec';
-export { CONSTRUCT_TASKS, builtInConstructTask } from './construct-builtins';
-export { seededRandom } from './seeded';
-export type { ConstructCounterexample, ConstructRange, ConstructTaskResult, ConstructTaskSpec } from './construct-task';
+export { checkConstructionTask, constructTaskSolution, constructTaskStart } from './construct/check';
+export { parseConstructTaskSpec, DEFAULT_TRIALS, MAX_TRIALS, type ParsedConstructTaskSpec } from './construct/spec';
+export { CONSTRUCT_TASKS, builtInConstructTask } from './construct/builtins';
+export { seededRandom } from './construct/seeded';
+export type { ConstructCounterexample, ConstructRange, ConstructTaskResult, ConstructTaskSpec } from './construct/task';

@@ -6,14 +6,14 @@
  * and at the task's seeded positions (construct-trials.ts). A failure carries the position
  * where they differ, for the UI to load into the scene.
  */
-import { isDerived, opRow, parseConstruction, serialize, setValue, type Construction, type ObjectResult, type Value } from '../construct';
-import { numText, vecText } from '../demos/format';
-import type { CheckOptions } from './check';
-import { builtInConstructTask } from './construct-builtins';
-import { compiledConstructTask, parseConstructTaskSpec } from './construct-spec';
-import type { CompiledConstructTask, ConstructCounterexample, ConstructTaskResult, ConstructTaskSpec } from './construct-task';
-import { runTrials } from './construct-trials';
-import type { GoalResult } from './goals';
+import { isDerived, opRow, parseConstruction, serialize, setValue, type Construction, type ObjectResult, type Value } from '../../construct';
+import { numText, vecText } from '../../demos/format';
+import type { CheckOptions } from '../check';
+import { builtInConstructTask } from './builtins';
+import { compiledConstructTask, parseConstructTaskSpec } from './spec';
+import type { CompiledConstructTask, ConstructCounterexample, ConstructTaskResult, ConstructTaskSpec } from './task';
+import { runTrials } from './trials';
+import type { GoalResult } from '../goals';
 
 /** Specs checked before (built-in tasks, and any frozen spec object): compiled once. */
 const resolved = new WeakMap<object, CompiledConstructTask>();

@@ -18,8 +18,8 @@
  *                 { "id": "k", "op": "ratio", "args": ["uv", "uu"] }, { "id": "p", "op": "scale", "args": ["u", "k"] } ] }
  * ```
  */
-import type { Construction, MatchMode, ObjectResult, ObjectType, Value } from '../construct';
-import type { GoalResult } from './goals';
+import type { Construction, MatchMode, ObjectResult, ObjectType, Value } from '../../construct';
+import type { GoalResult } from '../goals';
 
 /** Where a given point, vector or number moves in the trials: numbers, or per coordinate. */
 export interface ConstructRange {

@@ -8,10 +8,10 @@
  */
 import {
   evaluate, isDerived, matchModesFor, OPS, opRow, parseConstruction, type Construction, type MatchMode,
-} from '../construct';
-import type { CompiledConstructTask, ConstructRange, ConstructTaskSpec, MovingObject } from './construct-task';
-import { runTrials } from './construct-trials';
-import { FORBIDDEN_KEYS, MAX_ATTEMPTS, MAX_HINTS, MAX_NAME, MAX_PROMPT, MAX_TEXT, NUMBER_LIMIT } from './limits';
+} from '../../construct';
+import type { CompiledConstructTask, ConstructRange, ConstructTaskSpec, MovingObject } from './task';
+import { runTrials } from './trials';
+import { FORBIDDEN_KEYS, MAX_ATTEMPTS, MAX_HINTS, MAX_NAME, MAX_PROMPT, MAX_TEXT, NUMBER_LIMIT } from '../limits';
 
 /** The outcome of {@link parseConstructTaskSpec}. */
 export type ParsedConstructTaskSpec =

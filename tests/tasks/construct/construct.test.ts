@@ -2,13 +2,13 @@
 // reference at the submitted position and at seeded positions of the given objects; the spec
 // parser refuses bad specs with the problem named; every built-in's solution passes.
 import { describe, expect, it } from 'vitest';
-import { closestPointOnLine } from '../../src/core';
-import type { Vec3 } from '../../src/core';
-import { evaluate, parseConstruction, serialize } from '../../src/construct';
+import { closestPointOnLine } from '../../../src/core';
+import type { Vec3 } from '../../../src/core';
+import { evaluate, parseConstruction, serialize } from '../../../src/construct';
 import {
   buildXapiStatement, builtInConstructTask, checkConstructionTask, CONSTRUCT_TASKS, constructTaskSolution, constructTaskStart,
   parseConstructTaskSpec, seededRandom, type ConstructTaskSpec,
-} from '../../src/tasks';
+} from '../../../src/tasks';
 
 type Obj = Record<string, unknown>;
 const op = (id: string, name: string, ...args: string[]) => ({ id, op: name, args });

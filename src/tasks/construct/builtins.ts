@@ -4,7 +4,7 @@
  * point's distance to a plane, a vector perpendicular to two others, and which side of a plane
  * a point is on. Each has a prompt, hints and a solution; each is checked like any spec.
  */
-import type { ConstructTaskSpec } from './construct-task';
+import type { ConstructTaskSpec } from './task';
 
 type Obj = Readonly<Record<string, unknown>>;
 const free = (id: string, type: string, value: unknown, extra: Obj = {}): Obj => ({ id, type, value, ...extra });

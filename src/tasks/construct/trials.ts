@@ -6,8 +6,8 @@
  */
 import {
   evaluate, reevaluate, sameValue, serialize, setValue, type Construction, type Evaluation, type ObjectResult, type Value,
-} from '../construct';
-import type { CompiledConstructTask, ConstructCounterexample, MovingObject } from './construct-task';
+} from '../../construct';
+import type { CompiledConstructTask, ConstructCounterexample, MovingObject } from './task';
 import { seededRandom } from './seeded';
 
 /** The outcome of the trials: how many positions were compared, and the first that differs. */
