@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { ulpMapCell } from '../../../src/lens';
 import { lensReport, pointInPolygonUlpMap } from '../../../src/features/lens/lens-states';
 import { MARK_PREFIX, verdictMarks } from '../../../src/features/lens/lens-marks';
-import { answerWords, errorSize, errorText, fullDigits } from '../../../src/features/lens/lens-panel';
+import { answerWords, errorSize, errorText, fullDigits } from '../../../src/features/lens/lens-words';
 import { stateFor, unit } from '../../lens/support';
 
 function farSphere(q: number) {
