@@ -27,15 +27,16 @@
  * resolution instead of 100 µs. Timings share 2 CPU cores with the software GPU (SwiftShader)
  * and whatever else runs: compare figures within one run.
  */
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { chromium, type CDPSession, type Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import type { BenchFigures, BenchSection } from './harness';
 import { printTable } from './harness';
 import { measureFloor } from './browser-floor';
 import { measureTracer } from './browser-tracer';
+import { buildSite, chromiumPath, launchChromium, ms, q, selectedDemos, serve, throttle, VIEWPORT } from './browser-env';
 
 /** The update budget of issue 3 (ms, main thread, every demo). */
 export const UPDATE_BUDGET_MS = 1;
@@ -47,18 +48,7 @@ export const FIRST_PAGE_GOAL_BYTES = 200 * 1024;
 export const DEEP_LINK_GOAL_BYTES = 200 * 1024;
 const MOVES = 60;
 const WARMUP_MOVES = 12;
-/** The page's viewport: 1280 × 800 unless BENCH_VIEWPORT says (e.g. 390x844). */
-const VIEWPORT = (() => {
-  const m = /^(\d+)x(\d+)$/.exec(process.env.BENCH_VIEWPORT ?? '');
-  return m ? { width: Number(m[1]), height: Number(m[2]) } : { width: 1280, height: 800 };
-})();
 const SWITCHES = 100;
-/** Same as tests/e2e/harness.ts (that module needs vitest's inject, so it is not imported here). */
-const CHROMIUM_ARGS = [
-  '--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-];
-
 interface ManifestChunk {
   file: string;
   src?: string;
@@ -71,31 +61,6 @@ interface ManifestChunk {
 type Manifest = Record<string, ManifestChunk>;
 
 const kb = (n: number) => `${(n / 1024).toFixed(1)} KB`;
-
-function outDir(root: string): string {
-  return join(root, 'node_modules', '.cache', 'vector-geometry-lab-bench', 'dist');
-}
-
-/** Builds the site (as `npm run build` does for the pages) into the bench's cache, once per run. */
-let built: Promise<string> | null = null;
-function buildSite(root: string): Promise<string> {
-  built ??= (async () => {
-    const { build } = await import('vite');
-    const dir = outDir(root);
-    const nodeEnv = process.env.NODE_ENV;
-    process.env.NODE_ENV = 'production';
-    try {
-      await build({
-        root, configFile: join(root, 'vite.config.ts'), mode: 'production', logLevel: 'warn',
-        build: { outDir: dir, emptyOutDir: true, manifest: 'manifest.json' },
-      });
-    } finally {
-      process.env.NODE_ENV = nodeEnv;
-    }
-    return dir;
-  })();
-  return built;
-}
 
 /** Files (relative to dist) of a chunk and everything it imports statically, CSS included. */
 function closure(m: Manifest, keys: readonly string[], into = new Set<string>(), seen = new Set<string>()): Set<string> {
@@ -247,31 +212,6 @@ interface DemoTiming {
   /** Every URL write (history.replaceState / pushState) during the drag. */
   url: number[];
   renders: number;
-}
-
-function q(xs: readonly number[], p: number): number {
-  if (xs.length === 0) return NaN;
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.min(s.length - 1, Math.max(0, Math.ceil(p * s.length) - 1))];
-}
-const ms = (x: number) => (Number.isFinite(x) ? x.toFixed(3) : '—');
-
-async function serve(dir: string): Promise<{ url: string; close(): Promise<void> }> {
-  const { preview } = await import('vite');
-  const server = await preview({
-    root: join(dir, '..'),
-    configFile: false,
-    logLevel: 'warn',
-    build: { outDir: dir },
-    preview: {
-      host: '127.0.0.1', port: 0, strictPort: false, open: false,
-      // Cross-origin isolation: performance.now() at 5 µs instead of 100 µs.
-      headers: { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' },
-    },
-  });
-  const url = server.resolvedUrls?.local[0];
-  if (!url) throw new Error('bench: vite preview did not report a URL');
-  return { url, close: () => server.close() };
 }
 
 /** Installs the per-update recorders (once per page). */
@@ -460,14 +400,6 @@ export function appended(before: readonly number[], after: readonly number[]): n
   return [...after];
 }
 
-const throttlers = new WeakMap<Page, CDPSession>();
-/** CPU throttling of one page (DevTools protocol; the session stays open, its overrides end with it): 1 is none, 4 a mid-range phone. */
-async function throttle(page: Page, rate: number): Promise<void> {
-  let cdp = throttlers.get(page);
-  if (!cdp) throttlers.set(page, cdp = await page.context().newCDPSession(page));
-  await cdp.send('Emulation.setCPUThrottlingRate', { rate });
-}
-
 async function heapAfterGc(page: Page): Promise<number> {
   const cdp = await page.context().newCDPSession(page);
   try {
@@ -483,9 +415,9 @@ export const browserSection: BenchSection = {
   title: `Browser: one drag update and one drag frame per demo (ms of main thread; ${MOVES} pointer moves), unthrottled and CPU throttled ${THROTTLE_RATE}×; heap over ${SWITCHES} demo switches`,
   async run(ctx) {
     const { root } = ctx;
-    const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-    if (!existsSync(executablePath)) {
-      console.log(`skipped: no Chromium at ${executablePath} (set CHROMIUM_PATH)`);
+    const executablePath = chromiumPath();
+    if (!executablePath) {
+      console.log('skipped: no Chromium at /usr/bin/chromium (set CHROMIUM_PATH)');
       return;
     }
     const dir = await buildSite(root);
@@ -494,7 +426,7 @@ export const browserSection: BenchSection = {
     // demo by demo, alternating which goes first: BENCH_BASELINE_DIST=/path/to/dist.
     const baseDir = process.env.BENCH_BASELINE_DIST;
     const baseServer = baseDir ? await serve(baseDir) : null;
-    const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+    const browser = await launchChromium(executablePath);
     try {
       const problems: string[] = [];
       const open = async (url: string, tag: string): Promise<Page> => {
@@ -518,8 +450,7 @@ export const browserSection: BenchSection = {
       const baseIds = basePage ? await basePage.evaluate(() => window.vectorLab.demos.map((d) => d.id)) : [];
 
       const fmtLoad = () => loadavg().map((x) => x.toFixed(1)).join(' / ');
-      const only = process.env.BENCH_DEMOS?.split(',').filter(Boolean);
-      const ids = only?.length ? allIds.filter((id) => only.includes(id)) : allIds;
+      const ids = selectedDemos(allIds);
       /** Every demo under one CPU throttling rate, on this build and the baseline (alternating which goes first). */
       const pass = async (rate: number): Promise<{ results: DemoTiming[]; baseline: Map<string, DemoTiming> }> => {
         for (const p of [page, basePage]) if (p) await throttle(p, rate);
@@ -635,7 +566,7 @@ export const browserSection: BenchSection = {
 
       // The ray tracer's image: drag → coarse frame, → full image (browser-tracer.ts).
       console.log('\nray tracer (issue 8):');
-      await measureTracer(page);
+      const tracer = await measureTracer(page);
 
       // Render on demand: no frame while nothing changes.
       await page.waitForTimeout(300);
@@ -675,7 +606,7 @@ export const browserSection: BenchSection = {
       ]);
       console.log(`(${switchMs.toFixed(0)} ms per switch including its first frame)`);
       if (problems.length) console.log(`console problems:\n  ${problems.join('\n  ')}`);
-      return figures;
+      return { ...figures, tracer };
     } finally {
       await browser.close();
       await server.close();
