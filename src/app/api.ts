@@ -17,7 +17,7 @@ import type { Drawable } from '../scene/drawables';
 import type { LabelOnScreen } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import type { TaskInfoJSON, TaskResultJSON } from '../lib/types';
-import { TRACER_PANEL, type TraceTiming } from '../ui/traced-image';
+import { TRACER_PANEL, type ShownPass, type TraceTiming } from '../ui/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from './lab';
 import { parsePersistKey } from './link-options';
 
@@ -170,11 +170,12 @@ export interface VectorLabApi {
     /** Adds a demo at run time (tests). It appears in the picker and can be shown. */
     registerDemo(demo: DemoDefinition<any>): void;
     /**
-     * The traced image's last renders (ms from the state change that started each to its coarse
-     * 320 × 240 pass and its full image, data in and frame drawn; rays, rays/s), and the number of
-     * workers; null until the ray tracer's panel has loaded.
+     * The traced image's last renders (their passes; ms from the state change that started each
+     * to its first picture and its full image, data in and frame drawn; rays, rays/s), the number
+     * of workers and the last pictures drawn (render, pass, complete); null until the ray
+     * tracer's panel has loaded.
      */
-    tracer(): { renders: TraceTiming[]; workers: number } | null;
+    tracer(): { renders: TraceTiming[]; workers: number; shown: ShownPass[] } | null;
   };
 }
 

@@ -1,7 +1,7 @@
 /**
  * The ray tracer (issue 8), built on the math core only: scene data and the default scene,
  * compiling a scene, the ray tree of one pixel, the fast renderer, and the worker pool that
- * renders progressively off the main thread.
+ * renders progressively off the main thread, with its pass planner, cost model and display rule.
  */
 export * from './types';
 export { DEFAULT_SCENE } from './default-scene';
@@ -14,3 +14,11 @@ export { createTracerPool, inProcessWorker, defaultWorkerCount } from './pool';
 export type { TracerPool, TracerPoolOptions, TraceProgress, RenderRequest, WorkerLike } from './pool';
 export { createTileHandler } from './protocol';
 export type { TileRequest, TileResponse, ErrorResponse, WorkerResponse } from './protocol';
+export { planPasses, previewOptions, bandRows, scaledSize, SCALES, BAND_MS, MAX_BANDS } from './passes';
+export type { PassSpec, PlanInput } from './passes';
+export { INITIAL_COSTS, costKey, msPerPixel, predictPassMs, recordBand, recordPass } from './cost';
+export type { CostModel } from './cost';
+export { mayShow } from './display';
+export type { PassPicture } from './display';
+export { createProgressiveTracer, FIRST_PASS_BUDGET_MS, GATE_TIMEOUT_MS } from './progressive';
+export type { ProgressiveTracer, ProgressiveOptions } from './progressive';

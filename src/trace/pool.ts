@@ -1,15 +1,20 @@
 /**
- * The tracer pool (issue 8): progressive rendering off the main thread. A render is split into
- * bands of rows; idle workers take the next band. A coarse pass (1/coarse of the resolution in
- * each direction) comes first, then the full image. A new render supersedes the running one:
- * its generation id makes the old bands stale (their results are dropped when they arrive), its
- * queue is cleared, and its promise resolves with null. Progress reports carry the image so far
- * and the rays traced per second.
+ * The tracer pool: progressive rendering off the main thread. A render is a list of passes
+ * (passes.ts plans them: a quick low-resolution one first, the full image last), each split into
+ * bands of rows; idle workers take the next band, one at a time, so a worker is never more than
+ * one band away from new work. A new render supersedes the running one: its generation number
+ * makes the old bands stale (a worker still tracing one finishes that band only — bands are
+ * small — and its result is dropped when it arrives), its queue is cleared, and its promise
+ * resolves with null. A gated render holds each later pass until {@link TracerPool.proceed}
+ * (the page calls it once the previous pass is on screen, so the workers do not take the cores
+ * from the frame that shows it). Progress reports carry the pass's image so far, the band just
+ * done with the worker's own time for it, and the rays traced per second.
  *
  * Workers are created by `createWorker` (default: the module worker worker.ts, bundled by vite
  * as is); tests inject {@link inProcessWorker}, which runs the worker's handler in-process.
  */
 import { createTileHandler, type TileRequest, type WorkerResponse } from './protocol';
+import type { PassSpec } from './passes';
 import type { TracedImage, TraceOptions, TraceScene } from './types';
 
 /** What the pool needs of a worker (a Web Worker has it). */
@@ -23,21 +28,31 @@ export interface TracerPoolOptions {
   /** Number of workers (default: navigator.hardwareConcurrency, capped at 8). */
   readonly workers?: number;
   readonly createWorker?: () => WorkerLike;
-  /** Rows per band of the full pass (default 16; the coarse pass uses a quarter). */
+  /** Rows per band of the full pass of a render without `passes` (default 16; its coarse pass uses 1/coarse of it). */
   readonly bandRows?: number;
-  /** The coarse pass's reduction in each direction (default 4; 1 skips the coarse pass). */
+  /** A render without `passes`: the coarse pass's reduction in each direction (default 4; 1 skips it). */
   readonly coarse?: number;
 }
 
-/** One progress report of the current render. */
+/** One progress report of the current render: a band of one pass is in. */
 export interface TraceProgress {
   readonly generation: number;
-  readonly pass: 'coarse' | 'full';
+  /** The pass (0 = the first) and how many the render has; `final` for the last (the full image). */
+  readonly pass: number;
+  readonly passes: number;
+  readonly final: boolean;
+  /** The options the pass traces with. */
+  readonly options: TraceOptions;
   /** Bands of this pass done, and how many it has. */
   readonly done: number;
   readonly total: number;
-  /** This pass's image so far (the coarse one is smaller: width / coarse × height / coarse). */
+  /** The band just done (rows y0 … y0 + h − 1 of the pass's image) and the ms its worker spent on it. */
+  readonly band: { readonly y0: number; readonly h: number; readonly ms: number };
+  /** This pass's image so far (bands not done yet are transparent: alpha 0). */
   readonly image: TracedImage;
+  /** ms from the pass's first band sent to now, and its bands' tracing time so far (summed over workers). */
+  readonly passMs: number;
+  readonly passTracedMs: number;
   /** Rays traced per second since the render started (all workers). */
   readonly raysPerSecond: number;
   readonly rays: number;
@@ -46,11 +61,17 @@ export interface TraceProgress {
 
 export interface RenderRequest {
   readonly scene: TraceScene;
+  /** The full image's options (a render without `passes` traces every pass with them). */
   readonly options: TraceOptions;
+  /** The full image's size. */
   readonly width: number;
   readonly height: number;
   /** Also fill the full image's object-id buffer. */
   readonly ids?: boolean;
+  /** The passes, first to last, the last being the full image (planPasses); default: a coarse pass, then the full one. */
+  readonly passes?: readonly PassSpec[];
+  /** Hold each pass after the first until proceed(generation) is called. */
+  readonly gated?: boolean;
 }
 
 export interface TracerPool {
@@ -59,6 +80,13 @@ export interface TracerPool {
    * cancelled; rejects when a worker fails (e.g. a degenerate camera: check compileScene first).
    */
   render(request: RenderRequest): Promise<TracedImage | null>;
+  /** The generation of the last render started (0 before any); progress reports carry it. */
+  readonly generation: number;
+  /**
+   * Lets the pass after `pass` of a gated render of `generation` start (at once if `pass` is
+   * complete, else when it is); a stale generation or pass is ignored.
+   */
+  proceed(generation: number, pass: number): void;
   /** Calls `listener` for every band done; returns the function that unsubscribes it. */
   onProgress(listener: (p: TraceProgress) => void): () => void;
   /** Stops the current render: its promise resolves with null. */
@@ -101,30 +129,56 @@ export function inProcessWorker(): WorkerLike {
 }
 
 interface Pass {
-  readonly name: 'coarse' | 'full';
-  readonly width: number;
-  readonly height: number;
+  readonly spec: PassSpec;
   /**
    * The pass's pixels (and object ids when asked for), allocated when its first tile arrives: a
-   * drag starts a render per move and cancels it at the next, so most full passes never get one
-   * (2.4 MB zeroed per move otherwise).
+   * drag starts a render per move and supersedes it at the next, so most later passes never get
+   * one (2.4 MB zeroed per move otherwise).
    */
   data: Uint8ClampedArray | null;
   readonly withIds: boolean;
   ids?: Int32Array;
   readonly total: number;
   done: number;
+  /** When its first band was sent (NaN until then) and its bands' worker time so far. */
+  started: number;
+  traced: number;
 }
 
 interface Job {
   readonly generation: number;
   readonly request: RenderRequest;
   readonly passes: Pass[];
+  /** The next pass to queue, and whether it may be (a gated render waits for proceed()). */
+  next: number;
+  released: boolean;
   readonly queue: TileRequest[];
   readonly start: number;
   rays: number;
   resolve(image: TracedImage | null): void;
   reject(error: Error): void;
+}
+
+/** The default passes of a render without `passes`: a coarse one (1/coarse of the size) when it is smaller, then the full image. */
+function defaultPasses(request: RenderRequest, bandRows: number, coarse: number): PassSpec[] {
+  const { width, height, options } = request;
+  const out: PassSpec[] = [];
+  const cw = Math.ceil(width / coarse), ch = Math.ceil(height / coarse);
+  if (coarse > 1 && (cw < width || ch < height)) out.push({ width: cw, height: ch, options, rows: Math.max(1, Math.ceil(bandRows / coarse)), final: false });
+  out.push({ width, height, options, rows: bandRows, final: true });
+  return out;
+}
+
+function checkPasses(request: RenderRequest, passes: readonly PassSpec[]): void {
+  const last = passes[passes.length - 1];
+  if (!last || last.width !== request.width || last.height !== request.height || !last.final) {
+    throw new RangeError('TracerPool.render: the last pass must be the final, full-size one');
+  }
+  for (const p of passes) {
+    for (const [name, v] of [['width', p.width], ['height', p.height], ['rows', p.rows]] as const) {
+      if (!Number.isInteger(v) || v < 1) throw new RangeError(`TracerPool.render: a pass's ${name} must be a positive integer, got ${v}`);
+    }
+  }
 }
 
 /** Creates a pool of tracer workers (see the module comment). */
@@ -142,11 +196,32 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
   const now = () => (globalThis.performance ?? Date).now();
 
   function feed(): void {
-    while (job && job.queue.length > 0 && idle.length > 0) idle.pop()!.postMessage(job.queue.shift()!);
+    while (job && job.queue.length > 0 && idle.length > 0) {
+      const tile = job.queue.shift()!;
+      const pass = job.passes[tile.pass];
+      if (Number.isNaN(pass.started)) pass.started = now();
+      idle.pop()!.postMessage(tile);
+    }
   }
 
-  function passOf(j: Job, tile: number): Pass {
-    return j.passes[tile < j.passes[0].total ? 0 : j.passes.length - 1];
+  /** Queues the bands of the job's next pass. */
+  function queueNext(j: Job): void {
+    const k = j.next++;
+    j.released = false;
+    const { spec } = j.passes[k];
+    const { scene } = j.request;
+    for (let y0 = 0, tile = 0; y0 < spec.height; y0 += spec.rows, tile++) {
+      j.queue.push({
+        type: 'tile', generation: j.generation, pass: k, tile, scene, options: spec.options, width: spec.width, height: spec.height,
+        x0: 0, y0, w: spec.width, h: Math.min(spec.rows, spec.height - y0), ids: j.passes[k].withIds,
+      });
+    }
+  }
+
+  /** After a pass is complete (or released): queue the next one when it is both. */
+  function advance(j: Job): void {
+    const previous = j.passes[j.next - 1];
+    if (j.next < j.passes.length && previous.done === previous.total && (j.released || !j.request.gated)) queueNext(j);
   }
 
   function onResponse(worker: WorkerLike, msg: WorkerResponse): void {
@@ -159,24 +234,29 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
       feed();
       return;
     }
-    const pass = passOf(j, msg.tile);
-    pass.data ??= new Uint8ClampedArray(4 * pass.width * pass.height);
-    if (pass.withIds) pass.ids ??= new Int32Array(pass.width * pass.height);
+    const pass = j.passes[msg.pass];
+    const { width, height } = pass.spec;
+    pass.data ??= new Uint8ClampedArray(4 * width * height);
+    if (pass.withIds) pass.ids ??= new Int32Array(width * height);
     for (let y = 0; y < msg.h; y++) {
-      pass.data.set(msg.rgba.subarray(4 * y * msg.w, 4 * (y + 1) * msg.w), 4 * ((msg.y0 + y) * pass.width + msg.x0));
-      if (pass.ids && msg.ids) pass.ids.set(msg.ids.subarray(y * msg.w, (y + 1) * msg.w), (msg.y0 + y) * pass.width + msg.x0);
+      pass.data.set(msg.rgba.subarray(4 * y * msg.w, 4 * (y + 1) * msg.w), 4 * ((msg.y0 + y) * width + msg.x0));
+      if (pass.ids && msg.ids) pass.ids.set(msg.ids.subarray(y * msg.w, (y + 1) * msg.w), (msg.y0 + y) * width + msg.x0);
     }
     pass.done++;
+    pass.traced += msg.ms;
     j.rays += msg.rays;
-    const ms = now() - j.start;
-    const image: TracedImage = { width: pass.width, height: pass.height, data: pass.data, ...(pass.ids ? { ids: pass.ids } : {}) };
-    const progress: TraceProgress = { generation: j.generation, pass: pass.name, done: pass.done, total: pass.total, image, rays: j.rays, ms, raysPerSecond: ms > 0 ? (j.rays * 1000) / ms : 0 };
+    const t = now();
+    const ms = t - j.start;
+    const image: TracedImage = { width, height, data: pass.data, ...(pass.ids ? { ids: pass.ids } : {}) };
+    const progress: TraceProgress = {
+      generation: j.generation, pass: msg.pass, passes: j.passes.length, final: pass.spec.final, options: pass.spec.options,
+      done: pass.done, total: pass.total, band: { y0: msg.y0, h: msg.h, ms: msg.ms }, image,
+      passMs: t - pass.started, passTracedMs: pass.traced, rays: j.rays, ms, raysPerSecond: ms > 0 ? (j.rays * 1000) / ms : 0,
+    };
+    if (pass.spec.final && pass.done === pass.total) job = null;
+    else if (pass.done === pass.total) advance(j);
     for (const l of listeners) l(progress);
-    const full = j.passes[j.passes.length - 1];
-    if (full.done === full.total) {
-      job = null;
-      j.resolve(image);
-    }
+    if (pass.spec.final && pass.done === pass.total) j.resolve(image);
     feed();
   }
 
@@ -187,15 +267,6 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
     idle.push(w);
   }
 
-  function bands(j: Omit<Job, 'queue' | 'passes'>, pass: Pass, rows: number, first: number): TileRequest[] {
-    const out: TileRequest[] = [];
-    const { scene, options: opts } = j.request;
-    for (let y0 = 0, tile = first; y0 < pass.height; y0 += rows, tile++) {
-      out.push({ type: 'tile', generation: j.generation, tile, scene, options: opts, width: pass.width, height: pass.height, x0: 0, y0, w: pass.width, h: Math.min(rows, pass.height - y0), ids: pass.withIds });
-    }
-    return out;
-  }
-
   function cancel(): void {
     const j = job;
     job = null;
@@ -204,30 +275,31 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
 
   return {
     workerCount: count,
+    get generation() { return generation; },
     render(request) {
       const { width, height } = request;
       for (const [name, v] of [['width', width], ['height', height]] as const) {
         if (!Number.isInteger(v) || v < 1) throw new RangeError(`TracerPool.render: ${name} must be a positive integer, got ${v}`);
       }
+      const specs = request.passes ?? defaultPasses(request, bandRows, coarse);
+      checkPasses(request, specs);
       cancel();
       return new Promise<TracedImage | null>((resolve, reject) => {
-        const gen = ++generation;
-        const base = { generation: gen, request, start: now(), rays: 0, resolve, reject };
-        const passes: Pass[] = [];
-        const queue: TileRequest[] = [];
-        const cw = Math.ceil(width / coarse), ch = Math.ceil(height / coarse);
-        if (coarse > 1 && (cw < width || ch < height)) {
-          const rows = Math.max(1, Math.ceil(bandRows / coarse));
-          const p: Pass = { name: 'coarse', width: cw, height: ch, data: null, withIds: false, total: Math.ceil(ch / rows), done: 0 };
-          passes.push(p);
-          queue.push(...bands(base, p, rows, 0));
-        }
-        const full: Pass = { name: 'full', width, height, data: null, withIds: !!request.ids, total: Math.ceil(height / bandRows), done: 0 };
-        passes.push(full);
-        queue.push(...bands(base, full, bandRows, queue.length));
-        job = { ...base, passes, queue };
+        const passes: Pass[] = specs.map((spec) => ({
+          spec, data: null, withIds: spec.final && !!request.ids, total: Math.ceil(spec.height / spec.rows), done: 0, started: NaN, traced: 0,
+        }));
+        const j: Job = { generation: ++generation, request, passes, next: 0, released: false, queue: [], start: now(), rays: 0, resolve, reject };
+        job = j;
+        queueNext(j);
         feed();
       });
+    },
+    proceed(gen, pass) {
+      const j = job;
+      if (!j || j.generation !== gen || j.next !== pass + 1 || j.next >= j.passes.length) return;
+      j.released = true;
+      advance(j);
+      feed();
     },
     onProgress(listener) {
       listeners.add(listener);

@@ -12,6 +12,8 @@ export interface TileRequest {
   readonly type: 'tile';
   /** The render this tile belongs to (a newer one makes it stale). */
   readonly generation: number;
+  /** The pass of the render (0 = the first) and the tile's index in it. */
+  readonly pass: number;
   readonly tile: number;
   readonly scene: TraceScene;
   readonly options: TraceOptions;
@@ -28,6 +30,7 @@ export interface TileRequest {
 export interface TileResponse {
   readonly type: 'tile';
   readonly generation: number;
+  readonly pass: number;
   readonly tile: number;
   readonly x0: number;
   readonly y0: number;
@@ -37,16 +40,21 @@ export interface TileResponse {
   readonly ids?: Int32Array;
   /** Rays traced for the tile (primary, shadow, reflection). */
   readonly rays: number;
+  /** ms the worker spent tracing the tile (its renderRegion call): what the cost model learns from. */
+  readonly ms: number;
 }
 
 export interface ErrorResponse {
   readonly type: 'error';
   readonly generation: number;
+  readonly pass: number;
   readonly tile: number;
   readonly message: string;
 }
 
 export type WorkerResponse = TileResponse | ErrorResponse;
+
+const now = (): number => (globalThis.performance ?? Date).now();
 
 /**
  * A worker's side: renders tiles, keeping the last compiled scene (one per generation) and its
@@ -64,11 +72,13 @@ export function createTileHandler(): (request: TileRequest) => { response: Worke
       }
       const rgba = new Uint8ClampedArray(4 * req.w * req.h);
       const ids = req.ids ? new Int32Array(req.w * req.h) : undefined;
+      const t0 = now();
       const rays = renderRegion(cached.compiled, req.options, req.width, req.height, req.x0, req.y0, req.w, req.h, rgba, ids, buffers);
-      const response: TileResponse = { type: 'tile', generation: req.generation, tile: req.tile, x0: req.x0, y0: req.y0, w: req.w, h: req.h, rgba, ids, rays };
+      const ms = now() - t0;
+      const response: TileResponse = { type: 'tile', generation: req.generation, pass: req.pass, tile: req.tile, x0: req.x0, y0: req.y0, w: req.w, h: req.h, rgba, ids, rays, ms };
       return { response, transfer: ids ? [rgba.buffer as ArrayBuffer, ids.buffer as ArrayBuffer] : [rgba.buffer as ArrayBuffer] };
     } catch (e) {
-      return { response: { type: 'error', generation: req.generation, tile: req.tile, message: e instanceof Error ? e.message : String(e) }, transfer: [] };
+      return { response: { type: 'error', generation: req.generation, pass: req.pass, tile: req.tile, message: e instanceof Error ? e.message : String(e) }, transfer: [] };
     }
   };
 }

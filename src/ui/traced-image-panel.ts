@@ -1,9 +1,11 @@
 /**
  * The ray tracer's companion panel (issue 8): the demo's scene ray traced by our core from the
  * same camera, beside the three.js view. The image is rendered off the main thread by the
- * tracer pool (src/trace/pool.ts: Web Workers), progressively — a 320 × 240 pass first, then the
- * full 640 × 480 — and restarted whenever the scene changes (a drag cancels the render in
- * flight), so the page never waits for it. A rays/s meter says how fast it goes.
+ * progressive tracer (src/trace/progressive.ts: a pool of Web Workers), in passes that each
+ * replace the last on screen — first primary rays and direct light at whatever resolution fits
+ * the budget, then shadows, reflections and the full 640 × 480 — and restarted whenever the
+ * scene changes (a drag supersedes the render in flight; src/trace/display.ts decides what may
+ * replace what is shown), so the page never waits for it. A rays/s meter says how fast it goes.
  *
  * Click or tap a pixel (or focus the image and use the arrow keys) to pick it: the demo's state
  * gets the pixel, and the 3D view and the formula panel show its ray tree. The bounce buttons
@@ -12,17 +14,20 @@
  */
 import type { RayTracerResult } from '../demos/ray-tracer';
 import { IMAGE_HEIGHT, IMAGE_WIDTH, PICK } from '../demos/lib/tracer-scene';
-import { createTracerPool, inProcessWorker, type TracedImage, type TracerPool, type TraceProgress } from '../trace';
+import {
+  createProgressiveTracer, createTracerPool, inProcessWorker, mayShow,
+  type PassPicture, type ProgressiveTracer, type TracedImage, type TracerPool, type TraceProgress,
+} from '../trace';
 import { el } from './dom';
 import { canvasToPng } from './export';
 import type { PanelContext, PanelFactory, PanelUpdate } from './panel-section';
-import type { TracedImageSection, TraceTiming } from './traced-image';
+import type { ShownPass, TracedImageSection, TraceTiming } from './traced-image';
 import './traced-image.css';
 
-/** The coarse pass's reduction in each direction: 320 × 240 first. */
-const COARSE = 2;
 /** Timings kept. */
 const KEEP = 100;
+/** Pictures drawn kept (for the check that a stale pass never replaces a newer one). */
+const KEEP_SHOWN = 400;
 
 interface Waiter {
   readonly resolve: (image: TracedImage) => void;
@@ -32,8 +37,12 @@ interface Waiter {
 interface Render {
   readonly key: string;
   readonly start: number;
-  coarseMs: number | null;
-  coarseShownMs: number | null;
+  /** The pool's generation of this render. */
+  readonly generation: number;
+  /** The planned passes' sizes and options, first to last. */
+  readonly passes: TraceTiming['passes'];
+  firstMs: number | null;
+  firstShownMs: number | null;
   fullMs: number | null;
   fullShownMs: number | null;
   rays: number;
@@ -57,7 +66,8 @@ export class TracedImagePanel implements TracedImageSection {
   readonly element: HTMLElement;
   private readonly canvas: HTMLCanvasElement;
   private readonly ctx: CanvasRenderingContext2D;
-  private readonly passes: Record<'coarse' | 'full', HTMLCanvasElement>;
+  /** A canvas per pass size (putImageData needs one of the pass's size; drawImage scales it up). */
+  private readonly passCanvases = new Map<string, CanvasRenderingContext2D>();
   private readonly marker: HTMLElement;
   private readonly status: HTMLElement;
   private readonly meter: HTMLElement;
@@ -66,11 +76,16 @@ export class TracedImagePanel implements TracedImageSection {
   private readonly next: HTMLButtonElement;
   private readonly message: HTMLElement;
   private pool: TracerPool | null = null;
+  private tracer: ProgressiveTracer | null = null;
   private workers = 0;
   private render: Render | null = null;
   private readonly history: Render[] = [];
   private waiters: Waiter[] = [];
-  private pending: { coarse: TraceProgress | null; full: TraceProgress | null } = { coarse: null, full: null };
+  /** The current render's passes with bands in that are not drawn yet: the last report and the rows to draw. */
+  private pending = new Map<number, { p: TraceProgress; image: ImageData; dirty: [number, number][] }>();
+  /** What is on screen, and the log of what was drawn. */
+  private onScreen: PassPicture | null = null;
+  private readonly shownLog: ShownPass[] = [];
   private frame = 0;
   private pixel: readonly [number, number] = [0, 0];
   private step = 0;
@@ -86,8 +101,6 @@ export class TracedImagePanel implements TracedImageSection {
     this.ctx = this.canvas.getContext('2d')!;
     this.ctx.fillStyle = '#e2e8f0';
     this.ctx.fillRect(0, 0, IMAGE_WIDTH, IMAGE_HEIGHT);
-    const pass = (w: number, h: number) => el('canvas', { width: w, height: h });
-    this.passes = { coarse: pass(Math.ceil(IMAGE_WIDTH / COARSE), Math.ceil(IMAGE_HEIGHT / COARSE)), full: pass(IMAGE_WIDTH, IMAGE_HEIGHT) };
     this.marker = el('div', { class: 'vgl-traced-marker', 'aria-hidden': 'true' });
     this.message = el('p', { class: 'vgl-traced-message', hidden: true });
     const frame = el('div', { class: 'vgl-traced-frame' }, [this.canvas, this.marker, this.message]);
@@ -162,39 +175,43 @@ export class TracedImagePanel implements TracedImageSection {
     return canvasToPng(c);
   }
 
-  timings(): { renders: TraceTiming[]; workers: number } {
-    const renders = this.history.map(({ start, coarseMs, coarseShownMs, fullMs, fullShownMs, rays, raysPerSecond, superseded }) =>
-      ({ startedAt: start, coarseMs, coarseShownMs, fullMs, fullShownMs, rays, raysPerSecond, superseded }));
-    return { renders, workers: this.workers };
+  timings(): { renders: TraceTiming[]; workers: number; shown: ShownPass[] } {
+    const renders = this.history.map(({ start, generation, passes, firstMs, firstShownMs, fullMs, fullShownMs, rays, raysPerSecond, superseded }) =>
+      ({ startedAt: start, generation, passes, firstPass: passes[0] ?? null, firstMs, firstShownMs, fullMs, fullShownMs, rays, raysPerSecond, superseded }));
+    return { renders, workers: this.workers, shown: [...this.shownLog] };
   }
 
   // ------------------------------------------------------------ rendering
 
-  private ensurePool(): TracerPool {
-    if (this.pool) return this.pool;
+  private ensureTracer(): ProgressiveTracer {
+    if (this.tracer) return this.tracer;
     try {
-      this.pool = createTracerPool({ coarse: COARSE });
+      this.pool = createTracerPool();
     } catch {
       // No module workers here (an old browser, a strict page): the same tiles on this thread, one per task.
-      this.pool = createTracerPool({ coarse: COARSE, workers: 1, createWorker: inProcessWorker });
+      this.pool = createTracerPool({ workers: 1, createWorker: inProcessWorker });
     }
     this.workers = this.pool.workerCount;
     this.pool.onProgress((p) => this.progress(p));
-    return this.pool;
+    return (this.tracer = createProgressiveTracer(this.pool));
   }
 
   private start(r: RayTracerResult, key: string): void {
     if (this.render && !this.render.image) this.render.superseded = true;
+    const tracer = this.ensureTracer();
+    const done = tracer.render(r.scene, r.options, IMAGE_WIDTH, IMAGE_HEIGHT);
     const render: Render = {
-      key, start: performance.now(), coarseMs: null, coarseShownMs: null, fullMs: null, fullShownMs: null,
-      rays: 0, raysPerSecond: 0, superseded: false, image: null, error: null,
+      key, start: performance.now(), generation: tracer.generation,
+      passes: tracer.plan.map((p) => ({ width: p.width, height: p.height, shadows: p.options.shadows, depth: p.options.depth })),
+      firstMs: null, firstShownMs: null, fullMs: null, fullShownMs: null, rays: 0, raysPerSecond: 0, superseded: false, image: null, error: null,
     };
     this.render = render;
     this.history.push(render);
     if (this.history.length > KEEP) this.history.shift();
-    this.pending = { coarse: null, full: null };
-    this.status.textContent = `tracing ${this.passes.coarse.width} × ${this.passes.coarse.height}…`;
-    this.ensurePool().render({ scene: r.scene, options: r.options, width: IMAGE_WIDTH, height: IMAGE_HEIGHT }).then((image) => {
+    this.pending.clear();
+    const first = render.passes[0];
+    this.status.textContent = `tracing ${first.width} × ${first.height}…`;
+    done.then((image) => {
       if (!image || this.render !== render) return;
       render.image = image;
       const waiters = this.waiters;
@@ -210,40 +227,69 @@ export class TracedImagePanel implements TracedImageSection {
 
   private progress(p: TraceProgress): void {
     const r = this.render;
-    if (!r || this.disposed) return;
+    if (!r || this.disposed || p.generation !== r.generation) return;
     const now = performance.now() - r.start;
     r.rays = p.rays;
     r.raysPerSecond = p.raysPerSecond;
     if (p.done === p.total) {
-      if (p.pass === 'coarse') r.coarseMs = now;
-      else r.fullMs = now;
+      r.firstMs ??= now;
+      if (p.final) r.fullMs = now;
     }
-    this.pending[p.pass] = p;
+    const entry = this.pending.get(p.pass);
+    if (entry && entry.image.data === p.image.data) {
+      entry.p = p;
+      entry.dirty.push([p.band.y0, p.band.h]);
+    } else {
+      // (ImageData over the pool's buffer: no copy; the bands land in it as they come.)
+      const image = new ImageData(p.image.data as Uint8ClampedArray<ArrayBuffer>, p.image.width, p.image.height);
+      this.pending.set(p.pass, { p, image, dirty: [[p.band.y0, p.band.h]] });
+    }
     if (!this.frame) this.frame = requestAnimationFrame(() => this.draw());
   }
 
-  /** Draws what arrived since the last frame: the coarse pass scaled up, the full pass's bands over it. */
+  /** The 2D context of the pass canvas of a size. */
+  private passCanvas(w: number, h: number): CanvasRenderingContext2D {
+    const key = `${w}x${h}`;
+    let c = this.passCanvases.get(key);
+    if (!c) this.passCanvases.set(key, c = el('canvas', { width: w, height: h }).getContext('2d')!);
+    return c;
+  }
+
+  /**
+   * Draws what arrived since the last frame and may replace what is on screen (display.ts): a
+   * new scene's pass once complete, a later pass of the scene shown band by band over it.
+   */
   private draw(): void {
     this.frame = 0;
     const r = this.render;
     if (!r || this.disposed) return;
     const now = performance.now() - r.start;
-    for (const pass of ['coarse', 'full'] as const) {
-      const p = this.pending[pass];
-      if (!p) continue;
-      const c = this.passes[pass];
-      c.getContext('2d')!.putImageData(new ImageData(p.image.data as Uint8ClampedArray<ArrayBuffer>, p.image.width, p.image.height), 0, 0);
-      // Bands not done yet are transparent (alpha 0): what is shown there stays until they come.
-      this.ctx.drawImage(c, 0, 0, IMAGE_WIDTH, IMAGE_HEIGHT);
-      if (p.done === p.total) {
-        if (pass === 'coarse') r.coarseShownMs ??= now;
-        else r.fullShownMs ??= now;
-      }
+    for (const k of [...this.pending.keys()].sort((a, b) => a - b)) {
+      const e = this.pending.get(k)!;
+      const pic: PassPicture = { generation: e.p.generation, pass: k, complete: e.p.done === e.p.total };
+      if (!mayShow(this.onScreen, pic)) continue;
+      const { width: w, height: h } = e.image;
+      const c = this.passCanvas(w, h);
+      const same = this.onScreen?.generation === pic.generation && this.onScreen.pass === k;
+      // A pass newly on screen is put whole (its missing bands are transparent: what is there stays).
+      if (same) for (const [y0, rows] of e.dirty) c.putImageData(e.image, 0, 0, 0, y0, w, rows);
+      else c.putImageData(e.image, 0, 0);
+      e.dirty = [];
+      this.ctx.drawImage(c.canvas, 0, 0, IMAGE_WIDTH, IMAGE_HEIGHT);
+      this.onScreen = pic;
+      this.shownLog.push({ generation: pic.generation, pass: k, final: e.p.final, complete: pic.complete, width: w, height: h, at: performance.now() });
+      if (this.shownLog.length > KEEP_SHOWN) this.shownLog.shift();
+      if (!pic.complete) continue;
+      this.pending.delete(k);
+      r.firstShownMs ??= now;
+      if (e.p.final) r.fullShownMs ??= now;
+      else this.tracer?.shown(pic.generation, k);
     }
-    const full = this.pending.full, coarse = this.pending.coarse;
-    if (full && full.done === full.total) this.status.textContent = `${IMAGE_WIDTH} × ${IMAGE_HEIGHT} in ${seconds(r.fullMs ?? now)} (${this.workers} worker${this.workers === 1 ? '' : 's'})`;
-    else if (full) this.status.textContent = `${IMAGE_WIDTH} × ${IMAGE_HEIGHT}: ${Math.round((100 * full.done) / full.total)} %`;
-    else if (coarse) this.status.textContent = `${coarse.image.width} × ${coarse.image.height} preview: ${Math.round((100 * coarse.done) / coarse.total)} %`;
+    const shown = this.onScreen?.generation === r.generation ? r.passes[this.onScreen.pass] : null;
+    const partial = [...this.pending.values()].find((e) => e.p.pass === this.onScreen?.pass && e.p.generation === this.onScreen?.generation);
+    if (r.fullShownMs !== null) this.status.textContent = `${IMAGE_WIDTH} × ${IMAGE_HEIGHT} in ${seconds(r.fullMs ?? now)} (${this.workers} worker${this.workers === 1 ? '' : 's'})`;
+    else if (shown && partial) this.status.textContent = `${shown.width} × ${shown.height}: ${Math.round((100 * partial.p.done) / partial.p.total)} %`;
+    else if (shown) this.status.textContent = `${shown.width} × ${shown.height} preview${shown.shadows ? '' : ', direct light'}`;
     this.meter.textContent = `${rate(r.raysPerSecond)} rays/s`;
   }
 

@@ -10,13 +10,26 @@ import type { PanelSection } from './panel-section';
 /** The companion's name (a demo asks for it with `panels: ['tracer']`). */
 export const TRACER_PANEL = 'tracer';
 
+/** One pass of a render: its image size and what it traces. */
+export interface TracePassInfo {
+  readonly width: number;
+  readonly height: number;
+  readonly shadows: boolean;
+  readonly depth: number;
+}
+
 /** The timings of one render of the traced image, in ms from the state change that started it. */
 export interface TraceTiming {
   /** performance.now() when the render started (in the update of the state change). */
   readonly startedAt: number;
-  /** The coarse pass's last band arrived, and the frame that shows it was drawn. */
-  readonly coarseMs: number | null;
-  readonly coarseShownMs: number | null;
+  /** The tracer's generation of the render (a newer scene has a higher one). */
+  readonly generation: number;
+  /** The planned passes, first to last (the last is the full image), and the first of them. */
+  readonly passes: readonly TracePassInfo[];
+  readonly firstPass: TracePassInfo | null;
+  /** The first pass's last band arrived, and the frame that first shows a picture of the scene was drawn. */
+  readonly firstMs: number | null;
+  readonly firstShownMs: number | null;
   /** The full image's last band arrived (and was drawn). */
   readonly fullMs: number | null;
   readonly fullShownMs: number | null;
@@ -27,6 +40,17 @@ export interface TraceTiming {
   readonly superseded: boolean;
 }
 
+/** A picture drawn: which render and pass, whether the pass was complete, its size, and when (performance.now()). */
+export interface ShownPass {
+  readonly generation: number;
+  readonly pass: number;
+  readonly final: boolean;
+  readonly complete: boolean;
+  readonly width: number;
+  readonly height: number;
+  readonly at: number;
+}
+
 /** The traced-image companion, as the shell sees it. */
 export interface TracedImageSection extends PanelSection {
   readonly kind: 'traced-image';
@@ -34,8 +58,8 @@ export interface TracedImageSection extends PanelSection {
   image(): Promise<TracedImage>;
   /** That image as a PNG. */
   png(): Promise<Blob | null>;
-  /** The last renders' timings, oldest first (at most 100), and the number of workers. */
-  timings(): { readonly renders: readonly TraceTiming[]; readonly workers: number };
+  /** The last renders' timings, oldest first (at most 100), the number of workers, and the last pictures drawn (at most 400). */
+  timings(): { readonly renders: readonly TraceTiming[]; readonly workers: number; readonly shown: readonly ShownPass[] };
 }
 
 /** True for the traced-image companion. */

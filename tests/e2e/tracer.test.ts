@@ -148,7 +148,7 @@ describe('the ray-tracer demo in the lab page', () => {
     const timing = await page.evaluate(() => window.vectorLab.debug.tracer());
     expect(timing!.workers).toBeGreaterThanOrEqual(1);
     const last = timing!.renders[timing!.renders.length - 1];
-    expect(last.coarseMs, 'the 320 × 240 pass came first').toBeLessThanOrEqual(last.fullMs!);
+    expect(last.firstMs, 'a first pass came before the full image').toBeLessThanOrEqual(last.fullMs!);
     // The meter is painted on the frame after the image completes.
     await page.waitForFunction(() => /rays\/s/.test(document.querySelector('.vgl-traced-meter')?.textContent ?? ''), undefined, { timeout: 10_000 });
     await screenshot(page, 'tracer-desktop');
