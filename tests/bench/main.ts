@@ -15,8 +15,10 @@ import { exactSection } from './exact';
 import { checksum, mergeFigures, type BenchContext, type BenchFigures, type BenchSection } from './harness';
 import { sizeSection } from './size';
 import { tracerSection } from './tracer';
+import { tracerBrowserSection } from './browser-tracer';
+import { cpuSection } from './browser-cpu';
 
-export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, exactSection, sizeSection, bundleSection, browserSection];
+export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, exactSection, sizeSection, bundleSection, browserSection, cpuSection, tracerBrowserSection];
 
 /**
  * The sections `--json` runs when none is named: the ones that need no build and no browser,
