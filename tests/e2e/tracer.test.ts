@@ -174,6 +174,44 @@ describe('the ray-tracer demo in the lab page', () => {
     expectClean();
   });
 
+  it('during a continuous drag the picture follows the hand: no stale pass replaces a newer one; the final image is Node’s', async () => {
+    await page.evaluate(() => window.vectorLab.show('ray-tracer'));
+    await traced();
+    const t0 = await page.evaluate(() => performance.now());
+    const h = (await page.evaluate(() => window.vectorLab.handles())).find((x) => x.name === 'C1')!;
+    await page.mouse.move(h.x, h.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 24; i++) {
+      await page.mouse.move(h.x + 40 * Math.sin((i / 24) * Math.PI), h.y - 3 * i);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
+    }
+    await page.mouse.up();
+    const after = await traced();
+    const state = await getState();
+    expect(differing(after.data, nodeImage(state)), 'the final image, whatever the drag before it').toBe(0);
+    const t = (await page.evaluate(() => window.vectorLab.debug.tracer()))!;
+    const shown = t.shown.filter((s) => s.at >= t0);
+    const renders = t.renders.filter((r) => r.startedAt >= t0);
+    expect(renders.length, 'a render per state of the drag').toBeGreaterThan(10);
+    // What was drawn, in order: never an older scene after a newer one, never an earlier pass of the same scene.
+    for (let i = 1; i < shown.length; i++) {
+      const [a, b] = [shown[i - 1], shown[i]];
+      expect(b.generation, `picture ${i}: scene ${b.generation} after ${a.generation}`).toBeGreaterThanOrEqual(a.generation);
+      if (b.generation === a.generation) expect(b.pass, `picture ${i}: pass ${b.pass} after ${a.pass}`).toBeGreaterThanOrEqual(a.pass);
+      // A newer scene goes on screen only with a complete pass.
+      if (b.generation > a.generation) expect(b.complete).toBe(true);
+    }
+    const generations = new Set(shown.map((s) => s.generation));
+    expect(generations.size, 'pictures of several states of the drag were drawn').toBeGreaterThan(1);
+    const last = shown.at(-1)!;
+    expect(last).toMatchObject({ generation: renders.at(-1)!.generation, final: true, complete: true, width: IMAGE_WIDTH, height: IMAGE_HEIGHT });
+    // Each render's first pass traces direct light only, smaller than the full image (the budget).
+    const first = renders.at(-1)!.passes[0];
+    expect(first.shadows || first.depth > 0 || first.width === IMAGE_WIDTH).toBe(false);
+    await page.evaluate(() => window.vectorLab.show('ray-tracer'));
+    expectClean();
+  });
+
   it('a click on a pixel of the traced image shows its ray tree; its readouts are tracePixel’s, its colour the image’s', async () => {
     // A ground pixel whose reflection shows the red sphere.
     const img = await traced();
