@@ -63,7 +63,7 @@ const appConfig: ViteUserConfig = {
         extends: true,
         test: {
           name: 'core',
-          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts'],
+          include: ['tests/core/**/*.test.ts', 'tests/trace/**/*.test.ts', 'tests/demos/**/*.test.ts', 'tests/tasks/**/*.test.ts', 'tests/lens/**/*.test.ts', 'tests/architecture/**/*.test.ts', 'tests/bench/**/*.test.ts'],
           environment: 'node',
           maxWorkers: UNIT_WORKERS,
         },

@@ -21,7 +21,10 @@
  * the previous commit's) in the same run, demo by demo, and prints both side by side.
  * `BENCH_VIEWPORT=390x844` measures at another viewport (a phone's: the panel is below the
  * picture), `BENCH_DEMOS=a,b` only those demos. After the throttled drags, the floor
- * (browser-floor.ts): a bare page that only writes numbers, measured the same way.
+ * (browser-floor.ts): a bare page that only writes numbers, measured the same way. Then the main
+ * thread's CPU time per drag frame from Chrome traces, at 1280 × 800 and 390 × 844 with its
+ * floor (browser-cpu.ts: `drag.cpu` in --json; `npm run bench -- cpu` runs it alone), and the
+ * ray tracer's pictures after drags (browser-tracer.ts: `tracer.*`).
  *
  * The page is served cross-origin isolated (COOP / COEP), so performance.now() has 5 µs
  * resolution instead of 100 µs. Timings share 2 CPU cores with the software GPU (SwiftShader)
@@ -33,9 +36,10 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Page } from 'playwright-core';
 import type { BenchFigures, BenchSection } from './harness';
-import { printTable } from './harness';
+import { mergeFigures, printTable } from './harness';
 import { measureFloor } from './browser-floor';
 import { measureTracer } from './browser-tracer';
+import { measureCpu } from './browser-cpu';
 import { buildSite, chromiumPath, launchChromium, ms, q, selectedDemos, serve, throttle, VIEWPORT } from './browser-env';
 
 /** The update budget of issue 3 (ms, main thread, every demo). */
@@ -564,6 +568,10 @@ export const browserSection: BenchSection = {
       } };
       await basePage?.context().close();
 
+      // The main thread's own work per drag frame, from Chrome traces, with its floor (browser-cpu.ts).
+      console.log('\nmain-thread CPU time per drag frame (Chrome trace), both sizes, with the floor:');
+      const cpu = await measureCpu(browser, server.url, root);
+
       // The ray tracer's image: drag → coarse frame, → full image (browser-tracer.ts).
       console.log('\nray tracer (issue 8):');
       const tracer = await measureTracer(page);
@@ -606,7 +614,7 @@ export const browserSection: BenchSection = {
       ]);
       console.log(`(${switchMs.toFixed(0)} ms per switch including its first frame)`);
       if (problems.length) console.log(`console problems:\n  ${problems.join('\n  ')}`);
-      return { ...figures, tracer };
+      return mergeFigures(figures, { drag: { cpu }, tracer });
     } finally {
       await browser.close();
       await server.close();
