@@ -8,16 +8,22 @@
  * GPU runs on the same two cores as the page, so the page's thread waits and is descheduled and
  * its wall time runs 2–3× its CPU time; a phone has a GPU of its own.
  *
- * Per demo, CPU throttled 4× (Emulation.setCPUThrottlingRate): at 1280 × 800 with the mouse and
- * at 390 × 844 with touch (CDP Input.dispatchTouchEvent), the same drag as the browser section
- * (MOVES moves along an arc from the demo's first handle; a demo without one gets setState
- * steps, one per animation frame); p50, p95, max and frames over FRAME_BUDGET_MS, the wall time
- * of the same tasks beside, and the 5 event names with the most self time in the frames.
- * Unthrottled at 1280 × 800: the update's CPU time (the pointermove dispatch: compute, scene and
- * panels) beside the lab's own wall-clock update time. And the floor, in the same run: a bare
- * page with the lab's 3D view of the same drawables from the same camera, in the same box, and
- * as many text nodes and fields rewritten per move as the lab rewrote (counted in the warm-up
- * drag), measured the same way: what this machine cannot go below for that demo.
+ * Per demo, at 1280 × 800 with the mouse and at 390 × 844 with touch (CDP Input.dispatchTouchEvent),
+ * the same drag as the browser section (MOVES moves along an arc from the demo's first handle; a
+ * demo without one gets setState steps, one per animation frame), CPU throttled 4×
+ * (Emulation.setCPUThrottlingRate) and not: p50, p95, max and frames over FRAME_BUDGET_MS, the
+ * wall time of the same tasks beside, and the 5 event names with the most self time in the
+ * frames. Unthrottled at 1280 × 800, the update's CPU time (the pointermove dispatch: compute,
+ * scene and panels) beside the lab's own wall-clock update time. And the floor, in the same run:
+ * a bare page with the lab's 3D view of the same drawables from the same camera, in the same
+ * box, and as many text nodes and fields rewritten per move as the lab rewrote (counted in the
+ * warm-up drag), measured the same way: what this machine cannot go below for that demo.
+ *
+ * On Linux the throttling stops the thread by spinning it in a signal handler (Chromium's
+ * ThreadCPUThrottler), so the spin counts as thread time and grows with the machine's load (a
+ * spinning thread that is descheduled spins less): the throttled figures are what was asked for
+ * and comparable within a run; 4 × the unthrottled CPU time is the steadier estimate of a 4×
+ * slower phone.
  *
  * `npm run bench -- cpu` runs this part alone (it is also part of "browser"); BENCH_DEMOS=a,b
  * picks demos; BENCH_CPU_TRACES=<dir> saves every trace there.
@@ -262,100 +268,122 @@ async function measureFloor(tab: Tab, url: string, s: FloorSetup, at: { x: numbe
   return dragCpu(events, (await openTab(page)).frameId);
 }
 
-interface DemoCpu {
-  desktop: CpuStats;
-  phone: CpuStats;
-  floorDesktop: CpuStats;
-  floorPhone: CpuStats;
-  writes: Record<Size, { texts: number; fields: number }>;
-  update: { cpuP95Ms: number; labWallP95Ms: number; frameP95Ms: number; wallFrameP95Ms: number };
+/** One demo at one size: the lab and its floor, throttled and not, and what the lab rewrote per move. */
+interface SizeCpu extends BenchFigures {
+  throttled: CpuStats;
+  unthrottled: CpuStats;
+  floor: { throttled: CpuStats; unthrottled: CpuStats };
+  writes: { texts: number; fields: number };
 }
 
-/** Measures every selected demo at both sizes (see the module comment); prints the table and returns `drag.cpu`. */
-export async function measureCpu(browser: Browser, serverUrl: string, root: string): Promise<BenchFigures> {
+interface DemoCpu {
+  desktop: SizeCpu;
+  phone: SizeCpu;
+  /** Unthrottled at 1280 × 800: the pointermove dispatch's CPU time, and the lab's own wall-clock update time. */
+  update: { cpuP95Ms: number; labWallP95Ms: number };
+}
+
+/** The floor page's HTML: the bundled floor-scene-page.ts. */
+async function floorHtml(root: string): Promise<string> {
   const script = await floorBundle(root);
-  const html = `<!doctype html><html><head><meta charset="utf-8"><meta name="viewport" content="width=device-width"></head><body><script>${script.replace(/<\/script/gi, '<\\/script')}</script></body></html>`;
+  return `<!doctype html><html><head><meta charset="utf-8"><meta name="viewport" content="width=device-width"></head><body><script>${script.replace(/<\/script/gi, '<\\/script')}</script></body></html>`;
+}
+
+/** One size: every demo's lab drags and floor drags, throttled and not. */
+async function measureSize(browser: Browser, serverUrl: string, html: string, size: Size, results: Map<string, Partial<DemoCpu>>): Promise<string[]> {
+  const { viewport, touch } = SIZES[size];
+  const options = touch ? { viewport, deviceScaleFactor: 1, hasTouch: true, isMobile: true } : { viewport, deviceScaleFactor: 1 };
   const floorUrl = new URL(FLOOR_PATH, serverUrl).href;
+  const labContext = await browser.newContext(options);
+  const floorContext = await browser.newContext(options);
+  await floorContext.route(floorUrl, (route) => route.fulfill({ status: 200, contentType: 'text/html', headers: { ...ISOLATION_HEADERS }, body: html }));
+  try {
+    const page = await labContext.newPage();
+    await page.goto(serverUrl);
+    await page.waitForFunction(() => typeof window.vectorLab === 'object');
+    await page.evaluate(() => window.vectorLab.idle());
+    const tab = await openTab(page);
+    const floorTab = await openTab(await floorContext.newPage());
+    const ids = selectedDemos(await page.evaluate(() => window.vectorLab.demos.map((d) => d.id)));
+    for (const id of ids) {
+      const r = results.get(id) ?? {};
+      results.set(id, r);
+      const lab = await measureLab(tab, id, touch, THROTTLE_RATE);
+      const lab1 = await measureLab(tab, id, touch, 1);
+      if (size === 'desktop') r.update = { cpuP95Ms: stats(lab1.d).inputP95Ms, labWallP95Ms: Number(q(lab1.updateWall, 0.95).toFixed(3)) };
+      await showDemo(page, id);
+      const setup: FloorSetup = await page.evaluate(([texts, fields]) => {
+        const c = document.querySelector('.vgl-canvas')!.getBoundingClientRect();
+        return {
+          drawables: window.vectorLab.debug.drawables() as FloorSetup['drawables'], dim: window.vectorLab.demos.find((d) => d.id === window.vectorLab.demo)!.dim,
+          camera: window.vectorLab.debug.camera()!, canvas: { x: c.x, y: c.y, width: c.width, height: c.height }, texts, fields,
+        };
+      }, [lab.writes.texts, lab.writes.fields] as const);
+      const at = (await firstHandle(page)) ?? { x: setup.canvas.x + setup.canvas.width / 2, y: setup.canvas.y + setup.canvas.height / 2 };
+      const floor = await measureFloor(floorTab, floorUrl, setup, at, touch, THROTTLE_RATE, id);
+      const floor1 = await measureFloor(floorTab, floorUrl, setup, at, touch, 1, id);
+      r[size] = { throttled: stats(lab.d), unthrottled: stats(lab1.d), floor: { throttled: stats(floor), unthrottled: stats(floor1) }, writes: lab.writes };
+    }
+    return ids;
+  } finally {
+    await labContext.close();
+    await floorContext.close();
+  }
+}
+
+/** Measures every selected demo at both sizes (see the module comment); prints the tables and returns `drag.cpu`. */
+export async function measureCpu(browser: Browser, serverUrl: string, root: string): Promise<BenchFigures> {
+  const html = await floorHtml(root);
   const load0 = loadavg();
   const results = new Map<string, Partial<DemoCpu>>();
   let ids: string[] = [];
-  for (const size of Object.keys(SIZES) as Size[]) {
-    const { viewport, touch } = SIZES[size];
-    const options = touch ? { viewport, deviceScaleFactor: 1, hasTouch: true, isMobile: true } : { viewport, deviceScaleFactor: 1 };
-    const labContext = await browser.newContext(options);
-    const floorContext = await browser.newContext(options);
-    await floorContext.route(floorUrl, (route) => route.fulfill({ status: 200, contentType: 'text/html', headers: { ...ISOLATION_HEADERS }, body: html }));
-    try {
-      const page = await labContext.newPage();
-      await page.goto(serverUrl);
-      await page.waitForFunction(() => typeof window.vectorLab === 'object');
-      await page.evaluate(() => window.vectorLab.idle());
-      const tab = await openTab(page);
-      const floorTab = await openTab(await floorContext.newPage());
-      ids = selectedDemos(await page.evaluate(() => window.vectorLab.demos.map((d) => d.id)));
-      for (const id of ids) {
-        const r = results.get(id) ?? {};
-        results.set(id, r);
-        const lab = await measureLab(tab, id, touch, THROTTLE_RATE);
-        r[size] = stats(lab.d);
-        r.writes = { ...r.writes, [size]: lab.writes } as DemoCpu['writes'];
-        await showDemo(page, id);
-        const setup: FloorSetup = await page.evaluate(([texts, fields]) => {
-          const c = document.querySelector('.vgl-canvas')!.getBoundingClientRect();
-          return {
-            drawables: window.vectorLab.debug.drawables() as FloorSetup['drawables'], dim: window.vectorLab.demos.find((d) => d.id === window.vectorLab.demo)!.dim,
-            camera: window.vectorLab.debug.camera()!, canvas: { x: c.x, y: c.y, width: c.width, height: c.height }, texts, fields,
-          };
-        }, [lab.writes.texts, lab.writes.fields] as const);
-        const at = (await firstHandle(page)) ?? { x: setup.canvas.x + setup.canvas.width / 2, y: setup.canvas.y + setup.canvas.height / 2 };
-        const floor = await measureFloor(floorTab, floorUrl, setup, at, touch, THROTTLE_RATE, id);
-        r[size === 'desktop' ? 'floorDesktop' : 'floorPhone'] = stats(floor);
-        if (size === 'desktop') {
-          const u = await measureLab(tab, id, false, 1);
-          const s1 = stats(u.d);
-          r.update = { cpuP95Ms: s1.inputP95Ms, labWallP95Ms: Number(q(u.updateWall, 0.95).toFixed(3)), frameP95Ms: s1.p95Ms, wallFrameP95Ms: s1.wallP95Ms };
-        }
-      }
-    } finally {
-      await labContext.close();
-      await floorContext.close();
-    }
-  }
+  for (const size of Object.keys(SIZES) as Size[]) ids = await measureSize(browser, serverUrl, html, size, results);
   const load1 = loadavg();
   const all = ids.map((id) => [id, results.get(id) as DemoCpu] as const);
   const f = (x: number) => x.toFixed(1);
-  printTable(
-    ['demo (ms of main-thread CPU per drag frame)', 'desktop 4× p50', 'p95', 'max', `> ${FRAME_BUDGET_MS}`, 'floor p95', 'ratio', 'wall p95',
-      'phone 4× p50', 'p95', 'max', `> ${FRAME_BUDGET_MS}`, 'floor p95', 'ratio', 'update 1× CPU p95', 'lab wall p95', 'texts+fields / phone'],
-    all.map(([id, r]) => [
-      id, f(r.desktop.p50Ms), f(r.desktop.p95Ms), f(r.desktop.maxMs), `${r.desktop.overBudget}/${r.desktop.frames}`, f(r.floorDesktop.p95Ms), (r.desktop.p95Ms / r.floorDesktop.p95Ms).toFixed(2), f(r.desktop.wallP95Ms),
-      f(r.phone.p50Ms), f(r.phone.p95Ms), f(r.phone.maxMs), `${r.phone.overBudget}/${r.phone.frames}`, f(r.floorPhone.p95Ms), (r.phone.p95Ms / r.floorPhone.p95Ms).toFixed(2),
-      r.update.cpuP95Ms.toFixed(2), r.update.labWallP95Ms.toFixed(2), `${r.writes.desktop.texts}+${r.writes.desktop.fields} / ${r.writes.phone.texts}+${r.writes.phone.fields}`,
-    ]),
-  );
-  for (const [id, r] of all) {
-    const top = (s: CpuStats) => Object.entries(s.top as Record<string, { selfMs: number }>).map(([n, v]) => `${n} ${(v.selfMs / s.frames).toFixed(1)}`).join(', ');
-    console.log(`${id}, where a desktop 4× frame's CPU goes (self ms per frame): ${top(r.desktop)}; phone: ${top(r.phone)}`);
+  const ratio = (a: CpuStats, b: CpuStats) => (a.p95Ms / b.p95Ms).toFixed(2);
+  for (const size of Object.keys(SIZES) as Size[]) {
+    const { viewport, touch } = SIZES[size];
+    console.log(`\n${viewport.width} × ${viewport.height}, ${touch ? 'touch' : 'mouse'} (ms of main-thread CPU per drag frame):`);
+    printTable(
+      ['demo', `${THROTTLE_RATE}× p50`, 'p95', 'max', `> ${FRAME_BUDGET_MS} ms`, 'floor p95', 'ratio', 'wall p95', '1× p50', 'p95', 'floor p95', 'ratio', `4 × 1× p95`, 'texts+fields'],
+      all.map(([id, { [size]: r }]) => [
+        id, f(r.throttled.p50Ms), f(r.throttled.p95Ms), f(r.throttled.maxMs), `${r.throttled.overBudget}/${r.throttled.frames}`, f(r.floor.throttled.p95Ms), ratio(r.throttled, r.floor.throttled), f(r.throttled.wallP95Ms),
+        f(r.unthrottled.p50Ms), f(r.unthrottled.p95Ms), f(r.floor.unthrottled.p95Ms), ratio(r.unthrottled, r.floor.unthrottled), f(4 * r.unthrottled.p95Ms), `${r.writes.texts}+${r.writes.fields}`,
+      ]),
+    );
+    for (const [id, { [size]: r }] of all) {
+      const s = r.throttled;
+      console.log(`  ${id}: a ${THROTTLE_RATE}× frame's CPU by event (self ms per frame): ${Object.entries(s.top as Record<string, { selfMs: number }>).map(([n, v]) => `${n} ${(v.selfMs / s.frames).toFixed(1)}`).join(', ')}`);
+    }
   }
-  console.log(`CPU = Σ thread time of the renderer main thread's top-level tasks per animation frame (trace: ${CATEGORIES.join(', ')}); a frame without a move counts with the one before. `
-    + `wall = Σ wall time of the same tasks. floor = a bare page with the same 3D view, drawables and camera that rewrites the same texts and fields per move. `
-    + `update 1× = the pointermove dispatch's CPU time unthrottled (compute + scene + panels); lab wall = the lab's own performance.now() around its update. `
-    + `Load average ${load0.map((x) => x.toFixed(1)).join(' / ')} before, ${load1.map((x) => x.toFixed(1)).join(' / ')} after.`);
-  const worst = (k: 'desktop' | 'phone') => all.reduce((a, b) => (b[1][k].p95Ms > a[1][k].p95Ms ? b : a));
-  const [wd, wp] = [worst('desktop'), worst('phone')];
+  console.log('\nunthrottled, 1280 × 800: the update (the pointermove dispatch: compute + scene + panels), ms:');
+  printTable(['demo', 'CPU p95 (trace)', 'lab wall p95 (performance.now)'], all.map(([id, r]) => [id, r.update.cpuP95Ms.toFixed(2), r.update.labWallP95Ms.toFixed(2)]));
+  console.log(`CPU = Σ thread time of the renderer main thread's top-level tasks per animation frame (trace: ${CATEGORIES.join(', ')}); a frame without a move counts with the one before; wall = Σ wall time of the same tasks. `
+    + `floor = a bare page with the same 3D view, drawables and camera that rewrites as many texts and fields per move as the lab did. `
+    + `${THROTTLE_RATE}× = Emulation.setCPUThrottlingRate, which on Linux stops the thread by spinning it in a signal handler: that spin is thread time too, so the ${THROTTLE_RATE}× figures grow with the machine's load; `
+    + `4 × 1× is the unthrottled CPU time scaled, which does not. Load average ${load0.map((x) => x.toFixed(1)).join(' / ')} before, ${load1.map((x) => x.toFixed(1)).join(' / ')} after.`);
+  const worst = (size: Size, k: 'throttled' | 'unthrottled') => all.reduce((a, b) => (b[1][size][k].p95Ms > a[1][size][k].p95Ms ? b : a));
+  const sizeFigures = (size: Size): BenchFigures => {
+    const [w, w1] = [worst(size, 'throttled'), worst(size, 'unthrottled')];
+    const { viewport, touch } = SIZES[size];
+    return {
+      frameP95Ms: w[1][size].throttled.p95Ms, demo: w[0], viewport: `${viewport.width}x${viewport.height}`, input: touch ? 'touch' : 'mouse',
+      floorRatioP95: Number((w[1][size].throttled.p95Ms / w[1][size].floor.throttled.p95Ms).toFixed(3)),
+      unthrottledFrameP95Ms: w1[1][size].unthrottled.p95Ms, unthrottledDemo: w1[0],
+      unthrottledFloorRatioP95: Number((w1[1][size].unthrottled.p95Ms / w1[1][size].floor.unthrottled.p95Ms).toFixed(3)),
+    };
+  };
   const wu = all.reduce((a, b) => (b[1].update.cpuP95Ms > a[1].update.cpuP95Ms ? b : a));
+  const desktop = sizeFigures('desktop');
   return {
     loadAverage: [...load0, ...load1].map((x) => Number(x.toFixed(2))),
     rate: THROTTLE_RATE,
-    desktop: { frameP95Ms: wd[1].desktop.p95Ms, demo: wd[0], viewport: '1280x800', input: 'mouse' },
-    phone: { frameP95Ms: wp[1].phone.p95Ms, demo: wp[0], viewport: '390x844', input: 'touch' },
-    unthrottled: { updateP95Ms: wu[1].update.cpuP95Ms, demo: wu[0] },
-    floorRatioP95: Number((wd[1].desktop.p95Ms / wd[1].floorDesktop.p95Ms).toFixed(3)),
-    floorRatioP95Phone: Number((wp[1].phone.p95Ms / wp[1].floorPhone.p95Ms).toFixed(3)),
-    perDemo: Object.fromEntries(all.map(([id, r]) => [id, {
-      desktop: r.desktop, phone: r.phone, unthrottled: r.update,
-      floor: { desktop: r.floorDesktop, phone: r.floorPhone, writes: r.writes },
-    }])),
+    desktop,
+    phone: sizeFigures('phone'),
+    unthrottled: { updateP95Ms: wu[1].update.cpuP95Ms, demo: wu[0], labWallUpdateP95Ms: wu[1].update.labWallP95Ms },
+    floorRatioP95: desktop.floorRatioP95 as number,
+    perDemo: Object.fromEntries(all.map(([id, r]) => [id, { desktop: r.desktop, phone: r.phone, update: r.update }])),
   };
 }
 

@@ -2,7 +2,7 @@
  * `npm run bench` (tests/bench/run.mjs bundles this file with esbuild and calls `main`).
  * Sections print in order; append new ones (e.g. browser figures) to `sections`.
  * `npm run bench -- speed size` runs only the named sections.
- * `npm run bench -- --json` prints one JSON object instead of the readable report: the figures of
+ * `npm run bench -- --json` prints one JSON object (the readable report goes to stderr): the figures of
  * the Node sections (speed, batch, tracer, accuracy, size; name others to add them), measured in
  * the same run, with the machine's load average before and after.
  */
@@ -35,7 +35,8 @@ export async function main({ root, only: args }: BenchContext & { only: readonly
   const load = () => loadavg().map((x) => Number(x.toFixed(2)));
   let figures: BenchFigures = { node: process.version, cpus: cpus().length, loadAverageBefore: load() };
   const log = console.log;
-  if (json) console.log = () => {}; // the readable report is not printed with --json
+  // With --json the readable report goes to stderr, so stdout is the JSON alone.
+  if (json) console.log = (...a: unknown[]) => console.error(...a);
   try {
     console.log(`Vector Geometry Lab bench — Node ${process.version}, ${process.arch}`);
     for (const s of sections) {

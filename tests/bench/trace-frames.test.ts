@@ -7,7 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { animationFrames, dragCpu, END_MARK, rendererMainThread, STEP_END_MARK, STEP_MARK, topLevelTasks, type TraceEvent } from './trace-frames';
+import { animationFrames, dragCpu, END_MARK, rendererMainThread, shortFunction, STEP_END_MARK, STEP_MARK, topLevelTasks, type TraceEvent } from './trace-frames';
 
 const MAIN = { pid: 10, tid: 10 };
 const OTHER = { pid: 20, tid: 20 };
@@ -86,6 +86,11 @@ describe('dragCpu on a hand-made trace', () => {
     expect(d.frames.map((f) => [f.cpuMs, f.inputCpuMs])).toEqual([[0.7, 0.3], [0.5, 0.15]]);
     expect(() => dragCpu(events.filter((e) => e.name !== 'TimeStamp'))).toThrow(/no pointermove \(or step mark\) in the drag/);
   });
+});
+
+it('names a task by the short name of the function that posted it', () => {
+  expect(shortFunction('static Handle cppgc::internal::Sweeper::SweeperImpl::IncrementalSweepTask::Post(SweeperImpl &, const std::shared_ptr<cppgc::TaskRunner> &)')).toBe('IncrementalSweepTask::Post');
+  expect(shortFunction('ScheduledActionSendBeginMainFrame')).toBe('ScheduledActionSendBeginMainFrame');
 });
 
 describe('dragCpu on a recorded trace (Chromium 156, touch drag, 4× throttled)', () => {

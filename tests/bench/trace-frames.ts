@@ -135,6 +135,12 @@ export function topLevelTasks(events: readonly TraceEvent[], thread: { pid: numb
   return out;
 }
 
+/** A C++ function's name without its return type, parameters and outer namespaces: `IncrementalSweepTask::Post`. */
+export function shortFunction(f: string): string {
+  const name = f.replace(/\(.*$/s, '').trim().split(/\s+/).pop() ?? f;
+  return name.split('::').slice(-2).join('::');
+}
+
 /** Self and total thread time per event name of the thread's complete events that start in [t0, t1) (µs). */
 function namesIn(events: readonly TraceEvent[], spans: readonly (readonly [number, number])[]): Map<string, { self: number; total: number }> {
   const out = new Map<string, { self: number; total: number }>();
@@ -143,7 +149,7 @@ function namesIn(events: readonly TraceEvent[], spans: readonly (readonly [numbe
     if (!spans.some(([a, b]) => e.ts >= a && e.ts < b)) continue;
     while (stack.length && stack[stack.length - 1].e.ts + (stack[stack.length - 1].e.dur ?? 0) <= e.ts) stack.pop();
     const t = e.tdur ?? 0;
-    const name = e.name === 'ThreadControllerImpl::RunTask' && e.args?.src_func ? `RunTask ${e.args.src_func}` : e.name;
+    const name = e.name === 'ThreadControllerImpl::RunTask' && e.args?.src_func ? `RunTask ${shortFunction(e.args.src_func)}` : e.name;
     let entry = out.get(name);
     if (!entry) out.set(name, entry = { self: 0, total: 0 });
     entry.self += t;
