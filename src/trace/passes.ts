@@ -31,10 +31,28 @@ export interface PlanInput {
   readonly workers: number;
   /** The first pass's predicted time (ms, wall, all workers) must fit in this. */
   readonly budgetMs: number;
+  /** Pixels of a picture already drawn before these passes (an instant pass): a first pass must have more, or it is left out. */
+  readonly above?: number;
+}
+
+/** What an instant pass is planned from: the full image, its options, and what tracing costs on the page's own thread. */
+export interface InstantInput {
+  readonly width: number;
+  readonly height: number;
+  readonly options: TraceOptions;
+  /** ms per pixel on this thread (one thread: no overhead, no sharing). */
+  readonly costs: CostModel;
+  readonly budgetMs: number;
 }
 
 /** The reductions of the full image the passes may use (640 × 480 → 480 × 360, 400 × 300, 320 × 240, … 80 × 60). */
 export const SCALES: readonly number[] = [1, 4 / 3, 1.6, 2, 2.5, 3.2, 4, 5, 6.4, 8];
+
+/**
+ * The sizes of an instant pass (traced on the page's own thread within the update, so that a
+ * picture of the new scene is in the very frame that shows the scene moved): 80 × 60, 64 × 48.
+ */
+export const INSTANT_SCALES: readonly number[] = [8, 10];
 
 /** A band's target time in a worker (ms): a stale band keeps its worker at most about this long. */
 export const BAND_MS = 6;
@@ -69,9 +87,24 @@ export function bandRows(width: number, height: number, options: TraceOptions, c
   return Math.max(1, Math.ceil(height / MAX_BANDS), Math.min(height, byTime, byShare));
 }
 
+/**
+ * The instant pass, if one fits in `budgetMs` on the page's own thread: direct light at the
+ * largest of {@link INSTANT_SCALES} predicted to fit, else null (a slow device leaves it to the
+ * workers). One band: it is traced in one call.
+ */
+export function planInstantPass(input: InstantInput): PassSpec | null {
+  const { width, height, options, costs, budgetMs } = input;
+  const preview = previewOptions(options);
+  for (const scale of INSTANT_SCALES) {
+    const s = scaledSize(width, height, scale);
+    if (s.width * s.height * msPerPixel(costs, preview) <= budgetMs) return { ...s, options: preview, rows: s.height, final: false };
+  }
+  return null;
+}
+
 /** The passes to trace after a change of the scene, first to last (see the module comment). */
 export function planPasses(input: PlanInput): PassSpec[] {
-  const { width, height, options, costs, workers, budgetMs } = input;
+  const { width, height, options, costs, workers, budgetMs, above = 0 } = input;
   for (const [name, v] of [['width', width], ['height', height], ['workers', workers]] as const) {
     if (!Number.isInteger(v) || v < 1) throw new RangeError(`planPasses: ${name} must be a positive integer, got ${v}`);
   }
@@ -85,18 +118,21 @@ export function planPasses(input: PlanInput): PassSpec[] {
   const finalMs = predict(final);
   if (finalMs <= budgetMs) return [final];
 
-  // The first pass: direct light at the largest size that fits in the budget (or the smallest size).
+  // The first pass: direct light at the largest size that fits in the budget (or the smallest
+  // size) — left out when it would be no larger than the picture already drawn.
   const preview = previewOptions(options);
-  const first = SCALES.map((s) => pass(s, preview)).find((p) => predict(p) <= budgetMs) ?? pass(SCALES[SCALES.length - 1], preview);
-  const plan = [first];
+  const fit = SCALES.map((s) => pass(s, preview)).find((p) => predict(p) <= budgetMs) ?? pass(SCALES[SCALES.length - 1], preview);
+  const first = fit.width * fit.height > above ? fit : null;
+  const plan = first ? [first] : [];
   // Between it and the full image, the full options at growing sizes (never smaller than the
   // first) when the full image is far off.
-  let lastMs = predict(first);
+  const floorPixels = Math.max(above, first ? first.width * first.height : 0);
+  let lastMs = first ? predict(first) : budgetMs;
   for (const s of [...SCALES].reverse()) {
     if (s === 1 || plan.length >= MAX_PASSES - 1) continue;
     const p = pass(s, options);
     const ms = predict(p);
-    if (p.width * p.height > first.width * first.height && ms >= REFINE_STEP * lastMs && ms * REFINE_STEP <= finalMs) {
+    if (p.width * p.height > floorPixels && ms >= REFINE_STEP * lastMs && ms * REFINE_STEP <= finalMs) {
       plan.push(p);
       lastMs = ms;
     }

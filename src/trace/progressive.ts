@@ -6,10 +6,18 @@
  * the machine as it is now (a busy core, a slower phone). The page says when it has drawn a
  * pass ({@link ProgressiveTracer.shown}); the next pass starts then — or after
  * {@link GATE_TIMEOUT_MS} when no frame comes (a hidden page), so the full image always arrives.
+ *
+ * Before the workers' passes, an instant pass may be traced on the page's own thread, inside the
+ * update ({@link ProgressiveTracer.instant}): a tiny direct-light picture that goes on screen in
+ * the same frame as the moved 3D view — a worker's picture needs one frame more at least, and a
+ * frame is long where the GPU is slow. It is traced only while it is predicted to cost at most
+ * {@link INSTANT_BUDGET_MS} on this thread (its own cost model), so a slow device skips it.
  */
+import type { CompiledScene } from './compile';
 import { INITIAL_COSTS, recordBand, recordPass, type CostModel } from './cost';
-import { planPasses, type PassSpec } from './passes';
+import { planInstantPass, planPasses, type PassSpec } from './passes';
 import type { TracerPool, TraceProgress } from './pool';
+import { RenderBuffers, renderRegion } from './render';
 import type { TracedImage, TraceOptions, TraceScene } from './types';
 
 /** The first pass's budget (ms, predicted wall time on all workers) — most of the 50 ms from a move to its first picture, the rest being the frame that shows it. */
@@ -18,7 +26,15 @@ export const FIRST_PASS_BUDGET_MS = 12;
 /** How long a finished pass waits for the page to draw it before the next starts anyway (ms). */
 export const GATE_TIMEOUT_MS = 250;
 
+/** The instant pass's budget on the page's own thread (ms): a small part of a frame's 8 ms. */
+export const INSTANT_BUDGET_MS = 0.5;
+
 export interface ProgressiveTracer {
+  /**
+   * Traces the instant pass of a scene on this thread, when one fits in the budget: its image
+   * and pass, else null. Call it before {@link render}, which then plans the workers' passes above it.
+   */
+  instant(compiled: CompiledScene, options: TraceOptions, width: number, height: number): { readonly image: TracedImage; readonly pass: PassSpec } | null;
   /** Starts the passes of a new scene (superseding the running render): the full image, or null when superseded. */
   render(scene: TraceScene, options: TraceOptions, width: number, height: number): Promise<TracedImage | null>;
   /** The plan of the render last started (empty before any). */
@@ -27,12 +43,15 @@ export interface ProgressiveTracer {
   readonly generation: number;
   /** The page drew pass `pass` of `generation` complete: the next pass may start. */
   shown(generation: number, pass: number): void;
-  /** What tracing costs here, as measured so far. */
+  /** What tracing costs in the workers, and on this thread, as measured so far. */
   readonly costs: CostModel;
+  readonly instantCosts: CostModel;
 }
 
 export interface ProgressiveOptions {
   readonly budgetMs?: number;
+  /** The instant pass's budget (0: none). */
+  readonly instantBudgetMs?: number;
   /** The timer of the gate's fallback (tests pass their own). */
   readonly setTimeout?: (f: () => void, ms: number) => unknown;
 }
@@ -41,8 +60,14 @@ export interface ProgressiveOptions {
 export function createProgressiveTracer(pool: TracerPool, options: ProgressiveOptions = {}): ProgressiveTracer {
   const budgetMs = options.budgetMs ?? FIRST_PASS_BUDGET_MS;
   const later = options.setTimeout ?? ((f: () => void, ms: number) => setTimeout(f, ms));
+  const instantBudgetMs = options.instantBudgetMs ?? INSTANT_BUDGET_MS;
   let costs = INITIAL_COSTS;
+  let instantCosts = INITIAL_COSTS;
   let plan: readonly PassSpec[] = [];
+  /** Pixels of the instant pass drawn for the next render (0: none). */
+  let above = 0;
+  const buffers = new RenderBuffers();
+  const now = () => (globalThis.performance ?? Date).now();
 
   pool.onProgress((p: TraceProgress) => {
     costs = recordBand(costs, p.options, p.band.h * p.image.width, p.band.ms);
@@ -52,8 +77,21 @@ export function createProgressiveTracer(pool: TracerPool, options: ProgressiveOp
   });
 
   return {
+    instant(compiled, opts, width, height) {
+      above = 0;
+      if (!(instantBudgetMs > 0)) return null;
+      const pass = planInstantPass({ width, height, options: opts, costs: instantCosts, budgetMs: instantBudgetMs });
+      if (!pass) return null;
+      const data = new Uint8ClampedArray(4 * pass.width * pass.height);
+      const t0 = now();
+      renderRegion(compiled, pass.options, pass.width, pass.height, 0, 0, pass.width, pass.height, data, undefined, buffers);
+      instantCosts = recordBand(instantCosts, pass.options, pass.width * pass.height, now() - t0);
+      above = pass.width * pass.height;
+      return { image: { width: pass.width, height: pass.height, data }, pass };
+    },
     render(scene, opts, width, height) {
-      plan = planPasses({ width, height, options: opts, costs, workers: pool.workerCount, budgetMs });
+      plan = planPasses({ width, height, options: opts, costs, workers: pool.workerCount, budgetMs, above });
+      above = 0;
       return pool.render({ scene, options: opts, width, height, passes: plan, gated: true });
     },
     get plan() { return plan; },
@@ -62,5 +100,6 @@ export function createProgressiveTracer(pool: TracerPool, options: ProgressiveOp
       pool.proceed(generation, pass);
     },
     get costs() { return costs; },
+    get instantCosts() { return instantCosts; },
   };
 }

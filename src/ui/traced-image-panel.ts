@@ -29,6 +29,18 @@ const KEEP = 100;
 /** Pictures drawn kept (for the check that a stale pass never replaces a newer one). */
 const KEEP_SHOWN = 400;
 
+/** A pass with bands in that are not all drawn yet (the instant pass is pass −1, the workers' passes 0, 1, …). */
+interface PendingPass {
+  readonly generation: number;
+  readonly final: boolean;
+  done: number;
+  total: number;
+  /** Over the pass's buffer (no copy): the bands land in it as they come. */
+  readonly image: ImageData;
+  /** Rows arrived since the last draw: [y0, rows]. */
+  dirty: [number, number][];
+}
+
 interface Waiter {
   readonly resolve: (image: TracedImage) => void;
   readonly reject: (error: Error) => void;
@@ -39,8 +51,10 @@ interface Render {
   readonly start: number;
   /** The pool's generation of this render. */
   readonly generation: number;
-  /** The planned passes' sizes and options, first to last. */
+  /** The passes' sizes and options, first to last (the instant pass first, when there is one). */
   readonly passes: TraceTiming['passes'];
+  /** 1 when the render has an instant pass (the index of the workers' pass k in `passes` is k + offset). */
+  readonly offset: number;
   firstMs: number | null;
   firstShownMs: number | null;
   fullMs: number | null;
@@ -82,7 +96,7 @@ export class TracedImagePanel implements TracedImageSection {
   private readonly history: Render[] = [];
   private waiters: Waiter[] = [];
   /** The current render's passes with bands in that are not drawn yet: the last report and the rows to draw. */
-  private pending = new Map<number, { p: TraceProgress; image: ImageData; dirty: [number, number][] }>();
+  private pending = new Map<number, PendingPass>();
   /** What is on screen, and the log of what was drawn. */
   private onScreen: PassPicture | null = null;
   private readonly shownLog: ShownPass[] = [];
@@ -176,8 +190,10 @@ export class TracedImagePanel implements TracedImageSection {
   }
 
   timings(): { renders: TraceTiming[]; workers: number; shown: ShownPass[] } {
-    const renders = this.history.map(({ start, generation, passes, firstMs, firstShownMs, fullMs, fullShownMs, rays, raysPerSecond, superseded }) =>
-      ({ startedAt: start, generation, passes, firstPass: passes[0] ?? null, firstMs, firstShownMs, fullMs, fullShownMs, rays, raysPerSecond, superseded }));
+    const renders = this.history.map((r) => ({
+      startedAt: r.start, generation: r.generation, passes: r.passes, firstPass: r.passes[0] ?? null, firstMs: r.firstMs, firstShownMs: r.firstShownMs,
+      fullMs: r.fullMs, fullShownMs: r.fullShownMs, rays: r.rays, raysPerSecond: r.raysPerSecond, superseded: r.superseded,
+    }));
     return { renders, workers: this.workers, shown: [...this.shownLog] };
   }
 
@@ -199,16 +215,27 @@ export class TracedImagePanel implements TracedImageSection {
   private start(r: RayTracerResult, key: string): void {
     if (this.render && !this.render.image) this.render.superseded = true;
     const tracer = this.ensureTracer();
+    const start = performance.now();
+    // A tiny picture traced here, now, is in the frame that shows the scene moved (progressive.ts).
+    const instant = r.compiled ? tracer.instant(r.compiled, r.options, IMAGE_WIDTH, IMAGE_HEIGHT) : null;
     const done = tracer.render(r.scene, r.options, IMAGE_WIDTH, IMAGE_HEIGHT);
+    const info = (p: { width: number; height: number; options: { shadows: boolean; depth: number } }, onThread: boolean) =>
+      ({ width: p.width, height: p.height, shadows: p.options.shadows, depth: p.options.depth, instant: onThread });
     const render: Render = {
-      key, start: performance.now(), generation: tracer.generation,
-      passes: tracer.plan.map((p) => ({ width: p.width, height: p.height, shadows: p.options.shadows, depth: p.options.depth })),
-      firstMs: null, firstShownMs: null, fullMs: null, fullShownMs: null, rays: 0, raysPerSecond: 0, superseded: false, image: null, error: null,
+      key, start, generation: tracer.generation, offset: instant ? 1 : 0,
+      passes: [...(instant ? [info(instant.pass, true)] : []), ...tracer.plan.map((p) => info(p, false))],
+      firstMs: instant ? performance.now() - start : null, firstShownMs: null, fullMs: null, fullShownMs: null,
+      rays: 0, raysPerSecond: 0, superseded: false, image: null, error: null,
     };
     this.render = render;
     this.history.push(render);
     if (this.history.length > KEEP) this.history.shift();
     this.pending.clear();
+    if (instant) {
+      const { width: w, height: h, data } = instant.image;
+      this.pending.set(-1, { generation: render.generation, final: false, done: 1, total: 1, image: new ImageData(data as Uint8ClampedArray<ArrayBuffer>, w, h), dirty: [] });
+      if (!this.frame) this.frame = requestAnimationFrame(() => this.draw());
+    }
     const first = render.passes[0];
     this.status.textContent = `tracing ${first.width} × ${first.height}…`;
     done.then((image) => {
@@ -237,12 +264,11 @@ export class TracedImagePanel implements TracedImageSection {
     }
     const entry = this.pending.get(p.pass);
     if (entry && entry.image.data === p.image.data) {
-      entry.p = p;
+      entry.done = p.done;
       entry.dirty.push([p.band.y0, p.band.h]);
     } else {
-      // (ImageData over the pool's buffer: no copy; the bands land in it as they come.)
       const image = new ImageData(p.image.data as Uint8ClampedArray<ArrayBuffer>, p.image.width, p.image.height);
-      this.pending.set(p.pass, { p, image, dirty: [[p.band.y0, p.band.h]] });
+      this.pending.set(p.pass, { generation: p.generation, final: p.final, done: p.done, total: p.total, image, dirty: [[p.band.y0, p.band.h]] });
     }
     if (!this.frame) this.frame = requestAnimationFrame(() => this.draw());
   }
@@ -266,7 +292,7 @@ export class TracedImagePanel implements TracedImageSection {
     const now = performance.now() - r.start;
     for (const k of [...this.pending.keys()].sort((a, b) => a - b)) {
       const e = this.pending.get(k)!;
-      const pic: PassPicture = { generation: e.p.generation, pass: k, complete: e.p.done === e.p.total };
+      const pic: PassPicture = { generation: e.generation, pass: k, complete: e.done === e.total };
       if (!mayShow(this.onScreen, pic)) continue;
       const { width: w, height: h } = e.image;
       const c = this.passCanvas(w, h);
@@ -277,18 +303,18 @@ export class TracedImagePanel implements TracedImageSection {
       e.dirty = [];
       this.ctx.drawImage(c.canvas, 0, 0, IMAGE_WIDTH, IMAGE_HEIGHT);
       this.onScreen = pic;
-      this.shownLog.push({ generation: pic.generation, pass: k, final: e.p.final, complete: pic.complete, width: w, height: h, at: performance.now() });
+      this.shownLog.push({ generation: pic.generation, pass: k, final: e.final, complete: pic.complete, width: w, height: h, at: performance.now() });
       if (this.shownLog.length > KEEP_SHOWN) this.shownLog.shift();
       if (!pic.complete) continue;
       this.pending.delete(k);
       r.firstShownMs ??= now;
-      if (e.p.final) r.fullShownMs ??= now;
+      if (e.final) r.fullShownMs ??= now;
       else this.tracer?.shown(pic.generation, k);
     }
-    const shown = this.onScreen?.generation === r.generation ? r.passes[this.onScreen.pass] : null;
-    const partial = [...this.pending.values()].find((e) => e.p.pass === this.onScreen?.pass && e.p.generation === this.onScreen?.generation);
+    const shown = this.onScreen?.generation === r.generation ? r.passes[this.onScreen.pass + r.offset] : null;
+    const partial = this.onScreen?.generation === r.generation ? this.pending.get(this.onScreen.pass) : undefined;
     if (r.fullShownMs !== null) this.status.textContent = `${IMAGE_WIDTH} × ${IMAGE_HEIGHT} in ${seconds(r.fullMs ?? now)} (${this.workers} worker${this.workers === 1 ? '' : 's'})`;
-    else if (shown && partial) this.status.textContent = `${shown.width} × ${shown.height}: ${Math.round((100 * partial.p.done) / partial.p.total)} %`;
+    else if (shown && partial) this.status.textContent = `${shown.width} × ${shown.height}: ${Math.round((100 * partial.done) / partial.total)} %`;
     else if (shown) this.status.textContent = `${shown.width} × ${shown.height} preview${shown.shadows ? '' : ', direct light'}`;
     this.meter.textContent = `${rate(r.raysPerSecond)} rays/s`;
   }

@@ -10,12 +10,13 @@ import type { PanelSection } from './panel-section';
 /** The companion's name (a demo asks for it with `panels: ['tracer']`). */
 export const TRACER_PANEL = 'tracer';
 
-/** One pass of a render: its image size and what it traces. */
+/** One pass of a render: its image size, what it traces, and whether it was traced on the page's own thread (the instant pass). */
 export interface TracePassInfo {
   readonly width: number;
   readonly height: number;
   readonly shadows: boolean;
   readonly depth: number;
+  readonly instant: boolean;
 }
 
 /** The timings of one render of the traced image, in ms from the state change that started it. */
@@ -40,7 +41,7 @@ export interface TraceTiming {
   readonly superseded: boolean;
 }
 
-/** A picture drawn: which render and pass, whether the pass was complete, its size, and when (performance.now()). */
+/** A picture drawn: which render and pass (−1: the instant pass), whether the pass was complete, its size, and when (performance.now()). */
 export interface ShownPass {
   readonly generation: number;
   readonly pass: number;

@@ -5,7 +5,7 @@
 // per worker; the cost model learns from bands and passes and guesses kinds it has not seen.
 import { describe, expect, it } from 'vitest';
 import {
-  BAND_MS, DEFAULT_OPTIONS, MAX_BANDS, INITIAL_COSTS, bandRows, costKey, msPerPixel, planPasses, predictPassMs, previewOptions,
+  BAND_MS, DEFAULT_OPTIONS, MAX_BANDS, planInstantPass, INITIAL_COSTS, bandRows, costKey, msPerPixel, planPasses, predictPassMs, previewOptions,
   recordBand, recordPass, scaledSize, type CostModel, type TraceOptions,
 } from '../../src/trace';
 
@@ -62,6 +62,26 @@ describe('planPasses', () => {
     expect(() => planPasses({ ...input, width: 0 })).toThrow(/width must be a positive integer/);
     expect(() => planPasses({ ...input, workers: 1.5 })).toThrow(/workers must be a positive integer/);
     expect(() => planPasses({ ...input, budgetMs: 0 })).toThrow(/budgetMs must be positive/);
+  });
+});
+
+describe('the instant pass (on the page’s own thread)', () => {
+  it('direct light at 80 × 60 or 64 × 48, whichever fits the budget; none on a slower thread', () => {
+    const input = { width: W, height: H, options: DEFAULT_OPTIONS, budgetMs: 0.5 };
+    expect(planInstantPass({ ...input, costs: costs(1e-4, 4e-4) })).toEqual({ width: 80, height: 60, options: PREVIEW, rows: 60, final: false });
+    expect(planInstantPass({ ...input, costs: costs(1e-4 * 1.5, 4e-4) })).toMatchObject({ width: 64, height: 48 });
+    expect(planInstantPass({ ...input, costs: costs(4e-4, 4e-4) })).toBeNull(); // a phone 4× slower: the workers only
+  });
+
+  it('the workers’ first pass is left out when it would be no larger than the instant one', () => {
+    const base = { width: W, height: H, options: DEFAULT_OPTIONS, workers: 2, budgetMs: 12 };
+    // Dear tracing: the workers could afford 80 × 60 only — the instant pass already drew that.
+    const dear = planPasses({ ...base, costs: costs(4e-3, 4e-2), above: 80 * 60 });
+    expect(dear[0].options).toEqual(DEFAULT_OPTIONS);
+    expect(dear[0].width * dear[0].height).toBeGreaterThan(80 * 60);
+    expect(dear.at(-1)!.final).toBe(true);
+    // Cheap tracing: the workers' first pass (480 × 360) is larger, so it stays.
+    expect(planPasses({ ...base, costs: costs(1e-4, 4e-4), above: 80 * 60 })[0]).toMatchObject({ width: 480, options: PREVIEW });
   });
 });
 

@@ -79,6 +79,26 @@ describe('createProgressiveTracer', () => {
   });
 });
 
+describe('the instant pass', () => {
+  it('is traced on this thread at a size that fits its budget, is what the renderer gives at that size, and learns its cost', () => {
+    const pool = createTracerPool({ workers: 1, createWorker: inProcessWorker });
+    const tracer = createProgressiveTracer(pool, { setTimeout: () => 0 });
+    const c = compileScene(DEFAULT_SCENE);
+    if (c.kind !== 'ok') throw new Error(c.message);
+    const shot = tracer.instant(c.value, DEFAULT_OPTIONS, 640, 480);
+    expect(shot).not.toBeNull();
+    const { width: w, height: h } = shot!.pass;
+    expect([w, h]).toEqual([80, 60]); // the first guess fits 80 × 60 in 0.5 ms
+    const rgba = new Uint8ClampedArray(4 * w * h);
+    renderRegion(c.value, previewOptions(DEFAULT_OPTIONS), w, h, 0, 0, w, h, rgba);
+    expect(shot!.image.data).toEqual(rgba);
+    expect(tracer.instantCosts.perPixel[costKey(previewOptions(DEFAULT_OPTIONS))]).toBeGreaterThan(0);
+    const none = createProgressiveTracer(pool, { instantBudgetMs: 0 });
+    expect(none.instant(c.value, DEFAULT_OPTIONS, 640, 480)).toBeNull();
+    pool.dispose();
+  });
+});
+
 describe('mayShow (what may replace the picture on screen)', () => {
   const pic = (generation: number, pass: number, complete = true): PassPicture => ({ generation, pass, complete });
   it('a newer scene only once its pass is complete; an older scene never', () => {
