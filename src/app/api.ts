@@ -17,7 +17,7 @@ import type { Drawable } from '../scene/drawables';
 import type { LabelOnScreen } from '../scene/view';
 import type { WorldOptions } from '../scene/world';
 import type { TaskInfoJSON, TaskResultJSON } from '../lib/types';
-import { TRACER_PANEL, type ShownPass, type TraceTiming } from '../ui/traced-image';
+import { TRACER_PANEL, type ShownPass, type TraceCosts, type TraceTiming } from '../ui/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from './lab';
 import { parsePersistKey } from './link-options';
 
@@ -172,10 +172,10 @@ export interface VectorLabApi {
     /**
      * The traced image's last renders (their passes; ms from the state change that started each
      * to its first picture and its full image, data in and frame drawn; rays, rays/s), the number
-     * of workers and the last pictures drawn (render, pass, complete); null until the ray
-     * tracer's panel has loaded.
+     * of workers, the last pictures drawn (render, pass, complete) and the measured costs per
+     * pixel; null until the ray tracer's panel has loaded.
      */
-    tracer(): { renders: TraceTiming[]; workers: number; shown: ShownPass[] } | null;
+    tracer(): { renders: TraceTiming[]; workers: number; shown: ShownPass[]; costs: TraceCosts | null } | null;
   };
 }
 

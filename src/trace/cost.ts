@@ -57,13 +57,17 @@ export function msPerPixel(model: CostModel, options: TraceOptions): number {
   return (v * rays) / guessRaysPerPixel({ shadows: k[0] === 's', depth: Number(k.slice(1)), offsetOrigins: true });
 }
 
-/** The model after a band of `pixels` pixels of kind `options` took `ms` in a worker. */
-export function recordBand(model: CostModel, options: TraceOptions, pixels: number, ms: number): CostModel {
+/**
+ * The model after a band of `pixels` pixels of kind `options` took `ms` in a worker. With
+ * `fastDown` a cheaper sample replaces the figure at once (a cost that was high while the JIT had
+ * not yet optimized the tracer should not linger), a dearer one is averaged in as usual.
+ */
+export function recordBand(model: CostModel, options: TraceOptions, pixels: number, ms: number, fastDown = false): CostModel {
   if (!(pixels > 0) || !(ms >= 0) || !Number.isFinite(ms)) return model;
   const key = costKey(options);
   const sample = ms / pixels;
   const old = model.perPixel[key];
-  const next = old === undefined ? sample : old + WEIGHT * (sample - old);
+  const next = old === undefined || (fastDown && sample < old) ? sample : old + WEIGHT * (sample - old);
   return { ...model, perPixel: { ...model.perPixel, [key]: next } };
 }
 

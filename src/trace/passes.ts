@@ -43,6 +43,8 @@ export interface InstantInput {
   /** ms per pixel on this thread (one thread: no overhead, no sharing). */
   readonly costs: CostModel;
   readonly budgetMs: number;
+  /** The smallest size, whatever it costs (a probe that measures the cost again). */
+  readonly smallest?: boolean;
 }
 
 /** The reductions of the full image the passes may use (640 × 480 → 480 × 360, 400 × 300, 320 × 240, … 80 × 60). */
@@ -95,7 +97,7 @@ export function bandRows(width: number, height: number, options: TraceOptions, c
 export function planInstantPass(input: InstantInput): PassSpec | null {
   const { width, height, options, costs, budgetMs } = input;
   const preview = previewOptions(options);
-  for (const scale of INSTANT_SCALES) {
+  for (const scale of input.smallest ? INSTANT_SCALES.slice(-1) : INSTANT_SCALES) {
     const s = scaledSize(width, height, scale);
     if (s.width * s.height * msPerPixel(costs, preview) <= budgetMs) return { ...s, options: preview, rows: s.height, final: false };
   }

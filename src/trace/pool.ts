@@ -1,10 +1,11 @@
 /**
  * The tracer pool: progressive rendering off the main thread. A render is a list of passes
  * (passes.ts plans them: a quick low-resolution one first, the full image last), each split into
- * bands of rows; idle workers take the next band, one at a time, so a worker is never more than
- * one band away from new work. A new render supersedes the running one: its generation number
- * makes the old bands stale (a worker still tracing one finishes that band only — bands are
- * small — and its result is dropped when it arrives), its queue is cleared, and its promise
+ * bands of rows; each worker holds {@link DEPTH} bands, the next sent before the last is back, so
+ * a worker never waits for a busy page to read its answer. A new render supersedes the running
+ * one: its generation number makes the old bands stale — the pool tells the workers (`cancel`),
+ * a worker drops the stale bands it holds and finishes only the one in hand (bands are small),
+ * and a stale result is dropped when it arrives — its queue is cleared, and its promise
  * resolves with null. A gated render holds each later pass until {@link TracerPool.proceed}
  * (the page calls it once the previous pass is on screen, so the workers do not take the cores
  * from the frame that shows it). Progress reports carry the pass's image so far, the band just
@@ -13,13 +14,13 @@
  * Workers are created by `createWorker` (default: the module worker worker.ts, bundled by vite
  * as is); tests inject {@link inProcessWorker}, which runs the worker's handler in-process.
  */
-import { createTileHandler, type TileRequest, type WorkerResponse } from './protocol';
+import { createTileHandler, createTileQueue, type TileRequest, type WorkerRequest, type WorkerResponse } from './protocol';
 import type { PassSpec } from './passes';
 import type { TracedImage, TraceOptions, TraceScene } from './types';
 
 /** What the pool needs of a worker (a Web Worker has it). */
 export interface WorkerLike {
-  postMessage(message: TileRequest): void;
+  postMessage(message: WorkerRequest): void;
   onmessage: ((event: { data: WorkerResponse }) => void) | null;
   terminate(): void;
 }
@@ -96,6 +97,9 @@ export interface TracerPool {
   dispose(): void;
 }
 
+/** Bands a worker holds at once: the one it traces and the next. */
+export const DEPTH = 2;
+
 /** The default number of workers: the machine's hardware threads, 1 … 8. */
 export function defaultWorkerCount(): number {
   const hc = (globalThis as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency;
@@ -112,17 +116,12 @@ function moduleWorker(): WorkerLike {
  * (as a worker would answer later): for tests, and for pages without module workers.
  */
 export function inProcessWorker(): WorkerLike {
-  const handle = createTileHandler();
   let alive = true;
+  const later = (f: () => void) => setTimeout(() => { if (alive) f(); }, 0);
+  const feed = createTileQueue(createTileHandler(), (response) => later(() => w.onmessage?.({ data: response })), later);
   const w: WorkerLike = {
     onmessage: null,
-    postMessage(message) {
-      setTimeout(() => {
-        if (!alive) return;
-        const { response } = handle(message);
-        w.onmessage?.({ data: response });
-      }, 0);
-    },
+    postMessage(message) { later(() => feed(message)); },
     terminate() { alive = false; },
   };
   return w;
@@ -190,17 +189,23 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
   const listeners = new Set<(p: TraceProgress) => void>();
   let generation = 0;
   let job: Job | null = null;
-  const idle: WorkerLike[] = [];
   const workers: WorkerLike[] = [];
+  /** Bands of the current render each worker holds. */
+  const held = new Map<WorkerLike, number>();
 
   const now = () => (globalThis.performance ?? Date).now();
 
+  /** Sends the next bands to the workers holding fewest, up to DEPTH each. */
   function feed(): void {
-    while (job && job.queue.length > 0 && idle.length > 0) {
+    while (job && job.queue.length > 0) {
+      let w: WorkerLike | null = null;
+      for (const x of workers) if ((held.get(x) ?? 0) < DEPTH && (w === null || held.get(x)! < held.get(w)!)) w = x;
+      if (!w) return;
       const tile = job.queue.shift()!;
       const pass = job.passes[tile.pass];
       if (Number.isNaN(pass.started)) pass.started = now();
-      idle.pop()!.postMessage(tile);
+      held.set(w, held.get(w)! + 1);
+      w.postMessage(tile);
     }
   }
 
@@ -225,9 +230,10 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
   }
 
   function onResponse(worker: WorkerLike, msg: WorkerResponse): void {
-    idle.push(worker);
     const j = job;
     if (!j || msg.generation !== j.generation) { feed(); return; } // stale: a newer render runs
+    held.set(worker, Math.max(0, (held.get(worker) ?? 0) - 1));
+    if (msg.type === 'dropped') { feed(); return; }
     if (msg.type === 'error') {
       job = null;
       j.reject(new Error(`tracer worker: ${msg.message}`));
@@ -264,13 +270,16 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
     const w = create();
     w.onmessage = (e) => onResponse(w, e.data);
     workers.push(w);
-    idle.push(w);
+    held.set(w, 0);
   }
 
   function cancel(): void {
     const j = job;
+    if (!j) return;
     job = null;
-    j?.resolve(null);
+    // The workers drop what they hold of it (the next render's generation is the next number).
+    for (const w of workers) w.postMessage({ type: 'cancel', generation: j.generation + 1 });
+    j.resolve(null);
   }
 
   return {
@@ -284,6 +293,9 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
       const specs = request.passes ?? defaultPasses(request, bandRows, coarse);
       checkPasses(request, specs);
       cancel();
+      // The new render's bands go to the workers at once: they come after the stale ones, which
+      // a worker drops on reading them, so it takes them up as soon as the band in hand is done.
+      for (const w of workers) held.set(w, 0);
       return new Promise<TracedImage | null>((resolve, reject) => {
         const passes: Pass[] = specs.map((spec) => ({
           spec, data: null, withIds: spec.final && !!request.ids, total: Math.ceil(spec.height / spec.rows), done: 0, started: NaN, traced: 0,
@@ -310,7 +322,7 @@ export function createTracerPool(options: TracerPoolOptions = {}): TracerPool {
       cancel();
       for (const w of workers) w.terminate();
       workers.length = 0;
-      idle.length = 0;
+      held.clear();
     },
   };
 }

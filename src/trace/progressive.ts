@@ -14,8 +14,8 @@
  * {@link INSTANT_BUDGET_MS} on this thread (its own cost model), so a slow device skips it.
  */
 import type { CompiledScene } from './compile';
-import { INITIAL_COSTS, recordBand, recordPass, type CostModel } from './cost';
-import { planInstantPass, planPasses, type PassSpec } from './passes';
+import { costKey, INITIAL_COSTS, recordBand, recordPass, type CostModel } from './cost';
+import { planInstantPass, planPasses, previewOptions, type PassSpec } from './passes';
 import type { TracerPool, TraceProgress } from './pool';
 import { RenderBuffers, renderRegion } from './render';
 import type { TracedImage, TraceOptions, TraceScene } from './types';
@@ -29,12 +29,26 @@ export const GATE_TIMEOUT_MS = 250;
 /** The instant pass's budget on the page's own thread (ms): a small part of a frame's 8 ms. */
 export const INSTANT_BUDGET_MS = 0.5;
 
+/**
+ * After this many renders without an instant pass, one is traced anyway at the smallest size,
+ * so its cost model learns again (a busy moment passes): otherwise one slow measurement would
+ * rule it out for good.
+ */
+export const INSTANT_PROBE_EVERY = 10;
+
 export interface ProgressiveTracer {
   /**
    * Traces the instant pass of a scene on this thread, when one fits in the budget: its image
-   * and pass, else null. Call it before {@link render}, which then plans the workers' passes above it.
+   * and pass, else null (also before a {@link probe} has measured this thread). Call it before
+   * {@link render}, which then plans the workers' passes above it.
    */
   instant(compiled: CompiledScene, options: TraceOptions, width: number, height: number): { readonly image: TracedImage; readonly pass: PassSpec } | null;
+  /**
+   * Until this thread's cost is measured and an instant pass fits in its budget, traces one at
+   * the smallest size to measure it (for an idle moment: the first ones run before the JIT has
+   * optimized the tracer on this thread); true when it did.
+   */
+  probe(compiled: CompiledScene, options: TraceOptions, width: number, height: number): boolean;
   /** Starts the passes of a new scene (superseding the running render): the full image, or null when superseded. */
   render(scene: TraceScene, options: TraceOptions, width: number, height: number): Promise<TracedImage | null>;
   /** The plan of the render last started (empty before any). */
@@ -66,8 +80,18 @@ export function createProgressiveTracer(pool: TracerPool, options: ProgressiveOp
   let plan: readonly PassSpec[] = [];
   /** Pixels of the instant pass drawn for the next render (0: none). */
   let above = 0;
+  /** Renders since the last instant pass. */
+  let skipped = 0;
   const buffers = new RenderBuffers();
   const now = () => (globalThis.performance ?? Date).now();
+  /** Traces a pass on this thread, and learns what it cost. */
+  const traceHere = (compiled: CompiledScene, pass: PassSpec): Uint8ClampedArray => {
+    const data = new Uint8ClampedArray(4 * pass.width * pass.height);
+    const t0 = now();
+    renderRegion(compiled, pass.options, pass.width, pass.height, 0, 0, pass.width, pass.height, data, undefined, buffers);
+    instantCosts = recordBand(instantCosts, pass.options, pass.width * pass.height, now() - t0, true);
+    return data;
+  };
 
   pool.onProgress((p: TraceProgress) => {
     costs = recordBand(costs, p.options, p.band.h * p.image.width, p.band.ms);
@@ -79,15 +103,20 @@ export function createProgressiveTracer(pool: TracerPool, options: ProgressiveOp
   return {
     instant(compiled, opts, width, height) {
       above = 0;
-      if (!(instantBudgetMs > 0)) return null;
-      const pass = planInstantPass({ width, height, options: opts, costs: instantCosts, budgetMs: instantBudgetMs });
+      // Never traced here yet: the first call would run unoptimized code inside a frame (probe() first).
+      if (!(instantBudgetMs > 0) || instantCosts.perPixel[costKey(previewOptions(opts))] === undefined) return null;
+      const planned = planInstantPass({ width, height, options: opts, costs: instantCosts, budgetMs: instantBudgetMs });
+      const pass = planned ?? (++skipped >= INSTANT_PROBE_EVERY ? planInstantPass({ width, height, options: opts, costs: instantCosts, budgetMs: Infinity, smallest: true }) : null);
       if (!pass) return null;
-      const data = new Uint8ClampedArray(4 * pass.width * pass.height);
-      const t0 = now();
-      renderRegion(compiled, pass.options, pass.width, pass.height, 0, 0, pass.width, pass.height, data, undefined, buffers);
-      instantCosts = recordBand(instantCosts, pass.options, pass.width * pass.height, now() - t0);
+      skipped = 0;
       above = pass.width * pass.height;
-      return { image: { width: pass.width, height: pass.height, data }, pass };
+      return { image: { width: pass.width, height: pass.height, data: traceHere(compiled, pass) }, pass };
+    },
+    probe(compiled, opts, width, height) {
+      const measured = instantCosts.perPixel[costKey(previewOptions(opts))] !== undefined;
+      if (!(instantBudgetMs > 0) || (measured && planInstantPass({ width, height, options: opts, costs: instantCosts, budgetMs: instantBudgetMs }))) return false;
+      traceHere(compiled, planInstantPass({ width, height, options: opts, costs: instantCosts, budgetMs: Infinity, smallest: true })!);
+      return true;
     },
     render(scene, opts, width, height) {
       plan = planPasses({ width, height, options: opts, costs, workers: pool.workerCount, budgetMs, above });

@@ -1,7 +1,12 @@
 /**
- * The messages between the tracer pool (pool.ts) and its workers (worker.ts), and the handler
- * that answers them — plain functions, so that a test (or a page without workers) can run the
- * worker's side in-process.
+ * The messages between the tracer pool (pool.ts) and its workers (worker.ts), the handler that
+ * traces a tile, and the worker's queue — plain functions, so that a test (or a page without
+ * workers) can run the worker's side in-process.
+ *
+ * A worker holds up to two tiles (the pool sends the next before the last is back, so the worker
+ * never waits for a busy page to read its answer), traces them one per task, and between two
+ * tiles drops every tile older than the newest generation it has heard of — a new render's tile
+ * or a `cancel` — answering `dropped` for each, so a stale job stops after the tile in hand.
  */
 import { compileScene, type CompiledScene } from './compile';
 import { RenderBuffers, renderRegion } from './render';
@@ -26,6 +31,14 @@ export interface TileRequest {
   /** Also return which object each pixel sees. */
   readonly ids: boolean;
 }
+
+/** Drop every tile older than `generation` (a newer render started). */
+export interface CancelRequest {
+  readonly type: 'cancel';
+  readonly generation: number;
+}
+
+export type WorkerRequest = TileRequest | CancelRequest;
 
 export interface TileResponse {
   readonly type: 'tile';
@@ -52,7 +65,15 @@ export interface ErrorResponse {
   readonly message: string;
 }
 
-export type WorkerResponse = TileResponse | ErrorResponse;
+/** A tile the worker dropped untraced (a newer generation came first). */
+export interface DroppedResponse {
+  readonly type: 'dropped';
+  readonly generation: number;
+  readonly pass: number;
+  readonly tile: number;
+}
+
+export type WorkerResponse = TileResponse | ErrorResponse | DroppedResponse;
 
 const now = (): number => (globalThis.performance ?? Date).now();
 
@@ -80,5 +101,44 @@ export function createTileHandler(): (request: TileRequest) => { response: Worke
     } catch (e) {
       return { response: { type: 'error', generation: req.generation, pass: req.pass, tile: req.tile, message: e instanceof Error ? e.message : String(e) }, transfer: [] };
     }
+  };
+}
+
+/**
+ * A worker's queue (see the module comment): feed it every request; it traces the tiles with
+ * `handle`, one per call of `later` (a new task: what came in meanwhile is read first), and
+ * posts every answer with `post`.
+ */
+export function createTileQueue(
+  handle: (request: TileRequest) => { response: WorkerResponse; transfer: ArrayBuffer[] },
+  post: (response: WorkerResponse, transfer: ArrayBuffer[]) => void,
+  later: (f: () => void) => void,
+): (request: WorkerRequest) => void {
+  const queue: TileRequest[] = [];
+  let newest = 0;
+  let scheduled = false;
+  const drop = (t: TileRequest) => post({ type: 'dropped', generation: t.generation, pass: t.pass, tile: t.tile }, []);
+  const run = () => {
+    scheduled = false;
+    const tile = queue.shift();
+    if (!tile) return;
+    const { response, transfer } = handle(tile);
+    post(response, transfer);
+    schedule();
+  };
+  const schedule = () => {
+    if (scheduled || queue.length === 0) return;
+    scheduled = true;
+    later(run);
+  };
+  return (request) => {
+    if (request.generation > newest) {
+      newest = request.generation;
+      for (const t of queue.splice(0)) drop(t);
+    }
+    if (request.type === 'cancel') return;
+    if (request.generation < newest) return drop(request);
+    queue.push(request);
+    schedule();
   };
 }

@@ -21,13 +21,15 @@ import {
 import { el } from './dom';
 import { canvasToPng } from './export';
 import type { PanelContext, PanelFactory, PanelUpdate } from './panel-section';
-import type { ShownPass, TracedImageSection, TraceTiming } from './traced-image';
+import type { ShownPass, TraceCosts, TracedImageSection, TraceTiming } from './traced-image';
 import './traced-image.css';
 
 /** Timings kept. */
 const KEEP = 100;
 /** Pictures drawn kept (for the check that a stale pass never replaces a newer one). */
 const KEEP_SHOWN = 400;
+/** Idle probes of this thread's tracing cost at most (see ProgressiveTracer.probe). */
+const MAX_PROBES = 12;
 
 /** A pass with bands in that are not all drawn yet (the instant pass is pass −1, the workers' passes 0, 1, …). */
 interface PendingPass {
@@ -100,6 +102,9 @@ export class TracedImagePanel implements TracedImageSection {
   /** What is on screen, and the log of what was drawn. */
   private onScreen: PassPicture | null = null;
   private readonly shownLog: ShownPass[] = [];
+  /** The scene last traced, for the idle probes; and how many were made. */
+  private traced: { compiled: NonNullable<RayTracerResult['compiled']>; options: RayTracerResult['options'] } | null = null;
+  private probes = 0;
   private frame = 0;
   private pixel: readonly [number, number] = [0, 0];
   private step = 0;
@@ -189,12 +194,13 @@ export class TracedImagePanel implements TracedImageSection {
     return canvasToPng(c);
   }
 
-  timings(): { renders: TraceTiming[]; workers: number; shown: ShownPass[] } {
+  timings(): { renders: TraceTiming[]; workers: number; shown: ShownPass[]; costs: TraceCosts | null } {
     const renders = this.history.map((r) => ({
       startedAt: r.start, generation: r.generation, passes: r.passes, firstPass: r.passes[0] ?? null, firstMs: r.firstMs, firstShownMs: r.firstShownMs,
       fullMs: r.fullMs, fullShownMs: r.fullShownMs, rays: r.rays, raysPerSecond: r.raysPerSecond, superseded: r.superseded,
     }));
-    return { renders, workers: this.workers, shown: [...this.shownLog] };
+    const costs = this.tracer ? { workers: this.tracer.costs, instant: this.tracer.instantCosts } : null;
+    return { renders, workers: this.workers, shown: [...this.shownLog], costs };
   }
 
   // ------------------------------------------------------------ rendering
@@ -218,6 +224,7 @@ export class TracedImagePanel implements TracedImageSection {
     const start = performance.now();
     // A tiny picture traced here, now, is in the frame that shows the scene moved (progressive.ts).
     const instant = r.compiled ? tracer.instant(r.compiled, r.options, IMAGE_WIDTH, IMAGE_HEIGHT) : null;
+    this.traced = r.compiled ? { compiled: r.compiled, options: r.options } : null;
     const done = tracer.render(r.scene, r.options, IMAGE_WIDTH, IMAGE_HEIGHT);
     const info = (p: { width: number; height: number; options: { shadows: boolean; depth: number } }, onThread: boolean) =>
       ({ width: p.width, height: p.height, shadows: p.options.shadows, depth: p.options.depth, instant: onThread });
@@ -308,8 +315,10 @@ export class TracedImagePanel implements TracedImageSection {
       if (!pic.complete) continue;
       this.pending.delete(k);
       r.firstShownMs ??= now;
-      if (e.final) r.fullShownMs ??= now;
-      else this.tracer?.shown(pic.generation, k);
+      if (e.final) {
+        r.fullShownMs ??= now;
+        this.probeWhenIdle();
+      } else this.tracer?.shown(pic.generation, k);
     }
     const shown = this.onScreen?.generation === r.generation ? r.passes[this.onScreen.pass + r.offset] : null;
     const partial = this.onScreen?.generation === r.generation ? this.pending.get(this.onScreen.pass) : undefined;
@@ -317,6 +326,16 @@ export class TracedImagePanel implements TracedImageSection {
     else if (shown && partial) this.status.textContent = `${shown.width} × ${shown.height}: ${Math.round((100 * partial.done) / partial.total)} %`;
     else if (shown) this.status.textContent = `${shown.width} × ${shown.height} preview${shown.shadows ? '' : ', direct light'}`;
     this.meter.textContent = `${rate(r.raysPerSecond)} rays/s`;
+  }
+
+  /** Once the full image is up: measures the instant pass's cost on this thread at an idle moment, until it fits (progressive.ts). */
+  private probeWhenIdle(): void {
+    if (this.probes >= MAX_PROBES) return;
+    const idle = (globalThis as { requestIdleCallback?: (f: () => void) => number }).requestIdleCallback ?? ((f: () => void) => setTimeout(f, 100));
+    idle(() => {
+      const t = this.traced;
+      if (t && !this.disposed && this.tracer?.probe(t.compiled, t.options, IMAGE_WIDTH, IMAGE_HEIGHT)) this.probes++;
+    });
   }
 
   private none(text: string): void {

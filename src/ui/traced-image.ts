@@ -4,7 +4,7 @@
  * PNG, and its render timings. Types and tiny helpers only, so that src/app (the API, Share &
  * export) can use the panel without loading it, the tracer pool or the workers up front.
  */
-import type { TracedImage } from '../trace';
+import type { CostModel, TracedImage } from '../trace';
 import type { PanelSection } from './panel-section';
 
 /** The companion's name (a demo asks for it with `panels: ['tracer']`). */
@@ -52,6 +52,12 @@ export interface ShownPass {
   readonly at: number;
 }
 
+/** What tracing costs as the tracer measured it: ms per pixel of each pass kind in a worker, and on the page's own thread (the instant pass). */
+export interface TraceCosts {
+  readonly workers: CostModel;
+  readonly instant: CostModel;
+}
+
 /** The traced-image companion, as the shell sees it. */
 export interface TracedImageSection extends PanelSection {
   readonly kind: 'traced-image';
@@ -59,8 +65,8 @@ export interface TracedImageSection extends PanelSection {
   image(): Promise<TracedImage>;
   /** That image as a PNG. */
   png(): Promise<Blob | null>;
-  /** The last renders' timings, oldest first (at most 100), the number of workers, and the last pictures drawn (at most 400). */
-  timings(): { readonly renders: readonly TraceTiming[]; readonly workers: number; readonly shown: readonly ShownPass[] };
+  /** The last renders' timings, oldest first (at most 100), the number of workers, the last pictures drawn (at most 400), and the measured costs. */
+  timings(): { readonly renders: readonly TraceTiming[]; readonly workers: number; readonly shown: readonly ShownPass[]; readonly costs: TraceCosts | null };
 }
 
 /** True for the traced-image companion. */

@@ -71,6 +71,7 @@ describe('the instant pass (on the page’s own thread)', () => {
     expect(planInstantPass({ ...input, costs: costs(1e-4, 4e-4) })).toEqual({ width: 80, height: 60, options: PREVIEW, rows: 60, final: false });
     expect(planInstantPass({ ...input, costs: costs(1e-4 * 1.5, 4e-4) })).toMatchObject({ width: 64, height: 48 });
     expect(planInstantPass({ ...input, costs: costs(4e-4, 4e-4) })).toBeNull(); // a phone 4× slower: the workers only
+    expect(planInstantPass({ ...input, costs: costs(4e-4, 4e-4), budgetMs: Infinity, smallest: true })).toMatchObject({ width: 64, height: 48 }); // a probe
   });
 
   it('the workers’ first pass is left out when it would be no larger than the instant one', () => {

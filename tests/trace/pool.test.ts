@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   DEFAULT_OPTIONS, DEFAULT_SCENE, compileScene, createTracerPool, inProcessWorker, renderRegion,
-  type PassSpec, type TraceOptions, type TraceProgress, type TraceScene, type WorkerLike,
+  DEPTH, type PassSpec, type TraceOptions, type TraceProgress, type TraceScene, type WorkerLike, type WorkerRequest,
 } from '../../src/trace';
 
 const W = 40, H = 30;
@@ -102,7 +102,9 @@ describe('createTracerPool with in-process workers', () => {
     pool.onProgress((p) => seen.push(p));
     const done = pool.render({ scene: DEFAULT_SCENE, options: DEFAULT_OPTIONS, width: W, height: H, passes: PLAN, gated: true });
     const gen = pool.generation;
-    const settle = () => new Promise((r) => setTimeout(r, 30));
+    const until = async (ok: () => boolean) => { for (let i = 0; i < 500 && !ok(); i++) await new Promise((r) => setTimeout(r, 5)); };
+    const settle = () => new Promise((r) => setTimeout(r, 60));
+    await until(() => seen.length === 3);
     await settle();
     expect(seen.map((p) => p.pass)).toEqual([0, 0, 0]);
     pool.proceed(gen - 1, 0); // an older render's
@@ -110,6 +112,7 @@ describe('createTracerPool with in-process workers', () => {
     await settle();
     expect(seen.length).toBe(3);
     pool.proceed(gen, 0);
+    await until(() => seen.filter((p) => p.pass === 1).length === 4);
     await settle();
     expect(seen.filter((p) => p.pass === 1).length).toBe(4);
     expect(seen.some((p) => p.pass === 2)).toBe(false);
@@ -118,33 +121,32 @@ describe('createTracerPool with in-process workers', () => {
     pool.dispose();
   });
 
-  it('a band a worker was tracing when a new render started is dropped; the workers go on with the new one', async () => {
-    // Workers that answer only when told: the first render's bands are all in flight when the second starts.
+  it('a worker holds at most DEPTH bands; a new render cancels the stale ones and goes to the workers at once', async () => {
+    // Workers that read their messages only when told: the first render's bands are all in flight when the second starts.
     const held: (() => void)[] = [];
+    const sent: WorkerRequest[][] = [];
     const slow = (): WorkerLike => {
       const w = inProcessWorker();
       const post = w.postMessage.bind(w);
-      w.postMessage = (m) => { held.push(() => post(m)); };
+      const mine: WorkerRequest[] = [];
+      sent.push(mine);
+      w.postMessage = (m) => { mine.push(m); held.push(() => post(m)); };
       return w;
     };
     const pool = createTracerPool({ workers: 2, createWorker: slow });
     const seen: TraceProgress[] = [];
     pool.onProgress((p) => seen.push(p));
     const first = pool.render({ scene: DEFAULT_SCENE, options: DEFAULT_OPTIONS, width: W, height: H, passes: PLAN });
-    expect(held.length).toBe(2); // one band per worker, no more
+    expect(sent.map((m) => m.length)).toEqual([DEPTH, 1]); // pass 0 has 3 bands: 2 + 1, no more than DEPTH each
     const second = pool.render({ scene: moved, options: DEFAULT_OPTIONS, width: W, height: H, passes: PLAN });
-    expect(held.length).toBe(2); // both workers are still busy with the stale bands
-    const release = async () => {
-      while (held.length) {
-        held.shift()!();
-        await new Promise((r) => setTimeout(r, 0));
-      }
-    };
-    const pump = setInterval(() => void release(), 1);
+    // Each worker is told to drop the stale bands, and gets the new render's first bands at once.
+    for (const m of sent) expect(m.find((x) => x.type === 'cancel')).toEqual({ type: 'cancel', generation: 2 });
+    expect(sent.flat().filter((x) => x.type === 'tile' && x.generation === 2).length).toBe(3);
+    const pump = setInterval(() => { while (held.length) held.shift()!(); }, 1);
     expect(await first).toBeNull();
     expect((await second)!.data).toEqual(direct(moved));
     clearInterval(pump);
-    expect(new Set(seen.map((p) => p.generation))).toEqual(new Set([pool.generation]));
+    expect(new Set(seen.map((p) => p.generation))).toEqual(new Set([2]));
     pool.dispose();
   });
 

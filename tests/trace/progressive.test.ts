@@ -7,7 +7,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   DEFAULT_OPTIONS, DEFAULT_SCENE, compileScene, costKey, createProgressiveTracer, createTracerPool, inProcessWorker, mayShow,
-  previewOptions, renderRegion, type PassPicture, type TraceProgress, type TraceScene,
+  INSTANT_PROBE_EVERY, previewOptions, renderRegion, type PassPicture, type TraceProgress, type TraceScene,
 } from '../../src/trace';
 
 const W = 64, H = 48;
@@ -82,19 +82,29 @@ describe('createProgressiveTracer', () => {
 describe('the instant pass', () => {
   it('is traced on this thread at a size that fits its budget, is what the renderer gives at that size, and learns its cost', () => {
     const pool = createTracerPool({ workers: 1, createWorker: inProcessWorker });
-    const tracer = createProgressiveTracer(pool, { setTimeout: () => 0 });
+    // A budget any machine meets (what the page's budget allows depends on the machine: not tested here).
+    const tracer = createProgressiveTracer(pool, { setTimeout: () => 0, instantBudgetMs: 1000 });
     const c = compileScene(DEFAULT_SCENE);
     if (c.kind !== 'ok') throw new Error(c.message);
+    expect(tracer.instant(c.value, DEFAULT_OPTIONS, 640, 480), 'not before a probe measured this thread').toBeNull();
+    expect(tracer.probe(c.value, DEFAULT_OPTIONS, 640, 480)).toBe(true);
+    expect(tracer.probe(c.value, DEFAULT_OPTIONS, 640, 480), 'no probe once an instant pass fits').toBe(false);
     const shot = tracer.instant(c.value, DEFAULT_OPTIONS, 640, 480);
     expect(shot).not.toBeNull();
     const { width: w, height: h } = shot!.pass;
-    expect([w, h]).toEqual([80, 60]); // the first guess fits 80 × 60 in 0.5 ms
+    expect([w, h]).toEqual([80, 60]);
     const rgba = new Uint8ClampedArray(4 * w * h);
     renderRegion(c.value, previewOptions(DEFAULT_OPTIONS), w, h, 0, 0, w, h, rgba);
     expect(shot!.image.data).toEqual(rgba);
     expect(tracer.instantCosts.perPixel[costKey(previewOptions(DEFAULT_OPTIONS))]).toBeGreaterThan(0);
     const none = createProgressiveTracer(pool, { instantBudgetMs: 0 });
     expect(none.instant(c.value, DEFAULT_OPTIONS, 640, 480)).toBeNull();
+    // A budget nothing fits in: no instant pass, but every INSTANT_PROBE_EVERY-th render a probe at the smallest size.
+    const tight = createProgressiveTracer(pool, { instantBudgetMs: 1e-9 });
+    expect(tight.probe(c.value, DEFAULT_OPTIONS, 640, 480)).toBe(true);
+    const shots = Array.from({ length: 2 * INSTANT_PROBE_EVERY }, () => tight.instant(c.value, DEFAULT_OPTIONS, 640, 480));
+    expect(shots.map((x, i) => (x ? i : -1)).filter((i) => i >= 0)).toEqual([INSTANT_PROBE_EVERY - 1, 2 * INSTANT_PROBE_EVERY - 1]);
+    expect(shots[INSTANT_PROBE_EVERY - 1]!.pass).toMatchObject({ width: 64, height: 48 });
     pool.dispose();
   });
 });
