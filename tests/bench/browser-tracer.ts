@@ -48,6 +48,10 @@ export interface TracerBrowserFigures extends BenchFigures {
   readonly dragFirstPictureMedianMs: number;
   readonly dragFirstPictureP95Ms: number;
   readonly dragFirstPictureMaxMs: number;
+  /** Of the first picture's time: from the move to the update that starts the render (the page's input latency), and from there to the picture drawn (the tracer's part). */
+  readonly dragInputLagMedianMs: number;
+  readonly dragUpdateToFirstPictureMedianMs: number;
+  readonly dragUpdateToFirstPictureP95Ms: number;
   readonly fullImageMedianMs: number;
   readonly fullImageMaxMs: number;
   readonly raysPerSecond: number;
@@ -105,7 +109,7 @@ async function settled(page: Page): Promise<void> {
 }
 
 /** One drag (down, one move of `dx` px, up), then the full image: ms from the move to the first picture and the full one. */
-async function oneDrag(page: Page, dx: number): Promise<{ first: number; full: number; raysPerSecond: number; firstPass: string }> {
+async function oneDrag(page: Page, dx: number): Promise<{ first: number; lag: number; full: number; raysPerSecond: number; firstPass: string }> {
   const h = await handle(page);
   await page.mouse.move(h.x, h.y);
   await page.mouse.down();
@@ -120,7 +124,7 @@ async function oneDrag(page: Page, dx: number): Promise<{ first: number; full: n
   const shown = firstShown(r);
   if (shown === null || r.fullShownMs === null || move === undefined) throw new Error('bench tracer: a render was not shown');
   const lag = r.startedAt - move; // from the pointer event to the render's start (the demo's update)
-  return { first: lag + shown, full: lag + r.fullShownMs, raysPerSecond: r.raysPerSecond, firstPass: r.firstPass ? `${r.firstPass.width} × ${r.firstPass.height}` : '320 × 240' };
+  return { first: lag + shown, lag, full: lag + r.fullShownMs, raysPerSecond: r.raysPerSecond, firstPass: r.firstPass ? `${r.firstPass.width} × ${r.firstPass.height}` : '320 × 240' };
 }
 
 /** Opens the demo, waits for its image, and warms up (the workers' JIT tiers, the first frames, the cost model), unrecorded. */
@@ -186,6 +190,9 @@ export async function measureTracerPages(pages: readonly Page[], labels: readonl
       dragFirstPictureMedianMs: r1(median(first)),
       dragFirstPictureP95Ms: r1(q(first, 0.95)),
       dragFirstPictureMaxMs: r1(Math.max(...first)),
+      dragInputLagMedianMs: r1(median(drags[k].map((d) => d.lag))),
+      dragUpdateToFirstPictureMedianMs: r1(median(drags[k].map((d) => d.first - d.lag))),
+      dragUpdateToFirstPictureP95Ms: r1(q(drags[k].map((d) => d.first - d.lag), 0.95)),
       fullImageMedianMs: r1(median(full)),
       fullImageMaxMs: r1(Math.max(...full)),
       raysPerSecond: Math.round(median(drags[k].map((d) => d.raysPerSecond))),
@@ -205,6 +212,7 @@ export async function measureTracerPages(pages: readonly Page[], labels: readonl
     rows.push(
       [`${tag}drag → first picture drawn (ms; ${passes})`, f.dragFirstPictureMedianMs.toFixed(1), f.dragFirstPictureP95Ms.toFixed(1), Math.min(...first).toFixed(1), f.dragFirstPictureMaxMs.toFixed(1),
         `median ≤ ${FIRST_PICTURE_GOAL_MS}: ${verdict(f.dragFirstPictureMedianMs, FIRST_PICTURE_GOAL_MS)}; p95 ≤ ${FIRST_PICTURE_P95_GOAL_MS}: ${verdict(f.dragFirstPictureP95Ms, FIRST_PICTURE_P95_GOAL_MS)}`],
+      [`${tag}  of which: move → update (input latency); update → first picture`, `${f.dragInputLagMedianMs} ; ${f.dragUpdateToFirstPictureMedianMs}`, `— ; ${f.dragUpdateToFirstPictureP95Ms}`, '', '', ''],
       [`${tag}drag → full 640 × 480 image drawn (ms)`, f.fullImageMedianMs.toFixed(1), q(full, 0.95).toFixed(1), Math.min(...full).toFixed(1), f.fullImageMaxMs.toFixed(1), `median ≤ ${FULL_GOAL_MS}: ${verdict(f.fullImageMedianMs, FULL_GOAL_MS)}`],
       [`${tag}continuous drag: states with a picture; picture age (ms)`, `${f.liveStatesShown} / ${f.liveStates}`, `${f.livePictureAgeMedianMs} / ${f.livePictureAgeP95Ms}`, '', '', `longest handler ${f.liveHandlerMaxMs} ms`],
     );
