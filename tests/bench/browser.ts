@@ -572,7 +572,7 @@ export const browserSection: BenchSection = {
       console.log('\nmain-thread CPU time per drag frame (Chrome trace), both sizes, with the floor:');
       const cpu = await measureCpu(browser, server.url, root);
 
-      // The ray tracer's image: drag → coarse frame, → full image (browser-tracer.ts).
+      // The ray tracer's image: drag → first picture, → full image (browser-tracer.ts).
       console.log('\nray tracer (issue 8):');
       const tracer = await measureTracer(page);
 
