@@ -15,9 +15,10 @@ export interface CostModel {
 }
 
 /**
- * The first guesses, before anything was measured: one thread of a laptop traces primary rays at
- * about 10 M pixels/s with direct light, and the demo's default (shadows to 2 lights, 2 bounces)
- * at about 3 M. They are replaced by measurements after the first bands.
+ * The first guess, before anything was measured: 1e-4 ms per ray and pixel — one thread of a
+ * laptop traces primary rays with direct light at about 10 M pixels/s, and the demo's default
+ * (shadows to 2 lights, 2 bounces: about 5 rays a pixel) at about 2 M. Measurements replace it
+ * after the first bands.
  */
 const GUESS_MS_PER_RAY_PIXEL = 1e-4;
 

@@ -20,7 +20,11 @@ import type { TracerPool, TraceProgress } from './pool';
 import { RenderBuffers, renderRegion } from './render';
 import type { TracedImage, TraceOptions, TraceScene } from './types';
 
-/** The first pass's budget (ms, predicted wall time on all workers) — most of the 50 ms from a move to its first picture, the rest being the frame that shows it. */
+/**
+ * The workers' first pass's budget (ms, predicted wall time on all workers): its picture is then
+ * in the frame after the move's (the first picture when there is no instant pass), well within
+ * the 50 ms from a move to a picture of it.
+ */
 export const FIRST_PASS_BUDGET_MS = 12;
 
 /** How long a finished pass waits for the page to draw it before the next starts anyway (ms). */
@@ -62,6 +66,7 @@ export interface ProgressiveTracer {
   readonly instantCosts: CostModel;
 }
 
+/** How to drive the pool: the budgets (ms) and, for tests, the gate's timer. */
 export interface ProgressiveOptions {
   readonly budgetMs?: number;
   /** The instant pass's budget (0: none). */

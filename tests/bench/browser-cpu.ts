@@ -37,7 +37,9 @@ import { printTable, type BenchFigures, type BenchSection } from './harness';
 import { dragCpu, END_MARK, STEP_END_MARK, STEP_MARK, type DragCpu, type TraceEvent } from './trace-frames';
 import type { FloorSetup } from './floor-scene-page';
 
+/** The goal for one drag frame's main-thread CPU time, CPU throttled 4× (ms): frames over it are counted. */
 export const FRAME_BUDGET_MS = 8;
+/** The CPU throttling of a mid-range phone. */
 export const THROTTLE_RATE = 4;
 const MOVES = 60;
 const WARMUP_MOVES = 12;

@@ -83,6 +83,7 @@ export interface DragCpu {
   readonly outsideFramesCpuMs: number;
 }
 
+/** console.timeStamp messages of a drag made of setState steps: before a step, after it, and the drag's end. */
 export const STEP_MARK = 'vgl-bench:step';
 export const STEP_END_MARK = 'vgl-bench:step-end';
 export const END_MARK = 'vgl-bench:end';
