@@ -60,15 +60,17 @@ export function msPerPixel(model: CostModel, options: TraceOptions): number {
 
 /**
  * The model after a band of `pixels` pixels of kind `options` took `ms` in a worker. With
- * `fastDown` a cheaper sample replaces the figure at once (a cost that was high while the JIT had
- * not yet optimized the tracer should not linger), a dearer one is averaged in as usual.
+ * `fastDown` (for a figure that should say what the thread does at its best) a cheaper sample
+ * replaces the figure at once — a cost that was high while the JIT had not yet optimized the
+ * tracer should not linger — and a dearer one counts a third as much as usual, since a thread
+ * descheduled for a moment only ever makes a sample dearer.
  */
 export function recordBand(model: CostModel, options: TraceOptions, pixels: number, ms: number, fastDown = false): CostModel {
   if (!(pixels > 0) || !(ms >= 0) || !Number.isFinite(ms)) return model;
   const key = costKey(options);
   const sample = ms / pixels;
   const old = model.perPixel[key];
-  const next = old === undefined || (fastDown && sample < old) ? sample : old + WEIGHT * (sample - old);
+  const next = old === undefined || (fastDown && sample < old) ? sample : old + (fastDown ? WEIGHT / 3 : WEIGHT) * (sample - old);
   return { ...model, perPixel: { ...model.perPixel, [key]: next } };
 }
 

@@ -109,6 +109,10 @@ describe('the cost model', () => {
     m = recordBand(m, full, 1000, 4);
     expect(msPerPixel(m, full)).toBeCloseTo(0.002 + 0.3 * 0.002, 12);
     expect(recordBand(m, full, 0, 5)).toBe(m);
+    // fastDown: a cheaper sample at once, a dearer one a third as much.
+    const f = recordBand(m, full, 1000, 1, true);
+    expect(msPerPixel(f, full)).toBeCloseTo(0.001, 12);
+    expect(msPerPixel(recordBand(f, full, 1000, 4, true), full)).toBeCloseTo(0.001 + 0.1 * 0.003, 12);
     expect(recordBand(m, full, 10, Number.NaN)).toBe(m);
     // 40 ms of wall for 60 ms of tracing on 2 workers: 10 ms of overhead, averaged in.
     const o = recordPass(INITIAL_COSTS, 40, 60, 2);
