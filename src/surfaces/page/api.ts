@@ -17,7 +17,7 @@ import type { Drawable } from '../../scene/drawables';
 import type { LabelOnScreen } from '../../scene/view';
 import type { WorldOptions } from '../../scene/world';
 import type { TaskInfoJSON, TaskResultJSON } from '../types';
-import { TRACER_PANEL, type TraceTiming } from '../../features/tracer/traced-image';
+import { TRACER_PANEL, type ShownPass, type TraceCosts, type TraceTiming } from '../../features/tracer/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
 import { drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
@@ -171,11 +171,12 @@ export interface VectorLabApi {
     /** Adds a demo at run time (tests). It appears in the picker and can be shown. */
     registerDemo(demo: DemoDefinition<any>): void;
     /**
-     * The traced image's last renders (ms from the state change that started each to its coarse
-     * 320 × 240 pass and its full image, data in and frame drawn; rays, rays/s), and the number of
-     * workers; null until the ray tracer's panel has loaded.
+     * The traced image's last renders (their passes; ms from the state change that started each
+     * to its first picture and its full image, data in and frame drawn; rays, rays/s), the number
+     * of workers, the last pictures drawn (render, pass, complete) and the measured costs per
+     * pixel; null until the ray tracer's panel has loaded.
      */
-    tracer(): { renders: TraceTiming[]; workers: number } | null;
+    tracer(): { renders: TraceTiming[]; workers: number; shown: ShownPass[]; costs: TraceCosts | null } | null;
   };
 }
 
