@@ -9,7 +9,7 @@
  * a polygon without area or a flat ellipsoid is simply never hit, with a note saying why.
  */
 // From the core's own modules, not its index: this file is on the ray-tracer demo's first-frame
-// path (issue 7), which must not pull in the intersections.
+// path (the first-frame budget, see src/shell/lab/module-source.ts), which must not pull in the intersections.
 import { faceOutwardNormal } from '../core/polyhedra';
 import { polygonNormal } from '../core/polygons';
 import type { Ellipsoid, Plane, Polyhedron, Sphere, Vec3 } from '../core/types';

@@ -1,5 +1,5 @@
 /**
- * The tracer's default scene (issue 8): a ground plane, two spheres (one a mirror), an
+ * The tracer's default scene: a ground plane, two spheres (one a mirror), an
  * ellipsoid, a standing convex pentagon and a cube turned on its corner, two point lights, and a
  * camera looking at them. Plain data: the demo's state, the bench and the tests start from it.
  */

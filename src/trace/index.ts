@@ -1,5 +1,5 @@
 /**
- * The ray tracer (issue 8), built on the math core only: scene data and the default scene,
+ * The ray tracer, built on the math core only: scene data and the default scene,
  * compiling a scene, the ray tree of one pixel, the fast renderer, and the worker pool that
  * renders progressively off the main thread, with its pass planner, cost model and display rule.
  * May import: src/core only.

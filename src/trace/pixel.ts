@@ -1,5 +1,5 @@
 /**
- * The ray tree of one pixel (issue 8): the primary ray `P0 + t v` from the eye through the
+ * The ray tree of one pixel: the primary ray `P0 + t v` from the eye through the
  * pixel's centre (SPEC topic 12's frame), the nearest hit over all objects with the core's
  * per-call intersections (topics 18–24), its outward normal (topic 11), a shadow ray to each
  * light and what blocks it, the reflected ray `R = L − 2 (L • N) N` (topic 17) and what it hits,

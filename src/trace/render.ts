@@ -1,5 +1,5 @@
 /**
- * The fast renderer (issue 8): a region of the image traced as batches of rays with the core's
+ * The fast renderer: a region of the image traced as batches of rays with the core's
  * batch kernels — the primary rays of every pixel, then every shadow ray toward each light, then
  * every reflected ray, level by level (a wavefront) — with the shading arithmetic of shade.ts,
  * so each pixel is exactly what tracePixel reports for it. Fills RGBA bytes and, optionally,

@@ -1,5 +1,5 @@
 /**
- * The ray tracer's data (issue 8): a scene as plain, JSON-serialisable data (so a demo's state
+ * The ray tracer's data: a scene as plain, JSON-serialisable data (so a demo's state
  * round-trips through the URL), the tracing options, and the ray tree of one pixel.
  *
  * Conventions: the world is right-handed; a ray is `P = P0 + t v` (SPEC part IV), v not

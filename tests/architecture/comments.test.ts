@@ -21,18 +21,12 @@ const PENDING_FILES: readonly string[] = [
   'src/core/intersections/ray-polygon.ts',
   'src/core/kernels/polygon.ts',
   'src/core/batch/*',
-  'src/trace/*',
-  'src/features/tracer/traced-image-panel.ts',
-  'src/features/tracer/traced-image.ts',
-  'src/features/tracer/traced-image-api.ts',
-  'src/features/tracer/traced-demo.ts',
   'src/scene/label-layout.ts',
   'src/scene/labels.ts',
   'src/scene/view.ts',
   'src/scene/framing.ts',
   'src/demos/ray-tracer.ts',
   'src/demos/lib/tracer-*',
-  'src/lens/*',
 ];
 
 function isPending(path: string): boolean {

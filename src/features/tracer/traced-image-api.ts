@@ -1,5 +1,5 @@
 /**
- * The ray tracer's part of the lab's API and of Share & export (issue 8): reaching the
+ * The ray tracer's part of the lab's API and of Share & export: reaching the
  * traced-image companion (src/features/tracer/traced-image-panel.ts) once it has loaded, its image as base64
  * for `vectorLab.tracedImage()`, picking a pixel as a click does, and saving the image as a PNG.
  * Loaded with `import()` when one of them is asked for (api.ts, share-actions.ts): a deep link does not

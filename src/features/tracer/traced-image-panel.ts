@@ -1,5 +1,5 @@
 /**
- * The ray tracer's companion panel (issue 8): the demo's scene ray traced by our core from the
+ * The ray tracer's companion panel: the demo's scene ray traced by our core from the
  * same camera, beside the three.js view. The image is rendered off the main thread by the
  * progressive tracer (src/trace/progressive.ts: a pool of Web Workers), in passes that each
  * replace the last on screen — first primary rays and direct light at whatever resolution fits
