@@ -11,6 +11,7 @@ import type { Vec, Vec3, Polygon, Built, Degenerate } from './types';
 import { assertVec } from './validate';
 import { isAtMost, isNegligible } from './tolerance';
 import { crossSafe, crossUnchecked, degenerate, dotSafe, dotUnchecked, lengthUnchecked } from './vectors';
+import { powerOfTwoBelow } from './intersections/results';
 
 /** @internal Lifts a 2D point to z = 0; leaves 3D points alone. */
 export function lift(p: Vec): Vec3 {
@@ -32,7 +33,7 @@ export function polygonNormalUnchecked(pts: readonly Vec3[]): { normal: Vec3; sc
   let nx = 0, ny = 0, nz = 0, scale = 0;
   // Work relative to p0 (translation-invariant rounding). Far outside the ordinary range, rescale:
   // huge coordinates by an exact power of two before subtracting (so p − p0 cannot overflow), tiny
-  // differences by a power of two after subtracting (so 1 / extent stays finite), then by 1 / extent.
+  // differences by a power of two after subtracting (so 1 / extent stays finite), then to about 1.
   let ext = 0;
   for (const p of pts) for (let j = 0; j < 3; j++) ext = Math.max(ext, Math.abs(p[j] - p0[j]));
   if (ext >= 1e-140 && ext <= 1e140) return fanNormalOrdinary(pts);
@@ -42,7 +43,10 @@ export function polygonNormalUnchecked(pts: readonly Vec3[]): { normal: Vec3; sc
   for (const p of pts) for (const x of diff(p)) ext1 = Math.max(ext1, Math.abs(x));
   const boost = ext1 > 0 && ext1 < 1e-140 ? 2 ** 600 : 1;
   const ext2 = ext1 * boost;
-  const post = ext2 > 1e140 || (ext2 > 0 && ext2 < 1e-140) ? 1 / ext2 : 1;
+  // A power of two, like pre and boost: every factor is exact, so the rescaled differences are
+  // those of the ordinary range times a power of two, and the normal's direction is the same
+  // double at any scale.
+  const post = ext2 > 1e140 || (ext2 > 0 && ext2 < 1e-140) ? 1 / powerOfTwoBelow(ext2) : 1;
   // (d · boost) · post, in that order: boost · post itself can overflow.
   const rel = (p: Vec3): Vec3 => {
     const d = diff(p);

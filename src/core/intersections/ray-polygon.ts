@@ -10,7 +10,7 @@ import type { Miss, Polygon, Ray, Vec3 } from '../types';
 import { assertPolygon, lift } from '../polygons';
 import { isFiniteRay, isFiniteVec3 } from '../validate';
 import {
-  POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRay, preparePolygon, preparedPolygonLength,
+  POLYGON_COLD, POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRay, polygonRayCold, preparePolygon, preparedPolygonLength,
 } from '../kernels/polygon';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
@@ -47,7 +47,9 @@ export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: 
   const status = preparePolygon(pts, prep);
   if (status !== POLYGON_OK) return status === POLYGON_TOO_FEW ? MISSES.tooFew : MISSES.collinear;
   const o = ray.origin, v = ray.direction;
-  const code = polygonRay(prep, o[0], o[1], o[2], v[0], v[1], v[2], options?.reportInPlane !== true, OUT);
+  const ox = o[0], oy = o[1], oz = o[2], vx = v[0], vy = v[1], vz = v[2];
+  let code = polygonRay(prep, ox, oy, oz, vx, vy, vz, OUT);
+  if (code === POLYGON_COLD) code = polygonRayCold(prep, ox, oy, oz, vx, vy, vz, options?.reportInPlane !== true, OUT);
   if (code !== HIT) return polygonMiss(code);
   const t = OUT[0];
   return { kind: 'hit', t, point: [o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]], inPlane: OUT[1] === 1 };

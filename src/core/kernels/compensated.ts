@@ -55,16 +55,17 @@ const Z: Accumulator = { hi: 0, lo: 0 };
  * The fan-sum normal `Σ (pᵢ − p₀) × (pᵢ₊₁ − p₀)` of a polygon, each component a compensated sum
  * of its 2(n − 2) products (the differences `pᵢ − p₀` are rounded once, as in the plain sum:
  * that only moves the vertices by an ulp, which tilts a sliver's plane about its long side — a
- * harmless tilt — whereas the rounding of the products tilts it about any axis). Writes the
- * normal into `out[at … at + 2]`.
+ * harmless tilt — whereas the rounding of the products tilts it about any axis). The vertices
+ * are scaled by `k` (an exact power of two, 1 by default) before the differences, so that they
+ * stay in the range above. Writes the normal (of the scaled vertices) into `out[at … at + 2]`.
  * @internal
  */
-export function accurateFanNormal(pts: readonly (readonly number[])[], out: Float64Array, at: number): void {
+export function accurateFanNormal(pts: readonly (readonly number[])[], out: Float64Array, at: number, k = 1): void {
   const p0 = pts[0];
   X.hi = 0; X.lo = 0; Y.hi = 0; Y.lo = 0; Z.hi = 0; Z.lo = 0;
-  let ax = pts[1][0] - p0[0], ay = pts[1][1] - p0[1], az = pts[1][2] - p0[2];
+  let ax = pts[1][0] * k - p0[0] * k, ay = pts[1][1] * k - p0[1] * k, az = pts[1][2] * k - p0[2] * k;
   for (let i = 2; i < pts.length; i++) {
-    const bx = pts[i][0] - p0[0], by = pts[i][1] - p0[1], bz = pts[i][2] - p0[2];
+    const bx = pts[i][0] * k - p0[0] * k, by = pts[i][1] * k - p0[1] * k, bz = pts[i][2] * k - p0[2] * k;
     addProduct(X, ay, bz); addProduct(X, -az, by);
     addProduct(Y, az, bx); addProduct(Y, -ax, bz);
     addProduct(Z, ax, by); addProduct(Z, -ay, bx);

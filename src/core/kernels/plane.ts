@@ -80,7 +80,8 @@ export function planeRoot(
   const t = gap / dn + 0;
   out[0] = t;
   // |t v| ≤ |gap| |v| / |N • v| is finite here unless the ray is all but parallel: check t.
-  return Math.abs(t) < 1e250 ? (t < 0 ? MISS_BEHIND : HIT) : PLANE_COLD;
+  // A t that underflowed to 0 (gap ≠ 0) has lost its sign: the cold path decides from gap.
+  return Math.abs(t) < 1e250 && (t !== 0 || gap === 0) ? (t < 0 ? MISS_BEHIND : HIT) : PLANE_COLD;
 }
 
 /** After {@link planeRoot} gave PLANE_COLD: the final code (cold). */
@@ -90,7 +91,7 @@ export function planeCold(
   const nn = nx * nx + ny * ny + nz * nz, vv = vx * vx + vy * vy + vz * vz;
   if (!(nn > 1e-100 && nn < 1e100 && Math.abs(d) < 1e250 && vv > 1e-100 && vv < 1e100 &&
       Math.abs(ox) < 1e200 && Math.abs(oy) < 1e200 && Math.abs(oz) < 1e200)) return rayPlaneScaled(nx, ny, nz, d, ox, oy, oz, vx, vy, vz, out);
-  return finishPlane(out[0], ox, oy, oz, vx, vy, vz);
+  return finishPlane(out[0], d - (nx * ox + ny * oy + nz * oz), nx * vx + ny * vy + nz * vz, ox, oy, oz, vx, vy, vz);
 }
 
 /** {@link planeRoot} outside the ordinary range: with the unit normal and the unit direction. */
@@ -110,12 +111,16 @@ function rayPlaneScaled(
   }
   const t = gap / cos / lv + 0;
   out[0] = t;
-  return finishPlane(t, ox, oy, oz, vx, vy, vz);
+  return finishPlane(t, gap, cos, ox, oy, oz, vx, vy, vz);
 }
 
-/** The checks of a t that may be extreme: overflow, behind the origin, a point that overflows. */
-function finishPlane(t: number, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number): number {
+/**
+ * The checks of a t = gap / dn that may be extreme: overflow (either sign: a behind-origin miss
+ * carries its t), behind the origin (decided by the signs of gap and dn, which a t that
+ * underflowed to 0 no longer has), a point that overflows.
+ */
+function finishPlane(t: number, gap: number, dn: number, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number): number {
   if (!(Math.abs(t) < Infinity)) return MISS_T_OVERFLOW;
-  if (t < 0) return MISS_BEHIND;
+  if (gap !== 0 && gap < 0 !== dn < 0) return MISS_BEHIND;
   return isFiniteRayPoint(ox, oy, oz, vx, vy, vz, t) ? HIT : MISS_POINT_OVERFLOW;
 }

@@ -5,8 +5,10 @@
  * (`N • v < 0`, N outward) can only raise the entry t, a back face only lower the exit t.
  *
  * Layout of a prepared polyhedron (a Float64Array of {@link preparedPolyhedronLength}(faces)):
- * `[faces, then per face: N̂x, N̂y, N̂z, px, py, pz, |p|]` — the unit outward normal, one
- * vertex p of the face and its length (for the parallel-face tolerance).
+ * `[faces, O², M, then per face: N̂x, N̂y, N̂z, px, py, pz, |p|]` — the unit outward normal, one
+ * vertex p of the face and its length (for the parallel-face tolerance); M the largest vertex
+ * coordinate (max-norm) and O² the bound on |P0|² of the ordinary path: 1e300 for a polyhedron
+ * 1e-200 or more across with M below 1e150, else 0 (every ray then takes the scaled path).
  * @internal
  */
 import type { Degenerate, Polyhedron } from '../types';
@@ -14,13 +16,14 @@ import { RELATIVE_TOLERANCE } from '../tolerance';
 import { degenerate, lengthUnchecked } from '../vectors';
 import { facePlanes } from '../polyhedra';
 import { rangeScale } from '../intersections/results';
-import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, norm3 } from './scalar';
+import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, exponentOf, norm3, scaleByPowerOfTwo } from './scalar';
 
+const HEADER = 3;
 const FACE = 7;
 
 /** The length of the Float64Array that {@link preparePolyhedron} fills for a polyhedron of `faces` faces. */
 export function preparedPolyhedronLength(faces: number): number {
-  return 1 + FACE * faces;
+  return HEADER + FACE * faces;
 }
 
 /**
@@ -32,10 +35,25 @@ export function preparePolyhedron(poly: Polyhedron, out: Float64Array): Degenera
   const planes = facePlanes(poly);
   if (planes.kind !== 'ok') return planes;
   out[0] = planes.value.length;
+  const v0 = poly.vertices[poly.faces[0][0]];
+  let m = 0, ext = 0;
+  for (const f of poly.faces) {
+    for (const i of f) {
+      const p = poly.vertices[i];
+      m = Math.max(m, Math.abs(p[0]), Math.abs(p[1]), Math.abs(p[2]));
+      ext = Math.max(ext, Math.abs(p[0] - v0[0]), Math.abs(p[1] - v0[1]), Math.abs(p[2] - v0[2]));
+    }
+  }
+  out[1] = ext >= 1e-200 && m < 1e150 ? 1e300 : 0;
+  out[2] = m;
   planes.value.forEach(({ normal, vertex }, face) => {
-    const k = 1 + FACE * face;
-    const ln = lengthUnchecked(normal);
-    out[k] = normal[0] / ln; out[k + 1] = normal[1] / ln; out[k + 2] = normal[2] / ln;
+    const k = HEADER + FACE * face;
+    // Scaled by an exact power of two before its length (not by its largest component, as
+    // lengthUnchecked does far out): the unit normal is then the same double at any scale.
+    const s = rangeScale(Math.max(Math.abs(normal[0]), Math.abs(normal[1]), Math.abs(normal[2])));
+    const nx = normal[0] * s, ny = normal[1] * s, nz = normal[2] * s;
+    const ln = Math.sqrt(nx * nx + ny * ny + nz * nz);
+    out[k] = nx / ln; out[k + 1] = ny / ln; out[k + 2] = nz / ln;
     out[k + 3] = vertex[0]; out[k + 4] = vertex[1]; out[k + 5] = vertex[2];
     out[k + 6] = lengthUnchecked(vertex);
   });
@@ -59,16 +77,18 @@ const TOL2 = RELATIVE_TOLERANCE * RELATIVE_TOLERANCE;
  * The ray is read from arrays (origin at `o[j …]`, direction at `d[j …]`) and the face
  * arithmetic is written out in the loop: the kernel is too large for V8 to inline, and no
  * double crosses a call that way (V8 boxes each one passed to a function it does not inline).
- * |v| outside 1e±140 goes to {@link rayPolyhedronScaled}.
+ * Ordinary range: |v| within 1e±50 and |P0| below 1e150, for a polyhedron of ordinary size
+ * (prep[1]); then every t is below 1e212 and none that matters underflows. Elsewhere
+ * {@link rayPolyhedronScaled}.
  */
 export function rayPolyhedron(
   prep: Float64Array, o: Float64Array, d: Float64Array, j: number, out: Float64Array, crossings: Float64Array | null,
 ): number {
   const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
   const vv = vx * vx + vy * vy + vz * vz;
-  if (!(vv > 1e-280 && vv < 1e280)) return rayPolyhedronScaled(prep, ox, oy, oz, vx, vy, vz, out, crossings);
+  if (!(vv > 1e-100 && vv < 1e100 && ox * ox + oy * oy + oz * oz < prep[1])) return rayPolyhedronScaled(prep, ox, oy, oz, vx, vy, vz, out, crossings);
   let enter = -Infinity, exit = Infinity, enterFace = -1, exitFace = -1, outsideParallel = false;
-  for (let face = 0, k = 1, faces = prep[0]; face < faces; face++, k += FACE) {
+  for (let face = 0, k = HEADER, faces = prep[0]; face < faces; face++, k += FACE) {
     const nx = prep[k], ny = prep[k + 1], nz = prep[k + 2];
     const denom = nx * vx + ny * vy + nz * vz;
     const dist = nx * (ox - prep[k + 3]) + ny * (oy - prep[k + 4]) + nz * (oz - prep[k + 5]);
@@ -107,15 +127,31 @@ function parallelOutside(prep: Float64Array, k: number, ox: number, oy: number, 
   return !(dist <= RELATIVE_TOLERANCE * (norm3(ox, oy, oz) + prep[k + 6]));
 }
 
-/** {@link rayPolyhedron} for the zero direction, or a direction outside 1e±140 (exactly rescaled: t scales back). */
+/**
+ * {@link rayPolyhedron} outside the ordinary range, and for the zero direction: the positions
+ * (P0 and the face vertices) scaled by c, v by kv, exact powers of two that bring the largest of
+ * each to about 1, through the ordinary path on a scaled copy of the prepared polyhedron (cold:
+ * it allocates); every t is then scaled back by kv / c.
+ */
 function rayPolyhedronScaled(
   prep: Float64Array, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, out: Float64Array, crossings: Float64Array | null,
 ): number {
-  if (!(vx !== 0 || vy !== 0 || vz !== 0) || !(vx - vx + (vy - vy) + (vz - vz) === 0)) return MISS_ZERO_DIRECTION;
-  const kv = rangeScale(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
-  const code = rayPolyhedron(prep, Float64Array.of(ox, oy, oz), Float64Array.of(vx * kv, vy * kv, vz * kv), 0, out, crossings);
-  if (crossings !== null) for (let f = 0; f < crossings.length; f += 2) crossings[f] *= kv;
+  if (vx === 0 && vy === 0 && vz === 0) return MISS_ZERO_DIRECTION;
+  if (!(vx - vx + (vy - vy) + (vz - vz) + (ox - ox) + (oy - oy) + (oz - oz) === 0)) return MISS_OUTSIDE; // non-finite (batch only)
+  const ec = -exponentOf(Math.max(Math.abs(ox), Math.abs(oy), Math.abs(oz), prep[2]));
+  const ev = -exponentOf(Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz)));
+  const c = 2 ** ec, kv = 2 ** ev;
+  const scaled = prep.slice();
+  scaled[1] = 1e300;
+  for (let k = HEADER; k < scaled.length; k += FACE) {
+    scaled[k + 3] *= c; scaled[k + 4] *= c; scaled[k + 5] *= c; scaled[k + 6] *= c;
+  }
+  const code = rayPolyhedron(scaled, Float64Array.of(ox * c, oy * c, oz * c), Float64Array.of(vx * kv, vy * kv, vz * kv), 0, out, crossings);
+  // t' = t c / kv for the scaled ray: t = t' · 2^(ev − ec).
+  if (crossings !== null) for (let f = 0; f < crossings.length; f += 2) crossings[f] = scaleByPowerOfTwo(crossings[f], ev - ec);
   if (code !== HIT) return code;
-  out[0] *= kv; out[1] *= kv; out[2] *= kv;
+  out[0] = scaleByPowerOfTwo(out[0], ev - ec) + 0;
+  out[1] = scaleByPowerOfTwo(out[1], ev - ec);
+  out[2] = scaleByPowerOfTwo(out[2], ev - ec);
   return Math.abs(out[1]) < Infinity && Math.abs(out[2]) < Infinity ? HIT : MISS_T_OVERFLOW;
 }

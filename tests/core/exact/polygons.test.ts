@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { intersectRayPolygon, pointInConvexPolygon, type Vec2, type Vec3 } from '../../../src/core';
 import {
-  exactHalfSpaceSigns, exactRayPolygon, orient2dSign, qSign, qToDouble, stepFloat, ulpsBetween, type ExactContainment,
+  exactHalfSpaceSigns, exactRayPolygon, orient2dSign, qCompare, qMulPow2, qSign, qToDouble, stepFloat, ulpsBetween, type ExactContainment,
 } from '../../../src/core/exact';
 import { expectMisuse } from '../helpers';
 import { point2, seeded, uniform } from './support';
@@ -93,5 +93,23 @@ describe('exactRayPolygon (SPEC topic 22)', () => {
   it('degenerate: fewer than 3 vertices or no area', () => {
     expect(exactRayPolygon({ origin: [0, 0, 5], direction: [0, 0, -1] }, [[0, 0, 0], [1, 0, 0]])).toMatchObject({ reason: 'degenerate' });
     expect(exactRayPolygon({ origin: [0, 0, 5], direction: [0, 0, -1] }, [[0, 0, 0], [1, 0, 0], [2, 0, 0]])).toMatchObject({ reason: 'degenerate' });
+  });
+  it('holds at every magnitude (the audit’s reference): scaled by 2^±1000, or down to subnormals, the same kind and t exactly', () => {
+    // Dyadic coordinates of few bits, so that even 2^-1060 times them is a double (a subnormal) exactly.
+    const tri: Vec3[] = [[0.25, 0.125, 0.375], [1.75, 0.5, -0.25], [0.5, 1.875, 0.625]];
+    const rays = [{ origin: [3, -2, 5] as Vec3, direction: [-2.2, 2.8, -4.9] as Vec3 }, { origin: [3, -2, 5] as Vec3, direction: [-0.9, 4.2, -4.8] as Vec3 }];
+    const at1 = rays.map((r) => exactRayPolygon(r, tri));
+    expect(at1.map((r) => r.kind === 'hit' ? 'hit' : r.reason)).toEqual(['hit', 'outside']);
+    for (const k of [-1000, -1060, 1000]) {
+      const s = 2 ** k;
+      rays.forEach((r, i) => {
+        // Positions scaled by s, the direction not: t scales by s (exactly: these are rationals).
+        const times = (p: Vec3): Vec3 => [p[0] * s, p[1] * s, p[2] * s];
+        const e = exactRayPolygon({ origin: times(r.origin), direction: r.direction }, tri.map(times));
+        const want = at1[i];
+        expect(e.kind === 'hit' ? 'hit' : e.reason, `2^${k}`).toBe(want.kind === 'hit' ? 'hit' : want.reason);
+        if (e.kind === 'hit' && want.kind === 'hit') expect(qCompare(e.t, qMulPow2(want.t, k))).toBe(0);
+      });
+    }
   });
 });

@@ -194,6 +194,12 @@ describe('differential: three.js Ray.intersectPlane / Ray.distanceToPlane (unit 
 });
 
 describe('extreme values (1e-300 … 1e300, ±0, mixed magnitudes)', () => {
+  it('a plane behind the origin stays behind when its t underflows (positions 2^-1000, |v| 2^150: t ≈ −2^-1150)', () => {
+    const s = 2 ** -1000;
+    const r = ray([0, 0, 3 * s], [0, 2 ** 149, 2 ** 150]);
+    expect(intersectRayPlane(r, { normal: [0, 0, 1], d: s })).toMatchObject({ kind: 'miss', reason: 'behind-origin' });
+    expect(intersectRayPlane(ray(r.origin, [0, 2 ** 149, -(2 ** 150)]), { normal: [0, 0, 1], d: s })).toMatchObject({ kind: 'hit', t: 0 });
+  });
   it('every result is a miss/degenerate with a reason or a hit with finite t and point — never NaN', () => {
     fc.assert(
       fc.property(extremeVec3, extremeVec3, extremeVec3, extremeNumber, (o, v, n, d) => {

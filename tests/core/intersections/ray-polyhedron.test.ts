@@ -5,8 +5,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  faceOutwardNormal, intersectRayPlane, intersectRayPolyhedron, planeFromPointNormal, pointInConvexPolyhedron,
-  type Polyhedron, type Ray, type Vec3,
+  faceOutwardNormal, intersectRayPlane, intersectRayPolyhedron, intersectRaysPolyhedron, planeFromPointNormal, pointInConvexPolyhedron,
+  rayBatchOf, type Polyhedron, type Ray, type Vec3,
 } from '../../../src/core';
 import {
   CUBE, OCTAHEDRON, RUNS, SHAPES, TETRAHEDRON, TOL, addV, affine, at, centroid, check, convexCombination,
@@ -274,5 +274,46 @@ describe('extreme values (1e-300 … 1e300, ±0, mixed magnitudes)', () => {
       }),
       RUNS,
     );
+  });
+});
+
+describe('every magnitude: the polyhedron and the ray scaled by powers of two', () => {
+  const scaledPoly = (poly: Polyhedron, s: number): Polyhedron => ({ vertices: poly.vertices.map((p) => scaleV(p, s)), faces: poly.faces });
+  // The unit cube [0, 1]³ moved to (1, 2, 3), and rays at it from (5, 5, 5): one through its centre, one passing it by.
+  const boxAt: Polyhedron = { vertices: CUBE.vertices.map((p) => addV(p, [1, 2, 3])), faces: CUBE.faces };
+  const through: Ray = ray([5, 5, 5], [-3.5, -2.5, -1.5]);
+  const past: Ray = ray([5, 5, 5], [-3.5, 0.5, -1.5]);
+
+  it('a polyhedron 2^-1000 ≈ 1e-301 across, |v| ≈ 2^150 (each face’s t underflows in plain arithmetic): the miss is a miss, the hit a hit', () => {
+    const s = 2 ** -1000, k = 2 ** 150;
+    const tiny = scaledPoly(boxAt, s);
+    expect(intersectRayPolyhedron(ray(scaleV(past.origin, s), scaleV(past.direction, k)), tiny)).toMatchObject({ kind: 'miss', reason: 'outside' });
+    // Its t, about 0.6 · 2^-1150, is below the smallest double: it rounds to 0.
+    expect(intersectRayPolyhedron(ray(scaleV(through.origin, s), scaleV(through.direction, k)), tiny)).toMatchObject({ kind: 'hit', t: 0 });
+    expect(hitOf(intersectRayPolyhedron(ray(scaleV(through.origin, s), scaleV(through.direction, 2 ** -20)), tiny)).t).toBe(hitOf(intersectRayPolyhedron(through, boxAt)).t * 2 ** -980);
+  });
+  it('a polyhedron 2^1000 ≈ 1e301 across, |v| ≈ 2^-150: a hit whose t overflows is a degenerate miss, not “outside”', () => {
+    const s = 2 ** 1000, k = 2 ** -150;
+    const huge = scaledPoly(boxAt, s);
+    expect(intersectRayPolyhedron(ray(scaleV(through.origin, s), scaleV(through.direction, k)), huge)).toMatchObject({ kind: 'miss', reason: 'degenerate', message: expect.stringContaining('t overflows') });
+    expect(intersectRayPolyhedron(ray(scaleV(past.origin, s), scaleV(past.direction, k)), huge)).toMatchObject({ kind: 'miss', reason: 'outside' });
+  });
+  it('scaled by 2^k (k in −500 … 500): the same hit or miss, and t exactly — invariant, or scaled with the positions', () => {
+    fc.assert(fc.property(polyhedronCase, fc.integer({ min: -500, max: 500 }), ({ poly, ray: r }, k) => {
+      const s = 2 ** k;
+      const a = intersectRayPolyhedron(r, poly);
+      // Origin, polyhedron and direction scaled by s: t is invariant. Positions only: t scales by s.
+      for (const [rs, factor] of [[ray(scaleV(r.origin, s), scaleV(r.direction, s)), 1], [ray(scaleV(r.origin, s), r.direction), s]] as const) {
+        const b = intersectRayPolyhedron(rs, scaledPoly(poly, s));
+        expect(b.kind === 'hit' ? 'hit' : b.reason, `× 2^${k}`).toBe(a.kind === 'hit' ? 'hit' : a.reason);
+        const tOut = new Float64Array(1);
+        intersectRaysPolyhedron(rayBatchOf([rs]), scaledPoly(poly, s), tOut);
+        expect(tOut[0], 'the batch').toBe(b.kind === 'hit' ? b.t : Infinity);
+        if (a.kind === 'hit' && b.kind === 'hit') {
+          expect(b.t).toBe(a.t * factor);
+          expect(b.face).toBe(a.face);
+        }
+      }
+    }), RUNS);
   });
 });
