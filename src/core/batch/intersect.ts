@@ -16,7 +16,8 @@ import { assertEllipsoid } from '../intersections/ray-ellipsoid';
 import { assertPlane } from '../intersections/ray-plane';
 import { polygonPoints } from '../intersections/ray-polygon';
 import { HIT } from '../kernels/scalar';
-import { QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, prepareEllipsoid, prepareSphere, quadricRays } from '../kernels/sphere';
+import { QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, prepareEllipsoid, prepareSphere } from '../kernels/sphere';
+import { quadricRays } from '../kernels/quadric-rays';
 import { PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, preparePlane } from '../kernels/plane';
 import { POLYGON_OK, POLYGON_OUT_LENGTH, polygonRays, preparePolygon, preparedPolygonLength } from '../kernels/polygon';
 import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
@@ -26,7 +27,7 @@ import { assertBatch, type RayBatch } from './rays';
 export function intersectRaysSphere(rays: RayBatch, sphere: Sphere, tOut: Float64Array): number {
   assertBatch('intersectRaysSphere', rays, tOut);
   assertSphere('intersectRaysSphere', sphere);
-  return quadricLoop(rays, prepareSphere(sphere, new Float64Array(QUADRIC_LENGTH)), tOut);
+  return quadricLoop(rays, prepareSphere(sphere, QUADRIC), tOut);
 }
 
 /** Ray–ellipsoid for every ray (SPEC topic 20, as intersectRayEllipsoid); a flat one is missed by all. */
@@ -35,11 +36,16 @@ export function intersectRaysEllipsoid(rays: RayBatch, ellipsoid: Ellipsoid, tOu
   assertEllipsoid('intersectRaysEllipsoid', ellipsoid);
   const r = ellipsoid.radii;
   if (r[0] === 0 || r[1] === 0 || r[2] === 0) return missAll(tOut, rays.count);
-  return quadricLoop(rays, prepareEllipsoid(ellipsoid, new Float64Array(QUADRIC_LENGTH)), tOut);
+  return quadricLoop(rays, prepareEllipsoid(ellipsoid, QUADRIC), tOut);
 }
 
+// The prepared shape and the kernel's out of the quadric calls: reused (no call is re-entered;
+// two typed arrays a call were some 100 ns, 1 % of a batch of 4096 rays).
+const QUADRIC = new Float64Array(QUADRIC_LENGTH);
+const QUADRIC_OUT = new Float64Array(QUADRIC_RAYS_OUT_LENGTH);
+
 function quadricLoop(rays: RayBatch, q: Float64Array, tOut: Float64Array): number {
-  return quadricRays(q, rays.origins, rays.directions, 0, rays.count, tOut, new Float64Array(QUADRIC_RAYS_OUT_LENGTH));
+  return quadricRays(q, rays.origins, rays.directions, 0, rays.count, tOut, QUADRIC_OUT);
 }
 
 /** Ray–plane for every ray (SPEC topic 21, as intersectRayPlane): parallel and in-plane rays miss. */

@@ -13,7 +13,8 @@ import { assertFinite, assertVec3 } from '../validate';
 import {
   HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
-import { CHECK_ROOTS, QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, pickRoot, prepareSphere, quadricRays, sphereRoots } from '../kernels/sphere';
+import { CHECK_ROOTS, QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, pickRoot, prepareSphere, sphereRoots } from '../kernels/sphere';
+import { quadricRays } from '../kernels/quadric-rays';
 import { assertRay, isRayShape, isVec3Shape, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
@@ -95,9 +96,9 @@ export function intersectRaySphere(ray: Ray, sphere: Sphere): RaySphereResult {
   if (isRayShape(ray) && isSphereShape(sphere)) {
     const o = ray.origin, v = ray.direction, c = sphere.center, r = sphere.radius;
     const ox = o[0], oy = o[1], oz = o[2];
-    const code = sphereRoots(c[0] - ox, c[1] - oy, c[2] - oz, v[0], v[1], v[2], r, r * r, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), QUADRIC_OUT);
-    if (code === HIT) return quadraticHit(ray);
-    if (code > CHECK_ROOTS) return SPHERE_MISSES[-code];
+    const code = sphereRoots(c[0] - ox, c[1] - oy, c[2] - oz, v[0], v[1], v[2], r, r * r, QUADRIC_OUT);
+    if (code === HIT && Math.abs(ox) + Math.abs(oy) + Math.abs(oz) < 1e300) return quadraticHit(ray);
+    if (code > CHECK_ROOTS && code !== HIT) return SPHERE_MISSES[-code];
   }
   return intersectRaySphereChecked(ray, sphere);
 }

@@ -23,7 +23,9 @@ import {
 
 /** The length of a prepared quadric `[cx, cy, cz, r, a, b, c, kind]`. */
 export const QUADRIC_LENGTH = 8;
-const SPHERE = 0, ELLIPSOID = 1;
+const SPHERE = 0;
+/** `q[7]` of a prepared ellipsoid (0 for a sphere). */
+export const ELLIPSOID = 1;
 
 /** Prepares a validated sphere (C, r) into `q`. */
 export function prepareSphere(sphere: Sphere, q: Float64Array): Float64Array {
@@ -42,54 +44,6 @@ export function prepareEllipsoid(ellipsoid: Ellipsoid, q: Float64Array): Float64
 /** The length of the quadric kernel's `out`, with the last ray's code: `[t, other, inside, code]`. */
 export const QUADRIC_RAYS_OUT_LENGTH = 4;
 
-/**
- * Rays `first … first + count − 1` (origins in `o`, directions in `d`, 3 numbers a ray) against
- * a prepared sphere or ellipsoid `q`: the smallest root t ≥ 0 of
- * `|w|² t² − 2 (A • w) t + (|A|² − r²) = 0` (the far one when P0 is inside), with A = C − P0 and
- * w = v for the sphere, `A = (C − P0) M`, `w = v M`, r = 1 for the ellipsoid (topic 20), into
- * `tOut[i]` (Infinity for a miss). Returns the number of hits; `out` holds the last ray's
- * `[t, other root, inside, HIT or miss code]` (the per-call functions pass one ray).
- *
- * The loop is inside the kernel (performance): the tracer calls it once per object and wave,
- * so nothing depends on V8 inlining a kernel into the tracer's loops (a kernel it does not
- * inline gets its doubles boxed, one allocation each). Its one call of {@link sphereRoots} is
- * inlined here (a small function, the only call site of this loop). Extremes go to cold functions.
- */
-export function quadricRays(
-  q: Float64Array, o: Float64Array, d: Float64Array, first: number, count: number, tOut: Float64Array, out: Float64Array,
-): number {
-  const cx = q[0], cy = q[1], cz = q[2], r = q[3], ea = q[4], eb = q[5], ec = q[6];
-  const rr = r * r;
-  let hits = 0;
-  if (q[7] !== ELLIPSOID) {
-    // The sphere: A = C − P0, w = v.
-    for (let i = first, j = 3 * first, end = first + count; i < end; i++, j += 3) {
-      const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
-      const ax = cx - ox, ay = cy - oy, az = cz - oz;
-      let code = sphereRoots(ax, ay, az, vx, vy, vz, r, rr, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), out);
-      if (code <= CHECK_ROOTS) code = quadricCold(code, ax, ay, az, vx, vy, vz, r, ox, oy, oz, vx, vy, vz, out);
-      out[3] = code;
-      if (code === HIT) { tOut[i] = out[0]; hits++; } else tOut[i] = Infinity;
-    }
-    return hits;
-  }
-  for (let i = first, j = 3 * first, end = first + count; i < end; i++, j += 3) {
-    const ox = o[j], oy = o[j + 1], oz = o[j + 2], vx = d[j], vy = d[j + 1], vz = d[j + 2];
-    let code = HIT;
-    ray: {
-      // The ellipsoid: the unit sphere in the space scaled by M = diag(1/a, 1/b, 1/c).
-      if (vx === 0 && vy === 0 && vz === 0) { code = MISS_ZERO_DIRECTION; break ray; }
-      const ax = (cx - ox) / ea, ay = (cy - oy) / eb, az = (cz - oz) / ec, wx = vx / ea, wy = vy / eb, wz = vz / ec;
-      if (!(wx - wx + (wy - wy) + (wz - wz) + (ax - ax) + (ay - ay) + (az - az) === 0) || (wx === 0 && wy === 0 && wz === 0)) { code = MISS_TOO_FLAT; break ray; }
-      code = sphereRoots(ax, ay, az, wx, wy, wz, r, rr, Math.abs(ox) + Math.abs(oy) + Math.abs(oz), out);
-      if (code <= CHECK_ROOTS) code = quadricCold(code, ax, ay, az, wx, wy, wz, r, ox, oy, oz, vx, vy, vz, out);
-    }
-    out[3] = code;
-    if (code === HIT) { tOut[i] = out[0]; hits++; } else tOut[i] = Infinity;
-  }
-  return hits;
-}
-
 /** Not a result: the roots are in `out` but overflow is not ruled out ({@link checkRoots} decides). */
 export const CHECK_ROOTS = -100;
 /** Not a result: outside the ordinary range ({@link quadricRootsScaled} decides). */
@@ -97,49 +51,82 @@ export const OUT_OF_RANGE = -101;
 
 /**
  * The quadric's roots in the ordinary range (`A = C − P0` or its scaled form, `w` = v or v M,
- * `r` and `rr = r²`, `om = |P0|₁`): HIT with `out = [t, other root, 1 when P0 is inside]`,
- * MISS_NO_ROOTS, MISS_BEHIND, or CHECK_ROOTS / OUT_OF_RANGE (then {@link quadricCold}). Small,
- * so that V8 inlines it into its two callers: the loop above and intersectRaySphere, which
- * therefore give the same doubles. In the ordinary range every input is finite (|v|² and
- * |A|² + r² are), which is what lets intersectRaySphere check finiteness only on the cold path.
+ * `r` and `rr = r²`): HIT with `out = [t, other root, 1 when P0 is inside]` (for |P0| below
+ * 1e300: the callers check it), MISS_NO_ROOTS, MISS_BEHIND, or CHECK_ROOTS / OUT_OF_RANGE
+ * (then {@link quadricCold}). Small, so that V8 inlines it into its callers (intersectRaySphere,
+ * the ellipsoid loop, and each ray of the sphere loop that its fast path leaves: the two loops
+ * are in quadric-rays.ts). In the ordinary range every input is finite (|v|² and |A|² + r²
+ * are), which is what lets intersectRaySphere check finiteness only on the cold path.
  */
 export function sphereRoots(
-  ax: number, ay: number, az: number, wx: number, wy: number, wz: number, r: number, rr: number, om: number, out: Float64Array,
+  ax: number, ay: number, az: number, wx: number, wy: number, wz: number, r: number, rr: number, out: Float64Array,
 ): number {
   const qa = wx * wx + wy * wy + wz * wz; // |v|²
   const aa = ax * ax + ay * ay + az * az; // |A|²
-  // The scale of the problem, max(|A|, r)², and |v|² within 1e±100: no square overflows,
-  // and none that matters underflows. (v = 0 fails it too: the scaled path reports it.)
-  const m = aa + rr;
-  if (!(qa > 1e-100 && qa < 1e100 && m > 1e-100 && m < 1e100)) return OUT_OF_RANGE;
   const qb = ax * wx + ay * wy + az * wz; // A • v (the notes' "b", without the factor −2)
-  const lim = qa * rr; // |v|² r²
-  // A clear miss first, cheaply (performance): |A|² |v|² − (A • v)² is |A × v|² (Lagrange's
-  // identity) up to cancellation, within 15 u |A|² |v|² of it (u = 2⁻⁵³), as is the robust
-  // |A × v|² below: a margin of ROUNDING_TOLERANCE (64 u) |A|² |v|² above |v|² r² means that
-  // the robust discriminant below is negative too — the same decision, fewer operations.
-  if (aa * qa - qb * qb - lim > ROUNDING_TOLERANCE * (aa * qa)) return MISS_NO_ROOTS;
+  if (!isOrdinary(qa, aa + rr)) return OUT_OF_RANGE;
+  if (isClearMiss(qa, aa, qb, rr)) return MISS_NO_ROOTS;
+  return sphereHit(ax, ay, az, wx, wy, wz, qa, aa, qb, rr, out);
+}
+
+/**
+ * The ordinary range, from `qa = |v|²` and `m = |A|² + r²` (the scale of the problem, about
+ * max(|A|, r)²): their sum below 2e100, their product above 1e-200 (so each lies within
+ * 1e-300 … 2e100; it holds wherever both lie within 1e±100). No square or product below then
+ * overflows, and none that matters underflows. (v = 0 fails it: the scaled path reports it; so
+ * do NaN and ±Infinity.) Two comparisons, not four: the sphere loop makes them for every ray.
+ */
+export function isOrdinary(qa: number, m: number): boolean {
+  return qa + m < 2e100 && qa * m > 1e-200;
+}
+
+/**
+ * A clear miss, with as few operations as a miss can take (performance: most rays of a scene
+ * miss a given sphere), from `qa = |v|²`, `aa = |A|²`, `qb = A • v` and `rr = r²` in the ordinary
+ * range. |A|² |v|² − (A • v)² is |A × v|² (Lagrange's identity) up to cancellation, within 15 u
+ * |A|² |v|² of it (u = 2⁻⁵³), and the robust |A × v|² of {@link sphereHit} within 9 u |A|² |v|².
+ * So (|A|² (1 − 64 u) − r²) |v|² > (A • v)² as computed (its own roundings: another 9 u) means
+ * |A × v|² − r² |v|² > 48 u |A|² |v|² exactly, and the robust discriminant is negative too —
+ * the same decision, in 4 operations after the three dot products. (A claim needs |A|² above
+ * r² (1 − 64 u)⁻¹, so above half the range's m: |A|² |v|² is then far from underflow.)
+ */
+export function isClearMiss(qa: number, aa: number, qb: number, rr: number): boolean {
+  return (aa * CLEAR_MISS - rr) * qa > qb * qb;
+}
+
+/** 1 − 64 u, exactly (ROUNDING_TOLERANCE is 64 u = 32 ε): {@link isClearMiss}' margin. */
+export const CLEAR_MISS = 1 - ROUNDING_TOLERANCE;
+
+/**
+ * The roots of a ray in the ordinary range that is not a clear miss ({@link sphereRoots} has
+ * the arguments; qa, aa, qb as in {@link isClearMiss}), as sphereRoots returns them. The sphere
+ * loop's fast path (quadric-rays.ts) makes the same operations in the same order for the rays
+ * whose near root is below 1e250 (big ≠ 0), and leaves the others to this function.
+ */
+export function sphereHit(
+  ax: number, ay: number, az: number, wx: number, wy: number, wz: number, qa: number, aa: number, qb: number, rr: number, out: Float64Array,
+): number {
   // Discriminant (b² − a c) = |v|² (r² − l²), l = |A − (b/a) v| the distance from C to the
   // line (Haines et al., eq. 7.5), with |v|² l² = |A × v|² (Lagrange's identity): no
   // cancellation between b² and a c, and no division before the square root.
   const px = ay * wz - az * wy, py = az * wx - ax * wz, pz = ax * wy - ay * wx;
-  const disc = lim - (px * px + py * py + pz * pz);
+  const disc = qa * rr - (px * px + py * py + pz * pz);
   if (!(disc >= 0)) return MISS_NO_ROOTS;
   const qc = aa - rr; // |A|² − r²
   // big = b + sign(b) sqrt(disc) adds same signs (no cancellation). The far root big / |v|²
   // has the sign of big, the near root (|A|² − r²) / big the sign of qc · big: the signs say
   // which is the smallest t ≥ 0. big = 0: a tangent at the origin, both roots 0.
-  const big = qb + (qb >= 0 ? 1 : -1) * Math.sqrt(disc);
+  const big = qb >= 0 ? qb + Math.sqrt(disc) : qb - Math.sqrt(disc);
   if (big < 0 && qc > 0) return MISS_BEHIND;
-  const far = big === 0 ? 0 : big / qa, near = big === 0 ? 0 : qc / big;
+  const near = big === 0 ? 0 : qc / big;
   const hitIsFar = big > 0 && qc < 0;
   // `+ 0` turns a root of −0 (P0 on the surface) into 0, so a hit never reports t = −0.
-  out[0] = (hitIsFar ? far : near) + 0;
-  out[1] = (hitIsFar ? near : far) + 0;
+  out[0] = (hitIsFar ? big / qa : near) + 0;
+  out[1] = (hitIsFar ? near : big === 0 ? 0 : big / qa) + 0;
   out[2] = qc < 0 || big < 0 ? 1 : 0;
-  // |A|, r < 1e50 and |v| > 1e-50 bound the far root's |t v| by 3e50: a near root below
-  // 1e250 and |P0| < 1e300 make both points P0 + t v finite without computing them.
-  return Math.abs(near) < 1e250 && om < 1e300 ? HIT : CHECK_ROOTS;
+  // |A|, r < 1.5e50 bound the far root's |t v| = |big| / |v| by 3e50: a near root below 1e250
+  // and |P0| < 1e300 make both points P0 + t v finite without computing them.
+  return Math.abs(near) < 1e250 ? HIT : CHECK_ROOTS;
 }
 
 /** After {@link sphereRoots} gave CHECK_ROOTS or OUT_OF_RANGE: the final code (cold). */
@@ -168,7 +155,7 @@ function quadricRootsScaled(ax0: number, ay0: number, az0: number, wx0: number, 
   const px = ay * wz - az * wy, py = az * wx - ax * wz, pz = ax * wy - ay * wx;
   const disc = qa * r * r - (px * px + py * py + pz * pz);
   if (!(disc >= 0)) return MISS_NO_ROOTS;
-  const big = qb + (qb >= 0 ? 1 : -1) * Math.sqrt(disc);
+  const big = qb >= 0 ? qb + Math.sqrt(disc) : qb - Math.sqrt(disc);
   if (big < 0 && qc > 0) return MISS_BEHIND;
   const far = big === 0 ? 0 : (big / qa * kv) / ka;
   const near = big === 0 ? 0 : (qc / big * kv) / ka;
