@@ -11,7 +11,7 @@ import type { Vec, Vec3, Polygon, Built, Degenerate } from './types';
 import { assertVec } from './validate';
 import { isAtMost, isNegligible } from './tolerance';
 import { crossSafe, crossUnchecked, degenerate, dotSafe, dotUnchecked, lengthUnchecked } from './vectors';
-import { powerOfTwoBelow } from './intersections/results';
+import { powerOfTwoBelow } from './scale';
 
 /** @internal Lifts a 2D point to z = 0; leaves 3D points alone. */
 export function lift(p: Vec): Vec3 {

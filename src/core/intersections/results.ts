@@ -6,6 +6,8 @@ import type { Miss, MissReason, Ray, Vec3 } from '../types';
 import { assertVec3 } from '../validate';
 import { lengthUnchecked } from '../vectors';
 
+export { powerOfTwoBelow, rangeScale } from '../scale';
+
 /** A point of a ray at parameter t. */
 export interface RayPoint {
   readonly t: number;
@@ -70,30 +72,6 @@ export function assertRay(fn: string, ray: Ray): void {
 export function length3(v: Vec3): number {
   const s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   return s > 1e-290 && s < 1e290 ? Math.sqrt(s) : lengthUnchecked(v);
-}
-
-/**
- * @internal The largest power of two not above `x` (x > 0) — or, when Math.log2 rounds up just
- * below a power of two, that power (so `x / p` lies in [0.5, 2)): scaling by it is exact, so it
- * keeps squares of huge or tiny inputs inside the floating-point range without adding rounding.
- * The exponent is clamped to [−1000, 1000] so that `1 / powerOfTwoBelow(x)` is always a finite,
- * normal number (fix: for x < 2^-1023, e.g. a subnormal `C − P0`, the reciprocal overflowed to
- * Infinity and the scaled inputs became NaN). Below 2^-1000, `x / powerOfTwoBelow(x)` is < 1 but
- * still ≥ 2^-74, far from underflow when squared.
- */
-export function powerOfTwoBelow(x: number): number {
-  return 2 ** Math.min(1000, Math.max(-1000, Math.floor(Math.log2(x))));
-}
-
-/**
- * @internal `1 / powerOfTwoBelow(x)`, the exact factor that brings x near 1 — or 1 when x already
- * lies within 2^±100 of 1: there the squares and products the callers form cannot leave the
- * floating-point range, and scaling by an exact power of two would change none of their results
- * (it commutes with rounding). Skipping it saves Math.log2, the slowest step of a ray–sphere test.
- * 0 gives 1.
- */
-export function rangeScale(x: number): number {
-  return (x > 2 ** -100 && x < 2 ** 100) || x === 0 ? 1 : 1 / powerOfTwoBelow(x);
 }
 
 /** @internal A hit whose t overflowed the floating-point range is reported, not returned as Infinity. */

@@ -32,11 +32,11 @@
  */
 import type { Vec3 } from '../types';
 import { RELATIVE_TOLERANCE, ROUNDING_TOLERANCE } from '../tolerance';
-import { powerOfTwoBelow } from '../intersections/results';
+import { exponentOf, powerOfTwoBelow, scaleByPowerOfTwo } from '../scale';
 import { accurateFanNormal } from './compensated';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_POINT_OVERFLOW,
-  MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, exponentOf, isFiniteRayPoint, norm3, scaleByPowerOfTwo,
+  MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, isFiniteRayPoint, norm3,
 } from './scalar';
 
 /** {@link preparePolygon} succeeded. */

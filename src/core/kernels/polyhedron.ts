@@ -15,8 +15,8 @@ import type { Degenerate, Polyhedron } from '../types';
 import { RELATIVE_TOLERANCE } from '../tolerance';
 import { degenerate, lengthUnchecked } from '../vectors';
 import { facePlanes } from '../polyhedra';
-import { rangeScale } from '../intersections/results';
-import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, exponentOf, norm3, scaleByPowerOfTwo } from './scalar';
+import { exponentOf, rangeScale, scaleByPowerOfTwo } from '../scale';
+import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, norm3 } from './scalar';
 
 const HEADER = 3;
 const FACE = 7;

@@ -13,8 +13,6 @@
  * code, never NaN.
  * @internal
  */
-import { powerOfTwoBelow } from '../intersections/results';
-
 /** The ray hits; its t is in `out[0]`. */
 export const HIT = 0;
 /** The ray misses the shape (the line passes it by, or the plane's point is off the polygon). */
@@ -70,19 +68,4 @@ export const RAY_DIRECTION = new Float64Array(3);
 export function stageRay(origin: readonly number[], direction: readonly number[]): void {
   RAY_ORIGIN[0] = origin[0]; RAY_ORIGIN[1] = origin[1]; RAY_ORIGIN[2] = origin[2];
   RAY_DIRECTION[0] = direction[0]; RAY_DIRECTION[1] = direction[1]; RAY_DIRECTION[2] = direction[2];
-}
-
-/** ⌊log₂ x⌋ for x > 0, clamped to [−1000, 1000] (so that 2^−e is a finite normal number). */
-export function exponentOf(x: number): number {
-  return Math.round(Math.log2(powerOfTwoBelow(x)));
-}
-
-/**
- * x · 2^e for any integer e: exact unless the result is subnormal, in steps of at most 2^±1000
- * (so that no step overflows before the last; a result below the normal range may round twice).
- */
-export function scaleByPowerOfTwo(x: number, e: number): number {
-  while (e > 1000) { x *= 2 ** 1000; e -= 1000; }
-  while (e < -1000) { x *= 2 ** -1000; e += 1000; }
-  return x * 2 ** e;
 }

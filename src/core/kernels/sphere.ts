@@ -16,7 +16,7 @@
  */
 import type { Ellipsoid, Sphere } from '../types';
 import { ROUNDING_TOLERANCE } from '../tolerance';
-import { rangeScale } from '../intersections/results';
+import { rangeScale } from '../scale';
 import {
   HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, isFiniteRayPoint,
 } from './scalar';
