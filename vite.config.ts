@@ -15,11 +15,14 @@ const root = import.meta.dirname;
  *    (the sample course page in examples/, LICENSE.txt);
  * 2. `--mode lib`: the self-contained library in dist/lib/ (the copied-folder way: three.js,
  *    lil-gui and KaTeX bundled) — index.js (mount, defineVectorLab; no side effect), element.js
- *    (defines <vector-lab> on import), core.js (the math core and the task checker, no three.js:
- *    src/lib/core.ts), exact.js (the exact BigInt reference, src/core/exact), style.css (the
- *    shell's CSS, @importing KaTeX's katex/katex.min.css, its fonts in katex/fonts/; index.js
- *    links it) and the .d.ts types (tsc, see libTypes()), which the npm package uses too;
- * 3. `--mode npm`: the same four entries in dist/npm/ for the npm package's `exports` (see
+ *    (defines <vector-lab> on import), core.js (the math core alone: src/lib/core.ts), tasks.js
+ *    (the task checker, with every demo's declaration, no three.js: src/lib/tasks.ts), exact.js
+ *    (the exact BigInt reference, src/core/exact), style.css (the shell's CSS, @importing
+ *    KaTeX's katex/katex.min.css, its fonts in katex/fonts/; index.js links it), the .d.ts
+ *    types (tsc, see libTypes()), which the npm package uses too, and a package.json saying
+ *    `"type": "module"` (libModulePackage()), so that Node reads lib/*.js as ES modules inside
+ *    any project, CommonJS ones included;
+ * 3. `--mode npm`: the same five entries in dist/npm/ for the npm package's `exports` (see
  *    package.json): three.js, lil-gui and KaTeX stay imports, so that a site's bundler keeps one
  *    copy of each; not minified (the site's bundler minifies); no CSS (the package's
  *    `./style.css` is dist/lib/style.css).
@@ -94,13 +97,20 @@ const appConfig: ViteUserConfig = {
   },
 };
 
-/** The library's entries (the npm package's `.`, `./element`, `./core`, `./exact`). */
+/** The library's entries (the npm package's `.`, `./element`, `./core`, `./tasks`, `./exact`). */
 const LIB_ENTRIES = {
   index: resolve(root, 'src/lib/index.ts'),
   element: resolve(root, 'src/lib/element.ts'),
   core: resolve(root, 'src/lib/core.ts'),
+  tasks: resolve(root, 'src/lib/tasks.ts'),
   exact: resolve(root, 'src/core/exact/index.ts'),
 };
+
+/**
+ * The copied folder's entries built together (their shared modules in shared chunks): all but
+ * core.js, which libCoreAlone() builds on its own.
+ */
+const { core: CORE_ENTRY, ...LIB_SHARED_ENTRIES } = LIB_ENTRIES;
 
 /** The packages the npm build leaves as imports (and the package lists as dependencies). */
 const NPM_EXTERNAL = /^(three|lil-gui|katex)(\/|$)/;
@@ -119,7 +129,7 @@ function libConfig(flavour: 'lib' | 'npm'): UserConfig {
       // One stylesheet (shell + KaTeX, fonts as files next to it) that index.js links.
       cssCodeSplit: false,
       lib: {
-        entry: LIB_ENTRIES,
+        entry: selfContained ? LIB_SHARED_ENTRIES : LIB_ENTRIES,
         formats: ['es'],
         fileName: (_format: string, entry: string) => `${entry}.js`,
         cssFileName: 'style',
@@ -142,7 +152,7 @@ function libConfig(flavour: 'lib' | 'npm'): UserConfig {
         },
       },
     },
-    plugins: selfContained ? [libKatexCss(true), libTypes()] : [libKatexCss(false)],
+    plugins: selfContained ? [libKatexCss(true), libTypes(), libModulePackage(), libCoreAlone()] : [libKatexCss(false)],
   };
 }
 
@@ -188,12 +198,62 @@ function libKatexCss(emit: boolean): Plugin {
 }
 
 /**
+ * dist/lib/core.js as one file, with no chunk shared with the other entries: a page (or a
+ * server) that imports the math loads the math and nothing else — every module of src/core it
+ * exports, in one request, gzipped once (a chunk boundary costs its import and export lists).
+ * A second build, of that entry alone, into the same folder after the lib build.
+ */
+function libCoreAlone(): Plugin {
+  let outDir = '';
+  return {
+    name: 'vector-lab-lib-core-alone',
+    apply: 'build',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir);
+    },
+    async closeBundle() {
+      const { build } = await import('vite');
+      await build({
+        configFile: false,
+        root,
+        logLevel: 'warn',
+        publicDir: false,
+        build: {
+          target: 'es2022',
+          outDir,
+          emptyOutDir: false,
+          minify: true,
+          lib: { entry: CORE_ENTRY, formats: ['es'], fileName: () => 'core.js' },
+          rolldownOptions: { output: { minify: true } },
+        },
+      });
+    },
+  };
+}
+
+/**
+ * The copied folder's lib/package.json: `{ "type": "module" }`. Node decides whether a .js file
+ * is an ES module by the nearest package.json; copied into a project whose own package.json
+ * says `"type": "commonjs"` (what `npm init -y` writes), lib/*.js would otherwise be read as
+ * CommonJS and `import { checkTask } from './vector-lab/lib/tasks.js'` fail. Browsers ignore it.
+ */
+function libModulePackage(): Plugin {
+  return {
+    name: 'vector-lab-lib-module-package',
+    apply: 'build',
+    generateBundle() {
+      this.emitFile({ type: 'asset', fileName: 'package.json', source: `${JSON.stringify({ type: 'module' }, null, 2)}\n` });
+    },
+  };
+}
+
+/**
  * Writes the library's .d.ts after the lib build: `tsc -p src/lib/tsconfig.json` (declarations
- * only) into <outDir>/types, keeps only the files reachable from the four entries (the public
+ * only) into <outDir>/types, keeps only the files reachable from the five entries (the public
  * types are self-contained: no three.js), gives every relative import an explicit `.js` path
  * (so that `moduleResolution: "nodenext"` reads them, not only "bundler"), and adds index.d.ts /
- * element.d.ts / core.d.ts / exact.d.ts next to the modules (the npm package's `types` too), and
- * style.css.d.ts.
+ * element.d.ts / core.d.ts / tasks.d.ts / exact.d.ts next to the modules (the npm package's
+ * `types` too), and style.css.d.ts.
  */
 function libTypes(): Plugin {
   let outDir = '';
@@ -208,7 +268,7 @@ function libTypes(): Plugin {
       rmSync(typesDir, { recursive: true, force: true });
       const tsc = resolve(root, 'node_modules/typescript/bin/tsc');
       execFileSync(process.execPath, [tsc, '-p', resolve(root, 'src/lib/tsconfig.json'), '--outDir', typesDir], { stdio: 'inherit' });
-      const entries = { index: 'lib/index', element: 'lib/element', core: 'lib/core', exact: 'core/exact/index' };
+      const entries = { index: 'lib/index', element: 'lib/element', core: 'lib/core', tasks: 'lib/tasks', exact: 'core/exact/index' };
       const keep = reachable(Object.values(entries).map((e) => join(typesDir, `${e}.d.ts`)));
       for (const file of listFiles(typesDir)) if (!keep.has(file)) rmSync(file);
       removeEmptyDirs(typesDir);

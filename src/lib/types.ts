@@ -73,7 +73,7 @@ export type TaskGoalResultJSON = GoalResult;
 
 /**
  * The result of a check (`check()`, the `task` event, the iframe's `vector-lab:task` message):
- * the object `checkTask(spec, demo, state)` of lib/core.js returns for the same state — passed,
+ * the object `checkTask(spec, demo, state)` of lib/tasks.js returns for the same state — passed,
  * score (0 or 1) and maxScore (1), attempts and attemptsLeft, hintsShown, solutionShown, one
  * verdict per goal, a message, the state checked and what of it was ignored.
  */

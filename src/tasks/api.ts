@@ -1,6 +1,6 @@
 /**
  * Tasks a course page can pose with any demo, and check (issue 10): the spec (plain JSON), its
- * validation, the pure check (also for servers: dist/lib/core.js exports it), the session state
+ * validation, the pure check (also for servers: dist/lib/tasks.js exports it), the session state
  * machine the Task panel renders, and the xAPI statement a host forwards to an LRS.
  * Pure: imports src/core and src/demos only; no DOM. Demos are found by id among those
  * registered (demo-lookup.ts); the lab imports this module, Node and servers index.ts, which

@@ -147,7 +147,7 @@ export function evaluateTask(spec: TaskSpec, demo: DemoDefinition<any>, submitte
  * deterministic, so a server re-checking a submitted state gets the page's verdict.
  *
  * ```ts
- * import { checkTask } from './vector-lab/lib/core.js';
+ * import { checkTask } from './vector-lab/lib/tasks.js';
  * checkTask('graze', 'ray-sphere', { v: [0, -2, 0] }).passed; // true
  * ```
  *

@@ -1,6 +1,6 @@
 /**
  * The task API (api.ts) with every demo of the registry findable by id — what Node, servers and
- * dist/lib/core.js use: `checkTask('graze', 'ray-sphere', state)`. The lab imports api.ts and
+ * dist/lib/tasks.js use: `checkTask('graze', 'ray-sphere', state)`. The lab imports api.ts and
  * registers its own catalogue instead (a deep link must not load every demo first).
  */
 import { loadDemoCodes } from '../demos/load';

@@ -1,7 +1,9 @@
 /**
  * `npm run bench` (tests/bench/run.mjs bundles this file with esbuild and calls `main`).
  * Sections print in order; append new ones (e.g. browser figures) to `sections`.
- * `npm run bench -- speed size` runs only the named sections.
+ * Plain `npm run bench` runs every section but "browser" (Chromium, 10 minutes or more), and
+ * says so first; `npm run bench -- speed size` runs only the named sections (`-- browser` the
+ * browser one).
  * `npm run bench -- --json` prints one JSON object instead of the readable report: the figures of
  * the Node sections (speed, batch, tracer, accuracy, size; name others to add them), measured in
  * the same run, with the machine's load average before and after.
@@ -18,6 +20,9 @@ import { tracerSection } from './tracer';
 
 export const sections: BenchSection[] = [speedSection, batchSection, tracerSection, accuracySection, exactSection, sizeSection, bundleSection, browserSection];
 
+/** The sections a plain `npm run bench` leaves out: named, they run (`npm run bench -- browser`). */
+const OPT_IN = ['browser'];
+
 /**
  * The sections `--json` runs when none is named: the ones that need no build and no browser,
  * and the browser's drag frames (issue 12: `drag.throttled4x.frameP95Ms`, `drag.unthrottled.updateP95Ms`).
@@ -29,13 +34,17 @@ export async function main({ root, only: args }: BenchContext & { only: readonly
   const named = args.filter((a) => a !== '--json');
   const unknown = named.filter((n) => !sections.some((s) => s.name === n));
   if (unknown.length > 0) throw new Error(`unknown bench section(s): ${unknown.join(', ')}; known: ${sections.map((s) => s.name).join(', ')}`);
-  const only = named.length > 0 ? named : json ? JSON_DEFAULT : [];
+  const only = named.length > 0 ? named : json ? JSON_DEFAULT : sections.map((s) => s.name).filter((n) => !OPT_IN.includes(n));
   const load = () => loadavg().map((x) => Number(x.toFixed(2)));
   let figures: BenchFigures = { node: process.version, cpus: cpus().length, loadAverageBefore: load() };
   const log = console.log;
   if (json) console.log = () => {}; // the readable report is not printed with --json
   try {
     console.log(`Vector Geometry Lab bench — Node ${process.version}, ${process.arch}`);
+    console.log(`Sections: ${only.join(', ')}.`);
+    if (named.length === 0 && !json) {
+      console.log('(The "browser" section — drags in every demo in Chromium, 10 minutes or more — runs only when named: npm run bench -- browser.)');
+    }
     for (const s of sections) {
       if (only.length > 0 && !only.includes(s.name)) continue;
       console.log(`\n## ${s.title}\n`);

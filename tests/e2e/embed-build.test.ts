@@ -1,6 +1,7 @@
 // The built dist/ (global-setup builds it like `npm run build`): relative URLs only, everything
-// inside dist/ (offline), the library's files and types, and the math core's bundle without
-// three.js — importable from Node on its own. Sizes are printed for the notes.
+// inside dist/ (offline), the library's files and types, the math core's bundle alone (one
+// file: no three.js, no demos) and the task checker's — each importable from Node on its own.
+// Sizes are printed for the notes.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
@@ -9,6 +10,7 @@ import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { outDir } from './global-setup';
 import { moduleGraph } from './module-graph';
+import { CORE_GZIP_GOAL_BYTES, entrySize } from '../bench/size';
 
 const lib = join(outDir, 'lib');
 const repo = resolve(import.meta.dirname, '..', '..');
@@ -63,7 +65,7 @@ describe('the site build', () => {
 
 describe('the library build (dist/lib)', () => {
   it('has the ES modules, the stylesheets and the types', () => {
-    for (const f of ['index.js', 'element.js', 'core.js', 'exact.js', 'style.css', 'katex/katex.min.css', 'index.d.ts', 'element.d.ts', 'core.d.ts', 'exact.d.ts']) {
+    for (const f of ['index.js', 'element.js', 'core.js', 'tasks.js', 'exact.js', 'style.css', 'katex/katex.min.css', 'package.json', 'index.d.ts', 'element.d.ts', 'core.d.ts', 'tasks.d.ts', 'exact.d.ts']) {
       expect(existsSync(join(lib, f)), f).toBe(true);
     }
     expect(readFileSync(join(lib, 'index.js'), 'utf8')).toMatch(/export\s*\{[^}]*\bmount\b/);
@@ -81,43 +83,55 @@ describe('the library build (dist/lib)', () => {
     expect(element.match(/(?:^|[;}])\s*\w+\(\);/g)).toHaveLength(1);
   });
 
-  it('core.js and what it imports contain no three.js (nor any DOM code)', () => {
+  it('core.js is the math alone: one file, no three.js, no DOM, no demo, no top-level await; its size', () => {
     const graph = moduleGraph(join(lib, 'core.js')).files;
-    const text = graph.map((f) => readFileSync(f, 'utf8')).join('\n');
-    // Markers of three.js (REVISION global, class names in its warnings) and of the shell.
+    // One file: no chunk shared with the other entries (vite.config.ts, libCoreAlone).
+    expect(graph.map((f) => relative(lib, f))).toEqual(['core.js']);
+    const text = readFileSync(join(lib, 'core.js'), 'utf8');
+    // Markers of three.js (REVISION global, class names in its warnings), of the shell, of the
+    // task checker and the demos (which tasks.js carries), and of a top-level await.
     expect(text).not.toMatch(/__THREE__|THREE\.|WebGL|three\.module|lil-gui|katex/i);
     expect(text).not.toMatch(/\bdocument\.|\bwindow\./);
-    // The markers are real: the full library has them.
+    expect(text).not.toMatch(/\bawait\b|checkTask|builtInTasks|ray-sphere|readouts/);
+    // The markers are real: the full library and tasks.js have them.
     const library = moduleGraph(join(lib, 'index.js'), false).files;
     expect(library.map((f) => readFileSync(f, 'utf8')).join('\n')).toMatch(/__THREE__/);
-    expect(graph.map((f) => relative(lib, f))).not.toContain('index.js');
-    const size = gz(graph);
+    const tasks = moduleGraph(join(lib, 'tasks.js')).files.map((f) => readFileSync(f, 'utf8')).join('\n');
+    expect(tasks).toMatch(/\bawait\b/);
+    expect(tasks).toMatch(/ray-sphere/);
+    expect(tasks).not.toMatch(/__THREE__|WebGL|\bdocument\.|\bwindow\./);
+    // The size the bench prints (npm run bench -- size), measured the same way.
+    const core = entrySize(lib, 'core.js');
+    const checker = entrySize(lib, 'tasks.js');
     const index = gz(library);
-    console.log(`dist/lib/core.js (+ ${graph.length - 1} chunk): ${(size.min / 1024).toFixed(1)} kB min, ${(size.gzip / 1024).toFixed(1)} kB min+gzip; `
+    console.log(`dist/lib/core.js: ${(core.min / 1024).toFixed(1)} kB min, ${(core.gzip / 1024).toFixed(1)} kB gzip; `
+      + `dist/lib/tasks.js (+ ${checker.files.length - 1} chunks): ${(checker.min / 1024).toFixed(1)} kB min, ${(checker.gzip / 1024).toFixed(1)} kB gzip; `
       + `dist/lib/index.js (+ ${library.length - 1} chunks, KaTeX loaded later): ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
-    // core.js also carries the task checker (issue 10), hence every demo's declaration (a demo is
-    // one object: its draw and formula code come along with compute and readouts): about 52 kB,
-    // and since issue 8 the ray tracer's (its compute traces the picked pixel's ray tree with
-    // src/trace and the batch kernels): about 72 kB. The math core alone stays at about 10 kB
-    // (npm run bench, section "size").
-    expect(size.gzip).toBeLessThan(80 * 1024);
+    // The goal is 12 KB (CORE_GZIP_GOAL_BYTES), which `npm run bench -- size` reports as met or
+    // not; the core is at 14.7 KB (every public function kept), so this bound only catches growth.
+    expect(core.gzip).toBeLessThanOrEqual(CORE_GZIP_GOAL_BYTES + 3.25 * 1024);
   });
 
-  it('core.js runs in Node on its own', async () => {
+  it('core.js and tasks.js run in Node on their own', async () => {
     const core = await import(pathToFileURL(join(lib, 'core.js')).href);
     expect(core.cross([1, 0, 0], [0, 1, 0])).toEqual([0, 0, 1]);
     const hit = core.intersectRaySphere({ origin: [0, 0, 0], direction: [0, 0, 2] }, { center: [0, 0, 10], radius: 1 });
     expect(hit.kind).toBe('hit');
     expect(hit.t).toBeCloseTo(4.5, 12);
+    expect(core.checkTask).toBeUndefined();
     // The task checker (issue 10), for a server re-checking a submitted state.
-    expect(core.checkTask('graze', 'ray-sphere', { v: [0, -2, 0] })).toMatchObject({ passed: true, score: 1, maxScore: 1 });
-    expect(core.checkTask('graze', 'ray-sphere', { v: [2, 0, 0] }).passed).toBe(false);
-    expect(core.parseTaskSpec({ id: 'x', prompt: 'p', goals: [{ readout: 'nope', min: 0 }] }, 'ray-sphere').kind).toBe('invalid');
+    const tasks = await import(pathToFileURL(join(lib, 'tasks.js')).href);
+    expect(Object.keys(tasks).sort()).toEqual(['buildXapiStatement', 'builtInTasks', 'checkTask', 'parseTaskSpec']);
+    expect(tasks.checkTask('graze', 'ray-sphere', { v: [0, -2, 0] })).toMatchObject({ passed: true, score: 1, maxScore: 1 });
+    expect(tasks.checkTask('graze', 'ray-sphere', { v: [2, 0, 0] }).passed).toBe(false);
+    expect(tasks.parseTaskSpec({ id: 'x', prompt: 'p', goals: [{ readout: 'nope', min: 0 }] }, 'ray-sphere').kind).toBe('invalid');
+    // lib/ says it holds ES modules, whatever project it is copied into.
+    expect(JSON.parse(readFileSync(join(lib, 'package.json'), 'utf8'))).toEqual({ type: 'module' });
   });
 
   it('the .d.ts are self-contained (no three.js types) and type-check a consumer', () => {
     const dts = allFiles(lib).filter((f) => f.endsWith('.d.ts'));
-    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'element.d.ts', 'core.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts']));
+    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'element.d.ts', 'core.d.ts', 'tasks.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts', 'types/lib/tasks.d.ts']));
     for (const f of dts) {
       const text = readFileSync(f, 'utf8').replace(/\/\*\*[\s\S]*?\*\//g, ''); // not the TSDoc's examples
       expect(text, relative(lib, f)).not.toMatch(/from\s+['"](three|lil-gui|katex)/);
@@ -133,7 +147,8 @@ describe('the library build (dist/lib)', () => {
     const libPath = relative(dir, lib).split('\\').join('/');
     writeFileSync(join(dir, 'consumer.ts'), `
 import { mount, demos, defineVectorLab, type VectorLabInstance, type MountOptions, type ChangeDetail, type VectorLabElement } from '${libPath}/index.js';
-import { checkTask, cross, intersectRaySphere, type TaskResult, type TaskSpec, type Vec3 } from '${libPath}/core.js';
+import { cross, intersectRaySphere, type Vec3 } from '${libPath}/core.js';
+import { checkTask, type TaskResult, type TaskSpec } from '${libPath}/tasks.js';
 const options: MountOptions = { demo: 'ray-sphere', state: { r: 2 }, panel: 'none', controls: 'none', readonly: true, camera: '4,3,6,0,0,0' };
 const lab: VectorLabInstance = mount(document.body, options);
 const off: () => void = lab.on('change', (e: ChangeDetail) => { const s = e.state?.r; void s; });

@@ -5,12 +5,13 @@
 // registry, as for any user) — and there:
 // 1. the tarball holds dist/ (lab, embed page, copied-folder lib/, the npm build npm/,
 //    LICENSE.txt), package.json and README.md, nothing else; every `exports` target exists; the
-//    built `./core` and `./exact` import no package at all, `.` imports three.js, lil-gui and
-//    KaTeX without bundling them;
-// 2. Node 20 runs the README's "Using the core from Node" snippet verbatim and prints what its
-//    comments say; the library and the element entries import in Node (server-side rendering);
-// 3. tsc --noEmit type-checks a site's code (mount, the element, the core; "bundler") and a
-//    Node file (the core, "nodenext", no DOM types);
+//    built `./core`, `./tasks` and `./exact` import no package at all, `.` imports three.js,
+//    lil-gui and KaTeX without bundling them;
+// 2. Node 20 runs the README's "Using the core from Node" snippet verbatim (both `./core` and
+//    `./tasks`) and prints what its comments say; the library and the element entries import in
+//    Node (server-side rendering);
+// 3. tsc --noEmit type-checks a site's code (mount, the element, the core, the tasks;
+//    "bundler") and a Node file (the core and the tasks, "nodenext", no DOM types);
 // 4. a Vite app whose main.js is the README's bundler snippet builds (the repo's vite, invoked
 //    by path, the temp project as root) with one copy of three.js shared with the site's own
 //    code, and the package's static folder (embed.html and all it loads) copied into it by the
@@ -24,6 +25,7 @@ import { execFile } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { delimiter, join, relative, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { promisify } from 'node:util';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -148,13 +150,14 @@ describe('the packed tarball', () => {
     expect(paths.filter((p) => !p.startsWith('dist/')).sort()).toEqual(['README.md', 'package.json']);
     expect(paths).toEqual(expect.arrayContaining([
       'dist/index.html', 'dist/embed.html', 'dist/examples/course-page.html', 'dist/LICENSE.txt',
-      'dist/lib/index.js', 'dist/lib/element.js', 'dist/lib/core.js', 'dist/lib/style.css', 'dist/lib/katex/katex.min.css',
-      'dist/npm/index.js', 'dist/npm/element.js', 'dist/npm/core.js', 'dist/npm/exact.js', 'dist/lib/index.d.ts',
+      'dist/lib/index.js', 'dist/lib/element.js', 'dist/lib/core.js', 'dist/lib/tasks.js', 'dist/lib/style.css', 'dist/lib/katex/katex.min.css',
+      'dist/lib/package.json', 'dist/npm/index.js', 'dist/npm/element.js', 'dist/npm/core.js', 'dist/npm/tasks.js', 'dist/npm/exact.js',
+      'dist/lib/index.d.ts', 'dist/lib/core.d.ts', 'dist/lib/tasks.d.ts',
     ]));
     expect(paths.filter((p) => /(^|\/)(src|tests)\/|\.ts$/.test(p) && !p.endsWith('.d.ts'))).toEqual([]);
 
     // Every target of the exports map, in the installed package.
-    expect(Object.keys(pkg.exports)).toEqual(['.', './element', './core', './exact', './style.css', './embed', './embed/*', './package.json']);
+    expect(Object.keys(pkg.exports)).toEqual(['.', './element', './core', './tasks', './exact', './style.css', './embed', './embed/*', './package.json']);
     const targets = Object.values(pkg.exports).flatMap((t) => (typeof t === 'string' ? [t] : Object.values(t)));
     for (const t of targets) {
       const path = join(installed, t.replace('/*', ''));
@@ -169,9 +172,9 @@ describe('the packed tarball', () => {
     }
   });
 
-  it('./core and ./exact import no package at all; `.` imports three.js, lil-gui and KaTeX, bundling none', () => {
+  it('./core, ./tasks and ./exact import no package at all; `.` imports three.js, lil-gui and KaTeX, bundling none', () => {
     const npm = join(installed, 'dist/npm');
-    for (const entry of ['core.js', 'exact.js']) {
+    for (const entry of ['core.js', 'tasks.js', 'exact.js']) {
       const graph = moduleGraph(join(npm, entry));
       expect(graph.packages, entry).toEqual([]);
       expect(graph.files.map((f) => relative(npm, f)).filter((f) => /^(scene|ui|app)\//.test(f)), entry).toEqual([]);
@@ -190,8 +193,9 @@ describe('the packed tarball', () => {
 });
 
 describe('in Node 20', () => {
-  it('the README\'s core snippet runs verbatim and prints what its comments say', async () => {
+  it('the README\'s core snippet (./core and ./tasks) runs verbatim and prints what its comments say', async () => {
     const snippet = onlyBlock(readmeBlocks('Using the core from Node', 'js'), `from '${pkg.name}/core'`);
+    expect(snippet).toContain(`from '${pkg.name}/tasks'`);
     writeFileSync(join(site, 'geometry.mjs'), snippet);
     const printed = (await sh('node geometry.mjs', node, ['geometry.mjs'], site)).trimEnd().split('\n');
     const promised = [...snippet.matchAll(/^console\.log\(.*\);\s*\/\/ (.*)$/gm)].map((m) => m[1].trim());
@@ -219,7 +223,8 @@ describe('TypeScript', () => {
     writeFileSync(join(site, 'app.ts'), `
 import { mount, defineVectorLab, demos, type MountOptions, type VectorLabInstance, type ChangeDetail, type VectorLabElement, type VectorLabChangeEvent } from '${pkg.name}';
 import '${pkg.name}/element';
-import { cross, intersectRaySphere, checkTask, type Vec3, type RaySphereResult } from '${pkg.name}/core';
+import { cross, intersectRaySphere, type Vec3, type RaySphereResult } from '${pkg.name}/core';
+import { checkTask } from '${pkg.name}/tasks';
 import '${pkg.name}/style.css';
 
 const options: MountOptions = { demo: 'ray-sphere', state: { r: 2 }, panel: 'none', readonly: true };
@@ -241,7 +246,8 @@ const ids: string[] = demos.map((d) => d.id);
 void made; void state; void n; void t; void passed; void ids;
 `);
     writeFileSync(join(site, 'server.ts'), `
-import { checkTask, intersectRaySphere, type TaskResult, type Vec3 } from '${pkg.name}/core';
+import { intersectRaySphere, type Vec3 } from '${pkg.name}/core';
+import { checkTask, type TaskResult } from '${pkg.name}/tasks';
 import { exactRaySphere } from '${pkg.name}/exact';
 
 const origin: Vec3 = [0, 0, 0];
@@ -287,6 +293,8 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
 `);
     writeFileSync(join(site, 'core-only.js'), `import { cross } from '${pkg.name}/core';\nexport const z = cross([1, 0, 0], [0, 1, 0]);\n`);
     writeFileSync(join(site, 'core.config.js'), "export default { logLevel: 'warn', build: { outDir: 'dist-core', minify: false, lib: { entry: 'core-only.js', formats: ['es'], fileName: 'core-only' } } };\n");
+    writeFileSync(join(site, 'tasks-only.js'), `import { checkTask } from '${pkg.name}/tasks';\nexport const passed = checkTask('graze', 'ray-sphere', { v: [0, -2, 0] }).passed;\n`);
+    writeFileSync(join(site, 'tasks.config.js'), "export default { logLevel: 'warn', build: { outDir: 'dist-tasks', target: 'es2022', lib: { entry: 'tasks-only.js', formats: ['es'], fileName: 'tasks-only' } } };\n");
   });
 
   afterAll(async () => {
@@ -294,7 +302,7 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
     await server?.close();
   });
 
-  it('builds: one copy of three.js for the site and the lab; importing cross from ./core bundles the core\'s two modules only', async () => {
+  it('builds: one copy of three.js for the site and the lab; importing cross from ./core bundles the core\'s two modules only; ./tasks bundled checks tasks', async () => {
     const production = userEnv({ NODE_ENV: 'production' });
     await sh('vite build', node, [vite, 'build'], site, production);
     const assets = files(join(site, 'dist/assets'));
@@ -318,6 +326,12 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
     expect(modules).toEqual([`node_modules/${pkg.name}/dist/npm/core/validate.js`, `node_modules/${pkg.name}/dist/npm/core/vectors.js`]);
     expect(core).toMatch(/function cross\(/);
     expect(core.length).toBeLessThan(8 * 1024);
+
+    // ./tasks bundled by a site: its demos' registration and top-level await survive the
+    // bundler's tree-shaking (package.json's sideEffects names it), so the bundle checks tasks.
+    await sh('vite build (tasks only)', node, [vite, 'build', '--config', 'tasks.config.js'], site, production);
+    const tasks = await import(pathToFileURL(join(site, 'dist-tasks/tasks-only.js')).href);
+    expect(tasks.passed).toBe(true);
   });
 
   it('its page shows mount\'s demo and a <vector-lab>, with no console error; importing the library alone defines nothing', async () => {
