@@ -63,9 +63,10 @@ let candidates = new Int32Array(1024);
  * branch on the answer, and lists the other rays; the second computes their roots, nearly all
  * hits. Each ray gets exactly the doubles, and the code, that {@link sphereRoots} gives it
  * alone: the second pass makes {@link sphereHit}'s operations in its order, and leaves to
- * {@link sphereRay} the rare rays sphereHit would not report as an ordinary hit; a batch with a
- * ray outside the ordinary range ({@link isOrdinary}), or a sphere centre beyond 1e299, is
- * done ray by ray by sphereRay.
+ * {@link sphereRay} the rare rays sphereHit would not report as an ordinary hit, and those
+ * outside the ordinary range ({@link isOrdinary}); a batch whose rays sum qa + m to 2e100 or
+ * more (one ray beyond it, or very many near it), or a sphere centre beyond 1e299, is done ray
+ * by ray by sphereRay.
  */
 function sphereRays(q: Float64Array, o: Float64Array, d: Float64Array, count: number, tOut: Float64Array, out: Float64Array): number {
   const cx = q[0], cy = q[1], cz = q[2], r = q[3];
@@ -73,35 +74,43 @@ function sphereRays(q: Float64Array, o: Float64Array, d: Float64Array, count: nu
   if (candidates.length < count) candidates = new Int32Array(count);
   const list = candidates;
   tOut.fill(Infinity, 0, count);
-  let listed = 0, outside = 0;
+  // `scale` sums isOrdinary's qa + m over the batch: below 2e100 it bounds each ray's (the terms
+  // are positive; NaN and ±Infinity stay), at one addition a ray instead of two comparisons.
+  let listed = 0, scale = 0;
   for (let i = 0, j = 0; i < count; i++, j += 3) {
     const vx = d[j], vy = d[j + 1], vz = d[j + 2];
     const ax = cx - o[j], ay = cy - o[j + 1], az = cz - o[j + 2];
     const qa = vx * vx + vy * vy + vz * vz, aa = ax * ax + ay * ay + az * az, qb = ax * vx + ay * vy + az * vz;
-    const m = aa + rr;
-    // isOrdinary and isClearMiss, written so that V8 compiles no branch on them: `+!(…) | …`
-    // (an `if`, a `cond ? 0 : 1` or an `&&` on the clear miss becomes a branch, mispredicted
-    // for one ray in four in a scene). (1 − 32 ε is isClearMiss' CLEAR_MISS: a constant of
-    // another module would be loaded and checked at every ray.)
-    outside |= +!(qa + m < 2e100) | +!(qa * m > 1e-200);
+    scale += qa + (aa + rr);
     list[listed] = i;
-    listed += +!((aa * (1 - 32 * Number.EPSILON) - rr) * qa > qb * qb);
+    // isClearMiss, written so that V8 compiles no branch on it: `+!(…)` (an `if`, a
+    // `cond ? 0 : 1` or an `&&` becomes a branch, mispredicted for one ray in four in a scene).
+    // `+ 1e-200` also keeps isOrdinary's other half for these claims: a claimed miss has
+    // |A|² |v|², hence qa · m, above 1e-200. (1 − 32 ε is CLEAR_MISS: a constant of another
+    // module would be loaded and checked at every ray.)
+    listed += +!((aa * (1 - 32 * Number.EPSILON) - rr) * qa > qb * qb + 1e-200);
   }
   // In the ordinary range |A| < 1.5e50: a centre below 1e299 bounds |P0| below 1e300, as
   // sphereRoots' hits require, with no check per ray.
   let hits = 0;
-  if (outside !== 0 || !(Math.abs(cx) + Math.abs(cy) + Math.abs(cz) < 1e299)) {
+  if (!(scale < 2e100) || !(Math.abs(cx) + Math.abs(cy) + Math.abs(cz) < 1e299)) {
     for (let i = 0; i < count; i++) hits += sphereRay(q, o, d, i, tOut, out);
     return hits;
   }
-  // The rays left to sphereRay (a tangent at the origin, or roots to check) are listed again at
-  // the front (entries already read), and done after the loop: no call in it.
+  // The rays left to sphereRay (outside the ordinary range, a tangent at the origin, roots to
+  // check) are listed again at the front (entries already read), and done after the loop: no
+  // call in it.
   let rest = 0;
   for (let c = 0; c < listed; c++) {
     const i = list[c], j = 3 * i;
     const vx = d[j], vy = d[j + 1], vz = d[j + 2];
     const ax = cx - o[j], ay = cy - o[j + 1], az = cz - o[j + 2];
     const qa = vx * vx + vy * vy + vz * vz, aa = ax * ax + ay * ay + az * az, qb = ax * vx + ay * vy + az * vz;
+    if (!(qa * (aa + rr) > 1e-200)) {
+      // isOrdinary's other half (the first is the batch's scale): else sphereRay's.
+      list[rest++] = i;
+      continue;
+    }
     // sphereHit's operations in its order (the same doubles: tests/core/kernels/sphere.test.ts),
     // written out: V8 compiles this loop some 6 % faster than with sphereHit inlined.
     const px = ay * vz - az * vy, py = az * vx - ax * vz, pz = ax * vy - ay * vx;

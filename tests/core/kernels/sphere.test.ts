@@ -114,12 +114,16 @@ describe('the sphere loop: every ray of a large batch as sphereRoots decides it 
       expect(expectPerCall(mixedRays(4000, [...c] as Vec3, r, s, 7), { center: [...c] as Vec3, radius: r })).toBeGreaterThan(800);
     }
   });
-  it('a batch with one ray outside the ordinary range (done ray by ray), a zero direction, a centre beyond 1e299', () => {
+  it('a batch with a ray outside the ordinary range, a zero direction; a centre beyond 1e299; a batch of large rays (done ray by ray)', () => {
     const rays = mixedRays(500, [1, 2, 3], 2, 1, 9);
     rays[250] = { origin: [0, 0, 0], direction: [1e-200, 0, 0] };
     rays[251] = { origin: [0, 0, 0], direction: [0, 0, 0] };
     expectPerCall(rays, { center: [1, 2, 3], radius: 2 });
     const far = mixedRays(300, [1.5e299, 0, 0], 1e298, 1e298, 11);
     expectPerCall(far, { center: [1.5e299, 0, 0], radius: 1e298 });
+    // Each ray in the ordinary range, but so many so large that their qa + m sum past 2e100
+    // (the loop's bound on the batch): done ray by ray, the same doubles.
+    const big = mixedRays(2000, [3e48, -1e48, 2e48], 2e48, 1e48, 13);
+    expect(expectPerCall(big, { center: [3e48, -1e48, 2e48], radius: 2e48 })).toBeGreaterThan(300);
   });
 });
