@@ -45,13 +45,17 @@ export async function main({ root, only: args }: BenchContext & { only: readonly
     if (named.length === 0 && !json) {
       console.log('(The "browser" section — drags in every demo in Chromium, 10 minutes or more — runs only when named: npm run bench -- browser.)');
     }
+    const start = performance.now();
+    const seconds = (from: number) => `${((performance.now() - from) / 1000).toFixed(0)} s`;
     for (const s of sections) {
       if (only.length > 0 && !only.includes(s.name)) continue;
       console.log(`\n## ${s.title}\n`);
+      const t0 = performance.now();
       const f = await s.run({ root });
       if (f) figures = mergeFigures(figures, f);
+      console.log(`\n(section "${s.name}": ${seconds(t0)})`);
     }
-    console.log(`\n(checksum of every benchmarked result, so none is dead code: ${checksum().toPrecision(6)})`);
+    console.log(`\n(checksum of every benchmarked result, so none is dead code: ${checksum().toPrecision(6)}; all sections: ${seconds(start)})`);
   } finally {
     console.log = log;
   }
