@@ -13,7 +13,6 @@
  * code, never NaN.
  * @internal
  */
-
 /** The ray hits; its t is in `out[0]`. */
 export const HIT = 0;
 /** The ray misses the shape (the line passes it by, or the plane's point is off the polygon). */
