@@ -1,19 +1,31 @@
 /**
  * Label placement in screen space (pure, no three.js: tested in Node). Every frame the label
- * cache hands over each label's anchor and box size in CSS pixels (y down); this module picks a
- * box for each so that no two boxes overlap, none covers a handle disc or an occluded rectangle
- * (toolbar, help box, the inset view), and all stay inside the canvas.
+ * cache hands over each label's anchor and box size in CSS pixels (y down), and the demo's drawn
+ * segments projected to the screen; this module picks a box for each label so that no two boxes
+ * overlap, none covers a handle disc or an occluded rectangle (toolbar, help box, the inset
+ * view), all stay inside the canvas, and — where there is room — none lies across the lines and
+ * arrows of the picture.
  *
  * Greedy, in the order given (the caller sorts by priority): for each label, candidate boxes
  * around its anchor are tried — first its preferred box (e.g. up and to the right of a point),
  * then eight positions close to the anchor, then rings further out (these get a leader line back
- * to the anchor). Each candidate is shifted inward to fit the canvas before it is tested. The
- * first free candidate wins, except that the candidate chosen in the previous frame is kept while
- * it stays free (unless the preferred box is free again): a label does not hop between positions
- * as things move nearby. When no candidate is free, the one overlapping least is taken.
+ * to the anchor). A label that names an opening (an angle's) also has boxes sliding outward along
+ * its direction, which it prefers to any ring. Each candidate is shifted inward to fit the canvas
+ * before it is tested.
  *
- * Cost: at most {@link CANDIDATE_COUNT} candidates × (labels + discs + rectangles) box tests per
- * label, in the rare crowded case; usually the first candidate is free.
+ * A candidate's cost has two tiers. Hard: its overlap with the boxes placed so far, the discs, the
+ * rectangles and its own anchor — a candidate with any is taken only when every candidate has
+ * some (the least overlapping, then). Soft: the length of each segment inside the box (weighted:
+ * a faint or dashed helper line counts less than an arrow), plus a penalty growing with the
+ * distance from the preferred box, so a label steps a little aside from a line rather than far
+ * out on a leader to dodge a corner of one. The preferred box wins when it is free of both; else
+ * the candidate chosen in the previous frame is kept while it is free of both (a label does not
+ * hop between positions as things move nearby); else the cheapest candidate wins — unless none is
+ * free, and last frame's costs hardly more: then it stays.
+ *
+ * Cost: usually one or two candidates are tested; in the crowded case at most
+ * {@link CANDIDATE_COUNT} × (labels + discs + rectangles + segments) tests per label, each a few
+ * comparisons (segments far from a box are rejected by their bounding box before clipping).
  */
 
 /** One label to place. Positions in CSS px, canvas coordinates, y down. */
@@ -31,6 +43,13 @@ export interface LabelRequest {
   onAnchor: boolean;
   /** The candidate chosen in the previous frame (−1: none). */
   prev: number;
+  /**
+   * The label's outward direction on screen (unit; 0, 0 for none): with `slide`, boxes along it
+   * are tried before the rings (an angle's label moves out through the angle's opening).
+   */
+  ux: number;
+  uy: number;
+  slide: boolean;
 }
 
 /** Where a label went. */
@@ -56,6 +75,12 @@ export interface LayoutEnv {
   discs: readonly number[];
   /** Occluded rectangles as flat (x, y, w, h) quadruples. */
   rects: readonly number[];
+  /**
+   * The picture's segments to keep labels off, as flat (x0, y0, x1, y1, weight) quintuples (weight
+   * 1 for an arrow or a solid line, less for a faint helper); {@link segmentCount} of them are read.
+   */
+  segments: ArrayLike<number>;
+  segmentCount: number;
 }
 
 /** Distance (px) from the anchor to the nearest candidates: clears a highlighted handle (radius ≈ 10.4 px). */
@@ -64,6 +89,20 @@ export const NEAR_PX = 12;
 export const LEADER_PX = 20;
 /** A non-centred label keeps its own anchor point this clear (px). */
 const ANCHOR_CLEAR_PX = 4;
+/** Segments count inside a box grown by this much (px): half a line's width and a little air. */
+const SEGMENT_PAD_PX = 2;
+/** Soft cost of one px of a (weight 1) segment inside a box, in px of distance a label would rather move. */
+const SEGMENT_COST = 4;
+/** Any hard overlap outweighs every soft cost. */
+const HARD = 1e6;
+/** Where no box is free, a label keeps last frame's unless another costs this much less (px of distance). */
+const KEEP_MARGIN = 30;
+/** Along its outward direction a label slides out this cheaply (a share of the distance). */
+const SLIDE_SHARE = 0.5;
+/** A sliding label leaves its direction (for a ring box) only to save this much. */
+const OFF_DIRECTION = 60;
+/** Distances (px from the anchor) of the boxes sliding outward. */
+const SLIDES = [0, 12, 24, 40, 64, 100, 150];
 
 /** Rings of candidates: distance from the anchor (px) and number of directions. */
 const RINGS: readonly (readonly [number, number])[] = [[NEAR_PX, 8], [24, 8], [40, 16], [64, 16], [100, 16], [150, 16], [220, 16]];
@@ -80,8 +119,33 @@ for (const [d, n] of RINGS) {
     TABLE.push(d, Math.cos(a), Math.sin(a));
   }
 }
-/** Candidates per label: the preferred box and every ring position. */
-export const CANDIDATE_COUNT = 1 + TABLE.length / 3;
+/** Index of the first ring candidate's successor: the sliding boxes follow the rings. */
+const FIRST_SLIDE = 1 + TABLE.length / 3;
+/** Candidates per label: the preferred box, every ring position and every sliding box. */
+export const CANDIDATE_COUNT = FIRST_SLIDE + SLIDES.length;
+
+/**
+ * The order candidates are tried in and the soft penalty of each, for a label that does not
+ * slide and one that does: sorted by penalty (ties keep the table's order, the rings' most
+ * pleasing directions first), so a scan can stop once no later candidate can win.
+ */
+interface ScanOrder {
+  readonly order: readonly number[];
+  /** Penalty by candidate index (Infinity: not tried). */
+  readonly penalty: readonly number[];
+}
+
+function scanOrder(slide: boolean): ScanOrder {
+  const penalty: number[] = [0];
+  for (let k = 1; k < FIRST_SLIDE; k++) penalty.push(TABLE[(k - 1) * 3] + (slide ? OFF_DIRECTION : 0));
+  for (const d of SLIDES) penalty.push(slide ? SLIDE_SHARE * d : Infinity);
+  const order = penalty.map((_, k) => k).filter((k) => k > 0 && penalty[k] < Infinity);
+  order.sort((a, b) => penalty[a] - penalty[b] || a - b);
+  return { order, penalty };
+}
+
+const PLAIN = scanOrder(false);
+const SLIDING = scanOrder(true);
 
 /**
  * The top-left corner of a `w × h` box in direction (ux, uy) (unit) at distance d from the anchor
@@ -103,6 +167,10 @@ export function candidateBox(r: LabelRequest, k: number, out: { x: number; y: nu
     out.y = r.ay + r.py;
     return;
   }
+  if (k >= FIRST_SLIDE) {
+    alignedBox(r.ax, r.ay, r.w, r.h, r.ux, r.uy, SLIDES[k - FIRST_SLIDE], out);
+    return;
+  }
   const i = (k - 1) * 3;
   alignedBox(r.ax, r.ay, r.w, r.h, TABLE[i + 1], TABLE[i + 2], TABLE[i], out);
 }
@@ -122,6 +190,35 @@ function overlapArea(ax: number, ay: number, aw: number, ah: number, bx: number,
 }
 
 /**
+ * The length of the segment (x0, y0)–(x1, y1) inside the box [bx, bx + w] × [by, by + h]
+ * (Liang–Barsky clipping); 0 when it misses the box.
+ */
+export function lengthInBox(x0: number, y0: number, x1: number, y1: number, bx: number, by: number, w: number, h: number): number {
+  const dx = x1 - x0;
+  const dy = y1 - y0;
+  let t0 = 0;
+  let t1 = 1;
+  // Each box side in turn: p < 0 where the segment enters, p > 0 where it leaves.
+  for (let side = 0; side < 4; side++) {
+    const p = side === 0 ? -dx : side === 1 ? dx : side === 2 ? -dy : dy;
+    const q = side === 0 ? x0 - bx : side === 1 ? bx + w - x0 : side === 2 ? y0 - by : by + h - y0;
+    if (p === 0) {
+      if (q < 0) return 0;
+      continue;
+    }
+    const t = q / p;
+    if (p < 0) {
+      if (t > t1) return 0;
+      if (t > t0) t0 = t;
+    } else {
+      if (t < t0) return 0;
+      if (t < t1) t1 = t;
+    }
+  }
+  return (t1 - t0) * Math.sqrt(dx * dx + dy * dy);
+}
+
+/**
  * Places labels greedily; reuses the objects of `out` (grown as needed) and returns it.
  * Deterministic: the same requests and environment give the same placements.
  */
@@ -129,6 +226,8 @@ export class LabelPlacer {
   /** Boxes placed so far in this run (flat x, y, w, h). */
   private readonly placed: number[] = [];
   private readonly box = { x: 0, y: 0 };
+  /** The hard overlap of the candidate last costed. */
+  private hard = 0;
 
   place(requests: readonly LabelRequest[], count: number, env: LayoutEnv, out: Placement[]): Placement[] {
     const placed = this.placed;
@@ -137,22 +236,9 @@ export class LabelPlacer {
     for (let i = 0; i < count; i++) {
       const r = requests[i];
       const p = out[i];
-      let best = 0;
-      let crowded = false;
-      if (this.cost(r, 0, env) === 0) best = 0;
-      else if (r.prev > 0 && r.prev < CANDIDATE_COUNT && this.cost(r, r.prev, env) === 0) best = r.prev;
-      else {
-        // The preferred box wins ties: crowded everywhere, a label stays home.
-        let bestCost = this.cost(r, 0, env);
-        for (let k = 1; k < CANDIDATE_COUNT && bestCost > 0; k++) {
-          const c = this.cost(r, k, env);
-          if (c < bestCost) {
-            bestCost = c;
-            best = k;
-          }
-        }
-        crowded = bestCost > 0;
-      }
+      const best = this.choose(r, env);
+      this.cost(r, best, env);
+      const crowded = this.hard > 0;
       this.fitted(r, best, env);
       p.x = this.box.x;
       p.y = this.box.y;
@@ -162,6 +248,37 @@ export class LabelPlacer {
       placed.push(p.x, p.y, r.w, r.h);
     }
     return out;
+  }
+
+  /** The candidate label `r` takes (see the module comment for the rule). */
+  private choose(r: LabelRequest, env: LayoutEnv): number {
+    const scan = r.slide && (r.ux !== 0 || r.uy !== 0) ? SLIDING : PLAIN;
+    const { order, penalty } = scan;
+    const c0 = this.cost(r, 0, env);
+    if (c0 === 0) return 0;
+    const prev = r.prev > 0 && r.prev < CANDIDATE_COUNT && penalty[r.prev] < Infinity ? r.prev : -1;
+    let prevCost = Infinity;
+    if (prev > 0) {
+      prevCost = this.cost(r, prev, env);
+      if (prevCost === 0) return prev;
+      prevCost += penalty[prev];
+    }
+    // The preferred box wins ties: crowded everywhere, a label stays home.
+    let best = 0;
+    let bestCost = c0;
+    let bestFree = false;
+    for (let j = 0; j < order.length; j++) {
+      const k = order[j];
+      if (bestCost <= penalty[k]) break; // no later candidate can cost less
+      const c = this.cost(r, k, env, bestCost - penalty[k]);
+      if (c + penalty[k] < bestCost) {
+        bestCost = c + penalty[k];
+        best = k;
+        bestFree = c === 0;
+      }
+    }
+    // Where no box is free of everything, last frame's stays unless another is clearly better.
+    return !bestFree && prev > 0 && prevCost < HARD && prevCost <= bestCost + KEEP_MARGIN ? prev : best;
   }
 
   /** Candidate `k` shifted inward to fit the canvas, into this.box. */
@@ -174,28 +291,51 @@ export class LabelPlacer {
   }
 
   /**
-   * How much candidate `k` collides: 0 when free, else the overlap area with the boxes placed so
-   * far, the discs (as their bounding squares), the occluded rectangles and its own anchor.
+   * How much candidate `k` collides: 0 when free, else {@link HARD} × the hard overlap (with the
+   * boxes placed so far, the discs as their bounding squares, the occluded rectangles and its own
+   * anchor; also left in this.hard) plus the soft cost of the segments inside it. Counting stops
+   * once the cost reaches `limit` (the candidate cannot win then): the value returned is at least
+   * `limit`, but not the whole cost.
    */
-  private cost(r: LabelRequest, k: number, env: LayoutEnv): number {
+  private cost(r: LabelRequest, k: number, env: LayoutEnv, limit = Infinity): number {
     this.fitted(r, k, env);
     const { x, y } = this.box;
     const { w, h } = r;
-    let cost = 0;
+    let hard = 0;
     const placed = this.placed;
     for (let j = 0; j < placed.length; j += 4) {
-      cost += overlapArea(x, y, w, h, placed[j], placed[j + 1], placed[j + 2], placed[j + 3]);
+      hard += overlapArea(x, y, w, h, placed[j], placed[j + 1], placed[j + 2], placed[j + 3]);
     }
     const discs = env.discs;
     for (let j = 0; j < discs.length; j += 3) {
       const cx = discs[j];
       const cy = discs[j + 1];
       const rad = discs[j + 2];
-      if (distanceToBox(cx, cy, x, y, w, h) < rad) cost += overlapArea(x, y, w, h, cx - rad, cy - rad, 2 * rad, 2 * rad) || 1;
+      if (distanceToBox(cx, cy, x, y, w, h) < rad) hard += overlapArea(x, y, w, h, cx - rad, cy - rad, 2 * rad, 2 * rad) || 1;
     }
     const rects = env.rects;
-    for (let j = 0; j < rects.length; j += 4) cost += overlapArea(x, y, w, h, rects[j], rects[j + 1], rects[j + 2], rects[j + 3]);
-    if (!r.onAnchor && distanceToBox(r.ax, r.ay, x, y, w, h) < ANCHOR_CLEAR_PX) cost += 4 * ANCHOR_CLEAR_PX * ANCHOR_CLEAR_PX;
-    return cost;
+    for (let j = 0; j < rects.length; j += 4) hard += overlapArea(x, y, w, h, rects[j], rects[j + 1], rects[j + 2], rects[j + 3]);
+    if (!r.onAnchor && distanceToBox(r.ax, r.ay, x, y, w, h) < ANCHOR_CLEAR_PX) hard += 4 * ANCHOR_CLEAR_PX * ANCHOR_CLEAR_PX;
+    this.hard = hard;
+    const base = hard * HARD;
+    if (base >= limit) return base;
+    const softLimit = (limit - base) / SEGMENT_COST;
+    let soft = 0;
+    const s = env.segments;
+    const x0 = x - SEGMENT_PAD_PX;
+    const y0 = y - SEGMENT_PAD_PX;
+    const x1 = x + w + SEGMENT_PAD_PX;
+    const y1 = y + h + SEGMENT_PAD_PX;
+    for (let j = 0, n = env.segmentCount * 5; j < n; j += 5) {
+      const ax = s[j];
+      const ay = s[j + 1];
+      const bx = s[j + 2];
+      const by = s[j + 3];
+      // Most segments are nowhere near the box: their bounding box tells.
+      if ((ax < x0 && bx < x0) || (ax > x1 && bx > x1) || (ay < y0 && by < y0) || (ay > y1 && by > y1)) continue;
+      soft += s[j + 4] * lengthInBox(ax, ay, bx, by, x0, y0, x1 - x0, y1 - y0);
+      if (soft >= softLimit) break;
+    }
+    return base + soft * SEGMENT_COST;
   }
 }

@@ -7,8 +7,10 @@
  * Labels keep a constant size on screen: the vertex shader offsets each quad from its anchor in
  * CSS pixels of the viewport being rendered. Before each render {@link LabelCache.layout} places
  * every label in screen space (label-layout.ts): no two overlap, none covers a handle or an
- * occluded rectangle, all stay inside the canvas (shifted inward, or wrapped when too wide), and a
- * label moved far from its anchor gets a thin leader line back to it. A label whose anchor is off
+ * occluded rectangle, all stay inside the canvas (shifted inward, or wrapped when too wide), where
+ * there is room none lies across the picture's segments (handed over by the view, see
+ * {@link LabelCache.setSegments}), and a label moved far from its anchor gets a thin leader line
+ * back to it. A label whose anchor is off
  * screen or behind the camera is not drawn.
  *
  * Resources: one atlas texture per view (re-uploaded only when a character is seen for the first
@@ -20,9 +22,11 @@ import {
   Vector3, Vector4, type Camera, type Object3D,
 } from 'three';
 import { GlyphAtlas, layoutText, SCALE, wrapText, type TextLayout } from './glyph-atlas';
-import { alignedBox, LabelPlacer, NEAR_PX, type LabelRequest, type Placement } from './label-layout';
+import { alignedBox, LabelPlacer, NEAR_PX, type LabelRequest, type LayoutEnv, type Placement } from './label-layout';
 
 const LAYOUT_CACHE = 256;
+const NO_SEGMENTS = new Float64Array(0);
+const NO_RECTS: readonly number[] = [];
 /** The collision box is the drawn box minus this much halo padding (CSS px) left/right and top/bottom. */
 const INSET_X = 2;
 const INSET_Y = 4;
@@ -136,6 +140,7 @@ export class LabelCache {
   private readonly w = new Vector3();
   private readonly corner = { x: 0, y: 0 };
   private readonly placer = new LabelPlacer();
+  private readonly env: LayoutEnv = { width: 1, height: 1, margin: MARGIN, discs: [], rects: NO_RECTS, segments: NO_SEGMENTS, segmentCount: 0 };
   private ordered: LabelSlot[] = [];
   private orderDirty = false;
   private readonly requests: LabelRequest[] = [];
@@ -144,6 +149,8 @@ export class LabelCache {
   private readonly discs: number[] = [];
   private discObjects: readonly Object3D[] = [];
   private occluded: readonly number[] = [];
+  private segments: ArrayLike<number> = NO_SEGMENTS;
+  private segmentCount = 0;
 
   /** The layout of `text` (cached, least recently used first out). */
   layoutOf(text: string): TextLayout {
@@ -172,6 +179,15 @@ export class LabelCache {
   /** Rectangles of the main view that labels avoid: flat (x, y, w, h), CSS px, canvas coordinates. */
   setOccluded(rects: readonly number[]): void {
     this.occluded = rects;
+  }
+
+  /**
+   * The main view's segments that labels keep off: flat (x0, y0, x1, y1, weight) in CSS px,
+   * canvas coordinates, `count` of them (read at each layout; the caller keeps the array current).
+   */
+  setSegments(flat: ArrayLike<number>, count: number): void {
+    this.segments = flat;
+    this.segmentCount = count;
   }
 
   /** Forgets cached layouts (demo switch). The atlas stays: its glyphs serve every demo. */
@@ -249,21 +265,27 @@ export class LabelCache {
         if (main) this.pushBox(s.shown, ax, ay, 0, 0, ax, ay, false, true, s.missing);
         continue;
       }
-      const r = requests[shown.length] ?? (requests[shown.length] = { ax: 0, ay: 0, w: 0, h: 0, px: 0, py: 0, onAnchor: false, prev: -1 });
+      const r = requests[shown.length] ?? (requests[shown.length] = { ax: 0, ay: 0, w: 0, h: 0, px: 0, py: 0, onAnchor: false, prev: -1, ux: 0, uy: 0, slide: false });
       r.ax = ax;
       r.ay = ay;
       r.w = s.width - 2 * INSET_X;
       r.h = s.height - 2 * INSET_Y;
       r.px = s.baseX + INSET_X;
       r.py = -s.baseY - s.height + INSET_Y;
+      r.ux = 0;
+      r.uy = 0;
+      r.slide = s.slide;
       if (s.away && mesh.parent) {
-        // Preferably beyond the anchor, away from `away` (an arrow's tail: off its head).
+        // Preferably beyond the anchor, away from `away` (an arrow's tail: off its head; an
+        // angle's vertex: out through its opening, right past the anchor).
         this.w.copy(s.away).applyMatrix4(mesh.parent.matrixWorld).project(camera);
         const ux = ax - ((this.w.x + 1) / 2) * W;
         const uy = ay - ((1 - this.w.y) / 2) * H;
         const len = Math.hypot(ux, uy);
         if (len > 4 && this.w.z >= -1 && this.w.z <= 1) {
-          alignedBox(ax, ay, r.w, r.h, ux / len, uy / len, NEAR_PX, this.corner);
+          r.ux = ux / len;
+          r.uy = uy / len;
+          alignedBox(ax, ay, r.w, r.h, r.ux, r.uy, s.slide ? 0 : NEAR_PX, this.corner);
           r.px = this.corner.x - ax;
           r.py = this.corner.y - ay;
         }
@@ -272,9 +294,14 @@ export class LabelCache {
       r.prev = s.prevIn(pass);
       shown.push(s);
     }
-    const placed = this.placer.place(requests, shown.length, {
-      width: W, height: H, margin: MARGIN, discs, rects: main ? this.occluded : [],
-    }, this.placements);
+    const env = this.env;
+    env.width = W;
+    env.height = H;
+    env.discs = discs;
+    env.rects = main ? this.occluded : NO_RECTS;
+    env.segments = main ? this.segments : NO_SEGMENTS;
+    env.segmentCount = main ? this.segmentCount : 0;
+    const placed = this.placer.place(requests, shown.length, env, this.placements);
     for (let i = 0; i < shown.length; i++) {
       const s = shown[i];
       const r = requests[i];
@@ -341,6 +368,8 @@ export class LabelSlot {
   missing = 0;
   /** A point (same coordinates as the anchor) the label prefers to sit away from, or null. */
   away: Vector3 | null = null;
+  /** The label names an opening (an angle's): it slides outward, away from `away`, before trying elsewhere. */
+  slide = false;
   private readonly shift = new Vector2();
   private readonly leader = new Vector4();
   private readonly alpha = { value: 1 };

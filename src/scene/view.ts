@@ -15,6 +15,7 @@ import { drawableBounds } from './bounds';
 import type { Drawable } from './drawables';
 import { FirstFrameControls, loadOrbitControls, type ViewControls } from './first-frame-controls';
 import { defaultViewDirection, fitDistance, freeRect, type ScreenRect } from './framing';
+import { SegmentObstacles } from './label-obstacles';
 import { LabelCache, visibleInScene } from './labels';
 import type { SceneContext } from './objects/types';
 import { Reconciler, type SyncReport } from './reconcile';
@@ -115,6 +116,9 @@ export class SceneView {
   private disposed = false;
   /** The real orbit controls being loaded (null until the first frame). */
   private controlsLoad: Promise<void> | null = null;
+  /** The drawables of the last sync, and their segments on screen (projected before each frame, for the labels to keep off). */
+  private drawn: readonly Drawable[] = [];
+  private readonly segments = new SegmentObstacles();
 
   constructor(private readonly container: HTMLElement) {
     this.canvas = document.createElement('canvas');
@@ -203,6 +207,7 @@ export class SceneView {
   /** Syncs the scene with the demo's drawables and schedules a frame. */
   sync(drawables: readonly Drawable[]): SyncReport {
     const report = this.reconciler.sync(drawables);
+    this.drawn = drawables;
     this.requestRender();
     return report;
   }
@@ -210,6 +215,7 @@ export class SceneView {
   /** Disposes everything the current demo drew (demo switch). */
   clear(): void {
     this.reconciler.clear();
+    this.drawn = [];
     this.labels.purge();
     this.requestRender();
   }
@@ -528,6 +534,8 @@ export class SceneView {
       const inset = this.insetRect(w, h);
       if (inset) occluded.push(inset.x, inset.y, inset.w, inset.h);
       this.labels.setOccluded(occluded);
+      this.segments.update(this.drawn, this.ctx, this.root.matrixWorld, this.camera, w, h);
+      this.labels.setSegments(this.segments.flat, this.segments.count);
       this.labels.layout(this.camera, w, h, 0);
       this.resources.lineResolution.set(w, h);
       r.setScissorTest(false);

@@ -2,7 +2,9 @@
 // 1280×800 desktop and on a 390×844 phone (touch): no two label boxes overlap, no label covers a
 // handle's centre, every label lies inside the canvas with its anchor on screen, and every
 // character of a label has a glyph (the minus sign U+2212 included). States are set through
-// window.vectorLab (no reloads). Then: a real pointer drag of a vector drawn from a point shows
+// window.vectorLab (no reloads). No label lies across the arrows and lines of dot-product at rest,
+// nor across those of ray-sphere and projection during a real pointer drag (the segments projected
+// by the test itself, label-segments.ts). Then: a real pointer drag of a vector drawn from a point shows
 // the vector's value (v = ⟨…⟩) in its drag label, gone once the drag ends; switching
 // cross-product to left-handed keeps the plane of a and b facing the viewer; the 2D demos keep
 // every drag in their plane.
@@ -11,6 +13,7 @@ import type { Browser, Page } from 'playwright-core';
 import { cross, dot, length } from '../../src/core';
 import { demos } from '../../src/demos/registry';
 import { baseUrl, ConsoleCollector, launch, screenshot, showDemoState, type LabPage } from './harness';
+import { lengthInside, projectionError, screenSegments } from './label-segments';
 
 interface Box { x: number; y: number; width: number; height: number }
 interface LabelRect extends Box { text: string; anchor: { x: number; y: number }; hidden?: boolean; missingGlyphs?: number }
@@ -93,6 +96,72 @@ async function labelProblems(page: Page): Promise<string[]> {
   return out;
 }
 
+/** A label may touch a line by this much (px inside its box, shrunk by 1 px for rounding): a line's end at the box edge. */
+const CROSS_PX = 1.5;
+
+/** Every label box crossed by an arrow, segment or line of the picture, as "“label” × key (n px)" (empty when none is). */
+async function labelCrossings(page: Page): Promise<string[]> {
+  const s = await page.evaluate(() => {
+    const c = document.querySelector('canvas.vgl-canvas')!.getBoundingClientRect();
+    return {
+      drawables: window.vectorLab.debug.drawables(), camera: window.vectorLab.debug.camera()!, rects: window.vectorLab.debug.labelRects() as LabelRect[],
+      canvas: { x: c.left, y: c.top, width: c.width, height: c.height },
+    };
+  });
+  const segments = screenSegments(s.drawables as never, s.camera, s.canvas);
+  expect(segments.length).toBeGreaterThan(0);
+  const out: string[] = [];
+  for (const r of s.rects) {
+    if (r.hidden) continue;
+    for (const g of segments) {
+      const len = lengthInside(g, r);
+      if (len > CROSS_PX) out.push(`“${r.text}” × ${g.key}${g.label === r.text ? ' (its own)' : ''} (${len.toFixed(0)} px)`);
+    }
+  }
+  return out;
+}
+
+/** The test's projection of the handles is the page's (else the crossings above mean nothing). */
+async function projectionChecked(page: Page, names: readonly string[]): Promise<void> {
+  const s = await page.evaluate(() => {
+    const c = document.querySelector('canvas.vgl-canvas')!.getBoundingClientRect();
+    return { camera: window.vectorLab.debug.camera()!, state: window.vectorLab.getState()!, handles: window.vectorLab.handles() as ScreenHandle[], canvas: { x: c.left, y: c.top, width: c.width, height: c.height } };
+  });
+  const points = s.handles.filter((h) => names.includes(h.name)).map((h) => ({ at: s.state[h.name] as number[], x: h.x, y: h.y }));
+  expect(points).toHaveLength(names.length);
+  expect(projectionError(points, s.camera, s.canvas)).toBeLessThan(1.5);
+}
+
+/**
+ * A real pointer drag of handle `name` through `steps` offsets (px from where it starts); after
+ * each move, the labels' crossings (see {@link labelCrossings}), prefixed with the step.
+ */
+async function crossingsDuringDrag(page: Page, name: string, steps: readonly (readonly [number, number])[]): Promise<{ problems: string[]; texts: Set<string> }> {
+  const h = (await page.evaluate(() => window.vectorLab.handles())).find((x) => x.name === name)!;
+  expect(h.visible, `handle ${name} on screen`).toBe(true);
+  const problems: string[] = [];
+  const texts = new Set<string>();
+  await page.mouse.move(h.x, h.y);
+  await page.mouse.down();
+  try {
+    for (const [i, [dx, dy]] of steps.entries()) {
+      await page.mouse.move(h.x + dx, h.y + dy, { steps: 2 });
+      await page.evaluate(() => window.vectorLab.idle());
+      for (const p of await labelCrossings(page)) problems.push(`step ${i + 1}: ${p}`);
+      for (const r of await page.evaluate(() => window.vectorLab.debug.labelRects())) if (!r.hidden) texts.add(r.text);
+    }
+  } finally {
+    await page.mouse.up();
+  }
+  return { problems, texts };
+}
+
+/** `n` offsets around a circle of radius r through the start (a drag that turns the picture every way). */
+const circle = (r: number, n = 12): [number, number][] =>
+  Array.from({ length: n }, (_, i) => [r * Math.sin((2 * Math.PI * (i + 1)) / n), -r * (1 - Math.cos((2 * Math.PI * (i + 1)) / n))]);
+/** `n` offsets along a straight line to (dx, dy). */
+const straight = (dx: number, dy: number, n = 10): [number, number][] => Array.from({ length: n }, (_, i) => [(dx * (i + 1)) / n, (dy * (i + 1)) / n]);
+
 const pt = (p: { x: number; y: number }) => `(${Math.round(p.x)}, ${Math.round(p.y)})`;
 const box = (b: Box) => `[${Math.round(b.x)}, ${Math.round(b.y)} ${Math.round(b.width)}×${Math.round(b.height)}]`;
 
@@ -105,6 +174,14 @@ for (const size of SIZES) {
     let lab: LabPage;
     beforeAll(async () => {
       lab = await openAt(size);
+    });
+
+    it('dot-product: no label lies across an arrow or a line (θ in the angle\'s opening)', async () => {
+      const page = lab.page;
+      await showDemo(page, 'dot-product', false);
+      await projectionChecked(page, ['u', 'v']);
+      expect(await labelCrossings(page)).toEqual([]);
+      await screenshot(page, `labels-dot-product-${size.viewport.width}`);
     });
 
     for (const demo of demos) {
@@ -129,6 +206,30 @@ describe('labels while dragging and in other worlds', () => {
   let lab: LabPage;
   beforeAll(async () => {
     lab = labs[0] ?? (await openAt(SIZES[0]));
+  });
+
+  it('ray-sphere: while P0 is dragged, no label lies across the ray, the radius or an arrow', async () => {
+    const page = lab.page;
+    await showDemo(page, 'ray-sphere', false);
+    await projectionChecked(page, ['P0', 'C']);
+    expect(await labelCrossings(page)).toEqual([]);
+    const along = await crossingsDuringDrag(page, 'P0', straight(120, 40));
+    const around = await crossingsDuringDrag(page, 'P0', circle(50));
+    expect([...along.texts, ...around.texts].some((t) => t.startsWith('far root'))).toBe(true);
+    expect([...along.problems, ...around.problems]).toEqual([]);
+    expect(await labelProblems(page)).toEqual([]);
+  });
+
+  it('projection: while B and A are dragged, p = proj_A B and the other labels lie off the arrows and the line of A', async () => {
+    const page = lab.page;
+    await showDemo(page, 'projection', false);
+    await projectionChecked(page, ['A', 'B']);
+    expect(await labelCrossings(page)).toEqual([]);
+    const b = await crossingsDuringDrag(page, 'B', straight(120, 60));
+    const a = await crossingsDuringDrag(page, 'A', circle(60));
+    expect([...a.texts, ...b.texts]).toContain('p = proj_A B');
+    expect([...b.problems, ...a.problems]).toEqual([]);
+    expect(await labelProblems(page)).toEqual([]);
   });
 
   it('the drag label of a vector drawn from a point shows the vector, and goes away after the drag', async () => {

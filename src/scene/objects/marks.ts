@@ -72,6 +72,8 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
     this.sector.onReplace = (g) => (mesh.geometry = g);
     this.group.add(mesh, this.arc.object);
     this.label = new LabelSlot(ctx.labels, this.group, true);
+    // Out through the angle's opening, clear of the arc and of the two sides.
+    this.label.slide = true;
   }
 
   update(d: DrawableOf<'angle'>, ctx: SceneContext): boolean {
@@ -103,7 +105,7 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
     this.sector.end();
     const half = theta / 2;
     p2.copy(at).addScaledVector(u, 1.45 * r * Math.cos(half)).addScaledVector(w, 1.45 * r * Math.sin(half));
-    this.label.set(d.label, textCss(d.color, 'helper'), p2);
+    this.label.set(d.label, textCss(d.color, 'helper'), p2, 6, at);
     return theta > 1e-9;
   }
 
