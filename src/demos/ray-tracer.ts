@@ -71,45 +71,47 @@ const inputs: readonly InputSpec[] = [
 const allBut = (...keep: string[]) => inputs.map((i) => i.name).filter((n) => !keep.includes(n));
 
 /**
- * A flat object's name just above its highest vertex (at its centre's x and z), clear of the hit
- * points and normals drawn on its faces.
+ * The scene's objects as the three.js view draws them (the traced image shows their materials).
+ * Unlabelled: seventeen names over a scene a few units across were unreadable. What labels the
+ * 3D view shows, by rule: the picked pixel's ray tree (each hit names its object, the normal, the
+ * reflection, the shadow rays), the camera (eye, lookat, the pixel) and the lights the shadow
+ * rays go to. An object's name shows where its handle is hovered or focused (its title), and in
+ * the formula. The ground plane is a backdrop: drawn, but not framed (it would push the scene
+ * into a corner of the view).
  */
-function nameAbove(key: string, vertices: readonly Vec3[], name: string): Drawable {
-  const c = vertices.reduce((a, p) => add(a, p), [0, 0, 0] as Vec3);
-  const top = Math.max(...vertices.map((p) => p[1]));
-  return { kind: 'label', key: `${key}-name`, at: [c[0] / vertices.length, top + 0.3, c[2] / vertices.length], text: name };
-}
-
-/** The scene's objects as the three.js view draws them (the traced image shows their materials). */
 function sceneDrawables(scene: TraceScene): Drawable[] {
   const out: Drawable[] = [];
   for (const o of scene.objects) {
     const key = `object-${o.id}`;
     const color = o.material.reflectivity >= 0.5 ? 'helper' : 'surface';
     switch (o.kind) {
-      case 'plane': out.push({ kind: 'plane', key, normal: o.normal, d: o.d, center: scene.camera.lookat, size: 12, color, opacity: 0.2, label: o.name }); break;
-      case 'sphere': if (o.radius > 0) out.push({ kind: 'sphere', key, center: o.center, radius: o.radius, color, opacity: 0.45, label: o.name }); break;
-      case 'ellipsoid': out.push({ kind: 'ellipsoid', key, center: o.center, radii: o.radii, color, opacity: 0.45, label: o.name }); break;
-      case 'polygon': out.push({ kind: 'polygon', key, vertices: o.vertices, color, opacity: 0.45 }, nameAbove(key, o.vertices, o.name)); break;
-      case 'polyhedron': out.push({ kind: 'polyhedron', key, vertices: o.vertices, faces: o.faces, color, opacity: 0.35 }, nameAbove(key, o.vertices, o.name)); break;
+      case 'plane': out.push({ kind: 'plane', key, normal: o.normal, d: o.d, center: scene.camera.lookat, size: 12, color, opacity: 0.2, frame: false }); break;
+      case 'sphere': if (o.radius > 0) out.push({ kind: 'sphere', key, center: o.center, radius: o.radius, color, opacity: 0.45 }); break;
+      case 'ellipsoid': out.push({ kind: 'ellipsoid', key, center: o.center, radii: o.radii, color, opacity: 0.45 }); break;
+      case 'polygon': out.push({ kind: 'polygon', key, vertices: o.vertices, color, opacity: 0.45 }); break;
+      case 'polyhedron': out.push({ kind: 'polyhedron', key, vertices: o.vertices, faces: o.faces, color, opacity: 0.35 }); break;
     }
   }
   scene.lights.forEach((l, i) => out.push({ kind: 'point', key: `light-${i}`, at: l.position, color: 'input2', size: 1.3, label: `L${i + 1}` }));
   return out;
 }
 
-/** The camera: eye, lookat, up, its frame (shortened) and the image plane with the picked pixel on it. */
+/**
+ * The camera: eye, lookat, up, its frame (shortened) and the image plane with the picked pixel on
+ * it. The up vector and the frame's axes Vx, Vy, Vz are drawn unlabelled (by the rule above; up's
+ * handle names it on hover, the formula names the axes).
+ */
 function cameraDrawables(scene: TraceScene, frame: CameraFrame | null, pixelAt: Vec3 | null, pixel: readonly [number, number]): Drawable[] {
   const { eye, lookat, up } = scene.camera;
   const out: Drawable[] = [
     { kind: 'point', key: 'eye', at: eye, color: 'input', label: 'eye' },
     { kind: 'point', key: 'lookat', at: lookat, color: 'input', label: 'lookat' },
   ];
-  if (up.some((x) => x !== 0)) out.push({ kind: 'arrow', key: 'up', from: eye, to: add(eye, up), color: 'input3', label: 'up' });
+  if (up.some((x) => x !== 0)) out.push({ kind: 'arrow', key: 'up', from: eye, to: add(eye, up), color: 'input3' });
   if (!frame) return out;
   const s = 0.5;
   out.push(
-    { kind: 'axes', key: 'frame', origin: eye, x: scale(frame.x, s), y: scale(frame.y, s), z: scale(frame.z, s), labels: ['Vx', 'Vy', 'Vz'] },
+    { kind: 'axes', key: 'frame', origin: eye, x: scale(frame.x, s), y: scale(frame.y, s), z: scale(frame.z, s), labels: ['', '', ''] },
     { kind: 'polygon', key: 'image-plane', vertices: imagePlane(frame), color: 'helper', opacity: 0.15 },
   );
   if (pixelAt) out.push({ kind: 'point', key: 'pixel', at: pixelAt, color: 'input', size: 0.8, label: `pixel (${pixel[0]}, ${pixel[1]})` });

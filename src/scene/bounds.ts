@@ -1,46 +1,56 @@
 /**
- * The box (math coordinates) around what the drawables show, for "fit view". Infinite lines
- * count with their origin only; planes with their patch centre; the inset view is ignored.
+ * What the drawables show, for "fit view": as spheres (a point is a sphere of radius 0) in math
+ * coordinates — {@link drawableSpheres}, which the view frames exactly — and as a box around
+ * them ({@link drawableBounds}). Infinite lines count with their origin and one direction step;
+ * a plane with its patch's middle part (its centre and points 70 % of the way to the middle of
+ * each edge, in the plane); a drawable marked `frame: false` (a backdrop) and the inset view not
+ * at all.
  */
 import { Box3, Vector3 } from 'three';
 import type { Vec } from '../core/types';
 import type { Drawable } from './drawables';
-import { lift } from './vec';
+import { lift, perpendicular } from './vec';
+
+/** Receives one sphere: centre (math coordinates) and radius (0 for a point). */
+export type SphereVisitor = (x: number, y: number, z: number, r: number) => void;
+
+/** A plane patch counts out to this share of its half-size (its corners are seldom what matters). */
+const PLANE_SHARE = 0.7;
 
 const p = new Vector3();
 const q = new Vector3();
+const e1 = new Vector3();
+const e2 = new Vector3();
 
-function addPoint(box: Box3, v: Vec | undefined): void {
-  if (v && lift(v, p)) box.expandByPoint(p);
-}
-
-function addOffset(box: Box3, base: Vec, offset: Vec): void {
-  if (lift(base, p) && lift(offset, q)) box.expandByPoint(p.add(q));
-}
-
-/** Expands `box` by every drawable (and returns it). */
-export function drawableBounds(drawables: readonly Drawable[], box = new Box3()): Box3 {
+/** Visits every sphere of every framed drawable. */
+export function drawableSpheres(drawables: readonly Drawable[], visit: SphereVisitor): void {
+  const point = (v: Vec | undefined) => {
+    if (v && lift(v, p)) visit(p.x, p.y, p.z, 0);
+  };
+  const offset = (base: Vec, by: Vec) => {
+    if (lift(base, p) && lift(by, q)) visit(p.x + q.x, p.y + q.y, p.z + q.z, 0);
+  };
   for (const d of drawables) {
-    if (!d) continue;
+    if (!d || d.frame === false) continue;
     switch (d.kind) {
       case 'arrow':
       case 'segment':
-        addPoint(box, d.from);
-        addPoint(box, d.to);
+        point(d.from);
+        point(d.to);
         break;
       case 'point':
       case 'label':
-        addPoint(box, d.at);
+      case 'right-angle':
+      case 'angle':
+        point(d.at);
         break;
       case 'line':
-        addPoint(box, d.origin);
-        addOffset(box, d.origin, d.direction);
+        point(d.origin);
+        offset(d.origin, d.direction);
         break;
       case 'polygon':
-        for (const v of d.vertices) addPoint(box, v);
-        break;
       case 'polyhedron':
-        for (const v of d.vertices) addPoint(box, v);
+        if (Array.isArray(d.vertices)) for (const v of d.vertices) point(v);
         break;
       case 'plane': {
         if (!lift(d.normal, q) || q.lengthSq() < 1e-20 || !Number.isFinite(d.d)) break;
@@ -49,48 +59,52 @@ export function drawableBounds(drawables: readonly Drawable[], box = new Box3())
         const nn = q.lengthSq();
         p.addScaledVector(q, -(q.dot(p) - d.d) / nn);
         if (!Number.isFinite(p.x + p.y + p.z)) break;
-        const h = (d.size ?? 6) / 2;
-        box.expandByPoint(q.copy(p).addScalar(h * 0.7));
-        box.expandByPoint(p.addScalar(-h * 0.7));
+        // Two directions in the plane (as objects/plane.ts lays the patch out, up to a turn).
+        q.normalize();
+        perpendicular(q, e1);
+        e2.crossVectors(q, e1);
+        const h = (PLANE_SHARE * (d.size ?? 6)) / 2;
+        visit(p.x, p.y, p.z, 0);
+        for (const s of [1, -1]) {
+          visit(p.x + s * h * e1.x, p.y + s * h * e1.y, p.z + s * h * e1.z, 0);
+          visit(p.x + s * h * e2.x, p.y + s * h * e2.y, p.z + s * h * e2.z, 0);
+        }
         break;
       }
       case 'sphere':
-        if (lift(d.center, p) && Number.isFinite(d.radius)) {
-          box.expandByPoint(q.copy(p).addScalar(Math.abs(d.radius)));
-          box.expandByPoint(p.addScalar(-Math.abs(d.radius)));
-        }
+        if (lift(d.center, p) && Number.isFinite(d.radius)) visit(p.x, p.y, p.z, Math.abs(d.radius));
         break;
       case 'ellipsoid':
-        if (lift(d.center, p) && lift(d.radii, q)) {
-          q.set(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z));
-          box.expandByPoint(p.clone().add(q));
-          box.expandByPoint(p.sub(q));
+        if (lift(d.center, p) && lift(d.radii, q)) visit(p.x, p.y, p.z, Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z)));
+        break;
+      case 'parallelepiped': {
+        if (!lift(d.origin, p) || !lift(d.u, q) || !lift(d.v, e1) || !lift(d.w, e2)) break;
+        for (let k = 0; k < 8; k++) {
+          const x = p.x + (k & 1 ? q.x : 0) + (k & 2 ? e1.x : 0) + (k & 4 ? e2.x : 0);
+          const y = p.y + (k & 1 ? q.y : 0) + (k & 2 ? e1.y : 0) + (k & 4 ? e2.y : 0);
+          const z = p.z + (k & 1 ? q.z : 0) + (k & 2 ? e1.z : 0) + (k & 4 ? e2.z : 0);
+          visit(x, y, z, 0);
         }
         break;
-      case 'parallelepiped':
-        addPoint(box, d.origin);
-        addOffset(box, d.origin, d.u);
-        addOffset(box, d.origin, d.v);
-        addOffset(box, d.origin, d.w);
-        if (lift(d.origin, p) && lift(d.u, q)) {
-          const r = new Vector3();
-          const s = new Vector3();
-          if (lift(d.v, r) && lift(d.w, s)) box.expandByPoint(p.add(q).add(r).add(s));
-        }
-        break;
-      case 'right-angle':
-      case 'angle':
-        addPoint(box, d.at);
-        break;
+      }
       case 'axes':
-        addPoint(box, d.origin);
-        addOffset(box, d.origin, d.x);
-        addOffset(box, d.origin, d.y);
-        addOffset(box, d.origin, d.z);
+        point(d.origin);
+        offset(d.origin, d.x);
+        offset(d.origin, d.y);
+        offset(d.origin, d.z);
         break;
       default:
         break;
     }
   }
+}
+
+/** Expands `box` by every framed drawable's spheres (and returns it). */
+export function drawableBounds(drawables: readonly Drawable[], box = new Box3()): Box3 {
+  const v = new Vector3();
+  drawableSpheres(drawables, (x, y, z, r) => {
+    box.expandByPoint(v.set(x - r, y - r, z - r));
+    box.expandByPoint(v.set(x + r, y + r, z + r));
+  });
   return box;
 }

@@ -28,6 +28,8 @@ interface Base {
   readonly label?: string;
   readonly opacity?: number;
   readonly dashed?: boolean;
+  /** false: a backdrop (a ground plane under a scene), drawn but left out when the view frames the picture. */
+  readonly frame?: boolean;
 }
 
 export type Drawable =
@@ -58,7 +60,7 @@ export type Drawable =
   | (Base & { readonly kind: 'right-angle'; readonly at: Vec; readonly u: Vec; readonly v: Vec; readonly size?: number })
   /** An angle arc at `at` from direction u to direction v (with an optional label). */
   | (Base & { readonly kind: 'angle'; readonly at: Vec; readonly u: Vec; readonly v: Vec; readonly radius?: number })
-  /** An axis triad: three arrows from `origin`, coloured x/y/z, labelled with `labels`. */
+  /** An axis triad: three arrows from `origin`, coloured x/y/z, labelled with `labels` (default x, y, z; an empty name: no label). */
   | (Base & {
       readonly kind: 'axes';
       readonly origin: Vec3;

@@ -9,12 +9,14 @@
  */
 import {
   Box3, Color, DirectionalLight, GridHelper, Group, HemisphereLight, Matrix4, PerspectiveCamera,
-  Quaternion, Ray, Raycaster, Scene, Sphere, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
+  Quaternion, Ray, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
 } from 'three';
-import { drawableBounds } from './bounds';
+import { drawableBounds, drawableSpheres } from './bounds';
 import type { Drawable } from './drawables';
 import { FirstFrameControls, loadOrbitControls, type ViewControls } from './first-frame-controls';
-import { defaultViewDirection, fitDistance, freeRect, type ScreenRect } from './framing';
+import {
+  axisLabelPlaces, boundingRadius, defaultViewDirection, fitDistance, fitPoints, freeRect, LABEL_ROOM_PX, sphereInView, SPHERE_DISTANCE_SHARE, type ScreenRect,
+} from './framing';
 import { SegmentObstacles } from './label-obstacles';
 import { LabelCache, visibleInScene } from './labels';
 import type { SceneContext } from './objects/types';
@@ -116,6 +118,8 @@ export class SceneView {
   private disposed = false;
   /** The real orbit controls being loaded (null until the first frame). */
   private controlsLoad: Promise<void> | null = null;
+  /** What the last fit framed and where it put the camera (see refitUntouched); null once the camera moved. */
+  private lastFit: { spheres: number[]; dir: Vector3; free: ScreenRect; width: number; height: number; position: Vector3; target: Vector3 } | null = null;
   /** The drawables of the last sync, and their segments on screen (projected before each frame, for the labels to keep off). */
   private drawn: readonly Drawable[] = [];
   private readonly segments = new SegmentObstacles();
@@ -170,6 +174,7 @@ export class SceneView {
         this.measureOccluders();
         this.requestRender();
       }
+      this.refitUntouched();
     });
     this.resizeObserver.observe(container);
     this.resize();
@@ -223,61 +228,79 @@ export class SceneView {
   /**
    * Frames `drawables` (plus `extra` math points, and the anchors of the demo's labels) keeping
    * the current viewing direction, or with `resetDirection` the default one — or `direction`
-   * (math coordinates, toward the camera) when given (3D). The content fits the canvas at any
-   * aspect with room for labels around it, beside the occluders along the canvas edges (see
-   * {@link setOccluders}); a left-handed world is seen from the mirrored default direction.
+   * (math coordinates, toward the camera) when given (3D). The camera comes as close as it can
+   * while everything framed (see drawableSpheres) projects inside the canvas at any aspect, with
+   * room for labels around it, beside the occluders along the canvas edges (see
+   * {@link setOccluders}) — but not much closer than a fit of the content's bounding sphere would
+   * (framing.ts); a left-handed world is seen from the mirrored default direction.
    */
   fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false, direction?: readonly number[]): void {
     this.measureOccluders();
-    const box = this.contentBox(drawables, extra);
-    const sphere = box.getBoundingSphere(new Sphere());
-    const r = Math.max(sphere.radius, 1.5 * this.ctx.unit);
-    // The world axes are labelled near the edge of what is framed, so x, y, z stay in view:
-    // at 90 % of the way from the origin to where each axis leaves the framed sphere.
-    const labelAt = [0, 1, 2].map((i) => {
-      const e = new Vector3().setComponent(i, 1).transformDirection(this.root.matrix);
-      const ec = e.dot(sphere.center);
-      const exit = ec + Math.sqrt(Math.max(0, ec * ec - sphere.center.lengthSq() + r * r));
-      return Math.max(0.6 * this.ctx.unit, 0.9 * exit);
-    });
-    if (labelAt.some((t, i) => t !== this.axisLabelAt[i])) {
-      this.axisLabelAt = labelAt;
-      this.updateGrid();
-    }
+    const spheres = this.contentSpheres(drawables, extra);
     const fallback = defaultViewDirection(this.world, this.dim);
     const dir = this.dim === 2 ? fallback.clone()
       : resetDirection
         ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : fallback.clone()
         : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
     if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(fallback);
+    this.placeCamera(spheres, dir);
+  }
+
+  /**
+   * Places the camera for content `spheres` (three.js coordinates, see contentSpheres) seen along
+   * −`dir`, and remembers it, so a change of the canvas or of what covers it before anyone moves
+   * the camera frames the same content again (see {@link refitUntouched}).
+   */
+  private placeCamera(spheres: number[], dir: Vector3): void {
     const vfov = (this.camera.fov * Math.PI) / 180;
+    const free = this.free();
     const W = Math.max(1, this.width);
     const H = Math.max(1, this.height);
-    const free = this.free();
-    const dist = fitDistance(r, vfov, W, H, free);
-    this.controls.target.copy(sphere.center);
-    this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
+    // The distance that fits the content's bounding sphere (at least 1.5 units: a tiny picture is
+    // not blown up), of which a tight fit may come to SPHERE_DISTANCE_SHARE.
+    const r = Math.max(boundingRadius(spheres), 1.5 * this.ctx.unit);
+    const fit = fitPoints(spheres, dir, vfov, W, H, free, SPHERE_DISTANCE_SHARE * fitDistance(r, vfov, W, H, free));
+    const dist = fit.distance;
+    this.controls.target.copy(fit.target);
+    this.camera.position.copy(fit.position);
     this.camera.up.set(0, 1, 0);
-    this.camera.lookAt(sphere.center);
-    this.camera.updateMatrixWorld();
-    // Centre the content in the free part of the canvas: move camera and target sideways.
-    const px = (2 * Math.tan(vfov / 2) * dist) / H; // world units per CSS px at the content's depth
-    const dx = (free.x + free.w / 2 - W / 2) * px;
-    const dy = (H / 2 - (free.y + free.h / 2)) * px;
-    const side = new Vector3().setFromMatrixColumn(this.camera.matrixWorld, 0).multiplyScalar(-dx)
-      .addScaledVector(new Vector3().setFromMatrixColumn(this.camera.matrixWorld, 1), -dy);
-    this.controls.target.add(side);
-    this.camera.position.add(side);
+    this.camera.lookAt(fit.target);
     this.camera.near = Math.max(dist / 500, 0.005);
     this.camera.far = dist * 20 + this.ctx.lineExtent * 4;
     this.camera.updateProjectionMatrix();
+    this.camera.updateMatrixWorld();
     this.controls.minDistance = this.camera.near * 4;
     this.controls.maxDistance = dist * 12;
     this.controls.update();
+    // Half the label room in from the edge: the origin, framed, is well inside that.
+    const labelAt = axisLabelPlaces(spheres, this.root.matrix, this.ctx.unit, (p) => this.insideFree(p, free, LABEL_ROOM_PX / 2));
+    if (labelAt.some((t, i) => t !== this.axisLabelAt[i])) {
+      this.axisLabelAt = labelAt;
+      this.updateGrid();
+    }
+    this.lastFit = { spheres, dir: dir.clone(), free, width: this.width, height: this.height, position: this.camera.position.clone(), target: this.controls.target.clone() };
     // A new picture: labels start again from their preferred places.
     this.labels.forget();
     this.requestRender();
     for (const f of this.cameraListeners) f();
+  }
+
+  /**
+   * The canvas or what covers it changed (a resize; the toolbar, which arrives after the first
+   * frame): while the camera is still where the last fit put it, frames that content again for
+   * the new free part of the canvas. Once someone has moved the camera it stays put.
+   */
+  private refitUntouched(): void {
+    const f = this.lastFit;
+    if (!f || this.width === 0 || this.height === 0) return;
+    const tol = 1e-6 * Math.max(1, f.position.distanceTo(f.target));
+    if (this.camera.position.distanceTo(f.position) > tol || this.controls.target.distanceTo(f.target) > tol) {
+      this.lastFit = null;
+      return;
+    }
+    const free = this.free();
+    if (free.x === f.free.x && free.y === f.free.y && free.w === f.free.w && free.h === f.free.h && this.width === f.width && this.height === f.height) return;
+    this.placeCamera(f.spheres, f.dir);
   }
 
   /**
@@ -287,19 +310,19 @@ export class SceneView {
    */
   contentInView(drawables: readonly Drawable[], extra: readonly Vector3[] = []): boolean {
     if (this.width === 0 || this.height === 0) return true;
-    const box = this.contentBox(drawables, extra);
+    const spheres = this.contentSpheres(drawables, extra);
     const free = this.free();
-    const tol = 2;
     this.camera.updateMatrixWorld();
     const v = new Vector3();
-    for (let i = 0; i < 8; i++) {
-      v.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).project(this.camera);
-      const x = ((v.x + 1) / 2) * this.width;
-      const y = ((1 - v.y) / 2) * this.height;
-      if (!(v.z > -1 && v.z < 1)) return false;
-      if (x < free.x - tol || x > free.x + free.w + tol || y < free.y - tol || y > free.y + free.h + tol) return false;
+    for (let i = 0; i < spheres.length; i += 4) {
+      if (!this.insideFree(v.set(spheres[i], spheres[i + 1], spheres[i + 2]), free, -2, spheres[i + 3])) return false;
     }
     return true;
+  }
+
+  /** Whether the sphere at `p` (three.js coordinates) of radius `r` is in view inside `free` shrunk by `inset` px (see sphereInView). */
+  private insideFree(p: Vector3, free: ScreenRect, inset: number, r = 0): boolean {
+    return sphereInView(p, r, this.camera, this.width, this.height, free, inset);
   }
 
   /**
@@ -313,6 +336,7 @@ export class SceneView {
     this.occluders = [...items];
     for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.observe(o);
     this.measureOccluders();
+    this.refitUntouched();
     this.requestRender();
   }
 
@@ -325,21 +349,29 @@ export class SceneView {
     }));
   }
 
-  /** The box (three.js coordinates) fit() frames: drawables, extra points, the origin and the demo's label anchors. */
-  private contentBox(drawables: readonly Drawable[], extra: readonly Vector3[]): Box3 {
-    const box = drawableBounds(drawables);
-    for (const p of extra) box.expandByPoint(p);
-    if (box.isEmpty()) box.setFromCenterAndSize(new Vector3(), new Vector3(4, 4, 4));
-    box.expandByPoint(new Vector3(0, 0, 0)); // keep the origin (and the axes) in view
-    box.applyMatrix4(this.root.matrix);
+  /**
+   * What fit() frames, as flat (x, y, z, radius) spheres in three.js coordinates: the drawables'
+   * (drawableSpheres), the extra points, the origin and the demo's label anchors.
+   */
+  private contentSpheres(drawables: readonly Drawable[], extra: readonly Vector3[]): number[] {
+    const out: number[] = [];
+    const M = this.root.matrix;
+    const v = new Vector3();
+    const add = (x: number, y: number, z: number, r: number) => {
+      v.set(x, y, z).applyMatrix4(M);
+      if (Number.isFinite(v.x + v.y + v.z + r)) out.push(v.x, v.y, v.z, r);
+    };
+    drawableSpheres(drawables, add);
+    for (const p of extra) add(p.x, p.y, p.z, 0);
+    if (out.length === 0) add(0, 0, 0, 2); // nothing to frame: a few units around the origin
+    add(0, 0, 0, 0); // keep the origin (and the axes) in view
     this.root.updateMatrixWorld();
-    const p = new Vector3();
     for (const s of this.labels.slots) {
       if (s.priority !== 1 || !s.mesh || !visibleInScene(s.mesh)) continue;
-      p.setFromMatrixPosition(s.mesh.matrixWorld);
-      if (Number.isFinite(p.x + p.y + p.z)) box.expandByPoint(p);
+      v.setFromMatrixPosition(s.mesh.matrixWorld);
+      if (Number.isFinite(v.x + v.y + v.z)) out.push(v.x, v.y, v.z, 0);
     }
-    return box;
+    return out;
   }
 
   /** The part of the canvas not covered along its edges (CSS px, canvas coordinates). */

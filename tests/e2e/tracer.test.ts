@@ -5,7 +5,9 @@
 // its readouts equal what the core computes for that ray in Node (tracePixel), its colour the
 // image's; the bounce buttons step through the tree; the acne toggle (more dark pixels) and the
 // depth slider change the image; Share & export saves it as a PNG; pickPixel; a phone (tap to
-// pick) and an embed. Then three.js agreement: the default scene's object ids at 256 × 256,
+// pick) and an embed. The 3D view frames the scene to fill it (at 1280 × 800 and on a phone, at
+// first and after Fit view) and shows at most MAX_LABELS labels by default, an object's name on
+// hovering its handle. Then three.js agreement: the default scene's object ids at 256 × 256,
 // ours against three.js's WebGL render of the same objects and camera, on ≥ 99 % of pixels.
 // Screenshots: tests/e2e/screenshots/tracer-*.png.
 import { readFileSync } from 'node:fs';
@@ -18,7 +20,9 @@ import demo from '../../src/demos/ray-tracer';
 import { IMAGE_HEIGHT, IMAGE_WIDTH, optionsOf, sceneOf } from '../../src/demos/lib/tracer-scene';
 import type { DemoState, Readout, StateValue } from '../../src/demos/types';
 import { compileScene, DEFAULT_SCENE, renderRegion, tracePixel, type CompiledScene } from '../../src/trace';
+import { Vector3 } from 'three';
 import { baseUrl, ConsoleCollector, launch, openLab, screenshot, type LabPage } from './harness';
+import { cameraOf, toScreen } from './label-segments';
 import { decodePng } from './png';
 
 type State = Record<string, StateValue>;
@@ -324,6 +328,94 @@ describe('phone and embed', () => {
       await context.close();
     }
   });
+});
+
+// ------------------------------------------------------------------ the 3D view
+
+/**
+ * The labels the 3D view shows by default, by the demo's rule: the picked pixel's ray tree (its
+ * hit, N, R and the two shadow rays: 5), the camera (eye, lookat, the pixel: 3), the two lights
+ * (2), and the world's x, y, z (3). The objects' names are not among them (17 labels crowded the
+ * scene before): each shows on hovering its handle.
+ */
+const MAX_LABELS = 13;
+/** The framed scene's projected bounds span at least this share of the canvas' shorter side (a third before). */
+const MIN_FILL = 0.6;
+
+/**
+ * How much of the canvas the scene fills: the larger side of the screen box around what the
+ * scene shows (every object's outline, the lights, the camera and its image plane, the ray tree;
+ * not the ground plane's patch, a backdrop), over the canvas' shorter side.
+ */
+async function sceneFill(p: Page): Promise<number> {
+  const s = await p.evaluate(() => {
+    const c = document.querySelector('canvas.vgl-canvas')!.getBoundingClientRect();
+    return { drawables: window.vectorLab.debug.drawables(), camera: window.vectorLab.debug.camera()!, canvas: { x: c.left, y: c.top, width: c.width, height: c.height } };
+  });
+  const cam = cameraOf(s.camera, s.canvas);
+  const right = new Vector3().setFromMatrixColumn(cam.matrixWorld, 0);
+  const up = new Vector3().setFromMatrixColumn(cam.matrixWorld, 1);
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  const add = (t: readonly number[], r = 0) => {
+    const c = new Vector3(t[0], t[1], t[2]);
+    // A sphere's outline reaches about r to each side and up and down.
+    for (const [a, b] of r > 0 ? [[1, 0], [-1, 0], [0, 1], [0, -1]] : [[0, 0]]) {
+      const q = toScreen(c.clone().addScaledVector(right, a * r).addScaledVector(up, b * r), cam, s.canvas);
+      x0 = Math.min(x0, q.x); x1 = Math.max(x1, q.x); y0 = Math.min(y0, q.y); y1 = Math.max(y1, q.y);
+    }
+  };
+  for (const d of s.drawables as unknown as Record<string, any>[]) {
+    if (d.kind === 'arrow' || d.kind === 'segment') { add(d.from); add(d.to); }
+    if (d.kind === 'point') add(d.at);
+    if (d.kind === 'polygon' || d.kind === 'polyhedron') for (const v of d.vertices) add(v);
+    if (d.kind === 'sphere') add(d.center, d.radius);
+    if (d.kind === 'ellipsoid') add(d.center, Math.max(...d.radii));
+  }
+  expect(x1).toBeGreaterThan(x0);
+  return Math.max(x1 - x0, y1 - y0) / Math.min(s.canvas.width, s.canvas.height);
+}
+
+describe('the 3D view', () => {
+  for (const size of [
+    { name: '1280 × 800', viewport: { width: 1280, height: 800 }, touch: false },
+    { name: '390 × 844 (phone)', viewport: { width: 390, height: 844 }, touch: true },
+  ]) {
+    it(`${size.name}: the scene fills the view, at first and after Fit view, under at most ${MAX_LABELS} labels; an object's name shows on its handle`, async () => {
+      const context = await browser.newContext({ viewport: size.viewport, deviceScaleFactor: 1, hasTouch: size.touch, isMobile: size.touch });
+      const p = await context.newPage();
+      const view = { console: new ConsoleCollector(p) };
+      try {
+        await p.goto(`${baseUrl()}#demo=ray-tracer`);
+        await p.waitForFunction(() => typeof window.vectorLab === 'object');
+        await traced(p);
+        await p.evaluate(() => window.vectorLab.idle());
+        const first = await sceneFill(p);
+        await p.evaluate(() => window.vectorLab.fitView());
+        await p.evaluate(() => window.vectorLab.idle());
+        const fitted = await sceneFill(p);
+        console.log(`ray-tracer at ${size.name}: the scene spans ${(100 * first).toFixed(0)} % of the canvas' shorter side (${(100 * fitted).toFixed(0)} % after Fit view)`);
+        expect(first).toBeGreaterThanOrEqual(MIN_FILL);
+        expect(fitted).toBeGreaterThanOrEqual(MIN_FILL);
+        const labels = (await p.evaluate(() => window.vectorLab.debug.labelRects())).filter((r) => !r.hidden).map((r) => r.text);
+        expect(labels.length, JSON.stringify(labels)).toBeLessThanOrEqual(MAX_LABELS);
+        expect(labels).toEqual(expect.arrayContaining(['eye', 'lookat', 'L1', 'L2', 'hit 0: mirror sphere']));
+        expect(labels.filter((t) => /sphere|cube|pentagon|ellipsoid|plane/.test(t) && !t.startsWith('hit'))).toEqual([]);
+        await screenshot(p, `tracer-view-${size.viewport.width}`);
+        if (!size.touch) {
+          // Hovering the mirror sphere's centre names it.
+          const c2 = (await p.evaluate(() => window.vectorLab.handles())).find((h) => h.name === 'C2')!;
+          expect(c2.visible).toBe(true);
+          await p.mouse.move(c2.x, c2.y);
+          await p.evaluate(() => window.vectorLab.idle());
+          const hovered = (await p.evaluate(() => window.vectorLab.debug.labelRects())).map((r) => r.text);
+          expect(hovered.some((t) => t.startsWith('C2') && t.includes('mirror sphere')), JSON.stringify(hovered)).toBe(true);
+        }
+        expectClean(view);
+      } finally {
+        await context.close();
+      }
+    });
+  }
 });
 
 // ------------------------------------------------------------------ three.js agreement
