@@ -76,8 +76,11 @@ const allBut = (...keep: string[]) => inputs.map((i) => i.name).filter((n) => !k
  * 3D view shows, by rule: the picked pixel's ray tree (each hit names its object, the normal, the
  * reflection, the shadow rays), the camera (eye, lookat, the pixel) and the lights the shadow
  * rays go to. An object's name shows where its handle is hovered or focused (its title), and in
- * the formula. The ground plane is a backdrop: drawn, but not framed (it would push the scene
- * into a corner of the view).
+ * the formula.
+ *
+ * Framing: the view zooms to the scene's objects; the lights (here) and the camera (below) are
+ * only kept in view, and the ground plane is a backdrop, not framed — framed as a whole, the far
+ * lights, the camera in front and the ground's patch left the objects a third of the view.
  */
 function sceneDrawables(scene: TraceScene): Drawable[] {
   const out: Drawable[] = [];
@@ -92,29 +95,31 @@ function sceneDrawables(scene: TraceScene): Drawable[] {
       case 'polyhedron': out.push({ kind: 'polyhedron', key, vertices: o.vertices, faces: o.faces, color, opacity: 0.35 }); break;
     }
   }
-  scene.lights.forEach((l, i) => out.push({ kind: 'point', key: `light-${i}`, at: l.position, color: 'input2', size: 1.3, label: `L${i + 1}` }));
+  scene.lights.forEach((l, i) => out.push({ kind: 'point', key: `light-${i}`, at: l.position, color: 'input2', size: 1.3, label: `L${i + 1}`, frame: 'in-view' }));
   return out;
 }
 
 /**
  * The camera: eye, lookat, up, its frame (shortened) and the image plane with the picked pixel on
- * it. The up vector and the frame's axes Vx, Vy, Vz are drawn unlabelled (by the rule above; up's
- * handle names it on hover, the formula names the axes).
+ * it; all but lookat (in the scene) only kept in view. The up vector and the frame's axes Vx, Vy,
+ * Vz are drawn unlabelled (by the rule above; up's handle names it on hover, the formula names
+ * the axes).
  */
 function cameraDrawables(scene: TraceScene, frame: CameraFrame | null, pixelAt: Vec3 | null, pixel: readonly [number, number]): Drawable[] {
   const { eye, lookat, up } = scene.camera;
+  const rig = { frame: 'in-view' } as const;
   const out: Drawable[] = [
-    { kind: 'point', key: 'eye', at: eye, color: 'input', label: 'eye' },
+    { kind: 'point', key: 'eye', at: eye, color: 'input', label: 'eye', ...rig },
     { kind: 'point', key: 'lookat', at: lookat, color: 'input', label: 'lookat' },
   ];
-  if (up.some((x) => x !== 0)) out.push({ kind: 'arrow', key: 'up', from: eye, to: add(eye, up), color: 'input3' });
+  if (up.some((x) => x !== 0)) out.push({ kind: 'arrow', key: 'up', from: eye, to: add(eye, up), color: 'input3', ...rig });
   if (!frame) return out;
   const s = 0.5;
   out.push(
-    { kind: 'axes', key: 'frame', origin: eye, x: scale(frame.x, s), y: scale(frame.y, s), z: scale(frame.z, s), labels: ['', '', ''] },
-    { kind: 'polygon', key: 'image-plane', vertices: imagePlane(frame), color: 'helper', opacity: 0.15 },
+    { kind: 'axes', key: 'frame', origin: eye, x: scale(frame.x, s), y: scale(frame.y, s), z: scale(frame.z, s), labels: ['', '', ''], ...rig },
+    { kind: 'polygon', key: 'image-plane', vertices: imagePlane(frame), color: 'helper', opacity: 0.15, ...rig },
   );
-  if (pixelAt) out.push({ kind: 'point', key: 'pixel', at: pixelAt, color: 'input', size: 0.8, label: `pixel (${pixel[0]}, ${pixel[1]})` });
+  if (pixelAt) out.push({ kind: 'point', key: 'pixel', at: pixelAt, color: 'input', size: 0.8, label: `pixel (${pixel[0]}, ${pixel[1]})`, ...rig });
   return out;
 }
 

@@ -4,7 +4,8 @@
  * them ({@link drawableBounds}). Infinite lines count with their origin and one direction step;
  * a plane with its patch's middle part (its centre and points 70 % of the way to the middle of
  * each edge, in the plane); a drawable marked `frame: false` (a backdrop) and the inset view not
- * at all.
+ * at all. Those marked `frame: 'in-view'` are visited apart (the view keeps them in view without
+ * zooming to them).
  */
 import { Box3, Vector3 } from 'three';
 import type { Vec } from '../core/types';
@@ -22,8 +23,8 @@ const q = new Vector3();
 const e1 = new Vector3();
 const e2 = new Vector3();
 
-/** Visits every sphere of every framed drawable. */
-export function drawableSpheres(drawables: readonly Drawable[], visit: SphereVisitor): void {
+/** Visits every sphere of every framed drawable — of those marked `frame: 'in-view'` with `inView`, of the others without. */
+export function drawableSpheres(drawables: readonly Drawable[], visit: SphereVisitor, inView = false): void {
   const point = (v: Vec | undefined) => {
     if (v && lift(v, p)) visit(p.x, p.y, p.z, 0);
   };
@@ -31,7 +32,7 @@ export function drawableSpheres(drawables: readonly Drawable[], visit: SphereVis
     if (lift(base, p) && lift(by, q)) visit(p.x + q.x, p.y + q.y, p.z + q.z, 0);
   };
   for (const d of drawables) {
-    if (!d || d.frame === false) continue;
+    if (!d || d.frame === false || (d.frame === 'in-view') !== inView) continue;
     switch (d.kind) {
       case 'arrow':
       case 'segment':
@@ -99,12 +100,14 @@ export function drawableSpheres(drawables: readonly Drawable[], visit: SphereVis
   }
 }
 
-/** Expands `box` by every framed drawable's spheres (and returns it). */
+/** Expands `box` by every framed drawable's spheres, those only kept in view included (and returns it). */
 export function drawableBounds(drawables: readonly Drawable[], box = new Box3()): Box3 {
   const v = new Vector3();
-  drawableSpheres(drawables, (x, y, z, r) => {
+  const add: SphereVisitor = (x, y, z, r) => {
     box.expandByPoint(v.set(x - r, y - r, z - r));
     box.expandByPoint(v.set(x + r, y + r, z + r));
-  });
+  };
+  drawableSpheres(drawables, add);
+  drawableSpheres(drawables, add, true);
   return box;
 }

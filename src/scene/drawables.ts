@@ -28,8 +28,12 @@ interface Base {
   readonly label?: string;
   readonly opacity?: number;
   readonly dashed?: boolean;
-  /** false: a backdrop (a ground plane under a scene), drawn but left out when the view frames the picture. */
-  readonly frame?: boolean;
+  /**
+   * How the view frames it: true (the default) — what the picture is about, which the view zooms
+   * to; 'in-view' — only kept in view (a camera and lights around a scene); false — a backdrop,
+   * left out (a ground plane under a scene).
+   */
+  readonly frame?: boolean | 'in-view';
 }
 
 export type Drawable =

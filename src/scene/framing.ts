@@ -22,12 +22,13 @@ const VIEW_2D = new Vector3(0, 0, 1);
 export const LABEL_ROOM_PX = 28;
 export const LABEL_ROOM_SHARE = 0.05;
 /**
- * A tight fit comes no closer than this share of the distance that fits the content's bounding
- * sphere: a compact 3D picture, loosely framed by its sphere, grows by at most 1 / 0.6 ≈ 1.7 and
- * keeps a gentle perspective; a spread-out one (a scene under two far lights and a camera) is
- * framed by its points.
+ * A tight fit comes no closer than this share of the distance that fits the bounding sphere of
+ * what the picture is about: a compact 3D picture, loosely framed by its sphere, grows by at most
+ * 1 / 0.8 = 1.25, keeping room around it to drag its handles out and a gentle perspective; a
+ * scene whose far parts only have to stay in view (drawables marked frame: false, the handles)
+ * is framed by its points.
  */
-export const SPHERE_DISTANCE_SHARE = 0.6;
+export const SPHERE_DISTANCE_SHARE = 0.8;
 /** Below this half field of view (radians) framing gives up shrinking (a degenerate canvas). */
 const MIN_HALF_ANGLE = 0.001;
 /** An occluder spanning at least this share of a canvas edge takes a band off the framing. */
@@ -247,11 +248,11 @@ export function axisLabelPlaces(spheres: ArrayLike<number>, root: Matrix4, unit:
   });
 }
 
-/** The sphere around the box of `spheres` (flat x, y, z, radius), as the framing has always measured content. */
-function boundingSphere(spheres: ArrayLike<number>): Sphere {
+/** The sphere around the box of `spheres` (flat x, y, z, radius; the first `length` numbers), as the framing has always measured content. */
+function boundingSphere(spheres: ArrayLike<number>, length = spheres.length): Sphere {
   const box = new Box3();
   const p = new Vector3();
-  for (let i = 0; i + 3 < spheres.length; i += 4) {
+  for (let i = 0; i + 3 < length; i += 4) {
     const r = spheres[i + 3];
     box.expandByPoint(p.set(spheres[i] - r, spheres[i + 1] - r, spheres[i + 2] - r));
     box.expandByPoint(p.set(spheres[i] + r, spheres[i + 1] + r, spheres[i + 2] + r));
@@ -259,9 +260,9 @@ function boundingSphere(spheres: ArrayLike<number>): Sphere {
   return box.isEmpty() ? new Sphere(new Vector3(), 0) : box.getBoundingSphere(new Sphere());
 }
 
-/** The radius of the sphere around the box of `spheres` (flat x, y, z, radius); 0 for none. */
-export function boundingRadius(spheres: ArrayLike<number>): number {
-  return boundingSphere(spheres).radius;
+/** The radius of the sphere around the box of `spheres` (flat x, y, z, radius; the first `length` numbers); 0 for none. */
+export function boundingRadius(spheres: ArrayLike<number>, length = spheres.length): number {
+  return boundingSphere(spheres, length).radius;
 }
 
 /**

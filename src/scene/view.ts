@@ -32,6 +32,12 @@ const INSET_MARGIN = 12;
 /** The inset caption's height until it has been measured (CSS px). */
 const CAPTION_PX = 20;
 
+/** What a fit frames: flat (x, y, z, radius) spheres, three.js coordinates; the first `subject` numbers are what the picture is about. */
+interface FramedContent {
+  readonly spheres: number[];
+  readonly subject: number;
+}
+
 /** A rectangle in CSS pixels relative to the browser viewport (what getBoundingClientRect gives). */
 export interface ClientRect {
   readonly x: number;
@@ -118,8 +124,6 @@ export class SceneView {
   private disposed = false;
   /** The real orbit controls being loaded (null until the first frame). */
   private controlsLoad: Promise<void> | null = null;
-  /** What the last fit framed and where it put the camera (see refitUntouched); null once the camera moved. */
-  private lastFit: { spheres: number[]; dir: Vector3; free: ScreenRect; width: number; height: number; position: Vector3; target: Vector3 } | null = null;
   /** The drawables of the last sync, and their segments on screen (projected before each frame, for the labels to keep off). */
   private drawn: readonly Drawable[] = [];
   private readonly segments = new SegmentObstacles();
@@ -174,7 +178,6 @@ export class SceneView {
         this.measureOccluders();
         this.requestRender();
       }
-      this.refitUntouched();
     });
     this.resizeObserver.observe(container);
     this.resize();
@@ -236,29 +239,21 @@ export class SceneView {
    */
   fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false, direction?: readonly number[]): void {
     this.measureOccluders();
-    const spheres = this.contentSpheres(drawables, extra);
+    const content = this.contentSpheres(drawables, extra);
     const fallback = defaultViewDirection(this.world, this.dim);
     const dir = this.dim === 2 ? fallback.clone()
       : resetDirection
         ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : fallback.clone()
         : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
     if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(fallback);
-    this.placeCamera(spheres, dir);
-  }
-
-  /**
-   * Places the camera for content `spheres` (three.js coordinates, see contentSpheres) seen along
-   * −`dir`, and remembers it, so a change of the canvas or of what covers it before anyone moves
-   * the camera frames the same content again (see {@link refitUntouched}).
-   */
-  private placeCamera(spheres: number[], dir: Vector3): void {
+    const { spheres, subject } = content;
     const vfov = (this.camera.fov * Math.PI) / 180;
     const free = this.free();
     const W = Math.max(1, this.width);
     const H = Math.max(1, this.height);
-    // The distance that fits the content's bounding sphere (at least 1.5 units: a tiny picture is
-    // not blown up), of which a tight fit may come to SPHERE_DISTANCE_SHARE.
-    const r = Math.max(boundingRadius(spheres), 1.5 * this.ctx.unit);
+    // The distance that fits the bounding sphere of what the picture is about (at least 1.5 units:
+    // a tiny picture is not blown up), of which a tight fit may come to SPHERE_DISTANCE_SHARE.
+    const r = Math.max(boundingRadius(spheres, subject), 1.5 * this.ctx.unit);
     const fit = fitPoints(spheres, dir, vfov, W, H, free, SPHERE_DISTANCE_SHARE * fitDistance(r, vfov, W, H, free));
     const dist = fit.distance;
     this.controls.target.copy(fit.target);
@@ -278,29 +273,10 @@ export class SceneView {
       this.axisLabelAt = labelAt;
       this.updateGrid();
     }
-    this.lastFit = { spheres, dir: dir.clone(), free, width: this.width, height: this.height, position: this.camera.position.clone(), target: this.controls.target.clone() };
     // A new picture: labels start again from their preferred places.
     this.labels.forget();
     this.requestRender();
     for (const f of this.cameraListeners) f();
-  }
-
-  /**
-   * The canvas or what covers it changed (a resize; the toolbar, which arrives after the first
-   * frame): while the camera is still where the last fit put it, frames that content again for
-   * the new free part of the canvas. Once someone has moved the camera it stays put.
-   */
-  private refitUntouched(): void {
-    const f = this.lastFit;
-    if (!f || this.width === 0 || this.height === 0) return;
-    const tol = 1e-6 * Math.max(1, f.position.distanceTo(f.target));
-    if (this.camera.position.distanceTo(f.position) > tol || this.controls.target.distanceTo(f.target) > tol) {
-      this.lastFit = null;
-      return;
-    }
-    const free = this.free();
-    if (free.x === f.free.x && free.y === f.free.y && free.w === f.free.w && free.h === f.free.h && this.width === f.width && this.height === f.height) return;
-    this.placeCamera(f.spheres, f.dir);
   }
 
   /**
@@ -310,7 +286,7 @@ export class SceneView {
    */
   contentInView(drawables: readonly Drawable[], extra: readonly Vector3[] = []): boolean {
     if (this.width === 0 || this.height === 0) return true;
-    const spheres = this.contentSpheres(drawables, extra);
+    const { spheres } = this.contentSpheres(drawables, extra);
     const free = this.free();
     this.camera.updateMatrixWorld();
     const v = new Vector3();
@@ -336,7 +312,6 @@ export class SceneView {
     this.occluders = [...items];
     for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.observe(o);
     this.measureOccluders();
-    this.refitUntouched();
     this.requestRender();
   }
 
@@ -350,10 +325,12 @@ export class SceneView {
   }
 
   /**
-   * What fit() frames, as flat (x, y, z, radius) spheres in three.js coordinates: the drawables'
-   * (drawableSpheres), the extra points, the origin and the demo's label anchors.
+   * What fit() frames, as flat (x, y, z, radius) spheres in three.js coordinates: first what the
+   * picture is about — the framed drawables' spheres (drawableSpheres) and the origin — then what
+   * must only stay in view: the drawables marked frame: 'in-view', the extra points (the handles)
+   * and the demo's label anchors.
    */
-  private contentSpheres(drawables: readonly Drawable[], extra: readonly Vector3[]): number[] {
+  private contentSpheres(drawables: readonly Drawable[], extra: readonly Vector3[]): FramedContent {
     const out: number[] = [];
     const M = this.root.matrix;
     const v = new Vector3();
@@ -362,16 +339,18 @@ export class SceneView {
       if (Number.isFinite(v.x + v.y + v.z + r)) out.push(v.x, v.y, v.z, r);
     };
     drawableSpheres(drawables, add);
-    for (const p of extra) add(p.x, p.y, p.z, 0);
-    if (out.length === 0) add(0, 0, 0, 2); // nothing to frame: a few units around the origin
+    if (out.length === 0 && extra.length === 0) add(0, 0, 0, 2); // nothing to frame: a few units around the origin
     add(0, 0, 0, 0); // keep the origin (and the axes) in view
+    const subject = out.length;
+    drawableSpheres(drawables, add, true);
+    for (const p of extra) add(p.x, p.y, p.z, 0);
     this.root.updateMatrixWorld();
     for (const s of this.labels.slots) {
       if (s.priority !== 1 || !s.mesh || !visibleInScene(s.mesh)) continue;
       v.setFromMatrixPosition(s.mesh.matrixWorld);
       if (Number.isFinite(v.x + v.y + v.z)) out.push(v.x, v.y, v.z, 0);
     }
-    return out;
+    return { spheres: out, subject };
   }
 
   /** The part of the canvas not covered along its edges (CSS px, canvas coordinates). */

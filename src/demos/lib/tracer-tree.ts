@@ -72,18 +72,21 @@ export function facingCosine(scene: TraceScene, node: RayNode, l: number): numbe
 /** The display length of the normal and reflection arrows (the picture's scenes are a few units across). */
 const ARROW = 0.7;
 
-function unitArrow(key: string, from: Vec3, dir: Vec3, len: number, color: Drawable['color'], label?: string): Drawable[] {
+function unitArrow(key: string, from: Vec3, dir: Vec3, len: number, color: Drawable['color'], label?: string, frame?: 'in-view'): Drawable[] {
   const u = normalize(dir);
   if (u.kind !== 'ok') return [];
   const to = add(from, scale(u.value, len));
-  return [label ? { kind: 'arrow', key, from, to, color, label } : { kind: 'arrow', key, from, to, color }];
+  const d: Drawable = label ? { kind: 'arrow', key, from, to, color, label } : { kind: 'arrow', key, from, to, color };
+  return [frame ? { ...d, frame } : d];
 }
 
 /**
  * The picture of the tree up to `step`: each ray to its hit (or off to the sky), the hit
  * point, its normal N, its shadow rays (green where the light is reached, red up to what blocks
  * them, dim beyond), and at the last step shown the reflected direction R. Labels only on the
- * last step's parts (so earlier steps do not pile their labels up).
+ * last step's parts (so earlier steps do not pile their labels up). The rays reach out to the
+ * eye, the lights and the sky: they are only kept in view (frame: 'in-view'); the view zooms to
+ * the hits and their normals, in the scene.
  */
 export function treeDrawables(scene: TraceScene, nodes: readonly RayNode[], step: number): Drawable[] {
   const out: Drawable[] = [];
@@ -92,12 +95,12 @@ export function treeDrawables(scene: TraceScene, nodes: readonly RayNode[], step
     const k_ = `tree-${k}`;
     const rayColor = k === 0 ? 'input' : 'input3';
     if (!n.hit) {
-      out.push(...unitArrow(`${k_}-sky`, n.origin, n.direction, 2.5, rayColor, last ? 'to the sky' : undefined));
-      out.push({ kind: 'line', key: `${k_}-ray`, origin: n.origin, direction: n.direction, ray: true, color: 'helper', dashed: true, opacity: 0.5 });
+      out.push(...unitArrow(`${k_}-sky`, n.origin, n.direction, 2.5, rayColor, last ? 'to the sky' : undefined, 'in-view'));
+      out.push({ kind: 'line', key: `${k_}-ray`, origin: n.origin, direction: n.direction, ray: true, color: 'helper', dashed: true, opacity: 0.5, frame: 'in-view' });
       return;
     }
     const P = n.hit.point;
-    out.push({ kind: 'segment', key: `${k_}-ray`, from: n.origin, to: P, color: rayColor });
+    out.push({ kind: 'segment', key: `${k_}-ray`, from: n.origin, to: P, color: rayColor, frame: 'in-view' });
     out.push({ kind: 'point', key: `${k_}-hit`, at: P, color: 'hit', size: 1.3, ...(last ? { label: `hit ${k}: ${n.hit.name}` } : {}) });
     out.push(...unitArrow(`${k_}-N`, P, n.hit.normal, ARROW, 'result', last ? 'N' : undefined));
     for (const s of n.shadows) {
@@ -106,15 +109,15 @@ export function treeDrawables(scene: TraceScene, nodes: readonly RayNode[], step
       const light = scene.lights[s.light].position;
       const word = last ? { label: `L${s.light + 1}: ${s.blockedBy ? (isAcne(n, s) ? 'acne ✗' : 'blocked ✗') : 'lit ✓'}` } : {};
       if (!s.blockedBy) {
-        out.push({ kind: 'segment', key, from: s.origin, to: light, color: 'ok', dashed: true, ...word });
+        out.push({ kind: 'segment', key, from: s.origin, to: light, color: 'ok', dashed: true, frame: 'in-view', ...word });
         continue;
       }
       const at = add(s.origin, scale(s.direction, s.blockedBy.t));
       // Red up to the blocker (a mark for acne, blocked where it starts), dim beyond, where the
       // label goes (away from the hit point's own labels).
-      if (length(sub(at, s.origin)) > 0) out.push({ kind: 'segment', key, from: s.origin, to: at, color: 'bad' });
+      if (length(sub(at, s.origin)) > 0) out.push({ kind: 'segment', key, from: s.origin, to: at, color: 'bad', frame: 'in-view' });
       else out.push({ kind: 'point', key, at, color: 'bad', size: 0.8 });
-      out.push({ kind: 'segment', key: `${key}-beyond`, from: at, to: light, color: 'bad', dashed: true, opacity: 0.3, ...word });
+      out.push({ kind: 'segment', key: `${key}-beyond`, from: at, to: light, color: 'bad', dashed: true, opacity: 0.3, frame: 'in-view', ...word });
     }
     if (last && n.reflection) out.push(...unitArrow(`${k_}-R`, P, n.reflection.direction, ARROW * 1.4, 'input3', 'R'));
   });
