@@ -124,6 +124,8 @@ export class SceneView {
   private disposed = false;
   /** The real orbit controls being loaded (null until the first frame). */
   private controlsLoad: Promise<void> | null = null;
+  /** What the last fit framed and where it put the camera (see refitForOccluders); null once the camera moved. */
+  private lastFit: { content: FramedContent; dir: Vector3; free: ScreenRect; position: Vector3; target: Vector3 } | null = null;
   /** The drawables of the last sync, and their segments on screen (projected before each frame, for the labels to keep off). */
   private drawn: readonly Drawable[] = [];
   private readonly segments = new SegmentObstacles();
@@ -246,6 +248,11 @@ export class SceneView {
         ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : fallback.clone()
         : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
     if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(fallback);
+    this.placeCamera(content, dir);
+  }
+
+  /** Places the camera for `content` (see contentSpheres) seen along −`dir`, and remembers it (see refitForOccluders). */
+  private placeCamera(content: FramedContent, dir: Vector3): void {
     const { spheres, subject } = content;
     const vfov = (this.camera.fov * Math.PI) / 180;
     const free = this.free();
@@ -273,10 +280,28 @@ export class SceneView {
       this.axisLabelAt = labelAt;
       this.updateGrid();
     }
+    this.lastFit = { content, dir: dir.clone(), free, position: this.camera.position.clone(), target: this.controls.target.clone() };
     // A new picture: labels start again from their preferred places.
     this.labels.forget();
     this.requestRender();
     for (const f of this.cameraListeners) f();
+  }
+
+  /**
+   * New occluders (the toolbar, which arrives after the first frame) changed the free part of the
+   * canvas: while the camera is still where the last fit put it, that content is framed again
+   * beside them. A camera someone moved stays put; so does it on a mere resize.
+   */
+  private refitForOccluders(): void {
+    const f = this.lastFit;
+    if (!f || this.width === 0 || this.height === 0) return;
+    const tol = 1e-6 * Math.max(1, f.position.distanceTo(f.target));
+    if (this.camera.position.distanceTo(f.position) > tol || this.controls.target.distanceTo(f.target) > tol) {
+      this.lastFit = null;
+      return;
+    }
+    const free = this.free();
+    if (free.x !== f.free.x || free.y !== f.free.y || free.w !== f.free.w || free.h !== f.free.h) this.placeCamera(f.content, f.dir);
   }
 
   /**
@@ -312,6 +337,7 @@ export class SceneView {
     this.occluders = [...items];
     for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.observe(o);
     this.measureOccluders();
+    this.refitForOccluders();
     this.requestRender();
   }
 

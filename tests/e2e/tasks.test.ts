@@ -370,7 +370,11 @@ describe('a course page with tasks (examples/course-tasks.html)', () => {
     expect(await page.evaluate(() => (document.activeElement as HTMLElement).dataset.task)).toBe('hint');
     await page.keyboard.press('Enter');
     expect(await page.$$eval('#perp-task .vgl-task-hint', (l) => l.length)).toBe(1);
-    const v = (await handles()).find((h: any) => h.name === 'v'); // where it is now, below the hint
+    // Where it is now, below the hint, once the figure has been laid out (a frame: its resize
+    // comes in a ResizeObserver callback) and drawn at its new size.
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    await page.$eval('#perp-task', (e) => (e as any).idle());
+    const v = (await handles()).find((h: any) => h.name === 'v');
     const last = await dragUntilZero(page, { x: v.x, y: v.y }, { x: -6, y: 0 }, dot, 0.05);
     expect(Math.abs(last)).toBeLessThan(0.05);
     await page.click('#perp-task [data-task="check"]');
