@@ -28,6 +28,12 @@ interface Base {
   readonly label?: string;
   readonly opacity?: number;
   readonly dashed?: boolean;
+  /**
+   * How the view frames it: true (the default) — what the picture is about, which the view zooms
+   * to; 'in-view' — only kept in view (a camera and lights around a scene); false — a backdrop,
+   * left out (a ground plane under a scene).
+   */
+  readonly frame?: boolean | 'in-view';
 }
 
 export type Drawable =
@@ -58,7 +64,7 @@ export type Drawable =
   | (Base & { readonly kind: 'right-angle'; readonly at: Vec; readonly u: Vec; readonly v: Vec; readonly size?: number })
   /** An angle arc at `at` from direction u to direction v (with an optional label). */
   | (Base & { readonly kind: 'angle'; readonly at: Vec; readonly u: Vec; readonly v: Vec; readonly radius?: number })
-  /** An axis triad: three arrows from `origin`, coloured x/y/z, labelled with `labels`. */
+  /** An axis triad: three arrows from `origin`, coloured x/y/z, labelled with `labels` (default x, y, z; an empty name: no label). */
   | (Base & {
       readonly kind: 'axes';
       readonly origin: Vec3;
