@@ -8,10 +8,9 @@
  * <vector-lab demo="ray-sphere" state='{"r": 2}'></vector-lab>
  * ```
  *
- * This module's only side effect is that definition (package.json lists it in `sideEffects`).
+ * Its only side effect is that definition (src/surfaces/define-element.ts; package.json lists both in
+ * `sideEffects`).
  */
-import { defineVectorLab } from './index';
+import '../surfaces/define-element';
 
 export * from './index';
-
-defineVectorLab();
