@@ -13,7 +13,7 @@ import { Mesh, MeshStandardMaterial, Ray, Vector3 } from 'three';
 import { numberText, scaleOf } from '../core/display';
 import type { Vec } from '../core/types';
 import { constrainedPoint, snapPoint, type DragFrame, type DragMode } from './drag';
-import { LabelSlot } from './labels';
+import { SceneLabel } from './labels/label-manager';
 import { lift } from './vec';
 import type { ClientPoint, SceneView } from './view';
 
@@ -85,7 +85,7 @@ export class HandleLayer {
   private readonly hit = new Vector3();
   private readonly scratch: ClientPoint = { x: 0, y: 0, visible: false };
   private readonly abort = new AbortController();
-  private readonly tip: LabelSlot;
+  private readonly tip: SceneLabel;
   /** The handle meshes, which labels keep clear of. */
   private readonly meshes: Mesh[] = [];
 
@@ -105,7 +105,7 @@ export class HandleLayer {
       this.shift = false;
     }, { signal });
     view.beforeRender.push(() => this.resize());
-    this.tip = new LabelSlot(view.labels, view.root, false, 0);
+    this.tip = new SceneLabel(view.labels, view.root, false, 0);
     view.labels.setDiscs(this.meshes);
   }
 

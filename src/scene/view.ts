@@ -1,6 +1,7 @@
 /**
- * The 3D view of one lab: WebGLRenderer (antialiased, preserveDrawingBuffer so the canvas can be
- * exported as PNG with its labels), a PerspectiveCamera with OrbitControls, a grid, world axes,
+ * The 3D view of one lab: WebGLRenderer (antialiased; the labels are drawn into the canvas, so a
+ * PNG of it has them — {@link SceneView.toDataURL} draws a frame first, since the drawing buffer
+ * is kept only on request), a PerspectiveCamera with OrbitControls, a grid, world axes,
  * lights, and a root group whose matrix is the display mapping (math → three.js coordinates,
  * see world.ts). Everything a demo draws goes under the root, in math coordinates.
  *
@@ -8,35 +9,20 @@
  * controls, a resize, a state change or a hover ask for it. There is no continuous loop.
  */
 import {
-  Box3, Color, DirectionalLight, GridHelper, Group, HemisphereLight, Matrix4, PerspectiveCamera,
+  Color, DirectionalLight, GridHelper, Group, HemisphereLight, Matrix4, PerspectiveCamera,
   Quaternion, Ray, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
 } from 'three';
-import { drawableBounds, drawableSpheres } from './bounds';
 import type { Drawable } from './drawables';
 import { FirstFrameControls, loadOrbitControls, type ViewControls } from './first-frame-controls';
-import {
-  axisLabelPlaces, boundingRadius, defaultViewDirection, fitDistance, fitPoints, freeRect, LABEL_ROOM_PX, sphereInView, SPHERE_DISTANCE_SHARE, type ScreenRect,
-} from './framing';
-import { SegmentObstacles } from './label-obstacles';
-import { LabelCache, visibleInScene } from './labels';
+import { BACKGROUND, InsetView } from './inset-view';
+import { SegmentObstacles } from './labels/label-obstacles';
+import { LabelManager } from './labels/label-manager';
 import type { SceneContext } from './objects/types';
 import { Reconciler, type SyncReport } from './reconcile';
 import { SharedResources } from './resources';
+import { ViewFraming } from './view-framing';
 import { DEFAULT_WORLD, displayMatrix, upAxisIndex, type WorldOptions } from './world';
 import { WorldAxes } from './world-axes';
-
-const BACKGROUND = 0xf8fafc;
-const INSET_BORDER = 0x334155;
-/** Margin (CSS px) of the inset view from the canvas corner. */
-const INSET_MARGIN = 12;
-/** The inset caption's height until it has been measured (CSS px). */
-const CAPTION_PX = 20;
-
-/** What a fit frames: flat (x, y, z, radius) spheres, three.js coordinates; the first `subject` numbers are what the picture is about. */
-interface FramedContent {
-  readonly spheres: number[];
-  readonly subject: number;
-}
 
 /** A rectangle in CSS pixels relative to the browser viewport (what getBoundingClientRect gives). */
 export interface ClientRect {
@@ -76,7 +62,7 @@ export class SceneView {
   /** Math coordinates live under this group; its matrix is the display mapping. */
   readonly root = new Group();
   readonly resources = new SharedResources();
-  readonly labels = new LabelCache();
+  readonly labels = new LabelManager();
   readonly ctx: SceneContext = { resources: this.resources, labels: this.labels, unit: 1, lineExtent: 25 };
   readonly reconciler: Reconciler;
   /** Called before each frame (e.g. to size handles to the zoom). */
@@ -94,8 +80,7 @@ export class SceneView {
   private world: WorldOptions = DEFAULT_WORLD;
   private readonly inverse = new Matrix4();
   private readonly raycaster = new Raycaster();
-  private readonly insetCamera = new PerspectiveCamera(50, 4 / 3, 0.05, 2000);
-  private readonly caption: HTMLElement;
+  private readonly inset: InsetView;
   private readonly axes: WorldAxes;
   private grid: GridHelper | null = null;
   private gridStep = 0;
@@ -109,34 +94,24 @@ export class SceneView {
   private rectHolds = 0;
   /** The camera's pose when its world matrix was last brought up to date (see syncCamera). */
   private readonly synced = { position: new Vector3(NaN, NaN, NaN), quaternion: new Quaternion(NaN, NaN, NaN, NaN), scale: new Vector3(NaN, NaN, NaN) };
-  private readonly forgetRect = () => {
-    this.heldRect = null;
-  };
-  /** What covers the canvas (set by the shell), and their rectangles in canvas CSS px (flat x, y, w, h). */
-  private occluders: readonly (Element | ClientRect)[] = [];
-  private occluderRects: number[] = [];
+  private readonly forgetRect = () => { this.heldRect = null; };
   /** The occluders plus the inset view, for the label layout. */
   private readonly labelOccluded: number[] = [];
-  private captionHeight = CAPTION_PX;
-  private captionText = '';
-  /** The caption's position and width as last written (right | bottom | width, px). */
-  private captionBox = '';
   private disposed = false;
   /** The real orbit controls being loaded (null until the first frame). */
   private controlsLoad: Promise<void> | null = null;
-  /** What the last fit framed and where it put the camera (see refitForOccluders); null once the camera moved. */
-  private lastFit: { content: FramedContent; dir: Vector3; free: ScreenRect; position: Vector3; target: Vector3 } | null = null;
+  private readonly framing = new ViewFraming(this);
   /** The drawables of the last sync, and their segments on screen (projected before each frame, for the labels to keep off). */
   private drawn: readonly Drawable[] = [];
   private readonly segments = new SegmentObstacles();
 
-  constructor(private readonly container: HTMLElement) {
+  constructor(private readonly container: HTMLElement, options: { readonly preserveDrawingBuffer?: boolean } = {}) {
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'vgl-canvas';
     this.canvas.setAttribute('role', 'img');
     this.canvas.setAttribute('aria-label', '3D view of the demo');
     container.appendChild(this.canvas);
-    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: options.preserveDrawingBuffer === true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(BACKGROUND, 1);
     this.scene.background = new Color(BACKGROUND);
@@ -156,10 +131,7 @@ export class SceneView {
 
     this.controls = new FirstFrameControls(this.camera, () => this.cameraMoved());
 
-    this.caption = document.createElement('div');
-    this.caption.className = 'vgl-inset-caption';
-    this.caption.hidden = true;
-    container.appendChild(this.caption);
+    this.inset = new InsetView(this, container);
 
     // A lost context (GPU reset, too many contexts) comes back by itself: three.js re-creates
     // its GPU state on restore, we only need to draw again.
@@ -176,8 +148,8 @@ export class SceneView {
     this.resizeObserver = new ResizeObserver(() => {
       this.heldRect = null;
       this.resize();
-      if (this.occluders.length) {
-        this.measureOccluders();
+      if (this.framing.elements.length) {
+        this.framing.measure();
         this.requestRender();
       }
     });
@@ -231,115 +203,39 @@ export class SceneView {
   }
 
   /**
-   * Frames `drawables` (plus `extra` math points, and the anchors of the demo's labels) keeping
-   * the current viewing direction, or with `resetDirection` the default one — or `direction`
-   * (math coordinates, toward the camera) when given (3D). The camera comes as close as it can
-   * while everything framed (see drawableSpheres) projects inside the canvas at any aspect, with
-   * room for labels around it, beside the occluders along the canvas edges (see
-   * {@link setOccluders}) — but not much closer than a fit of the content's bounding sphere would
-   * (framing.ts); a left-handed world is seen from the mirrored default direction.
-   */
-  fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false, direction?: readonly number[]): void {
-    this.measureOccluders();
-    const content = this.contentSpheres(drawables, extra);
-    const fallback = defaultViewDirection(this.world, this.dim);
-    const dir = this.dim === 2 ? fallback.clone()
-      : resetDirection
-        ? direction ? new Vector3(direction[0], direction[1], direction[2] ?? 0).transformDirection(this.root.matrix) : fallback.clone()
-        : new Vector3().subVectors(this.camera.position, this.controls.target).normalize();
-    if (!Number.isFinite(dir.x + dir.y + dir.z) || dir.lengthSq() < 0.5) dir.copy(fallback);
-    this.placeCamera(content, dir);
-  }
-
-  /** Places the camera for `content` (see contentSpheres) seen along −`dir`, and remembers it (see refitForOccluders). */
-  private placeCamera(content: FramedContent, dir: Vector3): void {
-    const { spheres, subject } = content;
-    const vfov = (this.camera.fov * Math.PI) / 180;
-    const free = this.free();
-    const W = Math.max(1, this.width);
-    const H = Math.max(1, this.height);
-    // The distance that fits the bounding sphere of what the picture is about (at least 1.5 units:
-    // a tiny picture is not blown up), of which a tight fit may come to SPHERE_DISTANCE_SHARE.
-    const r = Math.max(boundingRadius(spheres, subject), 1.5 * this.ctx.unit);
-    const fit = fitPoints(spheres, dir, vfov, W, H, free, SPHERE_DISTANCE_SHARE * fitDistance(r, vfov, W, H, free));
-    const dist = fit.distance;
-    this.controls.target.copy(fit.target);
-    this.camera.position.copy(fit.position);
-    this.camera.up.set(0, 1, 0);
-    this.camera.lookAt(fit.target);
-    this.camera.near = Math.max(dist / 500, 0.005);
-    this.camera.far = dist * 20 + this.ctx.lineExtent * 4;
-    this.camera.updateProjectionMatrix();
-    this.camera.updateMatrixWorld();
-    this.controls.minDistance = this.camera.near * 4;
-    this.controls.maxDistance = dist * 12;
-    this.controls.update();
-    // Half the label room in from the edge: the origin, framed, is well inside that.
-    const labelAt = axisLabelPlaces(spheres, this.root.matrix, this.ctx.unit, (p) => this.insideFree(p, free, LABEL_ROOM_PX / 2));
-    if (labelAt.some((t, i) => t !== this.axisLabelAt[i])) {
-      this.axisLabelAt = labelAt;
-      this.updateGrid();
-    }
-    this.lastFit = { content, dir: dir.clone(), free, position: this.camera.position.clone(), target: this.controls.target.clone() };
-    // A new picture: labels start again from their preferred places.
-    this.labels.forget();
-    this.requestRender();
-    for (const f of this.cameraListeners) f();
-  }
-
-  /**
-   * New occluders (the toolbar, which arrives after the first frame) changed the free part of the
-   * canvas: while the camera is still where the last fit put it, that content is framed again
-   * beside them. A camera someone moved stays put; so does it on a mere resize.
-   */
-  private refitForOccluders(): void {
-    const f = this.lastFit;
-    if (!f || this.width === 0 || this.height === 0) return;
-    const tol = 1e-6 * Math.max(1, f.position.distanceTo(f.target));
-    if (this.camera.position.distanceTo(f.position) > tol || this.controls.target.distanceTo(f.target) > tol) {
-      this.lastFit = null;
-      return;
-    }
-    const free = this.free();
-    if (free.x !== f.free.x || free.y !== f.free.y || free.w !== f.free.w || free.h !== f.free.h) this.placeCamera(f.content, f.dir);
-  }
-
-  /**
-   * True when everything {@link fit} would frame for these drawables and points is in front of
-   * the camera and inside the free part of the canvas — false when a state set from outside
-   * (setState, a link, an embed message) put content out of view, so the shell can fit again.
-   */
-  contentInView(drawables: readonly Drawable[], extra: readonly Vector3[] = []): boolean {
-    if (this.width === 0 || this.height === 0) return true;
-    const { spheres } = this.contentSpheres(drawables, extra);
-    const free = this.free();
-    this.camera.updateMatrixWorld();
-    const v = new Vector3();
-    for (let i = 0; i < spheres.length; i += 4) {
-      if (!this.insideFree(v.set(spheres[i], spheres[i + 1], spheres[i + 2]), free, -2, spheres[i + 3])) return false;
-    }
-    return true;
-  }
-
-  /** Whether the sphere at `p` (three.js coordinates) of radius `r` is in view inside `free` shrunk by `inset` px (see sphereInView). */
-  private insideFree(p: Vector3, free: ScreenRect, inset: number, r = 0): boolean {
-    return sphereInView(p, r, this.camera, this.width, this.height, free, inset);
-  }
-
-  /**
    * Parts of the canvas covered by the page (the toolbar, a help box), as elements or as
    * rectangles in viewport CSS px: labels keep out of them, and {@link fit} frames the content
    * beside those that lie along an edge. Elements are measured again when they or the canvas
    * resize, and at each fit.
    */
   setOccluders(items: readonly (Element | ClientRect)[]): void {
-    for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.unobserve(o);
-    this.occluders = [...items];
-    for (const o of this.occluders) if (o instanceof Element) this.resizeObserver.observe(o);
-    this.measureOccluders();
-    this.refitForOccluders();
+    for (const e of this.framing.elements) this.resizeObserver.unobserve(e);
+    this.framing.setOccluders(items);
+    for (const e of this.framing.elements) this.resizeObserver.observe(e);
     this.requestRender();
   }
+
+  /**
+   * Frames `drawables` (plus `extra` math points, and the anchors of the demo's labels) keeping
+   * the current viewing direction, or with `resetDirection` the default one — or `direction`
+   * (math coordinates, toward the camera) when given (3D); see view-framing.ts.
+   */
+  fit(drawables: readonly Drawable[], extra: readonly Vector3[] = [], resetDirection = false, direction?: readonly number[]): void {
+    this.framing.fit(drawables, extra, resetDirection, direction);
+  }
+
+  /** Whether everything {@link fit} would frame is in view (false: a state from outside put content out of it). */
+  contentInView(drawables: readonly Drawable[], extra: readonly Vector3[] = []): boolean {
+    return this.framing.contentInView(drawables, extra);
+  }
+
+  /** @internal Where the world axes are labelled (the last fit says, by what it framed). */
+  setAxisLabelPlaces(at: readonly number[]): void {
+    if (at.every((t, i) => t === this.axisLabelAt[i])) return;
+    this.axisLabelAt = at;
+    this.updateGrid();
+  }
+
 
   /** Every label of the last frame (main view): text, box and anchor in viewport CSS px. */
   labelRects(): LabelOnScreen[] {
@@ -348,63 +244,6 @@ export class SceneView {
       text: b.text, x: b.x + r.left, y: b.y + r.top, width: b.width, height: b.height,
       anchor: { x: b.ax + r.left, y: b.ay + r.top }, leader: b.leader, hidden: b.hidden, missingGlyphs: b.missingGlyphs,
     }));
-  }
-
-  /**
-   * What fit() frames, as flat (x, y, z, radius) spheres in three.js coordinates: first what the
-   * picture is about — the framed drawables' spheres (drawableSpheres) and the origin — then what
-   * must only stay in view: the drawables marked frame: 'in-view', the extra points (the handles)
-   * and the demo's label anchors.
-   */
-  private contentSpheres(drawables: readonly Drawable[], extra: readonly Vector3[]): FramedContent {
-    const out: number[] = [];
-    const M = this.root.matrix;
-    const v = new Vector3();
-    const add = (x: number, y: number, z: number, r: number) => {
-      v.set(x, y, z).applyMatrix4(M);
-      if (Number.isFinite(v.x + v.y + v.z + r)) out.push(v.x, v.y, v.z, r);
-    };
-    drawableSpheres(drawables, add);
-    if (out.length === 0 && extra.length === 0) add(0, 0, 0, 2); // nothing to frame: a few units around the origin
-    add(0, 0, 0, 0); // keep the origin (and the axes) in view
-    const subject = out.length;
-    drawableSpheres(drawables, add, true);
-    for (const p of extra) add(p.x, p.y, p.z, 0);
-    this.root.updateMatrixWorld();
-    for (const s of this.labels.slots) {
-      if (s.priority !== 1 || !s.mesh || !visibleInScene(s.mesh)) continue;
-      v.setFromMatrixPosition(s.mesh.matrixWorld);
-      if (Number.isFinite(v.x + v.y + v.z)) out.push(v.x, v.y, v.z, 0);
-    }
-    return { spheres: out, subject };
-  }
-
-  /** The part of the canvas not covered along its edges (CSS px, canvas coordinates). */
-  private free(): ScreenRect {
-    return freeRect(this.width, this.height, this.occluderRects);
-  }
-
-  /** Measures the occluders into canvas coordinates. */
-  private measureOccluders(): void {
-    const out: number[] = [];
-    if (this.occluders.length) {
-      const c = this.canvas.getBoundingClientRect();
-      for (const o of this.occluders) {
-        const r = o instanceof Element ? o.getBoundingClientRect() : o;
-        if (!(r.width > 0 && r.height > 0)) continue; // hidden
-        out.push(r.x - c.left, r.y - c.top, r.width, r.height);
-      }
-    }
-    this.occluderRects = out;
-  }
-
-  /** The inset view's rectangle with its caption (CSS px, canvas coordinates), or null without one. */
-  private insetRect(w: number, h: number): ScreenRect | null {
-    if (!this.reconciler.insets[0]) return null;
-    const iw = Math.round(Math.min(w * 0.36, 340));
-    const ih = Math.round(iw * 0.72);
-    const top = h - INSET_MARGIN - ih - 2 - this.captionHeight;
-    return { x: w - iw - INSET_MARGIN - 2, y: top, w: iw + 4, h: h - top - INSET_MARGIN + 2 };
   }
 
   /** Schedules one frame (several requests before it collapse into one). */
@@ -516,7 +355,7 @@ export class SceneView {
     this.resources.dispose();
     this.renderer.dispose();
     this.canvas.remove();
-    this.caption.remove();
+    this.inset.dispose();
     for (const w of this.idleWaiters) w();
   }
 
@@ -562,13 +401,13 @@ export class SceneView {
     const { width: w, height: h, renderer: r } = this;
     if (w > 0 && h > 0 && !this.disposed) {
       for (const f of this.beforeRender) f(this);
-      this.labels.updateScales(this.camera, h);
+      this.labels.setViewportHeight(h);
       this.scene.updateMatrixWorld();
       this.camera.updateMatrixWorld();
       const occluded = this.labelOccluded;
       occluded.length = 0;
-      occluded.push(...this.occluderRects);
-      const inset = this.insetRect(w, h);
+      occluded.push(...this.framing.rects);
+      const inset = this.inset.rect(w, h);
       if (inset) occluded.push(inset.x, inset.y, inset.w, inset.h);
       this.labels.setOccluded(occluded);
       this.segments.update(this.drawn, this.ctx, this.root.matrixWorld, this.camera, w, h);
@@ -578,7 +417,7 @@ export class SceneView {
       r.setScissorTest(false);
       r.setViewport(0, 0, w, h);
       r.render(this.scene, this.camera);
-      this.renderInset(w, h);
+      this.inset.render(w, h);
       this.renderCount++;
       this.upgradeControls();
     }
@@ -608,74 +447,4 @@ export class SceneView {
       this.controls = c;
     }, (e: unknown) => console.error('Vector Geometry Lab: the orbit controls could not be loaded', e));
   }
-
-  private renderInset(w: number, h: number): void {
-    const inset = this.reconciler.insets[0];
-    // The caption's DOM is written only when it changes: the scene is drawn on every move of a
-    // drag, and each write (even of the same value) is work for the page's style and layout.
-    if (!inset) {
-      if (!this.caption.hidden) this.caption.hidden = true;
-      return;
-    }
-    const iw = Math.round(Math.min(w * 0.36, 340));
-    const ih = Math.round(iw * 0.72);
-    const m = INSET_MARGIN;
-    const x = w - iw - m;
-    const y = m;
-    if (this.caption.hidden) this.caption.hidden = false;
-    const box = `${m}|${m + ih + 2}|${iw}`;
-    if (box !== this.captionBox) {
-      this.captionBox = box;
-      this.caption.style.right = `${m}px`;
-      this.caption.style.bottom = `${m + ih + 2}px`;
-      this.caption.style.width = `${iw}px`;
-    }
-    const text = inset.valid
-      ? inset.label ?? 'The view from the eye'
-      : 'No view: the eye equals lookat, or up is parallel to the view direction';
-    if (text !== this.captionText) {
-      this.caption.textContent = text;
-      this.captionText = text;
-      this.captionHeight = this.caption.offsetHeight || CAPTION_PX;
-    }
-    const r = this.renderer;
-    r.setScissorTest(true);
-    r.setScissor(x - 2, y - 2, iw + 4, ih + 4);
-    r.setClearColor(INSET_BORDER, 1);
-    r.clear(true, true, false);
-    r.setClearColor(BACKGROUND, 1);
-    r.setScissor(x, y, iw, ih);
-    if (!inset.valid) {
-      r.setClearColor(0xe5e7eb, 1);
-      r.clear(true, true, false);
-      r.setClearColor(BACKGROUND, 1);
-      r.setScissorTest(false);
-      return;
-    }
-    const cam = this.insetCamera;
-    const M = this.root.matrix;
-    cam.position.copy(inset.eye).applyMatrix4(M);
-    cam.up.copy(inset.up).transformDirection(M);
-    cam.lookAt(inset.lookat.clone().applyMatrix4(M));
-    cam.aspect = iw / ih;
-    const reach = Math.max(inset.eye.distanceTo(inset.lookat), this.ctx.unit);
-    cam.near = Math.max(reach / 200, 0.01, inset.near);
-    cam.far = reach * 50 + this.ctx.lineExtent * 4;
-    cam.updateProjectionMatrix();
-    cam.updateMatrixWorld();
-    r.setViewport(x, y, iw, ih);
-    this.labels.updateScales(cam, ih);
-    this.labels.layout(cam, iw, ih, 1);
-    this.resources.lineResolution.set(iw, ih);
-    r.render(this.scene, cam);
-    r.setScissorTest(false);
-    r.setViewport(0, 0, w, h);
-    this.labels.restore(0, w, h);
-    this.resources.lineResolution.set(w, h);
-  }
-}
-
-/** The box of some drawables in math coordinates (re-exported for the shell). */
-export function boundsOf(drawables: readonly Drawable[]): Box3 {
-  return drawableBounds(drawables);
 }

@@ -1,6 +1,6 @@
 /** The world axes: x, y (and z in 3D) from the origin, coloured and labelled, with a fainter negative half. */
 import { Group, Vector3 } from 'three';
-import { LabelSlot } from './labels';
+import { SceneLabel } from './labels/label-manager';
 import { PALETTE, textCss } from './palette';
 import { FatLines } from './objects/fat-lines';
 import type { SceneContext } from './objects/types';
@@ -11,7 +11,7 @@ export class WorldAxes {
   readonly group = new Group();
   private readonly pos: FatLines[];
   private readonly neg: FatLines[];
-  private readonly labels: LabelSlot[];
+  private readonly labels: SceneLabel[];
 
   constructor(ctx: SceneContext) {
     this.pos = NAMES.map(() => new FatLines(ctx.resources, 1.75));
@@ -20,7 +20,7 @@ export class WorldAxes {
       l.object.renderOrder = -1;
       this.group.add(l.object);
     }
-    this.labels = NAMES.map(() => new LabelSlot(ctx.labels, this.group, false, 2));
+    this.labels = NAMES.map(() => new SceneLabel(ctx.labels, this.group, false, 2));
   }
 
   /** Shows the axes of a `dim`-D world, `length` long each way, axis i labelled at `labelAt[i]` (≤ length). */

@@ -7,7 +7,7 @@
 // another one, and a label keeps last frame's place while no segment crosses it.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { CANDIDATE_COUNT, LabelPlacer, LEADER_PX, lengthInBox, type LabelRequest, type LayoutEnv, type Placement } from '../../src/scene/label-layout';
+import { CANDIDATE_COUNT, LabelPlacer, LEADER_PX, lengthInBox, type LabelRequest, type LayoutEnv, type Placement } from '../../src/scene/labels/label-layout';
 
 const label = (ax: number, ay: number, w = 60, h = 19, prev = -1): LabelRequest => ({ ax, ay, w, h, px: 8, py: -h - 6, onAnchor: false, prev, ux: 0, uy: 0, slide: false });
 const env = (over: Partial<LayoutEnv> = {}): LayoutEnv => ({ width: 800, height: 600, margin: 2, discs: [], rects: [], segments: [], segmentCount: 0, ...over });

@@ -2,7 +2,7 @@
 import { Group, Mesh, Quaternion, Vector3 } from 'three';
 import type { MeshStandardMaterial } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { FatLines } from './fat-lines';
 import { restyle, solidMaterial } from './materials';
@@ -22,7 +22,7 @@ export class ArrowShape {
   private readonly shaft: Mesh;
   private readonly head: Mesh;
   private dash: FatLines | null = null;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
 
   constructor(private readonly ctx: SceneContext) {
     this.material = solidMaterial(0x000000);
@@ -30,7 +30,7 @@ export class ArrowShape {
     this.head = new Mesh(ctx.resources.cone, this.material);
     this.shaft.frustumCulled = this.head.frustumCulled = false;
     this.group.add(this.shaft, this.head);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
 
   /** Sets the arrow from `from` to `to` (three.js vectors in math coordinates). */

@@ -1,7 +1,7 @@
 /** `axes`: an axis triad, three arrows from `origin` coloured x / y / z, with labels. */
 import { Group, Vector3 } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { ArrowShape } from './arrow';
 import type { DrawableObject, DrawableOf, SceneContext } from './types';
@@ -13,11 +13,11 @@ const AXES = ['x', 'y', 'z'] as const;
 export class AxesObject implements DrawableObject<DrawableOf<'axes'>> {
   readonly group = new Group();
   private readonly arrows: ArrowShape[];
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
   constructor(ctx: SceneContext) {
     this.arrows = AXES.map(() => new ArrowShape(ctx));
     for (const a of this.arrows) this.group.add(a.group);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
   update(d: DrawableOf<'axes'>): boolean {
     if (!lift(d.origin, o)) return false;

@@ -4,7 +4,7 @@
  */
 import { Color, DoubleSide, Group, Mesh, MeshBasicMaterial, Vector3 } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift, perpendicular } from '../vec';
 import { DynamicMesh } from './dynamic-mesh';
 import { FatLines } from './fat-lines';
@@ -63,7 +63,7 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
   private readonly arc: FatLines;
   private readonly sector = new DynamicMesh();
   private readonly material = new MeshBasicMaterial({ transparent: true, opacity: 0.16, side: DoubleSide, forceSinglePass: SINGLE_PASS, depthWrite: false });
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
 
   constructor(private readonly ctx: SceneContext) {
     this.arc = new FatLines(ctx.resources, 2);
@@ -71,7 +71,7 @@ export class AngleObject implements DrawableObject<DrawableOf<'angle'>> {
     mesh.frustumCulled = false;
     this.sector.onReplace = (g) => (mesh.geometry = g);
     this.group.add(mesh, this.arc.object);
-    this.label = new LabelSlot(ctx.labels, this.group, true);
+    this.label = new SceneLabel(ctx.labels, this.group, true);
     // Out through the angle's opening, clear of the arc and of the two sides.
     this.label.slide = true;
   }

@@ -2,7 +2,7 @@
 import { Group, Mesh, Quaternion, Vector3 } from 'three';
 import type { MeshStandardMaterial, MeshBasicMaterial } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { FatLines } from './fat-lines';
 import { restyle, surfaceMaterial } from './materials';
@@ -25,7 +25,7 @@ export class PlaneObject implements DrawableObject<DrawableOf<'plane'>> {
   private readonly mesh: Mesh;
   private readonly outline: FatLines;
   private readonly grid: FatLines;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
 
   constructor(private readonly ctx: SceneContext) {
     this.material = surfaceMaterial(0, 0.3, undefined, true);
@@ -34,7 +34,7 @@ export class PlaneObject implements DrawableObject<DrawableOf<'plane'>> {
     this.outline = new FatLines(ctx.resources, 2);
     this.grid = new FatLines(ctx.resources, 1);
     this.group.add(this.mesh, this.outline.object, this.grid.object);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
 
   update(d: DrawableOf<'plane'>, ctx: SceneContext): boolean {

@@ -2,7 +2,7 @@
 import { Group, Mesh, Vector3 } from 'three';
 import type { MeshStandardMaterial } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { restyle, solidMaterial } from './materials';
 import type { DrawableObject, DrawableOf, SceneContext } from './types';
@@ -13,14 +13,14 @@ export class PointObject implements DrawableObject<DrawableOf<'point'>> {
   readonly group = new Group();
   private readonly material: MeshStandardMaterial;
   private readonly mesh: Mesh;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
 
   constructor(private readonly ctx: SceneContext) {
     this.material = solidMaterial(0);
     this.mesh = new Mesh(ctx.resources.smallSphere, this.material);
     this.mesh.frustumCulled = false;
     this.group.add(this.mesh);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
 
   update(d: DrawableOf<'point'>, ctx: SceneContext): boolean {

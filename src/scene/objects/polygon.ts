@@ -6,7 +6,7 @@ import { Color, Group, Mesh, ShapeUtils, Vector2, Vector3 } from 'three';
 import type { MeshBasicMaterial, MeshStandardMaterial } from 'three';
 import type { Vec } from '../../core/types';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift, perpendicular } from '../vec';
 import { DynamicMesh } from './dynamic-mesh';
 import { FatLines } from './fat-lines';
@@ -76,7 +76,7 @@ export class PolygonObject implements DrawableObject<DrawableOf<'polygon'>> {
   private readonly material: MeshStandardMaterial | MeshBasicMaterial;
   private readonly mesh: Mesh;
   private readonly outline: FatLines;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
   private readonly pts: Vector3[] = [];
   private readonly flat: Vector2[] = [];
 
@@ -87,7 +87,7 @@ export class PolygonObject implements DrawableObject<DrawableOf<'polygon'>> {
     this.fill.onReplace = (g) => (this.mesh.geometry = g);
     this.outline = new FatLines(ctx.resources, 2);
     this.group.add(this.mesh, this.outline.object);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
 
   update(d: DrawableOf<'polygon'>, ctx: SceneContext): boolean {

@@ -8,7 +8,7 @@ import type { MeshStandardMaterial, MeshBasicMaterial } from 'three';
 import type { Vec3 } from '../../core/types';
 import type { ColorName } from '../drawables';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { DynamicMesh } from './dynamic-mesh';
 import { FatLines } from './fat-lines';
@@ -35,7 +35,7 @@ class SolidShape {
   private readonly back: MeshStandardMaterial | MeshBasicMaterial;
   private readonly front: MeshStandardMaterial | MeshBasicMaterial;
   private readonly edges: FatLines;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
   private readonly edgeSeen = new Set<number>();
   private readonly facePts: Vector3[] = [];
 
@@ -54,7 +54,7 @@ class SolidShape {
     };
     this.edges = new FatLines(ctx.resources, 2);
     this.group.add(backMesh, frontMesh, this.edges.object);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
 
   set(

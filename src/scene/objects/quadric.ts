@@ -2,7 +2,7 @@
 import { BackSide, FrontSide, Group, LineBasicMaterial, LineSegments, Mesh, Vector3 } from 'three';
 import type { MeshStandardMaterial, MeshBasicMaterial } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { restyle, surfaceMaterial } from './materials';
 import type { DrawableObject, DrawableOf, SceneContext } from './types';
@@ -17,7 +17,7 @@ export class QuadricObject implements DrawableObject<DrawableOf<'sphere'> | Draw
   private readonly back: MeshStandardMaterial | MeshBasicMaterial;
   private readonly front: MeshStandardMaterial | MeshBasicMaterial;
   private readonly wireMaterial = new LineBasicMaterial({ transparent: true, opacity: 0.35, depthWrite: false });
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
 
   constructor(private readonly ctx: SceneContext) {
     this.back = surfaceMaterial(0, 0.3, BackSide);
@@ -30,7 +30,7 @@ export class QuadricObject implements DrawableObject<DrawableOf<'sphere'> | Draw
     for (const o of [backMesh, frontMesh, wire]) o.frustumCulled = false;
     this.body.add(backMesh, frontMesh, wire);
     this.group.add(this.body);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
 
   update(d: DrawableOf<'sphere'> | DrawableOf<'ellipsoid'>): boolean {

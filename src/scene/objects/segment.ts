@@ -4,7 +4,7 @@
  */
 import { Group, Vector3 } from 'three';
 import { colorHex, textCss } from '../palette';
-import { LabelSlot } from '../labels';
+import { SceneLabel } from '../labels/label-manager';
 import { lift } from '../vec';
 import { FatLines } from './fat-lines';
 import type { DrawableObject, DrawableOf, SceneContext } from './types';
@@ -41,11 +41,11 @@ export function clipLine(origin: Vector3, direction: Vector3, extent: number, ra
 export class SegmentObject implements DrawableObject<DrawableOf<'segment'>> {
   readonly group = new Group();
   private readonly lines: FatLines;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
   constructor(ctx: SceneContext) {
     this.lines = new FatLines(ctx.resources, 2.5);
     this.group.add(this.lines.object);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
   update(d: DrawableOf<'segment'>, ctx: SceneContext): boolean {
     if (!lift(d.from, a) || !lift(d.to, b)) return false;
@@ -65,11 +65,11 @@ export class SegmentObject implements DrawableObject<DrawableOf<'segment'>> {
 export class LineObject implements DrawableObject<DrawableOf<'line'>> {
   readonly group = new Group();
   private readonly lines: FatLines;
-  private readonly label: LabelSlot;
+  private readonly label: SceneLabel;
   constructor(ctx: SceneContext) {
     this.lines = new FatLines(ctx.resources, 2);
     this.group.add(this.lines.object);
-    this.label = new LabelSlot(ctx.labels, this.group);
+    this.label = new SceneLabel(ctx.labels, this.group);
   }
   update(d: DrawableOf<'line'>, ctx: SceneContext): boolean {
     if (!lift(d.origin, o) || !lift(d.direction, v) || v.lengthSq() < 1e-24) return false;

@@ -1,13 +1,13 @@
 /** What every scene object built from a {@link Drawable} looks like to the reconciler. */
 import type { Object3D } from 'three';
 import type { Drawable } from '../drawables';
-import type { LabelCache } from '../labels';
+import type { LabelManager } from '../labels/label-manager';
 import type { SharedResources } from '../resources';
 
 /** Per-view context handed to every object. */
 export interface SceneContext {
   readonly resources: SharedResources;
-  readonly labels: LabelCache;
+  readonly labels: LabelManager;
   /** The view's length unit (math units): arrowheads, points and markers scale with it. */
   unit: number;
   /** Half-size of the box around the origin that infinite lines and rays are clipped to. */

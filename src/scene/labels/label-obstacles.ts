@@ -15,9 +15,9 @@
  * No allocation per frame: a flat array grown by doubling, scratch vectors and one matrix.
  */
 import { Matrix4, Vector3, type Camera } from 'three';
-import type { Vec } from '../core/types';
-import type { Drawable } from './drawables';
-import { lift } from './vec';
+import type { Vec } from '../../core/types';
+import type { Drawable } from '../drawables';
+import { lift } from '../vec';
 
 /** The weight of a faint (opacity < {@link FAINT_OPACITY}) or dashed segment; solid ones weigh 1. */
 export const FAINT_WEIGHT = 0.5;
