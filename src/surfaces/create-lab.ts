@@ -12,7 +12,7 @@
 import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance } from './types';
 import type { Catalogue } from '../shell/lab/catalogue';
 import { Lab } from '../shell/lab/lab';
-import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from '../shell/links/parse-link';
+import { clip, DEFAULT_LAYOUT, parseCamera, parsePersistKey, type CameraView, type EmbedLayout } from '../shell/links/parse-link';
 import type { ModuleSource } from '../shell/lab/module-source';
 import type { TaskSource } from '../shell/lab/lab-tasks';
 import { labFeatures } from './features';
@@ -24,7 +24,7 @@ export type IoModule = typeof import('../shell/links/lab-files');
 /** Where an instance gets its {@link IoModule}. */
 export type IoSource = ModuleSource<IoModule>;
 
-const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'];
+const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'preserveDrawingBuffer', 'camera', 'world', 'up', 'task', 'persist'];
 
 /** Internal extras of {@link createLab} (embed.html, the custom element). */
 export interface CreateExtras {
@@ -72,7 +72,7 @@ function describe(v: unknown): string {
 export function normalizeOptions(options: unknown): Normalized {
   const ignored: string[] = [];
   const notes: string[] = [];
-  const out: Normalized = { demo: null, layout: { panel: true, controls: true, readonly: false }, world: {}, notes };
+  const out: Normalized = { demo: null, layout: { ...DEFAULT_LAYOUT }, world: {}, notes };
   if (options === null || typeof options !== 'object' || Array.isArray(options)) {
     notes.push('No demo was named (mount needs { demo: "<id>" }). Pick one below.');
     return out;
@@ -106,8 +106,11 @@ export function normalizeOptions(options: unknown): Normalized {
     panel: flag('panel', 'formula'),
     controls: flag('controls', 'gui'),
     readonly: o.readonly === true,
+    preserveDrawingBuffer: o.preserveDrawingBuffer === true,
   };
-  if (o.readonly !== undefined && typeof o.readonly !== 'boolean') ignored.push(`readonly=${describe(o.readonly)} (expected true or false)`);
+  for (const key of ['readonly', 'preserveDrawingBuffer'] as const) {
+    if (o[key] !== undefined && typeof o[key] !== 'boolean') ignored.push(`${key}=${describe(o[key])} (expected true or false)`);
+  }
 
   if (o.camera !== undefined) {
     const c = parseCamera(o.camera);

@@ -23,8 +23,8 @@ import { createLab } from './create-lab';
 import { LIBRARY_EXTRAS } from './mount';
 import { taskMachine } from './lab-queries';
 
-export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'] as const;
-const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
+export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'preserve-drawing-buffer', 'camera', 'world', 'up', 'task', 'persist'] as const;
+const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly', 'preserve-drawing-buffer'];
 /** Attributes that start the task afresh when they change. */
 const TASK_ATTRIBUTES = ['demo', 'task', 'persist'];
 

@@ -37,6 +37,12 @@ export interface MountOptions {
   controls?: 'gui' | 'none' | boolean;
   /** True: no dragging or editing by the reader, only the camera moves (setState still works). */
   readonly?: boolean;
+  /**
+   * Keep the canvas's drawing buffer between frames, for a page that reads the canvas itself
+   * (`canvas.toDataURL()`, `drawImage`). Off by default (it costs the GPU about a fifth of its
+   * work per frame); `toPNG()` works either way.
+   */
+  preserveDrawingBuffer?: boolean;
   /** A saved view, `{ position, target }` or the link form "px,py,pz,tx,ty,tz". */
   camera?: CameraView | string;
   /** Show the world left- or right-handed (default right). */

@@ -56,9 +56,14 @@ function statsOf(dataUrl: string) {
   return pixelStats(decodePng(Buffer.from(dataUrl.split(',')[1], 'base64')), BACKGROUND);
 }
 
-/** The canvas (of a mount / element inside `selector`) as a PNG data URL. */
-function canvasPng(target: Page | Frame, selector: string): Promise<string> {
-  return target.$eval(`${selector} canvas.vgl-canvas`, (c) => (c as HTMLCanvasElement).toDataURL('image/png'));
+/**
+ * The canvas (of a mount / element inside `selector`) as the page shows it, a PNG data URL: a
+ * screenshot of it, since the lab's canvas keeps no drawing buffer to read back (a page that
+ * reads it asks for `preserveDrawingBuffer`).
+ */
+async function canvasPng(target: Page | Frame, selector: string): Promise<string> {
+  const png = await target.locator(`${selector} canvas.vgl-canvas`).screenshot();
+  return `data:image/png;base64,${png.toString('base64')}`;
 }
 
 function readout(target: Page | Frame, selector: string, name: string): Promise<string> {

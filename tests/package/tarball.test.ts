@@ -369,7 +369,8 @@ export default { base: './', logLevel: 'warn', build: { chunkSizeWarningLimit: 2
     });
     expect(element).toEqual({ demo: 'dot-product', state: JSON.parse(JSON.stringify(defaultState(demos.find((d) => d.id === 'dot-product')!))), height: 480 });
     for (const sel of ['#figure', '#element']) {
-      const png = await p.$eval(`${sel} canvas.vgl-canvas`, (c) => (c as HTMLCanvasElement).toDataURL('image/png'));
+      // The canvas as shown (the lab keeps no drawing buffer to read back): a screenshot of it.
+      const png = `data:image/png;base64,${(await p.locator(`${sel} canvas.vgl-canvas`).screenshot()).toString('base64')}`;
       const s = pixelStats(decodePng(Buffer.from(png.split(',')[1], 'base64')), BACKGROUND);
       expect(s.coloured, sel).toBeGreaterThan(800);
       expect(s.colours, sel).toBeGreaterThan(20);

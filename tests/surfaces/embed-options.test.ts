@@ -39,15 +39,24 @@ describe('parseLink', () => {
   it('reads the embed options, with defaults and a reason for each bad value', () => {
     const h = formatLink({ demo: 'x', state: {}, world: { handedness: 'right', up: 'y' }, layout: { panel: false, controls: false, readonly: true } });
     expect(h).toBe('#demo=x&state=%7B%7D&panel=none&controls=none&readonly');
-    expect(parseLink(h, 'embed').layout).toEqual({ panel: false, controls: false, readonly: true });
-    expect(parseLink('#demo=x', 'embed').layout).toEqual({ panel: true, controls: true, readonly: false });
-    expect(parseLink('#demo=x&readonly=false&panel=formula', 'embed').layout).toEqual({ panel: true, controls: true, readonly: false });
+    expect(parseLink(h, 'embed').layout).toEqual({ panel: false, controls: false, readonly: true, preserveDrawingBuffer: false });
+    expect(parseLink('#demo=x', 'embed').layout).toEqual({ panel: true, controls: true, readonly: false, preserveDrawingBuffer: false });
+    expect(parseLink('#demo=x&readonly=false&panel=formula', 'embed').layout).toEqual({ panel: true, controls: true, readonly: false, preserveDrawingBuffer: false });
     const bad = parseLink('#demo=x&panel=<b>&readonly=maybe&origin=javascript:alert(1)&camera=1&%E0%A4%A=2', 'embed');
-    expect(bad.layout).toEqual({ panel: true, controls: true, readonly: false });
+    expect(bad.layout).toEqual({ panel: true, controls: true, readonly: false, preserveDrawingBuffer: false });
     expect(bad.origin).toBeUndefined();
     expect(bad.camera).toBeUndefined();
     expect(bad.problems).toHaveLength(5);
     expect(bad.problems.join(' ')).toContain('panel=<b>');
+  });
+
+  it('keeps the drawing buffer only when a link asks (a page that reads the canvas itself)', () => {
+    const h = formatLink({ demo: 'x', state: {}, world: { handedness: 'right', up: 'y' }, layout: { preserveDrawingBuffer: true } });
+    expect(h).toBe('#demo=x&state=%7B%7D&preserve-drawing-buffer');
+    expect(parseLink(h, 'embed').layout.preserveDrawingBuffer).toBe(true);
+    expect(parseLink('#demo=x&preserve-drawing-buffer=false', 'embed').layout.preserveDrawingBuffer).toBe(false);
+    expect(parseLink('#demo=x&preserve-drawing-buffer=later', 'embed').problems.join(' ')).toContain('preserve-drawing-buffer=later');
+    expect(parseLink('#demo=x&preserve-drawing-buffer', 'lab').problems).toEqual(['the unknown option “preserve-drawing-buffer”']);
   });
 
   it('accepts an origin only in its exact form', () => {
@@ -115,11 +124,11 @@ describe('state files', () => {
 describe('mount options', () => {
   it('keeps the good options and says what it ignored', () => {
     expect(normalizeOptions({ demo: 'a', state: '{"r":2}', panel: 'none', controls: false, readonly: true, world: 'left', up: 'z', camera: '1,2,3,0,0,0' }))
-      .toEqual({ demo: 'a', state: { r: 2 }, layout: { panel: false, controls: false, readonly: true }, world: { handedness: 'left', up: 'z' }, camera: { position: [1, 2, 3], target: [0, 0, 0] }, notes: [] });
+      .toEqual({ demo: 'a', state: { r: 2 }, layout: { panel: false, controls: false, readonly: true, preserveDrawingBuffer: false }, world: { handedness: 'left', up: 'z' }, camera: { position: [1, 2, 3], target: [0, 0, 0] }, notes: [] });
     const n = normalizeOptions({ demo: 5, state: '{', panel: 'x', readonly: 'yes', world: 'up', up: 1, camera: 'a', extra: 1 });
     expect(n.demo).toBeNull();
     expect(n.state).toBeUndefined();
-    expect(n.layout).toEqual({ panel: true, controls: true, readonly: false });
+    expect(n.layout).toEqual({ panel: true, controls: true, readonly: false, preserveDrawingBuffer: false });
     expect(n.notes[0]).toMatch(/^Ignored the unknown option “extra”, demo=5 .*panel=“x”.*readonly=“yes”.*the camera .*world=“up”.*up=1/);
     expect(n.notes[1]).toMatch(/not valid JSON/);
     for (const junk of [null, undefined, 3, 'ray-sphere', []]) expect(normalizeOptions(junk).demo).toBeNull();

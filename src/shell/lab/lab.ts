@@ -85,7 +85,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.notice = new Notice(this.page.noticeHost);
     this.live = new LiveRegion(root);
     this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle());
-    this.stage = new Stage(this.page.canvasHost);
+    this.stage = new Stage(this.page.canvasHost, this.options.preserveDrawingBuffer);
     this.stage.cover([this.notice.element]);
     this.tasks = new LabTasks(this, options.features.tasks, (bar) => this.page.demoView.before(bar));
     this.description = new SceneDescription(this.live);

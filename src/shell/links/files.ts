@@ -1,6 +1,6 @@
 /**
  * Export and import: the scene as a PNG (the canvas as drawn, labels included — they are drawn
- * into the WebGL canvas and preserveDrawingBuffer is on), the demo's state as a small JSON file,
+ * into the WebGL canvas; the view draws a frame just before it is read), the demo's state as a small JSON file,
  * and reading such a file back from a file picker or a drop. Files from outside are only ever
  * parsed with JSON.parse and validated afterwards (the lab checks every value against the demo's
  * inputs); nothing is evaluated or inserted as HTML.

@@ -35,6 +35,7 @@ export function formatLink(spec: LinkSpec): string {
   if (l?.panel === false) h += '&panel=none';
   if (l?.controls === false) h += '&controls=none';
   if (l?.readonly === true) h += '&readonly';
+  if (l?.preserveDrawingBuffer === true) h += '&preserve-drawing-buffer';
   if (spec.camera) h += `&camera=${formatCamera(spec.camera)}`;
   return h + taskHashPart(spec.task);
 }

@@ -22,9 +22,16 @@ export interface EmbedLayout {
   readonly controls: boolean;
   /** No dragging or editing by the user; the camera still moves. */
   readonly readonly: boolean;
+  /**
+   * The canvas keeps its drawing buffer between frames, for a page that reads the canvas itself
+   * (toDataURL, drawImage). Off by default: keeping it costs the GPU about a fifth of its work per
+   * frame, more on a phone's tile-based GPU, and the lab's own PNG (toPNG, Share & export) draws a
+   * frame before it reads.
+   */
+  readonly preserveDrawingBuffer: boolean;
 }
 
-export const DEFAULT_LAYOUT: EmbedLayout = { panel: true, controls: true, readonly: false };
+export const DEFAULT_LAYOUT: EmbedLayout = { panel: true, controls: true, readonly: false, preserveDrawingBuffer: false };
 
 /** The largest coordinate a camera may have (anything bigger is a broken or hostile link). */
 const CAMERA_LIMIT = 1e6;
@@ -82,7 +89,7 @@ export interface ParsedLink extends ParsedHash {
 }
 
 const LAB_KEYS = ['demo', 'state', 'world', 'up', 'camera', 'task'];
-const EMBED_KEYS = [...LAB_KEYS, 'panel', 'controls', 'readonly', 'origin', 'persist', 'lti'];
+const EMBED_KEYS = [...LAB_KEYS, 'panel', 'controls', 'readonly', 'preserve-drawing-buffer', 'origin', 'persist', 'lti'];
 
 /** What a persist key may be: short, plain (it becomes part of a localStorage key). */
 const PERSIST_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._:-]{0,63}$/;
@@ -102,7 +109,7 @@ function flag(value: string, key: string, problems: string[], onWord: string, of
   const v = value.toLowerCase();
   if (v === offWord || v === 'false' || v === '0' || v === 'off') return false;
   if (v === '' || v === onWord || v === 'true' || v === '1' || v === 'on') return true;
-  problems.push(`${clip(key, 20)}=${clip(value, 40)} (expected ${key}=${offWord} or ${key}=${onWord})`);
+  problems.push(`${clip(key, 32)}=${clip(value, 40)} (expected ${key}=${offWord} or ${key}=${onWord})`);
   return undefined;
 }
 
@@ -114,7 +121,9 @@ export function parseLayout(get: (key: string) => string | null | undefined, pro
   const panel = panelText == null ? true : flag(panelText, 'panel', problems, 'formula', 'none') ?? true;
   const controls = controlsText == null ? true : flag(controlsText, 'controls', problems, 'gui', 'none') ?? true;
   const readonly = readonlyText == null ? false : flag(readonlyText, 'readonly', problems, 'true', 'false') ?? false;
-  return { panel, controls, readonly };
+  const keepText = get('preserve-drawing-buffer');
+  const preserveDrawingBuffer = keepText == null ? false : flag(keepText, 'preserve-drawing-buffer', problems, 'true', 'false') ?? false;
+  return { panel, controls, readonly, preserveDrawingBuffer };
 }
 
 /** A web origin (`https://host[:port]`) or null. */

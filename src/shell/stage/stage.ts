@@ -29,7 +29,8 @@ export class Stage {
   /** What covers the canvas (the toolbar, the help, the notice, an embed's Done button): labels keep clear of it. */
   private readonly covers = new Set<Element>();
 
-  constructor(readonly host: HTMLElement) {}
+  /** `preserveDrawingBuffer`: the canvas keeps its drawing buffer (a page reads the canvas itself). */
+  constructor(readonly host: HTMLElement, private readonly preserveDrawingBuffer = false) {}
 
   /** Runs `f` with the view once it exists (at once when it does). */
   whenCreated(f: (view: SceneView) => void): void {
@@ -42,7 +43,7 @@ export class Stage {
     if (this.view) return true;
     if (this.error) return false;
     try {
-      this.view = new SceneView(this.host);
+      this.view = new SceneView(this.host, { preserveDrawingBuffer: this.preserveDrawingBuffer });
     } catch (e) {
       this.error = `The 3D view could not start (WebGL unavailable: ${errorText(e)}). The formulas and values still work.`;
       this.host.append(el('p', { class: 'vgl-error vgl-no-webgl', text: this.error }));

@@ -98,6 +98,7 @@ async function start(): Promise<void> {
     panel: link.layout.panel,
     controls: link.layout.controls,
     readonly: link.layout.readonly,
+    preserveDrawingBuffer: link.layout.preserveDrawingBuffer,
     ...link.world.handedness ? { world: link.world.handedness } : {},
     ...link.world.up ? { up: link.world.up } : {},
   };
