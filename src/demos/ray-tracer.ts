@@ -1,11 +1,11 @@
-// The ray-tracing studio (issue 8): every operation of the notes working together. The camera's
+// The ray-tracing studio: every operation of the notes working together. The camera's
 // viewer axes (topic 12) send a ray through each pixel; the ray–sphere, –ellipsoid, –plane,
 // –polygon and –polyhedron intersections (topics 18–24) find what it hits; the outward normal
 // (topic 11) shades it, shadow rays test each light, and reflection rays (topic 17) bounce.
 //
 // The first picture (the scene, the lights, the camera, its frame, the image plane, the picked
 // pixel) needs none of the intersection code: the ray tree of the picked pixel comes from
-// lib/tracer-trace.ts, which `load` brings in just after the first frame (issue 7). Only the
+// lib/tracer-trace.ts, which `load` brings in just after the first frame. Only the
 // modules imported here are on a deep link's first-frame path.
 import type { Vec3 } from '../core/types';
 import { add, scale } from '../core/vectors';

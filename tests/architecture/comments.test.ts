@@ -12,27 +12,6 @@ const src = join(root, 'src');
 /** An issue reference: "issue 7", "Issue #10", "issue12". */
 const ISSUE_REFERENCE = /\bissue\s*#?\d+/i;
 
-/**
- * Files other engineers are editing while this rule was brought in, skipped for now so that
- * their branches merge cleanly: an entry is a path from the repository root, or a prefix ending
- * in `*`. The lead empties this list once those branches are merged and the files cleaned.
- */
-const PENDING_FILES: readonly string[] = [
-  'src/core/intersections/ray-polygon.ts',
-  'src/core/kernels/polygon.ts',
-  'src/core/batch/*',
-  'src/scene/label-layout.ts',
-  'src/scene/labels.ts',
-  'src/scene/view.ts',
-  'src/scene/framing.ts',
-  'src/demos/ray-tracer.ts',
-  'src/demos/lib/tracer-*',
-];
-
-function isPending(path: string): boolean {
-  return PENDING_FILES.some((entry) => (entry.endsWith('*') ? path.startsWith(entry.slice(0, -1)) : path === entry));
-}
-
 /** Every file under `dir`, as a path from the repository root with forward slashes. */
 function allFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
@@ -58,18 +37,10 @@ describe('comments in src/', () => {
     }
   });
 
-  it('skips only files that exist or folders of src/ (so a typo does not hide a file)', () => {
-    const files = allFiles(src);
-    for (const entry of PENDING_FILES) {
-      const prefix = entry.endsWith('*') ? entry.slice(0, -1) : null;
-      expect(prefix === null ? files.includes(entry) : files.some((f) => f.startsWith(prefix)), entry).toBe(true);
-    }
-  });
-
   it('cite no issue numbers (history goes in commit messages)', () => {
     const files = allFiles(src);
     expect(files.length).toBeGreaterThan(100);
-    const found = files.filter((f) => !isPending(f)).flatMap(issueReferences);
+    const found = files.flatMap(issueReferences);
     expect(found).toEqual([]);
   });
 });

@@ -1,10 +1,6 @@
-// The math core must stay usable from Node on its own: no three.js, no DOM. The layers of
-// src/ import only from the layers above them:
-//   core (with core/exact, which the rest of core never imports)
-//   → trace (the ray tracer: core only) → scene (three.js) → demos (pure declarations)
-//   → tasks, lens (pure, over the demos) → ui → app.
-// construct (the construction model) is pure too and imports the core only: no three.js, no DOM,
-// no demo (its demo conversions know demo ids and state keys as data); tasks may use it.
+// The math core must stay usable from Node on its own: no three.js, no DOM (core/exact, the
+// exact arithmetic, is never imported by the rest of core). construct (the construction model)
+// is pure too: no three.js, no DOM (its demo conversions know demo ids and state keys as data).
 import { describe, expect, it } from 'vitest';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
@@ -85,23 +81,17 @@ describe('src/construct purity', () => {
   }
 });
 
-describe('layering', () => {
-  const allowed: Record<string, string[]> = {
-    trace: ['core', 'trace'],
-    scene: ['core', 'scene', 'package:three'],
-    demos: ['core', 'trace', 'scene', 'demos'],
-    tasks: ['core', 'demos', 'construct', 'tasks'],
-    construct: ['core', 'construct'],
-    lens: ['core', 'demos', 'lens'],
+// Which room may import which room is the import-graph test's (its ROOMS table); this one says
+// which pure rooms may import which packages: three.js is the scene's and the rooms above it.
+describe('packages in the pure rooms', () => {
+  const allowedPackages: Record<string, readonly string[]> = {
+    trace: [], construct: [], lens: [], demos: [], tasks: [],
   };
-  for (const [layer, ok] of Object.entries(allowed)) {
-    if (!existsSync(join(src, layer))) continue; // a room not built yet
-    for (const file of sourceFiles(join(src, layer))) {
-      it(`${relative(root, file)} imports only from ${ok.join(', ')}`, () => {
-        for (const t of importTargets(readFileSync(file, 'utf8'), dirname(file))) {
-          const layerOk = ok.includes(t.layer) || (t.layer.startsWith('package:three') && ok.includes('package:three'));
-          expect(layerOk, `${relative(root, file)} imports ${t.spec}`).toBe(true);
-        }
+  for (const [room, ok] of Object.entries(allowedPackages)) {
+    for (const file of sourceFiles(join(src, room))) {
+      it(`${relative(root, file)} imports ${ok.length ? ok.join(', ') : 'no package'}`, () => {
+        const packages = importTargets(readFileSync(file, 'utf8'), dirname(file)).filter((t) => t.layer.startsWith('package:'));
+        expect(packages.filter((t) => !ok.includes(t.spec)).map((t) => t.spec)).toEqual([]);
       });
     }
   }

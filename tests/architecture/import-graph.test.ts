@@ -1,6 +1,6 @@
 // The import graph of src/: no cycles anywhere (type-only imports included: a cycle of types is
-// still two modules that cannot be understood one without the other), the shell's two layers in
-// order — src/ui imports nothing from src/app — and the precision lens (src/lens) a pure room on
+// still two modules that cannot be understood one without the other), and the rooms in order —
+// each imports only the rooms below it (ROOMS). The precision lens (src/lens) is a pure room on
 // src/core alone: it computes on plain inputs, and reading them from a demo's state is its caller's.
 import { describe, expect, it } from 'vitest';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';

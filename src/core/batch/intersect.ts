@@ -1,5 +1,5 @@
 /**
- * Batch ray intersections (issue 8; SPEC topics 18, 20, 21, 22, 24): every ray of a
+ * Batch ray intersections (SPEC topics 18, 20, 21, 22, 24): every ray of a
  * {@link RayBatch} against one shape, each ray's hit t written into `tOut[i]` — `Infinity` for a
  * miss, whatever the reason. The shape and the batch's shapes are validated once per call (with
  * the per-call functions' argument-naming errors), the shape is prepared once (a polygon's plane

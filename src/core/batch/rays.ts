@@ -1,5 +1,5 @@
 /**
- * A batch of rays as structure-of-arrays (issue 8): ray i is `P0 + t v` with P0 at
+ * A batch of rays as structure-of-arrays: ray i is `P0 + t v` with P0 at
  * `origins[3i … 3i + 2]` and v at `directions[3i … 3i + 2]` (SPEC part IV; v need not be a unit
  * vector). The batch intersections (intersect.ts) test every ray of a batch against one shape
  * and write each ray's t into a Float64Array.

@@ -1,5 +1,5 @@
 /**
- * The ray-tracer demo's scene (issue 8): the tracer's default scene (src/trace DEFAULT_SCENE —
+ * The ray-tracer demo's scene: the tracer's default scene (src/trace DEFAULT_SCENE —
  * a ground plane, two spheres, an ellipsoid, a convex pentagon, a cube, two point lights, a
  * camera) with the parts a person drags taken from the demo's state: the camera (eye, lookat,
  * up; SPEC topic 12), the lights, the spheres' centres and radii, the ellipsoid's centre, and

@@ -1,5 +1,5 @@
 /**
- * The ray tree of the ray-tracer demo's picked pixel (issue 8), taken apart for the picture,
+ * The ray tree of the ray-tracer demo's picked pixel, taken apart for the picture,
  * the formula panel and the text: the chain of rays (the primary ray, then each reflection ray,
  * SPEC topic 17), each one's candidate hits over the scene's objects (topics 18–24: the smallest
  * t ≥ 0 wins), its normal (topic 11), its shadow rays and what blocks them. The numbers are the
