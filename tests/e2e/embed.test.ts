@@ -229,9 +229,9 @@ describe('mount() in a host page', () => {
     expectClean(o);
   });
 
-  it('several instances on one page are independent', async () => {
+  it('several instances on one page are independent; each keeps its drawing buffer only if asked', async () => {
     const r = await page.evaluate(async () => {
-      const b = window.lib.mount(document.getElementById('b')!, { demo: 'line-ray', state: { t: 0.5 } });
+      const b = window.lib.mount(document.getElementById('b')!, { demo: 'line-ray', state: { t: 0.5 }, preserveDrawingBuffer: true });
       const c = window.lib.mount(document.getElementById('c')!, { demo: 'ray-sphere', readonly: true, panel: 'none' });
       const a = (window as any).labA as ReturnType<typeof window.lib.mount>;
       await Promise.all([a.idle(), b.idle(), c.idle()]);
@@ -241,12 +241,13 @@ describe('mount() in a host page', () => {
         a: a.getState()!.t, b: b.getState()!.t, c: c.getState()!.r,
         canvases: document.querySelectorAll('canvas.vgl-canvas').length,
         panels: [...document.querySelectorAll('.vgl-panel')].map((p) => (p as HTMLElement).offsetParent !== null),
+        kept: ['a', 'b', 'c'].map((id) => (document.querySelector(`#${id} canvas.vgl-canvas`) as HTMLCanvasElement).getContext('webgl2')?.getContextAttributes()?.preserveDrawingBuffer),
       };
       b.destroy();
       c.destroy();
       return out;
     });
-    expect(r).toEqual({ a: -2, b: 3, c: 1, canvases: 3, panels: [true, true, false] });
+    expect(r).toEqual({ a: -2, b: 3, c: 1, canvases: 3, panels: [true, true, false], kept: [false, true, false] });
     expectClean(o);
   });
 
