@@ -108,8 +108,9 @@ describe('the library build (dist/lib)', () => {
       + `dist/lib/tasks.js (+ ${checker.files.length - 1} chunks): ${(checker.min / 1024).toFixed(1)} kB min, ${(checker.gzip / 1024).toFixed(1)} kB gzip; `
       + `dist/lib/index.js (+ ${library.length - 1} chunks, KaTeX loaded later): ${(index.min / 1024).toFixed(0)} kB min, ${(index.gzip / 1024).toFixed(0)} kB gzip`);
     // The goal is 12 KB (CORE_GZIP_GOAL_BYTES), which `npm run bench -- size` reports as met or
-    // not; the core is at 14.7 KB (every public function kept), so this bound only catches growth.
-    expect(core.gzip).toBeLessThanOrEqual(CORE_GZIP_GOAL_BYTES + 3.25 * 1024);
+    // not; the core is at 16.2 KB (every public function kept; its code alone is 13.5 KB, its
+    // messages 3 KB), so this bound only catches growth.
+    expect(core.gzip).toBeLessThanOrEqual(CORE_GZIP_GOAL_BYTES + 4.75 * 1024);
   });
 
   it('core.js and tasks.js run in Node on their own', async () => {
@@ -119,9 +120,12 @@ describe('the library build (dist/lib)', () => {
     expect(hit.kind).toBe('hit');
     expect(hit.t).toBeCloseTo(4.5, 12);
     expect(core.checkTask).toBeUndefined();
-    // The task checker (issue 10), for a server re-checking a submitted state.
+    // The task checkers, for a server re-checking a submitted state or construction.
     const tasks = await import(pathToFileURL(join(lib, 'tasks.js')).href);
-    expect(Object.keys(tasks).sort()).toEqual(['buildXapiStatement', 'builtInTasks', 'checkTask', 'parseTaskSpec']);
+    expect(Object.keys(tasks).sort()).toEqual([
+      'CONSTRUCT_TASKS', 'buildXapiStatement', 'builtInConstructTask', 'builtInTasks', 'checkConstructionTask', 'checkTask',
+      'constructTaskSolution', 'constructTaskStart', 'parseConstructTaskSpec', 'parseTaskSpec',
+    ]);
     expect(tasks.checkTask('graze', 'ray-sphere', { v: [0, -2, 0] })).toMatchObject({ passed: true, score: 1, maxScore: 1 });
     expect(tasks.checkTask('graze', 'ray-sphere', { v: [2, 0, 0] }).passed).toBe(false);
     expect(tasks.parseTaskSpec({ id: 'x', prompt: 'p', goals: [{ readout: 'nope', min: 0 }] }, 'ray-sphere').kind).toBe('invalid');

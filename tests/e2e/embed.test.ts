@@ -66,6 +66,15 @@ async function canvasPng(target: Page | Frame, selector: string): Promise<string
   return `data:image/png;base64,${png.toString('base64')}`;
 }
 
+/** An element's picture from its own toPNG() (the same state gives the same bytes), base64. */
+async function pngOfLab(element: Element): Promise<string> {
+  const blob = await (element as unknown as { toPNG(): Promise<Blob | null> }).toPNG();
+  const bytes = new Uint8Array(await blob!.arrayBuffer());
+  let text = '';
+  for (const b of bytes) text += String.fromCharCode(b);
+  return btoa(text);
+}
+
 function readout(target: Page | Frame, selector: string, name: string): Promise<string> {
   return target.$eval(`${selector} .vgl-readouts tr[data-name="${name}"] td`, (td) => td.textContent ?? '');
 }
@@ -121,7 +130,7 @@ describe('the sample course page (examples/course-page.html)', () => {
     const before = {
       frame: await frame.evaluate(() => window.vectorLab.getState()),
       element: await page.$eval('#sphere-demo', (e) => (e as any).getState()),
-      elementPng: await canvasPng(page, '#sphere-demo'),
+      elementPng: await page.$eval('#sphere-demo', pngOfLab),
       linePng: await canvasPng(page, '#line-demo'),
       p: await readout(page, '#line-demo', 'p'),
     };
@@ -137,13 +146,14 @@ describe('the sample course page (examples/course-page.html)', () => {
     expect(await canvasPng(page, '#line-demo')).not.toBe(before.linePng);
     expect(await frame.evaluate(() => window.vectorLab.getState())).toEqual(before.frame);
     expect(await page.$eval('#sphere-demo', (e) => (e as any).getState())).toEqual(before.element);
-    expect(await canvasPng(page, '#sphere-demo')).toBe(before.elementPng);
+    expect(await page.$eval('#sphere-demo', pngOfLab)).toBe(before.elementPng);
     expectClean(o);
   });
 
   it('a drag in the iframe changes only the iframe, and the page hears of it', async () => {
     const line = await page.$eval('#line-demo .vgl-readouts', (t) => t.textContent);
     const element = await page.$eval('#sphere-demo', (e) => (e as any).getState());
+    await page.locator('#dot-frame').scrollIntoViewIfNeeded(); // the screenshots above may have scrolled it away
     const box = (await page.locator('#dot-frame').boundingBox())!;
     const [u] = await frame.evaluate(() => window.vectorLab.handles());
     expect(u.visible).toBe(true);
