@@ -178,6 +178,12 @@ export interface DemoDefinition<R = unknown> {
    * are those of src/surfaces/companions.ts; an unknown name is skipped.
    */
   readonly panels?: readonly string[];
+  /**
+   * What a link to this demo in `state` says instead of `demo=<id>&state=<JSON>` (the address
+   * bar, Copy link, the embed code): a construction of the reader's own links as
+   * `construct=<code>`, which reopens it wherever it is opened. Pure; `key=value` pairs, URI-encoded.
+   */
+  readonly link?: (state: DemoState) => string;
 }
 
 /** Identity helper that keeps `R` inferred: `export default defineDemo({ ... })`. */

@@ -7,7 +7,12 @@ export interface PickerOptions {
   readonly partTitles: Readonly<Partial<Record<Part, string>>>;
   /** Called on a plain click on a card (the card is also a real link to `#demo=<id>`). */
   readonly onPick: (id: string) => void;
+  /** Construct mode, when the lab has it: the intro's Construct entry (also a real link to `#construct=`) opens it. */
+  readonly onConstruct?: () => void;
 }
+
+/** A plain click (not a new tab, not a modified click): the page handles it. */
+const plainClick = (e: MouseEvent) => e.button === 0 && !e.metaKey && !e.ctrlKey && !e.shiftKey && !e.altKey;
 
 export function buildPicker(host: HTMLElement, opts: PickerOptions): void {
   host.replaceChildren();
@@ -21,6 +26,19 @@ export function buildPicker(host: HTMLElement, opts: PickerOptions): void {
       el('p', {}, [el('a', { class: 'vgl-home-course', href: './course.html?src=courses/vector-geometry-basics.json', text: 'Or take the course: ten steps from vectors to rays, each with a task →' })]),
     ]),
   );
+  const construct = opts.onConstruct;
+  if (construct) {
+    const link = el('a', { class: 'vgl-home-construct', href: '#construct=', 'data-construct': '' }, [
+      el('span', { class: 'vgl-card-title', text: 'Construct' }),
+      el('span', { class: 'vgl-card-text', text: 'A figure of your own: place points and vectors, build cross products, planes, projections and intersections with the notes’ operations, and drag everything live.' }),
+    ]);
+    link.addEventListener('click', (e) => {
+      if (!plainClick(e)) return;
+      e.preventDefault();
+      construct();
+    });
+    host.firstElementChild!.append(link);
+  }
   for (const part of [1, 2, 3, 4] as const) {
     const demos = opts.demos.filter((d) => d.part === part);
     if (demos.length === 0) continue;
@@ -35,7 +53,7 @@ export function buildPicker(host: HTMLElement, opts: PickerOptions): void {
         el('span', { class: 'vgl-card-text', text: d.explanation }),
       ]);
       link.addEventListener('click', (e) => {
-        if (e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey || e.altKey) return;
+        if (!plainClick(e)) return;
         e.preventDefault();
         opts.onPick(d.id);
       });

@@ -47,18 +47,40 @@ export function shortcutOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' 
   return `mod+${e.shiftKey ? 'shift+' : ''}${e.key.toLowerCase()}`;
 }
 
+/** What a mode runs instead of an action, and (optionally) when it can run. */
+interface Override {
+  readonly run: (host: ActionHost) => void;
+  readonly enabled?: () => boolean;
+}
+
 /** One lab's actions: the table, with what a mode overrides. */
 export class ActionTable {
-  private readonly overrides = new Map<ActionName, (host: ActionHost) => void>();
+  private readonly overrides = new Map<ActionName, Override>();
 
   constructor(private readonly host: ActionHost) {}
 
   /** Runs `name` if it can run now; false when it cannot. */
   run(name: ActionName): boolean {
+    const o = this.overrides.get(name);
+    if (o) {
+      if (o.enabled && !o.enabled()) return false;
+      o.run(this.host);
+      return true;
+    }
     const a = ACTIONS[name];
-    if (!a.enabled(this.host) && !this.overrides.has(name)) return false;
-    (this.overrides.get(name) ?? a.run)(this.host);
+    if (!a.enabled(this.host)) return false;
+    a.run(this.host);
     return true;
+  }
+
+  /** Whether `name` can run now as a mode overrides it; undefined when it is not overridden or says nothing. */
+  overridden(name: ActionName): boolean | undefined {
+    return this.overrides.get(name)?.enabled?.();
+  }
+
+  /** Whether a mode overrides `name` now. */
+  isOverridden(name: ActionName): boolean {
+    return this.overrides.has(name);
   }
 
   /** The action a shortcut runs, or null. */
@@ -67,10 +89,16 @@ export class ActionTable {
     return null;
   }
 
-  /** Runs `run` instead of the action `name` (until the returned function is called). */
-  override(name: ActionName, run: (host: ActionHost) => void): () => void {
-    this.overrides.set(name, run);
-    return () => void this.overrides.delete(name);
+  /**
+   * Runs `run` instead of the action `name` (until the returned function is called); `enabled`
+   * says when it can run (the toolbar's buttons follow it), else it always can.
+   */
+  override(name: ActionName, run: (host: ActionHost) => void, enabled?: () => boolean): () => void {
+    const o: Override = { run, enabled };
+    this.overrides.set(name, o);
+    return () => {
+      if (this.overrides.get(name) === o) this.overrides.delete(name);
+    };
   }
 
   /** Runs the actions of the shortcuts pressed on `target` (not while typing in a field). */

@@ -15,12 +15,20 @@ export class DemoList {
   private demos: DemoDefinition<any>[];
   private partTitles: Readonly<Partial<Record<NotesPart, string>>>;
   /** Demos added at run time (registerDemo): kept when the catalogue is replaced. */
-  private readonly added: DemoDefinition<any>[] = [];
+  private added: DemoDefinition<any>[] = [];
+  /** The ids of demos that are not cards of the home page (a construction, shown as a demo). */
+  private readonly unlisted = new Set<string>();
   /** The rest of the catalogue, while it is still loading after a deep link. */
   private pendingCatalogue: Promise<void> | null = null;
 
-  /** `home` is the home view (its cards); `onPick` opens a demo picked there; `changed` runs when the list changed. */
-  constructor(catalogue: Catalogue, private readonly home: HTMLElement, private readonly onPick: (id: string) => void, private readonly changed: () => void) {
+  /**
+   * `home` is the home view (its cards); `onPick` opens a demo picked there; `changed` runs when
+   * the list changed; `onConstruct`, when the lab has Construct mode, opens it from the home page.
+   */
+  constructor(
+    catalogue: Catalogue, private readonly home: HTMLElement, private readonly onPick: (id: string) => void, private readonly changed: () => void,
+    private readonly onConstruct?: () => void,
+  ) {
     this.demos = [...catalogue.demos];
     this.partTitles = catalogue.partTitles;
     registerTaskDemos(this.demos);
@@ -40,17 +48,28 @@ export class DemoList {
     return this.demos.find((d) => d.id === id);
   }
 
-  /** The title of `demo`'s part of the notes ('' while the catalogue's titles are not in). */
+  /** The title of `demo`'s part of the notes ('' while the catalogue's titles are not in, and for a demo off the home page). */
   partTitle(demo: DemoDefinition<any>): string {
-    return this.partTitles[demo.part] ?? '';
+    return this.unlisted.has(demo.id) ? '' : this.partTitles[demo.part] ?? '';
   }
 
-  /** Adds a demo at run time (tests, later embeds), replacing one with the same id. */
-  register(demo: DemoDefinition<any>): void {
+  /** The demos shown as cards of the home page (those registered `listed: false` left out). */
+  get listed(): readonly DemoDefinition<any>[] {
+    return this.unlisted.size ? this.demos.filter((d) => !this.unlisted.has(d.id)) : this.demos;
+  }
+
+  /**
+   * Adds a demo at run time (tests, later embeds, a construction shown as a demo), replacing one
+   * with the same id; `listed: false` keeps it off the home page (it is found, not offered).
+   */
+  register(demo: DemoDefinition<any>, opts: { readonly listed?: boolean } = {}): void {
     registerTaskDemos([demo]);
     this.demos = this.demos.filter((d) => d.id !== demo.id).concat([demo]);
-    this.added.push(demo);
-    this.render();
+    this.added = this.added.filter((d) => d.id !== demo.id).concat([demo]);
+    const wasListed = !this.unlisted.has(demo.id);
+    if (opts.listed === false) this.unlisted.add(demo.id);
+    else this.unlisted.delete(demo.id);
+    if (opts.listed !== false || wasListed) this.render();
   }
 
   /** Replaces the list and the parts' titles; demos added with {@link register} stay. */
@@ -78,6 +97,6 @@ export class DemoList {
 
   /** Draws the home page's cards. */
   render(): void {
-    buildPicker(this.home, { demos: this.demos, partTitles: this.partTitles, onPick: this.onPick });
+    buildPicker(this.home, { demos: this.listed, partTitles: this.partTitles, onPick: this.onPick, onConstruct: this.onConstruct });
   }
 }

@@ -12,7 +12,7 @@ import type { ShareCallbacks } from '../links/share-panel';
 import type { PanelSection } from '../panel/panel-section';
 import type { LabView } from '../stage/lab-view';
 import type { Stage } from '../stage/stage';
-import type { ActionName } from './actions';
+import type { ActionName, ActionTable } from './actions';
 import type { LabTasks, TaskSource } from './lab-tasks';
 import type { Parts } from './parts';
 import type { DemoSession } from './session';
@@ -32,8 +32,8 @@ export type CompanionLoader = () => Promise<{ readonly createPanel: PanelFactory
 export interface LabFeatures {
   /** Companion panels by name (the task picker, the precision lens, the traced image). */
   readonly companions: Readonly<Record<string, CompanionLoader>>;
-  /** Companions shown only in some states (the lens while its toggle is on): loaded when first shown. */
-  readonly conditions?: Readonly<Record<string, (state: DemoState) => boolean>>;
+  /** Companions shown only in some states (the lens while its toggle is on) or demos: loaded when first shown. */
+  readonly conditions?: Readonly<Record<string, (state: DemoState, demo: DemoDefinition<any>) => boolean>>;
   /** Companions of every demo, besides those a demo asks for (the lab page's Tasks). */
   readonly everyDemo?: readonly string[];
   /** Where the task machinery comes from. */
@@ -42,6 +42,19 @@ export interface LabFeatures {
   readonly share?: (lab: LabCore) => Promise<ShareCallbacks>;
   /** Files dropped on the lab open as state files (the lab page). */
   readonly drops?: (lab: LabCore, signal: AbortSignal) => void;
+  /**
+   * Construct mode, when the lab has it: opens a construction link's code (`#construct=<code>`;
+   * '' for an empty construction) — the shell carries the code, the feature reads it. The home
+   * page then has a Construct entry.
+   */
+  readonly construct?: (lab: LabCore, code: string, opts: ConstructOpening) => void;
+}
+
+/** How a construction link opens (its camera, what the notice says of the rest of the link, a new history entry). */
+export interface ConstructOpening {
+  readonly camera?: CameraView;
+  readonly notice?: string;
+  readonly push?: boolean;
 }
 
 export interface LabOptions {
@@ -120,8 +133,14 @@ export interface LabCore {
   readonly tasks: LabTasks;
   /** The snapshot of the last update (null on the home page). */
   readonly snapshot: Snapshot | null;
-  /** The demos the lab offers. */
-  readonly catalogue: { readonly all: readonly DemoDefinition<any>[]; find(id: string): DemoDefinition<any> | undefined };
+  /** The demos the lab offers; `register` adds one (`listed: false`: not on the home page, a construction's). */
+  readonly catalogue: {
+    readonly all: readonly DemoDefinition<any>[];
+    find(id: string): DemoDefinition<any> | undefined;
+    register(demo: DemoDefinition<any>, opts?: { readonly listed?: boolean }): void;
+  };
+  /** The lab's commands; a mode runs its own undo / redo instead ({@link ActionTable.override}). */
+  readonly actions: Pick<ActionTable, 'override' | 'isOverridden'>;
   readonly currentDemo: DemoDefinition<any> | null;
   readonly isDisposed: boolean;
   /** The task being worked on, in its link form (a built-in id or a spec's JSON), or null: links and embed code carry it. */
@@ -146,6 +165,15 @@ export interface LabCore {
   /** The world, the camera, the framing. */
   readonly view: LabView;
   show(id: string, opts?: ShowOptions): boolean;
+  /**
+   * Replaces the open demo's definition with `demo` (the same id: a construction after a
+   * structural edit) in `state` (validated): the camera, the panel's scroll position and the
+   * parts stay (they are opened for it, not switched); no history entry. False when no demo with
+   * that id is open.
+   */
+  redefine(demo: DemoDefinition<any>, state: unknown): boolean;
+  /** The home page. */
+  home(opts?: { push?: boolean; notice?: string }): void;
   /** The panel's section `name` (a companion, 'formula panel', 'fields', 'share') once it has loaded, else undefined. */
   section<S extends PanelSection>(name: string): S | undefined;
 }

@@ -29,7 +29,7 @@ import { DemoList } from './demo-list';
 import { handleInputs } from './inputs';
 import { LabEdits } from './lab-edits';
 import { LabTasks, type TaskHost } from './lab-tasks';
-import type { ChangeEvent, LabCore, LabOptions, SetStateResult, ShowOptions } from './lab-types';
+import type { ChangeEvent, LabCore, LabFeatures, LabOptions, SetStateResult, ShowOptions } from './lab-types';
 import { Navigation, type NavigationHost } from './navigation';
 import { Parts } from './parts';
 import { runDemo } from './run-demo';
@@ -66,12 +66,14 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   /** The world, the camera, the framing. */
   readonly view = new LabView(this);
   readonly navigation = new Navigation(this);
+  readonly features: LabFeatures;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
 
   constructor(root: HTMLElement, options: LabOptions) {
     this.root = root;
+    this.features = options.features;
     this.layout = options.layout ?? 'page';
     const embedded = this.layout === 'embed';
     this.options = { ...DEFAULT_LAYOUT, ...options.embed };
@@ -84,7 +86,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.page = new LabPage(root, embedded, options.setTitle ?? urlSync, () => this.home({ push: true }));
     this.notice = new Notice(this.page.noticeHost);
     this.live = new LiveRegion(root);
-    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle());
+    const construct = options.features.construct ? () => this.navigation.construct('', { push: true }) : undefined;
+    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle(), construct);
     this.stage = new Stage(this.page.canvasHost);
     this.stage.cover([this.notice.element]);
     this.tasks = new LabTasks(this, options.features.tasks, (bar) => this.page.demoView.before(bar));
@@ -144,6 +147,10 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   /** The home page (the picker). */
   home(opts: { push?: boolean; notice?: string } = {}): void {
     this.navigation.home(opts);
+  }
+
+  redefine(demo: DemoDefinition<any>, state: unknown): boolean {
+    return this.navigation.redefine(demo, state);
   }
 
   // ---------------------------------------------------------------- state
@@ -271,7 +278,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     const locked = this.session.locked;
     const s: Snapshot = {
       demo, state, ...out, gesture: this.session.inGesture, fit: !!opts.fit, quiet: !!opts.quiet,
-      canUndo: this.session.canUndo, canRedo: this.session.canRedo, locked, world: this.stage.world,
+      canUndo: this.actions.overridden('undo') ?? this.session.canUndo, canRedo: this.actions.overridden('redo') ?? this.session.canRedo,
+      locked, world: this.stage.world,
       handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
     };
     if (opts.open) this.parts.open(s);

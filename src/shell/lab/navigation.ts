@@ -14,7 +14,7 @@ import type { Panels } from '../panel/panels';
 import type { DemoList } from './demo-list';
 import type { LabEdits } from './lab-edits';
 import type { LabTasks, TaskOpening } from './lab-tasks';
-import type { LabCore, ShowOptions } from './lab-types';
+import type { ConstructOpening, LabCore, LabFeatures, ShowOptions } from './lab-types';
 import { nextFrame } from './parts';
 import { errorText } from './run-demo';
 
@@ -26,6 +26,8 @@ export interface NavigationHost extends LabCore {
   readonly address: AddressBar;
   readonly edits: LabEdits;
   readonly tasks: LabTasks;
+  /** The optional parts the lab was assembled with (Construct mode opens construction links). */
+  readonly features: LabFeatures;
   /** Runs the demo for the current state and publishes the snapshot (`open`: a demo opened). */
   update(opts: { fit?: boolean; open?: boolean; quiet?: boolean }): void;
   /** Tells the change listeners. */
@@ -101,9 +103,40 @@ export class Navigation {
       return;
     }
     lab.stage.world = target.world;
-    if (target.kind === 'home') this.home({ notice: target.notice });
+    if (target.kind === 'construct') this.construct(target.code, { camera: target.camera, notice: target.notice });
+    else if (target.kind === 'home') this.home({ notice: target.notice });
     else if (target.task !== undefined) lab.tasks.open(target.id, target.task, target);
     else this.show(target.id, target);
+  }
+
+  /**
+   * Opens a construction link's code in Construct mode (`push`: a new history entry), or the home
+   * page with a notice when the lab has no Construct mode.
+   */
+  construct(code: string, opts: ConstructOpening = {}): void {
+    const open = this.lab.features.construct;
+    if (open) open(this.lab, code, opts);
+    else this.home({ notice: 'This lab has no Construct mode: the link’s construction cannot be opened here.' });
+  }
+
+  /**
+   * Replaces the open demo's definition with `demo` (the same id) in `state`: a construction
+   * whose objects changed. Opened, not switched — the camera, the panel's scroll position, the
+   * parts' own state stay; the picture is not framed again; the session starts afresh (the mode
+   * keeps its own history). False when no demo with that id is open.
+   */
+  redefine(demo: DemoDefinition<any>, state: unknown): boolean {
+    const { lab } = this;
+    const current = lab.session.current;
+    if (!current || current.id !== demo.id) return false;
+    lab.commit(false);
+    const { state: values, notes } = lab.edits.opening(demo, state);
+    lab.session.open(demo, values);
+    if (notes.length) lab.notice.show(notes.join(' '));
+    lab.page.showDemo(demo, lab.catalogue.partTitle(demo), false);
+    lab.stage.open(demo.dim, false, demo.view);
+    lab.update({ open: true });
+    return true;
   }
 
   /** The task seam shows the demo a task opens in (the seam writes the address when the task has begun). */

@@ -1,5 +1,6 @@
 /**
- * The lab page's address bar: `#demo=<id>&state=…&world=…` (hash.ts) follows the lab, and
+ * The lab page's address bar: `#demo=<id>&state=…&world=…` (hash.ts; a demo that links itself
+ * otherwise, a construction, writes its own `construct=<code>`) follows the lab, and
  * the lab follows it. Writes are trailing and throttled; during a gesture (a drag, a slider) the
  * address is written when it ends (Lab.commit flushes) or pauses for {@link GESTURE_PAUSE_MS}, not
  * while it moves: history.replaceState costs several milliseconds (tens on a phone), more than
@@ -89,7 +90,7 @@ export class AddressBar implements Part {
     this.timer = 0;
     const demo = this.host.currentDemo;
     const state = this.host.getState();
-    const hash = demo && state ? formatHash(demo.id, state, this.host.view.world) + taskHashPart(this.host.taskLink) : '';
+    const hash = demo && state ? formatHash(demo.id, state, this.host.view.world, demo.link?.(state)) + taskHashPart(this.host.taskLink) : '';
     const url = hash ? hash : location.pathname + location.search;
     if (hash === this.lastHash && (hash !== '' || location.hash === '')) return;
     this.lastHash = hash;
@@ -110,7 +111,9 @@ export class AddressBar implements Part {
 /** What a lab page's address asks for: the world, and a demo to show or the home page, with a notice. */
 export type LinkTarget =
   | { readonly kind: 'home'; readonly world: WorldOptions; readonly notice?: string; readonly unknown?: string }
-  | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string; readonly task?: string };
+  | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string; readonly task?: string }
+  /** `#construct=<code>`: a construction for Construct mode (the code unread: '' for an empty one). */
+  | { readonly kind: 'construct'; readonly world: WorldOptions; readonly code: string; readonly camera?: CameraView; readonly notice?: string };
 
 /** Reads the lab page's hash against the demos there are (never throws). */
 export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]): LinkTarget {
@@ -119,6 +122,7 @@ export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]):
   const ignored = [...p.worldErrors, ...p.problems];
   if (ignored.length) notes.push(`Ignored ${ignored.join(', ')}.`);
   const world = { ...DEFAULT_WORLD, ...p.world };
+  if (p.construct !== undefined) return { kind: 'construct', world, code: p.construct, camera: p.camera, notice: notes.join(' ') || undefined };
   if (!p.demo) return { kind: 'home', world, notice: notes.join(' ') || undefined };
   if (!demos.some((d) => d.id === p.demo)) {
     return { kind: 'home', world, unknown: p.demo, notice: `The link asks for a demo called “${p.demo.slice(0, 80)}”, which does not exist. Pick one below.` };

@@ -26,11 +26,13 @@ export interface LinkSpec {
   readonly layout?: Partial<EmbedLayout>;
   /** The task shown (its link form: a built-in id or a spec's JSON text), if any. */
   readonly task?: string | null;
+  /** What stands for the demo and its state, for a demo that links itself (DemoDefinition.link). */
+  readonly subject?: string;
 }
 
 /** The hash of a lab or embed link (default options are left out). */
 export function formatLink(spec: LinkSpec): string {
-  let h = formatHash(spec.demo, spec.state, spec.world);
+  let h = formatHash(spec.demo, spec.state, spec.world, spec.subject);
   const l = spec.layout;
   if (l?.panel === false) h += '&panel=none';
   if (l?.controls === false) h += '&controls=none';

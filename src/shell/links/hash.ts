@@ -1,6 +1,8 @@
 /**
- * The URL hash: `#demo=<id>&state=<URI-encoded JSON of the full state>&world=left&up=z`.
- * Parsing never throws; everything is validated later against the demo's inputs.
+ * The URL hash: `#demo=<id>&state=<URI-encoded JSON of the full state>&world=left&up=z`, or for
+ * a construction of the reader's own `#construct=<code>&world=…` (the code is Construct mode's:
+ * the shell carries it as text and never reads it). Parsing never throws; everything is validated
+ * later against the demo's inputs (a construction by Construct mode).
  */
 import type { WorldOptions } from '../../scene/world';
 
@@ -15,6 +17,8 @@ export interface ParsedHash {
   readonly world: Partial<WorldOptions>;
   /** Problems with world options (unknown values). */
   readonly worldErrors: readonly string[];
+  /** `construct=<code>`: a construction to open in Construct mode ('' for an empty one), as the link's text. */
+  readonly construct?: string;
 }
 
 function decode(s: string): string | null {
@@ -75,14 +79,19 @@ export function parseHash(hash: string): ParsedHash {
   } else if (bad.some((b) => b.startsWith('state='))) {
     stateError = 'the state is not correctly URI-encoded';
   }
-  return { demo, state, stateError, world, worldErrors };
+  const construct = params.get('construct');
+  return { demo, state, stateError, world, worldErrors, ...(construct === undefined ? {} : { construct }) };
 }
 
-/** The hash for a demo, its full state and the world options (defaults are left out). */
-export function formatHash(demo: string | null, state: unknown, world: WorldOptions): string {
+/**
+ * The hash for a demo, its full state and the world options (defaults are left out). `subject`,
+ * when given, stands for the demo and its state: a demo that links itself otherwise
+ * (DemoDefinition.link: a construction's `construct=<code>`).
+ */
+export function formatHash(demo: string | null, state: unknown, world: WorldOptions, subject?: string): string {
   if (!demo) return '';
-  let h = `#demo=${encodeURIComponent(demo)}`;
-  if (state !== undefined) h += `&state=${encodeURIComponent(JSON.stringify(state))}`;
+  let h = subject ? `#${subject}` : `#demo=${encodeURIComponent(demo)}`;
+  if (state !== undefined && !subject) h += `&state=${encodeURIComponent(JSON.stringify(state))}`;
   if (world.handedness !== 'right') h += `&world=${world.handedness}`;
   if (world.up !== 'y') h += `&up=${world.up}`;
   return h;

@@ -5,6 +5,7 @@
  *   index.html#demo=ray-sphere&state={…}&camera=4.1,3.2,6.7,0,0,0
  *   embed.html#demo=ray-sphere&state={…}&panel=none&controls=none&readonly&camera=…&origin=https://…
  *   embed.html#demo=ray-sphere&task=graze&persist=lesson3-q1&lti=1          (a task)
+ *   index.html#construct=<code>&camera=…                                    (a construction)
  *
  * Writing links (Share & export) is format-link.ts's job. Everything here is pure and never throws: each problem becomes a plain-text line for the
  * notice ("Ignored …"), and the option keeps its default.
@@ -81,7 +82,7 @@ export interface ParsedLink extends ParsedHash {
   readonly problems: readonly string[];
 }
 
-const LAB_KEYS = ['demo', 'state', 'world', 'up', 'camera', 'task'];
+const LAB_KEYS = ['demo', 'state', 'world', 'up', 'camera', 'task', 'construct'];
 const EMBED_KEYS = [...LAB_KEYS, 'panel', 'controls', 'readonly', 'origin', 'persist', 'lti'];
 
 /** What a persist key may be: short, plain (it becomes part of a localStorage key). */

@@ -19,7 +19,11 @@ export interface ShareCallbacks {
   pickFile(): void;
   /** More things to save for the current demo (e.g. the ray tracer's image), shown after the PNG and JSON buttons. */
   extraExports?(): readonly ShareExtra[];
+  /** What the JSON buttons say for the current demo when it saves something else than a state (a construction); null: the default. */
+  jsonWords?(): { readonly save: string; readonly open: string; readonly saveTitle: string } | null;
 }
+
+const STATE_WORDS = { save: 'Save state (JSON)', open: 'Open state…', saveTitle: 'Save the values as a file you can open again later' };
 
 /** One more export button of a demo. */
 export interface ShareExtra {
@@ -49,6 +53,8 @@ export class SharePanel {
   private readonly status: HTMLElement;
   private readonly extras: HTMLElement;
   private extraActions = '';
+  private readonly saveJson: HTMLButtonElement;
+  private readonly openJson: HTMLButtonElement;
 
   constructor(host: HTMLElement, private readonly cb: ShareCallbacks) {
     const button = (action: string, text: string, title: string, onClick: () => void) => {
@@ -68,8 +74,8 @@ export class SharePanel {
       ]),
       el('div', { class: 'vgl-buttons' }, [
         button('export-png', 'Save picture (PNG)', 'Save the scene as you see it, labels included', () => cb.exportPng()),
-        button('export-json', 'Save state (JSON)', 'Save the values as a file you can open again later', () => cb.exportJson()),
-        button('import-json', 'Open state…', 'Open a saved state file (or drop it on the lab)', () => cb.pickFile()),
+        (this.saveJson = button('export-json', STATE_WORDS.save, STATE_WORDS.saveTitle, () => cb.exportJson())),
+        (this.openJson = button('import-json', STATE_WORDS.open, 'Open a saved state or construction file (or drop it on the lab)', () => cb.pickFile())),
       ]),
       (this.extras = el('div', { class: 'vgl-buttons', hidden: true })),
       this.status,
@@ -78,8 +84,14 @@ export class SharePanel {
     host.append(this.element);
   }
 
-  /** Shows the current demo's extra export buttons ({@link ShareCallbacks.extraExports}); call when a demo opens. */
+  /** Shows the current demo's JSON words and extra export buttons ({@link ShareCallbacks.extraExports}); call when a demo opens. */
   refresh(): void {
+    const words = this.cb.jsonWords?.() ?? STATE_WORDS;
+    if (this.saveJson.textContent !== words.save) {
+      this.saveJson.textContent = words.save;
+      this.saveJson.title = words.saveTitle;
+      this.openJson.textContent = words.open;
+    }
     const extras = this.cb.extraExports?.() ?? [];
     const actions = extras.map((x) => x.action).join(' ');
     if (actions === this.extraActions) return;

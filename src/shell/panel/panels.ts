@@ -202,7 +202,7 @@ export class Panels implements Part {
   private wants(name: string, demo: DemoDefinition<any> | null, state: DemoState): boolean {
     const { companions, conditions, everyDemo } = this.features;
     if (!demo || !(demo.panels?.includes(name) || everyDemo?.includes(name)) || !(name in companions)) return false;
-    return conditions?.[name]?.(state) ?? true;
+    return conditions?.[name]?.(state, demo) ?? true;
   }
 
   /**

@@ -31,9 +31,10 @@ describe('withContributions', () => {
 describe('the lens companion', () => {
   it('is named in companions.ts, shown only while the state has lens: true', () => {
     expect(typeof COMPANIONS.lens).toBe('function');
-    expect(COMPANION_CONDITIONS.lens({ lens: true })).toBe(true);
-    expect(COMPANION_CONDITIONS.lens({ lens: false })).toBe(false);
-    expect(COMPANION_CONDITIONS.lens({})).toBe(false);
+    const demo = demos[0];
+    expect(COMPANION_CONDITIONS.lens({ lens: true }, demo)).toBe(true);
+    expect(COMPANION_CONDITIONS.lens({ lens: false }, demo)).toBe(false);
+    expect(COMPANION_CONDITIONS.lens({}, demo)).toBe(false);
   });
   it('every demo the lens knows asks for it and declares the lens toggle (off by default); no other demo does', () => {
     for (const d of demos) {
