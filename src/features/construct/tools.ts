@@ -93,11 +93,17 @@ export function cancel(session: ToolSession): ToolStep {
   return { kind: 'cancelled', message: `${session.tool.label} cancelled` };
 }
 
+/** A difference of places rounded to 1e-9: a vector between two typed or clicked places keeps their short decimals. */
+function tidy(x: number): number {
+  const r = Math.round(x * 1e9) / 1e9;
+  return r === 0 ? 0 : r;
+}
+
 /** The free value a free tool's places make (a vector's is its tip minus its tail). */
 function freeValue(c: Construction, s: ToolSession, places: readonly Vec3[], ids: readonly string[]): unknown {
   switch (s.tool.result) {
     case 'point': return places[0];
-    case 'vector': { const tail = pointValue(c, s, ids[0]); return places[1].map((x, i) => x - tail[i]); }
+    case 'vector': { const tail = pointValue(c, s, ids[0]); return places[1].map((x, i) => tidy(x - tail[i])); }
     case 'line':
     case 'ray':
     case 'segment':

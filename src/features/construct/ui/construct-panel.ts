@@ -1,0 +1,109 @@
+/**
+ * Construct mode's companion panel (`panels: ['construct']`, at the top of the demo panel): the
+ * tool bar and the object list over the lab's Construct session, and the clicks in the 3D view
+ * that tools pick with. It shows each snapshot of the construction (the list's values follow a
+ * drag) and adds to the picture the new points a tool has placed but not yet added. Its edits go
+ * through the session: each is one history entry, undone with the lab's Undo.
+ */
+import { removeWithDependents, renameObject, setDisplay, type Construction, type EditResult } from '../../../construct';
+import { el } from '../../../shell/dom/dom';
+import type { LabCore, PanelFactory } from '../../../shell/lab/lab-types';
+import type { Snapshot } from '../../../shell/lab/snapshot';
+import type { PanelContribution, PanelSection } from '../../../shell/panel/panel-section';
+import type { ConstructionRun } from '../construction-demo';
+import { sessionOf } from './entry';
+import { ObjectListView } from './object-list-view';
+import { ScenePointer } from './scene-pointer';
+import type { ConstructSession } from './session';
+import { ToolBarView } from './tool-bar-view';
+import { ToolController } from './tool-controller';
+import './construct.css';
+
+class ConstructPanel implements PanelSection {
+  readonly element: HTMLElement;
+  readonly placement = 'top' as const;
+  private readonly session: ConstructSession;
+  private readonly tools: ToolController;
+  private readonly bar: ToolBarView;
+  private readonly list: ObjectListView;
+  private readonly pointer: ScenePointer;
+  private readonly undoLine: HTMLElement;
+  private last: Snapshot | null = null;
+
+  constructor(private readonly lab: LabCore) {
+    this.session = sessionOf(lab);
+    this.tools = new ToolController(lab, this.session);
+    this.bar = new ToolBarView(this.tools);
+    this.list = new ObjectListView({
+      rename: (id, to) => this.edit(renameObject(this.construction, id, to), `rename ${id} → ${to}`, () => this.list.focusName(to)),
+      setShown: (id, shown) => void this.edit(setDisplay(this.construction, id, { hidden: !shown }), `${shown ? 'show' : 'hide'} ${id}`),
+      setColor: (id, color) => void this.edit(setDisplay(this.construction, id, { color }), `colour ${id}`),
+      remove: (id) => {
+        const r = removeWithDependents(this.construction, id);
+        this.session.apply(r.construction, `delete ${r.removed.join(', ')}`);
+        lab.live.announce(`Deleted ${r.removed.join(', ')}`);
+      },
+      pick: (id) => this.tools.pick(id),
+    });
+    this.pointer = new ScenePointer(lab, this.session, this.tools);
+    this.undoLine = el('p', { class: 'vgl-construct-undo' });
+    this.element = el('section', { class: 'vgl-section vgl-construct', role: 'group', 'aria-label': 'Construct' }, [
+      el('h2', { text: 'Construct' }), this.bar.element, this.list.element, this.undoLine,
+    ]);
+    // Read-only (an embed that shows a construction): the list of values, nothing to edit.
+    this.bar.element.hidden = lab.options.readonly;
+    this.list.readonly = lab.options.readonly;
+    this.tools.onChange(() => {
+      this.render();
+      // The new points of a tool in use are drawn: a new round of the picture.
+      lab.refresh();
+    });
+  }
+
+  private get construction(): Construction {
+    return this.session.construction;
+  }
+
+  open(s: Snapshot): void {
+    this.show(s);
+  }
+
+  show(s: Snapshot): void {
+    this.last = s;
+    this.render();
+  }
+
+  contribute(): PanelContribution | null {
+    const drawn = this.tools.pendingDrawables();
+    return drawn.length ? { drawables: drawn } : null;
+  }
+
+  dispose(): void {
+    this.pointer.dispose();
+  }
+
+  private render(): void {
+    const s = this.last;
+    const run = s?.result as ConstructionRun | undefined;
+    const e = run?.evaluation ?? this.session.evaluation;
+    this.bar.build(e.construction.dimension);
+    this.bar.refresh();
+    this.list.show(e, this.tools.active);
+    this.lab.stage.view?.canvas.classList.toggle('vgl-construct-tool', !!this.tools.active);
+    const u = this.session.undoLabel;
+    const r = this.session.redoLabel;
+    const line = [u ? `Undo: ${u}` : '', r ? `Redo: ${r}` : ''].filter(Boolean).join(' · ');
+    if (this.undoLine.textContent !== line) this.undoLine.textContent = line;
+  }
+
+  /** A structural edit from the list: applied (one history entry), or its problem in words. */
+  private edit(r: EditResult, label: string, then?: () => void): string | null {
+    if (r.kind !== 'ok') return r.errors[0]?.message ?? 'refused';
+    this.session.apply(r.construction, label);
+    then?.();
+    return null;
+  }
+}
+
+/** The companion panel's factory (src/surfaces/features.ts names it `construct`). */
+export const createPanel: PanelFactory = (lab: LabCore) => new ConstructPanel(lab);

@@ -1,0 +1,202 @@
+/**
+ * Construct mode's session: the construction document and its history, shown in the lab as a
+ * demo. The document is shown as `constructionDemo(c)` under one id ({@link CONSTRUCT_DEMO_ID}),
+ * registered in the lab's catalogue off the home page; the lab's drags, nudges and fields edit
+ * that demo's state as for any demo, and the session (a part of the lab) folds each new state
+ * back into the document — the moves of one gesture are one history entry. A structural edit (a
+ * tool, a delete, a rename, an import) makes a new construction and a new demo definition,
+ * which replaces the open one without moving the camera (`lab.redefine`). While the construction
+ * is shown, the lab's undo and redo (the toolbar, Ctrl+Z) run this history instead of the
+ * demo's, so they take back structural edits too.
+ */
+import { emptyConstruction, evaluate, serialize, type Construction, type Evaluation } from '../../../construct';
+import type { DemoDefinition, DemoState } from '../../../demos/types';
+import type { LabCore } from '../../../shell/lab/lab-types';
+import type { Part } from '../../../shell/lab/parts';
+import type { Snapshot } from '../../../shell/lab/snapshot';
+import type { CameraView } from '../../../shell/links/parse-link';
+import { constructionDemo, constructionFromState, constructionState, type ConstructionRun } from '../construction-demo';
+import { canRedo, canUndo, commit, createHistory, redo, redoLabel, seal, undo, undoLabel, type History } from '../history';
+import { encodeConstruction } from '../link-codec';
+
+/** The id of the demo a construction is shown as (and of its companion panel, and of this part). */
+export const CONSTRUCT_DEMO_ID = 'construct';
+
+/** How a construction opens: its camera, the notice, a new history entry of the page. */
+export interface LoadOptions {
+  readonly camera?: CameraView;
+  readonly notice?: string;
+  readonly push?: boolean;
+}
+
+const EXPLANATION = 'A figure of your own. Pick a tool, then click the ground (or a plane) to place points, or click objects to build on them: '
+  + 'every derived object is one operation of the notes, with its formula and live numbers. Drag the free objects and everything follows.';
+
+/** The demo a construction is shown as: its handles and fields, its formula, and links that carry the construction. */
+export function demoOf(c: Construction): DemoDefinition<ConstructionRun> {
+  const demo = constructionDemo(c, { id: CONSTRUCT_DEMO_ID, title: 'Construct', explanation: EXPLANATION });
+  return { ...demo, panels: [CONSTRUCT_DEMO_ID], link: (state: DemoState) => `construct=${encodeConstruction(constructionFromState(c, state).construction)}` };
+}
+
+/** The construction a camera view belongs in (display coordinates, as the lab's camera). */
+function cameraOf(c: Construction): CameraView | undefined {
+  const p = c.camera?.position;
+  const t = c.camera?.target;
+  return p && t ? { position: [p[0], p[1], p[2]], target: [t[0], t[1], t[2]] } : undefined;
+}
+
+export class ConstructSession implements Part {
+  private history: History;
+  /** The demos this session made (a snapshot of one of them is the construction shown). */
+  private readonly ours = new WeakSet<DemoDefinition<any>>();
+  /** The demo state folded last (the lab's state object: a new one after every edit). */
+  private folded: DemoState | null = null;
+  private gestures = 0;
+  private offActions: (() => void)[] = [];
+  /** Bumped when a construction is loaded (not by edits): the tools start afresh. */
+  generation = 0;
+  private readonly listeners = new Set<() => void>();
+
+  constructor(private readonly lab: LabCore, first?: Construction) {
+    this.history = createHistory(first ?? emptyConstruction());
+  }
+
+  /** The construction now (with the last moves). */
+  get construction(): Construction {
+    return this.history.present.construction;
+  }
+
+  /** The construction now, evaluated (the last update's when it is shown). */
+  get evaluation(): Evaluation {
+    const s = this.lab.snapshot;
+    const run = s && this.ours.has(s.demo) ? (s.result as ConstructionRun | undefined) : undefined;
+    return run?.evaluation.construction === this.construction ? run.evaluation : evaluate(this.construction);
+  }
+
+  /** True while the lab shows this session's construction. */
+  get shown(): boolean {
+    const d = this.lab.currentDemo;
+    return !!d && this.ours.has(d);
+  }
+
+  /** What undo would take back ("add n = cross(u, v)"), or null. */
+  get undoLabel(): string | null {
+    return undoLabel(this.history);
+  }
+
+  get redoLabel(): string | null {
+    return redoLabel(this.history);
+  }
+
+  /** The construction as JSON (the format of src/construct), with the lab's camera when it is shown. */
+  json(): Record<string, unknown> {
+    const out = serialize(this.construction);
+    const cam = this.shown ? this.lab.view.getCamera() : null;
+    if (cam) out.camera = { position: [...cam.position], target: [...cam.target] };
+    else delete out.camera;
+    return out;
+  }
+
+  /** Listens to every new construction (an edit, a move, undo, a load); returns the unsubscribe function. */
+  onChange(fn: () => void): () => void {
+    this.listeners.add(fn);
+    return () => void this.listeners.delete(fn);
+  }
+
+  /** Opens `c` afresh (a new history) in the lab: a link, a file, a message, "Edit as construction". */
+  load(c: Construction, opts: LoadOptions = {}): void {
+    this.generation++;
+    this.history = createHistory(c);
+    const demo = this.define(c);
+    this.lab.show(demo.id, { state: constructionState(evaluate(c)), camera: opts.camera ?? cameraOf(c), notice: opts.notice, push: opts.push });
+    this.changed();
+  }
+
+  /** A structural edit: `c` becomes the construction (one history entry, `label` says what it did). */
+  apply(c: Construction, label: string): void {
+    if (c === this.construction) return;
+    this.history = commit(seal(this.history), c, { label });
+    this.redefine(c);
+  }
+
+  undo(): boolean {
+    return this.travel(() => undo(this.history), undoLabel(this.history), 'Undone');
+  }
+
+  redo(): boolean {
+    return this.travel(() => redo(this.history), redoLabel(this.history), 'Redone');
+  }
+
+  /** A demo opened: this session's undo and redo run while it is one of its demos. */
+  open(s: Snapshot): void {
+    const mine = this.ours.has(s.demo);
+    if (mine && this.offActions.length === 0) {
+      const { actions, session } = this.lab;
+      // Before a new state is folded in (the snapshot is made first), the demo's own history says there is something to undo.
+      this.offActions = [
+        actions.override('undo', () => void this.undo(), () => canUndo(this.history) || session.canUndo),
+        actions.override('redo', () => void this.redo(), () => canRedo(this.history) && session.state === this.folded),
+      ];
+    } else if (!mine) this.release();
+  }
+
+  /** Folds the state of each update of this session's demo into the construction. */
+  show(s: Snapshot): void {
+    if (!this.ours.has(s.demo)) return;
+    if (!s.gesture) {
+      this.history = seal(this.history);
+      this.gestures++;
+    }
+    const run = s.result as ConstructionRun | undefined;
+    const prev = this.construction;
+    this.folded = s.state;
+    if (s.quiet || !run || run.construction === prev) return;
+    const next = run.construction;
+    const moved = next.objects.filter((o, i) => o !== prev.objects[i]).map((o) => o.id);
+    this.history = commit(this.history, next, { label: `move ${moved.join(', ') || 'objects'}`, merge: s.gesture ? `gesture ${this.gestures}` : undefined });
+    this.changed();
+  }
+
+  close(): void {
+    this.release();
+  }
+
+  dispose(): void {
+    this.release();
+    this.listeners.clear();
+  }
+
+  /** The demo of `c`, registered in the lab's catalogue (off the home page). */
+  private define(c: Construction): DemoDefinition<ConstructionRun> {
+    const demo = demoOf(c);
+    this.ours.add(demo);
+    this.lab.catalogue.register(demo, { listed: false });
+    return demo;
+  }
+
+  /** Shows `c` in place of the construction shown (camera and panels kept); opens it when another demo is shown. */
+  private redefine(c: Construction): void {
+    const demo = this.define(c);
+    const state = constructionState(evaluate(c));
+    if (!this.shown || !this.lab.redefine(demo, state)) this.lab.show(demo.id, { state });
+    this.changed();
+  }
+
+  private travel(step: () => History, label: string | null, said: string): boolean {
+    this.lab.commit();
+    const next = step();
+    if (next === this.history) return false;
+    this.history = next;
+    this.redefine(this.construction);
+    this.lab.live.announce(label ? `${said}: ${label}` : said);
+    return true;
+  }
+
+  private release(): void {
+    for (const off of this.offActions.splice(0)) off();
+  }
+
+  private changed(): void {
+    for (const fn of [...this.listeners]) fn();
+  }
+}
