@@ -17,6 +17,7 @@ import type { ModuleSource } from '../shell/lab/module-source';
 import type { TaskSource } from '../shell/lab/lab-tasks';
 import { labFeatures } from './features';
 import { handlePositions, readouts, taskMachine } from './lab-queries';
+import { lazyConstruct, withConstruct, type ConstructSource } from './lazy-construct';
 
 /** The state-file and PNG code (lab-files.ts, over shell/links/files.ts): what the instance's toPNG, exportState and importState run. */
 export type IoModule = typeof import('../shell/links/lab-files');
@@ -24,7 +25,7 @@ export type IoModule = typeof import('../shell/links/lab-files');
 /** Where an instance gets its {@link IoModule}. */
 export type IoSource = ModuleSource<IoModule>;
 
-const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'];
+const OPTION_KEYS = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist', 'construction'];
 
 /** Internal extras of {@link createLab} (embed.html, the custom element). */
 export interface CreateExtras {
@@ -45,6 +46,8 @@ export interface CreateExtras {
    * importState (which cannot wait) start loading it and return null / false.
    */
   readonly io: IoSource;
+  /** Where Construct mode comes from: at once in the library (mount.ts), lazy for embed.html (loaded beside a construction link). */
+  readonly construct?: ConstructSource;
 }
 
 /** Options after validation. */
@@ -57,6 +60,8 @@ interface Normalized {
   /** A task: an id or JSON text, or a spec object (checked against the demo when it is shown). */
   task?: unknown;
   persist?: string;
+  /** A construction (JSON text, an object, a link's code), read by Construct mode when it opens. */
+  construction?: unknown;
   notes: string[];
 }
 
@@ -79,6 +84,10 @@ export function normalizeOptions(options: unknown): Normalized {
   }
   const o = options as Record<string, unknown>;
   for (const key of Object.keys(o)) if (!OPTION_KEYS.includes(key)) ignored.push(`the unknown option “${clip(key, 40)}”`);
+
+  const c = o.construction;
+  if (typeof c === 'string' ? c.trim() !== '' : c !== null && typeof c === 'object' && !Array.isArray(c)) out.construction = c;
+  else if (c !== undefined && c !== null && c !== '') ignored.push(`construction=${describe(c)} (expected a construction's JSON or a link's code)`);
 
   if (typeof o.demo === 'string' && o.demo !== '') out.demo = o.demo;
   else if (o.demo !== undefined && o.demo !== '') ignored.push(`demo=${describe(o.demo)} (expected a demo id)`);
@@ -153,12 +162,16 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     globalKeys: extras.fill ?? false,
     fill: extras.fill ?? false,
     embed: n.layout,
-    features: labFeatures(extras.tasks),
+    features: labFeatures(extras.tasks, {}, extras.construct),
   });
+  const construct = extras.construct ?? lazyConstruct;
   if (extras.complete) lab.parts.track(lab.catalogue.complete(extras.complete, () => !lab.isDisposed));
   lab.view.setWorld(n.world);
   const notice = notes.join(' ') || undefined;
-  if (n.demo && (n.task !== undefined || n.persist)) {
+  if (n.construction !== undefined) {
+    const given = n.construction;
+    withConstruct(construct, lab, (m) => void m.openConstruction(lab, given, { camera: n.camera, notice, home: true }));
+  } else if (n.demo && (n.task !== undefined || n.persist)) {
     if (!lab.tasks.open(n.demo, n.task, { state: n.state, camera: n.camera, notice, persist: n.persist })) lab.show(n.demo, { notice });
   }
   else if (n.demo) lab.show(n.demo, { state: n.state, camera: n.camera, notice });
@@ -230,6 +243,12 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     showSolution: () => !dead() && (taskMachine(lab)?.showSolution() ?? false),
     getTask: () => (dead() ? null : taskMachine(lab)?.info() ?? null),
     taskError: () => (dead() ? null : taskMachine(lab)?.error ?? null),
+    getConstruction: () => (dead() ? null : construct.module()?.constructionJson(lab) ?? null),
+    setConstruction: async (c) => {
+      if (dead()) return { ok: false, errors: ['the demo was destroyed'] };
+      const m = await construct.load();
+      return dead() ? { ok: false, errors: ['the demo was destroyed'] } : m.openConstruction(lab, c, { what: 'The construction' });
+    },
   };
   return { lab, instance };
 }

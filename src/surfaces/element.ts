@@ -8,6 +8,10 @@
  * (getState, setState, readouts, …). A bad attribute shows a notice; nothing ever throws.
  * Light DOM (no shadow root): KaTeX's fonts must be declared in the document.
  *
+ * Construct mode: `construction='{"version": 1, …}'` (the JSON, or a share link's code) or
+ * `construction-src="figure.json"` (read with fetch, as text) opens a construction of the
+ * reader's own instead of a demo; a bad one is a notice naming the object, as text.
+ *
  * Tasks: `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
  * `persist="key"` keeps the attempt across reloads; a new task / persist / demo starts the task
  * afresh, a new state is applied within it (locked inputs stay). After each check the element
@@ -23,7 +27,11 @@ import { createLab } from './create-lab';
 import { LIBRARY_EXTRAS } from './mount';
 import { taskMachine } from './lab-queries';
 
-export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist'] as const;
+export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist', 'construction', 'construction-src'] as const;
+/** Attributes that open a construction (Construct mode) instead of a demo: they mount afresh when they change. */
+const CONSTRUCTION_ATTRIBUTES = ['construction', 'construction-src'];
+/** The longest construction file read from `construction-src` (characters; the format's own limit). */
+const CONSTRUCTION_FILE_LIMIT = 500_000;
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
 /** Attributes that start the task afresh when they change. */
 const TASK_ATTRIBUTES = ['demo', 'task', 'persist'];
@@ -35,7 +43,7 @@ export interface ElementHooks {
 
 /** The interface of a `<vector-lab>` element (besides HTMLElement's); the task methods are the instance's. */
 export interface VectorLabElementApi
-  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError'> {
+  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError' | 'getConstruction' | 'setConstruction'> {
   getState(): DemoStateJSON | null;
   setState(partial: Record<string, unknown>): SetStateResult;
   readouts(): Record<string, number | number[] | null> | null;
@@ -66,6 +74,8 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     #off: (() => void) | null = null;
     #offTask: (() => void) | null = null;
     #pending = new Set<string>();
+    /** Counts construction-src reads: an answer for an older one is dropped. */
+    #fetches = 0;
     #scheduled = false;
 
     connectedCallback(): void {
@@ -109,6 +119,10 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     showSolution() { return this.#instance?.showSolution() ?? false; }
     getTask() { return this.#instance?.getTask() ?? null; }
     taskError() { return this.#instance?.taskError() ?? null; }
+    getConstruction() { return this.#instance?.getConstruction() ?? null; }
+    setConstruction(c: Record<string, unknown> | string) {
+      return this.#instance?.setConstruction(c) ?? Promise.resolve({ ok: false, errors: ['the element is not connected'] });
+    }
 
     #schedule(): void {
       if (this.#scheduled) return;
@@ -133,13 +147,15 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       const problems: string[] = [];
       const layout = parseLayout((k) => this.getAttribute(k), problems);
       const options: Record<string, unknown> = { demo: this.getAttribute('demo') ?? '', ...layout };
+      const construction = this.getAttribute('construction');
+      if (construction !== null) options.construction = construction;
       const state = this.getAttribute('state');
       if (state !== null) options.state = state;
       for (const key of ['camera', 'world', 'up', 'task', 'persist'] as const) {
         const v = this.getAttribute(key);
         if (v !== null) options[key] = v;
       }
-      if (options.demo === '') problems.push('an empty demo attribute (expected demo="<id>")');
+      if (options.demo === '' && !this.#constructing()) problems.push('an empty demo attribute (expected demo="<id>")');
       return { options, notes: problems.length ? [`Ignored ${problems.join(', ')}.`] : [] };
     }
 
@@ -149,6 +165,22 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       this.#pending.clear();
       if (!this.#instance) {
         this.#mount();
+        return;
+      }
+      const constructing = this.#constructing();
+      if (pending.some((k) => CONSTRUCTION_ATTRIBUTES.includes(k) || (constructing && !LAYOUT_ATTRIBUTES.includes(k) && k !== 'world' && k !== 'up'))) {
+        // Another construction (or back to a demo): mount afresh.
+        this.#unmount();
+        this.#mount();
+        return;
+      }
+      if (constructing && pending.some((k) => LAYOUT_ATTRIBUTES.includes(k))) {
+        // A new layout: rebuild with the construction as the reader left it, from the same view.
+        const kept = this.#instance.getConstruction();
+        const camera = this.#instance.getCamera() ?? undefined;
+        this.#unmount();
+        if (kept) this.#mountWith(undefined, camera, JSON.stringify(kept));
+        else this.#mount(undefined, camera);
         return;
       }
       if (pending.some((k) => LAYOUT_ATTRIBUTES.includes(k))) {
@@ -205,11 +237,47 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       }
     }
 
+    /** Whether the attributes ask for a construction. */
+    #constructing(): boolean {
+      return this.hasAttribute('construction') || this.hasAttribute('construction-src');
+    }
+
     #mount(state?: DemoStateJSON, camera?: PublicCamera): void {
+      const src = this.getAttribute('construction-src');
+      if (src !== null && !this.hasAttribute('construction')) {
+        void this.#mountFile(src, camera);
+        return;
+      }
+      this.#mountWith(state, camera);
+    }
+
+    /** Reads the construction file at `src` (as text, never run), then mounts with it; a file that cannot be read is a notice. */
+    async #mountFile(src: string, camera?: PublicCamera): Promise<void> {
+      const ticket = ++this.#fetches;
+      let construction: string | undefined;
+      let problem = '';
+      try {
+        const url = new URL(src, this.ownerDocument.baseURI);
+        if (url.protocol !== 'https:' && url.protocol !== 'http:' && url.protocol !== 'file:') throw new Error(`a ${url.protocol} address is not read`);
+        const response = await fetch(url, { credentials: 'same-origin' });
+        if (!response.ok) throw new Error(`the server answered ${response.status}`);
+        const text = await response.text();
+        if (text.length > CONSTRUCTION_FILE_LIMIT) throw new Error(`it is ${text.length} characters long (the limit is ${CONSTRUCTION_FILE_LIMIT})`);
+        construction = text;
+      } catch (e) {
+        problem = `The construction file “${clip(src, 80)}” could not be read: ${clip(e instanceof Error ? e.message : String(e), 120)}.`;
+      }
+      if (ticket !== this.#fetches || !this.isConnected || this.#instance) return;
+      this.#mountWith(undefined, camera, construction, problem);
+    }
+
+    #mountWith(state?: DemoStateJSON, camera?: PublicCamera, file?: string, problem = ''): void {
       hooks.beforeMount?.(this);
       const { options, notes } = this.#options();
       if (state) options.state = state;
       if (camera) options.camera = camera;
+      if (file !== undefined) options.construction = file;
+      if (problem) notes.push(problem);
       const { lab, instance } = createLab(this, options, { ...LIBRARY_EXTRAS, notes });
       this.#lab = lab;
       this.#instance = instance;
@@ -228,6 +296,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     }
 
     #unmount(): void {
+      this.#fetches++;
       this.#off?.();
       this.#off = null;
       this.#offTask?.();

@@ -1,19 +1,23 @@
 /**
  * The optional parts the surfaces assemble their labs with (the shell imports none of them, it
- * loads them through {@link LabFeatures}): the companion panels a demo can ask for with
+ * loads them through {@link LabFeatures}): Construct mode (src/features/construct), the companion panels a demo can ask for with
  * `panels: ['<name>']` — each a lazy import of a feature's module exporting `createPanel` (see
  * src/shell/panel/panel-section.ts), so demos without companions never download them — the
  * states some of them are shown in, and where the task machinery comes from.
  */
-import type { DemoState } from '../demos/types';
+import { DEMOS_WITH_CONSTRUCTIONS } from '../construct/from-demo/ids';
+import type { DemoDefinition, DemoState } from '../demos/types';
 import type { CompanionLoader, LabFeatures } from '../shell/lab/lab-types';
 import type { TaskSource } from '../shell/lab/lab-tasks';
+import { constructOpener, lazyConstruct, type ConstructSource } from './lazy-construct';
 
 /** The companion panels by name: one line each. */
 export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
   task: () => import('../features/tasks/task-picker'),
   lens: () => import('../features/lens/lens-panel'),
   tracer: () => import('../features/tracer/traced-image-panel'),
+  construct: () => import('../features/construct/ui/construct-panel'),
+  'construct-entry': () => import('../features/construct/ui/edit-entry'),
 };
 
 /**
@@ -22,11 +26,16 @@ export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
  * lens (src/features/lens, src/lens, src/core/exact) so adds nothing to a page until its toggle
  * is first turned on, or a link opens with `lens: true`.
  */
-export const COMPANION_CONDITIONS: Readonly<Record<string, (state: DemoState) => boolean>> = {
+export const COMPANION_CONDITIONS: Readonly<Record<string, (state: DemoState, demo: DemoDefinition<any>) => boolean>> = {
   lens: (state) => state.lens === true,
+  // "Edit as construction" is offered on the demos the construction model can express.
+  'construct-entry': (_state, demo) => DEMOS_WITH_CONSTRUCTIONS.includes(demo.id),
 };
 
-/** The features of a lab whose task machinery comes from `tasks`, with `more` (the lab page's Tasks section, Share & export). */
-export function labFeatures(tasks: TaskSource, more: Partial<LabFeatures> = {}): LabFeatures {
-  return { companions: COMPANIONS, conditions: COMPANION_CONDITIONS, tasks, ...more };
+/**
+ * The features of a lab whose task machinery comes from `tasks` and Construct mode from
+ * `construct`, with `more` (the lab page's Tasks section and "Edit as construction", Share & export).
+ */
+export function labFeatures(tasks: TaskSource, more: Partial<LabFeatures> = {}, construct: ConstructSource = lazyConstruct): LabFeatures {
+  return { companions: COMPANIONS, conditions: COMPANION_CONDITIONS, tasks, construct: constructOpener(construct), ...more };
 }

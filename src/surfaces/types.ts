@@ -23,9 +23,27 @@ export interface CameraView {
   readonly target: readonly [number, number, number];
 }
 
+/**
+ * A construction of the reader's own: the JSON of the construction format
+ * (`vector-geometry-lab/construct`): `{ version: 1, dimension: 2 | 3, objects: [...], camera?, answer? }`.
+ */
+export type ConstructionJSON = Record<string, unknown>;
+
+/** What opening a construction did: `ok`, or the problems, each naming its object ("objects[2] “n”: unknown op “crosss”"). */
+export interface ConstructionResult {
+  readonly ok: boolean;
+  readonly errors: readonly string[];
+}
+
 export interface MountOptions {
-  /** The demo's id, e.g. "ray-sphere" (the `demo=` of the lab's links). */
-  demo: string;
+  /** The demo's id, e.g. "ray-sphere" (the `demo=` of the lab's links); not needed with `construction`. */
+  demo?: string;
+  /**
+   * A construction to open in Construct mode instead of a demo: its JSON (an object or its
+   * text) or a share link's code (the `construct=` of a link). It is checked before anything
+   * runs; a bad one shows the demo list with a notice naming the object.
+   */
+  construction?: ConstructionJSON | string;
   /**
    * Values to start from, over the demo's defaults: an object or its JSON text. Each value is
    * validated against its input; bad ones are ignored with a visible notice.
@@ -137,16 +155,25 @@ export interface VectorLabInstance {
   getTask(): TaskInfoJSON | null;
   /** Why the task could not be opened (a bad spec, an unknown id), or null. */
   taskError(): string | null;
+  /** Construct mode: the construction shown (its JSON, with the camera as seen now), or null when a demo is shown. */
+  getConstruction(): ConstructionJSON | null;
+  /**
+   * Opens a construction in Construct mode (as mount's `construction`). A bad one changes
+   * nothing: `errors` name the objects, as the notice does.
+   */
+  setConstruction(construction: ConstructionJSON | string): Promise<ConstructionResult>;
 }
 
 /** The instance methods a `<vector-lab>` element has too (they do nothing while it is not connected). */
 export type VectorLabElementMethods = Pick<VectorLabInstance,
-  'getState' | 'setState' | 'readouts' | 'notice' | 'getCamera' | 'setCamera' | 'toPNG' | 'exportState' | 'importState' | 'idle'>;
+  'getState' | 'setState' | 'readouts' | 'notice' | 'getCamera' | 'setCamera' | 'toPNG' | 'exportState' | 'importState' | 'idle'
+  | 'getConstruction' | 'setConstruction'>;
 
 /**
  * A `<vector-lab demo="ray-sphere" state='{"r": 2}'>` element (defined by `defineVectorLab()` or
  * by importing `vector-geometry-lab/element`). Attributes: demo, state (JSON), panel="none",
- * controls="none", readonly, camera, world, up. It fires a {@link VectorLabChangeEvent} named
+ * controls="none", readonly, camera, world, up, and for a construction instead of a demo
+ * `construction` (its JSON or a link's code) or `construction-src` (the URL of its JSON file). It fires a {@link VectorLabChangeEvent} named
  * `change` after every change of the state.
  */
 export interface VectorLabElement extends HTMLElement, VectorLabElementMethods {

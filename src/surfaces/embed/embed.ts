@@ -1,7 +1,8 @@
 /**
  * embed.html's entry: one demo filling the frame, configured by the hash —
  * `embed.html#demo=<id>&state=<JSON>&panel=none&controls=none&readonly&camera=…&world=left&up=z&origin=…`
- * and for a task `&task=<id or JSON>&persist=<key>&lti=1` (see parse-link.ts) — talking to the
+ * and for a task `&task=<id or JSON>&persist=<key>&lti=1`, or a construction of the reader's own
+ * instead of a demo, `embed.html#construct=<code>` (see parse-link.ts) — talking to the
  * parent page through postMessage (messages.ts: state, task results, errors), posting its content
  * height when it changes (frame-size.ts), and exposing the same `window.vectorLab` automation
  * API as the lab page. A new hash (the parent changed the iframe's src fragment) rebuilds it.
@@ -23,6 +24,7 @@ import type * as MessagesModule from './messages';
 import type { EarlyEvent, FrameError } from './messages';
 import { lazyModule } from '../../shell/lab/module-source';
 import { lazyTasks } from '../lazy-tasks';
+import { lazyConstruct } from '../lazy-construct';
 import { afterNextFrameOr } from '../../shell/dom/after-frame';
 import { afterNextFrame } from '../../shell/dom/dom';
 import type { TaskMachine } from '../../shell/lab/lab-tasks';
@@ -37,6 +39,9 @@ let api: typeof ApiModule | null = null;
 let lti = false;
 /** The instance's state-file and PNG code (create-lab.ts' io): not needed to draw, loaded just after the first frame. */
 const lazyIo = lazyModule(() => import('../../shell/links/lab-files'));
+
+/** What `#construct=` with no code opens: an empty construction. */
+const EMPTY_CONSTRUCTION = '{"version":1,"dimension":3,"objects":[]}';
 
 /** How long a frame that draws nothing (a hidden one) waits before it connects to its parent anyway. */
 const UNDRAWN_MS = 1000;
@@ -78,7 +83,9 @@ const frameHeight = new FrameHeight({
 /** What went wrong while loading, for the parent page. */
 function loadErrors(lab: Lab, link: ParsedLink): FrameError[] {
   const errors: FrameError[] = [];
-  if (!link.demo) errors.push({ reason: 'demo', message: 'The link names no demo (embed.html#demo=<id>).' });
+  if (link.construct !== undefined) {
+    if (!lab.demoId) errors.push({ reason: 'construction', message: lab.notice.message ?? 'The link’s construction could not be opened.' });
+  } else if (!link.demo) errors.push({ reason: 'demo', message: 'The link names no demo (embed.html#demo=<id>).' });
   else if (!lab.demoId) errors.push({ reason: 'demo', message: `There is no demo called “${clip(link.demo, 80)}”.` });
   if (lab.stage.error) errors.push({ reason: 'webgl', message: lab.stage.error });
   const taskError = taskMachine(lab)?.error;
@@ -105,15 +112,20 @@ async function start(): Promise<void> {
   if (link.camera) options.camera = link.camera;
   if (link.task !== undefined) options.task = link.task;
   if (link.persist) options.persist = link.persist;
-  if (!link.demo) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
-  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the demo.
+  const construct = link.construct;
+  // A construction link: Construct mode instead of a demo (an empty code, an empty construction).
+  if (construct !== undefined) options.construction = construct.trim() || EMPTY_CONSTRUCTION;
+  if (!link.demo && construct === undefined) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
+  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the demo;
+  // a construction link, Construct mode.
   const tasks = link.task !== undefined || link.persist ? lazyTasks.load().catch(() => null) : null;
-  const [demo] = await Promise.all([link.demo ? loadDemo(link.demo) : null, tasks]);
+  const constructMode = construct !== undefined ? lazyConstruct.load().catch(() => null) : null;
+  const [demo] = await Promise.all([link.demo && construct === undefined ? loadDemo(link.demo) : null, tasks, constructMode]);
   if (run !== generation) return; // the hash changed while the demo was loading
-  const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : await loadCatalogue();
+  const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : construct !== undefined ? { demos: [], partTitles: {} } : await loadCatalogue();
   if (run !== generation) return;
-  const complete = demo ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
-  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks, io: lazyIo });
+  const complete = demo || construct !== undefined ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
+  const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks, io: lazyIo, construct: lazyConstruct });
   afterNextFrame(() => void lazyIo.load().catch(() => undefined)); // toPNG would wait for it; exportState cannot
   if (api) window.vectorLab = api.createApi(lab);
   else {
@@ -124,7 +136,7 @@ async function start(): Promise<void> {
     }, (e: unknown) => console.error('Vector Geometry Lab: window.vectorLab could not be loaded', e)));
   }
   const heading = document.getElementById('vgl-embed-title');
-  if (heading) heading.textContent = `${demo?.title ?? 'Demos'} — Vector Geometry Lab`;
+  if (heading) heading.textContent = `${lab.currentDemo?.title ?? demo?.title ?? 'Demos'} — Vector Geometry Lab`;
   origin = link.origin;
   lti = link.lti;
   let disconnect: () => void = () => undefined;

@@ -5,6 +5,9 @@
  *   { type: 'vector-lab:get-state', requestId? }
  *   { type: 'vector-lab:set-state', state: { r: 3 }, requestId? }
  *   { type: 'vector-lab:check', requestId? }                      check the task now (the host's Submit)
+ *   { type: 'vector-lab:get-construction', requestId? }           Construct mode: the construction shown
+ *   { type: 'vector-lab:set-construction', construction, requestId? }   open one (its JSON, as an object or
+ *                                text, or a link's code: checked before anything runs)
  * and receives
  *   { type: 'vector-lab:ready',  demo, state, task }                             once, at start (embed.html:
  *                                just after its first frame; what the parent sent before is answered after it)
@@ -13,7 +16,11 @@
  *   { type: 'vector-lab:state',  reason: 'set', demo, state, applied, rejected, requestId }
  *   { type: 'vector-lab:task',   reason: 'check' | 'request', ...result, xapi, requestId? }
  *                                after every check of the task, and in answer to vector-lab:check
- *   { type: 'vector-lab:error',  reason: 'webgl' | 'demo' | 'task', message }    the figure could not load
+ *   { type: 'vector-lab:construction', reason: 'get', construction, requestId }  the answer to get-construction
+ *                                (construction: the JSON, or null when a demo is shown)
+ *   { type: 'vector-lab:construction', reason: 'set', ok, errors, construction, requestId }
+ *                                the answer to set-construction (errors: the problems, each naming its object)
+ *   { type: 'vector-lab:error',  reason: 'webgl' | 'demo' | 'task' | 'construction', message }   the figure could not load
  *   { type: 'vector-lab:resize', height } and, with lti=1, { subject: 'lti.frameResize', height }
  *                                whenever the content's height changes (frame-size.ts)
  *
@@ -31,9 +38,13 @@ export type RequestId = string | number;
 export type ParentMessage =
   | { readonly type: 'vector-lab:get-state'; readonly requestId?: RequestId }
   | { readonly type: 'vector-lab:set-state'; readonly state: Record<string, unknown>; readonly requestId?: RequestId }
-  | { readonly type: 'vector-lab:check'; readonly requestId?: RequestId };
+  | { readonly type: 'vector-lab:check'; readonly requestId?: RequestId }
+  | { readonly type: 'vector-lab:get-construction'; readonly requestId?: RequestId }
+  | { readonly type: 'vector-lab:set-construction'; readonly construction: Record<string, unknown> | string; readonly requestId?: RequestId };
 
 const MAX_KEYS = 200;
+/** The longest construction text a message may carry (the format's own limit). */
+const MAX_CONSTRUCTION_TEXT = 500_000;
 
 function isPlainObject(v: unknown): v is Record<string, unknown> {
   if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
@@ -50,14 +61,21 @@ export function parseParentMessage(data: unknown): ParentMessage | null {
   try {
     if (!isPlainObject(data)) return null;
     const keys = Object.keys(data);
-    if (keys.length > 4 || keys.some((k) => k !== 'type' && k !== 'state' && k !== 'requestId')) return null;
+    if (keys.length > 4 || keys.some((k) => k !== 'type' && k !== 'state' && k !== 'requestId' && k !== 'construction')) return null;
     const { type, requestId } = data;
     if (!validRequestId(requestId)) return null;
     const id = requestId === undefined ? {} : { requestId };
-    if (type === 'vector-lab:get-state' || type === 'vector-lab:check') {
-      if ('state' in data) return null;
+    if (type === 'vector-lab:get-state' || type === 'vector-lab:check' || type === 'vector-lab:get-construction') {
+      if ('state' in data || 'construction' in data) return null;
       return { type, ...id };
     }
+    if (type === 'vector-lab:set-construction') {
+      const c = data.construction;
+      if ('state' in data) return null;
+      if (typeof c === 'string' ? c.length > MAX_CONSTRUCTION_TEXT : !isPlainObject(c)) return null;
+      return { type, construction: c as Record<string, unknown> | string, ...id };
+    }
+    if ('construction' in data) return null;
     if (type === 'vector-lab:set-state') {
       const state = data.state;
       if (!isPlainObject(state) || Object.keys(state).length > MAX_KEYS) return null;
@@ -71,8 +89,8 @@ export function parseParentMessage(data: unknown): ParentMessage | null {
 
 /** Why the figure could not load, for `vector-lab:error`. */
 export interface FrameError {
-  /** webgl: no 3D view; demo: no such demo (or none named); task: the task could not be read. */
-  readonly reason: 'webgl' | 'demo' | 'task';
+  /** webgl: no 3D view; demo: no such demo (or none named); task: the task could not be read; construction: the link's construction could not. */
+  readonly reason: 'webgl' | 'demo' | 'task' | 'construction';
   readonly message: string;
 }
 
@@ -167,6 +185,12 @@ export function connectParent(instance: VectorLabInstance, opts: ParentBridgeOpt
       }
       if (result) post(taskMessage(result, 'request', instance.getTask()?.prompt).then((m) => ({ ...m, ...id })), to);
       else post({ type: 'vector-lab:error', reason: 'task', message: instance.taskError() ?? 'There is no task to check (the embed link has no task=).', ...id }, to);
+    } else if (m.type === 'vector-lab:get-construction') {
+      post({ type: 'vector-lab:construction', reason: 'get', construction: instance.getConstruction(), ...id }, to);
+    } else if (m.type === 'vector-lab:set-construction') {
+      post(instance.setConstruction(m.construction).then((r) => ({
+        type: 'vector-lab:construction', reason: 'set', ok: r.ok, errors: [...r.errors], construction: instance.getConstruction(), ...id,
+      })), to);
     } else {
       const r = instance.setState(m.state);
       post({

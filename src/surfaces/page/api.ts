@@ -20,6 +20,7 @@ import type { TaskInfoJSON, TaskResultJSON } from '../types';
 import { TRACER_PANEL, type TraceTiming } from '../../features/tracer/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
+import { lazyConstruct } from '../lazy-construct';
 import { drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
 
 /** One entry of {@link VectorLabApi.demos}. */
@@ -77,9 +78,20 @@ export interface VectorLabApi {
   /** World display options: right- or left-handed, y or z up. */
   getWorld(): WorldOptions;
   setWorld(w: Partial<WorldOptions>): WorldOptions;
-  /** Undo / redo one step (a drag gesture, a field edit, a nudge, a setState). False when there is none. */
+  /** Undo / redo one step (a drag gesture, a field edit, a nudge, a setState; in Construct mode any edit of the construction). False when there is none. */
   undo(): boolean;
   redo(): boolean;
+  /**
+   * Construct mode: the construction shown, as the JSON of src/construct (`{ version: 1,
+   * dimension, objects, camera }`, the camera as seen now), or null when the lab shows none.
+   */
+  construction(): Record<string, unknown> | null;
+  /**
+   * Opens a construction in Construct mode: its JSON (an object or text) or a share link's code.
+   * It is checked first; a bad one changes nothing and `errors` name the objects (as the notice
+   * does). A promise: Construct mode loads the first time.
+   */
+  setConstruction(construction: unknown): Promise<{ ok: boolean; errors: string[] }>;
   /** Frames every drawable and handle. */
   fitView(): void;
   /** The camera: position and orbit target (display coordinates), or null on the home page / without a view. */
@@ -205,8 +217,14 @@ export function createApi(lab: Lab): VectorLabApi {
     handles: () => handlePositions(lab),
     getWorld: () => ({ ...lab.view.world }),
     setWorld: (w) => ({ ...lab.view.setWorld(w) }),
-    undo: () => lab.undo(),
-    redo: () => lab.redo(),
+    // Construct mode runs its own history: the action, as the toolbar and the keys run it.
+    undo: () => (lab.actions.isOverridden('undo') ? lab.run('undo') : lab.undo()),
+    redo: () => (lab.actions.isOverridden('redo') ? lab.run('redo') : lab.redo()),
+    construction: () => lazyConstruct.module()?.constructionJson(lab) ?? null,
+    setConstruction: async (c) => {
+      const r = (await lazyConstruct.load()).openConstruction(lab, c, { what: 'The construction' });
+      return { ok: r.ok, errors: [...r.errors] };
+    },
     fitView: () => lab.view.fit(),
     getCamera: () => {
       const c = lab.view.getCamera();

@@ -7,13 +7,15 @@
  * page (and, once it has drawn, `window.vectorLab` appears); a card clicked before that is a plain `#demo=` link the
  * lab opens when it starts. With a demo in the URL (a deep link) it loads the lab and that one
  * demo's module, draws it, and only then the other demos (KaTeX and lil-gui also wait for the
- * first frame: shell/panel/formula-panel.ts, shell/panel/inputs-section.ts).
+ * first frame: shell/panel/formula-panel.ts, shell/panel/inputs-section.ts). A construction link
+ * (`#construct=…`) loads the lab and Construct mode, draws the construction, then the demos.
  */
 import { afterNextFrame, el } from '../../shell/dom/dom';
 import { buildPicker } from '../../shell/dom/picker';
 import '../../shell/dom/styles.css';
 import type { VectorLabApi } from './api';
 import { loadCatalogue, loadDemo, type Catalogue } from '../../shell/lab/catalogue';
+import { lazyConstruct } from '../lazy-construct';
 import { lazyTasks } from '../lazy-tasks';
 import { labFeatures } from '../features';
 import { nextFrame } from '../../shell/lab/parts';
@@ -44,18 +46,24 @@ function drawHome(catalogue: Catalogue): void {
       root.setAttribute('aria-busy', 'true');
       location.hash = `demo=${encodeURIComponent(id)}`;
     },
+    onConstruct: () => {
+      root.setAttribute('aria-busy', 'true');
+      location.hash = 'construct=';
+    },
   });
   root.append(header, el('div', { class: 'vgl-main' }, [el('div', { class: 'vgl-notice-host' }), home]));
   document.title = 'Vector Geometry Lab';
 }
 
-async function startLab(first: string | null): Promise<void> {
+async function startLab(first: string | null, construct: boolean): Promise<void> {
   const demo = first ? loadDemo(first) : Promise.resolve(null);
-  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the lab.
+  // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the lab;
+  // a construction link, Construct mode.
   const tasks = hashParams(location.hash).params.has('task') ? lazyTasks.load().catch(() => null) : null;
-  const [{ Lab }, linked] = await Promise.all([import('../../shell/lab/lab'), demo, tasks]);
-  // A deep link to a known demo starts with that demo alone; everything else with all of them.
-  const catalogue: Catalogue = linked ? { demos: [linked], partTitles: {} } : await loadCatalogue();
+  const constructMode = construct ? lazyConstruct.load().catch(() => null) : null;
+  const [{ Lab }, linked] = await Promise.all([import('../../shell/lab/lab'), demo, tasks, constructMode]);
+  // A deep link to a known demo starts with that demo alone, a construction with none; everything else with all of them.
+  const catalogue: Catalogue = linked ? { demos: [linked], partTitles: {} } : construct ? { demos: [], partTitles: {} } : await loadCatalogue();
   // Keep keyboard focus and the scroll position of the picker across the swap.
   const focused = (document.activeElement as HTMLElement | null)?.closest?.('[data-demo]')?.getAttribute('data-demo');
   const scrolled = root.querySelector('.vgl-home')?.scrollTop ?? 0;
@@ -64,7 +72,7 @@ async function startLab(first: string | null): Promise<void> {
     demos: catalogue.demos,
     partTitles: catalogue.partTitles,
     features: labFeatures(lazyTasks, {
-      everyDemo: ['task'],
+      everyDemo: ['task', 'construct-entry'],
       // Share & export loads with its section, after the first frame; files dropped on the lab open from then on.
       share: (l) => import('./share-actions').then((io) => io.shareCallbacks(l, io.pagesFromLocation, (t) => say(l, t))),
       drops: (l, signal) => void nextFrame().then(() => import('./share-actions')).then((io) => {
@@ -72,7 +80,7 @@ async function startLab(first: string | null): Promise<void> {
       }),
     }),
   });
-  if (linked) lab.parts.track(lab.catalogue.complete(nextFrame().then(loadCatalogue), () => !lab.isDisposed));
+  if (linked || construct) lab.parts.track(lab.catalogue.complete(nextFrame().then(loadCatalogue), () => !lab.isDisposed));
   lab.start();
   // The Tasks section (loaded after the first frame) opens what it is asked at once when the task machinery is there.
   afterNextFrame(() => void lazyTasks.load().catch(() => undefined));
@@ -87,9 +95,10 @@ async function startLab(first: string | null): Promise<void> {
   }
 }
 
-const first = parseHash(location.hash).demo;
-if (!first) void loadCatalogue().then(drawHome, () => undefined);
-startLab(first).catch((e: unknown) => {
+const link = parseHash(location.hash);
+const first = link.construct === undefined ? link.demo : null;
+if (!first && link.construct === undefined) void loadCatalogue().then(drawHome, () => undefined);
+startLab(first, link.construct !== undefined).catch((e: unknown) => {
   console.error('Vector Geometry Lab: the lab could not be loaded', e);
   root.removeAttribute('aria-busy');
   root.prepend(el('p', {
