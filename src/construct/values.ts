@@ -30,7 +30,10 @@ export function kindOf(v: unknown): string {
   if (Array.isArray(v)) return 'a list';
   if (typeof v === 'string') return 'text';
   if (typeof v === 'number') return String(v);
-  return typeof v === 'object' ? 'an object' : `a ${typeof v}`;
+  if (typeof v !== 'object') return `a ${typeof v}`;
+  // Only a script can hand over a class instance or an object with another prototype: not JSON data.
+  const proto = Object.getPrototypeOf(v);
+  return proto === Object.prototype || proto === null ? 'an object' : 'an object that is not plain JSON data';
 }
 
 /** A finite number within ±NUMBER_LIMIT (−0 read as 0). */

@@ -16,7 +16,7 @@ import { clip, parseCamera, parsePersistKey, type CameraView, type EmbedLayout }
 import type { ModuleSource } from '../shell/lab/module-source';
 import type { TaskSource } from '../shell/lab/lab-tasks';
 import { labFeatures } from './features';
-import { handlePositions, readouts, taskMachine } from './lab-queries';
+import { constructionOf, handlePositions, readouts, taskMachine } from './lab-queries';
 import { lazyConstruct, withConstruct, type ConstructSource } from './lazy-construct';
 
 /** The state-file and PNG code (lab-files.ts, over shell/links/files.ts): what the instance's toPNG, exportState and importState run. */
@@ -243,7 +243,7 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     showSolution: () => !dead() && (taskMachine(lab)?.showSolution() ?? false),
     getTask: () => (dead() ? null : taskMachine(lab)?.info() ?? null),
     taskError: () => (dead() ? null : taskMachine(lab)?.error ?? null),
-    getConstruction: () => (dead() ? null : construct.module()?.constructionJson(lab) ?? null),
+    getConstruction: () => (dead() ? null : constructionOf(lab)),
     setConstruction: async (c) => {
       if (dead()) return { ok: false, errors: ['the demo was destroyed'] };
       const m = await construct.load();

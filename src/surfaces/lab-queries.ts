@@ -6,10 +6,13 @@
 import type { FormulaView } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import type { Lab } from '../shell/lab/lab';
+import type { LabCore } from '../shell/lab/lab-types';
 import { plainReadouts } from '../shell/lab/run-demo';
 import type { GuiPanel } from '../shell/panel/gui-panel';
 import type { FormulaSection } from '../shell/panel/panels';
 import type { TaskControl } from '../features/tasks/task-control';
+import { CONSTRUCT_DEMO_ID } from '../features/construct/ui/names';
+import type { ConstructSession } from '../features/construct/ui/session';
 
 /** The current readouts as plain JSON (copies; numbers stay numbers, even NaN), or null on the home page. */
 export function readouts(lab: Lab): Record<string, number | number[] | null> | null {
@@ -56,4 +59,13 @@ export function typesetTimes(lab: Lab): { times: readonly number[]; starts: read
 /** The scene's text alternative: the demo's sentence for the current state ('' on the home page). */
 export function sceneSentence(lab: Lab): string {
   return lab.snapshot ? lab.description.text : '';
+}
+
+/**
+ * The construction the lab shows (Construct mode), as JSON with the camera; null when it shows a
+ * demo. Read from the lab's Construct session, which is there whenever a construction is.
+ */
+export function constructionOf(lab: LabCore): Record<string, unknown> | null {
+  const session = lab.parts.get<ConstructSession>(CONSTRUCT_DEMO_ID);
+  return session?.shown ? session.json() : null;
 }

@@ -50,11 +50,12 @@ export interface LabFeatures {
   readonly construct?: (lab: LabCore, code: string, opts: ConstructOpening) => void;
 }
 
-/** How a construction link opens (its camera, what the notice says of the rest of the link, a new history entry). */
+/** How a construction link opens (its camera, what the notice says of the rest of the link, a new history entry, the keyboard in the scene). */
 export interface ConstructOpening {
   readonly camera?: CameraView;
   readonly notice?: string;
   readonly push?: boolean;
+  readonly focus?: boolean;
 }
 
 export interface LabOptions {

@@ -86,7 +86,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.page = new LabPage(root, embedded, options.setTitle ?? urlSync, () => this.home({ push: true }));
     this.notice = new Notice(this.page.noticeHost);
     this.live = new LiveRegion(root);
-    const construct = options.features.construct ? () => this.navigation.construct('', { push: true }) : undefined;
+    const construct = options.features.construct ? () => this.navigation.construct('', { push: true, focus: true }) : undefined;
     this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle(), construct);
     this.stage = new Stage(this.page.canvasHost);
     this.stage.cover([this.notice.element]);

@@ -21,7 +21,7 @@ import { TRACER_PANEL, type TraceTiming } from '../../features/tracer/traced-ima
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
 import { lazyConstruct } from '../lazy-construct';
-import { drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
+import { constructionOf, drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
 
 /** One entry of {@link VectorLabApi.demos}. */
 export interface DemoSummary {
@@ -220,7 +220,7 @@ export function createApi(lab: Lab): VectorLabApi {
     // Construct mode runs its own history: the action, as the toolbar and the keys run it.
     undo: () => (lab.actions.isOverridden('undo') ? lab.run('undo') : lab.undo()),
     redo: () => (lab.actions.isOverridden('redo') ? lab.run('redo') : lab.redo()),
-    construction: () => lazyConstruct.module()?.constructionJson(lab) ?? null,
+    construction: () => constructionOf(lab),
     setConstruction: async (c) => {
       const r = (await lazyConstruct.load()).openConstruction(lab, c, { what: 'The construction' });
       return { ok: r.ok, errors: [...r.errors] };

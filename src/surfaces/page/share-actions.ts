@@ -14,6 +14,7 @@ import { clip, type EmbedLayout } from '../../shell/links/parse-link';
 import { importStateText, scenePng, stateFile } from '../../shell/links/lab-files';
 import { hasTracedImage } from '../../features/tracer/traced-demo';
 import { lazyConstruct } from '../lazy-construct';
+import { constructionOf } from '../lab-queries';
 
 /** Files dropped on the lab open like picked ones (lab.ts starts listening with the share panel). */
 export { acceptDrops } from '../../shell/links/files';
@@ -68,7 +69,7 @@ export async function exportPng(lab: LabCore): Promise<string> {
 
 /** Saves the state as `<demo>-state.json` (a construction as `construction.json`); returns what to tell the user. */
 export function exportJson(lab: LabCore): string {
-  const construction = lazyConstruct.module()?.constructionJson(lab);
+  const construction = constructionOf(lab);
   if (construction) {
     download(new Blob([JSON.stringify(construction, null, 2) + '\n'], { type: 'application/json' }), 'construction.json');
     return 'Saved construction.json.';

@@ -16,7 +16,7 @@ import { ObjectListView } from './object-list-view';
 import { ScenePointer } from './scene-pointer';
 import type { ConstructSession } from './session';
 import { ToolBarView } from './tool-bar-view';
-import { ToolController } from './tool-controller';
+import { nextSlot, ToolController } from './tool-controller';
 import './construct.css';
 
 class ConstructPanel implements PanelSection {
@@ -28,12 +28,13 @@ class ConstructPanel implements PanelSection {
   private readonly list: ObjectListView;
   private readonly pointer: ScenePointer;
   private readonly undoLine: HTMLElement;
+  private readonly hint: HTMLElement;
   private last: Snapshot | null = null;
 
   constructor(private readonly lab: LabCore) {
     this.session = sessionOf(lab);
     this.tools = new ToolController(lab, this.session);
-    this.bar = new ToolBarView(this.tools);
+    this.bar = new ToolBarView(this.tools, () => this.revealFigure());
     this.list = new ObjectListView({
       rename: (id, to) => this.edit(renameObject(this.construction, id, to), `rename ${id} → ${to}`, () => this.list.focusName(to)),
       setShown: (id, shown) => void this.edit(setDisplay(this.construction, id, { hidden: !shown }), `${shown ? 'show' : 'hide'} ${id}`),
@@ -43,10 +44,19 @@ class ConstructPanel implements PanelSection {
         this.session.apply(r.construction, `delete ${r.removed.join(', ')}`);
         lab.live.announce(`Deleted ${r.removed.join(', ')}`);
       },
-      pick: (id) => this.tools.pick(id),
+      pick: (id) => {
+        this.tools.pick(id);
+        // A slot that only takes a place (a vector's tip) is typed next.
+        const s = this.tools.active;
+        const slot = s && nextSlot(s);
+        if (slot?.takes.kind === 'place') this.bar.focusField();
+      },
     });
     this.pointer = new ScenePointer(lab, this.session, this.tools);
     this.undoLine = el('p', { class: 'vgl-construct-undo' });
+    // What the tool waits for, over the figure too (on a phone the panel is out of sight below it); the panel's prompt is the one read out.
+    this.hint = el('p', { class: 'vgl-construct-hint', 'aria-hidden': 'true', hidden: true });
+    lab.stage.whenCreated((view) => view.canvas.parentElement?.append(this.hint));
     this.element = el('section', { class: 'vgl-section vgl-construct', role: 'group', 'aria-label': 'Construct' }, [
       el('h2', { text: 'Construct' }), this.bar.element, this.list.element, this.undoLine,
     ]);
@@ -80,6 +90,19 @@ class ConstructPanel implements PanelSection {
 
   dispose(): void {
     this.pointer.dispose();
+    this.hint.remove();
+  }
+
+  close(): void {
+    this.hint.hidden = true;
+  }
+
+  /** A tool was started with a pointer: the figure, where it is used, is brought into view when it is out of it (a phone's panel is below it). */
+  private revealFigure(): void {
+    const canvas = this.lab.stage.view?.canvas;
+    if (!canvas) return;
+    const r = canvas.getBoundingClientRect();
+    if (r.top < 0 || r.bottom > window.innerHeight) canvas.scrollIntoView({ block: 'nearest' });
   }
 
   private render(): void {
@@ -89,7 +112,10 @@ class ConstructPanel implements PanelSection {
     this.bar.build(e.construction.dimension);
     this.bar.refresh();
     this.list.show(e, this.tools.active);
-    this.lab.stage.view?.canvas.classList.toggle('vgl-construct-tool', !!this.tools.active);
+    const active = !!this.tools.active && this.session.shown;
+    this.lab.stage.view?.canvas.classList.toggle('vgl-construct-tool', active);
+    this.hint.hidden = !active;
+    if (active && this.hint.textContent !== this.tools.prompt) this.hint.textContent = this.tools.prompt;
     const u = this.session.undoLabel;
     const r = this.session.redoLabel;
     const line = [u ? `Undo: ${u}` : '', r ? `Redo: ${r}` : ''].filter(Boolean).join(' · ');

@@ -5,7 +5,6 @@
  * if the pointer comes up where it went down (a click or a tap, not an orbit) it places a point
  * there (or on the plane, sphere or polygon under it), rounded to the snap step or to 0.1.
  */
-import { Vector3 } from 'three';
 import type { ObjectType } from '../../../construct';
 import type { Vec3 } from '../../../core/types';
 import type { LabCore } from '../../../shell/lab/lab-types';
@@ -51,7 +50,8 @@ export class ScenePointer {
     if (!view || !s) return [];
     const r = view.rayFromClient(x, y);
     const ray: PointerRay = { origin: [r.origin.x, r.origin.y, r.origin.z], direction: [r.direction.x, r.direction.y, r.direction.z] };
-    const p = new Vector3();
+    // A scratch vector of the view's own kind (no three.js import here: this chunk stays apart from the lab's).
+    const p = view.camera.position.clone();
     const projector = { toClient: (q: Vec3) => view.toClient(p.set(q[0], q[1], q[2])) };
     return objectsAt(s.drawables, projector, ray, x, y);
   }

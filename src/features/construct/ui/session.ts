@@ -18,15 +18,16 @@ import type { CameraView } from '../../../shell/links/parse-link';
 import { constructionDemo, constructionFromState, constructionState, type ConstructionRun } from '../construction-demo';
 import { canRedo, canUndo, commit, createHistory, redo, redoLabel, seal, undo, undoLabel, type History } from '../history';
 import { encodeConstruction } from '../link-codec';
+import { CONSTRUCT_DEMO_ID } from './names';
 
-/** The id of the demo a construction is shown as (and of its companion panel, and of this part). */
-export const CONSTRUCT_DEMO_ID = 'construct';
+export { CONSTRUCT_DEMO_ID } from './names';
 
-/** How a construction opens: its camera, the notice, a new history entry of the page. */
+/** How a construction opens: its camera, the notice, a new history entry of the page, the keyboard in the scene (from the home page). */
 export interface LoadOptions {
   readonly camera?: CameraView;
   readonly notice?: string;
   readonly push?: boolean;
+  readonly focus?: boolean;
 }
 
 const EXPLANATION = 'A figure of your own. Pick a tool, then click the ground (or a plane) to place points, or click objects to build on them: '
@@ -109,6 +110,7 @@ export class ConstructSession implements Part {
     this.history = createHistory(c);
     const demo = this.define(c);
     this.lab.show(demo.id, { state: constructionState(evaluate(c)), camera: opts.camera ?? cameraOf(c), notice: opts.notice, push: opts.push });
+    if (opts.focus) this.lab.stage.view?.canvas.focus({ preventScroll: true });
     this.changed();
   }
 

@@ -33,8 +33,10 @@ export class ToolBarView {
   private readonly finishButton: HTMLButtonElement;
   private readonly cancelButton: HTMLButtonElement;
   private dimension: 2 | 3 | 0 = 0;
+  private lastTool: string | null = null;
 
-  constructor(private readonly tools: ToolController) {
+  /** `started`: a tool was started with a pointer (a click or a tap: the figure is where it goes on). */
+  constructor(private readonly tools: ToolController, private readonly started: () => void = () => undefined) {
     this.groups = el('div', { class: 'vgl-construct-groups' });
     this.prompt = el('p', { class: 'vgl-construct-prompt', role: 'status' });
     this.said = el('p', { class: 'vgl-construct-said' });
@@ -79,7 +81,11 @@ export class ToolBarView {
     if (this.prompt.textContent !== prompt) this.prompt.textContent = prompt;
     if (this.said.textContent !== this.tools.message) this.said.textContent = this.tools.message;
     const typing = !!active && (this.tools.takesPlace || this.tools.takesNumber);
+    const wasTyping = !this.form.hidden && this.form.contains(document.activeElement);
     this.form.hidden = !typing;
+    if (active) this.lastTool = active.tool.id;
+    // The field the keyboard was in went away (the tool ended): the keyboard goes back to the tool's button.
+    if (wasTyping && !typing && this.lastTool) this.buttons.get(this.lastTool)?.focus();
     this.fieldLabel.textContent = this.tools.takesPlace ? (this.dimension === 2 ? 'Place (x, y)' : 'Place (x, y, z)') : 'Number';
     this.finishButton.hidden = !this.tools.canFinish;
     this.cancelButton.hidden = !active;
@@ -103,6 +109,7 @@ export class ToolBarView {
       this.tools.use(t.id);
       // From the keyboard (a click with no pointer position), typing the first place comes next.
       if (e.detail === 0) this.focusField();
+      else if (this.tools.active) this.started();
     });
     this.buttons.set(t.id, b);
     return b;
