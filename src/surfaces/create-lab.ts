@@ -17,7 +17,7 @@ import type { ModuleSource } from '../shell/lab/module-source';
 import type { TaskSource } from '../shell/lab/lab-tasks';
 import { labFeatures } from './features';
 import { constructionOf, handlePositions, readouts, taskMachine } from './lab-queries';
-import { lazyConstruct, withConstruct, type ConstructSource } from './lazy-construct';
+import { withConstruct, type ConstructSource } from './with-construct';
 
 /** The state-file and PNG code (lab-files.ts, over shell/links/files.ts): what the instance's toPNG, exportState and importState run. */
 export type IoModule = typeof import('../shell/links/lab-files');
@@ -47,7 +47,7 @@ export interface CreateExtras {
    */
   readonly io: IoSource;
   /** Where Construct mode comes from: at once in the library (mount.ts), lazy for embed.html (loaded beside a construction link). */
-  readonly construct?: ConstructSource;
+  readonly construct: ConstructSource;
 }
 
 /** Options after validation. */
@@ -162,9 +162,9 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
     globalKeys: extras.fill ?? false,
     fill: extras.fill ?? false,
     embed: n.layout,
-    features: labFeatures(extras.tasks, {}, extras.construct),
+    features: labFeatures(extras.tasks, extras.construct),
   });
-  const construct = extras.construct ?? lazyConstruct;
+  const construct = extras.construct;
   if (extras.complete) lab.parts.track(lab.catalogue.complete(extras.complete, () => !lab.isDisposed));
   lab.view.setWorld(n.world);
   const notice = notes.join(' ') || undefined;

@@ -19,7 +19,7 @@
  * resetTask(), showSolution(), getTask() and taskError().
  */
 import type {
-  ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
+  ChangeDetail, CameraView as PublicCamera, ConstructionJSON, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
 } from './types';
 import type { Lab } from '../shell/lab/lab';
 import { clip, parseCamera, parseLayout, parsePersistKey } from '../shell/links/parse-link';
@@ -120,7 +120,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     getTask() { return this.#instance?.getTask() ?? null; }
     taskError() { return this.#instance?.taskError() ?? null; }
     getConstruction() { return this.#instance?.getConstruction() ?? null; }
-    setConstruction(c: Record<string, unknown> | string) {
+    setConstruction(c: ConstructionJSON | Record<string, unknown> | string) {
       return this.#instance?.setConstruction(c) ?? Promise.resolve({ ok: false, errors: ['the element is not connected'] });
     }
 

@@ -9,7 +9,7 @@ import { DEMOS_WITH_CONSTRUCTIONS } from '../construct/from-demo/ids';
 import type { DemoDefinition, DemoState } from '../demos/types';
 import type { CompanionLoader, LabFeatures } from '../shell/lab/lab-types';
 import type { TaskSource } from '../shell/lab/lab-tasks';
-import { constructOpener, lazyConstruct, type ConstructSource } from './lazy-construct';
+import { constructOpener, type ConstructSource } from './with-construct';
 
 /** The companion panels by name: one line each. */
 export const COMPANIONS: Readonly<Record<string, CompanionLoader>> = {
@@ -34,8 +34,8 @@ export const COMPANION_CONDITIONS: Readonly<Record<string, (state: DemoState, de
 
 /**
  * The features of a lab whose task machinery comes from `tasks` and Construct mode from
- * `construct`, with `more` (the lab page's Tasks section and "Edit as construction", Share & export).
+ * `construct` (lazy on the pages, at once in the library), with `more` (the lab page's Tasks section and "Edit as construction", Share & export).
  */
-export function labFeatures(tasks: TaskSource, more: Partial<LabFeatures> = {}, construct: ConstructSource = lazyConstruct): LabFeatures {
+export function labFeatures(tasks: TaskSource, construct: ConstructSource, more: Partial<LabFeatures> = {}): LabFeatures {
   return { companions: COMPANIONS, conditions: COMPANION_CONDITIONS, tasks, construct: constructOpener(construct), ...more };
 }

@@ -6,6 +6,7 @@
 import type { FormulaView } from '../demos/types';
 import type { Drawable } from '../scene/drawables';
 import type { Lab } from '../shell/lab/lab';
+import type { ConstructionJSON } from './types';
 import type { LabCore } from '../shell/lab/lab-types';
 import { plainReadouts } from '../shell/lab/run-demo';
 import type { GuiPanel } from '../shell/panel/gui-panel';
@@ -65,7 +66,7 @@ export function sceneSentence(lab: Lab): string {
  * The construction the lab shows (Construct mode), as JSON with the camera; null when it shows a
  * demo. Read from the lab's Construct session, which is there whenever a construction is.
  */
-export function constructionOf(lab: LabCore): Record<string, unknown> | null {
+export function constructionOf(lab: LabCore): ConstructionJSON | null {
   const session = lab.parts.get<ConstructSession>(CONSTRUCT_DEMO_ID);
-  return session?.shown ? session.json() : null;
+  return session?.shown ? (session.json() as unknown as ConstructionJSON) : null;
 }

@@ -4,34 +4,8 @@
  * beside the lab), the home page's Construct entry, a dropped construction file, a message, a
  * script. A demo never downloads it before its first frame.
  */
-import { lazyModule, type ModuleSource } from '../shell/lab/module-source';
-import type { ConstructOpening, LabCore } from '../shell/lab/lab-types';
-
-/** What the surfaces use of Construct mode. */
-export type ConstructModule = typeof import('../features/construct/ui/entry');
-
-/** Where a lab gets Construct mode: lazily on the pages, at once in the library. */
-export type ConstructSource = ModuleSource<ConstructModule>;
+import { lazyModule } from '../shell/lab/module-source';
+import type { ConstructSource } from './with-construct';
 
 /** Construct mode, loaded on demand (once per page; a failed load is tried again next time). */
 export const lazyConstruct: ConstructSource = lazyModule(() => import('../features/construct/ui/entry'));
-
-/** Runs `f` with the module: at once when it is in, else once it has loaded (a failed load is said in the lab's notice). */
-export function withConstruct(source: ConstructSource, lab: LabCore, f: (m: ConstructModule) => void): void {
-  const m = source.module();
-  if (m) {
-    f(m);
-    return;
-  }
-  source.load().then((loaded) => {
-    if (!lab.isDisposed) f(loaded);
-  }, (e: unknown) => {
-    console.error('Vector Geometry Lab: Construct mode could not be loaded', e);
-    if (!lab.isDisposed) lab.notice.show('Construct mode could not be loaded (a network problem?). Reload the page to try again.');
-  });
-}
-
-/** The lab feature that opens construction links (LabFeatures.construct) with Construct mode from `source`. */
-export function constructOpener(source: ConstructSource): (lab: LabCore, code: string, opts: ConstructOpening) => void {
-  return (lab, code, opts) => withConstruct(source, lab, (m) => void m.openLinkedConstruction(lab, code, opts));
-}

@@ -25,9 +25,16 @@ export interface CameraView {
 
 /**
  * A construction of the reader's own: the JSON of the construction format
- * (`vector-geometry-lab/construct`): `{ version: 1, dimension: 2 | 3, objects: [...], camera?, answer? }`.
+ * (`vector-geometry-lab/construct`): each object `{ id, type, value }` (free) or `{ id, op, args }`
+ * (derived), with an optional label, color and hidden.
  */
-export type ConstructionJSON = Record<string, unknown>;
+export interface ConstructionJSON {
+  readonly version: 1;
+  readonly dimension: 2 | 3;
+  readonly objects: readonly Readonly<Record<string, unknown>>[];
+  readonly camera?: { readonly position?: readonly number[]; readonly target?: readonly number[] };
+  readonly answer?: string;
+}
 
 /** What opening a construction did: `ok`, or the problems, each naming its object ("objects[2] “n”: unknown op “crosss”"). */
 export interface ConstructionResult {
@@ -43,7 +50,7 @@ export interface MountOptions {
    * text) or a share link's code (the `construct=` of a link). It is checked before anything
    * runs; a bad one shows the demo list with a notice naming the object.
    */
-  construction?: ConstructionJSON | string;
+  construction?: ConstructionJSON | Record<string, unknown> | string;
   /**
    * Values to start from, over the demo's defaults: an object or its JSON text. Each value is
    * validated against its input; bad ones are ignored with a visible notice.
@@ -161,7 +168,7 @@ export interface VectorLabInstance {
    * Opens a construction in Construct mode (as mount's `construction`). A bad one changes
    * nothing: `errors` name the objects, as the notice does.
    */
-  setConstruction(construction: ConstructionJSON | string): Promise<ConstructionResult>;
+  setConstruction(construction: ConstructionJSON | Record<string, unknown> | string): Promise<ConstructionResult>;
 }
 
 /** The instance methods a `<vector-lab>` element has too (they do nothing while it is not connected). */

@@ -16,7 +16,7 @@ import type { DemoDefinition, FormulaView, Part, StateValue } from '../../demos/
 import type { Drawable } from '../../scene/drawables';
 import type { LabelOnScreen } from '../../scene/view';
 import type { WorldOptions } from '../../scene/world';
-import type { TaskInfoJSON, TaskResultJSON } from '../types';
+import type { ConstructionJSON, TaskInfoJSON, TaskResultJSON } from '../types';
 import { TRACER_PANEL, type TraceTiming } from '../../features/tracer/traced-image';
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
@@ -85,7 +85,7 @@ export interface VectorLabApi {
    * Construct mode: the construction shown, as the JSON of src/construct (`{ version: 1,
    * dimension, objects, camera }`, the camera as seen now), or null when the lab shows none.
    */
-  construction(): Record<string, unknown> | null;
+  construction(): ConstructionJSON | null;
   /**
    * Opens a construction in Construct mode: its JSON (an object or text) or a share link's code.
    * It is checked first; a bad one changes nothing and `errors` name the objects (as the notice

@@ -71,7 +71,7 @@ async function startLab(first: string | null, construct: boolean): Promise<void>
   const lab = new Lab(root, {
     demos: catalogue.demos,
     partTitles: catalogue.partTitles,
-    features: labFeatures(lazyTasks, {
+    features: labFeatures(lazyTasks, lazyConstruct, {
       everyDemo: ['task', 'construct-entry'],
       // Share & export loads with its section, after the first frame; files dropped on the lab open from then on.
       share: (l) => import('./share-actions').then((io) => io.shareCallbacks(l, io.pagesFromLocation, (t) => say(l, t))),

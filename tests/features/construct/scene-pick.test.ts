@@ -60,7 +60,7 @@ describe('groundPlace, rayPlane, roundPlace', () => {
     expect(groundPlace({ origin: [1, 2, 5], direction: [0, 0, -1] }, 2)).toEqual([1, 2, 0]);
     expect(groundPlace({ origin: [1, 5, 2], direction: [0, 1, 0] }, 1)).toBeNull();
     expect(groundPlace({ origin: [0, 1, 0], direction: [1, 0, 0] }, 1)).toBeNull();
-    expect(groundPlace({ origin: [0, 1, 0], direction: [1, -1e-6, 0].map((x) => x / Math.hypot(1, 1e-6)) as Vec3 }, 1)).toBeNull();
+    expect(groundPlace({ origin: [0, 1, 0], direction: [1 / Math.hypot(1, 1e-6), -1e-6 / Math.hypot(1, 1e-6), 0] }, 1)).toBeNull();
   });
   it('rayPlane: t > 0 only', () => {
     expect(rayPlane({ origin: [0, 0, 5], direction: [0, 0, -1] }, [0, 0, 2], 2)).toEqual({ t: 4, at: [0, 0, 1] });

@@ -11,7 +11,7 @@ import type { LabCore, PanelFactory } from '../../../shell/lab/lab-types';
 import type { Snapshot } from '../../../shell/lab/snapshot';
 import type { PanelContribution, PanelSection } from '../../../shell/panel/panel-section';
 import type { ConstructionRun } from '../construction-demo';
-import { sessionOf } from './entry';
+import { sessionOf } from './open';
 import { ObjectListView } from './object-list-view';
 import { ScenePointer } from './scene-pointer';
 import type { ConstructSession } from './session';
@@ -29,6 +29,7 @@ class ConstructPanel implements PanelSection {
   private readonly pointer: ScenePointer;
   private readonly undoLine: HTMLElement;
   private readonly hint: HTMLElement;
+  private readonly hintText: HTMLElement;
   private last: Snapshot | null = null;
 
   constructor(private readonly lab: LabCore) {
@@ -55,7 +56,10 @@ class ConstructPanel implements PanelSection {
     this.pointer = new ScenePointer(lab, this.session, this.tools);
     this.undoLine = el('p', { class: 'vgl-construct-undo' });
     // What the tool waits for, over the figure too (on a phone the panel is out of sight below it); the panel's prompt is the one read out.
-    this.hint = el('p', { class: 'vgl-construct-hint', 'aria-hidden': 'true', hidden: true });
+    this.hintText = el('span', { 'aria-hidden': 'true' });
+    const done = el('button', { type: 'button', class: 'vgl-button', text: 'Done', title: 'End the tool (Esc)', 'data-construct': 'done' });
+    done.addEventListener('click', () => this.tools.cancel());
+    this.hint = el('div', { class: 'vgl-construct-hint', hidden: true }, [this.hintText, done]);
     lab.stage.whenCreated((view) => view.canvas.parentElement?.append(this.hint));
     this.element = el('section', { class: 'vgl-section vgl-construct', role: 'group', 'aria-label': 'Construct' }, [
       el('h2', { text: 'Construct' }), this.bar.element, this.list.element, this.undoLine,
@@ -115,7 +119,7 @@ class ConstructPanel implements PanelSection {
     const active = !!this.tools.active && this.session.shown;
     this.lab.stage.view?.canvas.classList.toggle('vgl-construct-tool', active);
     this.hint.hidden = !active;
-    if (active && this.hint.textContent !== this.tools.prompt) this.hint.textContent = this.tools.prompt;
+    if (active && this.hintText.textContent !== this.tools.prompt) this.hintText.textContent = this.tools.prompt;
     const u = this.session.undoLabel;
     const r = this.session.redoLabel;
     const line = [u ? `Undo: ${u}` : '', r ? `Redo: ${r}` : ''].filter(Boolean).join(' · ');

@@ -6,7 +6,7 @@
 import { el } from '../../../shell/dom/dom';
 import type { LabCore, PanelFactory } from '../../../shell/lab/lab-types';
 import type { PanelSection } from '../../../shell/panel/panel-section';
-import { editAsConstruction } from './entry';
+import { editAsConstruction } from './open';
 
 function section(lab: LabCore): PanelSection {
   const button = el('button', {

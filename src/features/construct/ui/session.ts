@@ -50,8 +50,6 @@ export class ConstructSession implements Part {
   private history: History;
   /** The demos this session made (a snapshot of one of them is the construction shown). */
   private readonly ours = new WeakSet<DemoDefinition<any>>();
-  /** The demo state folded last (the lab's state object: a new one after every edit). */
-  private folded: DemoState | null = null;
   private gestures = 0;
   private offActions: (() => void)[] = [];
   /** Bumped when a construction is loaded (not by edits): the tools start afresh. */
@@ -137,7 +135,8 @@ export class ConstructSession implements Part {
       // Before a new state is folded in (the snapshot is made first), the demo's own history says there is something to undo.
       this.offActions = [
         actions.override('undo', () => void this.undo(), () => canUndo(this.history) || session.canUndo),
-        actions.override('redo', () => void this.redo(), () => canRedo(this.history) && session.state === this.folded),
+        // The demo's own history holds the edits since the construction was last defined: one of them ends the redo branch.
+        actions.override('redo', () => void this.redo(), () => canRedo(this.history) && !session.canUndo),
       ];
     } else if (!mine) this.release();
   }
@@ -151,7 +150,6 @@ export class ConstructSession implements Part {
     }
     const run = s.result as ConstructionRun | undefined;
     const prev = this.construction;
-    this.folded = s.state;
     if (s.quiet || !run || run.construction === prev) return;
     const next = run.construction;
     const moved = next.objects.filter((o, i) => o !== prev.objects[i]).map((o) => o.id);
