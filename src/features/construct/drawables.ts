@@ -33,6 +33,9 @@ export function objectIdOfKey(key: string): string | null {
 }
 
 const ORIGIN: Vec3 = [0, 0, 0];
+/** The ops whose vector is drawn from the tail its vector arguments share (when they share one). */
+const SHARED_TAIL_OPS: ReadonlySet<string> = new Set(['cross', 'sum', 'difference', 'scale', 'normalize', 'project', 'reflect']);
+const sameTuple = (a: Vec3, b: Vec3) => a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
 const mid = (a: Vec3, b: Vec3): Vec3 => scale(add(a, b), 0.5);
 const mean = (ps: readonly Vec3[]): Vec3 => scale(ps.reduce<Vec3>((s, p) => add(s, p), ORIGIN), 1 / ps.length);
 const isZero = (v: Vec3) => v[0] === 0 && v[1] === 0 && v[2] === 0;
@@ -67,7 +70,9 @@ class Places {
 
   /**
    * Where a vector is drawn from: its tail point (a free vector's own), the first point of a
-   * vector between two points (q − p from p, a − b from b), else the origin.
+   * vector between two points (q − p from p, a − b from b), the common tail of the vectors a
+   * vector is made of (u × v, u + v, k u… of two vectors drawn from one point start there too),
+   * else the origin.
    */
   tail(id: string): Vec3 {
     const o = this.byId.get(id);
@@ -75,7 +80,9 @@ class Places {
     if (!isDerived(o)) return ('tail' in o && o.tail !== undefined ? this.value<Vec3>(o.tail) : null) ?? ORIGIN;
     if (o.op === 'vector-between') return this.value<Vec3>(o.args[0]) ?? ORIGIN;
     if (o.op === 'difference' && this.type(o.args[0]) === 'point' && this.type(o.args[1]) === 'point') return this.value<Vec3>(o.args[1]) ?? ORIGIN;
-    return ORIGIN;
+    if (!SHARED_TAIL_OPS.has(o.op)) return ORIGIN;
+    const tails = o.args.filter((a) => this.type(a) === 'vector').map((a) => this.tail(a));
+    return tails.length > 0 && tails.every((t) => sameTuple(t, tails[0])) ? tails[0] : ORIGIN;
   }
 
   /** The place a label of this object (or of a number measuring it) goes, or null when it has none. */

@@ -29,6 +29,22 @@ describe('constructionDrawables', () => {
     expect(new Set(drawn.map((x) => x.key)).size).toBe(drawn.length);
   });
 
+  it('a vector made of vectors drawn from one point starts at that point (u × v of two vectors from P), else at the origin', () => {
+    const shared = byId(constructionDrawables(evaluate(build([
+      { id: 'P', type: 'point', value: [1, 2, 3] },
+      { id: 'a', type: 'vector', value: [1, 0, 0], tail: 'P' },
+      { id: 'b', type: 'vector', value: [0, 1, 0], tail: 'P' },
+      { id: 'c', type: 'vector', value: [0, 0, 1] },
+      { id: 'k', type: 'scalar', value: 2 },
+      { id: 'n', op: 'cross', args: ['a', 'b'] },
+      { id: 'm', op: 'scale', args: ['n', 'k'] },
+      { id: 'o', op: 'cross', args: ['a', 'c'] },
+    ]))));
+    expect(shared.get('n')).toMatchObject({ kind: 'arrow', from: [1, 2, 3], to: [1, 2, 4] });
+    expect(shared.get('m')).toMatchObject({ kind: 'arrow', from: [1, 2, 3], to: [1, 2, 5] });
+    expect(shared.get('o')).toMatchObject({ kind: 'arrow', from: [0, 0, 0] });
+  });
+
   it('draws each type as its shape', () => {
     expect(d.get('P')).toMatchObject({ kind: 'point', at: [1, 2, 3], label: 'P', color: 'input' });
     expect(d.get('u')).toMatchObject({ kind: 'arrow', from: [0, 0, 0], to: [3, 1, 0] });

@@ -61,8 +61,12 @@ class ConstructPanel implements PanelSection {
     done.addEventListener('click', () => this.tools.cancel());
     this.hint = el('div', { class: 'vgl-construct-hint', hidden: true }, [this.hintText, done]);
     lab.stage.whenCreated((view) => view.canvas.parentElement?.append(this.hint));
+    // In an embed (a figure in a course page) the tools and the list are folded, so that the formula is in sight.
+    const fold = (summary: string, body: HTMLElement): HTMLElement => (lab.layout === 'embed'
+      ? el('details', { class: 'vgl-construct-fold' }, [el('summary', { text: summary }), body])
+      : body);
     this.element = el('section', { class: 'vgl-section vgl-construct', role: 'group', 'aria-label': 'Construct' }, [
-      el('h2', { text: 'Construct' }), this.bar.element, this.list.element, this.undoLine,
+      el('h2', { text: 'Construct' }), fold('Tools', this.bar.element), fold('Objects', this.list.element), this.undoLine,
     ]);
     // Read-only (an embed that shows a construction): the list of values, nothing to edit.
     this.bar.element.hidden = lab.options.readonly;

@@ -117,8 +117,9 @@ export class ObjectListView {
     const value = el('p', { class: 'vgl-object-value' });
     const error = el('p', { class: 'vgl-object-error', role: 'alert', hidden: true });
     const li = el('li', { class: 'vgl-object' }, [
-      el('div', { class: 'vgl-object-head' }, [swatch, name, type, pick, el('label', { class: 'vgl-object-shown', title: 'Shown in the figure' }, [shown, el('span', { class: 'vgl-visually-hidden', text: 'shown' })]), color, remove]),
-      value, error,
+      el('div', { class: 'vgl-object-head' }, [swatch, name, type, el('label', { class: 'vgl-object-shown', title: 'Shown in the figure' }, [shown, el('span', { class: 'vgl-visually-hidden', text: 'shown' })]), color, remove]),
+      el('div', { class: 'vgl-object-body' }, [value, pick]),
+      error,
     ]);
     const row: Row = { li, swatch, name, type, value, shown, color, remove, pick, error, id };
     name.addEventListener('change', () => {
