@@ -137,6 +137,8 @@ describe('Construct mode on the lab page (1280×800)', () => {
     for (const id of ['dot-product', 'cross-product', 'ray-sphere']) {
       await page.evaluate((d) => window.vectorLab.show(d), id);
       await idle(page);
+      // Its section appears without scrolling the panel to it (only a section the reader turns on is brought into view).
+      expect(await page.$eval('.vgl-panel', (e) => e.scrollTop)).toBe(0);
       const demo = await readouts(page);
       await page.click('[data-action="edit-construction"]');
       await idle(page);
@@ -239,6 +241,13 @@ describe('Construct mode on the lab page (1280×800)', () => {
     await idle(page);
     expect(await page.evaluate(() => ({ imgs: document.querySelectorAll('.vgl img').length, pwned: (window as { __pwned?: number }).__pwned, value: document.querySelector('.vgl-object-value')!.textContent })))
       .toEqual({ imgs: 0, pwned: undefined, value: '<img src=x onerror=window.__pwned=1>: ⟨1, 0, 0⟩' });
+    // An object without a value says why, in words, in the formula panel and in the list.
+    await page.evaluate((c) => window.vectorLab.setConstruction(c), construction([{ id: 'z', type: 'vector', value: [0, 0, 0] }, { id: 'd', op: 'normalize', args: ['z'] }]));
+    await idle(page);
+    const why = await page.evaluate(() => ({ message: window.vectorLab.formula()!.message, row: document.querySelectorAll('.vgl-object-value')[1].textContent, shown: document.querySelector('.vgl-formula')!.textContent }));
+    expect(why.message).toMatch(/^d is undefined: /);
+    expect(why.row).toMatch(/^undefined: /);
+    expect(why.shown).toContain(why.message!.slice(0, 30));
     expectClean(o);
   });
 });

@@ -207,10 +207,12 @@ export class Panels implements Part {
 
   /**
    * Shows the companions wanted for `demo` in `state` (loading each the first time), hides the
-   * others. `reopen` (an update, not a demo opening): a companion shown again is opened anew, and
+   * others. `reopen` (an update of the demo shown, not a demo opening — the update that opens a
+   * demo comes before the opening, with the last demo's snapshot): a companion shown again is opened anew, and
    * one the reader just turned on is scrolled into view.
    */
-  private showCompanions(demo: DemoDefinition<any> | null, state: DemoState, reopen: boolean): void {
+  private showCompanions(demo: DemoDefinition<any> | null, state: DemoState, update: boolean): void {
+    const reopen = update && !!demo && this.sections.snapshot?.demo === demo;
     for (const name of this.companionNames) {
       const s = this.sections.get(name);
       if (!s) continue;
