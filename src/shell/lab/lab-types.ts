@@ -166,13 +166,15 @@ export interface LabCore {
   /** The world, the camera, the framing. */
   readonly view: LabView;
   show(id: string, opts?: ShowOptions): boolean;
-  /**
-   * Replaces the open demo's definition with `demo` (the same id: a construction after a
-   * structural edit) in `state` (validated): the camera, the panel's scroll position and the
-   * parts stay (they are opened for it, not switched); no history entry. False when no demo with
-   * that id is open.
-   */
-  redefine(demo: DemoDefinition<any>, state: unknown): boolean;
+  readonly navigation: {
+    /**
+     * Replaces the open demo's definition with `demo` (the same id: a construction after a
+     * structural edit) in `state` (validated): the camera, the panel's scroll position and the
+     * parts stay (they are opened for it, not switched); no history entry. False when no demo
+     * with that id is open.
+     */
+    redefine(demo: DemoDefinition<any>, state: unknown): boolean;
+  };
   /** The home page. */
   home(opts?: { push?: boolean; notice?: string }): void;
   /** The panel's section `name` (a companion, 'formula panel', 'fields', 'share') once it has loaded, else undefined. */

@@ -29,7 +29,7 @@ import { DemoList } from './demo-list';
 import { handleInputs } from './inputs';
 import { LabEdits } from './lab-edits';
 import { LabTasks, type TaskHost } from './lab-tasks';
-import type { ChangeEvent, LabCore, LabFeatures, LabOptions, SetStateResult, ShowOptions } from './lab-types';
+import type { ChangeEvent, LabCore, LabOptions, SetStateResult, ShowOptions } from './lab-types';
 import { Navigation, type NavigationHost } from './navigation';
 import { Parts } from './parts';
 import { runDemo } from './run-demo';
@@ -65,15 +65,14 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   readonly address: AddressBar;
   /** The world, the camera, the framing. */
   readonly view = new LabView(this);
-  readonly navigation = new Navigation(this);
-  readonly features: LabFeatures;
+  readonly navigation: Navigation;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
 
   constructor(root: HTMLElement, options: LabOptions) {
     this.root = root;
-    this.features = options.features;
+    this.navigation = new Navigation(this, options.features.construct);
     this.layout = options.layout ?? 'page';
     const embedded = this.layout === 'embed';
     this.options = { ...DEFAULT_LAYOUT, ...options.embed };
@@ -86,8 +85,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.page = new LabPage(root, embedded, options.setTitle ?? urlSync, () => this.home({ push: true }));
     this.notice = new Notice(this.page.noticeHost);
     this.live = new LiveRegion(root);
-    const construct = options.features.construct ? () => this.navigation.construct('', { push: true, focus: true }) : undefined;
-    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle(), construct);
+    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle(),
+      options.features.construct && (() => this.navigation.construct('', { push: true, focus: true })));
     this.stage = new Stage(this.page.canvasHost);
     this.stage.cover([this.notice.element]);
     this.tasks = new LabTasks(this, options.features.tasks, (bar) => this.page.demoView.before(bar));
@@ -147,10 +146,6 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   /** The home page (the picker). */
   home(opts: { push?: boolean; notice?: string } = {}): void {
     this.navigation.home(opts);
-  }
-
-  redefine(demo: DemoDefinition<any>, state: unknown): boolean {
-    return this.navigation.redefine(demo, state);
   }
 
   // ---------------------------------------------------------------- state
@@ -279,8 +274,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     const s: Snapshot = {
       demo, state, ...out, gesture: this.session.inGesture, fit: !!opts.fit, quiet: !!opts.quiet,
       canUndo: this.actions.overridden('undo') ?? this.session.canUndo, canRedo: this.actions.overridden('redo') ?? this.session.canRedo,
-      locked, world: this.stage.world,
-      handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
+      locked, world: this.stage.world, handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
     };
     if (opts.open) this.parts.open(s);
     else this.parts.publish(s);

@@ -26,8 +26,6 @@ export interface NavigationHost extends LabCore {
   readonly address: AddressBar;
   readonly edits: LabEdits;
   readonly tasks: LabTasks;
-  /** The optional parts the lab was assembled with (Construct mode opens construction links). */
-  readonly features: LabFeatures;
   /** Runs the demo for the current state and publishes the snapshot (`open`: a demo opened). */
   update(opts: { fit?: boolean; open?: boolean; quiet?: boolean }): void;
   /** Tells the change listeners. */
@@ -42,7 +40,8 @@ export class Navigation {
   /** Demos whose deferred code could not be loaded, with the error the panel shows. */
   readonly loadErrors = new Map<DemoDefinition<any>, string>();
 
-  constructor(private readonly lab: NavigationHost) {}
+  /** `openConstruct`: Construct mode, when the lab has it (LabFeatures.construct): it opens construction links. */
+  constructor(private readonly lab: NavigationHost, private readonly openConstruct?: LabFeatures['construct']) {}
 
   /** Shows demo `id` with `state` (validated, merged over the defaults). Unknown id → the home page with a notice, and false. */
   show(id: string, opts: ShowOptions = {}): boolean {
@@ -114,7 +113,7 @@ export class Navigation {
    * page with a notice when the lab has no Construct mode.
    */
   construct(code: string, opts: ConstructOpening = {}): void {
-    const open = this.lab.features.construct;
+    const open = this.openConstruct;
     if (open) open(this.lab, code, opts);
     else this.home({ notice: 'This lab has no Construct mode: the link’s construction cannot be opened here.' });
   }

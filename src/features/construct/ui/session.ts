@@ -178,7 +178,7 @@ export class ConstructSession implements Part {
   private redefine(c: Construction): void {
     const demo = this.define(c);
     const state = constructionState(evaluate(c));
-    if (!this.shown || !this.lab.redefine(demo, state)) this.lab.show(demo.id, { state });
+    if (!this.shown || !this.lab.navigation.redefine(demo, state)) this.lab.show(demo.id, { state });
     this.changed();
   }
 
