@@ -11,10 +11,11 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Frame, Page } from 'playwright-core';
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { audit, expectClean, expectCrossFollows, handle, idle, ids, readouts, said, spot, tabTo } from './construct-harness';
 import { embedFrame, embedSuite, hostPage, html, openPage, type OpenPage } from './embed-harness';
 import { ConsoleCollector, screenshotDir } from './harness';
+import { demoConversion, demosWithConstructions } from '../../src/construct';
 import { FIFTY, HOSTILE, codeOf, construction } from './construct-fixtures';
 
 const suite = embedSuite();
@@ -23,10 +24,13 @@ describe('Construct mode on the lab page (1280×800)', () => {
   let o: OpenPage;
   let page: Page;
 
-  it('the home page’s Construct entry; the cross-product figure with the mouse and the tools only; a drag of u moves n; undo / redo; delete with a confirm', async () => {
+  beforeAll(async () => {
     o = suite.track(await openPage(suite.env(), `${suite.env().base}index.html`, { viewport: { width: 1280, height: 800 }, clipboard: true }));
     page = o.page;
     await page.waitForFunction(() => typeof window.vectorLab === 'object');
+  });
+
+  it('the home page’s Construct entry; the cross-product figure with the mouse and the tools only; a drag of u moves n; undo / redo; delete with a confirm', async () => {
     await page.click('.vgl-home-construct');
     await page.waitForFunction(() => window.vectorLab.demo === 'construct');
     await idle(page);
@@ -133,22 +137,31 @@ describe('Construct mode on the lab page (1280×800)', () => {
     expectClean(o);
   });
 
-  it('Edit as construction: the 8 demos the model expresses offer it, with their readouts; the others do not', async () => {
-    for (const id of ['dot-product', 'cross-product', 'ray-sphere']) {
+  it('Edit as construction: the 8 demos the model expresses offer it, their figures opened with the demo’s values; the others do not', async () => {
+    for (const id of demosWithConstructions()) {
       await page.evaluate((d) => window.vectorLab.show(d), id);
       await idle(page);
       // Its section appears without scrolling the panel to it (only a section the reader turns on is brought into view).
       expect(await page.$eval('.vgl-panel', (e) => e.scrollTop)).toBe(0);
       const demo = await readouts(page);
+      const camera = await page.evaluate(() => window.vectorLab.getCamera());
       await page.click('[data-action="edit-construction"]');
       await idle(page);
       expect(await page.evaluate(() => window.vectorLab.demo)).toBe('construct');
+      const same = (await page.evaluate(() => window.vectorLab.getCamera()))!;
+      [...same.position, ...same.target].forEach((x, i) => expect(x).toBeCloseTo([...camera!.position, ...camera!.target][i], 9));
       const r = await readouts(page);
-      if (id === 'cross-product') {
-        expect(r.c).toEqual(demo['a × b']);
-        expect(r.area).toBeCloseTo(demo['|a × b|'] as number, 12);
+      const links = Object.entries(demoConversion(id)!.readouts);
+      expect(links.length, id).toBeGreaterThan(0);
+      for (const [name, link] of links) {
+        const want = demo[name];
+        const got = r[link.id];
+        if (want === null || want === undefined) continue;
+        if (typeof want === 'number') expect((got as number) * (link.scale ?? 1), `${id}: ${name}`).toBeCloseTo(want, 9);
+        else (want as number[]).forEach((x, i) => expect((got as number[])[i], `${id}: ${name}`).toBeCloseTo(x, 9));
       }
-      expect(Object.keys(r).length).toBeGreaterThan(2);
+      await page.goBack(); // the demo again (Edit as construction is a new page of the history)
+      await page.waitForFunction((d) => window.vectorLab.demo === d, id);
     }
     await page.evaluate(() => window.vectorLab.show('handedness'));
     await idle(page);
@@ -284,11 +297,12 @@ describe('Construct mode on a phone (390×844, touch)', () => {
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: tip.x, y: tip.y, id: 1 }] });
     for (let i = 1; i <= 8; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: tip.x - 4 * i, y: tip.y - 5 * i, id: 1 }] });
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await page.waitForTimeout(350); // a tap right after a touch's end may be taken for a double tap
     await idle(page);
     expect((await readouts(page)).v).not.toEqual(before);
     await expectCrossFollows(page, 'v', 'v1', 'v2');
     await page.tap('[data-tool="free:point"]');
-    expect(await page.getAttribute('[data-tool="free:point"]', 'aria-pressed')).toBe('true');
+    await page.waitForFunction(() => document.querySelector('[data-tool="free:point"]')!.getAttribute('aria-pressed') === 'true');
     expect(await page.isVisible('.vgl-construct-hint')).toBe(true);
     await page.screenshot({ path: resolve(screenshotDir, 'construct-phone.png') });
     await page.evaluate(() => document.querySelector('.vgl-construct-list')!.scrollIntoView());
