@@ -166,6 +166,10 @@ describe('Construct mode on the lab page (1280×800)', () => {
     await page.evaluate(() => window.vectorLab.show('handedness'));
     await idle(page);
     expect(await page.locator('[data-action="edit-construction"]').isVisible()).toBe(false);
+    // The construction shown as a demo is no card of the home page, nor one of vectorLab.demos.
+    await page.evaluate(() => window.vectorLab.home());
+    expect(await page.evaluate(() => ({ cards: document.querySelectorAll('.vgl-card').length, demos: window.vectorLab.demos.map((d) => d.id) })))
+      .toMatchObject({ cards: 24, demos: expect.not.arrayContaining(['construct']) });
     expectClean(o);
   });
 

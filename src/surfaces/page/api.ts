@@ -195,7 +195,8 @@ export interface VectorLabApi {
 export function createApi(lab: Lab): VectorLabApi {
   return {
     get demos() {
-      return lab.catalogue.all.map((d) => ({ id: d.id, title: d.title, part: d.part, dim: d.dim, topics: [...d.topics] }));
+      // The demos offered: a construction shown as a demo is not one of them.
+      return lab.catalogue.listed.map((d) => ({ id: d.id, title: d.title, part: d.part, dim: d.dim, topics: [...d.topics] }));
     },
     get demo() {
       return lab.demoId;
