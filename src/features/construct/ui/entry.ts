@@ -3,7 +3,4 @@
  * at once in the library (src/surfaces/mount.ts). Only they import this module; the parts of
  * Construct mode import open.ts, so that this door stays the one lazy chunk's entry.
  */
-export {
-  CONSTRUCT_DEMO_ID, ConstructSession, canEditAsConstruction, constructionJson, editAsConstruction, openConstruction, openConstructionValue,
-  openLinkedConstruction, sessionOf, shownSession, type OpenResult,
-} from './open';
+export { CONSTRUCT_DEMO_ID, ConstructSession, editAsConstruction, openConstruction, openLinkedConstruction, sessionOf, type OpenResult } from './open';

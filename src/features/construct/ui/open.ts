@@ -1,12 +1,12 @@
 /**
- * The ways into Construct mode (entry.ts is the surfaces' door to it): a construction link's code (`#construct=…`,
- * the home page's Construct entry), a construction from outside (a file, a mount option, an
+ * The ways into Construct mode (entry.ts is the surfaces' door to it): a construction link's
+ * code (`#construct=…`, the home page's Construct entry), a construction from outside (a file, a mount option, an
  * element's attribute, a message, a script) and "Edit as construction" on a demo the model can
  * express. Whatever comes from outside is read by readConstructionInput (parsed and checked
  * before anything is evaluated); a bad one is a notice that names the object, as text, and the
  * lab stays as it was (or, for a link, shows the home page).
  */
-import { constructionFromDemo, emptyConstruction, type Construction } from '../../../construct';
+import { constructionFromDemo, emptyConstruction } from '../../../construct';
 import type { LabCore } from '../../../shell/lab/lab-types';
 import { problemsText, readConstructionInput } from '../read-input';
 import { CONSTRUCT_DEMO_ID, ConstructSession, type LoadOptions } from './session';
@@ -22,17 +22,6 @@ export interface OpenResult {
 /** The lab's Construct mode session (made the first time it is asked for). */
 export function sessionOf(lab: LabCore): ConstructSession {
   return lab.parts.get<ConstructSession>(CONSTRUCT_DEMO_ID) ?? lab.parts.add(new ConstructSession(lab), CONSTRUCT_DEMO_ID);
-}
-
-/** The session when the lab shows its construction, else null. */
-export function shownSession(lab: LabCore): ConstructSession | null {
-  const s = lab.parts.get<ConstructSession>(CONSTRUCT_DEMO_ID);
-  return s?.shown ? s : null;
-}
-
-/** Opens a construction that was read already. */
-export function openConstructionValue(lab: LabCore, c: Construction, opts: LoadOptions = {}): void {
-  sessionOf(lab).load(c, opts);
 }
 
 /**
@@ -62,12 +51,6 @@ export function openLinkedConstruction(lab: LabCore, code: string, opts: LoadOpt
   return openConstruction(lab, code, { ...opts, home: true, what: 'The link’s construction' });
 }
 
-/** Whether the demo shown can be opened as a construction. */
-export function canEditAsConstruction(lab: LabCore): boolean {
-  const id = lab.currentDemo?.id;
-  return !!id && id !== CONSTRUCT_DEMO_ID && constructionFromDemo(id, lab.getState() ?? {}).kind === 'ok';
-}
-
 /** "Edit as construction": the demo shown, in its state, as a construction to build on (the camera stays). */
 export function editAsConstruction(lab: LabCore): boolean {
   const demo = lab.currentDemo;
@@ -82,7 +65,3 @@ export function editAsConstruction(lab: LabCore): boolean {
   return true;
 }
 
-/** The construction shown, as JSON (with the camera), or null when the lab shows none. */
-export function constructionJson(lab: LabCore): Record<string, unknown> | null {
-  return shownSession(lab)?.json() ?? null;
-}

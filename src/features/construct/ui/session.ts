@@ -54,7 +54,6 @@ export class ConstructSession implements Part {
   private offActions: (() => void)[] = [];
   /** Bumped when a construction is loaded (not by edits): the tools start afresh. */
   generation = 0;
-  private readonly listeners = new Set<() => void>();
 
   constructor(private readonly lab: LabCore, first?: Construction) {
     this.history = createHistory(first ?? emptyConstruction());
@@ -96,12 +95,6 @@ export class ConstructSession implements Part {
     return out;
   }
 
-  /** Listens to every new construction (an edit, a move, undo, a load); returns the unsubscribe function. */
-  onChange(fn: () => void): () => void {
-    this.listeners.add(fn);
-    return () => void this.listeners.delete(fn);
-  }
-
   /** Opens `c` afresh (a new history) in the lab: a link, a file, a message, "Edit as construction". */
   load(c: Construction, opts: LoadOptions = {}): void {
     this.generation++;
@@ -109,7 +102,6 @@ export class ConstructSession implements Part {
     const demo = this.define(c);
     this.lab.show(demo.id, { state: constructionState(evaluate(c)), camera: opts.camera ?? cameraOf(c), notice: opts.notice, push: opts.push });
     if (opts.focus) this.lab.stage.view?.canvas.focus({ preventScroll: true });
-    this.changed();
   }
 
   /** A structural edit: `c` becomes the construction (one history entry, `label` says what it did). */
@@ -154,7 +146,6 @@ export class ConstructSession implements Part {
     const next = run.construction;
     const moved = next.objects.filter((o, i) => o !== prev.objects[i]).map((o) => o.id);
     this.history = commit(this.history, next, { label: `move ${moved.join(', ') || 'objects'}`, merge: s.gesture ? `gesture ${this.gestures}` : undefined });
-    this.changed();
   }
 
   close(): void {
@@ -163,7 +154,6 @@ export class ConstructSession implements Part {
 
   dispose(): void {
     this.release();
-    this.listeners.clear();
   }
 
   /** The demo of `c`, registered in the lab's catalogue (off the home page). */
@@ -179,7 +169,6 @@ export class ConstructSession implements Part {
     const demo = this.define(c);
     const state = constructionState(evaluate(c));
     if (!this.shown || !this.lab.navigation.redefine(demo, state)) this.lab.show(demo.id, { state });
-    this.changed();
   }
 
   private travel(step: () => History, label: string | null, said: string): boolean {
@@ -194,9 +183,5 @@ export class ConstructSession implements Part {
 
   private release(): void {
     for (const off of this.offActions.splice(0)) off();
-  }
-
-  private changed(): void {
-    for (const fn of [...this.listeners]) fn();
   }
 }

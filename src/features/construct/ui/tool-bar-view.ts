@@ -11,7 +11,10 @@ import type { ToolController } from './tool-controller';
 
 /** Reads "1, 2, 3" / "(1 2 3)" as a place, or "2.5" as a number; null when it is neither. */
 export function readTyped(text: string, dimension: 2 | 3): { place: [number, number, number] } | { number: number } | null {
-  const parts = text.replace(/[()⟨⟩[\]]/g, ' ').split(/[\s,;]+/).filter((p) => p !== '');
+  const t = text.replace(/[()⟨⟩[\]]/g, ' ').trim();
+  // An empty entry between separators ("1,,2") is a typo, not a number left out.
+  if (/[,;]\s*[,;]|^[,;]|[,;]$/.test(t)) return null;
+  const parts = t.split(/[\s,;]+/).filter((p) => p !== '');
   if (parts.length === 0 || parts.some((p) => !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(p))) return null;
   const nums = parts.map(Number);
   if (!nums.every((x) => Number.isFinite(x) && Math.abs(x) <= 1e6)) return null;
