@@ -25,13 +25,12 @@ import type { Lab } from '../shell/lab/lab';
 import { clip, parseCamera, parseLayout, parsePersistKey } from '../shell/links/parse-link';
 import { createLab } from './create-lab';
 import { LIBRARY_EXTRAS } from './mount';
+import { readConstructionFile } from './construction-file';
 import { taskMachine } from './lab-queries';
 
 export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'camera', 'world', 'up', 'task', 'persist', 'construction', 'construction-src'] as const;
 /** Attributes that open a construction (Construct mode) instead of a demo: they mount afresh when they change. */
 const CONSTRUCTION_ATTRIBUTES = ['construction', 'construction-src'];
-/** The longest construction file read from `construction-src` (characters; the format's own limit). */
-const CONSTRUCTION_FILE_LIMIT = 500_000;
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly'];
 /** Attributes that start the task afresh when they change. */
 const TASK_ATTRIBUTES = ['demo', 'task', 'persist'];
@@ -251,24 +250,13 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       this.#mountWith(state, camera);
     }
 
-    /** Reads the construction file at `src` (as text, never run), then mounts with it; a file that cannot be read is a notice. */
+    /** Reads the construction file at `src` (construction-file.ts), then mounts with it; a file that cannot be read is a notice. */
     async #mountFile(src: string, camera?: PublicCamera): Promise<void> {
       const ticket = ++this.#fetches;
-      let construction: string | undefined;
-      let problem = '';
-      try {
-        const url = new URL(src, this.ownerDocument.baseURI);
-        if (url.protocol !== 'https:' && url.protocol !== 'http:' && url.protocol !== 'file:') throw new Error(`a ${url.protocol} address is not read`);
-        const response = await fetch(url, { credentials: 'same-origin' });
-        if (!response.ok) throw new Error(`the server answered ${response.status}`);
-        const text = await response.text();
-        if (text.length > CONSTRUCTION_FILE_LIMIT) throw new Error(`it is ${text.length} characters long (the limit is ${CONSTRUCTION_FILE_LIMIT})`);
-        construction = text;
-      } catch (e) {
-        problem = `The construction file “${clip(src, 80)}” could not be read: ${clip(e instanceof Error ? e.message : String(e), 120)}.`;
-      }
+      const read = await readConstructionFile(src, this.ownerDocument.baseURI);
       if (ticket !== this.#fetches || !this.isConnected || this.#instance) return;
-      this.#mountWith(undefined, camera, construction, problem);
+      if ('text' in read) this.#mountWith(undefined, camera, read.text);
+      else this.#mountWith(undefined, camera, undefined, read.problem);
     }
 
     #mountWith(state?: DemoStateJSON, camera?: PublicCamera, file?: string, problem = ''): void {
