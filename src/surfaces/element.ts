@@ -8,6 +8,10 @@
  * (getState, setState, readouts, …). A bad attribute shows a notice; nothing ever throws.
  * Light DOM (no shadow root): KaTeX's fonts must be declared in the document.
  *
+ * Construct mode: `construction='{"version": 1, …}'` (the JSON, or a share link's code) or
+ * `construction-src="figure.json"` (read with fetch, as text) opens a construction of the
+ * reader's own instead of a demo; a bad one is a notice naming the object, as text.
+ *
  * Tasks: `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
  * `persist="key"` keeps the attempt across reloads; a new task / persist / demo starts the task
  * afresh, a new state is applied within it (locked inputs stay). After each check the element
@@ -15,15 +19,18 @@
  * resetTask(), showSolution(), getTask() and taskError().
  */
 import type {
-  ChangeDetail, CameraView as PublicCamera, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
+  ChangeDetail, CameraView as PublicCamera, ConstructionJSON, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
 } from './types';
 import type { Lab } from '../shell/lab/lab';
 import { clip, parseCamera, parseLayout, parsePersistKey } from '../shell/links/parse-link';
 import { createLab } from './create-lab';
 import { LIBRARY_EXTRAS } from './mount';
+import { readConstructionFile } from './construction-file';
 import { taskMachine } from './lab-queries';
 
-export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'preserve-drawing-buffer', 'camera', 'world', 'up', 'task', 'persist'] as const;
+export const ELEMENT_ATTRIBUTES = ['demo', 'state', 'panel', 'controls', 'readonly', 'preserve-drawing-buffer', 'camera', 'world', 'up', 'task', 'persist', 'construction', 'construction-src'] as const;
+/** Attributes that open a construction (Construct mode) instead of a demo: they mount afresh when they change. */
+const CONSTRUCTION_ATTRIBUTES = ['construction', 'construction-src'];
 const LAYOUT_ATTRIBUTES = ['panel', 'controls', 'readonly', 'preserve-drawing-buffer'];
 /** Attributes that start the task afresh when they change. */
 const TASK_ATTRIBUTES = ['demo', 'task', 'persist'];
@@ -35,7 +42,7 @@ export interface ElementHooks {
 
 /** The interface of a `<vector-lab>` element (besides HTMLElement's); the task methods are the instance's. */
 export interface VectorLabElementApi
-  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError'> {
+  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError' | 'getConstruction' | 'setConstruction'> {
   getState(): DemoStateJSON | null;
   setState(partial: Record<string, unknown>): SetStateResult;
   readouts(): Record<string, number | number[] | null> | null;
@@ -66,6 +73,8 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     #off: (() => void) | null = null;
     #offTask: (() => void) | null = null;
     #pending = new Set<string>();
+    /** Counts construction-src reads: an answer for an older one is dropped. */
+    #fetches = 0;
     #scheduled = false;
 
     connectedCallback(): void {
@@ -109,6 +118,10 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     showSolution() { return this.#instance?.showSolution() ?? false; }
     getTask() { return this.#instance?.getTask() ?? null; }
     taskError() { return this.#instance?.taskError() ?? null; }
+    getConstruction() { return this.#instance?.getConstruction() ?? null; }
+    setConstruction(c: ConstructionJSON | Record<string, unknown> | string) {
+      return this.#instance?.setConstruction(c) ?? Promise.resolve({ ok: false, errors: ['the element is not connected'] });
+    }
 
     #schedule(): void {
       if (this.#scheduled) return;
@@ -133,13 +146,15 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       const problems: string[] = [];
       const layout = parseLayout((k) => this.getAttribute(k), problems);
       const options: Record<string, unknown> = { demo: this.getAttribute('demo') ?? '', ...layout };
+      const construction = this.getAttribute('construction');
+      if (construction !== null) options.construction = construction;
       const state = this.getAttribute('state');
       if (state !== null) options.state = state;
       for (const key of ['camera', 'world', 'up', 'task', 'persist'] as const) {
         const v = this.getAttribute(key);
         if (v !== null) options[key] = v;
       }
-      if (options.demo === '') problems.push('an empty demo attribute (expected demo="<id>")');
+      if (options.demo === '' && !this.#constructing()) problems.push('an empty demo attribute (expected demo="<id>")');
       return { options, notes: problems.length ? [`Ignored ${problems.join(', ')}.`] : [] };
     }
 
@@ -149,6 +164,22 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       this.#pending.clear();
       if (!this.#instance) {
         this.#mount();
+        return;
+      }
+      const constructing = this.#constructing();
+      if (pending.some((k) => CONSTRUCTION_ATTRIBUTES.includes(k) || (constructing && !LAYOUT_ATTRIBUTES.includes(k) && k !== 'world' && k !== 'up'))) {
+        // Another construction (or back to a demo): mount afresh.
+        this.#unmount();
+        this.#mount();
+        return;
+      }
+      if (constructing && pending.some((k) => LAYOUT_ATTRIBUTES.includes(k))) {
+        // A new layout: rebuild with the construction as the reader left it, from the same view.
+        const kept = this.#instance.getConstruction();
+        const camera = this.#instance.getCamera() ?? undefined;
+        this.#unmount();
+        if (kept) this.#mountWith(undefined, camera, JSON.stringify(kept));
+        else this.#mount(undefined, camera);
         return;
       }
       if (pending.some((k) => LAYOUT_ATTRIBUTES.includes(k))) {
@@ -205,11 +236,36 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       }
     }
 
+    /** Whether the attributes ask for a construction. */
+    #constructing(): boolean {
+      return this.hasAttribute('construction') || this.hasAttribute('construction-src');
+    }
+
     #mount(state?: DemoStateJSON, camera?: PublicCamera): void {
+      const src = this.getAttribute('construction-src');
+      if (src !== null && !this.hasAttribute('construction')) {
+        void this.#mountFile(src, camera);
+        return;
+      }
+      this.#mountWith(state, camera);
+    }
+
+    /** Reads the construction file at `src` (construction-file.ts), then mounts with it; a file that cannot be read is a notice. */
+    async #mountFile(src: string, camera?: PublicCamera): Promise<void> {
+      const ticket = ++this.#fetches;
+      const read = await readConstructionFile(src, this.ownerDocument.baseURI);
+      if (ticket !== this.#fetches || !this.isConnected || this.#instance) return;
+      if ('text' in read) this.#mountWith(undefined, camera, read.text);
+      else this.#mountWith(undefined, camera, undefined, read.problem);
+    }
+
+    #mountWith(state?: DemoStateJSON, camera?: PublicCamera, file?: string, problem = ''): void {
       hooks.beforeMount?.(this);
       const { options, notes } = this.#options();
       if (state) options.state = state;
       if (camera) options.camera = camera;
+      if (file !== undefined) options.construction = file;
+      if (problem) notes.push(problem);
       const { lab, instance } = createLab(this, options, { ...LIBRARY_EXTRAS, notes });
       this.#lab = lab;
       this.#instance = instance;
@@ -228,6 +284,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
     }
 
     #unmount(): void {
+      this.#fetches++;
       this.#off?.();
       this.#off = null;
       this.#offTask?.();

@@ -52,8 +52,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   readonly stage: Stage;
   readonly tasks: LabTasks;
   readonly catalogue: DemoList;
-  /** What setState, the fields, Preset and Reset do (validated edits). */
-  readonly edits = new LabEdits(this);
+  readonly edits = new LabEdits(this); // setState, the fields, Preset and Reset (validated edits)
   readonly panels: Panels;
   readonly handles: HandleControl;
   readonly description: SceneDescription;
@@ -63,15 +62,15 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   lastUpdate = { demo: 0, sync: 0 };
   readonly page: LabPage;
   readonly address: AddressBar;
-  /** The world, the camera, the framing. */
-  readonly view = new LabView(this);
-  readonly navigation = new Navigation(this);
+  readonly view = new LabView(this); // the world, the camera, the framing
+  readonly navigation: Navigation;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
 
   constructor(root: HTMLElement, options: LabOptions) {
     this.root = root;
+    this.navigation = new Navigation(this, options.features.construct);
     this.layout = options.layout ?? 'page';
     const embedded = this.layout === 'embed';
     this.options = { ...DEFAULT_LAYOUT, ...options.embed };
@@ -84,7 +83,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.page = new LabPage(root, embedded, options.setTitle ?? urlSync, () => this.home({ push: true }));
     this.notice = new Notice(this.page.noticeHost);
     this.live = new LiveRegion(root);
-    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle());
+    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle(),
+      options.features.construct && (() => this.navigation.construct('', { push: true, focus: true })));
     this.stage = new Stage(this.page.canvasHost, this.options.preserveDrawingBuffer);
     this.stage.cover([this.notice.element]);
     this.tasks = new LabTasks(this, options.features.tasks, (bar) => this.page.demoView.before(bar));
@@ -271,8 +271,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     const locked = this.session.locked;
     const s: Snapshot = {
       demo, state, ...out, gesture: this.session.inGesture, fit: !!opts.fit, quiet: !!opts.quiet,
-      canUndo: this.session.canUndo, canRedo: this.session.canRedo, locked, world: this.stage.world,
-      handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
+      canUndo: this.actions.overridden('undo') ?? this.session.canUndo, canRedo: this.actions.overridden('redo') ?? this.session.canRedo,
+      locked, world: this.stage.world, handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
     };
     if (opts.open) this.parts.open(s);
     else this.parts.publish(s);

@@ -202,15 +202,17 @@ export class Panels implements Part {
   private wants(name: string, demo: DemoDefinition<any> | null, state: DemoState): boolean {
     const { companions, conditions, everyDemo } = this.features;
     if (!demo || !(demo.panels?.includes(name) || everyDemo?.includes(name)) || !(name in companions)) return false;
-    return conditions?.[name]?.(state) ?? true;
+    return conditions?.[name]?.(state, demo) ?? true;
   }
 
   /**
    * Shows the companions wanted for `demo` in `state` (loading each the first time), hides the
-   * others. `reopen` (an update, not a demo opening): a companion shown again is opened anew, and
+   * others. `reopen` (an update of the demo shown, not a demo opening — the update that opens a
+   * demo comes before the opening, with the last demo's snapshot): a companion shown again is opened anew, and
    * one the reader just turned on is scrolled into view.
    */
-  private showCompanions(demo: DemoDefinition<any> | null, state: DemoState, reopen: boolean): void {
+  private showCompanions(demo: DemoDefinition<any> | null, state: DemoState, update: boolean): void {
+    const reopen = update && !!demo && this.sections.snapshot?.demo === demo;
     for (const name of this.companionNames) {
       const s = this.sections.get(name);
       if (!s) continue;

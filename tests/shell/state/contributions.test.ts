@@ -28,12 +28,24 @@ describe('withContributions', () => {
   });
 });
 
+describe('the companions of Construct mode', () => {
+  it('"Edit as construction" on the demos the model expresses only; no Tasks section for a construction; its panel is named', () => {
+    const find = (id: string) => demos.find((d) => d.id === id)!;
+    expect(COMPANION_CONDITIONS['construct-entry']({}, find('cross-product'))).toBe(true);
+    expect(COMPANION_CONDITIONS['construct-entry']({}, find('handedness'))).toBe(false);
+    expect(COMPANION_CONDITIONS.task({}, find('cross-product'))).toBe(true);
+    expect(COMPANION_CONDITIONS.task({}, { ...find('cross-product'), id: 'construct' })).toBe(false);
+    expect(typeof COMPANIONS.construct).toBe('function');
+  });
+});
+
 describe('the lens companion', () => {
   it('is named in companions.ts, shown only while the state has lens: true', () => {
     expect(typeof COMPANIONS.lens).toBe('function');
-    expect(COMPANION_CONDITIONS.lens({ lens: true })).toBe(true);
-    expect(COMPANION_CONDITIONS.lens({ lens: false })).toBe(false);
-    expect(COMPANION_CONDITIONS.lens({})).toBe(false);
+    const demo = demos[0];
+    expect(COMPANION_CONDITIONS.lens({ lens: true }, demo)).toBe(true);
+    expect(COMPANION_CONDITIONS.lens({ lens: false }, demo)).toBe(false);
+    expect(COMPANION_CONDITIONS.lens({}, demo)).toBe(false);
   });
   it('every demo the lens knows asks for it and declares the lens toggle (off by default); no other demo does', () => {
     for (const d of demos) {
