@@ -1,7 +1,7 @@
 /**
  * The room scene. three.js: turning the core's values and the demos' drawables into objects of one
- * scene (reconcile.ts), the labels and their placement, the handles and their drags, the camera,
- * its framing and the world's display options (SceneView, view.ts). May import: src/util and
- * src/core.
+ * scene (reconcile.ts, objects/), the labels and their placement (labels/), the handles and their
+ * drags, the camera and its framing (camera/), the world's display options, and the view that
+ * draws them (SceneView, view.ts). May import: src/util and src/core.
  */
 export {};

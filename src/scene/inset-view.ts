@@ -4,7 +4,7 @@
  * the same canvas, with its caption above it. Its labels are placed for its own viewport.
  */
 import { PerspectiveCamera, type Matrix4, type Scene, type WebGLRenderer } from 'three';
-import type { ScreenRect } from './framing';
+import type { ScreenRect } from './camera/framing';
 import type { LabelManager } from './labels/label-manager';
 import type { SceneContext } from './objects/types';
 import type { Reconciler } from './reconcile';

@@ -13,14 +13,14 @@ import {
   Quaternion, Ray, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, MOUSE, TOUCH,
 } from 'three';
 import type { Drawable } from './drawables';
-import { FirstFrameControls, loadOrbitControls, type ViewControls } from './first-frame-controls';
+import { FirstFrameControls, loadOrbitControls, type ViewControls } from './camera/first-frame-controls';
 import { BACKGROUND, InsetView } from './inset-view';
 import { SegmentObstacles } from './labels/label-obstacles';
 import { LabelManager } from './labels/label-manager';
 import type { SceneContext } from './objects/types';
 import { Reconciler, type SyncReport } from './reconcile';
 import { SharedResources } from './resources';
-import { ViewFraming } from './view-framing';
+import { ViewFraming } from './camera/view-framing';
 import { DEFAULT_WORLD, displayMatrix, upAxisIndex, type WorldOptions } from './world';
 import { WorldAxes } from './world-axes';
 

@@ -8,9 +8,9 @@
  * zooming to them).
  */
 import { Box3, Vector3 } from 'three';
-import type { Vec } from '../core/types';
-import type { Drawable } from './drawables';
-import { lift, perpendicular } from './vec';
+import type { Vec } from '../../core/types';
+import type { Drawable } from '../drawables';
+import { lift, perpendicular } from '../vec';
 
 /** Receives one sphere: centre (math coordinates) and radius (0 for a point). */
 export type SphereVisitor = (x: number, y: number, z: number, r: number) => void;

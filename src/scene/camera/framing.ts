@@ -4,7 +4,7 @@
  * Pure helpers; {@link SceneView.fit} applies them.
  */
 import { Box3, Matrix4, Sphere, Vector3, type PerspectiveCamera } from 'three';
-import { displayMatrix, type WorldOptions } from './world';
+import { displayMatrix, type WorldOptions } from '../world';
 
 /** A rectangle in CSS px, canvas coordinates, y down. */
 export interface ScreenRect {

@@ -7,15 +7,15 @@
  */
 import { Vector3 } from 'three';
 import { drawableSpheres } from './bounds';
-import type { Drawable } from './drawables';
+import type { Drawable } from '../drawables';
 import {
   axisLabelPlaces, boundingRadius, defaultViewDirection, fitDistance, fitPoints, freeRect, LABEL_ROOM_PX, sphereInView, SPHERE_DISTANCE_SHARE, type ScreenRect,
 } from './framing';
 import type { Group, PerspectiveCamera } from 'three';
-import { visibleInScene, type LabelManager } from './labels/label-manager';
+import { visibleInScene, type LabelManager } from '../labels/label-manager';
 import type { ViewControls } from './first-frame-controls';
-import type { SceneContext } from './objects/types';
-import type { WorldOptions } from './world';
+import type { SceneContext } from '../objects/types';
+import type { WorldOptions } from '../world';
 
 /** What framing reads and moves of its view. */
 export interface FramingHost {

@@ -1,8 +1,8 @@
-// Camera steps for the keyboard and the camera buttons (src/scene/camera-moves.ts), on a real
+// Camera steps for the keyboard and the camera buttons (src/scene/camera/camera-moves.ts), on a real
 // three.js camera with OrbitControls' bookkeeping stood in (target, distance limits, update).
 import { PerspectiveCamera, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { moveCamera, ORBIT_STEP, PAN_SHARE, ZOOM_FACTOR, type OrbitLike } from '../../src/scene/camera-moves';
+import { moveCamera, ORBIT_STEP, PAN_SHARE, ZOOM_FACTOR, type OrbitLike } from '../../../src/scene/camera/camera-moves';
 
 function setup(position = new Vector3(0, 0, 10), target = new Vector3(0, 0, 0)) {
   const camera = new PerspectiveCamera(42, 1, 0.05, 2000);

@@ -1,10 +1,10 @@
-// The orbit controls' stand-in before OrbitControls has loaded (src/scene/first-frame-controls.ts):
+// The orbit controls' stand-in before OrbitControls has loaded (src/scene/camera/first-frame-controls.ts):
 // its update() does what OrbitControls' does without a gesture (checked against three.js's own),
 // says when the camera moved, and the real controls take over its settings and its target.
 import { MOUSE, PerspectiveCamera, TOUCH, Vector3 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { describe, expect, it } from 'vitest';
-import { FirstFrameControls } from '../../src/scene/first-frame-controls';
+import { FirstFrameControls } from '../../../src/scene/camera/first-frame-controls';
 
 function camera(position: Vector3): PerspectiveCamera {
   const c = new PerspectiveCamera(42, 1, 0.05, 2000);

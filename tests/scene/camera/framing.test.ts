@@ -1,13 +1,13 @@
-// Framing (src/scene/framing.ts): the default camera direction of a left-handed world is the
+// Framing (src/scene/camera/framing.ts): the default camera direction of a left-handed world is the
 // mirror of the right-handed one (the same side of the figure faces the viewer), the part of the
 // canvas left free by occluders along its edges, and the camera that frames points and spheres
 // tightly with room for labels at any aspect.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { Matrix4, PerspectiveCamera, Vector3 } from 'three';
-import { cross, dot, length, type Vec3 } from '../../src/core';
-import { defaultViewDirection, fitDistance, fitPoints, freeRect, LABEL_ROOM_PX, LABEL_ROOM_SHARE } from '../../src/scene/framing';
-import { displayMatrix, type WorldOptions } from '../../src/scene/world';
+import { cross, dot, length, type Vec3 } from '../../../src/core';
+import { defaultViewDirection, fitDistance, fitPoints, freeRect, LABEL_ROOM_PX, LABEL_ROOM_SHARE } from '../../../src/scene/camera/framing';
+import { displayMatrix, type WorldOptions } from '../../../src/scene/world';
 
 const toMath = (dir: Vector3, world: WorldOptions): Vec3 => {
   const v = dir.clone().transformDirection(new Matrix4().copy(displayMatrix(world, 3)).invert());
