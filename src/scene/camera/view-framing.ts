@@ -178,7 +178,7 @@ export class ViewFraming {
     drawableSpheres(drawables, add, true);
     for (const p of extra) add(p.x, p.y, p.z, 0);
     this.v.root.updateMatrixWorld();
-    for (const s of this.v.labels.slots) {
+    for (const s of this.v.labels.showing) {
       if (s.priority !== 1 || !s.mesh || !visibleInScene(s.mesh)) continue;
       v.setFromMatrixPosition(s.mesh.matrixWorld);
       if (Number.isFinite(v.x + v.y + v.z)) out.push(v.x, v.y, v.z, 0);

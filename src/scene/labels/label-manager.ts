@@ -59,7 +59,7 @@ export interface LabelBox {
 }
 
 /**
- * The labels of one view: the glyph atlas, the cached text layouts, and every slot showing a
+ * The labels of one view: the glyph atlas, the cached text layouts, and every label showing a
  * label, which {@link layout} places on screen before each render (main view and inset apart).
  */
 export class LabelManager implements LabelHost {
@@ -67,8 +67,8 @@ export class LabelManager implements LabelHost {
   /** Shared by every label material: the atlas and the viewport size (CSS px) being rendered. */
   readonly mapUniform = { value: this.atlas.texture as CanvasTexture };
   readonly resolutionUniform = { value: new Vector2(1, 1) };
-  /** Every slot currently showing a label (placed before each render). */
-  readonly slots = new Set<SceneLabel>();
+  /** Every label currently showing (placed before each render). */
+  readonly showing = new Set<SceneLabel>();
   /** The last main-view layout, in placement order. */
   readonly boxes: LabelBox[] = [];
   /** The objects of {@link boxes}, kept from frame to frame. */
@@ -131,13 +131,13 @@ export class LabelManager implements LabelHost {
 
   /** Forgets where labels were (a new picture: the next layout starts from the preferred places). */
   forget(): void {
-    for (const s of this.slots) s.forget();
+    for (const s of this.showing) s.forget();
   }
 
   dispose(): void {
     this.atlas.dispose();
     this.layouts.clear();
-    this.slots.clear();
+    this.showing.clear();
     this.ordered = [];
   }
 
@@ -146,11 +146,11 @@ export class LabelManager implements LabelHost {
     this.resolutionUniform.value.y = Math.max(1, heightCss);
   }
 
-  /** @internal a slot started or stopped showing. */
-  changed(slot: SceneLabel, showing: boolean): void {
-    if (showing === this.slots.has(slot)) return;
-    if (showing) this.slots.add(slot);
-    else this.slots.delete(slot);
+  /** @internal a label started or stopped showing. */
+  changed(label: SceneLabel, shows: boolean): void {
+    if (shows === this.showing.has(label)) return;
+    if (shows) this.showing.add(label);
+    else this.showing.delete(label);
     this.orderDirty = true;
   }
 
@@ -164,7 +164,7 @@ export class LabelManager implements LabelHost {
     const H = Math.max(1, heightCss);
     this.resolutionUniform.value.set(W, H);
     if (this.orderDirty) {
-      this.ordered = [...this.slots].sort((a, b) => a.priority - b.priority || a.seq - b.seq);
+      this.ordered = [...this.showing].sort((a, b) => a.priority - b.priority || a.seq - b.seq);
       this.orderDirty = false;
     }
     const main = pass === 0;

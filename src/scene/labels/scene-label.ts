@@ -74,7 +74,7 @@ void main() {
   #include <colorspace_fragment>
 }`;
 
-/** What a slot shows in one pass: the uniforms' values. */
+/** What a label shows in one pass: the uniforms' values. */
 interface PassState {
   shiftX: number;
   shiftY: number;
@@ -93,7 +93,7 @@ const noRaycast = () => {};
 /**
  * One label attached to a drawable: placed at an anchor point, preferably up and to the right of
  * it by a few pixels (or centred on it); the layout moves it when that place is taken. A text
- * change rewrites the slot's vertex buffer in place.
+ * change rewrites the label's vertex buffer in place.
  */
 export class SceneLabel {
   mesh: Mesh | null = null;
@@ -128,7 +128,7 @@ export class SceneLabel {
   private written = NaN;
   private generation = -1;
   private capacity = 0; // quads
-  /** The layout of `drawn`, the slot's own (rewritten in place when the text changes). */
+  /** The layout of `drawn`, the label's own (rewritten in place when the text changes). */
   private readonly layout: TextLayout = { glyphs: [], pos: [], width: 0, height: 0, generation: -1, missing: 0 };
 
   /**
@@ -188,7 +188,7 @@ export class SceneLabel {
   fitWidth(maxWidth: number): void {
     const w = Math.floor(maxWidth);
     if (w === this.wrapWidth || (this.wrapWidth === Infinity && this.width <= maxWidth)) return;
-    // Unwrapped, the slot's own layout is the text's (only a wrapped label asks the cache).
+    // Unwrapped, the label's own layout is the text's (only a wrapped label asks the cache).
     const oneLine = this.drawn === this.text ? this.layout.width : this.cache.layoutOf(this.text).width;
     this.wrapWidth = oneLine > maxWidth ? w : Infinity;
     this.write(true);
@@ -301,7 +301,7 @@ export class SceneLabel {
     if (!force && drawn === this.drawn && this.generation === atlas.generation && this.offsetPx === this.written) return;
     this.drawn = drawn;
     this.written = this.offsetPx;
-    // Laid out into the slot's own arrays: the cache would keep every text of a drag (a new
+    // Laid out into the label's own arrays: the cache would keep every text of a drag (a new
     // one per move) until it was pushed out, long enough for the collector to promote them.
     const layout = layoutText(atlas, drawn, this.layout);
     this.generation = atlas.generation;

@@ -1,7 +1,7 @@
 /**
  * The lab's page structure, built once per lab: the header (the lab page only: brand link and
- * breadcrumb), the notice banner, the home view (the picker) and the demo view (the stage with
- * the scene, and the place of the panel).
+ * breadcrumb), the notice banner, the home view (the picker) and the demo view (the scene's area with
+ * the canvas, and the place of the panel).
  */
 import { el } from './dom';
 
@@ -12,8 +12,8 @@ export interface LabPageParts {
   readonly noticeHost: HTMLElement;
   readonly homeView: HTMLElement;
   readonly demoView: HTMLElement;
-  /** The scene's area: the canvas host, the toolbar, the help, overlays. */
-  readonly stage: HTMLElement;
+  /** The scene's area (.vgl-stage): the canvas host, the toolbar, the help, overlays. */
+  readonly sceneArea: HTMLElement;
   /** Where the SceneView puts its canvas. */
   readonly canvasHost: HTMLElement;
 }
@@ -32,12 +32,12 @@ function buildParts(root: HTMLElement, embedded: boolean, onHome: () => void): L
   const noticeHost = el('div', { class: 'vgl-notice-host' });
   const homeView = el('section', { class: 'vgl-home', 'aria-label': 'Demos' });
   const canvasHost = el('div', { class: 'vgl-canvas-host' });
-  const stage = el('div', { class: 'vgl-stage' }, [canvasHost]);
-  const demoView = el('section', { class: 'vgl-demo', hidden: true }, [stage]);
+  const sceneArea = el('div', { class: 'vgl-stage' }, [canvasHost]);
+  const demoView = el('section', { class: 'vgl-demo', hidden: true }, [sceneArea]);
   const main = el('div', { class: 'vgl-main' }, [noticeHost, homeView, demoView]);
   if (embedded) root.append(main);
   else root.append(header, main);
-  return { crumb, main, noticeHost, homeView, demoView, stage, canvasHost };
+  return { crumb, main, noticeHost, homeView, demoView, sceneArea, canvasHost };
 }
 
 /**
@@ -50,7 +50,7 @@ export class LabPage implements LabPageParts {
   readonly noticeHost: HTMLElement;
   readonly homeView: HTMLElement;
   readonly demoView: HTMLElement;
-  readonly stage: HTMLElement;
+  readonly sceneArea: HTMLElement;
   readonly canvasHost: HTMLElement;
 
   /** `setTitle`: the lab owns the document's title (the lab page). */
@@ -61,7 +61,7 @@ export class LabPage implements LabPageParts {
     this.noticeHost = p.noticeHost;
     this.homeView = p.homeView;
     this.demoView = p.demoView;
-    this.stage = p.stage;
+    this.sceneArea = p.sceneArea;
     this.canvasHost = p.canvasHost;
   }
 

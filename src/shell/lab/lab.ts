@@ -91,8 +91,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.description = new SceneDescription(this.live);
     this.page.canvasHost.after(this.description.element);
     const toolbarPlace = document.createComment('vgl-toolbar');
-    this.page.stage.append(toolbarPlace);
-    this.handles = new HandleControl(this, this.page.stage);
+    this.page.sceneArea.append(toolbarPlace);
+    this.handles = new HandleControl(this, this.page.sceneArea);
     this.panels = new Panels(this, options.features, (d) => this.catalogue.partTitle(d));
     this.page.demoView.append(this.panels.element);
     this.page.demoView.classList.toggle('vgl-no-panel', !this.options.panel);
@@ -100,7 +100,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     // In the order they show a snapshot: the picture first, what is read about it after.
     for (const part of [scenePart(this.stage, this.handles), this.handles, this.description, this.panels, this.address]) this.parts.add(part);
     loadStageParts({
-      lab: this, stageElement: this.page.stage, toolbarPlace, root, describedBy: this.description.element.id,
+      lab: this, stageElement: this.page.sceneArea, toolbarPlace, root, describedBy: this.description.element.id,
       activateOnClick: options.activateOnClick ?? embedded, framedCamera: () => this.navigation.framedCamera,
       handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null, signal,
     });

@@ -6,7 +6,7 @@
  * load such code lazily, with `import()`, the first time it is needed or just after the first
  * frame; the library (mount.ts), one download anyway,
  * imports it statically, so that there everything answers synchronously. The lab's task
- * machinery ({@link TaskSource}, task-slot.ts) and the instance's state files and PNG
+ * machinery ({@link TaskSource}, lab-tasks.ts) and the instance's state files and PNG
  * ({@link IoSource}, create-lab.ts) come from such a source.
  */
 

@@ -42,8 +42,8 @@ export class Panels implements Part {
   /** The sections, in the panel's order, and the companions (by name) and late sections once loaded. */
   readonly sections: Parts<PanelSection>;
   /** Where companion sections go (between the values and the inputs), and those placed at the top (before the formula). */
-  private readonly companionSlot: HTMLElement;
-  private readonly topSlot: HTMLElement;
+  private readonly companionHost: HTMLElement;
+  private readonly topHost: HTMLElement;
   private readonly companionNames = new Set<string>();
   private readonly intro: { part: HTMLElement; title: HTMLElement; text: HTMLElement };
   private readonly errorEl: HTMLElement;
@@ -60,11 +60,11 @@ export class Panels implements Part {
     const intro = el('div', { class: 'vgl-intro', hidden: embedded }, [this.intro.part, this.intro.title, this.intro.text]);
     this.errorEl = el('div', { class: 'vgl-error', role: 'alert', hidden: true });
 
-    this.topSlot = el('div', { class: 'vgl-companions' });
+    this.topHost = el('div', { class: 'vgl-companions' });
     const formulaEl = section('Formula', 'Formula');
     const valuesEl = section('Values', 'Values');
     const readouts = new ReadoutsPanel(valuesEl);
-    this.companionSlot = el('div', { class: 'vgl-companions' });
+    this.companionHost = el('div', { class: 'vgl-companions' });
     const fieldsHost = el('div', { class: 'vgl-gui-host' });
     this.presetButton = el('button', { type: 'button', class: 'vgl-button vgl-primary', 'data-action': 'preset' });
     const resetButton = el('button', { type: 'button', class: 'vgl-button', text: 'Reset', title: 'Back to the default values', 'data-action': 'reset' });
@@ -78,7 +78,7 @@ export class Panels implements Part {
     shareEl.hidden = embedded || !features.share;
 
     this.element = el('aside', { class: 'vgl-panel', 'aria-label': 'Demo panel', hidden: !options.panel }, [
-      intro, this.errorEl, this.topSlot, formulaEl, valuesEl, this.companionSlot, inputsEl, shareEl,
+      intro, this.errorEl, this.topHost, formulaEl, valuesEl, this.companionHost, inputsEl, shareEl,
     ]);
     this.sections.add({
       element: valuesEl,
@@ -233,7 +233,7 @@ export class Panels implements Part {
       const when = demo?.panels?.includes(name) ? Promise.resolve() : nextFrame();
       void this.sections.later(name, () => this.features.companions[name]().then(({ createPanel }) => {
         const s = createPanel(this.lab);
-        (s.placement === 'top' ? this.topSlot : this.companionSlot).append(s.element);
+        (s.placement === 'top' ? this.topHost : this.companionHost).append(s.element);
         s.element.hidden = !this.wants(name, this.demo, this.lab.session.state);
         this.gate?.observe(s.element);
         if (!s.element.hidden && reopen && this.features.conditions?.[name]) this.reveal(s);

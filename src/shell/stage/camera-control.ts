@@ -1,11 +1,11 @@
 /**
  * The camera without a mouse: keys on the focused view (see src/shell/stage/camera-keys.ts)
  * and the toolbar's camera buttons both run a {@link CameraCommand} here — one orbit, pan or
- * zoom step of the scene's camera (src/scene/camera-moves.ts), or a fit — and the live region
+ * zoom step of the scene's camera (src/scene/camera/camera-moves.ts), or a fit — and the live region
  * says what happened. The view becomes focusable (Tab reaches it) and is named after the demo,
  * with the keys in its name and the scene's sentence as its description.
  */
-import { moveCamera } from '../../scene/camera-moves';
+import { moveCamera } from '../../scene/camera/camera-moves';
 import type { SceneView } from '../../scene/view';
 import type { LabCore } from '../lab/lab-types';
 import type { Part } from '../lab/parts';

@@ -4,7 +4,7 @@
  * + / − zoom, 0 or F frames everything (Fit view). They never clash with the handles' nudging
  * (a handle's own button has the focus then) nor with undo / redo (Ctrl / ⌘ + Z / Y).
  */
-import type { CameraStep } from '../../scene/camera-moves';
+import type { CameraStep } from '../../scene/camera/camera-moves';
 
 /** What a key does to the view: one camera step, a fit, or nothing. */
 export type CameraCommand = CameraStep | { readonly kind: 'fit' };

@@ -6,7 +6,7 @@
  */
 import { Vector3 } from 'three';
 import type { Drawable } from '../../scene/drawables';
-import { drawableBounds } from '../../scene/bounds';
+import { drawableBounds } from '../../scene/camera/bounds';
 import type { DragMode } from '../../scene/drag';
 import { SceneView } from '../../scene/view';
 import { DEFAULT_WORLD, type WorldOptions } from '../../scene/world';
