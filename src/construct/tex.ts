@@ -70,16 +70,23 @@ const GREEK: Readonly<Record<string, string>> = {
 
 /**
  * An id as a math symbol: one letter as is, a letter and digits or `_x` as a subscript
- * (P0 → P_{0}, N_2 → N_{2}), primes as primes, anything longer upright (\mathrm{foot}).
- * Ids are plain text (limits.ts), so only letters, digits, `_` and primes reach TeX.
+ * (P0 → P_{0}, N_2 → N_{2}), a Greek letter and a short tag too (θL → θ_{L}), primes as primes,
+ * anything longer upright (\mathrm{foot}). Greek letters always stay in math mode: KaTeX has no
+ * text-mode metrics for them (it warns and guesses), while it has them for Latin, Cyrillic and
+ * CJK text. Ids are plain text (limits.ts), so only letters, digits, `_` and primes reach TeX.
  */
 export function texName(id: string): string {
-  const letter = (c: string) => GREEK[c] ?? (/^[A-Za-z]$/.test(c) ? c : `\\text{${c}}`);
-  const m = /^(\p{L})(?:(\p{N}+)|_(\p{L}|\p{N}+))?(['′]*)$/u.exec(id);
+  const letter = (c: string) => GREEK[c] ?? (/^[A-Za-z0-9]$/.test(c) || isGreek(c) ? c : `\\text{${c}}`);
+  const m = /^(\p{L})(?:(\p{N}+)|_(\p{L}|\p{N}+))?(['′]*)$/u.exec(id) ?? /^(\p{Script=Greek})()([A-Za-z0-9]{1,3})(['′]*)$/u.exec(id);
   if (m) {
-    const sub = m[2] ?? m[3];
+    const sub = m[2] || m[3];
     return `${letter(m[1])}${sub ? `_{${[...sub].map(letter).join('')}}` : ''}${"'".repeat(m[4].length)}`;
   }
   const safe = id.replace(/_/g, '\\_').replace(/′/g, "'");
-  return /^[A-Za-z0-9\\_']+$/.test(safe) ? `\\mathrm{${safe}}` : `\\text{${safe}}`;
+  if (/^[A-Za-z0-9\\_']+$/.test(safe)) return `\\mathrm{${safe}}`;
+  return safe.split(/(\p{Script=Greek})/u).filter((part) => part !== '').map((part) => (isGreek(part) ? letter(part) : `\\text{${part}}`)).join('');
+}
+
+function isGreek(c: string): boolean {
+  return /^\p{Script=Greek}$/u.test(c);
 }

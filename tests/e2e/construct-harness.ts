@@ -54,7 +54,7 @@ export async function expectCrossFollows(t: Target, u: string, v: string, n: str
   const r = await readouts(t);
   const want = cross(r[u] as number[], r[v] as number[]);
   (r[n] as number[]).forEach((x, i) => expect(x).toBeCloseTo(want[i], 9));
-  const line = await t.evaluate((id) => window.vectorLab.formula()!.lines.find((l) => l.symbolic.startsWith(`${id} =`) || l.symbolic.startsWith(`${id.replace(/(\d+)$/, '_{\\text{$1}}')} =`))!, n);
+  const line = await t.evaluate((id) => window.vectorLab.formula()!.lines.find((l) => l.symbolic.startsWith(`${id} =`) || l.symbolic.startsWith(`${id.replace(/(\d+)$/, '_{$1}')} =`))!, n);
   const shown = texNumbers(line.result!);
   expect(shown).toHaveLength(3);
   shown.forEach((x, i) => expect(Math.abs(x - (r[n] as number[])[i])).toBeLessThanOrEqual(5e-4 + 1e-9));
