@@ -7,7 +7,7 @@
  * what a drag frame of that demo costs on this machine at the least.
  */
 import { Vector3 } from 'three';
-import { drawableBounds } from '../../src/scene/bounds';
+import { drawableBounds } from '../../src/scene/camera/bounds';
 import type { Drawable } from '../../src/scene/drawables';
 import { SceneView } from '../../src/scene/view';
 
