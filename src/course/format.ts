@@ -1,6 +1,6 @@
 /**
  * The course file: a title and an ordered list of steps, each a short text (inline TeX between
- * `$`…`$`), a demo in a given state (later: a construction) and optionally a task. Plain JSON,
+ * `$`…`$`), a demo in a given state or a construction, and optionally a task. Plain JSON,
  * versioned by `format` and `version`; parse.ts checks a file from outside and gives this
  * validated, frozen form. Types only: nothing here runs.
  *
@@ -13,6 +13,7 @@
  * ```
  */
 import type { TaskSpec } from '../demos/task-spec';
+import type { ConstructTaskSpec } from '../tasks/api';
 import type { DemoState } from '../demos/state-value';
 
 /** The `format` value of every course file. */
@@ -34,23 +35,29 @@ export interface DemoStepContent {
 }
 
 /**
- * A step that shows a construction (the construction model is being built in src/construct).
- * The parser refuses it for now ("not supported yet"); the type holds its place so that the
- * player and the runtimes already switch on `kind`.
+ * A step that shows a construction in Construct mode: the author's own (`"construction": {…}`,
+ * to explore and build on) or a construction task's start (a step whose task is a construction
+ * task, `{ "kind": "construct", … }` or a built-in one's id, and no demo).
  */
 export interface ConstructionStepContent {
   readonly kind: 'construction';
-  /** The construction as written in the file: opaque until the construction model exists. */
-  readonly construction: unknown;
+  /** The construction's JSON (checked by parseConstruction), as Construct mode reads it. */
+  readonly construction: Readonly<Record<string, unknown>>;
+  /** A saved camera, in the link form "px,py,pz,tx,ty,tz". */
+  readonly camera: string | null;
 }
 
 /** What a step shows. */
 export type StepContent = DemoStepContent | ConstructionStepContent;
 
-/** A step's task: one of the demo's built-in tasks by id, or the author's own spec; validated either way. */
+/**
+ * A step's task, validated: one of the demo's built-in tasks by id, or the author's own spec; or,
+ * on a construction step, a construction task (built in, by id, or the author's spec).
+ */
 export type CourseTask =
   | { readonly kind: 'builtin'; readonly id: string; readonly spec: TaskSpec }
-  | { readonly kind: 'spec'; readonly spec: TaskSpec };
+  | { readonly kind: 'spec'; readonly spec: TaskSpec }
+  | { readonly kind: 'construct'; readonly builtIn: boolean; readonly spec: ConstructTaskSpec };
 
 /** One step of a course, validated. */
 export interface CourseStep {
@@ -58,7 +65,7 @@ export interface CourseStep {
   readonly index: number;
   /** Unique in the course (given, or `step-<n>`): the interaction id the LMS records. */
   readonly id: string;
-  /** A short title (given, or the demo's title). */
+  /** A short title (given, or the demo's title, or "Construction"). */
   readonly title: string;
   /** The text: paragraphs separated by a blank line, inline TeX between `$` and `$` (`\$` is a dollar sign). */
   readonly text: string;

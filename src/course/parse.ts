@@ -14,6 +14,8 @@ import type { DemoState } from '../demos/state-value';
 import type { DemoDefinition } from '../demos/types';
 import { builtInTasks, findBuiltInTask, parseTaskSpec } from '../tasks/api';
 import { COURSE_FORMAT, COURSE_LIMITS, COURSE_VERSION, type Course, type CourseStep, type CourseTask, type StepContent } from './format';
+import { readConstructionStep } from './parse-construction';
+import { CAMERA_PATTERN, checkKeys, FORBIDDEN, isPlainObject, Problems, quote, readId, readText } from './parse-common';
 import { formulas, splitText } from './text';
 
 /** The outcome of {@link parseCourse}: the validated course (deeply frozen), or every problem found. */
@@ -29,63 +31,7 @@ export interface CourseParseOptions {
 
 const COURSE_KEYS = ['format', 'version', 'id', 'title', 'description', 'passingScore', 'steps'];
 const STEP_KEYS = ['id', 'title', 'text', 'demo', 'state', 'camera', 'panel', 'task', 'construction'];
-const FORBIDDEN = new Set(['__proto__', 'constructor', 'prototype']);
-const ID_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._-]*$/;
-/** C0 and C1 control characters, except tab and line breaks: nothing a title needs, and XML 1.0 cannot carry most of them. */
-const CONTROL = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F-\u009F\uFFFE\uFFFF]/;
-/** Line breaks have no place in a title or an id. */
-const LINE_BREAK = /[\r\n\u2028\u2029]/;
-const CAMERA_PATTERN = /^-?\d+(\.\d+)?(,-?\d+(\.\d+)?){5}$/;
 const MAX_ERRORS = 30;
-
-/** Shortens outside text quoted in a message. */
-function quote(text: string, max = 40): string {
-  return `“${text.length > max ? `${text.slice(0, max)}…` : text}”`;
-}
-
-function isPlainObject(v: unknown): v is Record<string, unknown> {
-  if (typeof v !== 'object' || v === null || Array.isArray(v)) return false;
-  const proto = Object.getPrototypeOf(v);
-  return proto === Object.prototype || proto === null;
-}
-
-class Problems {
-  readonly list: string[] = [];
-  add(where: string, message: string): void {
-    this.list.push(where ? `${where}: ${message}` : message);
-  }
-}
-
-/** Unknown and prototype keys of an object, as problems. */
-function checkKeys(obj: Record<string, unknown>, allowed: readonly string[], where: string, p: Problems): void {
-  for (const key of Object.keys(obj)) {
-    if (FORBIDDEN.has(key)) p.add(where, `the key ${quote(key)} is not allowed`);
-    else if (!allowed.includes(key)) p.add(where, `unknown key ${quote(key, 30)} (expected ${allowed.join(', ')})`);
-  }
-}
-
-/** A text field: a string within `max` characters, no control characters (and, for a `line`, no line break). */
-function readText(v: unknown, where: string, max: number, p: Problems, opts: { required: boolean; line: boolean }): string | null {
-  if (v === undefined && !opts.required) return null;
-  if (typeof v !== 'string') {
-    p.add(where, v === undefined ? 'missing (expected a text)' : 'expected a text');
-    return null;
-  }
-  if (v.length > max) p.add(where, `longer than ${max} characters (${v.length})`);
-  else if (CONTROL.test(v)) p.add(where, 'contains a control character');
-  else if (opts.line && LINE_BREAK.test(v)) p.add(where, 'contains a line break');
-  else if (opts.required && !v.trim()) p.add(where, 'is empty');
-  else return v.trim();
-  return null;
-}
-
-function readId(v: unknown, where: string, p: Problems): string | null {
-  if (typeof v !== 'string' || !ID_PATTERN.test(v) || v.length > COURSE_LIMITS.id) {
-    p.add(where, `expected letters, digits, ".", "_" or "-" (at most ${COURSE_LIMITS.id}, starting with a letter or digit), got ${typeof v === 'string' ? quote(v, 20) : typeof v}`);
-    return null;
-  }
-  return v;
-}
 
 /** The text with its formulas checked (split by text.ts, each formula by `checkTex`). */
 function readStepText(v: unknown, where: string, opts: CourseParseOptions, p: Problems): string | null {
@@ -124,13 +70,14 @@ function readTask(v: unknown, def: DemoDefinition<any>, where: string, p: Proble
   return { kind: 'spec', spec: parsed.spec };
 }
 
-function readContent(raw: Record<string, unknown>, where: string, opts: CourseParseOptions, p: Problems): { content: StepContent; def: DemoDefinition<any> } | null {
+/** A demo step's content and its demo (for the task and the default title). */
+function readDemoContent(raw: Record<string, unknown>, where: string, opts: CourseParseOptions, p: Problems): { content: StepContent; def: DemoDefinition<any> } | null {
   if (raw.construction !== undefined) {
-    p.add(`${where}: construction`, 'constructions are not supported yet (a later version of the lab will show them); use a demo');
+    p.add(`${where}: construction`, 'a step shows a demo or a construction, not both');
     return null;
   }
   if (typeof raw.demo !== 'string') {
-    p.add(`${where}: demo`, raw.demo === undefined ? 'missing (expected a demo id, e.g. "dot-product")' : 'expected a demo id (a text)');
+    p.add(`${where}: demo`, 'expected a demo id (a text)');
     return null;
   }
   const def = raw.demo.length <= COURSE_LIMITS.id && !FORBIDDEN.has(raw.demo) ? opts.findDemo(raw.demo) : undefined;
@@ -171,10 +118,23 @@ function readStep(raw: unknown, index: number, opts: CourseParseOptions, ids: Se
   ids.add(id);
   const title = readText(raw.title, `${where}: title`, COURSE_LIMITS.title, p, { required: false, line: true });
   const text = readStepText(raw.text, `${where}: text`, opts, p);
-  const content = readContent(raw, where, opts, p);
-  const task = content && content.content.kind === 'demo' ? readTask(raw.task, content.def, `${where}: task`, p) : null;
-  if (text === null || !content || (raw.task !== undefined && raw.task !== null && !task)) return null;
-  return { index, id, title: title || content.def.title, text, content: content.content, task };
+  if (raw.demo === undefined && raw.construction === undefined && (raw.task === undefined || raw.task === null)) {
+    p.add(where, 'expected a "demo" (a demo id, e.g. "dot-product"), a "construction" (an object), or a construction task as "task" (e.g. "projection-dot-scale")');
+    return null;
+  }
+  let shown: { content: StepContent; task: CourseTask | null; title: string } | null = null;
+  if (raw.demo === undefined) shown = readConstructionStep(raw, where, p);
+  else {
+    const demo = readDemoContent(raw, where, opts, p);
+    if (demo && isPlainObject(raw.task) && raw.task.kind === 'construct') {
+      p.add(`${where}: task`, 'a construction task goes on a step without a demo (its start is the construction shown)');
+    } else if (demo) {
+      const task = readTask(raw.task, demo.def, `${where}: task`, p);
+      if (raw.task === undefined || raw.task === null || task) shown = { content: demo.content, task, title: demo.def.title };
+    }
+  }
+  if (text === null || !shown) return null;
+  return { index, id, title: title || shown.title, text, content: shown.content, task: shown.task };
 }
 
 /** Checks a parsed course file; see the module's doc. */

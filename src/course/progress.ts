@@ -1,7 +1,7 @@
 /**
  * A student's progress through a course: the step they are on, and per step whether they saw
  * it, the checks of its task, its best score and whether the task is over (solved, out of
- * checks, or its solution shown), with the demo's state when they left it. Pure functions that
+ * checks, or its solution shown), with the demo's state (or the construction) when they left it. Pure functions that
  * return new objects; standing() turns it into what an LMS records (score, completion, success).
  */
 import type { DemoState } from '../demos/state-value';
@@ -20,6 +20,8 @@ export interface StepProgress {
   readonly finished: boolean;
   /** The demo's state when the student left the step (to resume there), or null. */
   readonly state: DemoState | null;
+  /** A construction step's construction (its JSON) when the student left it, or null. */
+  readonly construction: object | null;
 }
 
 /** Where a student stands in a course. */
@@ -36,9 +38,11 @@ export interface CheckOutcome {
   /** Solved, out of checks, or the solution shown. */
   readonly finished: boolean;
   readonly state: DemoState | null;
+  /** A construction step's construction as checked, or omitted. */
+  readonly construction?: object | null;
 }
 
-const EMPTY_STEP: StepProgress = { visited: false, checks: 0, passed: false, score: 0, finished: false, state: null };
+const EMPTY_STEP: StepProgress = { visited: false, checks: 0, passed: false, score: 0, finished: false, state: null, construction: null };
 
 /** A course not started: on its first step, nothing visited. */
 export function startProgress(course: Course): CourseProgress {
@@ -58,6 +62,12 @@ export function keepState(progress: CourseProgress, index: number, state: DemoSt
   return { ...progress, steps: progress.steps.map((s, i) => (i === index ? { ...s, state } : s)) };
 }
 
+/** Keeps the construction of step `index` (a construction step, when the student leaves it). */
+export function keepConstruction(progress: CourseProgress, index: number, construction: object | null): CourseProgress {
+  if (!progress.steps[index]) return progress;
+  return { ...progress, steps: progress.steps.map((s, i) => (i === index ? { ...s, construction } : s)) };
+}
+
 /** Records a check of step `index`'s task: one more check, the best score kept, solved and over once they were. */
 export function recordCheck(progress: CourseProgress, index: number, outcome: CheckOutcome): CourseProgress {
   const step = progress.steps[index];
@@ -70,6 +80,7 @@ export function recordCheck(progress: CourseProgress, index: number, outcome: Ch
     score,
     finished: step.finished || outcome.finished || outcome.passed,
     state: outcome.state ?? step.state,
+    construction: outcome.construction ?? step.construction,
   };
   return { ...progress, steps: progress.steps.map((s, i) => (i === index ? next : s)) };
 }

@@ -1,10 +1,11 @@
 /**
  * The progress as a short text an LMS keeps for the student (SCORM's suspend_data, a cmi5 State
  * API document, or localStorage standalone), and back. Within a limit of characters (SCORM 1.2
- * keeps only 4096): the demos' states are dropped first, the step farthest from the current one
- * first, so that the scores and the place always fit. Reading back checks every field: bad or
+ * keeps only 4096): the demos' states and the constructions are dropped first, the step farthest
+ * from the current one first, so that the scores and the place always fit. Reading back checks every field: bad or
  * foreign data (another course, a changed course) gives null, never an exception.
  */
+import { parseConstruction } from '../construct';
 import type { DemoState, StateValue } from '../demos/state-value';
 import type { Course } from './format';
 import type { CourseProgress, StepProgress } from './progress';
@@ -34,26 +35,41 @@ function tuple(s: StepProgress): StepTuple {
 }
 
 /**
- * The progress as text of at most `maxChars` characters: `{"v":1,"f":…,"c":current,"s":[…],"d":{step: state}}`.
- * States that do not fit are left out; if even the scores do not fit (a limit below a few
- * characters per step) the text is empty.
+ * The progress as text of at most `maxChars` characters:
+ * `{"v":1,"f":…,"c":current,"s":[…],"d":{step: state},"k":{step: construction}}`. States and
+ * constructions that do not fit are left out, the nearest steps' kept first; if even the scores
+ * do not fit (a limit below a few characters per step) the text is empty.
  */
 export function encodeProgress(course: Course, progress: CourseProgress, maxChars: number): string {
   const base = { v: VERSION, f: courseFingerprint(course), c: progress.current, s: progress.steps.map(tuple) };
-  const withStates = progress.steps
-    .map((s, i) => ({ i, state: s.state }))
-    .filter((x): x is { i: number; state: DemoState } => x.state !== null)
+  const kept = progress.steps
+    .flatMap((s, i) => [
+      ...(s.state !== null ? [{ i, key: 'd' as const, value: s.state as unknown }] : []),
+      ...(s.construction ? [{ i, key: 'k' as const, value: s.construction as unknown }] : []),
+    ])
     .sort((a, b) => Math.abs(a.i - progress.current) - Math.abs(b.i - progress.current));
-  const states: Record<string, DemoState> = {};
-  let text = JSON.stringify(base);
+  const extra: { d: Record<string, unknown>; k: Record<string, unknown> } = { d: {}, k: {} };
+  const textOf = (): string => {
+    const out: Record<string, unknown> = { ...base };
+    if (Object.keys(extra.d).length) out.d = extra.d;
+    if (Object.keys(extra.k).length) out.k = extra.k;
+    return JSON.stringify(out);
+  };
+  let text = textOf();
   if (text.length > maxChars) return '';
-  for (const { i, state } of withStates) {
-    states[i] = state;
-    const candidate = JSON.stringify({ ...base, d: states });
+  for (const { i, key, value } of kept) {
+    extra[key][i] = value;
+    const candidate = textOf();
     if (candidate.length <= maxChars) text = candidate;
-    else delete states[i];
+    else delete extra[key][i];
   }
   return text;
+}
+
+/** A construction kept in the progress: its JSON when the construction model reads it, else null. */
+function readConstruction(v: unknown): object | null {
+  if (typeof v !== 'object' || v === null || Array.isArray(v)) return null;
+  return parseConstruction(v).kind === 'ok' ? v : null;
 }
 
 function isStateValue(v: unknown): v is StateValue {
@@ -83,11 +99,12 @@ export function decodeProgress(course: Course, text: unknown): CourseProgress | 
     return null;
   }
   if (typeof data !== 'object' || data === null) return null;
-  const d = data as { v?: unknown; f?: unknown; c?: unknown; s?: unknown; d?: unknown };
+  const d = data as { v?: unknown; f?: unknown; c?: unknown; s?: unknown; d?: unknown; k?: unknown };
   if (d.v !== VERSION || d.f !== courseFingerprint(course) || !Array.isArray(d.s) || d.s.length !== course.steps.length) return null;
   const n = course.steps.length;
   if (typeof d.c !== 'number' || !Number.isInteger(d.c) || d.c < 0 || d.c > n) return null;
   const states = typeof d.d === 'object' && d.d !== null && !Array.isArray(d.d) ? (d.d as Record<string, unknown>) : {};
+  const constructions = typeof d.k === 'object' && d.k !== null && !Array.isArray(d.k) ? (d.k as Record<string, unknown>) : {};
   const steps: StepProgress[] = [];
   for (let i = 0; i < n; i++) {
     const t = d.s[i] as unknown;
@@ -97,6 +114,7 @@ export function decodeProgress(course: Course, text: unknown): CourseProgress | 
     steps.push({
       visited: (flags & 1) !== 0, passed: (flags & 2) !== 0, finished: (flags & 4) !== 0, checks, score: milli / 1000,
       state: Object.hasOwn(states, String(i)) ? readState(states[String(i)]) : null,
+      construction: Object.hasOwn(constructions, String(i)) ? readConstruction(constructions[String(i)]) : null,
     });
   }
   return { current: d.c, steps };

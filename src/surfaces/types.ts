@@ -7,6 +7,7 @@
  */
 
 import type { TaskSpec } from '../demos/task-spec';
+import type { ConstructTaskSpec } from '../tasks/api';
 import type { TaskInfoJSON, TaskResultJSON } from '../features/tasks/task-json';
 
 export type { EqualsGoal, ExistsGoal, GoalFeedback, GoalOf, RangeGoal, TaskGoal, TaskSpec } from '../demos/task-spec';
@@ -78,8 +79,10 @@ export interface MountOptions {
    * A task to pose: the id of one of the demo's built-in tasks (e.g. "graze"), a task
    * spec object, or its JSON text. The demo then starts in the task's start state (with `state`
    * over it), shows the prompt and a Check button, and keeps the task's locked inputs fixed.
+   * Without a `demo` (or with a `construction`, the student's), a construction task: a built-in
+   * one's id or a spec of kind "construct", opened in Construct mode.
    */
-  task?: string | TaskSpec;
+  task?: string | TaskSpec | ConstructTaskSpec;
   /**
    * Keep the student's attempt (the state and, with a task, its checks, hints and status) in this
    * browser's localStorage under this key, so a reload resumes it. Letters, digits, ".", "_", "-"

@@ -41,9 +41,52 @@ describe('parseCourse', () => {
     expect(errors(course({}, [step({ id: 'x' }), step({ id: 'x' })]))).toEqual(['step 2 (“x”): id: “x” is used by an earlier step']);
   });
 
-  it('holds the place of constructions, refused for now', () => {
-    expect(errors(course({}, [{ text: 'A construction.', construction: { points: [] } }]))).toEqual([
-      'step 1: construction: constructions are not supported yet (a later version of the lab will show them); use a demo',
+  const crossFigure = { version: 1, dimension: 3, objects: [{ id: 'u', type: 'vector', value: [3, 1, 0] }, { id: 'v', type: 'vector', value: [1, 2, 2] }, { id: 'n', op: 'cross', args: ['u', 'v'] }] };
+
+  it('accepts a construction step: the construction as its JSON, titled "Construction", no task', () => {
+    const r = parseCourseData(course({}, [{ text: 'Drag u.', construction: crossFigure, camera: '4,3,5,0,0,0' }]), opts);
+    expect(r.kind).toBe('ok');
+    if (r.kind !== 'ok') return;
+    const s = r.course.steps[0];
+    expect(s.title).toBe('Construction');
+    expect(s.task).toBeNull();
+    expect(s.content).toEqual({ kind: 'construction', construction: crossFigure, camera: '4,3,5,0,0,0' });
+    expect(Object.isFrozen(s.content)).toBe(true);
+  });
+
+  it('accepts a construction task by a built-in id or as a spec: its start is the construction shown', () => {
+    const own = {
+      kind: 'construct', id: 'my-normal', prompt: 'Build u × v.', start: { version: 1, dimension: 3, objects: crossFigure.objects.slice(0, 2) },
+      reference: [{ id: 'r', op: 'cross', args: ['u', 'v'] }], answer: 'r',
+    };
+    const r = parseCourseData(course({}, [{ text: 'Build it.', task: 'projection-dot-scale' }, { text: 'And this.', task: own, title: 'Normal' }]), opts);
+    expect(r.kind).toBe('ok');
+    if (r.kind !== 'ok') return;
+    const [a, b] = r.course.steps;
+    expect([a.title, a.task?.kind, a.task?.kind === 'construct' && a.task.builtIn, a.task?.spec.id]).toEqual(['Construction task', 'construct', true, 'projection-dot-scale']);
+    expect(a.content.kind === 'construction' && (a.content.construction as { objects: { id: string }[] }).objects.map((o) => o.id)).toEqual(['u', 'v']);
+    expect([b.title, b.task?.kind === 'construct' && b.task.builtIn, b.task?.spec.id]).toEqual(['Normal', false, 'my-normal']);
+  });
+
+  it('names the problem of a construction step: the construction\'s own errors by object, what does not belong, a wrong task', () => {
+    const bad = { version: 1, dimension: 3, objects: [{ id: 'u', type: 'vector', value: [1, 0, 0] }, { id: 'n', op: 'cross', args: ['u', 'w'] }] };
+    expect(errors(course({}, [{ text: 'x', construction: bad }]))[0]).toMatch(/^step 1: construction: .*“w”/);
+    expect(errors(course({}, [{ text: 'x', construction: 'u × v' }]))).toEqual(['step 1: construction: expected a construction (an object with "version", "dimension" and "objects")']);
+    expect(errors(course({}, [{ text: 'x', construction: crossFigure, state: { u: [1, 0, 0] }, panel: false }]))).toEqual([
+      'step 1: state: a construction step has no state (the construction\'s objects hold its values, and its panel lists them)',
+      'step 1: panel: a construction step has no panel (the construction\'s objects hold its values, and its panel lists them)',
+    ]);
+    expect(errors(course({}, [{ text: 'x', demo: 'dot-product', construction: crossFigure }]))).toEqual(['step 1: construction: a step shows a demo or a construction, not both']);
+    expect(errors(course({}, [{ text: 'x', construction: crossFigure, task: 'plane-normal' }]))).toEqual([
+      'step 1: construction: a construction task starts from its own "start": leave out "construction", or put it in the task\'s start',
+    ]);
+    expect(errors(course({}, [{ text: 'x', demo: 'dot-product', task: { kind: 'construct', id: 'x' } }]))).toEqual([
+      'step 1: task: a construction task goes on a step without a demo (its start is the construction shown)',
+    ]);
+    expect(errors(course({}, [{ text: 'x', task: 'perpendicular' }]))[0]).toMatch(/^step 1: task: “perpendicular” is not a construction task of the lab \(its construction tasks: projection-dot-scale, /);
+    expect(errors(course({}, [{ text: 'x', task: { kind: 'construct', id: 'x', prompt: 'p', start: {}, reference: [], answer: 'r' } }]))[0]).toMatch(/^step 1: task: /);
+    expect(errors(course({}, [{ text: 'Nothing to show.' }]))).toEqual([
+      'step 1: expected a "demo" (a demo id, e.g. "dot-product"), a "construction" (an object), or a construction task as "task" (e.g. "projection-dot-scale")',
     ]);
   });
 

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { findDemo } from '../../src/demos/registry';
 import type { Course } from '../../src/course/format';
 import { parseCourseData } from '../../src/course/parse';
-import { goTo, keepState, recordCheck, standing, startProgress } from '../../src/course/progress';
+import { goTo, keepConstruction, keepState, recordCheck, standing, startProgress } from '../../src/course/progress';
 import { courseFingerprint, decodeProgress, encodeProgress } from '../../src/course/suspend';
 
 function makeCourse(steps: number, withTasks = true): Course {
@@ -49,6 +49,24 @@ describe('the progress text (suspend_data)', () => {
     p = keepState(goTo(p, 2), 1, { v: [1, 2, 3], r: 2 });
     const text = encodeProgress(course, p, 4096);
     expect(decodeProgress(course, text)).toEqual(p);
+  });
+
+  it('keeps a construction step\'s construction, reads it back, and drops one the construction model refuses', () => {
+    const r = parseCourseData({
+      format: 'vector-geometry-lab-course', version: 1, id: 'k', title: 'K',
+      steps: [{ text: 'Build it.', task: 'plane-normal' }, { text: 'A demo.', demo: 'ray-sphere' }],
+    }, { findDemo });
+    if (r.kind !== 'ok') throw new Error(r.errors.join('\n'));
+    const course = r.course;
+    const built = { version: 1, dimension: 3, objects: [{ id: 'A', type: 'point', value: [1, 1, 1] }, { id: 'B', type: 'point', value: [1, 0, 1] }, { id: 'C', type: 'point', value: [2, 1, 2] }, { id: 'e1', op: 'vector-between', args: ['A', 'B'] }, { id: 'e2', op: 'vector-between', args: ['A', 'C'] }, { id: 'N', op: 'cross', args: ['e1', 'e2'] }], answer: 'N' };
+    let p = recordCheck(goTo(startProgress(course), 0), 0, { ...ok, state: null, construction: built });
+    p = keepConstruction(goTo(p, 1), 0, built);
+    const text = encodeProgress(course, p, 4096);
+    expect(JSON.parse(text).k).toEqual({ 0: built });
+    expect(decodeProgress(course, text)).toEqual(p);
+    const broken = text.replace('"cross"', '"rm -rf"');
+    expect(decodeProgress(course, broken)?.steps[0].construction).toBeNull();
+    expect(encodeProgress(course, p, JSON.stringify(JSON.parse(text), (k, v) => (k === 'k' ? undefined : v)).length)).not.toContain('"k"');
   });
 
   it('fits SCORM 1.2\'s 4096 characters by leaving out the states farthest from the current step', () => {

@@ -1,12 +1,12 @@
 /**
- * The course player: one step at a time (its text, its demo mounted through lab-port.ts, its
- * task), Previous / Next and the step buttons, each check's result kept, the progress saved to
+ * The course player: one step at a time (its text, its demo or construction mounted through
+ * lab-port.ts, its task), Previous / Next and the step buttons, each check's result kept, the progress saved to
  * the LMS session (connect.ts) after every check and step, and a summary at the end. Leaving the
  * page (pagehide) ends the LMS session.
  */
 import type { Course } from '../format';
 import type { LmsCheck, LmsReport, LmsSession } from '../lms/types';
-import { goTo, keepState, recordCheck, standing, startProgress, type CourseProgress } from '../progress';
+import { goTo, keepConstruction, keepState, recordCheck, standing, startProgress, type CourseProgress } from '../progress';
 import { decodeProgress, encodeProgress } from '../suspend';
 import { el } from './dom';
 import type { TaskResultJSON, VectorLabInstance } from './lab-port';
@@ -49,9 +49,16 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     standing: standing(course, progress, passing),
   });
 
+  /** Keeps what the student left on the step shown: the demo's state, or the construction. */
+  const keepWork = (): void => {
+    if (!lab || progress.current >= n) return;
+    if (course.steps[progress.current].content.kind === 'construction') progress = keepConstruction(progress, progress.current, lab.getConstruction());
+    else progress = keepState(progress, progress.current, lab.getState());
+  };
+
   const leaveStep = (): void => {
     if (!lab) return;
-    if (progress.current < n) progress = keepState(progress, progress.current, lab.getState());
+    keepWork();
     lab.destroy();
     lab = null;
   };
@@ -60,8 +67,10 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     if (r.refused) return;
     const step = course.steps[index];
     const finished = r.passed || r.attemptsLeft === 0 || r.solutionShown;
-    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: r.state });
-    const check: LmsCheck = { stepId: step.id, stepIndex: index, title: step.title, passed: r.passed, score: r.score, response: JSON.stringify(r.state), at: new Date() };
+    const construction = step.content.kind === 'construction' ? lab?.getConstruction() ?? null : null;
+    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: construction ? null : r.state, construction });
+    const response = JSON.stringify(construction ?? r.state);
+    const check: LmsCheck = { stepId: step.id, stepIndex: index, title: step.title, passed: r.passed, score: r.score, response, at: new Date() };
     if (session.judges) session.save(report(), check);
     else session.save(report());
     showTaskLine(line, step, progress.steps[index]);
@@ -80,17 +89,25 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     } else {
       const step = course.steps[progress.current];
       const { figure, result } = showStep(view, step, progress.steps[progress.current]);
+      const saved = progress.steps[progress.current];
       if (step.content.kind === 'demo') {
-        const saved = progress.steps[progress.current].state;
         lab = opts.mount(figure, {
           demo: step.content.demo,
-          state: { ...step.content.state, ...(saved ?? {}) },
+          state: { ...step.content.state, ...(saved.state ?? {}) },
           ...(step.content.camera ? { camera: step.content.camera } : {}),
           ...(step.content.panel ? {} : { panel: 'none' as const }),
           ...(step.task ? { task: step.task.spec } : {}),
         });
-        lab.on('task', onTask(progress.current, result));
+      } else {
+        // A construction task opens its own start; the student's construction, once kept, over it.
+        const construction = (saved.construction ?? (step.task ? undefined : step.content.construction)) as Record<string, unknown> | undefined;
+        lab = opts.mount(figure, {
+          ...(construction ? { construction } : {}),
+          ...(step.content.camera ? { camera: step.content.camera } : {}),
+          ...(step.task ? { task: step.task.spec } : {}),
+        });
       }
+      lab.on('task', onTask(progress.current, result));
     }
     session.save(report());
     view.announce.textContent = progress.current < n ? `Step ${progress.current + 1} of ${n}: ${course.steps[progress.current].title}` : 'Summary';
@@ -110,7 +127,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
   let ended: Promise<string | null> | null = null;
   const finish = (): Promise<string | null> => {
     if (ended) return ended;
-    if (lab && progress.current < n) progress = keepState(progress, progress.current, lab.getState());
+    keepWork();
     ended = session.finish(report());
     return ended;
   };

@@ -89,8 +89,7 @@ export function showStep(view: PlayerView, step: CourseStep, s: StepProgress): {
   const result = el('p', { class: 'vgc-result' });
   showTaskLine(result, step, s);
   const body: HTMLElement[] = [el('h1', { class: 'vgc-step-title', id: 'vgc-step-title', text: step.title }), text];
-  if (step.content.kind === 'demo') body.push(figure, result);
-  else body.push(el('p', { class: 'vgc-unsupported', text: 'This step shows a construction, which this version of the lab cannot show yet.' }));
+  body.push(figure, result);
   view.main.replaceChildren(el('section', { class: 'vgc-step', 'aria-labelledby': 'vgc-step-title', 'data-step-id': step.id }, body));
   return { figure, result };
 }
