@@ -119,7 +119,7 @@ function staticClosure(entry: string): Set<string> {
   return new Set([...seen].map((f) => relative(src, f).split('\\').join('/')));
 }
 
-describe('the ray tracer’s first picture (issue 7: a deep link draws before the intersection code loads)', () => {
+describe('the ray tracer’s first picture (a deep link draws before the intersection code loads)', () => {
   const closure = staticClosure(join(src, 'demos', 'ray-tracer.ts'));
   it('src/demos/ray-tracer.ts loads its scene and camera code statically', () => {
     expect(closure).toContain('demos/lib/tracer-scene.ts');

@@ -1,5 +1,5 @@
 /**
- * Bench section "batch": the batch kernels (intersectRaysSphere / Plane / Polygon, issue 8) over
+ * Bench section "batch": the batch kernels (intersectRaysSphere / Plane / Polygon) over
  * 4096 rays against one shape, next to three.js's per-ray methods (Ray.intersectSphere,
  * intersectPlane, intersectTriangle) over the same rays (unit directions, since three assumes
  * them). Ours writes each ray's t into a Float64Array, with the stable formulas; three writes

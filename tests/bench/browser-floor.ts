@@ -1,5 +1,5 @@
 /**
- * The browser bench's floor (issue 12): what a drag frame costs on this machine in a bare page
+ * The browser bench's floor: what a drag frame costs on this machine in a bare page
  * that does nothing but show numbers — no scene, no math, no lab. Its pointermove handler writes
  * N numbers into N text nodes and K into K number fields (`input.value`), as a panel with a
  * formula, a values table and fields would. Measured exactly like the lab's handler (window

@@ -42,13 +42,13 @@ import { measureTracer } from './browser-tracer';
 import { measureCpu } from './browser-cpu';
 import { buildSite, chromiumPath, launchChromium, ms, q, selectedDemos, serve, throttle, VIEWPORT } from './browser-env';
 
-/** The update budget of issue 3 (ms, main thread, every demo). */
+/** The update budget (ms, main thread, every demo). */
 export const UPDATE_BUDGET_MS = 1;
-/** Issue 12: one drag frame's main-thread work (handler + typesetting + URL writes) at p95, CPU throttled 4×. */
+/** One drag frame's main-thread work (handler + typesetting + URL writes) at p95, CPU throttled 4×. */
 export const FRAME_BUDGET_MS = 8;
 export const THROTTLE_RATE = 4;
 export const FIRST_PAGE_GOAL_BYTES = 200 * 1024;
-/** Issue 7: the JavaScript a deep link loads before it draws its demo (gzipped). */
+/** The JavaScript a deep link loads before it draws its demo (gzipped). */
 export const DEEP_LINK_GOAL_BYTES = 200 * 1024;
 const MOVES = 60;
 const WARMUP_MOVES = 12;
@@ -507,7 +507,7 @@ export const browserSection: BenchSection = {
         console.log(`all demos: baseline p50 ${ms(q(ball, 0.5))} / p95 ${ms(q(ball, 0.95))} ms; this build p50 ${ms(q(all, 0.5))} / p95 ${ms(q(all, 0.95))} ms`);
       }
 
-      // Issue 12: the same drags with the CPU throttled 4× (a mid-range phone).
+      // The same drags with the CPU throttled 4× (a mid-range phone).
       const loadT = fmtLoad();
       const throttled = await pass(THROTTLE_RATE);
       console.log(`\nCPU throttled ${THROTTLE_RATE}× (CDP Emulation.setCPUThrottlingRate), viewport ${VIEWPORT.width} × ${VIEWPORT.height}; load average ${loadT} before, ${fmtLoad()} after:`);
@@ -573,7 +573,7 @@ export const browserSection: BenchSection = {
       const cpu = await measureCpu(browser, server.url, root);
 
       // The ray tracer's image: drag → first picture, → full image (browser-tracer.ts).
-      console.log('\nray tracer (issue 8):');
+      console.log('\nray tracer:');
       const tracer = await measureTracer(page);
 
       // Render on demand: no frame while nothing changes.

@@ -1,5 +1,5 @@
 /**
- * Bench section "tracer" (issue 8), one thread, the default scene at 320 × 240 in bands of 16
+ * Bench section "tracer", one thread, the default scene at 320 × 240 in bands of 16
  * rows (as the pool renders it):
  * - tracer.primaryRaysPerSecond: our renderer (batch kernels) with no shadows and no bounces;
  * - tracer.pixelsPerSecond: with shadow rays and one bounce;

@@ -1,10 +1,10 @@
-// The ray-tracer demo (issue 8) as a declaration: its default scene is the tracer's
+// The ray-tracer demo as a declaration: its default scene is the tracer's
 // DEFAULT_SCENE; the picked pixel's readouts are the pixel function's (tracePixel) for the same
 // scene, for the default pixel and for seeded random states and pixels; the formula shows each
 // step with the tree's own numbers (v = Vz + sx Vx + sy Vy, t = min t_i, N, the shadow rays,
 // R = L − 2 (L • N) N); the picture draws the tree up to the bounce step; the degenerate camera
 // and the acne preset are explained. Before its `load` (the ray tree's code, loaded after a deep
-// link's first frame, issue 7) it gives the first picture without the tree; after it, the full
+// link's first frame) it gives the first picture without the tree; after it, the full
 // result. (The generic properties are in all-demos.test.ts.)
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';

@@ -1,4 +1,4 @@
-// The lab without a mouse (issue 11), in Chromium, with page.keyboard only: a demo picked from
+// The lab without a mouse, in Chromium, with page.keyboard only: a demo picked from
 // the home page, Tab to a handle, nudges to the notes' worked example (points-vectors: Q from
 // (4, 3) to the preset's (3, 2), two Shift-nudges of 1), the result read from the live region and
 // compared with the core, the scene's description equal to the demo's describe() computed here

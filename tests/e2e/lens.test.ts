@@ -1,4 +1,4 @@
-// The precision lens in the browser (issue 9): loaded only when its toggle is first used; its
+// The precision lens in the browser: loaded only when its toggle is first used; its
 // numbers equal src/lens's for the same state (computed here in Node); the farther control, the
 // ±1e15 limit, the ulp map and its clicks, the verdict drawn in the scene; phone and embed sizes.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';

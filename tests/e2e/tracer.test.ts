@@ -1,4 +1,4 @@
-// The ray-tracer demo in Chromium (issue 8), one browser: the demo loads with no console problem;
+// The ray-tracer demo in Chromium, one browser: the demo loads with no console problem;
 // the traced image (rendered by the tracer pool's Web Workers) is not blank and is, byte for
 // byte, what our core renders in Node for the same state; a real pointer drag of a sphere's
 // centre changes it; a click on one of its pixels picks that pixel — its ray tree is drawn and

@@ -1,4 +1,4 @@
-// Every demo ships at least two built-in tasks (issue 10), each a valid spec for its demo, with
+// Every demo ships at least two built-in tasks, each a valid spec for its demo, with
 // ids unique per demo, at least one hint and a solution; the task's start (the defaults) does
 // not already pass, and the solution state passes — checked with checkTask, as a server would.
 import { describe, expect, it } from 'vitest';

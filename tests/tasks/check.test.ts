@@ -1,4 +1,4 @@
-// checkTask (issue 10): the state is validated and merged over the task's start as the lab does,
+// checkTask: the state is validated and merged over the task's start as the lab does,
 // locked inputs keep their start values, the readouts are the demo's own; misuse throws.
 import { describe, expect, it } from 'vitest';
 import raySphere from '../../src/demos/ray-sphere';

@@ -1,4 +1,4 @@
-// Goal evaluation (issue 10): equals with tol / relTol / the default tolerance, min / max,
+// Goal evaluation: equals with tol / relTol / the default tolerance, min / max,
 // "of" (length, x, y, z), tuples component by component, exists, and readouts that do not exist
 // (null, absent, not finite) — each verdict with its message in the goal's own words.
 import { describe, expect, it } from 'vitest';

@@ -1,4 +1,4 @@
-// task=<id or URI-encoded JSON> (issue 10): a built-in id or a JSON spec, never a throw.
+// task=<id or URI-encoded JSON>: a built-in id or a JSON spec, never a throw.
 import { describe, expect, it } from 'vitest';
 import { hashParams } from '../../src/shell/links/hash';
 import { MAX_SPEC_TEXT, parseTaskParam } from '../../src/tasks';

@@ -1,4 +1,4 @@
-// The task session (issue 10): checks count and run out, hints come one at a time, the
+// The task session: checks count and run out, hints come one at a time, the
 // solution can be shown, try again / reset, H5P's scores, and saving / restoring.
 import { describe, expect, it } from 'vitest';
 import {

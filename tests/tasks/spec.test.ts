@@ -1,4 +1,4 @@
-// parseTaskSpec (issue 10): every class of bad spec is refused with a message that names the
+// parseTaskSpec: every class of bad spec is refused with a message that names the
 // place, before the demo runs; a good spec comes back as a clean, frozen copy. Never throws.
 import { describe, expect, it } from 'vitest';
 import raySphere from '../../src/demos/ray-sphere';

@@ -1,4 +1,4 @@
-// The xAPI statement of a check (issue 10): what a host forwards to its LRS.
+// The xAPI statement of a check: what a host forwards to its LRS.
 import { describe, expect, it } from 'vitest';
 import { buildXapiStatement, checkTask, XAPI_EXTENSIONS } from '../../src/tasks';
 

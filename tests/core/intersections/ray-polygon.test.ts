@@ -88,7 +88,7 @@ describe('intersectRayPolygon: every branch', () => {
   });
 });
 
-describe('issue 8: the three defects the exact-arithmetic audit found (minimal cases)', () => {
+describe('the three defects the exact-arithmetic audit found (minimal cases)', () => {
   it('far from the origin, a clear miss is not a hit: the unit triangle 1e12 away, the ray 1.41 outside it', () => {
     const tri: Vec3[] = [[1e12, 0, 0], [1e12 + 1, 0, 0], [1e12, 1, 0]];
     expect(intersectRayPolygon(ray([1000000000001.5, 1.5, 1], [0, 0, -1]), tri)).toMatchObject({ kind: 'miss', reason: 'outside' });
@@ -297,7 +297,7 @@ describe('properties (seeded, 1,000 runs each)', () => {
 /** A random unit vector (uniform on the sphere, from a Gaussian-free rejection of the cube). */
 const unitVector = point(1).filter((v) => norm(v) > 0.1 && norm(v) <= 1).map((v) => scaleV(v, 1 / norm(v)));
 
-describe('issue 8 properties: translation invariance and slivers (seeded, 1,000 runs each)', () => {
+describe('properties: translation invariance and slivers (seeded, 1,000 runs each)', () => {
   it('translating a polygon and a ray far away (1e3 … 1e12) never turns a clear miss into a hit, nor a clear hit into a miss', () => {
     let misses = 0;
     fc.assert(

@@ -1,4 +1,4 @@
-// The address bar during a gesture (src/shell/links/address-bar.ts, issue 12): written when the gesture ends
+// The address bar during a gesture (src/shell/links/address-bar.ts): written when the gesture ends
 // or pauses for GESTURE_PAUSE_MS, never while it moves — with one timer per pause, not one per move.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { AddressBar, GESTURE_PAUSE_MS } from '../../../src/shell/links/address-bar';

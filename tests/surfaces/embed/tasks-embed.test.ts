@@ -1,4 +1,4 @@
-// The pure parts of posing tasks in a page (issue 10), in Node: task= / persist= / lti= in links,
+// The pure parts of posing tasks in a page, in Node: task= / persist= / lti= in links,
 // the persist key and the stored attempt (bad data ignored), the task part of links and embed
 // code, mount options, the vector-lab:check message and the vector-lab:task message (with its
 // xAPI statement), task parameters resolved against a demo, and the frame's content height.
