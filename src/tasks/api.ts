@@ -17,7 +17,8 @@ export { builtInTasks, findBuiltInTask } from './builtins';
 export {
   attemptsLeft, attemptsText, canCheck, checkSession, getMaxScore, getScore, hasMoreHints, resetTaskSession,
   restoreTaskSession, saveTaskSession, showNextHint, showSolution, shownHints, startTaskSession, tryAgain, sessionStartState,
-  type RefusalReason, type SavedTaskSession, type SessionCheck, type TaskSession, type TaskStatus,
+  type AnySession, type RefusalReason, type SavedTaskSession, type SessionCheck, type SessionResult, type SessionSpec, type TaskSession,
+  type TaskStatus,
 } from './session';
 export { buildXapiStatement, XAPI_EXTENSIONS, type XapiOptions, type XapiStatement, type XapiTaskResult } from './xapi';
 export { DEFAULT_TOL, MAX_GOALS, MAX_HINTS, MAX_SPEC_TEXT, NUMBER_LIMIT } from './limits';
@@ -25,5 +26,12 @@ export { registerTaskDemos } from './demo-lookup';
 export { checkConstructionTask, constructTaskSolution, constructTaskStart } from './construct/check';
 export { parseConstructTaskSpec, DEFAULT_TRIALS, MAX_TRIALS, type ParsedConstructTaskSpec } from './construct/spec';
 export { CONSTRUCT_TASKS, builtInConstructTask } from './construct/builtins';
+export { CONSTRUCT_TASK_DEMO, parseConstructTaskParam, type ParsedConstructTaskParam } from './construct/param';
+export {
+  checkConstructSession, constructSessionSolution, restoreConstructSession, startConstructSession, type ConstructTaskSession,
+} from './construct/session';
+export {
+  constructTaskOpening, constructTaskRules, differenceScene, type ConstructTaskRules, type DifferenceScene,
+} from './construct/opening';
 export { seededRandom } from './construct/seeded';
 export type { ConstructCounterexample, ConstructRange, ConstructTaskResult, ConstructTaskSpec } from './construct/task';

@@ -11,6 +11,11 @@
  * `resetTaskSession` starts over completely (H5P's resetTask). Scores follow H5P: `getScore` is
  * the last check's score (0 before any), `getMaxScore` is 1. A session is plain JSON, so it can
  * be saved (persist=) and restored with {@link restoreTaskSession}.
+ *
+ * The machine is the same for both kinds of task: a demo task (its state is a demo's state, the
+ * functions here) and a construction task (its state is a construction: construct/session.ts
+ * starts, checks and shows its solution with the same transitions, {@link recordCheck} and
+ * {@link refusedCheck}).
  */
 import type { MutableState } from '../demos/state';
 import type { TaskSpec } from '../demos/task-spec';
@@ -20,11 +25,27 @@ import { evaluateTask, requireDemo, resolveTask, taskSolutionState, taskStartSta
 /** Where a session stands (see the diagram above). */
 export type TaskStatus = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
 
-/** A task being worked on (plain data; every transition returns a new one). */
-export interface TaskSession {
-  /** The demo's id. */
+/** What the session machine reads of a spec, of either kind. */
+export interface SessionSpec {
+  readonly id: string;
+  readonly prompt: string;
+  readonly hints?: readonly string[];
+  readonly attempts?: number;
+  readonly solution?: unknown;
+}
+
+/** What the session machine reads of a check's result, of either kind. */
+export interface SessionResult {
+  readonly passed: boolean;
+  readonly score: number;
+  readonly attemptsLeft: number | null;
+}
+
+/** A task being worked on (plain data; every transition returns a new one): a demo task's by default. */
+export interface TaskSession<S extends SessionSpec = TaskSpec, R extends SessionResult = TaskResult> {
+  /** The demo's id ("construct" for a construction task). */
   readonly demo: string;
-  readonly spec: TaskSpec;
+  readonly spec: S;
   readonly status: TaskStatus;
   /** Checks made. */
   readonly attempts: number;
@@ -35,16 +56,19 @@ export interface TaskSession {
   /** The last check's score (0 before any check): H5P's getScore(). */
   readonly score: number;
   /** The last check's result, null before the first (and after a restore). */
-  readonly last: TaskResult | null;
+  readonly last: R | null;
 }
+
+/** A session of either kind, for the transitions that do not depend on it. */
+export type AnySession = TaskSession<SessionSpec, SessionResult>;
 
 /** Why a check was refused. */
 export type RefusalReason = 'solved' | 'no-attempts-left' | 'solution-shown';
 
 /** The outcome of {@link checkSession}: the check's result and the new session, or why it was refused (session unchanged). */
-export type SessionCheck =
-  | { readonly kind: 'checked'; readonly session: TaskSession; readonly result: TaskResult }
-  | { readonly kind: 'refused'; readonly session: TaskSession; readonly reason: RefusalReason; readonly message: string };
+export type SessionCheck<T extends AnySession = TaskSession, R extends SessionResult = TaskResult> =
+  | { readonly kind: 'checked'; readonly session: T; readonly result: R }
+  | { readonly kind: 'refused'; readonly session: T; readonly reason: RefusalReason; readonly message: string };
 
 function demoOf(session: TaskSession): DemoDefinition<any> {
   return requireDemo('task session', session.demo);
@@ -60,16 +84,17 @@ export function startTaskSession(spec: TaskSpec | string, demoId: string): TaskS
 }
 
 /** Checks left (null: unlimited). */
-export function attemptsLeft(session: TaskSession): number | null {
+export function attemptsLeft(session: AnySession): number | null {
   return session.spec.attempts === undefined ? null : Math.max(0, session.spec.attempts - session.attempts);
 }
 
 /** Whether Check is available now. */
-export function canCheck(session: TaskSession): boolean {
+export function canCheck(session: AnySession): boolean {
   return session.status === 'open';
 }
 
-function refusal(session: TaskSession): SessionCheck | null {
+/** Why a check is refused now (the session unchanged), or null when it may run. */
+export function refusedCheck<T extends AnySession>(session: T): SessionCheck<T, never> | null {
   switch (session.status) {
     case 'solved':
       return { kind: 'refused', session, reason: 'solved', message: 'Solved already: Try again to start over.' };
@@ -84,26 +109,41 @@ function refusal(session: TaskSession): SessionCheck | null {
 
 /** Check: counts the attempt and evaluates `state` (refused, unchanged, when the session is not open). */
 export function checkSession(session: TaskSession, state: unknown): SessionCheck {
-  const refused = refusal(session);
+  const refused = refusedCheck(session);
   if (refused) return refused;
-  const attempts = session.attempts + 1;
-  const result = evaluateTask(session.spec, demoOf(session), state, { attempt: attempts, hintsShown: session.hintsShown, solutionShown: session.solutionShown });
+  const result = evaluateTask(session.spec, demoOf(session), state, checkOptions(session));
+  return { kind: 'checked', session: recordCheck(session, result), result };
+}
+
+/** The bookkeeping of the next check of `session`: its number, the hints shown, the solution seen. */
+export function checkOptions(session: AnySession): { attempt: number; hintsShown: number; solutionShown: boolean } {
+  return { attempt: session.attempts + 1, hintsShown: session.hintsShown, solutionShown: session.solutionShown };
+}
+
+/** The session after a check that gave `result` (counted: one more attempt, its status and score). */
+export function recordCheck<S extends SessionSpec, R extends SessionResult>(session: TaskSession<S, R>, result: R): TaskSession<S, R> {
   const status: TaskStatus = result.passed ? 'solved' : result.attemptsLeft === 0 ? 'out-of-attempts' : 'open';
-  return { kind: 'checked', session: { ...session, attempts, status, score: result.score, last: result }, result };
+  return { ...session, attempts: session.attempts + 1, status, score: result.score, last: result };
+}
+
+/** The session once the solution is shown: 'revealed' when it was open (checks refused until tryAgain). */
+export function revealSolution<T extends AnySession>(session: T): T {
+  const status: TaskStatus = session.status === 'open' ? 'revealed' : session.status;
+  return { ...session, status, solutionShown: true };
 }
 
 /** The hints shown so far, in order. */
-export function shownHints(session: TaskSession): readonly string[] {
+export function shownHints(session: AnySession): readonly string[] {
   return (session.spec.hints ?? []).slice(0, session.hintsShown);
 }
 
 /** Whether another hint can be shown. */
-export function hasMoreHints(session: TaskSession): boolean {
+export function hasMoreHints(session: AnySession): boolean {
   return session.hintsShown < (session.spec.hints?.length ?? 0);
 }
 
 /** Shows the next hint (the same session when there is none left). */
-export function showNextHint(session: TaskSession): TaskSession {
+export function showNextHint<T extends AnySession>(session: T): T {
   return hasMoreHints(session) ? { ...session, hintsShown: session.hintsShown + 1 } : session;
 }
 
@@ -115,8 +155,7 @@ export function showNextHint(session: TaskSession): TaskSession {
 export function showSolution(session: TaskSession): { session: TaskSession; state: MutableState | null } {
   const state = taskSolutionState(session.spec, demoOf(session));
   if (!state) return { session, state: null };
-  const status: TaskStatus = session.status === 'open' ? 'revealed' : session.status;
-  return { session: { ...session, status, solutionShown: true }, state };
+  return { session: revealSolution(session), state };
 }
 
 /**
@@ -124,13 +163,13 @@ export function showSolution(session: TaskSession): { session: TaskSession; stat
  * {@link sessionStartState}); checks used, hints and `solutionShown` are kept. Out of attempts
  * stays out of attempts.
  */
-export function tryAgain(session: TaskSession): TaskSession {
+export function tryAgain<T extends AnySession>(session: T): T {
   if (session.status === 'out-of-attempts') return session;
   return { ...session, status: attemptsLeft(session) === 0 ? 'out-of-attempts' : 'open' };
 }
 
 /** Starts the same task over: no checks, no hints, nothing shown (H5P's resetTask). */
-export function resetTaskSession(session: TaskSession): TaskSession {
+export function resetTaskSession<T extends AnySession>(session: T): T {
   return { ...session, status: 'open', attempts: 0, hintsShown: 0, solutionShown: false, score: 0, last: null };
 }
 
@@ -140,17 +179,17 @@ export function sessionStartState(session: TaskSession): MutableState {
 }
 
 /** H5P's getScore(): the last check's score, 0 before any check. */
-export function getScore(session: TaskSession): number {
+export function getScore(session: AnySession): number {
   return session.score;
 }
 
 /** H5P's getMaxScore(): 1 (a task is solved or not). */
-export function getMaxScore(_session: TaskSession): number {
+export function getMaxScore(_session: AnySession): number {
   return 1;
 }
 
 /** "2 of 3 checks left" / "unlimited checks", for the panel. */
-export function attemptsText(session: TaskSession): string {
+export function attemptsText(session: AnySession): string {
   const left = attemptsLeft(session);
   if (left === null) return 'unlimited checks';
   return `${left} of ${session.spec.attempts} ${session.spec.attempts === 1 ? 'check' : 'checks'} left`;
@@ -169,7 +208,14 @@ function count(v: unknown, max: number): number | null {
  * throws for bad saved data; throws like {@link startTaskSession} for a bad task or demo.
  */
 export function restoreTaskSession(saved: unknown, spec: TaskSpec | string, demoId: string): TaskSession {
-  const fresh = startTaskSession(spec, demoId);
+  return restoredSession(saved, startTaskSession(spec, demoId));
+}
+
+/**
+ * A saved session's counters, status and score over `fresh` (a new session of the same task),
+ * when they are plausible for it; else `fresh` itself. Never throws.
+ */
+export function restoredSession<T extends AnySession>(saved: unknown, fresh: T): T {
   if (saved === null || typeof saved !== 'object' || Array.isArray(saved)) return fresh;
   const s = saved as Record<string, unknown>;
   if (s.demo !== fresh.demo || s.taskId !== fresh.spec.id) return fresh;
@@ -196,7 +242,7 @@ export interface SavedTaskSession {
 }
 
 /** The session's ids, counters, status and score, for localStorage (persist=); the state is saved by the caller. */
-export function saveTaskSession(session: TaskSession): SavedTaskSession {
+export function saveTaskSession(session: AnySession): SavedTaskSession {
   const { demo, status, attempts, hintsShown, solutionShown, score } = session;
   return { demo, taskId: session.spec.id, status, attempts, hintsShown, solutionShown, score };
 }

@@ -33,7 +33,7 @@ export function resolveConstructTask(fn: string, spec: ConstructTaskSpec | strin
 }
 
 /** A value in words: 2.5, ⟨1, 0, 2⟩, a plane… */
-function valueWords(r: ObjectResult): string {
+export function valueWords(r: ObjectResult): string {
   if (r.kind !== 'ok') return 'undefined';
   if (r.type === 'scalar') return numText(r.value as number);
   if (r.type === 'point' || r.type === 'vector') return vecText(r.value as readonly number[]);
@@ -45,7 +45,8 @@ function readoutValue(r: ObjectResult | undefined): number | readonly number[] |
   return r.type === 'scalar' || r.type === 'point' || r.type === 'vector' ? (r.value as number | readonly number[]) : null;
 }
 
-function givenWords(given: Readonly<Record<string, Value>>): string {
+/** The moving given objects' values in words: "u = ⟨1, 2, 0⟩, v = ⟨0, 1, 3⟩". */
+export function givenWords(given: Readonly<Record<string, Value>>): string {
   return Object.entries(given).map(([id, v]) => `${id} = ${typeof v === 'number' ? numText(v) : vecText(v as readonly number[])}`).join(', ');
 }
 
@@ -69,7 +70,7 @@ interface Verdict {
 const goal = (readout: string, passed: boolean, message: string, value: number | readonly number[] | null = null): GoalResult => ({ readout, passed, value, message });
 
 /** The submission with the locked given objects put back, or why it cannot be checked. */
-function asGiven(task: CompiledConstructTask, c: Construction, problems: string[]): { construction: Construction } | { refusal: string } {
+export function asGiven(task: CompiledConstructTask, c: Construction, problems: string[]): { construction: Construction } | { refusal: string } {
   if (c.dimension !== task.start.dimension) return { refusal: `the construction is ${c.dimension}D, the task ${task.start.dimension}D` };
   let cur = c;
   for (const given of task.start.objects) {

@@ -1,0 +1,67 @@
+/**
+ * A construction task from outside: `task=<id or URI-encoded JSON>` in a link with no demo,
+ * `<vector-lab task='…'>` without `demo`, `mount(el, { task })` — the id of a built-in
+ * construction task, a spec as JSON text, or a spec object. Checked before anything runs;
+ * never throws.
+ */
+import { MAX_ERRORS } from '../limits';
+import { builtInConstructTask, CONSTRUCT_TASKS } from './builtins';
+import { parseConstructTaskSpec } from './spec';
+import type { ConstructTaskSpec } from './task';
+
+/** The demo id a construction task reports (`result.demo`), and the lab shows it under. */
+export const CONSTRUCT_TASK_DEMO = 'construct';
+
+/**
+ * The longest construction task given as text: larger than a demo task's limit, since its start
+ * and reference are constructions (up to 500 objects each).
+ */
+export const MAX_CONSTRUCT_SPEC_TEXT = 200_000;
+
+/** The outcome of {@link parseConstructTaskParam}: the spec (validated, frozen) and whether it named a built-in task, or the problems. */
+export type ParsedConstructTaskParam =
+  | { readonly kind: 'ok'; readonly spec: ConstructTaskSpec; readonly builtIn: boolean }
+  | { readonly kind: 'invalid'; readonly errors: readonly string[] };
+
+const invalid = (message: string): ParsedConstructTaskParam => ({ kind: 'invalid', errors: [message] });
+
+/** The first {@link MAX_ERRORS} problems, and how many more there are. */
+function capped(errors: readonly string[]): string[] {
+  if (errors.length <= MAX_ERRORS) return [...errors];
+  return [...errors.slice(0, MAX_ERRORS), `and ${errors.length - MAX_ERRORS} more problems`];
+}
+
+function fromObject(json: unknown): ParsedConstructTaskParam {
+  const p = parseConstructTaskSpec(json);
+  return p.kind === 'ok' ? { kind: 'ok', spec: p.spec, builtIn: false } : { kind: 'invalid', errors: capped(p.errors) };
+}
+
+/**
+ * Reads a construction task: text starting with `{` (or `%7B`, still URI-encoded) is a JSON
+ * spec, other text the id of a built-in construction task; an object is a spec.
+ */
+export function parseConstructTaskParam(input: unknown): ParsedConstructTaskParam {
+  if (input !== null && typeof input === 'object' && !Array.isArray(input)) return fromObject(input);
+  if (typeof input !== 'string') return invalid('expected a construction task’s id, a JSON spec or a spec object');
+  let t = input.trim();
+  if (t.length > MAX_CONSTRUCT_SPEC_TEXT) return invalid(`too long (${t.length} characters, at most ${MAX_CONSTRUCT_SPEC_TEXT})`);
+  if (/^%7b/i.test(t)) {
+    try {
+      t = decodeURIComponent(t);
+    } catch {
+      return invalid('not correctly URI-encoded');
+    }
+  }
+  if (t.startsWith('{')) {
+    let json: unknown;
+    try {
+      json = JSON.parse(t);
+    } catch (e) {
+      return invalid(`not valid JSON (${e instanceof Error ? e.message.slice(0, 80) : 'syntax error'})`);
+    }
+    return fromObject(json);
+  }
+  const spec = t ? builtInConstructTask(t) : undefined;
+  if (spec) return { kind: 'ok', spec, builtIn: true };
+  return invalid(`“${t.slice(0, 40)}” is not a construction task (the built-in ones: ${CONSTRUCT_TASKS.map((x) => x.id).join(', ')}; or give a JSON spec)`);
+}
