@@ -5,8 +5,9 @@
  * element its old content back. The caller says which demos there are (a {@link Catalogue}):
  * mount and the element pass the whole registry, embed.html only the linked demo at first.
  *
- * Options from outside are checked one by one: an unknown key, a wrong type, broken JSON, NaN, a
- * huge number or an unknown demo never throws — the demo opens in its default state (or the demo
+ * A `task` with no `demo` (or with a `construction`) is a construction task: it opens in
+ * Construct mode (lab-tasks.ts). Options from outside are checked one by one: an unknown key, a
+ * wrong type, broken JSON, NaN, a huge number or an unknown demo never throws — the demo opens in its default state (or the demo
  * list, for an unknown id) with a notice saying, as text, what was ignored.
  */
 import type { ChangeDetail, MountOptions, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance } from './types';
@@ -171,7 +172,10 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
   if (extras.complete) lab.parts.track(lab.catalogue.complete(extras.complete, () => !lab.isDisposed));
   lab.view.setWorld(n.world);
   const notice = notes.join(' ') || undefined;
-  if (n.construction !== undefined) {
+  if (n.task !== undefined && (n.construction !== undefined || !n.demo)) {
+    // A task without a demo is a construction task (its construction, when given, the student's).
+    lab.tasks.openConstruct(n.task, { construction: n.construction, persist: n.persist, camera: n.camera, notice });
+  } else if (n.construction !== undefined) {
     const given = n.construction;
     withConstruct(construct, lab, (m) => void m.openConstruction(lab, given, { camera: n.camera, notice, home: true }));
   } else if (n.demo && (n.task !== undefined || n.persist)) {

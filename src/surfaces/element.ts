@@ -12,7 +12,8 @@
  * `construction-src="figure.json"` (read with fetch, as text) opens a construction of the
  * reader's own instead of a demo; a bad one is a notice naming the object, as text.
  *
- * Tasks: `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task,
+ * Tasks: `task="graze"` (a built-in id) or `task='{…}'` (a JSON spec) poses a task (without
+ * `demo`, a construction task: `task="projection-dot-scale"`, in Construct mode),
  * `persist="key"` keeps the attempt across reloads; a new task / persist / demo starts the task
  * afresh, a new state is applied within it (locked inputs stay). After each check the element
  * fires a `task` event (detail: the result), and it has check(), getScore(), getMaxScore(),
@@ -154,7 +155,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         const v = this.getAttribute(key);
         if (v !== null) options[key] = v;
       }
-      if (options.demo === '' && !this.#constructing()) problems.push('an empty demo attribute (expected demo="<id>")');
+      if (options.demo === '' && !this.#constructing() && options.task === undefined) problems.push('an empty demo attribute (expected demo="<id>")');
       return { options, notes: problems.length ? [`Ignored ${problems.join(', ')}.`] : [] };
     }
 
@@ -232,6 +233,7 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
         } else if (demo && taskChanged && (options.task !== undefined || persist)) {
           if (!lab.tasks.open(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) })) lab.show(demo, { notice });
         } else if (demo) lab.show(demo, { state, camera, notice });
+        else if (options.task !== undefined) lab.tasks.openConstruct(options.task, { persist: this.#persistKey(persist), camera, notice });
         else lab.home({ notice });
       }
     }

@@ -6,7 +6,6 @@
  * states some of them are shown in, and where the task machinery comes from.
  */
 import { DEMOS_WITH_CONSTRUCTIONS } from '../construct/from-demo/ids';
-import { CONSTRUCT_DEMO_ID } from '../features/construct/ui/names';
 import type { DemoDefinition, DemoState } from '../demos/types';
 import type { CompanionLoader, LabFeatures } from '../shell/lab/lab-types';
 import type { TaskSource } from '../shell/lab/lab-tasks';
@@ -31,14 +30,13 @@ export const COMPANION_CONDITIONS: Readonly<Record<string, (state: DemoState, de
   lens: (state) => state.lens === true,
   // "Edit as construction" is offered on the demos the construction model can express.
   'construct-entry': (_state, demo) => DEMOS_WITH_CONSTRUCTIONS.includes(demo.id),
-  // A construction has no built-in tasks to pick from: the lab page's Tasks section stays away in Construct mode.
-  task: (_state, demo) => demo.id !== CONSTRUCT_DEMO_ID,
 };
 
 /**
  * The features of a lab whose task machinery comes from `tasks` and Construct mode from
- * `construct` (lazy on the pages, at once in the library), with `more` (the lab page's Tasks section and "Edit as construction", Share & export).
+ * `construct` (lazy on the pages, at once in the library) — which also opens construction
+ * tasks — with `more` (the lab page's Tasks section and "Edit as construction", Share & export).
  */
 export function labFeatures(tasks: TaskSource, construct: ConstructSource, more: Partial<LabFeatures> = {}): LabFeatures {
-  return { companions: COMPANIONS, conditions: COMPANION_CONDITIONS, tasks, construct: constructOpener(construct), ...more };
+  return { companions: COMPANIONS, conditions: COMPANION_CONDITIONS, tasks, construct: constructOpener(construct), constructTasks: construct, ...more };
 }

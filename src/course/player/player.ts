@@ -60,7 +60,8 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     if (r.refused) return;
     const step = course.steps[index];
     const finished = r.passed || r.attemptsLeft === 0 || r.solutionShown;
-    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: r.state });
+    // A course's steps are demo tasks: the state checked is the demo's (a construction task's would have positions).
+    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: 'positions' in r ? null : r.state });
     const check: LmsCheck = { stepId: step.id, stepIndex: index, title: step.title, passed: r.passed, score: r.score, response: JSON.stringify(r.state), at: new Date() };
     if (session.judges) session.save(report(), check);
     else session.save(report());

@@ -3,7 +3,7 @@
  * `vector-lab:task` message) and where the task stands (`getTask()`). Part of the library's
  * public types (src/surfaces/types.ts re-exports them).
  */
-import type { GoalResult, TaskResult } from '../../tasks/index';
+import type { ConstructTaskResult, GoalResult, TaskResult } from '../../tasks/index';
 
 /** Where a task stands: open (being worked on), solved, out of checks, or its solution shown. */
 export type TaskStatusJSON = 'open' | 'solved' | 'out-of-attempts' | 'revealed';
@@ -17,13 +17,28 @@ export type TaskGoalResultJSON = GoalResult;
  * score (0 or 1) and maxScore (1), attempts and attemptsLeft, hintsShown, solutionShown, one
  * verdict per goal, a message, the state checked and what of it was ignored.
  */
-export interface TaskResultJSON extends TaskResult {
+export type TaskResultJSON = DemoTaskResultJSON | ConstructTaskResultJSON;
+
+/** Why a check was refused, counting nothing (see {@link DemoTaskResultJSON.refused}). */
+export type RefusedJSON = 'solved' | 'no-attempts-left' | 'solution-shown';
+
+/** A demo task's check: the state checked is the demo's. */
+export interface DemoTaskResultJSON extends TaskResult {
   /**
    * Only when the check was refused and nothing was counted (solved already, no checks left,
    * the solution shown): `passed` and `score` are then the task's standing (its last check), and
    * the other fields describe that last check (or, before any, the current state).
    */
-  readonly refused?: 'solved' | 'no-attempts-left' | 'solution-shown';
+  readonly refused?: RefusedJSON;
+}
+
+/**
+ * A construction task's check (`demo: 'construct'`): what `checkConstructionTask(spec,
+ * construction)` of lib/tasks.js returns — the construction checked as `state`, the positions
+ * compared, and the counterexample where the answer differs from the reference.
+ */
+export interface ConstructTaskResultJSON extends ConstructTaskResult {
+  readonly refused?: RefusedJSON;
 }
 
 /** The task being worked on (`getTask()`). */

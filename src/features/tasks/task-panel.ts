@@ -1,6 +1,8 @@
 /**
  * The task bar above the figure: the prompt, Check, hints one at a time, Show
- * solution, Try again, the checks left, and the feedback of the last check in words. A view
+ * solution, Try again, the checks left, and the feedback of the last check in words — and for
+ * a construction task, the object marked as the answer and the counterexample of a failed check
+ * (Show where it differs, Back to my construction). A view
  * only: src/features/tasks/task-control.ts owns the task session and calls {@link TaskPanel.show} with
  * what to show; the buttons call back. Everything is real buttons; the feedback and the hints
  * are polite live regions; after a button that disappears or becomes disabled, focus moves to
@@ -17,6 +19,18 @@ export interface TaskFeedback {
   readonly title: string;
   /** One line per goal that matters ("Δ = 1.3: the ray still cuts the sphere twice"), and what of the state was ignored. */
   readonly lines: readonly string[];
+}
+
+/** A kind's own part of the bar: a construction task's answer to mark and the counterexample of its last check. */
+export interface TaskExtras {
+  /** The answer: the objects that can be marked, the one marked ('' for none), and what the answer must be. */
+  readonly answer?: {
+    readonly options: readonly { readonly value: string; readonly text: string }[];
+    readonly value: string;
+    readonly disabled: boolean;
+  };
+  /** The last check's counterexample: offered (`showing` null), or shown in the figure (where, and the two values). */
+  readonly difference?: { readonly showing: { readonly where: string; readonly values: string } | null } | null;
 }
 
 /** What the bar shows. */
@@ -37,6 +51,8 @@ export interface TaskView {
   readonly feedback: TaskFeedback | null;
   /** The figure changed since the check the feedback is about. */
   readonly stale: boolean;
+  /** The kind's own controls (null: none). */
+  readonly extras?: TaskExtras | null;
 }
 
 /** What the bar's buttons do (the task control's actions). */
@@ -45,9 +61,15 @@ export interface TaskPanelCallbacks {
   hint(): void;
   solution(): void;
   tryAgain(): void;
+  /** The object marked as the answer ('' for none). */
+  answer(id: string): void;
+  /** Show where it differs (the counterexample in the figure). */
+  difference(): void;
+  /** Back to the student's own figure. */
+  back(): void;
 }
 
-type Action = keyof TaskPanelCallbacks;
+type Action = 'check' | 'hint' | 'solution' | 'tryAgain' | 'difference' | 'back';
 
 /** "P0", "P0 and r", "P0, C and r". */
 export function listText(names: readonly string[]): string {
@@ -70,6 +92,12 @@ export class TaskPanel {
   private readonly hints: HTMLOListElement;
   private readonly errorEl: HTMLElement;
   private readonly body: HTMLElement;
+  private readonly answerRow: HTMLElement;
+  private readonly answerSelect: HTMLSelectElement;
+  /** The answer's options as they were last rendered (JSON). */
+  private answerOptions = '';
+  private readonly differenceBox: HTMLElement;
+  private readonly differenceText: HTMLElement;
   private lastFeedback: TaskFeedback | null = null;
   private shownHints = 0;
 
@@ -86,17 +114,27 @@ export class TaskPanel {
       hint: button('hint', 'Hint'),
       solution: button('solution', 'Show solution'),
       tryAgain: button('tryAgain', 'Try again'),
+      difference: button('difference', 'Show where it differs'),
+      back: button('back', 'Back to my construction', true),
     };
     this.buttons.check.setAttribute('aria-describedby', promptId);
     this.meta = el('p', { class: 'vgl-task-meta' });
-    const actions = el('div', { class: 'vgl-task-actions' }, [this.buttons.check, this.buttons.hint, this.buttons.solution, this.buttons.tryAgain]);
+    const answerId = uid('vgl-task-answer');
+    this.answerSelect = el('select', { id: answerId, class: 'vgl-task-answer', 'data-task': 'answer' });
+    this.answerSelect.addEventListener('change', () => this.cb.answer(this.answerSelect.value));
+    this.answerRow = el('span', { class: 'vgl-task-answer-row', hidden: true }, [el('label', { for: answerId, text: 'Your answer' }), this.answerSelect]);
+    const b = this.buttons;
+    const actions = el('div', { class: 'vgl-task-actions' }, [this.answerRow, b.check, b.hint, b.solution, b.tryAgain, b.difference, b.back]);
+    // What the figure shows while a counterexample is in it (said by the lab's live region when it is shown).
+    this.differenceText = el('div', { class: 'vgl-task-difference-text' });
+    this.differenceBox = el('div', { class: 'vgl-task-difference', role: 'group', 'aria-label': 'Where it differs', hidden: true }, [this.differenceText]);
     // Live regions stay in the page (empty when there is nothing to say): a region that appears
     // together with its text is not always read out.
     this.feedback = el('div', { class: 'vgl-task-feedback', role: 'status', 'aria-live': 'polite', tabindex: '-1' });
     this.hints = el('ol', { class: 'vgl-task-hints', 'aria-label': 'Hints', 'aria-live': 'polite' });
     this.body = el('div', { class: 'vgl-task-body' }, [
       el('div', { class: 'vgl-task-head' }, [el('p', { class: 'vgl-task-kicker', text: 'Task' }), el('div', { class: 'vgl-task-text' }, [this.prompt, this.meta])]),
-      actions, this.feedback, this.hints,
+      actions, this.feedback, this.differenceBox, this.hints,
     ]);
     this.errorEl = el('p', { class: 'vgl-task-error', role: 'alert', hidden: true });
     this.element = el('section', { class: 'vgl-task', role: 'group', 'aria-label': 'Task', hidden: true }, [this.body, this.errorEl]);
@@ -127,6 +165,29 @@ export class TaskPanel {
     this.renderHints(view.hints);
     this.renderFeedback(view.feedback);
     this.feedback.classList.toggle('vgl-task-stale', view.stale);
+    this.renderExtras(view.extras ?? null);
+  }
+
+  private renderExtras(x: TaskExtras | null): void {
+    const a = x?.answer;
+    this.answerRow.hidden = !a;
+    if (a) {
+      const key = JSON.stringify(a.options);
+      if (key !== this.answerOptions) {
+        this.answerOptions = key;
+        this.answerSelect.replaceChildren(...a.options.map((o) => el('option', { value: o.value, text: o.text })));
+      }
+      if (this.answerSelect.value !== a.value) this.answerSelect.value = a.value;
+      this.answerSelect.disabled = a.disabled;
+    }
+    const d = x?.difference;
+    this.differenceBox.hidden = !d?.showing;
+    this.buttons.difference.hidden = !d || !!d.showing;
+    this.buttons.back.hidden = !d?.showing;
+    const text = d?.showing ? [d.showing.where, d.showing.values] : [];
+    if ([...this.differenceText.children].map((e) => e.textContent).join('\n') !== text.join('\n')) {
+      this.differenceText.replaceChildren(...text.map((t) => el('p', { text: t })));
+    }
   }
 
   /** The task could not be opened: say why, in the bar (a polite alert), with nothing to press. */
@@ -184,6 +245,8 @@ export class TaskPanel {
     if (action === 'hint') next = this.hints.lastElementChild as HTMLElement | null;
     else if (action === 'tryAgain') next = this.buttons.check.disabled ? null : this.buttons.check;
     else if (action === 'solution' && !this.buttons.tryAgain.hidden) next = this.buttons.tryAgain;
+    else if (action === 'difference') next = this.buttons.back.hidden ? null : this.buttons.back;
+    else if (action === 'back') next = this.buttons.difference.hidden ? null : this.buttons.difference;
     if (!next && this.lastFeedback) next = this.feedback;
     next?.focus();
   }

@@ -2,13 +2,20 @@
  * The lab page's "Tasks" section, a companion panel (panel-section.ts) loaded the
  * first time a demo is shown: pick one of the demo's built-in tasks, or paste a task spec (JSON)
  * to try it — its prompt, Check button and feedback then appear above the figure, the link in
- * the address bar carries `task=`, and "Copy embed code" puts the task into the embed.
+ * the address bar carries `task=`, and "Copy embed code" puts the task into the embed. In
+ * Construct mode it offers the construction tasks (a task opens its own given objects).
  */
 import type { DemoDefinition } from '../../demos/types';
 import { el, uid } from '../../shell/dom/dom';
 import type { LabCore, PanelFactory } from '../../shell/lab/lab-types';
 import type { Snapshot } from '../../shell/lab/snapshot';
 import type { PanelSection } from '../../shell/panel/panel-section';
+import { CONSTRUCT_TASKS } from '../../tasks/construct/builtins';
+import { CONSTRUCT_TASK_DEMO } from '../../tasks/construct/task';
+
+const DEMO_INTRO = 'Try one of this demo’s tasks: its prompt and a Check button appear above the figure.';
+const CONSTRUCT_INTRO = 'Try a construction task: it opens its given objects, and its prompt and a Check button appear above the figure.';
+const DEMO_HELP = ['Goals compare the readouts of the Values: ', '. Share & export → Copy embed code then gives the iframe with this task.'];
 
 /** The longest prompt shown in the list (the whole prompt appears above the figure). */
 const OPTION_TEXT = 90;
@@ -26,6 +33,8 @@ class TaskPicker implements PanelSection {
   private readonly custom: HTMLTextAreaElement;
   private readonly customError: HTMLElement;
   private readonly readoutList: HTMLElement;
+  private readonly intro: HTMLElement;
+  private readonly help: HTMLElement;
   private readoutKey = '';
   private shownParam: string | null = null;
 
@@ -51,18 +60,20 @@ class TaskPicker implements PanelSection {
     const startCustom = el('button', { type: 'button', class: 'vgl-button', 'data-action': 'start-custom-task', text: 'Start this task' });
     startCustom.addEventListener('click', () => this.openCustom());
     this.readoutList = el('span', { class: 'vgl-task-readouts' });
+    this.help = el('p', { class: 'vgl-muted vgl-task-hint-text' }, [DEMO_HELP[0], this.readoutList, DEMO_HELP[1]]);
     const custom = el('details', { class: 'vgl-task-custom' }, [
       el('summary', { text: 'Write your own task (JSON)' }),
       el('label', { for: customId, class: 'vgl-task-custom-label', text: 'Task spec' }),
       this.custom,
       this.customError,
       el('div', { class: 'vgl-buttons' }, [startCustom]),
-      el('p', { class: 'vgl-muted vgl-task-hint-text' }, ['Goals compare the readouts of the Values: ', this.readoutList, '. Share & export → Copy embed code then gives the iframe with this task.']),
+      this.help,
     ]);
+    this.intro = el('label', { for: selectId, class: 'vgl-task-picker-intro', text: DEMO_INTRO });
 
     this.element = el('section', { class: 'vgl-section vgl-task-picker', role: 'group', 'aria-label': 'Tasks' }, [
       el('h2', { text: 'Tasks' }),
-      el('label', { for: selectId, class: 'vgl-task-picker-intro', text: 'Try one of this demo’s tasks: its prompt and a Check button appear above the figure.' }),
+      this.intro,
       el('div', { class: 'vgl-task-picker-row' }, [this.select, this.start]),
       this.current,
       custom,
@@ -71,8 +82,12 @@ class TaskPicker implements PanelSection {
 
   open(s: Snapshot): void {
     const demo = s.demo;
+    const constructing = demo.id === CONSTRUCT_TASK_DEMO;
     // The built-in tasks as declared (their id and prompt): validating them needs the demo's complete result, maybe not loaded yet (types.ts `load`).
-    const tasks = demo.tasks ?? [];
+    const tasks = constructing ? CONSTRUCT_TASKS : demo.tasks ?? [];
+    this.intro.textContent = constructing ? CONSTRUCT_INTRO : DEMO_INTRO;
+    if (constructing) this.help.textContent = 'A construction task is JSON with "kind": "construct": its start, the reference, the tools (see the README’s “Ask your students”).';
+    else this.help.replaceChildren(DEMO_HELP[0], this.readoutList, DEMO_HELP[1]);
     this.select.replaceChildren(
       el('option', { value: '', text: tasks.length ? 'Choose a task…' : 'This demo has no tasks' }),
       ...tasks.map((t) => el('option', { value: t.id, text: `${t.id}: ${clipText(t.prompt, OPTION_TEXT)}` })),

@@ -10,12 +10,19 @@
  * in (the latest request wins: a task asked for while another was loading replaces it, a stop
  * drops it), it keeps the task-result listeners (a page subscribes before any task exists), and
  * it puts the task bar above the figure.
+ *
+ * A construction task (no demo: `#task=<id>` alone, `#construct=…&task=…`, `mount(el, { task })`)
+ * opens in Construct mode: the seam loads the task machinery and Construct mode, and hands the
+ * task to Construct mode's opener (LabFeatures.constructTasks), which opens its construction and
+ * begins it in the machine.
  */
 import type { DemoDefinition } from '../../demos/types';
 import { isDemoCodeLoaded, loadDemoCode } from '../../demos/load';
 import type { ModuleSource } from './module-source';
 import type { Part, Parts } from './parts';
 import type { MutableState } from '../state/state';
+import type { CameraView } from '../links/parse-link';
+import { CONSTRUCT_TASK_DEMO } from '../../tasks/construct/task';
 
 /** How a task opens: the state the demo is shown in, and what the notice says. */
 export interface TaskOpening {
@@ -53,6 +60,26 @@ export interface TaskModule {
 /** Where a lab gets the task module: lazily on the pages, at once in the library. */
 export type TaskSource = ModuleSource<TaskModule>;
 
+/** How a construction task opens: the student's construction to begin with (a link's code or JSON), the kept attempt's key, the view. */
+export interface ConstructTaskOptions {
+  readonly construction?: unknown;
+  readonly persist?: string;
+  readonly notice?: string;
+  readonly camera?: CameraView;
+  readonly push?: boolean;
+}
+
+/** Construct mode's part in opening a construction task: it reads the task, shows its construction and begins it in `machine`. */
+export interface ConstructTaskModule {
+  openConstructTask(lab: TaskHost, machine: TaskMachine, task: unknown, opts: ConstructTaskOptions): void;
+}
+
+/** Where the seam gets Construct mode's opener, and the task machinery (LabFeatures' two fields). */
+export interface TaskSources {
+  readonly tasks: TaskSource;
+  readonly constructTasks?: ModuleSource<ConstructTaskModule>;
+}
+
 /** What the task machine and the seam need of the lab. */
 export interface TaskHost {
   readonly parts: Parts;
@@ -70,6 +97,8 @@ export interface TaskHost {
   };
   /** The task is part of the lab page's address. */
   readonly address: { write(mode: 'push' | 'replace'): void };
+  /** The home page, with a notice (a construction task in a lab without Construct mode). */
+  home(opts: { notice?: string }): void;
 }
 
 /** A task check's result, as the machine reports it (the feature's JSON; the seam only passes it on). */
@@ -83,8 +112,12 @@ export class LabTasks {
   private loading: Promise<TaskMachine> | null = null;
   private readonly listeners = new Set<(r: TaskReport) => void>();
 
+  private readonly source: TaskSource;
+
   /** `placeBar` puts a task bar in the page (above the figure). */
-  constructor(private readonly lab: TaskHost, private readonly source: TaskSource, private readonly placeBar: (bar: HTMLElement) => void) {}
+  constructor(private readonly lab: TaskHost, private readonly sources: TaskSources, private readonly placeBar: (bar: HTMLElement) => void) {
+    this.source = sources.tasks;
+  }
 
   /** The machine, once it has loaded (there is a task only then). */
   get machine(): TaskMachine | undefined {
@@ -150,10 +183,48 @@ export class LabTasks {
       this.lab.address.write('replace');
       return [];
     }
+    // In Construct mode the tasks are construction tasks: they start from their own construction (their problems show in the bar).
+    if (demo.id === CONSTRUCT_TASK_DEMO) {
+      this.openConstruct(task, { push: true });
+      return [];
+    }
     const problems = isDemoCodeLoaded(demo) ? this.machine?.problems(task, demo) ?? [] : [];
     if (problems.length) return problems;
     this.open(demo.id, task, { push: true });
     return [];
+  }
+
+  /**
+   * Opens a construction task (a built-in id, a spec's JSON text or a spec object) in Construct
+   * mode once it and the task machinery are in; at once when they are. The home page with a
+   * notice when the lab has no Construct mode.
+   */
+  openConstruct(task: unknown, opts: ConstructTaskOptions = {}): void {
+    const source = this.sources.constructTasks;
+    if (!source) {
+      this.lab.home({ notice: 'This lab has no Construct mode: the construction task cannot be opened here.' });
+      return;
+    }
+    this.stop();
+    const ticket = ++this.ticket;
+    const go = (m: TaskMachine, mod: ConstructTaskModule) => {
+      if (ticket !== this.ticket) return;
+      m.stop();
+      mod.openConstructTask(this.lab, m, task, opts);
+      this.lab.address.write(opts.push ? 'push' : 'replace');
+    };
+    const ready = this.machineNow();
+    const mod = source.module();
+    if (ready && mod) {
+      go(ready, mod);
+      return;
+    }
+    this.opening = Promise.all([this.load(), source.load()]).then(([m, loaded]) => go(m, loaded), (e: unknown) => {
+      if (ticket !== this.ticket) return;
+      console.error('Vector Geometry Lab: the construction task could not be loaded', e);
+      this.lab.home({ notice: 'The construction task could not be loaded (a network problem?). Reload the page to try again.' });
+    });
+    this.lab.parts.track(this.opening);
   }
 
   /** Resolves when the task last asked for is open. */

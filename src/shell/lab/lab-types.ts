@@ -13,7 +13,8 @@ import type { PanelSection } from '../panel/panel-section';
 import type { LabView } from '../stage/lab-view';
 import type { Stage } from '../stage/stage';
 import type { ActionName, ActionTable } from './actions';
-import type { LabTasks, TaskSource } from './lab-tasks';
+import type { ConstructTaskModule, LabTasks, TaskSource } from './lab-tasks';
+import type { ModuleSource } from './module-source';
 import type { Parts } from './parts';
 import type { DemoSession } from '../state/session';
 import type { Snapshot } from './snapshot';
@@ -38,6 +39,8 @@ export interface LabFeatures {
   readonly everyDemo?: readonly string[];
   /** Where the task machinery comes from. */
   readonly tasks: TaskSource;
+  /** Construct mode's opener of construction tasks (the lab has Construct mode: LabFeatures.construct). */
+  readonly constructTasks?: ModuleSource<ConstructTaskModule>;
   /** The lab page's Share & export: its callbacks, loaded with it after the first frame (none in embeds). */
   readonly share?: (lab: LabCore) => Promise<ShareCallbacks>;
   /** Files dropped on the lab open as state files (the lab page). */
@@ -170,10 +173,10 @@ export interface LabCore {
     /**
      * Replaces the open demo's definition with `demo` (the same id: a construction after a
      * structural edit) in `state` (validated): the camera, the panel's scroll position and the
-     * parts stay (they are opened for it, not switched); no history entry. False when no demo
-     * with that id is open.
+     * parts stay (they are opened for it, not switched); no history entry; `locked` inputs are
+     * fixed (a task's). False when no demo with that id is open.
      */
-    redefine(demo: DemoDefinition<any>, state: unknown): boolean;
+    redefine(demo: DemoDefinition<any>, state: unknown, locked?: ReadonlySet<string>): boolean;
   };
   /** The home page. */
   home(opts?: { push?: boolean; notice?: string }): void;

@@ -87,7 +87,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
       options.features.construct && (() => this.navigation.construct('', { push: true, focus: true })));
     this.stage = new Stage(this.page.canvasHost, this.options.preserveDrawingBuffer);
     this.stage.cover([this.notice.element]);
-    this.tasks = new LabTasks(this, options.features.tasks, (bar) => this.page.demoView.before(bar));
+    this.tasks = new LabTasks(this, options.features, (bar) => this.page.demoView.before(bar));
     this.description = new SceneDescription(this.live);
     this.page.canvasHost.after(this.description.element);
     const toolbarPlace = document.createComment('vgl-toolbar');

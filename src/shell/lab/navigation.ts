@@ -102,7 +102,9 @@ export class Navigation {
       return;
     }
     lab.stage.world = target.world;
-    if (target.kind === 'construct') this.construct(target.code, { camera: target.camera, notice: target.notice });
+    if (target.kind === 'construct' && target.task !== undefined) {
+      lab.tasks.openConstruct(target.task, { construction: target.code.trim() || undefined, camera: target.camera, notice: target.notice });
+    } else if (target.kind === 'construct') this.construct(target.code, { camera: target.camera, notice: target.notice });
     else if (target.kind === 'home') this.home({ notice: target.notice });
     else if (target.task !== undefined) lab.tasks.open(target.id, target.task, target);
     else this.show(target.id, target);
@@ -122,15 +124,16 @@ export class Navigation {
    * Replaces the open demo's definition with `demo` (the same id) in `state`: a construction
    * whose objects changed. Opened, not switched — the camera, the panel's scroll position, the
    * parts' own state stay; the picture is not framed again; the session starts afresh (the mode
-   * keeps its own history). False when no demo with that id is open.
+   * keeps its own history) with `locked` inputs fixed (a task's). False when no demo with that id is open.
    */
-  redefine(demo: DemoDefinition<any>, state: unknown): boolean {
+  redefine(demo: DemoDefinition<any>, state: unknown, locked: ReadonlySet<string> = new Set()): boolean {
     const { lab } = this;
     const current = lab.session.current;
     if (!current || current.id !== demo.id) return false;
     lab.commit(false);
     const { state: values, notes } = lab.edits.opening(demo, state);
     lab.session.open(demo, values);
+    if (locked.size) lab.session.lock(locked);
     if (notes.length) lab.notice.show(notes.join(' '));
     lab.page.showDemo(demo, lab.catalogue.partTitle(demo), false);
     lab.stage.open(demo.dim, false, demo.view);

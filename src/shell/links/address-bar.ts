@@ -112,8 +112,11 @@ export class AddressBar implements Part {
 export type LinkTarget =
   | { readonly kind: 'home'; readonly world: WorldOptions; readonly notice?: string; readonly unknown?: string }
   | { readonly kind: 'demo'; readonly world: WorldOptions; readonly id: string; readonly state?: unknown; readonly camera?: CameraView; readonly notice?: string; readonly task?: string }
-  /** `#construct=<code>`: a construction for Construct mode (the code unread: '' for an empty one). */
-  | { readonly kind: 'construct'; readonly world: WorldOptions; readonly code: string; readonly camera?: CameraView; readonly notice?: string };
+  /**
+   * `#construct=<code>`: a construction for Construct mode (the code unread: '' for an empty one);
+   * with `task=` (or `#task=` without a demo), a construction task, the code the student's construction.
+   */
+  | { readonly kind: 'construct'; readonly world: WorldOptions; readonly code: string; readonly camera?: CameraView; readonly notice?: string; readonly task?: string };
 
 /** Reads the lab page's hash against the demos there are (never throws). */
 export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]): LinkTarget {
@@ -122,11 +125,12 @@ export function linkTarget(hash: string, demos: readonly DemoDefinition<any>[]):
   const ignored = [...p.worldErrors, ...p.problems];
   if (ignored.length) notes.push(`Ignored ${ignored.join(', ')}.`);
   const world = { ...DEFAULT_WORLD, ...p.world };
-  if (p.construct !== undefined) return { kind: 'construct', world, code: p.construct, camera: p.camera, notice: notes.join(' ') || undefined };
+  const task = p.task ? { task: p.task } : {};
+  if (p.construct !== undefined || (!p.demo && p.task)) return { kind: 'construct', world, code: p.construct ?? '', camera: p.camera, notice: notes.join(' ') || undefined, ...task };
   if (!p.demo) return { kind: 'home', world, notice: notes.join(' ') || undefined };
   if (!demos.some((d) => d.id === p.demo)) {
     return { kind: 'home', world, unknown: p.demo, notice: `The link asks for a demo called “${p.demo.slice(0, 80)}”, which does not exist. Pick one below.` };
   }
   if (p.stateError) notes.push(`The link's state could not be read (${p.stateError}); showing the default values.`);
-  return { kind: 'demo', world, id: p.demo, state: p.stateError ? undefined : p.state, camera: p.camera, notice: notes.join(' ') || undefined, ...(p.task ? { task: p.task } : {}) };
+  return { kind: 'demo', world, id: p.demo, state: p.stateError ? undefined : p.state, camera: p.camera, notice: notes.join(' ') || undefined, ...task };
 }

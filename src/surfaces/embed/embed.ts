@@ -2,7 +2,8 @@
  * embed.html's entry: one demo filling the frame, configured by the hash —
  * `embed.html#demo=<id>&state=<JSON>&panel=none&controls=none&readonly&camera=…&world=left&up=z&origin=…`
  * and for a task `&task=<id or JSON>&persist=<key>&lti=1`, or a construction of the reader's own
- * instead of a demo, `embed.html#construct=<code>` (see parse-link.ts) — talking to the
+ * instead of a demo, `embed.html#construct=<code>`, or a construction task, `embed.html#task=<id>`
+ * (no demo; see parse-link.ts) — talking to the
  * parent page through postMessage (messages.ts: state, task results, errors), posting its content
  * height when it changes (frame-size.ts), and exposing the same `window.vectorLab` automation
  * API as the lab page. A new hash (the parent changed the iframe's src fragment) rebuilds it.
@@ -85,8 +86,10 @@ function loadErrors(lab: Lab, link: ParsedLink): FrameError[] {
   const errors: FrameError[] = [];
   if (link.construct !== undefined) {
     if (!lab.demoId) errors.push({ reason: 'construction', message: lab.notice.message ?? 'The link’s construction could not be opened.' });
-  } else if (!link.demo) errors.push({ reason: 'demo', message: 'The link names no demo (embed.html#demo=<id>).' });
-  else if (!lab.demoId) errors.push({ reason: 'demo', message: `There is no demo called “${clip(link.demo, 80)}”.` });
+  } else if (!link.demo) {
+    // A task with no demo is a construction task: its problems are the task's.
+    if (link.task === undefined) errors.push({ reason: 'demo', message: 'The link names no demo (embed.html#demo=<id>).' });
+  } else if (!lab.demoId) errors.push({ reason: 'demo', message: `There is no demo called “${clip(link.demo, 80)}”.` });
   if (lab.stage.error) errors.push({ reason: 'webgl', message: lab.stage.error });
   const taskError = taskMachine(lab)?.error;
   if (taskError) errors.push({ reason: 'task', message: taskError });
@@ -114,18 +117,20 @@ async function start(): Promise<void> {
   if (link.task !== undefined) options.task = link.task;
   if (link.persist) options.persist = link.persist;
   const construct = link.construct;
-  // A construction link: Construct mode instead of a demo (an empty code, an empty construction).
-  if (construct !== undefined) options.construction = construct.trim() || EMPTY_CONSTRUCTION;
-  if (!link.demo && construct === undefined) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
+  // A task with no demo is a construction task: Construct mode, as for a construction link.
+  const constructing = construct !== undefined || (link.task !== undefined && !link.demo);
+  // A construction link: Construct mode instead of a demo (an empty code, an empty construction; for a task, its start).
+  if (construct !== undefined && (link.task === undefined || construct.trim())) options.construction = construct.trim() || EMPTY_CONSTRUCTION;
+  if (!link.demo && !constructing) notes.push('The link names no demo (embed.html#demo=<id>). Pick one below.');
   // A task link needs the task machinery for its first frame (the bar, the start state): loaded beside the demo;
   // a construction link, Construct mode.
   const tasks = link.task !== undefined || link.persist ? lazyTasks.load().catch(() => null) : null;
-  const constructMode = construct !== undefined ? lazyConstruct.load().catch(() => null) : null;
+  const constructMode = constructing ? lazyConstruct.load().catch(() => null) : null;
   const [demo] = await Promise.all([link.demo && construct === undefined ? loadDemo(link.demo) : null, tasks, constructMode]);
   if (run !== generation) return; // the hash changed while the demo was loading
-  const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : construct !== undefined ? { demos: [], partTitles: {} } : await loadCatalogue();
+  const catalogue: Catalogue = demo ? { demos: [demo], partTitles: {} } : constructing ? { demos: [], partTitles: {} } : await loadCatalogue();
   if (run !== generation) return;
-  const complete = demo || construct !== undefined ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
+  const complete = demo || constructing ? new Promise<void>((resolve) => afterNextFrame(resolve)).then(loadCatalogue) : undefined;
   const { lab, instance } = createLab(host, options, { notes, fill: true, catalogue, complete, tasks: lazyTasks, io: lazyIo, construct: lazyConstruct });
   afterNextFrame(() => void lazyIo.load().catch(() => undefined)); // toPNG would wait for it; exportState cannot
   if (api) window.vectorLab = api.createApi(lab);

@@ -21,6 +21,7 @@ import { TRACER_PANEL, type ShownPass, type TraceCosts, type TraceTiming } from 
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
 import { lazyConstruct } from '../lazy-construct';
+import { CONSTRUCT_DEMO_ID } from '../../features/construct/ui/names';
 import { constructionOf, drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
 
 /** One entry of {@link VectorLabApi.demos}. */
@@ -107,7 +108,8 @@ export interface VectorLabApi {
   idle(): Promise<void>;
   /**
    * Poses a task with the current demo (or `demo`): a built-in task's id, a spec's JSON text or a
-   * spec object; `state` over its start. Resolves with false when the task was refused
+   * spec object; `state` over its start. On the home page or in Construct mode (`demo:
+   * 'construct'`), a construction task in Construct mode. Resolves with false when the task was refused
    * (`taskError()` says why). The first task of a page loads the task machinery first; once it
    * has loaded the task is open when the call returns, before the promise resolves.
    */
@@ -237,7 +239,13 @@ export function createApi(lab: Lab): VectorLabApi {
     idle: () => lab.idle(),
     startTask: async (task, options = {}) => {
       const demo = options.demo ?? lab.demoId;
-      if (!demo) return false;
+      if (!demo || demo === CONSTRUCT_DEMO_ID) {
+        // No demo, or Construct mode: a construction task.
+        const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
+        lab.tasks.openConstruct(task, { persist: persist?.ok ? persist.value : undefined });
+        await lab.tasks.opened();
+        return !!taskMachine(lab)?.spec;
+      }
       const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
       if (!lab.tasks.open(String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined })) {
         lab.show(String(demo));

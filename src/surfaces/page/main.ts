@@ -8,7 +8,8 @@
  * lab opens when it starts. With a demo in the URL (a deep link) it loads the lab and that one
  * demo's module, draws it, and only then the other demos (KaTeX and lil-gui also wait for the
  * first frame: shell/panel/formula-panel.ts, shell/panel/inputs-section.ts). A construction link
- * (`#construct=…`) loads the lab and Construct mode, draws the construction, then the demos.
+ * (`#construct=…`, or a construction task: `#task=<id>` with no demo) loads the lab and Construct
+ * mode, draws the construction, then the demos.
  */
 import { afterNextFrame, el } from '../../shell/dom/dom';
 import { buildPicker } from '../../shell/dom/picker';
@@ -96,9 +97,11 @@ async function startLab(first: string | null, construct: boolean): Promise<void>
 }
 
 const link = parseHash(location.hash);
-const first = link.construct === undefined ? link.demo : null;
-if (!first && link.construct === undefined) void loadCatalogue().then(drawHome, () => undefined);
-startLab(first, link.construct !== undefined).catch((e: unknown) => {
+// A task with no demo is a construction task: it opens in Construct mode, as a construction link does.
+const constructing = link.construct !== undefined || (!link.demo && hashParams(location.hash).params.has('task'));
+const first = constructing ? null : link.demo;
+if (!first && !constructing) void loadCatalogue().then(drawHome, () => undefined);
+startLab(first, constructing).catch((e: unknown) => {
   console.error('Vector Geometry Lab: the lab could not be loaded', e);
   root.removeAttribute('aria-busy');
   root.prepend(el('p', {

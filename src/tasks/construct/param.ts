@@ -9,8 +9,7 @@ import { builtInConstructTask, CONSTRUCT_TASKS } from './builtins';
 import { parseConstructTaskSpec } from './spec';
 import type { ConstructTaskSpec } from './task';
 
-/** The demo id a construction task reports (`result.demo`), and the lab shows it under. */
-export const CONSTRUCT_TASK_DEMO = 'construct';
+export { CONSTRUCT_TASK_DEMO } from './task';
 
 /**
  * The longest construction task given as text: larger than a demo task's limit, since its start

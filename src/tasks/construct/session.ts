@@ -8,8 +8,7 @@ import {
   checkOptions, recordCheck, refusedCheck, restoredSession, revealSolution, type SessionCheck, type TaskSession,
 } from '../session';
 import { checkConstructionTask, constructTaskSolution, resolveConstructTask } from './check';
-import { CONSTRUCT_TASK_DEMO } from './param';
-import type { ConstructTaskResult, ConstructTaskSpec } from './task';
+import { CONSTRUCT_TASK_DEMO, type ConstructTaskResult, type ConstructTaskSpec } from './task';
 
 /** A construction task's session. */
 export type ConstructTaskSession = TaskSession<ConstructTaskSpec, ConstructTaskResult>;

@@ -1,7 +1,8 @@
 /**
  * The shapes of a construction task (a task of kind `construct`): the spec a course author
  * writes (plain JSON: the given objects, the hidden reference, the allowed tools, the ranges
- * the given objects move in), its compiled form, and the result of a check. Types only.
+ * the given objects move in), its compiled form, and the result of a check. Types, and the
+ * id construction tasks are reported under.
  *
  * ```json
  * { "kind": "construct", "id": "projection-dot-scale",
@@ -20,6 +21,9 @@
  */
 import type { Construction, MatchMode, ObjectResult, ObjectType, Value } from '../../construct';
 import type { GoalResult } from '../goals';
+
+/** The demo id a construction task reports (`result.demo`), and the lab shows its construction under. */
+export const CONSTRUCT_TASK_DEMO = 'construct';
 
 /** Where a given point, vector or number moves in the trials: numbers, or per coordinate. */
 export interface ConstructRange {
@@ -108,7 +112,7 @@ export interface ConstructCounterexample {
 /** The result of checking a construction task: TaskResult's fields, and the counterexample. */
 export interface ConstructTaskResult {
   /** Always "construct" (where a demo task has its demo's id). */
-  readonly demo: 'construct';
+  readonly demo: typeof CONSTRUCT_TASK_DEMO;
   readonly taskId: string;
   readonly passed: boolean;
   readonly score: number;

@@ -14,7 +14,7 @@ import type { ConstructionRun } from '../construction-demo';
 import { sessionOf } from './open';
 import { ObjectListView } from './object-list-view';
 import { ScenePointer } from './scene-pointer';
-import type { ConstructSession } from './session';
+import { answerOf, type ConstructSession } from './session';
 import { ToolBarView } from './tool-bar-view';
 import { nextSlot, ToolController } from './tool-controller';
 import './construct.css';
@@ -31,6 +31,7 @@ class ConstructPanel implements PanelSection {
   private readonly hint: HTMLElement;
   private readonly hintText: HTMLElement;
   private last: Snapshot | null = null;
+  private readonly offSession: () => void;
 
   constructor(private readonly lab: LabCore) {
     this.session = sessionOf(lab);
@@ -76,6 +77,8 @@ class ConstructPanel implements PanelSection {
       // The new points of a tool in use are drawn: a new round of the picture.
       lab.refresh();
     });
+    // A task's rules or a counterexample shown: the tools and the list follow.
+    this.offSession = this.session.onChange(() => this.render());
   }
 
   private get construction(): Construction {
@@ -97,6 +100,7 @@ class ConstructPanel implements PanelSection {
   }
 
   dispose(): void {
+    this.offSession();
     this.pointer.dispose();
     this.hint.remove();
   }
@@ -117,8 +121,15 @@ class ConstructPanel implements PanelSection {
     const s = this.last;
     const run = s?.result as ConstructionRun | undefined;
     const e = run?.evaluation ?? this.session.evaluation;
-    this.bar.build(e.construction.dimension);
+    const rules = this.session.rules;
+    const previewing = this.session.previewing;
+    this.bar.build(e.construction.dimension, rules?.tools ?? null);
     this.bar.refresh();
+    // A counterexample shown is no construction to edit: no tools, values only.
+    this.bar.element.hidden = this.lab.options.readonly || previewing;
+    this.list.readonly = this.lab.options.readonly || previewing;
+    this.list.given = rules?.given ?? new Set();
+    this.list.answer = rules ? answerOf(e.construction, rules.answer) : null;
     this.list.show(e, this.tools.active);
     const active = !!this.tools.active && this.session.shown;
     this.lab.stage.view?.canvas.classList.toggle('vgl-construct-tool', active);

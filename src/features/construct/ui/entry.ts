@@ -4,3 +4,4 @@
  * Construct mode import open.ts, so that this door stays the one lazy chunk's entry.
  */
 export { CONSTRUCT_DEMO_ID, ConstructSession, editAsConstruction, openConstruction, openLinkedConstruction, sessionOf, type OpenResult } from './open';
+export { openConstructTask } from './construct-task';

@@ -55,8 +55,12 @@ export class ObjectListView {
   private readonly rows = new Map<string, Row>();
   private plan: DeletePlan | null = null;
   private evaluation: Evaluation | null = null;
-  /** Values only: the rows' controls are disabled (a read-only embed). */
+  /** Values only: the rows' controls are disabled (a read-only embed, a counterexample shown). */
   readonly = false;
+  /** A task's given objects: they cannot be renamed or deleted. */
+  given: ReadonlySet<string> = new Set();
+  /** The object marked as a task's answer, or null. */
+  answer: string | null = null;
 
   constructor(private readonly actions: ObjectListActions) {
     this.list = el('ul', { class: 'vgl-construct-objects', role: 'list' });
@@ -147,7 +151,10 @@ export class ObjectListView {
   private fill(row: Row, r: ObjectRow, tool: ToolSession | null): void {
     if (document.activeElement !== row.name && row.name.value !== r.id) row.name.value = r.id;
     row.name.setAttribute('aria-label', `Name of ${r.type} ${r.id}`);
-    set(row.type, r.free ? r.type : `${r.type} · ${r.op?.name}`);
+    const given = this.given.has(r.id);
+    const kind = r.free ? r.type : `${r.type} · ${r.op?.name}`;
+    set(row.type, r.id === this.answer ? `${kind} · your answer` : given ? `${kind} · given` : kind);
+    row.li.classList.toggle('vgl-answer-object', r.id === this.answer);
     const value = r.value === null ? `undefined: ${r.reason ?? ''}` : r.free ? r.value : `${r.op?.name}(${r.op?.args.join(', ')}) = ${r.value}`;
     set(row.value, r.label !== r.id ? `${r.label}: ${value}` : value);
     row.li.classList.toggle('vgl-undefined', r.value === null);
@@ -158,11 +165,12 @@ export class ObjectListView {
     row.color.value = COLORS.some(([v]) => v === own) ? own : '';
     row.color.setAttribute('aria-label', `Colour of ${r.id}`);
     row.swatch.style.background = r.color.hex ?? `#${PALETTE[r.color.name].toString(16).padStart(6, '0')}`;
-    row.remove.setAttribute('aria-label', `Delete ${r.id}`);
-    row.remove.title = `Delete ${r.id}`;
+    row.remove.setAttribute('aria-label', given ? `Delete ${r.id} (given by the task: it stays)` : `Delete ${r.id}`);
+    row.remove.title = given ? `${r.id} is given by the task: it stays` : `Delete ${r.id}`;
     row.id = r.id;
-    row.name.readOnly = this.readonly;
-    row.shown.disabled = row.color.disabled = row.remove.disabled = this.readonly;
+    row.name.readOnly = this.readonly || given;
+    row.shown.disabled = row.color.disabled = this.readonly;
+    row.remove.disabled = this.readonly || given;
     if (tool) {
       const ok = slotTakes(tool, r.type);
       row.pick.hidden = false;

@@ -8,8 +8,14 @@
  * which replaces the open one without moving the camera (`lab.redefine`). While the construction
  * is shown, the lab's undo and redo (the toolbar, Ctrl+Z) run this history instead of the
  * demo's, so they take back structural edits too.
+ *
+ * A construction task sets its rules here ({@link ConstructSession.setRules}): the given objects
+ * stay (no delete, no rename), the locked ones do not move (no handle, across every edit), only
+ * the allowed ops are offered. A counterexample is shown with {@link ConstructSession.preview}:
+ * another construction in the figure, nothing of it editable, the history untouched — and
+ * {@link ConstructSession.endPreview} (or undo / redo) shows the student's own again.
  */
-import { emptyConstruction, evaluate, serialize, type Construction, type Evaluation } from '../../../construct';
+import { emptyConstruction, evaluate, isDerived, serialize, type Construction, type Evaluation } from '../../../construct';
 import type { DemoDefinition, DemoState } from '../../../demos/types';
 import type { LabCore } from '../../../shell/lab/lab-types';
 import type { Part } from '../../../shell/lab/parts';
@@ -17,6 +23,7 @@ import type { Snapshot } from '../../../shell/lab/snapshot';
 import type { CameraView } from '../../../shell/links/parse-link';
 import { constructionDemo, constructionFromState, constructionState, type ConstructionRun } from '../construction-demo';
 import { canRedo, canUndo, commit, createHistory, redo, redoLabel, seal, undo, undoLabel, type History } from '../history';
+import { handleParts } from '../handles';
 import { encodeConstruction } from '../link-codec';
 import { CONSTRUCT_DEMO_ID } from './names';
 
@@ -28,15 +35,49 @@ export interface LoadOptions {
   readonly notice?: string;
   readonly push?: boolean;
   readonly focus?: boolean;
+  /** The task being worked on stays (a construction task opens its construction). */
+  readonly keepTask?: boolean;
+}
+
+/** What a construction task asks of Construct mode (see the file's header); ids of objects. */
+export interface ConstructRules {
+  /** Objects that cannot be deleted or renamed. */
+  readonly given: ReadonlySet<string>;
+  /** Free objects that cannot be moved. */
+  readonly locked: ReadonlySet<string>;
+  /** The ops offered (every free object's tool is). */
+  readonly tools: ReadonlySet<string>;
+  /** The object taken as the answer when none is marked (the reference answer's id). */
+  readonly answer: string;
 }
 
 const EXPLANATION = 'A figure of your own. Pick a tool, then click the ground (or a plane) to place points, or click objects to build on them: '
   + 'every derived object is one operation of the notes, with its formula and live numbers. Drag the free objects and everything follows.';
 
-/** The demo a construction is shown as: its handles and fields, its formula, and links that carry the construction. */
-export function demoOf(c: Construction): DemoDefinition<ConstructionRun> {
+/**
+ * The demo a construction is shown as: its handles and fields, its formula, and links that carry
+ * the construction (`linked`: another one's, fixed — a preview links to the student's own).
+ */
+export function demoOf(c: Construction, linked?: Construction): DemoDefinition<ConstructionRun> {
   const demo = constructionDemo(c, { id: CONSTRUCT_DEMO_ID, title: 'Construct', explanation: EXPLANATION });
-  return { ...demo, panels: [CONSTRUCT_DEMO_ID], link: (state: DemoState) => `construct=${encodeConstruction(constructionFromState(c, state).construction)}` };
+  const link = linked ? () => `construct=${encodeConstruction(linked)}` : (state: DemoState) => `construct=${encodeConstruction(constructionFromState(c, state).construction)}`;
+  return { ...demo, panels: [CONSTRUCT_DEMO_ID], link };
+}
+
+/** The object a construction's check takes as the answer: the one marked, else the one named like the reference's. */
+export function answerOf(c: Construction, fallback: string): string | null {
+  return c.answer ?? (c.objects.some((o) => o.id === fallback) ? fallback : null);
+}
+
+/** The lab's input names of these free objects of `c` (their handles, a number's slider). */
+function inputNames(c: Construction, ids: (id: string) => boolean): Set<string> {
+  const names = new Set<string>();
+  for (const o of c.objects) {
+    if (isDerived(o) || !ids(o.id)) continue;
+    if (o.type === 'scalar') names.add(o.id);
+    else for (const p of handleParts(o)) names.add(p.name);
+  }
+  return names;
 }
 
 /** The construction a camera view belongs in (display coordinates, as the lab's camera). */
@@ -52,8 +93,12 @@ export class ConstructSession implements Part {
   private readonly ours = new WeakSet<DemoDefinition<any>>();
   private gestures = 0;
   private offActions: (() => void)[] = [];
-  /** Bumped when a construction is loaded (not by edits): the tools start afresh. */
+  /** Bumped when a construction is loaded (not by edits) or previewed: the tools start afresh. */
   generation = 0;
+  private taskRules: ConstructRules | null = null;
+  /** The construction previewed (a counterexample), or null. */
+  private previewed: Construction | null = null;
+  private readonly listeners = new Set<() => void>();
 
   constructor(private readonly lab: LabCore, first?: Construction) {
     this.history = createHistory(first ?? emptyConstruction());
@@ -75,6 +120,47 @@ export class ConstructSession implements Part {
   get shown(): boolean {
     const d = this.lab.currentDemo;
     return !!d && this.ours.has(d);
+  }
+
+  /** The rules of the construction task being worked on, or null. */
+  get rules(): ConstructRules | null {
+    return this.taskRules;
+  }
+
+  /** True while a preview (a counterexample) is shown instead of the construction. */
+  get previewing(): boolean {
+    return this.previewed !== null;
+  }
+
+  /** Calls `fn` when the rules or the preview change (the panel rebuilds its tools); returns the unsubscribe function. */
+  onChange(fn: () => void): () => void {
+    this.listeners.add(fn);
+    return () => void this.listeners.delete(fn);
+  }
+
+  /** A construction task's rules (null: none): shown at once when the construction is. */
+  setRules(rules: ConstructRules | null): void {
+    this.taskRules = rules;
+    this.previewed = null;
+    if (this.shown) this.redefine(this.construction);
+    this.changed();
+  }
+
+  /** Shows `c` instead of the construction (a counterexample): nothing of it can be edited, the history stays as it is. */
+  preview(c: Construction): void {
+    this.previewed = c;
+    this.generation++;
+    this.redefine(c);
+    this.changed();
+  }
+
+  /** Shows the construction again, exactly as it was before the preview. */
+  endPreview(): void {
+    if (!this.previewed) return;
+    this.previewed = null;
+    this.generation++;
+    this.redefine(this.construction);
+    this.changed();
   }
 
   /** What undo would take back ("add n = cross(u, v)"), or null. */
@@ -99,14 +185,19 @@ export class ConstructSession implements Part {
   load(c: Construction, opts: LoadOptions = {}): void {
     this.generation++;
     this.history = createHistory(c);
+    this.previewed = null;
+    // A construction of another task, or none: the rules go (a task sets its own once it begins).
+    this.taskRules = null;
     const demo = this.define(c);
-    this.lab.show(demo.id, { state: constructionState(evaluate(c)), camera: opts.camera ?? cameraOf(c), notice: opts.notice, push: opts.push });
+    this.lab.show(demo.id, { state: constructionState(evaluate(c)), camera: opts.camera ?? cameraOf(c), notice: opts.notice, push: opts.push, keepTask: opts.keepTask });
     if (opts.focus) this.lab.stage.view?.canvas.focus({ preventScroll: true });
+    this.changed();
   }
 
   /** A structural edit: `c` becomes the construction (one history entry, `label` says what it did). */
   apply(c: Construction, label: string): void {
     if (c === this.construction) return;
+    this.previewed = null;
     this.history = commit(seal(this.history), c, { label });
     this.redefine(c);
   }
@@ -135,7 +226,8 @@ export class ConstructSession implements Part {
 
   /** Folds the state of each update of this session's demo into the construction. */
   show(s: Snapshot): void {
-    if (!this.ours.has(s.demo)) return;
+    // A preview is not the construction: nothing of it goes into the history.
+    if (!this.ours.has(s.demo) || this.previewed) return;
     if (!s.gesture) {
       this.history = seal(this.history);
       this.gestures++;
@@ -156,9 +248,13 @@ export class ConstructSession implements Part {
     this.release();
   }
 
+  private changed(): void {
+    for (const fn of [...this.listeners]) fn();
+  }
+
   /** The demo of `c`, registered in the lab's catalogue (off the home page). */
   private define(c: Construction): DemoDefinition<ConstructionRun> {
-    const demo = demoOf(c);
+    const demo = demoOf(c, this.previewed ? this.construction : undefined);
     this.ours.add(demo);
     this.lab.catalogue.register(demo, { listed: false });
     return demo;
@@ -168,11 +264,24 @@ export class ConstructSession implements Part {
   private redefine(c: Construction): void {
     const demo = this.define(c);
     const state = constructionState(evaluate(c));
-    if (!this.shown || !this.lab.navigation.redefine(demo, state)) this.lab.show(demo.id, { state });
+    if (!this.shown || !this.lab.navigation.redefine(demo, state, this.lockedInputs(c))) this.lab.show(demo.id, { state, keepTask: !!this.taskRules });
+  }
+
+  /** The inputs kept fixed in `c`: a task's locked objects', every one in a preview. */
+  private lockedInputs(c: Construction): ReadonlySet<string> {
+    if (this.previewed) return inputNames(c, () => true);
+    const rules = this.taskRules;
+    return rules ? inputNames(c, (id) => rules.locked.has(id)) : new Set();
   }
 
   private travel(step: () => History, label: string | null, said: string): boolean {
     this.lab.commit();
+    // Undo or redo while a counterexample is shown: back to the construction as it was, no step taken.
+    if (this.previewed) {
+      this.endPreview();
+      this.lab.live.announce('Back to your construction');
+      return true;
+    }
     const next = step();
     if (next === this.history) return false;
     this.history = next;

@@ -36,6 +36,8 @@ export class ToolBarView {
   private readonly finishButton: HTMLButtonElement;
   private readonly cancelButton: HTMLButtonElement;
   private dimension: 2 | 3 | 0 = 0;
+  /** The ops offered ('' for all), as last built. */
+  private offered = '';
   private lastTool: string | null = null;
 
   /** `started`: a tool was started with a pointer (a click or a tap: the figure is where it goes on). */
@@ -60,13 +62,23 @@ export class ToolBarView {
     ]);
   }
 
-  /** Builds the buttons for a construction of this dimension (once per dimension). */
-  build(dimension: 2 | 3): void {
-    if (dimension === this.dimension) return;
+  /**
+   * Builds the buttons for a construction of this dimension (once per dimension and offer):
+   * `ops`, a task's, limits the op tools to those (every free object's tool stays).
+   */
+  build(dimension: 2 | 3, ops: ReadonlySet<string> | null = null): void {
+    const offered = ops ? [...ops].sort().join(' ') || '-' : '';
+    if (dimension === this.dimension && offered === this.offered) return;
     this.dimension = dimension;
+    this.offered = offered;
     this.buttons.clear();
-    this.groups.replaceChildren(...toolGroups(dimension).map((g) => {
+    const groups = toolGroups(dimension)
+      .map((g) => ({ ...g, tools: g.tools.filter((t) => t.kind === 'free' || !ops || ops.has(t.op!)) }))
+      .filter((g) => g.tools.length > 0);
+    this.groups.replaceChildren(...groups.map((g) => {
       const row = el('div', { class: 'vgl-construct-row', role: 'group', 'aria-label': `${g.label} tools` }, g.tools.map((t) => this.button(t)));
+      // A task's few ops are in sight at once.
+      if (ops && g.id !== 'create') return el('div', { class: 'vgl-construct-create', 'data-group': g.id }, [el('h3', { text: g.label }), row]);
       if (g.id === 'create') return el('div', { class: 'vgl-construct-create' }, [el('h3', { text: g.label }), row]);
       return el('details', { class: 'vgl-construct-group', 'data-group': g.id }, [el('summary', { text: `${g.label} (${g.tools.length})` }), row]);
     }));

@@ -90,7 +90,8 @@ export class ToolController {
       return;
     }
     const t = toolById(id);
-    if (!t) return;
+    const ops = this.session.rules?.tools;
+    if (!t || (t.op && ops && !ops.has(t.op))) return;
     this.message = '';
     this.current = null;
     this.follow(start(this.session.construction, t));
