@@ -34,8 +34,6 @@ export class ConstructTaskKind implements TaskKind {
   private scene: DifferenceScene | null = null;
   /** The last check's result, as the bar last showed it. */
   private last: ConstructTaskResult | null = null;
-  /** The camera before the counterexample was shown (it may have framed the figure anew). */
-  private camera: ReturnType<LabCore['view']['getCamera']> = null;
 
   constructor(private readonly lab: LabCore, private readonly construct: ConstructSession, readonly spec: ConstructTaskSpec, readonly param: string) {
     const r = constructTaskRules(spec);
@@ -144,7 +142,7 @@ export class ConstructTaskKind implements TaskKind {
     if (!r?.counterexample || this.scene) return;
     const answer = (r.state?.answer as string | undefined) ?? this.spec.answer;
     this.scene = differenceScene(this.spec, r.counterexample, answer);
-    this.camera = this.lab.view.getCamera();
+    // The preview keeps the camera it had and puts it back when it ends (by Back or by Undo).
     this.construct.preview(this.scene.construction);
     // The given objects have moved, and the two answers may lie apart: both are brought into view.
     this.lab.view.frameIfOutOfView();
@@ -155,8 +153,6 @@ export class ConstructTaskKind implements TaskKind {
     if (!this.scene) return;
     this.scene = null;
     this.construct.endPreview();
-    if (this.camera) this.lab.view.setCamera(this.camera);
-    this.camera = null;
   }
 }
 

@@ -98,6 +98,8 @@ export class ConstructSession implements Part {
   private taskRules: ConstructRules | null = null;
   /** The construction previewed (a counterexample), or null. */
   private previewed: Construction | null = null;
+  /** The camera before the preview (it may frame the previewed figure anew), put back when the preview ends. */
+  private cameraBefore: CameraView | null = null;
   private readonly listeners = new Set<() => void>();
 
   constructor(private readonly lab: LabCore, first?: Construction) {
@@ -148,18 +150,21 @@ export class ConstructSession implements Part {
 
   /** Shows `c` instead of the construction (a counterexample): nothing of it can be edited, the history stays as it is. */
   preview(c: Construction): void {
+    if (!this.previewed) this.cameraBefore = this.lab.view.getCamera();
     this.previewed = c;
     this.generation++;
     this.redefine(c);
     this.changed();
   }
 
-  /** Shows the construction again, exactly as it was before the preview. */
+  /** Shows the construction again, exactly as it was before the preview, from the camera it had then. */
   endPreview(): void {
     if (!this.previewed) return;
     this.previewed = null;
     this.generation++;
     this.redefine(this.construction);
+    if (this.cameraBefore) this.lab.view.setCamera(this.cameraBefore);
+    this.cameraBefore = null;
     this.changed();
   }
 
