@@ -9,6 +9,7 @@
 // statement, persist= across a reload. The element and mount. Bad specs: a clear error in the
 // task bar, nothing runs. A phone (390×844, touch). axe-core on the task page. Screenshots in
 // tests/e2e/screenshots/construct-task-*.png.
+import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Frame, Page } from 'playwright-core';
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -229,6 +230,20 @@ describe('a construction task on the lab page (1280×800)', () => {
     expect(await page.evaluate(() => window.vectorLab.getTask())).toBeNull();
     expect(await page.$eval('[aria-label^="Delete A"]', (e) => (e as HTMLButtonElement).disabled)).toBe(false);
     expect((await page.evaluate(() => window.vectorLab.handles())).some((h) => h.locked)).toBe(false);
+    expectClean(o);
+  });
+
+  it('the README’s construction task spec opens in the page; its solution passes in Node, a vector typed in fails', async () => {
+    const readme = readFileSync(resolve(import.meta.dirname, '../../README.md'), 'utf8');
+    const section = readme.slice(readme.indexOf('### Construction tasks'));
+    const spec = JSON.parse(section.match(/```json\n([\s\S]*?)```/)![1]);
+    expect(await page.evaluate((t) => window.vectorLab.startTask(t), JSON.stringify(spec))).toBe(true);
+    expect(await page.evaluate(() => window.vectorLab.getTask())).toMatchObject({ demo: 'construct', id: 'my-projection', status: 'open', locked: ['u', 'v'] });
+    expect(await ids(page)).toEqual(['u', 'v']);
+    const start = spec.start.objects;
+    const solved = { version: 1, dimension: 3, answer: 'p', objects: [...start, ...SPEC.solution!] };
+    expect(checkConstructionTask(spec, solved)).toMatchObject({ passed: true, positions: 25 });
+    expect(checkConstructionTask(spec, { ...solved, objects: [...start, { id: 'p', type: 'vector', value: [1.5, 0.5, 0] }] }).counterexample!.position).toBe(1);
     expectClean(o);
   });
 
