@@ -182,6 +182,8 @@ export class TaskPanel {
     }
     const d = x?.difference;
     this.differenceBox.hidden = !d?.showing;
+    // The box says what the verdict says, position by position: the verdict steps aside (on a phone the figure would be pushed below the screen).
+    this.element.classList.toggle('vgl-task-showing-difference', !!d?.showing);
     this.buttons.difference.hidden = !d || !!d.showing;
     this.buttons.back.hidden = !d?.showing;
     const text = d?.showing ? [d.showing.where, d.showing.values] : [];

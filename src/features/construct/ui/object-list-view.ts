@@ -151,6 +151,7 @@ export class ObjectListView {
   private fill(row: Row, r: ObjectRow, tool: ToolSession | null): void {
     if (document.activeElement !== row.name && row.name.value !== r.id) row.name.value = r.id;
     row.name.setAttribute('aria-label', `Name of ${r.type} ${r.id}`);
+    row.name.style.setProperty('--vgl-name-chars', String([...r.id].length));
     const given = this.given.has(r.id);
     const kind = r.free ? r.type : `${r.type} · ${r.op?.name}`;
     set(row.type, r.id === this.answer ? `${kind} · your answer` : given ? `${kind} · given` : kind);
