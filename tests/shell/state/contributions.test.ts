@@ -29,12 +29,11 @@ describe('withContributions', () => {
 });
 
 describe('the companions of Construct mode', () => {
-  it('"Edit as construction" on the demos the model expresses only; no Tasks section for a construction; its panel is named', () => {
+  it('"Edit as construction" on the demos the model expresses only; the Tasks section in Construct mode too (it offers the construction tasks); its panel is named', () => {
     const find = (id: string) => demos.find((d) => d.id === id)!;
     expect(COMPANION_CONDITIONS['construct-entry']({}, find('cross-product'))).toBe(true);
     expect(COMPANION_CONDITIONS['construct-entry']({}, find('handedness'))).toBe(false);
-    expect(COMPANION_CONDITIONS.task({}, find('cross-product'))).toBe(true);
-    expect(COMPANION_CONDITIONS.task({}, { ...find('cross-product'), id: 'construct' })).toBe(false);
+    expect(COMPANION_CONDITIONS.task).toBeUndefined();
     expect(typeof COMPANIONS.construct).toBe('function');
   });
 });
