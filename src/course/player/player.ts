@@ -68,7 +68,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     const step = course.steps[index];
     const finished = r.passed || r.attemptsLeft === 0 || r.solutionShown;
     const construction = step.content.kind === 'construction' ? lab?.getConstruction() ?? null : null;
-    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: construction ? null : r.state, construction });
+    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: construction || 'positions' in r ? null : r.state, construction });
     const response = JSON.stringify(construction ?? r.state);
     const check: LmsCheck = { stepId: step.id, stepIndex: index, title: step.title, passed: r.passed, score: r.score, response, at: new Date() };
     if (session.judges) session.save(report(), check);
