@@ -315,9 +315,8 @@ describe('the same task embedded: a 640×400 iframe (vector-lab:task with xAPI, 
     expect(await page.evaluate(() => (window as any).msgs.find((m: any) => m?.type === 'vector-lab:ready'))).toMatchObject({ demo: 'construct', task: { id: TASK, prompt: SPEC.prompt } });
     await idle(frame);
     await page.screenshot({ path: resolve(screenshotDir, 'construct-task-embed-640x400.png'), clip: await page.$eval('#f', (e) => { const r = e.getBoundingClientRect(); return { x: r.left, y: r.top, width: r.width, height: r.height }; }) });
-    // In a figure in a page the tools and the objects are folded.
-    await frame.click('summary:has-text("Tools")');
-    await frame.click('summary:has-text("Objects")');
+    // In a figure in a page the tools and the objects are folded, but a task (the student is to build) unfolds them.
+    expect(await frame.$$eval('.vgl-construct-fold', (fs) => fs.map((f) => [f.querySelector('summary')!.textContent, (f as HTMLDetailsElement).open]))).toEqual([['Tools', true], ['Objects', true]]);
     const build = [['op:dot', 'u', 'v'], ['op:dot', 'u', 'u'], ['op:ratio', 'k', 'k1'], ['op:scale', 'u', 'k2']];
     for (const [tool, ...args] of build) {
       // A tool stays selected for the next object (its button again would end it).

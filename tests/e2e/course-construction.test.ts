@@ -84,4 +84,46 @@ describe('construction steps in the course player', () => {
     expect(console.problems()).toEqual([]);
     await context.close();
   });
+
+  it('poses a construction task as a step\'s task: a check without an answer scores 0, the built solution solves the step, and the summary counts it', async () => {
+    const { context, page, console } = await open();
+    await goTo(page, 1);
+    await page.waitForFunction(() => window.vectorCourse!.lab()!.getTask()?.id === 'projection-dot-scale');
+    expect(await page.textContent('.vgc-step-title')).toBe('Build the projection');
+    expect((await objects(page)).map((o) => o.id)).toEqual(['u', 'v']);
+    const first = await page.evaluate(() => window.vectorCourse!.lab()!.check());
+    expect(first).toMatchObject({ passed: false, score: 0 });
+    expect(await page.textContent('.vgc-result')).toMatch(/^Not solved yet: best score 0 % after 1 check/);
+    // Built as a student does, with the tool bar, the scene and the object list.
+    const click = async (name: string) => {
+      const h = (await page.evaluate(() => window.vectorCourse!.lab()!.handles())).find((x) => x.name === name && x.visible)!;
+      await page.mouse.click(h.x, h.y);
+    };
+    const pick = (id: string) => page.click(`[data-construct="pick"][aria-label="Pick ${id}"]`);
+    await page.click('[data-tool="op:dot"]');
+    await click('u');
+    await click('v');
+    // The tool stays in use for the next dot product.
+    await click('u');
+    await click('u');
+    await page.click('[data-tool="op:ratio"]');
+    await pick('k');
+    await pick('k1');
+    await page.click('[data-tool="op:scale"]');
+    await click('u');
+    await pick('k2');
+    await page.keyboard.press('Escape');
+    await page.selectOption('[data-task="answer"]', 'v1');
+    await page.click('[data-task="check"]');
+    expect(await page.evaluate(() => window.vectorCourse!.lab()!.getTask())).toMatchObject({ status: 'solved' });
+    expect(await page.textContent('.vgc-result')).toMatch(/^Solved ✓ \(2 checks\)/);
+    const p = await page.evaluate(() => window.vectorCourse!.progress());
+    expect(p.steps[1]).toMatchObject({ passed: true, checks: 2, score: 1 });
+    expect((p.steps[1].construction as { answer?: string }).answer).toBe('v1');
+    await page.click('.vgc-step-dot[data-step="3"]');
+    expect(await page.textContent('.vgc-summary tbody tr:nth-child(2)')).toContain('solved');
+    expect(await page.textContent('.vgc-summary tfoot')).toContain('1 of 1 solved');
+    expect(console.problems()).toEqual([]);
+    await context.close();
+  });
 });

@@ -31,6 +31,10 @@ class ConstructPanel implements PanelSection {
   private readonly hint: HTMLElement;
   private readonly hintText: HTMLElement;
   private last: Snapshot | null = null;
+  /** The Tools and Objects folds of an embed (none in the full page, where nothing is folded). */
+  private readonly folds: readonly HTMLDetailsElement[];
+  /** The task rules the folds were last opened for. */
+  private unfoldedFor: unknown = null;
   private readonly offSession: () => void;
 
   constructor(private readonly lab: LabCore) {
@@ -66,8 +70,11 @@ class ConstructPanel implements PanelSection {
     const fold = (summary: string, body: HTMLElement): HTMLElement => (lab.layout === 'embed'
       ? el('details', { class: 'vgl-construct-fold' }, [el('summary', { text: summary }), body])
       : body);
+    const tools = fold('Tools', this.bar.element);
+    const objects = fold('Objects', this.list.element);
+    this.folds = [tools, objects].filter((f): f is HTMLDetailsElement => f instanceof HTMLDetailsElement);
     this.element = el('section', { class: 'vgl-section vgl-construct', role: 'group', 'aria-label': 'Construct' }, [
-      el('h2', { text: 'Construct' }), fold('Tools', this.bar.element), fold('Objects', this.list.element), this.undoLine,
+      el('h2', { text: 'Construct' }), tools, objects, this.undoLine,
     ]);
     // Read-only (an embed that shows a construction): the list of values, nothing to edit.
     this.bar.element.hidden = lab.options.readonly;
@@ -123,6 +130,11 @@ class ConstructPanel implements PanelSection {
     const e = run?.evaluation ?? this.session.evaluation;
     const rules = this.session.rules;
     const previewing = this.session.previewing;
+    // A task asks the student to build: the tools and the list unfold when it begins (folded again only by the student).
+    if (rules && rules !== this.unfoldedFor) {
+      for (const f of this.folds) f.open = true;
+      this.unfoldedFor = rules;
+    }
     this.bar.build(e.construction.dimension, rules?.tools ?? null);
     this.bar.refresh();
     // A counterexample shown is no construction to edit: no tools, values only.
