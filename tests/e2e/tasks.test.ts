@@ -1,4 +1,4 @@
-// Tasks (issue 10) in Chromium, with the built dist/ served from a sub-folder and every other
+// Tasks in Chromium, with the built dist/ served from a sub-folder and every other
 // origin refused. The sample course page (examples/course-tasks.html) poses a task in an iframe,
 // in a <vector-lab> element and through mount(): a wrong answer gets feedback in words and score
 // 0 (the message equals checkTask in Node); hints come one at a time and the frame's height
