@@ -1,47 +1,21 @@
-// The accessibility audit (issue 11): axe-core, WCAG 2 A and AA plus best practices, on every page
-// a student meets — the home page, every demo (default and preset) on a 1280×800 screen and on a
-// 390×844 touch phone, a task bar and the precision lens open, the embed page with and without
-// its panel, and the sample course pages with their figures. Zero violations; a failure lists
-// each rule with its impact, the elements' selectors and their HTML. One page per viewport: the
-// demos are switched with vectorLab.show (no reload). Then the preferences: forced colours keep
-// focus rings and buttons visible in system colours, reduced motion stops every transition.
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
+// The accessibility audit: axe-core, WCAG 2 A and AA plus best practices (checks/axe.ts), on the
+// pages a student meets beyond the demos themselves (every demo, default and preset, on a 1280×800
+// screen and a 390×844 touch phone, is audited by demo-pages.test.ts): the home page, a task bar
+// and the precision lens open, the embed page with and without its panel, and the sample course
+// pages with their figures. Zero violations; a failure lists each rule with its impact, the
+// elements' selectors and their HTML. Then the preferences: forced colours keep focus rings and
+// buttons visible in system colours, reduced motion stops every transition.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Frame, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { embedFrame, openPage, startEmbedEnv, type EmbedEnv, type OpenPage } from './embed-harness';
-import { ConsoleCollector, showDemoState } from './harness';
+import { ConsoleCollector } from './harness';
+import { at, audit, type Finding } from './checks/axe';
 
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
 const DESKTOP = { width: 1280, height: 800 };
 const PHONE = { width: 390, height: 844 };
 
 let env: EmbedEnv;
 const opened: OpenPage[] = [];
-
-/** One violated rule, readable: `rule (impact): selector — <html>` per node. */
-type Finding = string;
-
-/**
- * Runs axe in `target` (injecting it first) over its document, its own iframes excluded (each is
- * audited by itself). `exclude`: selectors left out (see sweepDemos).
- */
-async function audit(target: Page | Frame, exclude: string[] = []): Promise<Finding[]> {
-  if (!(await target.evaluate(() => 'axe' in window))) await target.addScriptTag({ content: AXE });
-  return target.evaluate(async ([tags, out]) => {
-    const axe = (window as unknown as { axe: typeof import('axe-core') }).axe;
-    const context = out.length ? { include: [['html']], exclude: out.map((x) => [x]) } : document;
-    const r = await axe.run(context, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'], iframes: false });
-    return r.violations.flatMap((v) => v.nodes.map((n) =>
-      `${v.id} (${v.impact}): ${n.target.join(' ')} — ${n.html.slice(0, 160)}${n.failureSummary ? ` — ${n.failureSummary.split('\n').slice(1, 2).join('').trim()}` : ''}`));
-  }, [TAGS, exclude] as const);
-}
-
-/** Prefixes each finding with where it was found. */
-function at(where: string, findings: Finding[]): Finding[] {
-  return findings.map((f) => `${where}: ${f}`);
-}
 
 async function open(url: string, viewport = DESKTOP, touch = false): Promise<Page> {
   if (!touch) {
@@ -63,27 +37,6 @@ async function ready(page: Page): Promise<Page> {
   return page;
 }
 
-/**
- * Every demo in its default and preset state, audited (the preset only where the demo has one).
- * The preset changes numbers, not structure or colours (no demo's TeX uses \color): its audit
- * leaves out KaTeX's visual copy of the formulas (.katex-html: aria-hidden, about half of the
- * page's elements, each coloured like its row), which the default state's audit covers in full;
- * the MathML that screen readers read is audited in both.
- */
-async function sweepDemos(page: Page, where: string): Promise<{ findings: Finding[]; states: number }> {
-  const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
-  const findings: Finding[] = [];
-  let states = 0;
-  for (const id of ids) {
-    for (const which of ['default', 'preset'] as const) {
-      if (!(await showDemoState(page, id, which))) continue;
-      states++;
-      findings.push(...at(`${where} ${id} (${which})`, await audit(page, which === 'preset' ? ['.katex-html'] : [])));
-    }
-  }
-  return { findings, states };
-}
-
 beforeAll(async () => {
   env = await startEmbedEnv();
 }, 120_000);
@@ -96,7 +49,6 @@ afterAll(async () => {
 describe('axe-core: WCAG 2 A/AA and best practices, zero violations', () => {
   let desktop: Page;
   let phone: Page;
-  const sweeps = new Map<string, { findings: Finding[]; states: number }>();
 
   beforeAll(async () => {
     [desktop, phone] = await Promise.all([open(`${env.base}index.html`), open(`${env.base}index.html`, PHONE, true)]);
@@ -105,16 +57,6 @@ describe('axe-core: WCAG 2 A/AA and best practices, zero violations', () => {
   it('the home page (desktop and phone)', async () => {
     expect([...at('desktop home', await audit(desktop)), ...at('phone home', await audit(phone))]).toEqual([]);
   });
-
-  it('every demo, default and preset, on a 1280×800 screen and a 390×844 touch phone', async () => {
-    // The two pages are independent: most of the time is spent waiting for frames.
-    await Promise.all([['desktop', desktop], ['phone', phone]].map(async ([where, page]) => {
-      sweeps.set(where as string, await sweepDemos(page as Page, where as string));
-    }));
-    const count = await desktop.evaluate(() => window.vectorLab.demos.length);
-    for (const s of sweeps.values()) expect(s.states).toBeGreaterThanOrEqual(count + 15);
-    expect([...sweeps.values()].flatMap((s) => s.findings)).toEqual([]);
-  }, 600_000);
 
   it('a demo with the precision lens open, and with a task posed (desktop and phone)', async () => {
     const findings: Finding[] = [];

@@ -1,20 +1,12 @@
-// The formula panel during a real pointer drag, in every demo with a handle: after each move
-// (and one frame), every row shows exactly KaTeX's typeset of the demo's current formula — the
-// numbers shown are the current ones, though the panel only rewrote their digits
-// (src/shell/panel/tex-patch.ts) — and after the drag (idle) too. KaTeX runs here in Node with the
-// panel's options; the page serializes both sides, so escaping cannot differ.
+// The panel's sections out of sight during a real pointer drag: left as they were, and current the
+// moment they may come into view, and once the drag ends (a phone, whose panel is below the picture,
+// and the desktop, whose panel scrolls). (Every demo's formula rows during a drag — always KaTeX's
+// typeset of the current numbers — are checked by demo-pages.test.ts, with checks/formula.ts.)
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import katex from 'katex';
 import type { Browser, Page } from 'playwright-core';
-import { demos } from '../../src/demos/registry';
 import { formatReadout } from '../../src/shell/panel/format';
-import { HEADROOM_PX } from '../../src/shell/panel/on-screen';
 import { launch, openLab, type LabPage } from './harness';
-import { breakableTex } from '../../src/shell/panel/formula-fit';
-
-const MOVES = 4;
-const KATEX_OPTIONS = { throwOnError: false, strict: 'ignore', trust: false, output: 'htmlAndMathml' } as const;
-const ROW_KEYS = ['symbolic', 'substituted', 'result'] as const;
+import { nextFrames } from './checks/formula';
 
 let browser: Browser;
 let lab: LabPage;
@@ -27,105 +19,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await lab?.context.close();
   await browser?.close();
-});
-
-/**
- * Rows that differ from KaTeX's typeset of the current formula view (empty when all agree):
- * the panel's visible rows, in order, against the view's non-empty rows.
- */
-async function mismatches(page: Page): Promise<string[]> {
-  const view = await page.evaluate(() => window.vectorLab.formula());
-  const expected: { tex: string; html: string }[] = [];
-  for (const line of view?.lines ?? []) {
-    for (const key of ROW_KEYS) {
-      const tex = line[key];
-      // The panel typesets each row with its list commas breakable (formula-fit.ts).
-      if (tex) expected.push({ tex, html: katex.renderToString(breakableTex(tex), KATEX_OPTIONS) });
-    }
-  }
-  return page.evaluate((want) => {
-    const cells = [...document.querySelectorAll<HTMLElement>('.vgl-formula .vgl-formula-row:not([hidden]) .vgl-formula-tex')];
-    const out: string[] = [];
-    if (cells.length !== want.length) out.push(`${cells.length} rows shown, ${want.length} in the view`);
-    want.forEach((w, i) => {
-      // The panel's one change to KaTeX's output: \text's no-break spaces become spaces outside tables.
-      const t = document.createElement('template');
-      t.innerHTML = w.html;
-      for (const span of t.content.querySelectorAll('.katex-html .mord.text')) {
-        if (span.closest('.mtable')) continue;
-        const walker = document.createTreeWalker(span, NodeFilter.SHOW_TEXT);
-        for (let n = walker.nextNode(); n; n = walker.nextNode()) n.nodeValue = (n.nodeValue ?? '').replace(/\u00a0/g, ' ');
-      }
-      const shown = cells[i]?.innerHTML;
-      if (shown !== t.innerHTML) out.push(`row ${i} (${w.tex}) shows ${cells[i]?.textContent?.slice(0, 120)}`);
-    });
-    return out;
-  }, expected);
-}
-
-/**
- * The panel's sections whose first number (a digit in the formula or the values, a field of the
- * inputs) starts less than {@link HEADROOM_PX} below the section's top: a section peeking in by
- * that much counts as out of sight during a drag (src/shell/panel/on-screen.ts), so none may show a number there.
- */
-function headroomProblems(page: Page): Promise<string[]> {
-  return page.evaluate((headroom) => {
-    const out: string[] = [];
-    for (const s of document.querySelectorAll<HTMLElement>('.vgl-panel > .vgl-section')) {
-      if (s.hidden) continue;
-      const top = s.getBoundingClientRect().top;
-      let first = Infinity;
-      const walker = document.createTreeWalker(s, NodeFilter.SHOW_TEXT);
-      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-        const box = n.parentElement?.closest('button') ? null : n.parentElement?.getBoundingClientRect();
-        if (box && box.height > 0 && /\d/.test((n as Text).data)) first = Math.min(first, box.top);
-      }
-      for (const f of s.querySelectorAll('input, select, textarea')) {
-        const box = f.getBoundingClientRect();
-        if (box.height > 0) first = Math.min(first, box.top);
-      }
-      if (first - top < headroom) out.push(`${s.getAttribute('aria-label')}: a number ${Math.round(first - top)} px below its top`);
-    }
-    return out;
-  }, HEADROOM_PX);
-}
-
-const nextFrames = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
-
-describe('formula panel during a drag: always KaTeX\'s typeset of the current numbers', () => {
-  for (const demo of demos) {
-    it(demo.id, async () => {
-      const { page } = lab;
-      await page.evaluate((id) => {
-        window.vectorLab.show(id);
-        return window.vectorLab.idle();
-      }, demo.id);
-      const handle = (await page.evaluate(() => window.vectorLab.handles())).find((h) => h.visible);
-      if (!handle) return;
-      expect(await mismatches(page), 'before the drag').toEqual([]);
-      expect(await headroomProblems(page), 'no number in the top of a section').toEqual([]);
-      const before = JSON.stringify(await page.evaluate(() => window.vectorLab.getState()));
-      await page.mouse.move(handle.x, handle.y);
-      await page.mouse.down();
-      const seen = new Set<string>();
-      for (let i = 1; i <= MOVES; i++) {
-        // A wide arc, so that signs and digit counts change on the way.
-        const a = (i / MOVES) * Math.PI * 1.5;
-        await page.mouse.move(handle.x + 70 * Math.sin(a), handle.y - 50 * (1 - Math.cos(a)));
-        await nextFrames(page);
-        seen.add(JSON.stringify(await page.evaluate(() => window.vectorLab.formula())));
-        expect(await mismatches(page), `after move ${i}`).toEqual([]);
-      }
-      await page.mouse.up();
-      await page.evaluate(() => window.vectorLab.idle());
-      expect(await mismatches(page), 'after the drag').toEqual([]);
-      expect(JSON.stringify(await page.evaluate(() => window.vectorLab.getState())), 'the drag moved the handle').not.toBe(before);
-      expect(seen.size, 'the formula changed during the drag').toBeGreaterThan(1);
-    });
-  }
-  it('no console errors', () => {
-    expect(lab.console.problems()).toEqual([]);
-  });
 });
 
 /** Gives `page` a `shownValues()`: the values table as shown (name → text), read in the page at the moment a check needs. */
@@ -148,7 +41,7 @@ async function valuesTable(page: Page): Promise<{ shown: Record<string, string>;
   return { shown: r.shown, current };
 }
 
-// Issue 12: during a drag, the panel's sections out of sight are not rewritten on every move;
+// During a drag, the panel's sections out of sight are not rewritten on every move;
 // they show the current numbers the moment they may come into view, and once the drag ends.
 describe('panel sections out of sight during a drag (a phone: the panel is below the picture)', () => {
   let phone: LabPage;

@@ -1,38 +1,16 @@
-// The demo panel at every size — the lab page at 1280×800, on a 390×844 touch phone, and
-// embed.html in a 640×400 iframe inside a page that scrolls. One page per size; every demo is
-// shown in its default and preset state (the embed: default) with vectorLab.show (no reload), and the panel is
-// measured: every input inside the panel and usable, no rounding noise, no TeX error, no text
-// clipped, matrices shown as rows, and a new demo's panel starts at the top.
+// The demo panel's details at every size — the lab page at 1280×800, on a 390×844 touch phone,
+// and embed.html in a 640×400 iframe inside a page that scrolls, one page per size: a new demo's
+// panel starts at the top, formula rows fit after a drag, matrices are shown as rows, readouts
+// are cleaned; and the stage: what a deep link loads before and after its first frame. (Every
+// demo's panel in its default and preset state is measured by demo-pages.test.ts, with
+// checks/layout.ts.)
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Frame, Page } from 'playwright-core';
 import { embedFrame, hostPage, html, startEmbedEnv, type EmbedEnv } from './embed-harness';
-import { ConsoleCollector, showDemoState } from './harness';
+import { ConsoleCollector } from './harness';
+import { probePanel } from './checks/layout';
 
-/** What one demo state's panel looks like, measured in the page. */
-interface Probe {
-  /** Inputs outside the panel, too narrow, unreadable or invisible. */
-  controls: string[];
-  /** Rounding noise in the panel's text (e−17, ×10^{−17}). */
-  noise: string[];
-  /** KaTeX errors (red TeX source). */
-  katex: string[];
-  /** Text cut off: a formula row that overflows without being a focusable scrolling region, a \text wider than its row. */
-  clipped: string[];
-  /** Formula rows wider than the panel, even when they scroll (the lab page must fit them all). */
-  wide: string[];
-  /** Numbers in the values table that break across lines. */
-  broken: string[];
-  /** The lab page taller than its window (it must never scroll as a whole). */
-  page: string[];
-}
-
-interface Sweep {
-  readonly size: string;
-  readonly probes: Map<string, Probe>;
-}
-
-const SIZES = ['desktop', 'phone', 'embed'] as const;
-type Size = (typeof SIZES)[number];
+type Size = 'desktop' | 'phone' | 'embed';
 
 let env: EmbedEnv;
 const contexts: BrowserContext[] = [];
@@ -67,92 +45,10 @@ async function open(url: string, viewport: { width: number; height: number }, to
   return page;
 }
 const targets = new Map<Size, Page | Frame>();
-const sweeps = new Map<Size, Sweep>();
-let demoIds: string[] = [];
 /** What the lab page and the embed loaded, and when, up to the end of their deep link's start. */
 let deepLink: { firstDraw: number | null; resources: { name: string; start: number }[] }[] = [];
 /** The same for a deep link to the ray tracer (its ray tree's code comes after the first frame), with its readouts once idle. */
 let tracerLink: { firstDraw: number | null; resources: { name: string; start: number }[]; readouts: Record<string, unknown> | null } | null = null;
-
-/** Measures the panel as it is now (runs in the page). */
-function probePanel(): Probe {
-  const out: Probe = { controls: [], noise: [], katex: [], clipped: [], wide: [], broken: [], page: [] };
-  if (!document.querySelector('.vgl-embedded')) {
-    const extra = document.documentElement.scrollHeight - innerHeight;
-    if (extra > 0) out.page.push(`the page is ${extra} px taller than the window`);
-  }
-  const panel = document.querySelector<HTMLElement>('.vgl-panel');
-  if (!panel || panel.hidden) return out;
-  for (const value of panel.querySelectorAll<HTMLElement>('.vgl-readout-value')) {
-    const walker = document.createTreeWalker(value, NodeFilter.SHOW_TEXT);
-    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      for (const m of (n.textContent ?? '').matchAll(/[−-]?\d[\d.]*(?:e[−-]?\d+)?/g)) {
-        const range = document.createRange();
-        range.setStart(n, m.index!);
-        range.setEnd(n, m.index! + m[0].length);
-        const tops = new Set([...range.getClientRects()].filter((r) => r.width > 0).map((r) => Math.round(r.top)));
-        if (tops.size > 1) out.broken.push(`“${m[0]}” in ${value.closest('tr')?.dataset.name ?? '?'} breaks over ${tops.size} lines`);
-      }
-    }
-  }
-  const pb = panel.getBoundingClientRect();
-  const left = pb.left + panel.clientLeft - 0.5;
-  const right = pb.left + panel.clientLeft + panel.clientWidth + 0.5;
-  for (const c of panel.querySelectorAll<HTMLElement>('.lil-controller')) {
-    const label = c.querySelector('.lil-name')?.textContent ?? '?';
-    const widgets = [...c.querySelectorAll<HTMLElement>('input, select, .lil-slider, .lil-display')];
-    if (widgets.length === 0) out.controls.push(`${label}: no widget`);
-    for (const w of widgets) {
-      const r = w.getBoundingClientRect();
-      const what = `${label} ${w.tagName.toLowerCase()}${w.className ? '.' + String(w.className).split(' ')[0] : ''}`;
-      if (r.width < 1 || r.height < 1) out.controls.push(`${what}: not visible (${r.width}×${r.height})`);
-      else if (r.left < left || r.right > right) out.controls.push(`${what}: [${Math.round(r.left)}, ${Math.round(r.right)}] outside the panel [${Math.round(left)}, ${Math.round(right)}]`);
-      if (w.classList.contains('lil-slider') && r.width < 80) out.controls.push(`${what}: slider ${Math.round(r.width)} px wide`);
-      if (w.classList.contains('lil-display') && (w.scrollWidth > w.clientWidth + 1 || w.scrollHeight > w.clientHeight + 1)) {
-        out.controls.push(`${what}: the choice “${w.textContent}” does not fit (${w.scrollWidth}×${w.scrollHeight} in ${w.clientWidth}×${w.clientHeight})`);
-      }
-      if (w instanceof HTMLInputElement && w.type === 'checkbox' && (r.width < 12 || r.height < 12)) out.controls.push(`${what}: checkbox ${r.width}×${r.height}`);
-    }
-  }
-  const text = panel.textContent ?? '';
-  for (const m of text.matchAll(/\d(?:\.\d+)?e[−-](?:1\d|[2-9]\d)|10\^\{[−-](?:1\d|[2-9]\d)\}|×10[−-](?:1\d|[2-9]\d)/g)) out.noise.push(m[0]);
-  for (const e of panel.querySelectorAll('.katex-error')) out.katex.push(e.textContent ?? '');
-  for (const cell of panel.querySelectorAll<HTMLElement>('.vgl-formula-tex')) {
-    if (cell.closest('[hidden]')) continue;
-    const focusable = cell.tabIndex === 0 && cell.getAttribute('role') === 'region' && !!cell.getAttribute('aria-label');
-    if (cell.scrollWidth > cell.clientWidth + 1 && !focusable) out.clipped.push(`formula row overflows (${cell.scrollWidth} > ${cell.clientWidth}): ${cell.textContent?.slice(0, 60)}`);
-    if (cell.scrollWidth > cell.clientWidth + 1) out.wide.push(`formula row ${cell.scrollWidth} px wide in ${cell.clientWidth}: ${cell.textContent?.slice(0, 60)}`);
-    const cr = cell.getBoundingClientRect();
-    for (const t of cell.querySelectorAll<HTMLElement>('.katex-html .mord.text')) {
-      // Words must wrap; only text inside a table (which scrolls as a whole) may reach past the edge.
-      const tr = t.getBoundingClientRect();
-      if (tr.right > cr.right + 1 && !(focusable && t.closest('.mtable'))) out.clipped.push(`text clipped: “${t.textContent}”`);
-    }
-  }
-  for (const t of panel.querySelectorAll<HTMLElement>('.vgl-formula-message, .vgl-readouts th, .vgl-readout-value, .vgl-explanation, .vgl-gui-desc')) {
-    if (t.scrollWidth > t.clientWidth + 1) out.clipped.push(`${t.className}: “${t.textContent?.slice(0, 60)}” overflows`);
-  }
-  return out;
-}
-
-/** Shows every demo in its default and preset state and probes its panel. */
-async function sweep(size: Size, target: Page | Frame): Promise<Sweep> {
-  const probes = new Map<string, Probe>();
-  // The embed's panel has the lab page's layout, narrower: its default states are enough there.
-  const states = size === 'embed' ? ['default'] as const : ['default', 'preset'] as const;
-  for (const id of demoIds) {
-    for (const which of states) {
-      if (!(await showDemoState(target, id, which))) continue;
-      probes.set(`${id} (${which})`, await target.evaluate(probePanel));
-    }
-  }
-  return { size, probes };
-}
-
-function report(size: Size, key: keyof Probe): string[] {
-  const s = sweeps.get(size)!;
-  return [...s.probes].flatMap(([state, p]) => p[key].map((x) => `${state}: ${x}`));
-}
 
 beforeAll(async () => {
   env = await startEmbedEnv();
@@ -183,48 +79,11 @@ beforeAll(async () => {
     readouts: window.vectorLab.readouts(),
   }));
   await tracer.context().close();
-  demoIds = await desktop.evaluate(() => window.vectorLab.demos.map((d) => d.id));
-  // The three pages are independent: sweep them at the same time (most of the time is spent waiting for frames).
-  await Promise.all(SIZES.map(async (size) => sweeps.set(size, await sweep(size, targets.get(size)!))));
-}, 600_000);
+}, 180_000);
 
 afterAll(async () => {
   for (const c of contexts) await c.close();
   await env?.close();
-});
-
-describe.each(SIZES)('the panel, %s', (size) => {
-  it(`shows every demo in its default${size === 'embed' ? '' : ' and preset'} state`, () => {
-    expect(sweeps.get(size)!.probes.size).toBeGreaterThanOrEqual(demoIds.length + (size === 'embed' ? 0 : 15));
-  });
-
-  it('every input of every demo is inside the panel and usable: sliders ≥ 80 px, choices readable, checkboxes visible', () => {
-    expect(report(size, 'controls')).toEqual([]);
-  });
-
-  it('no rounding noise anywhere in the panel text', () => {
-    expect(report(size, 'noise')).toEqual([]);
-  });
-
-  it('no TeX error in any formula', () => {
-    expect(report(size, 'katex')).toEqual([]);
-  });
-
-  it('long text wraps; a formula that must scroll sideways is a focusable, labelled region', () => {
-    expect(report(size, 'clipped')).toEqual([]);
-  });
-
-  it('a number in the values table never breaks across lines (a matrix\'s entries neither)', () => {
-    expect(report(size, 'broken')).toEqual([]);
-  });
-
-  it.skipIf(size === 'embed')('every formula row fits the panel: it wraps at its operators or is typeset smaller, nothing hides sideways', () => {
-    expect(report(size, 'wide')).toEqual([]);
-  });
-
-  it.skipIf(size === 'embed')('the page never scrolls as a whole, whatever the demo (its panel scrolls inside itself)', () => {
-    expect(report(size, 'page')).toEqual([]);
-  });
 });
 
 describe('panel details', () => {
