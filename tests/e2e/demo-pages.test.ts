@@ -99,6 +99,18 @@ async function openDemo(page: Page, id: string, fresh: boolean): Promise<void> {
   expect(await page.evaluate(() => window.vectorLab.demo)).toBe(id);
 }
 
+/** Clicks the panel's preset button (the demo is shown, in any state) and waits until it is drawn; false when it has none. */
+async function clickPreset(page: Page): Promise<boolean> {
+  const has = await page.evaluate(() => {
+    const b = document.querySelector<HTMLButtonElement>('[data-action="preset"]');
+    if (!b || b.hidden) return false;
+    b.click();
+    return true;
+  });
+  if (has) await idle(page);
+  return has;
+}
+
 function errorText(e: unknown): string {
   if (!(e instanceof Error)) return String(e);
   const a = e as Error & { actual?: unknown; expected?: unknown };
@@ -109,9 +121,9 @@ function errorText(e: unknown): string {
 /**
  * Runs one check in `tab` and records what it found (a soft failure named `label`, so that the
  * demo's other checks still run): the problems it returned, or the assertion it failed, and the
- * console problems and foreign requests of the tab meanwhile.
+ * console problems and foreign requests of the tab meanwhile. True when it found nothing.
  */
-async function check(tab: Tab, label: string, run: () => Promise<string[] | void>): Promise<void> {
+async function check(tab: Tab, label: string, run: () => Promise<string[] | void>): Promise<boolean> {
   let problems: string[];
   try {
     problems = (await run()) ?? [];
@@ -121,6 +133,7 @@ async function check(tab: Tab, label: string, run: () => Promise<string[] | void
   problems.push(...tab.console.problems().map((p) => `console: ${p}`), ...tab.foreign.splice(0).map((u) => `requested from elsewhere: ${u}`));
   tab.console.clear();
   expect.soft(problems, label).toEqual([]);
+  return problems.length === 0;
 }
 
 /** The desktop pass: everything, default state then preset. */
@@ -128,11 +141,11 @@ async function desktopPass(demo: DemoDefinition<any>): Promise<void> {
   const { page } = desktop;
   const at = (what: string) => `${demo.id} · 1280×800 · ${what}`;
   const fresh = FRESH.has(demo.id);
-  await check(desktop, at(`opens at #demo=<id> (${fresh ? 'a fresh page load' : 'the address bar of the open lab'}) in its default state, the readouts match the core, the canvas shows a picture`), async () => {
+  const opened = await check(desktop, at(`opens at #demo=<id> (${fresh ? 'a fresh page load' : 'the address bar of the open lab'}) in its default state, the readouts match the core, the canvas shows a picture`), async () => {
     await openDemo(page, demo.id, fresh);
     await checkOpened(page, demo, baseline);
   });
-  checked.desktop.add(`${demo.id} (default)`);
+  if (opened) checked.desktop.add(`${demo.id} (default)`);
   await check(desktop, at('default · axe: WCAG 2 A/AA and best practices, zero violations'), () => auditDemoState(page, 'default'));
   await check(desktop, at('default · layout of the panel'), () => layoutProblems(page));
   await check(desktop, at('default · labels apart, off the handles and inside the canvas'), () => checkLabels(page, demo.id, 'default'));
@@ -148,9 +161,8 @@ async function desktopPass(demo: DemoDefinition<any>): Promise<void> {
     await page.mouse.move(0, 0);
     return problems;
   });
-  await check(desktop, at('its preset button shows the notes\' numbers'), () => checkPreset(page, demo));
-  checked.desktop.add(`${demo.id} (preset)`);
-  await check(desktop, at('preset · axe'), () => auditDemoState(page, 'preset'));
+  if (await check(desktop, at('its preset button shows the notes\' numbers'), () => checkPreset(page, demo))) checked.desktop.add(`${demo.id} (preset)`);
+  await check(desktop, at('preset · axe: WCAG 2 A/AA and best practices, zero violations'), () => auditDemoState(page, 'preset'));
   await check(desktop, at('preset · layout of the panel'), () => layoutProblems(page));
   await check(desktop, at('preset · labels apart, off the handles and inside the canvas'), () => checkLabels(page, demo.id, 'preset'));
 }
@@ -163,7 +175,7 @@ async function phonePass(demo: DemoDefinition<any>): Promise<void> {
     let shown = false;
     await check(phone, at(which === 'default' ? 'opens at #demo=<id> (the address bar of the open lab)' : 'shows its preset'), async () => {
       if (which === 'default') await openDemo(page, demo.id, false);
-      else if (!(await showDemoState(page, demo.id, 'preset'))) return ['no preset button shown'];
+      else if (!(await clickPreset(page))) return ['no preset button shown'];
       shown = true;
     });
     if (!shown) continue;
@@ -227,7 +239,7 @@ describe('every demo page: desktop, phone and embed checks in one visit', () => 
   it('checked every demo in its default and preset state (desktop, phone) and in its default state (embed)', () => {
     const all = demos.map((d) => d.id);
     expect([...checked.desktop].sort()).toEqual(all.flatMap((id) => [`${id} (default)`, `${id} (preset)`]).sort());
-    expect([...checked.phone].sort()).toEqual(all.flatMap((id) => (demos.find((d) => d.id === id)!.preset ? [`${id} (default)`, `${id} (preset)`] : [`${id} (default)`])).sort());
+    expect([...checked.phone].sort()).toEqual(all.flatMap((id) => [`${id} (default)`, `${id} (preset)`]).sort());
     expect([...checked.embed].sort()).toEqual(all.map((id) => `${id} (default)`).sort());
   });
 });
