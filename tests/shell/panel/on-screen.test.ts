@@ -1,8 +1,9 @@
 // The panel's on-screen watch (src/shell/panel/on-screen.ts): with the browser's observers faked in
 // Node, the gate holds what is out of sight and catches it up; where there are none, nothing is
 // ever known to be out of sight, so a drag rewrites every section. The
-// browser behaviour (held while out of sight, caught up on scroll, resize and layout shift, the
-// headroom in every demo) is checked in tests/e2e/formula-live.test.ts.
+// browser behaviour (held while out of sight, caught up on scroll, resize and layout shift) is
+// checked in tests/e2e/formula-live.test.ts, the headroom in every demo by
+// tests/e2e/demo-pages.test.ts (tests/e2e/checks/formula.ts).
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { OnScreen, SectionGate } from '../../../src/shell/panel/on-screen';
 
