@@ -52,8 +52,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   readonly stage: Stage;
   readonly tasks: LabTasks;
   readonly catalogue: DemoList;
-  /** What setState, the fields, Preset and Reset do (validated edits). */
-  readonly edits = new LabEdits(this);
+  readonly edits = new LabEdits(this); // setState, the fields, Preset and Reset (validated edits)
   readonly panels: Panels;
   readonly handles: HandleControl;
   readonly description: SceneDescription;
@@ -63,15 +62,15 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
   lastUpdate = { demo: 0, sync: 0 };
   readonly page: LabPage;
   readonly address: AddressBar;
-  /** The world, the camera, the framing. */
-  readonly view = new LabView(this);
-  readonly navigation = new Navigation(this);
+  readonly view = new LabView(this); // the world, the camera, the framing
+  readonly navigation: Navigation;
   private readonly listeners = new Set<(e: ChangeEvent) => void>();
   private readonly abort = new AbortController();
   private disposed = false;
 
   constructor(root: HTMLElement, options: LabOptions) {
     this.root = root;
+    this.navigation = new Navigation(this, options.features.construct);
     this.layout = options.layout ?? 'page';
     const embedded = this.layout === 'embed';
     this.options = { ...DEFAULT_LAYOUT, ...options.embed };
@@ -84,15 +83,16 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     this.page = new LabPage(root, embedded, options.setTitle ?? urlSync, () => this.home({ push: true }));
     this.notice = new Notice(this.page.noticeHost);
     this.live = new LiveRegion(root);
-    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle());
+    this.catalogue = new DemoList(options, this.page.homeView, (id) => this.navigation.pick(id), () => this.navigation.retitle(),
+      options.features.construct && (() => this.navigation.construct('', { push: true, focus: true })));
     this.stage = new Stage(this.page.canvasHost, this.options.preserveDrawingBuffer);
     this.stage.cover([this.notice.element]);
     this.tasks = new LabTasks(this, options.features.tasks, (bar) => this.page.demoView.before(bar));
     this.description = new SceneDescription(this.live);
     this.page.canvasHost.after(this.description.element);
     const toolbarPlace = document.createComment('vgl-toolbar');
-    this.page.stage.append(toolbarPlace);
-    this.handles = new HandleControl(this, this.page.stage);
+    this.page.sceneArea.append(toolbarPlace);
+    this.handles = new HandleControl(this, this.page.sceneArea);
     this.panels = new Panels(this, options.features, (d) => this.catalogue.partTitle(d));
     this.page.demoView.append(this.panels.element);
     this.page.demoView.classList.toggle('vgl-no-panel', !this.options.panel);
@@ -100,7 +100,7 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     // In the order they show a snapshot: the picture first, what is read about it after.
     for (const part of [scenePart(this.stage, this.handles), this.handles, this.description, this.panels, this.address]) this.parts.add(part);
     loadStageParts({
-      lab: this, stageElement: this.page.stage, toolbarPlace, root, describedBy: this.description.element.id,
+      lab: this, stageElement: this.page.sceneArea, toolbarPlace, root, describedBy: this.description.element.id,
       activateOnClick: options.activateOnClick ?? embedded, framedCamera: () => this.navigation.framedCamera,
       handleAt: (x, y) => this.handles.handles?.handleAt(x, y) != null, signal,
     });
@@ -271,8 +271,8 @@ export class Lab implements LabCore, ActionHost, TaskHost, NavigationHost {
     const locked = this.session.locked;
     const s: Snapshot = {
       demo, state, ...out, gesture: this.session.inGesture, fit: !!opts.fit, quiet: !!opts.quiet,
-      canUndo: this.session.canUndo, canRedo: this.session.canRedo, locked, world: this.stage.world,
-      handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
+      canUndo: this.actions.overridden('undo') ?? this.session.canUndo, canRedo: this.actions.overridden('redo') ?? this.session.canRedo,
+      locked, world: this.stage.world, handles: this.options.readonly ? [] : handleInputs(demo, state, locked),
     };
     if (opts.open) this.parts.open(s);
     else this.parts.publish(s);

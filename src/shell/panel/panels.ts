@@ -42,8 +42,8 @@ export class Panels implements Part {
   /** The sections, in the panel's order, and the companions (by name) and late sections once loaded. */
   readonly sections: Parts<PanelSection>;
   /** Where companion sections go (between the values and the inputs), and those placed at the top (before the formula). */
-  private readonly companionSlot: HTMLElement;
-  private readonly topSlot: HTMLElement;
+  private readonly companionHost: HTMLElement;
+  private readonly topHost: HTMLElement;
   private readonly companionNames = new Set<string>();
   private readonly intro: { part: HTMLElement; title: HTMLElement; text: HTMLElement };
   private readonly errorEl: HTMLElement;
@@ -60,11 +60,11 @@ export class Panels implements Part {
     const intro = el('div', { class: 'vgl-intro', hidden: embedded }, [this.intro.part, this.intro.title, this.intro.text]);
     this.errorEl = el('div', { class: 'vgl-error', role: 'alert', hidden: true });
 
-    this.topSlot = el('div', { class: 'vgl-companions' });
+    this.topHost = el('div', { class: 'vgl-companions' });
     const formulaEl = section('Formula', 'Formula');
     const valuesEl = section('Values', 'Values');
     const readouts = new ReadoutsPanel(valuesEl);
-    this.companionSlot = el('div', { class: 'vgl-companions' });
+    this.companionHost = el('div', { class: 'vgl-companions' });
     const fieldsHost = el('div', { class: 'vgl-gui-host' });
     this.presetButton = el('button', { type: 'button', class: 'vgl-button vgl-primary', 'data-action': 'preset' });
     const resetButton = el('button', { type: 'button', class: 'vgl-button', text: 'Reset', title: 'Back to the default values', 'data-action': 'reset' });
@@ -78,7 +78,7 @@ export class Panels implements Part {
     shareEl.hidden = embedded || !features.share;
 
     this.element = el('aside', { class: 'vgl-panel', 'aria-label': 'Demo panel', hidden: !options.panel }, [
-      intro, this.errorEl, this.topSlot, formulaEl, valuesEl, this.companionSlot, inputsEl, shareEl,
+      intro, this.errorEl, this.topHost, formulaEl, valuesEl, this.companionHost, inputsEl, shareEl,
     ]);
     this.sections.add({
       element: valuesEl,
@@ -202,15 +202,17 @@ export class Panels implements Part {
   private wants(name: string, demo: DemoDefinition<any> | null, state: DemoState): boolean {
     const { companions, conditions, everyDemo } = this.features;
     if (!demo || !(demo.panels?.includes(name) || everyDemo?.includes(name)) || !(name in companions)) return false;
-    return conditions?.[name]?.(state) ?? true;
+    return conditions?.[name]?.(state, demo) ?? true;
   }
 
   /**
    * Shows the companions wanted for `demo` in `state` (loading each the first time), hides the
-   * others. `reopen` (an update, not a demo opening): a companion shown again is opened anew, and
+   * others. `reopen` (an update of the demo shown, not a demo opening — the update that opens a
+   * demo comes before the opening, with the last demo's snapshot): a companion shown again is opened anew, and
    * one the reader just turned on is scrolled into view.
    */
-  private showCompanions(demo: DemoDefinition<any> | null, state: DemoState, reopen: boolean): void {
+  private showCompanions(demo: DemoDefinition<any> | null, state: DemoState, update: boolean): void {
+    const reopen = update && !!demo && this.sections.snapshot?.demo === demo;
     for (const name of this.companionNames) {
       const s = this.sections.get(name);
       if (!s) continue;
@@ -231,7 +233,7 @@ export class Panels implements Part {
       const when = demo?.panels?.includes(name) ? Promise.resolve() : nextFrame();
       void this.sections.later(name, () => this.features.companions[name]().then(({ createPanel }) => {
         const s = createPanel(this.lab);
-        (s.placement === 'top' ? this.topSlot : this.companionSlot).append(s.element);
+        (s.placement === 'top' ? this.topHost : this.companionHost).append(s.element);
         s.element.hidden = !this.wants(name, this.demo, this.lab.session.state);
         this.gate?.observe(s.element);
         if (!s.element.hidden && reopen && this.features.conditions?.[name]) this.reveal(s);
