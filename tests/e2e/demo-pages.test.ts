@@ -1,5 +1,5 @@
-// Every demo of the registry, swept once in Chromium: its page opened at #demo=<id> once on a
-// 1280×800 screen and once on a 390×844 touch phone (in open tabs of the lab, see LANES),
+// Every demo of the registry, swept once in Chromium: its page opened at #demo=<id> on a 1280×800
+// screen and on a 390×844 touch phone (one tab per viewport, each demo's URL opened once in it),
 // and shown in the embed (embed.html in a 640×400 iframe of a page that scrolls); there every
 // check of tests/e2e/checks/ runs, in the default state and then in the preset:
 // - desktop: the demo opens from its URL with its default state, readouts that match the demo
@@ -11,17 +11,15 @@
 // - embed: the panel's layout, default state.
 // Each demo is one test; a failure names the demo, the viewport, the state and the check, and
 // every check of the demo runs even when one fails. Each check also fails on a console error or
-// warning, a failed request or a request to another origin during it. Two demos are swept at a
-// time, each in tabs of its own (most of the time is spent waiting for frames): the test of a
-// demo starts the next demo's sweep, then reports its own.
+// warning, a failed request or a request to another origin during it.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { demos } from '../../src/demos/registry';
 import type { DemoDefinition } from '../../src/demos/types';
 import { loadDemoCodes } from '../../src/demos/load';
+import { inspect } from 'node:util';
 import { embedFrame, hostPage, html, startEmbedEnv, type EmbedEnv } from './embed-harness';
-import { showDemoState } from './harness';
-import { check, Lane, openTab, report, type Finding, type Tab } from './sweep-harness';
+import { ConsoleCollector, showDemoState } from './harness';
 import { auditDemoState } from './checks/axe';
 import { independent } from './checks/core-independent';
 import { formulaDuringDrag } from './checks/formula';
@@ -42,18 +40,45 @@ const PHONE = { width: 390, height: 844 };
  */
 const FRESH = new Set(['handedness', 'points-vectors', 'viewer-axes', 'ray-polyhedron']);
 
-/** Demos swept at the same time, each in a desktop and a phone tab of its own (the embed is quick: one for all). */
-const LANES = 2;
+/** A tab of the sweep, with what it logged and what it tried to load from elsewhere since the last check. */
+interface Tab {
+  readonly page: Page;
+  readonly console: ConsoleCollector;
+  readonly foreign: string[];
+}
 
 let env: EmbedEnv;
-let desktops: Lane[] = [];
-let phones: Lane[] = [];
-let host: Lane;
+let desktop: Tab;
+let phone: Tab;
+let host: Tab;
 let embed: Frame;
 let baseline: Baseline = {};
 let loads = 0;
 /** The demo states each tab was checked in (`<id> (default)`, `<id> (preset)`). */
 const checked = { desktop: new Set<string>(), phone: new Set<string>(), embed: new Set<string>() };
+
+/** A tab at `url`, offline except for the test server; a phone has touch and a mobile viewport. */
+async function openTab(url: string, viewport: { width: number; height: number }, touch = false): Promise<Tab> {
+  const context = await env.browser.newContext({ viewport, deviceScaleFactor: 1, hasTouch: touch, isMobile: touch });
+  const foreign: string[] = [];
+  const origin = env.server.origin;
+  await context.route('**/*', (route) => {
+    const u = route.request().url();
+    if (u.startsWith(origin + '/') || u.startsWith('data:') || u.startsWith('blob:')) return route.continue();
+    foreign.push(u);
+    return route.abort();
+  });
+  const page = await context.newPage();
+  // Generous: the machine may be shared, and WebGL runs on the CPU (SwiftShader).
+  page.setDefaultTimeout(60_000);
+  const collector = new ConsoleCollector(page);
+  // Name the URL of a failed response (the console only says "Failed to load resource: 404").
+  page.on('response', (r) => {
+    if (r.status() >= 400) collector.entries.push({ type: 'http', text: `${r.status()} ${r.url()}` });
+  });
+  await page.goto(url, { waitUntil: 'domcontentloaded' });
+  return { page, console: collector, foreign };
+}
 
 async function ready(page: Page): Promise<void> {
   await page.waitForFunction(() => typeof window.vectorLab === 'object');
@@ -86,22 +111,47 @@ async function clickPreset(page: Page): Promise<boolean> {
   return has;
 }
 
+function errorText(e: unknown): string {
+  if (!(e instanceof Error)) return String(e);
+  const a = e as Error & { actual?: unknown; expected?: unknown };
+  const values = 'actual' in a ? ` — actual ${inspect(a.actual, { depth: 4, breakLength: Infinity })}, expected ${inspect(a.expected, { depth: 4, breakLength: Infinity })}` : '';
+  return `${e.message}${values}`.slice(0, 4000);
+}
+
+/**
+ * Runs one check in `tab` and records what it found (a soft failure named `label`, so that the
+ * demo's other checks still run): the problems it returned, or the assertion it failed, and the
+ * console problems and foreign requests of the tab meanwhile. True when it found nothing.
+ */
+async function check(tab: Tab, label: string, run: () => Promise<string[] | void>): Promise<boolean> {
+  let problems: string[];
+  try {
+    problems = (await run()) ?? [];
+  } catch (e) {
+    problems = [`failed: ${errorText(e)}`];
+  }
+  problems.push(...tab.console.problems().map((p) => `console: ${p}`), ...tab.foreign.splice(0).map((u) => `requested from elsewhere: ${u}`));
+  tab.console.clear();
+  expect.soft(problems, label).toEqual([]);
+  return problems.length === 0;
+}
+
 /** The desktop pass: everything, default state then preset. */
-async function desktopPass(desktop: Tab, demo: DemoDefinition<any>, out: Finding[]): Promise<void> {
+async function desktopPass(demo: DemoDefinition<any>): Promise<void> {
   const { page } = desktop;
   const at = (what: string) => `${demo.id} · 1280×800 · ${what}`;
   const fresh = FRESH.has(demo.id);
-  const opened = await check(out, desktop, at(`opens at #demo=<id> (${fresh ? 'a fresh page load' : 'the address bar of the open lab'}) in its default state, the readouts match the core, the canvas shows a picture`), async () => {
+  const opened = await check(desktop, at(`opens at #demo=<id> (${fresh ? 'a fresh page load' : 'the address bar of the open lab'}) in its default state, the readouts match the core, the canvas shows a picture`), async () => {
     await openDemo(page, demo.id, fresh);
     await checkOpened(page, demo, baseline);
   });
   if (opened) checked.desktop.add(`${demo.id} (default)`);
-  await check(out, desktop, at('default · axe: WCAG 2 A/AA and best practices, zero violations'), () => auditDemoState(page, 'default'));
-  await check(out, desktop, at('default · layout of the panel'), () => layoutProblems(page));
-  await check(out, desktop, at('default · labels apart, off the handles and inside the canvas'), () => checkLabels(page, demo.id, 'default'));
-  await check(out, desktop, at('a real pointer drag changes the state and the readouts, which match src/core for the new state'), () => checkDrag(page, demo));
-  await check(out, desktop, at('a keyboard nudge moves the focused handle by one step, and the live region says so'), () => checkNudge(page, demo));
-  await check(out, desktop, at('formula panel during a drag (from the default state): always KaTeX\'s typeset of the current numbers'), async () => {
+  await check(desktop, at('default · axe: WCAG 2 A/AA and best practices, zero violations'), () => auditDemoState(page, 'default'));
+  await check(desktop, at('default · layout of the panel'), () => layoutProblems(page));
+  await check(desktop, at('default · labels apart, off the handles and inside the canvas'), () => checkLabels(page, demo.id, 'default'));
+  await check(desktop, at('a real pointer drag changes the state and the readouts, which match src/core for the new state'), () => checkDrag(page, demo));
+  await check(desktop, at('a keyboard nudge moves the focused handle by one step, and the live region says so'), () => checkNudge(page, demo));
+  await check(desktop, at('formula panel during a drag (from the default state): always KaTeX\'s typeset of the current numbers'), async () => {
     await page.evaluate((id) => {
       window.vectorLab.show(id);
       return window.vectorLab.idle();
@@ -111,34 +161,34 @@ async function desktopPass(desktop: Tab, demo: DemoDefinition<any>, out: Finding
     await page.mouse.move(0, 0);
     return problems;
   });
-  if (await check(out, desktop, at('its preset button shows the notes\' numbers'), () => checkPreset(page, demo))) checked.desktop.add(`${demo.id} (preset)`);
-  await check(out, desktop, at('preset · axe: WCAG 2 A/AA and best practices, zero violations'), () => auditDemoState(page, 'preset'));
-  await check(out, desktop, at('preset · layout of the panel'), () => layoutProblems(page));
-  await check(out, desktop, at('preset · labels apart, off the handles and inside the canvas'), () => checkLabels(page, demo.id, 'preset'));
+  if (await check(desktop, at('its preset button shows the notes\' numbers'), () => checkPreset(page, demo))) checked.desktop.add(`${demo.id} (preset)`);
+  await check(desktop, at('preset · axe: WCAG 2 A/AA and best practices, zero violations'), () => auditDemoState(page, 'preset'));
+  await check(desktop, at('preset · layout of the panel'), () => layoutProblems(page));
+  await check(desktop, at('preset · labels apart, off the handles and inside the canvas'), () => checkLabels(page, demo.id, 'preset'));
 }
 
 /** The phone pass: axe, layout and labels, default state then preset. */
-async function phonePass(phone: Tab, demo: DemoDefinition<any>, out: Finding[]): Promise<void> {
+async function phonePass(demo: DemoDefinition<any>): Promise<void> {
   const { page } = phone;
   const at = (what: string) => `${demo.id} · 390×844 touch · ${what}`;
   for (const which of ['default', 'preset'] as const) {
     let shown = false;
-    await check(out, phone, at(which === 'default' ? 'opens at #demo=<id> (the address bar of the open lab)' : 'shows its preset'), async () => {
+    await check(phone, at(which === 'default' ? 'opens at #demo=<id> (the address bar of the open lab)' : 'shows its preset'), async () => {
       if (which === 'default') await openDemo(page, demo.id, false);
       else if (!(await clickPreset(page))) return ['no preset button shown'];
       shown = true;
     });
     if (!shown) continue;
     checked.phone.add(`${demo.id} (${which})`);
-    await check(out, phone, at(`${which} · axe: WCAG 2 A/AA and best practices, zero violations`), () => auditDemoState(page, which));
-    await check(out, phone, at(`${which} · layout of the panel`), () => layoutProblems(page));
-    await check(out, phone, at(`${which} · labels apart, off the handles and inside the canvas`), () => checkLabels(page, demo.id, which));
+    await check(phone, at(`${which} · axe: WCAG 2 A/AA and best practices, zero violations`), () => auditDemoState(page, which));
+    await check(phone, at(`${which} · layout of the panel`), () => layoutProblems(page));
+    await check(phone, at(`${which} · labels apart, off the handles and inside the canvas`), () => checkLabels(page, demo.id, which));
   }
 }
 
 /** The embed pass: the panel's layout in the default state (it is the lab page's layout, narrower). */
-async function embedPass(host: Tab, demo: DemoDefinition<any>, out: Finding[]): Promise<void> {
-  await check(out, host, `${demo.id} · embed 640×400 · default · layout of the panel`, async () => {
+async function embedPass(demo: DemoDefinition<any>): Promise<void> {
+  await check(host, `${demo.id} · embed 640×400 · default · layout of the panel`, async () => {
     expect(await showDemoState(embed, demo.id, 'default'), 'shown').toBe(true);
     checked.embed.add(`${demo.id} (default)`);
     return layoutProblems(embed, true);
@@ -154,61 +204,35 @@ beforeAll(async () => {
     <p style="height: 300px">Course text above the figure.</p>
     <iframe id="f" src="./embed.html#demo=handedness" style="width: 640px; height: 400px; border: 0"></iframe>
     <p style="height: 2000px">More course text.</p>`));
-  const tabs = await Promise.all([
-    ...Array.from({ length: LANES }, () => openTab(env, `${env.base}index.html`, DESKTOP)),
-    ...Array.from({ length: LANES }, () => openTab(env, `${env.base}index.html`, PHONE, true)),
-    openTab(env, hostUrl, { width: 800, height: 700 }),
+  [desktop, phone, host] = await Promise.all([
+    openTab(`${env.base}index.html`, DESKTOP),
+    openTab(`${env.base}index.html`, PHONE, true),
+    openTab(hostUrl, { width: 800, height: 700 }),
   ]);
-  desktops = tabs.slice(0, LANES).map((t) => new Lane(t));
-  phones = tabs.slice(LANES, 2 * LANES).map((t) => new Lane(t));
-  host = new Lane(tabs[2 * LANES]);
-  await Promise.all(tabs.slice(0, 2 * LANES).map((t) => ready(t.page)));
-  embed = await embedFrame(host.tab.page, '#f');
+  await Promise.all([ready(desktop.page), ready(phone.page)]);
+  embed = await embedFrame(host.page, '#f');
 }, 180_000);
 
 afterAll(async () => {
-  // A sweep started ahead of a test that was filtered out ends before its tabs close.
-  await Promise.allSettled(sweeps.values());
-  for (const l of [...desktops, ...phones, host]) await l?.tab.page.context().close().catch(() => undefined);
+  for (const t of [desktop, phone, host]) await t?.page.context().close().catch(() => undefined);
   await env?.close();
 });
 
-const sweeps = new Map<number, Promise<Finding[]>>();
-
-/** Sweeps demo `i` (once): its desktop and phone passes in the tabs of its lane, its embed pass in the embed, all at the same time. */
-function sweep(i: number): Promise<Finding[]> {
-  let s = sweeps.get(i);
-  if (!s) {
-    const demo = demos[i];
-    const found: [Finding[], Finding[], Finding[]] = [[], [], []];
-    s = Promise.all([
-      desktops[i % LANES].run((t) => desktopPass(t, demo, found[0])),
-      phones[i % LANES].run((t) => phonePass(t, demo, found[1])),
-      host.run((t) => embedPass(t, demo, found[2])),
-    ]).then(() => found.flat());
-    sweeps.set(i, s);
-  }
-  return s;
-}
-
 it('the registry in Node and vectorLab.demos list the same 24 demos; an empty demo shows only grid and axes', async () => {
-  const { page, console } = desktops[0].tab;
-  const ids = await page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
+  const ids = await desktop.page.evaluate(() => window.vectorLab.demos.map((d) => d.id));
   expect(ids).toEqual(demos.map((d) => d.id));
   expect(ids).toHaveLength(24);
   expect(Object.keys(independent).sort()).toEqual([...ids].sort());
-  // Every desktop tab has the same canvas: one baseline for all.
-  baseline = await measureBaseline(page);
-  expect(console.problems()).toEqual([]);
-  console.clear();
+  baseline = await measureBaseline(desktop.page);
+  expect(desktop.console.problems()).toEqual([]);
+  desktop.console.clear();
 });
 
 describe('every demo page: desktop, phone and embed checks in one visit', () => {
-  for (const [i, demo] of demos.entries()) {
+  for (const demo of demos) {
     it(demo.id, async () => {
-      const mine = sweep(i);
-      if (i + 1 < demos.length) void sweep(i + 1);
-      report(await mine);
+      // The three tabs are independent: most of the time is spent waiting for frames.
+      await Promise.all([desktopPass(demo), phonePass(demo), embedPass(demo)]);
     }, 300_000);
   }
 
