@@ -26,7 +26,7 @@ import type { PanelSection } from './panel-section';
 /**
  * How far a section may peek in at the bottom of the screen and still count as out of sight: no
  * number of the panel starts this close to its section's top (the formula's first row is 35 px
- * down, the values' 25 px, the first field below the preset buttons; the formula-live e2e test
+ * down, the values' 25 px, the first field below the preset buttons; the e2e demo-page sweep
  * checks it in every demo).
  */
 export const HEADROOM_PX = 20;
