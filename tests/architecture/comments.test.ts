@@ -1,13 +1,16 @@
-// Comments in src/ explain why the code is as it is, in the present tense; the history of a
-// change (its issue, what the code used to do) belongs in the commit message. This test keeps
-// issue numbers out of src/: no file may contain "issue 7", "(issue 10)", "issue #12"… anywhere,
-// comments and strings included.
+// Comments explain why the code is as it is, in the present tense; the history of a change (its
+// issue, what the code used to do) belongs in the commit message. This test keeps issue numbers
+// out of src/ and tests/: no file may contain "issue 7", "(issue 10)", "issue #12"… anywhere,
+// comments, test names and strings included (this file's own examples aside).
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..', '..');
 const src = join(root, 'src');
+const tests = join(root, 'tests');
+/** This file (its examples are issue references) and what the tests write (builds, screenshots). */
+const SKIPPED = /^tests\/(architecture\/comments\.test\.ts$|e2e\/\.artifacts\/|.*\.png$)/;
 
 /** An issue reference: "issue 7", "Issue #10", "issue12". */
 const ISSUE_REFERENCE = /\bissue\s*#?\d+/i;
@@ -42,5 +45,11 @@ describe('comments in src/', () => {
     expect(files.length).toBeGreaterThan(100);
     const found = files.flatMap(issueReferences);
     expect(found).toEqual([]);
+  });
+
+  it('and the tests cite none either', () => {
+    const files = allFiles(tests).filter((f) => !SKIPPED.test(f) && /\.(ts|mjs|js|json|md)$/.test(f));
+    expect(files.length).toBeGreaterThan(100);
+    expect(files.flatMap(issueReferences)).toEqual([]);
   });
 });
