@@ -413,8 +413,8 @@ function removeEmptyDirs(dir: string): void {
   }
 }
 
-/** Relative module specifiers of a .d.ts: `from '…'`, `import('…')`. */
-const DTS_SPECIFIER = /((?:from\s+|import\(\s*)['"])(\.[^'"]+)(['"])/g;
+/** Relative module specifiers of a .d.ts: `from '…'`, `import('…')`, and a side-effect `import '…'` (element.d.ts's definition). */
+const DTS_SPECIFIER = /((?:from\s+|import\(\s*|import\s+)['"])(\.[^'"]+)(['"])/g;
 
 /**
  * The .d.ts files reachable from `entries` through relative imports / exports; each file's

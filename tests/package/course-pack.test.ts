@@ -57,7 +57,7 @@ describe('the README\'s "Use it in an LMS"', () => {
       const env = { ...process.env, npm_config_offline: 'true', npm_config_update_notifier: 'false', PATH: `${dirname(process.execPath)}:/usr/bin:/bin` };
       const { stdout } = await run('sh', ['-c', command], { cwd: site, env, encoding: 'utf8' });
       const out = command.split(' -o ')[1];
-      expect(stdout).toContain(`Wrote ${join(site, out)}: “Dot products and spheres”, 3 steps, 2 tasks`);
+      expect(stdout).toContain(`Wrote ${join(site, out)}: “Dot products and spheres”, 5 steps, 3 tasks`);
       const zip = unzipSync(new Uint8Array(readFileSync(join(site, out))));
       const manifest = command.includes('cmi5') ? 'cmi5.xml' : 'imsmanifest.xml';
       expect(Object.keys(zip).sort()).toEqual([manifest, 'course.json', ...files].sort());
