@@ -9,8 +9,9 @@
  *
  * While the numbers change (a drag, a slider, keys held down) a row whose structure stays the
  * same is not typeset again: its digits are rewritten in place (tex-patch.ts), which gives
- * exactly the HTML KaTeX would. A row whose structure changes (a sign that comes or goes) is
- * filled from the probe of its new structure — a KaTeX run the first time that structure is
+ * exactly the HTML KaTeX would (what is seen at once, the MathML for assistive technology once
+ * the changes stop: as many nodes again, with a layout of their own). A row whose structure
+ * changes (a sign that comes or goes) is filled from the probe of its new structure — a KaTeX run the first time that structure is
  * met, none after — and a row KaTeX has typeset before comes from the cache. Nothing in a
  * frame reads layout: once the changes have stopped for {@link QUIET_MS}, the rows that overflow
  * are marked, and in idle time every row shown that was rewritten in a structure not checked
@@ -112,7 +113,15 @@ export class FormulaPanel {
     if (this.quiet) {
       window.clearTimeout(this.quiet);
       this.settle(true);
-    } else this.check(Infinity);
+    } else {
+      this.flushHidden();
+      this.check(Infinity);
+    }
+  }
+
+  /** Brings the MathML of every row shown up to date (rewrites leave it for when the changes stop). */
+  private flushHidden(): void {
+    for (let i = 0; i < this.shownLines; i++) for (const row of this.lines[i]) this.rows.flushHidden(row);
   }
 
   dispose(): void {
@@ -163,6 +172,7 @@ export class FormulaPanel {
   private settle(now: boolean): void {
     this.quiet = 0;
     if (this.disposed) return;
+    this.flushHidden();
     this.markScrollable();
     if (now) this.check(Infinity);
     else this.scheduleIdle();

@@ -41,6 +41,10 @@ interface LiveRow {
   texts: string[];
   /** The MathML annotation's text (the TeX source), or null. */
   readonly annotation: Text | null;
+  /** Which nodes are in KaTeX's MathML (read by assistive technology, never seen). */
+  readonly hidden: readonly boolean[];
+  /** The MathML's numbers (and the annotation) are behind `texts`: see {@link RowTypesetter.flushHidden}. */
+  stale: boolean;
 }
 
 /** What is known of one structure (a skeleton, tex-patch.ts): its probe's template and typeset. */
@@ -107,6 +111,7 @@ export class RowTypesetter {
    * it had to be replaced.
    */
   check(row: Row): boolean {
+    this.flushHidden(row);
     const html = this.katexHtml(row.tex);
     const live = row.live;
     let fixed = false;
@@ -121,6 +126,19 @@ export class RowTypesetter {
     else this.skeletonOf(splitNumbers(row.tex)).verified = true;
     row.clean = true;
     return fixed;
+  }
+
+  /**
+   * Writes the numbers of `row`'s MathML, which a rewrite leaves behind: while the numbers change
+   * every frame, only what is seen is rewritten (the MathML is as many nodes again, and a layout
+   * of its own), and the panel brings the MathML up to date once the changes stop.
+   */
+  flushHidden(row: Row): void {
+    const live = row.live;
+    if (!live?.stale) return;
+    for (let j = 0; j < live.nodes.length; j++) if (live.hidden[j] && live.nodes[j].data !== live.texts[j]) live.nodes[j].data = live.texts[j];
+    if (live.annotation) live.annotation.data = row.tex;
+    live.stale = false;
   }
 
   /** Readies `row` for rewriting (its probe bound), so that the first frame of a drag only rewrites digits. */
@@ -167,9 +185,13 @@ export class RowTypesetter {
     if (this.skeletons.peek(next.skeleton) !== live.skeleton) return false;
     const texts = patchTexts(live.skeleton.template, live.numbers, next.numbers, live.texts);
     if (!texts) return false;
-    for (let j = 0; j < texts.length; j++) if (texts[j] !== live.texts[j]) live.nodes[j].data = texts[j];
+    for (let j = 0; j < texts.length; j++) {
+      if (texts[j] === live.texts[j]) continue;
+      if (live.hidden[j]) live.stale = true;
+      else live.nodes[j].data = texts[j];
+    }
     live.texts = texts;
-    if (live.annotation) live.annotation.data = tex;
+    if (live.annotation && live.annotation.data !== tex) live.stale = true;
     live.numbers = next.numbers;
     row.tex = tex;
     row.clean &&= live.skeleton.verified;
@@ -278,15 +300,19 @@ export class RowTypesetter {
     const skeleton = this.skeletonOf(split);
     if (!skeleton.template) return null;
     const nodes: Text[] = [];
+    const hidden: boolean[] = [];
     let annotation: Text | null = null;
     const walker = document.createTreeWalker(row.cell, NodeFilter.SHOW_TEXT);
     for (let n = walker.nextNode() as Text | null; n; n = walker.nextNode() as Text | null) {
       if (n.parentElement?.localName === 'annotation') annotation = n;
-      else nodes.push(n);
+      else {
+        nodes.push(n);
+        hidden.push(n.parentElement?.closest('.katex-mathml') != null);
+      }
     }
     const texts = nodes.map((n) => n.data);
     if (!bindTemplate(skeleton.template, split.numbers, texts)) return null;
-    return { skeleton, numbers: split.numbers, nodes, texts, annotation };
+    return { skeleton, numbers: split.numbers, nodes, texts, annotation, hidden, stale: false };
   }
 
 }
