@@ -1,7 +1,8 @@
 /**
  * The formula panel is live and current: every visible row shows exactly KaTeX's typeset of the
  * demo's current formula — the numbers shown are the current ones, though during a drag the
- * panel only rewrites their digits (src/shell/panel/tex-patch.ts). KaTeX runs here in Node with
+ * panel only rewrites their digits (src/shell/panel/tex-patch.ts), and only those seen: the
+ * MathML for assistive technology catches up once the drag ends. KaTeX runs here in Node with
  * the panel's options; the page serializes both sides, so escaping cannot differ.
  */
 import katex from 'katex';
@@ -15,9 +16,10 @@ const ROW_KEYS = ['symbolic', 'substituted', 'result'] as const;
 
 /**
  * Rows that differ from KaTeX's typeset of the current formula view (empty when all agree):
- * the panel's visible rows, in order, against the view's non-empty rows.
+ * the panel's visible rows, in order, against the view's non-empty rows — the whole row, or
+ * (`part: 'seen'`, during a drag) its visible HTML alone.
  */
-export async function mismatches(page: Page): Promise<string[]> {
+export async function mismatches(page: Page, part: 'all' | 'seen' = 'all'): Promise<string[]> {
   const view = await page.evaluate(() => window.vectorLab.formula());
   const expected: { tex: string; html: string }[] = [];
   for (const line of view?.lines ?? []) {
@@ -27,7 +29,7 @@ export async function mismatches(page: Page): Promise<string[]> {
       if (tex) expected.push({ tex, html: katex.renderToString(breakableTex(tex), KATEX_OPTIONS) });
     }
   }
-  return page.evaluate((want) => {
+  return page.evaluate(([want, part]) => {
     const cells = [...document.querySelectorAll<HTMLElement>('.vgl-formula .vgl-formula-row:not([hidden]) .vgl-formula-tex')];
     const out: string[] = [];
     if (cells.length !== want.length) out.push(`${cells.length} rows shown, ${want.length} in the view`);
@@ -40,11 +42,12 @@ export async function mismatches(page: Page): Promise<string[]> {
         const walker = document.createTreeWalker(span, NodeFilter.SHOW_TEXT);
         for (let n = walker.nextNode(); n; n = walker.nextNode()) n.nodeValue = (n.nodeValue ?? '').replace(/\u00a0/g, ' ');
       }
-      const shown = cells[i]?.innerHTML;
-      if (shown !== t.innerHTML) out.push(`row ${i} (${w.tex}) shows ${cells[i]?.textContent?.slice(0, 120)}`);
+      const shown = part === 'seen' ? cells[i]?.querySelector('.katex-html')?.outerHTML : cells[i]?.innerHTML;
+      const typeset = part === 'seen' ? t.content.querySelector('.katex-html')?.outerHTML : t.innerHTML;
+      if (shown !== typeset) out.push(`row ${i} (${w.tex}) shows ${cells[i]?.textContent?.slice(0, 120)}`);
     });
     return out;
-  }, expected);
+  }, [expected, part] as const);
 }
 
 /**
@@ -99,12 +102,13 @@ export async function formulaDuringDrag(page: Page): Promise<string[]> {
       await page.mouse.move(handle.x + 70 * Math.sin(a), handle.y - 50 * (1 - Math.cos(a)));
       await nextFrames(page);
       seen.add(JSON.stringify(await page.evaluate(() => window.vectorLab.formula())));
-      note(`after move ${i}`, await mismatches(page));
+      note(`after move ${i}`, await mismatches(page, 'seen'));
     }
   } finally {
     await page.mouse.up();
   }
   await page.evaluate(() => window.vectorLab.idle());
+  // The MathML too, now that the drag is over.
   note('after the drag', await mismatches(page));
   if (JSON.stringify(await page.evaluate(() => window.vectorLab.getState())) === before) problems.push(`the drag of ${handle.name} did not move it`);
   if (seen.size <= 1) problems.push(`the formula did not change during the drag of ${handle.name}`);
