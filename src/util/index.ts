@@ -1,5 +1,5 @@
 /**
- * The room util. Small building blocks with no subject of their own (a bounded cache). May import:
+ * The room util. Small building blocks with no subject of their own (a bounded cache, a DOM builder). May import:
  * nothing.
  */
 export {};

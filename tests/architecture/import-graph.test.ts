@@ -104,7 +104,7 @@ export const ROOMS: Readonly<Record<string, readonly string[]>> = {
   surfaces: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell', 'features'],
   lib: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'course', 'shell', 'features', 'surfaces'],
   // The course player and its command line are surfaces of the course room: a page, a CLI.
-  'course/player': ['core', 'demos', 'tasks', 'construct', 'course', 'lib'],
+  'course/player': ['util', 'core', 'demos', 'tasks', 'construct', 'course', 'lib'],
   'course/cli': ['core', 'demos', 'tasks', 'construct', 'course'],
 };
 

@@ -7,7 +7,7 @@ import type { Course } from '../format';
 import { FORMAT_NAMES, type PackFormat } from '../package/manifests';
 import { readSiteList, SITE_LIST_FILE } from '../package/site-files';
 import { zipCourse } from '../package/zip';
-import { el } from './dom';
+import { el } from '../../util/el';
 
 /** Fetches the site's player files relative to `base` and zips them with the course. */
 export async function packInBrowser(course: Course, courseJson: string, format: PackFormat, base: string, fetchFn: typeof fetch): Promise<Uint8Array> {

@@ -6,7 +6,7 @@
 import './course.css';
 import { readCourseText } from '../catalogue';
 import { connectLms } from '../lms/connect';
-import { el } from './dom';
+import { el } from '../../util/el';
 import { loadCourseSource } from './source';
 import { showNotice, startPlayer, type CoursePlayer } from './player';
 

@@ -8,7 +8,7 @@ import type { Course } from '../format';
 import type { LmsCheck, LmsReport, LmsSession } from '../lms/types';
 import { goTo, keepConstruction, keepState, recordCheck, standing, startProgress, type CourseProgress } from '../progress';
 import { decodeProgress, encodeProgress } from '../suspend';
-import { el } from './dom';
+import { el } from '../../util/el';
 import type { TaskResultJSON, VectorLabInstance } from './lab-port';
 import { buildView, showProgress, showStep, showSummary, showTaskLine, type PlayerView } from './view';
 

@@ -8,7 +8,7 @@ import 'katex/dist/katex.min.css';
 import { splitText } from '../text';
 import { COURSE_LIMITS } from '../format';
 import { COURSE_KATEX_OPTIONS } from '../tex-check';
-import { el } from './dom';
+import { el } from '../../util/el';
 
 /** `text` as paragraphs, appended to `host` (replacing what it held). */
 export function renderRichText(host: HTMLElement, text: string): void {

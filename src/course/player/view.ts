@@ -5,7 +5,7 @@
  */
 import type { Course, CourseStep } from '../format';
 import type { CourseProgress, CourseStanding, StepProgress } from '../progress';
-import { el } from './dom';
+import { el } from '../../util/el';
 import { renderRichText } from './rich-text';
 
 /** The page's parts the player fills and listens to. */

@@ -1,19 +1,5 @@
-/** A tiny DOM builder. Text always goes in with textContent: nothing is ever parsed as HTML. */
-type Attrs = Record<string, string | number | boolean | undefined>;
-
-export function el<K extends keyof HTMLElementTagNameMap>(
-  tag: K, attrs: Attrs & { class?: string; text?: string } = {}, children: (Node | string | null | undefined)[] = [],
-): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (v === undefined || v === false) continue;
-    if (k === 'class') e.className = String(v);
-    else if (k === 'text') e.textContent = String(v);
-    else e.setAttribute(k, v === true ? '' : String(v));
-  }
-  for (const c of children) if (c !== null && c !== undefined) e.append(c);
-  return e;
-}
+/** The DOM builder (src/util/el.ts), here for the shell's files. */
+export { el } from '../../util/el';
 
 let counter = 0;
 /** A unique id for aria-* references (unique per page, across every mounted lab). */

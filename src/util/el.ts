@@ -1,7 +1,10 @@
-/** A tiny DOM builder for the course player. Text always goes in with textContent: nothing is parsed as HTML. */
+/**
+ * A tiny DOM builder, shared by the lab's shell and the course player. Text always goes in with
+ * textContent: nothing is ever parsed as HTML.
+ */
 type Attrs = Record<string, string | number | boolean | undefined>;
 
-/** An element with attributes (`text` sets its textContent, `class` its className) and children. */
+/** An element with attributes (`text` sets its textContent, `class` its className; true is an empty attribute, false or undefined none) and children. */
 export function el<K extends keyof HTMLElementTagNameMap>(
   tag: K, attrs: Attrs & { class?: string; text?: string } = {}, children: (Node | string | null | undefined)[] = [],
 ): HTMLElementTagNameMap[K] {
