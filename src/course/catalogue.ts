@@ -7,7 +7,7 @@
 import { loadDemoCodes } from '../demos/load';
 import { demos, findDemo } from '../demos/registry';
 import { COURSE_LIMITS } from './format';
-import { parseCourseData, type ParsedCourse } from './parse';
+import { parseCourseData, readCourseJson, type ParsedCourse } from './parse';
 import { checkTex } from './tex-check';
 
 /** The registry's demos named by the steps of a parsed (not yet validated) course file. */
@@ -24,20 +24,12 @@ function demosNamed(data: unknown): typeof demos {
  * first, then the demos it names are loaded, then every check of parse.ts. Never rejects.
  */
 export async function readCourseText(text: unknown): Promise<ParsedCourse> {
-  if (typeof text !== 'string') return { kind: 'invalid', errors: ['the course file is not text'] };
-  if (text.length > COURSE_LIMITS.fileChars) {
-    return { kind: 'invalid', errors: [`the course file is too large (${text.length} characters; at most ${COURSE_LIMITS.fileChars})`] };
-  }
-  let data: unknown;
+  const json = readCourseJson(text);
+  if (json.kind === 'invalid') return json;
   try {
-    data = JSON.parse(text);
-  } catch (e) {
-    return { kind: 'invalid', errors: [`the course file is not JSON: ${e instanceof Error ? e.message : String(e)}`] };
-  }
-  try {
-    await loadDemoCodes(demosNamed(data));
+    await loadDemoCodes(demosNamed(json.data));
   } catch (e) {
     return { kind: 'invalid', errors: [`a demo of the course could not be loaded: ${e instanceof Error ? e.message : String(e)}`] };
   }
-  return parseCourseData(data, { findDemo, checkTex });
+  return parseCourseData(json.data, { findDemo, checkTex });
 }

@@ -13,7 +13,7 @@ export const CONTROL = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F-\u009F\uFF
 /** Line breaks have no place in a title or an id. */
 export const LINE_BREAK = /[\r\n\u2028\u2029]/;
 /** A saved camera as the lab's links write it: six numbers "px,py,pz,tx,ty,tz". */
-export const CAMERA_PATTERN = /^-?\d+(\.\d+)?(,-?\d+(\.\d+)?){5}$/;
+const CAMERA_PATTERN = /^-?\d+(\.\d+)?(,-?\d+(\.\d+)?){5}$/;
 
 /** Shortens outside text quoted in a message. */
 export function quote(text: string, max = 40): string {
@@ -65,4 +65,12 @@ export function readId(v: unknown, where: string, p: Problems): string | null {
     return null;
   }
   return v;
+}
+
+/** A step's camera field: absent (null), or six numbers "px,py,pz,tx,ty,tz" as the lab's links write it. */
+export function readCamera(v: unknown, where: string, p: Problems): string | null {
+  if (v === undefined) return null;
+  if (typeof v === 'string' && CAMERA_PATTERN.test(v)) return v;
+  p.add(where, 'expected six numbers "px,py,pz,tx,ty,tz" (as in the lab\'s links)');
+  return null;
 }

@@ -8,7 +8,7 @@
 import { parseConstruction, serialize } from '../construct';
 import { builtInConstructTask, CONSTRUCT_TASKS, constructTaskStart, parseConstructTaskSpec } from '../tasks/api';
 import type { ConstructionStepContent, CourseTask } from './format';
-import { CAMERA_PATTERN, isPlainObject, type Problems, quote } from './parse-common';
+import { isPlainObject, type Problems, quote, readCamera } from './parse-common';
 
 /** What a construction step is made of, once checked. */
 export interface ConstructionStep {
@@ -61,11 +61,7 @@ export function readConstructionStep(raw: Record<string, unknown>, where: string
   for (const key of ['state', 'panel'] as const) {
     if (raw[key] !== undefined) p.add(`${where}: ${key}`, `a construction step has no ${key} (the construction's objects hold its values, and its panel lists them)`);
   }
-  let camera: string | null = null;
-  if (raw.camera !== undefined) {
-    if (typeof raw.camera === 'string' && CAMERA_PATTERN.test(raw.camera)) camera = raw.camera;
-    else p.add(`${where}: camera`, 'expected six numbers "px,py,pz,tx,ty,tz" (as in the lab\'s links)');
-  }
+  const camera = readCamera(raw.camera, `${where}: camera`, p);
   const hasTask = raw.task !== undefined && raw.task !== null;
   if (hasTask && raw.construction !== undefined) {
     p.add(`${where}: construction`, 'a construction task starts from its own "start": leave out "construction", or put it in the task\'s start');

@@ -15,7 +15,7 @@ import type { DemoDefinition } from '../demos/types';
 import { builtInTasks, findBuiltInTask, parseTaskSpec } from '../tasks/api';
 import { COURSE_FORMAT, COURSE_LIMITS, COURSE_VERSION, type Course, type CourseStep, type CourseTask, type StepContent } from './format';
 import { readConstructionStep } from './parse-construction';
-import { CAMERA_PATTERN, checkKeys, FORBIDDEN, isPlainObject, Problems, quote, readId, readText } from './parse-common';
+import { checkKeys, FORBIDDEN, isPlainObject, Problems, quote, readCamera, readId, readText } from './parse-common';
 import { formulas, splitText } from './text';
 
 /** The outcome of {@link parseCourse}: the validated course (deeply frozen), or every problem found. */
@@ -92,11 +92,7 @@ function readDemoContent(raw: Record<string, unknown>, where: string, opts: Cour
     for (const c of checked.clamped) p.add(`${where}: state.${c.name}`, c.reason.replace(/^clamped to .*?, /, 'out of range: '));
     state = checked.values;
   }
-  let camera: string | null = null;
-  if (raw.camera !== undefined) {
-    if (typeof raw.camera === 'string' && CAMERA_PATTERN.test(raw.camera)) camera = raw.camera;
-    else p.add(`${where}: camera`, 'expected six numbers "px,py,pz,tx,ty,tz" (as in the lab\'s links)');
-  }
+  const camera = readCamera(raw.camera, `${where}: camera`, p);
   if (raw.panel !== undefined && raw.panel !== 'none' && raw.panel !== true && raw.panel !== false) {
     p.add(`${where}: panel`, 'expected "none", true or false');
   }
@@ -155,19 +151,26 @@ export function parseCourseData(input: unknown, opts: CourseParseOptions): Parse
   return { kind: 'ok', course: deepFreeze(course) };
 }
 
-/** Checks a course file's JSON text (at most {@link COURSE_LIMITS}.fileChars characters); see the module's doc. */
-export function parseCourse(text: unknown, opts: CourseParseOptions): ParsedCourse {
+/**
+ * A course file's text read as JSON, within {@link COURSE_LIMITS}.fileChars characters: the data,
+ * or why not (parseCourse's first step, and catalogue.ts's, which loads demos between the two).
+ */
+export function readCourseJson(text: unknown): { readonly kind: 'ok'; readonly data: unknown } | { readonly kind: 'invalid'; readonly errors: readonly string[] } {
   if (typeof text !== 'string') return { kind: 'invalid', errors: ['the course file is not text'] };
   if (text.length > COURSE_LIMITS.fileChars) {
     return { kind: 'invalid', errors: [`the course file is too large (${text.length} characters; at most ${COURSE_LIMITS.fileChars})`] };
   }
-  let data: unknown;
   try {
-    data = JSON.parse(text);
+    return { kind: 'ok', data: JSON.parse(text) };
   } catch (e) {
     return { kind: 'invalid', errors: [`the course file is not JSON: ${e instanceof Error ? e.message : String(e)}`] };
   }
-  return parseCourseData(data, opts);
+}
+
+/** Checks a course file's JSON text (at most {@link COURSE_LIMITS}.fileChars characters); see the module's doc. */
+export function parseCourse(text: unknown, opts: CourseParseOptions): ParsedCourse {
+  const json = readCourseJson(text);
+  return json.kind === 'ok' ? parseCourseData(json.data, opts) : json;
 }
 
 function readCourse(input: unknown, opts: CourseParseOptions, p: Problems): Course | null {
