@@ -39,9 +39,16 @@ async function open(): Promise<{ context: BrowserContext; page: Page; console: C
   return { context, page, console: collector };
 }
 
+/** The course's one demo step; the others show constructions. */
+const DEMO_STEP = COURSE.steps.findIndex((s) => 'demo' in s);
+
+/** The player is ready and the step's lab idle; on a construction step, Construct mode is open. */
 async function ready(page: Page): Promise<void> {
   await page.waitForFunction(() => document.getElementById('course')?.dataset.state === 'ready', null, { timeout: 60_000 });
-  await page.waitForFunction(() => window.vectorCourse!.lab()?.getConstruction() != null || window.vectorCourse!.progress().current === 2, null, { timeout: 60_000 });
+  await page.waitForFunction((demoStep) => {
+    const c = window.vectorCourse!;
+    return c.progress().current === demoStep ? !!c.lab() : c.lab()?.getConstruction() != null;
+  }, DEMO_STEP, { timeout: 60_000 });
   await page.evaluate(() => window.vectorCourse!.lab()?.idle());
 }
 
@@ -74,7 +81,7 @@ describe('construction steps in the course player', () => {
     const want = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     (r.n as number[]).forEach((x, i) => expect(x).toBeCloseTo(want[i], 9));
 
-    await goTo(page, 2);
+    await goTo(page, DEMO_STEP);
     await goTo(page, 0);
     expect(await valueOf(page, 'u')).toEqual(dragged);
     await page.reload();
@@ -120,7 +127,7 @@ describe('construction steps in the course player', () => {
     const p = await page.evaluate(() => window.vectorCourse!.progress());
     expect(p.steps[1]).toMatchObject({ passed: true, checks: 2, score: 1 });
     expect((p.steps[1].construction as { answer?: string }).answer).toBe('v1');
-    await page.click('.vgc-step-dot[data-step="3"]');
+    await page.click(`.vgc-step-dot[data-step="${COURSE.steps.length}"]`); // the summary
     expect(await page.textContent('.vgc-summary tbody tr:nth-child(2)')).toContain('solved');
     expect(await page.textContent('.vgc-summary tfoot')).toContain('1 of 1 solved');
     expect(console.problems()).toEqual([]);
