@@ -4,6 +4,7 @@
  * messages (each with the text its error must name), and small helpers.
  */
 import { deflateSync } from 'fflate';
+import { FIFTY_OBJECTS } from '../features/construct/fixture';
 
 /** A construction of these objects (3D). */
 export function construction(objects: readonly object[], extra: object = {}): Record<string, unknown> {
@@ -26,22 +27,8 @@ export function codeOf(json: unknown): string {
   return `1${Buffer.from(bytes).toString('base64url')}`;
 }
 
-/** 50 objects: points, vectors and numbers with labels, a plane, a sphere, and derived objects over them. */
-export const FIFTY = (() => {
-  const objects: object[] = [];
-  for (let i = 0; i < 8; i++) objects.push({ id: `P${i}`, type: 'point', value: [i * 0.5 - 2, (i * 7) % 5 - 1.25, (i % 3) + 0.75], label: `corner ${i}` });
-  for (let i = 0; i < 7; i++) objects.push({ id: `v${i}`, type: 'vector', value: [1 + i, -0.5 * i, 2.25], tail: `P${i}` });
-  for (let i = 0; i < 4; i++) objects.push({ id: `k${i}`, type: 'scalar', value: 1.5 + i, min: 0, max: 10, step: 0.1, label: `weight ${i}` });
-  objects.push({ id: 'π', type: 'plane', value: { normal: [0, 0, 1], d: 1 }, color: 'surface' });
-  objects.push({ id: 'S', type: 'sphere', value: { center: [0, 0, 2], radius: 1.75 } });
-  for (let i = 0; i < 5; i++) objects.push({ id: `n${i}`, op: 'cross', args: [`v${i}`, `v${i + 1}`], label: `v${i} × v${i + 1}` });
-  for (let i = 0; i < 5; i++) objects.push({ id: `d${i}`, op: 'dot', args: [`v${i}`, `n${i}`] });
-  for (let i = 0; i < 6; i++) objects.push({ id: `s${i}`, op: 'scale', args: [`v${i}`, `k${i % 4}`], color: 'input3' });
-  for (let i = 0; i < 6; i++) objects.push({ id: `F${i}`, op: 'foot-on-plane', args: [`P${i}`, 'π'], label: `foot of corner ${i}` });
-  for (let i = 0; i < 5; i++) objects.push({ id: `g${i}`, op: 'segment', args: [`P${i}`, `P${i + 1}`], hidden: i % 2 === 0 });
-  objects.push({ id: 'r', op: 'ray', args: ['P0', 'v0'] }, { id: 'H', op: 'intersect-ray-sphere', args: ['r', 'S'], label: 'hit' });
-  return construction(objects);
-})();
+/** The 50 objects of the share link's size claim (tests/features/construct/fixture.ts). */
+export const FIFTY = construction(FIFTY_OBJECTS);
 
 const MARKUP = '<img src=x onerror=window.__pwned=1>';
 

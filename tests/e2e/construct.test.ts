@@ -287,7 +287,9 @@ describe('Construct mode on a phone (390×844, touch)', () => {
     await page.tap('[data-tool="free:vector"]');
     await page.tap('summary:has-text("Measure")');
     await page.tap('[data-tool="op:cross"]');
-    expect(await page.evaluate(() => document.querySelector('.vgl-canvas')!.getBoundingClientRect().top)).toBeGreaterThanOrEqual(0);
+    const figure = await page.evaluate(() => ({ top: document.querySelector('.vgl-canvas')!.getBoundingClientRect().top, window: innerHeight }));
+    expect(figure.top).toBeGreaterThanOrEqual(0);
+    expect(figure.top).toBeLessThan(figure.window / 2);
     expect(await page.isVisible('.vgl-construct-hint')).toBe(true);
     for (const name of ['v', 'v1']) await tapAt(await handle(page, name));
     expect(await ids(page)).toEqual(['P', 'v', 'v1', 'v2']);

@@ -4,7 +4,7 @@
 // 20 % of it. Deterministic: counts and bounds, no timings.
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
 import type { Browser, CDPSession, Page } from 'playwright-core';
-import { baseUrl, launch, openLab, reload, type LabPage } from './harness';
+import { launch, openLab, type LabPage } from './harness';
 
 /**
  * 40 cycles of 24 demos: a leak of about 2.5 KB per switch grows the ~11 MB heap past the bound

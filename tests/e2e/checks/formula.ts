@@ -79,15 +79,27 @@ export function headroomProblems(page: Page): Promise<string[]> {
 
 export const nextFrames = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 
+/** Where a drag starts: the demo's first visible handle, or (a demo without one, handedness) its first slider. */
+async function dragStart(page: Page): Promise<{ name: string; x: number; y: number } | null> {
+  const handle = (await page.evaluate(() => window.vectorLab.handles())).find((h) => h.visible);
+  if (handle) return handle;
+  const slider = page.locator('.lil-gui [data-input] .lil-slider').first();
+  if ((await slider.count()) === 0) return null;
+  await slider.scrollIntoViewIfNeeded();
+  const box = (await slider.boundingBox())!;
+  const name = await slider.evaluate((e) => e.closest<HTMLElement>('[data-input]')!.dataset.input!);
+  return { name, x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
 /**
- * During a real pointer drag of the demo's first visible handle (a wide arc, so that signs and
- * digit counts change on the way), after each move and one frame, and after the drag: the rows
- * are KaTeX's typeset of the current formula; before it, no section shows a number in its top.
- * The drag moves the handle and changes the formula. Nothing to check without a visible handle.
+ * During a real pointer drag of the demo's first visible handle, or of its first slider (a wide
+ * arc, so that signs and digit counts change on the way), after each move and one frame, and
+ * after the drag: the rows are KaTeX's typeset of the current formula; before it, no section
+ * shows a number in its top. The drag moves the input and changes the formula.
  */
 export async function formulaDuringDrag(page: Page): Promise<string[]> {
-  const handle = (await page.evaluate(() => window.vectorLab.handles())).find((h) => h.visible);
-  if (!handle) return [];
+  const handle = await dragStart(page);
+  if (!handle) return ['nothing to drag: no visible handle and no slider'];
   const problems: string[] = [];
   const note = (what: string, found: string[]) => problems.push(...found.map((f) => `${what}: ${f}`));
   note('before the drag', await mismatches(page));

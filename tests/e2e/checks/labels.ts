@@ -104,25 +104,31 @@ export async function projectionChecked(page: Page, names: readonly string[]): P
 
 /**
  * A real pointer drag of handle `name` through `steps` offsets (px from where it starts); after
- * each move, the labels' crossings (see {@link labelCrossings}), prefixed with the step.
+ * each move, the labels' crossings (see {@link labelCrossings}), prefixed with the step — and a
+ * problem if no move changed the input (the press missed the handle and orbited the camera).
  */
 export async function crossingsDuringDrag(page: Page, name: string, steps: readonly (readonly [number, number])[]): Promise<{ problems: string[]; texts: Set<string> }> {
   const h = (await page.evaluate(() => window.vectorLab.handles())).find((x) => x.name === name)!;
   expect(h.visible, `handle ${name} on screen`).toBe(true);
   const problems: string[] = [];
   const texts = new Set<string>();
+  const valueOf = () => page.evaluate((n) => JSON.stringify(window.vectorLab.getState()?.[n]), name);
+  const start = await valueOf();
+  let moved = false;
   await page.mouse.move(h.x, h.y);
   await page.mouse.down();
   try {
     for (const [i, [dx, dy]] of steps.entries()) {
       await page.mouse.move(h.x + dx, h.y + dy, { steps: 2 });
       await page.evaluate(() => window.vectorLab.idle());
+      moved ||= (await valueOf()) !== start;
       for (const p of await labelCrossings(page)) problems.push(`step ${i + 1}: ${p}`);
       for (const r of await page.evaluate(() => window.vectorLab.debug.labelRects())) if (!r.hidden) texts.add(r.text);
     }
   } finally {
     await page.mouse.up();
   }
+  if (!moved) problems.push(`the drag did not move ${name}`);
   return { problems, texts };
 }
 

@@ -104,3 +104,20 @@ export function constructionArb(dim: 2 | 3, free = 8, derived = 12): fc.Arbitrar
       return build(objects, dim);
     });
 }
+
+/** 50 objects as a user builds them: points, vectors and numbers with labels, a plane, a sphere, and derived objects over them (the share link's size claim: Node and the browser test). */
+export const FIFTY_OBJECTS: readonly object[] = (() => {
+  const objects: object[] = [];
+  for (let i = 0; i < 8; i++) objects.push({ id: `P${i}`, type: 'point', value: [i * 0.5 - 2, (i * 7) % 5 - 1.25, (i % 3) + 0.75], label: `corner ${i}` });
+  for (let i = 0; i < 7; i++) objects.push({ id: `v${i}`, type: 'vector', value: [1 + i, -0.5 * i, 2.25], tail: `P${i}` });
+  for (let i = 0; i < 4; i++) objects.push({ id: `k${i}`, type: 'scalar', value: 1.5 + i, min: 0, max: 10, step: 0.1, label: `weight ${i}` });
+  objects.push({ id: 'π', type: 'plane', value: { normal: [0, 0, 1], d: 1 }, color: 'surface' });
+  objects.push({ id: 'S', type: 'sphere', value: { center: [0, 0, 2], radius: 1.75 } });
+  for (let i = 0; i < 5; i++) objects.push({ id: `n${i}`, op: 'cross', args: [`v${i}`, `v${i + 1}`], label: `v${i} × v${i + 1}` });
+  for (let i = 0; i < 5; i++) objects.push({ id: `d${i}`, op: 'dot', args: [`v${i}`, `n${i}`] });
+  for (let i = 0; i < 6; i++) objects.push({ id: `s${i}`, op: 'scale', args: [`v${i}`, `k${i % 4}`], color: 'input3' });
+  for (let i = 0; i < 6; i++) objects.push({ id: `F${i}`, op: 'foot-on-plane', args: [`P${i}`, 'π'], label: `foot of corner ${i}` });
+  for (let i = 0; i < 5; i++) objects.push({ id: `g${i}`, op: 'segment', args: [`P${i}`, `P${i + 1}`], hidden: i % 2 === 0 });
+  objects.push({ id: 'r', op: 'ray', args: ['P0', 'v0'] }, { id: 'H', op: 'intersect-ray-sphere', args: ['r', 'S'], label: 'hit' });
+  return objects;
+})();

@@ -5,24 +5,10 @@ import { deflateSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
 import { isDerived, serialize, type Construction } from '../../../src/construct';
 import { decodeConstruction, encodeConstruction, MAX_LINK_TEXT } from '../../../src/features/construct/link-codec';
-import { build, constructionArb, MIXED } from './fixture';
+import { build, constructionArb, FIFTY_OBJECTS, MIXED } from './fixture';
 
-/** A 50-object construction as a user builds one: points, vectors and numbers with labels, and derived objects over them. */
-function fiftyObjects(): Construction {
-  const objects: object[] = [];
-  for (let i = 0; i < 8; i++) objects.push({ id: `P${i}`, type: 'point', value: [i * 0.5 - 2, (i * 7) % 5 - 1.25, (i % 3) + 0.75], label: `corner ${i}` });
-  for (let i = 0; i < 7; i++) objects.push({ id: `v${i}`, type: 'vector', value: [1 + i, -0.5 * i, 2.25], tail: `P${i}` });
-  for (let i = 0; i < 4; i++) objects.push({ id: `k${i}`, type: 'scalar', value: 1.5 + i, min: 0, max: 10, step: 0.1, label: `weight ${i}` });
-  objects.push({ id: 'π', type: 'plane', value: { normal: [0, 0, 1], d: 1 }, color: 'surface' });
-  objects.push({ id: 'S', type: 'sphere', value: { center: [0, 0, 2], radius: 1.75 } });
-  for (let i = 0; i < 5; i++) objects.push({ id: `n${i}`, op: 'cross', args: [`v${i}`, `v${i + 1}`], label: `v${i} × v${i + 1}` });
-  for (let i = 0; i < 5; i++) objects.push({ id: `d${i}`, op: 'dot', args: [`v${i}`, `n${i}`] });
-  for (let i = 0; i < 6; i++) objects.push({ id: `s${i}`, op: 'scale', args: [`v${i}`, `k${i % 4}`], color: 'input3' });
-  for (let i = 0; i < 6; i++) objects.push({ id: `F${i}`, op: 'foot-on-plane', args: [`P${i}`, 'π'], label: `foot of corner ${i}` });
-  for (let i = 0; i < 5; i++) objects.push({ id: `g${i}`, op: 'segment', args: [`P${i}`, `P${i + 1}`], hidden: i % 2 === 0 });
-  objects.push({ id: 'r', op: 'ray', args: ['P0', 'v0'] }, { id: 'H', op: 'intersect-ray-sphere', args: ['r', 'S'], label: 'hit' });
-  return build(objects, 3, { camera: { position: [6, 4, 8], target: [0, 0, 0] }, answer: 'H' });
-}
+/** The 50-object construction of the share-link size claim, with a camera and an answer. */
+const fiftyObjects = (): Construction => build(FIFTY_OBJECTS, 3, { camera: { position: [6, 4, 8], target: [0, 0, 0] }, answer: 'H' });
 
 const errorOf = (text: unknown) => {
   const r = decodeConstruction(text);
