@@ -5,7 +5,8 @@
  * a plane, sphere or polygon where the pointer's ray meets it — so thin objects are as easy to
  * hit as the handles, at any zoom. Pure: the view is reached through a {@link Projector}.
  */
-import { add, cross, dot, length, scale, sub } from '../../core';
+import { add, intersectRayPlane, intersectRayPolygon, intersectRaySphere, length, scale, sub } from '../../core';
+import type { Hit } from '../../core';
 import type { Vec, Vec3 } from '../../core/types';
 import type { Drawable } from '../../scene/drawables';
 import { objectIdOfKey } from './drawables';
@@ -68,34 +69,9 @@ function along(from: Vec3, d: Vec3, t0: number, t1: number): Vec3[] {
   return out;
 }
 
-/** Where the ray meets the plane n • P = d in front of it (t > 0), or null. */
-export function rayPlane(ray: PointerRay, n: Vec3, d: number): { t: number; at: Vec3 } | null {
-  const denom = dot(n, ray.direction);
-  if (Math.abs(denom) < 1e-9 * length(n)) return null;
-  const t = (d - dot(n, ray.origin)) / denom;
-  return t > 0 && Number.isFinite(t) ? { t, at: add(ray.origin, scale(ray.direction, t)) } : null;
-}
-
-function raySphere(ray: PointerRay, c: Vec3, r: number): { t: number; at: Vec3 } | null {
-  const oc = sub(ray.origin, c);
-  const b = dot(oc, ray.direction);
-  const disc = b * b - (dot(oc, oc) - r * r);
-  if (disc < 0) return null;
-  const s = Math.sqrt(disc);
-  const t = -b - s > 0 ? -b - s : -b + s;
-  return t > 0 ? { t, at: add(ray.origin, scale(ray.direction, t)) } : null;
-}
-
-/** Whether `p` (in the polygon's plane) is inside the polygon: the same side of every edge. */
-function insidePolygon(vs: readonly Vec3[], p: Vec3, n: Vec3): boolean {
-  let sign = 0;
-  for (let i = 0; i < vs.length; i++) {
-    const s = dot(cross(sub(vs[(i + 1) % vs.length], vs[i]), sub(p, vs[i])), n);
-    if (Math.abs(s) < 1e-12) continue;
-    if (sign === 0) sign = Math.sign(s);
-    else if (Math.sign(s) !== sign) return false;
-  }
-  return true;
+/** A core hit as the place on a surface: its t and point, or null on any miss. */
+function placeOf(r: Hit | { readonly kind: 'miss' }): { t: number; at: Vec3 } | null {
+  return r.kind === 'hit' ? { t: r.t, at: r.point } : null;
 }
 
 /** A drawable's hit, or null when the pointer is not on it. */
@@ -124,7 +100,7 @@ function hitOf(d: Drawable, id: string, view: Projector, ray: PointerRay, x: num
       return dist <= CURVE_PX ? { id, tier: 1, distance: dist } : null;
     }
     case 'plane': {
-      const h = rayPlane(ray, d.normal, d.d);
+      const h = placeOf(intersectRayPlane(ray, { normal: d.normal, d: d.d }));
       if (!h) return null;
       const half = (d.size ?? 6) / 2;
       const c = d.center ?? h.at;
@@ -132,15 +108,15 @@ function hitOf(d: Drawable, id: string, view: Projector, ray: PointerRay, x: num
       return length(sub(h.at, c)) <= half * Math.SQRT2 ? { id, tier: 2, distance: h.t, place: h.at } : null;
     }
     case 'sphere': {
-      const h = raySphere(ray, d.center, d.radius);
+      const h = placeOf(intersectRaySphere(ray, { center: d.center, radius: d.radius }));
       return h ? { id, tier: 2, distance: h.t, place: h.at } : null;
     }
     case 'polygon': {
-      const vs = d.vertices.map(v3);
-      if (vs.length < 3) return null;
-      const n = cross(sub(vs[1], vs[0]), sub(vs[2], vs[0]));
-      const h = rayPlane(ray, n, dot(n, vs[0]));
-      return h && insidePolygon(vs, h.at, n) ? { id, tier: 2, distance: h.t, place: h.at } : null;
+      // The core finds the polygon's plane from all its vertices (not the first three, which may
+      // be collinear) and tests the hit against its edges with the core's tolerance.
+      if (d.vertices.length < 3) return null;
+      const h = placeOf(intersectRayPolygon(ray, d.vertices.map(v3)));
+      return h ? { id, tier: 2, distance: h.t, place: h.at } : null;
     }
     default: return null;
   }
@@ -171,7 +147,7 @@ export const GROUND_LIMIT = 1000;
  */
 export function groundPlace(ray: PointerRay, upAxis: 0 | 1 | 2): Vec3 | null {
   const n: Vec3 = [upAxis === 0 ? 1 : 0, upAxis === 1 ? 1 : 0, upAxis === 2 ? 1 : 0];
-  const h = rayPlane(ray, n, 0);
+  const h = placeOf(intersectRayPlane(ray, { normal: n, d: 0 }));
   if (!h || h.at.some((c) => Math.abs(c) > GROUND_LIMIT)) return null;
   const at = [...h.at] as [number, number, number];
   at[upAxis] = 0;

@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '../../../src/core/types';
 import type { Drawable } from '../../../src/scene/drawables';
 import { drawableKey } from '../../../src/features/construct/drawables';
-import { CURVE_PX, POINT_PX, groundPlace, objectsAt, rayPlane, roundPlace, type PointerRay } from '../../../src/features/construct/scene-pick';
+import { CURVE_PX, POINT_PX, groundPlace, objectsAt, roundPlace, type PointerRay } from '../../../src/features/construct/scene-pick';
 
 const view = { toClient: (p: Vec3) => ({ x: 400 + 50 * p[0], y: 300 - 50 * p[1], visible: p[2] < 10 }) };
 /** The ray through a client position: straight down −z (an orthographic camera). */
@@ -48,23 +48,42 @@ describe('objectsAt', () => {
     expect(at(scene, 400 + 50 * 9, 300 - 50 * 9)).toEqual([]); // beyond the plane's patch
   });
 
+  it('a polygon whose first three vertices are collinear: hit inside at its plane, missed outside', () => {
+    // The square (0,0)-(2,0)-(2,2)-(0,2) at z = 1, with an extra vertex mid-edge first: the first three
+    // vertices lie on one line, so a normal from them alone would be zero.
+    const square: Drawable[] = [{ kind: 'polygon', key: key('Q'), vertices: [[0, 0, 1], [1, 0, 1], [2, 0, 1], [2, 2, 1], [0, 2, 1]] }];
+    const inside = at(square, 400 + 50 * 1.5, 300 - 50 * 1.5);
+    expect(inside).toHaveLength(1);
+    expect(inside[0]).toMatchObject({ id: 'Q', tier: 2 });
+    expect(inside[0].distance).toBeCloseTo(9, 12);
+    expect(inside[0].place).toEqual([1.5, 1.5, 1]);
+    expect(at(square, 400 + 50 * 2.5, 300 - 50 * 1)).toEqual([]);
+  });
+
+  it('a surface behind the pointer is not picked; a polygon seen edge on is not hit off its edges', () => {
+    const behind: Drawable[] = [
+      { kind: 'plane', key: key('β'), normal: [0, 0, 1], d: 11, center: [0, 0, 11] },
+      { kind: 'sphere', key: key('Σ'), center: [0, 0, 12], radius: 1 },
+    ];
+    expect(at(behind, 400, 300)).toEqual([]);
+    const edgeOn: Drawable[] = [{ kind: 'polygon', key: key('E'), vertices: [[3, 0, 0], [5, 0, 0], [5, 0, 2]] }];
+    expect(at(edgeOn, 400, 300)).toEqual([]);
+  });
+
   it('nothing behind the camera or off screen', () => {
     const behind: Drawable[] = [{ kind: 'point', key: key('B'), at: [0, 0, 20] }];
     expect(at(behind, 400, 300)).toEqual([]);
   });
 });
 
-describe('groundPlace, rayPlane, roundPlace', () => {
+describe('groundPlace, roundPlace', () => {
   it('meets the ground (up axis = 0) in front of the camera, never along it or too far', () => {
     expect(groundPlace({ origin: [1, 5, 2], direction: [0, -1, 0] }, 1)).toEqual([1, 0, 2]);
     expect(groundPlace({ origin: [1, 2, 5], direction: [0, 0, -1] }, 2)).toEqual([1, 2, 0]);
     expect(groundPlace({ origin: [1, 5, 2], direction: [0, 1, 0] }, 1)).toBeNull();
     expect(groundPlace({ origin: [0, 1, 0], direction: [1, 0, 0] }, 1)).toBeNull();
     expect(groundPlace({ origin: [0, 1, 0], direction: [1 / Math.hypot(1, 1e-6), -1e-6 / Math.hypot(1, 1e-6), 0] }, 1)).toBeNull();
-  });
-  it('rayPlane: t > 0 only', () => {
-    expect(rayPlane({ origin: [0, 0, 5], direction: [0, 0, -1] }, [0, 0, 2], 2)).toEqual({ t: 4, at: [0, 0, 1] });
-    expect(rayPlane({ origin: [0, 0, 5], direction: [0, 0, 1] }, [0, 0, 1], 1)).toBeNull();
+    expect(groundPlace({ origin: [0, 1, 0], direction: [0.6, -0.8, 0] }, 1)).toEqual([0.75, 0, 0]);
   });
   it('roundPlace: multiples of the step, no −0, no float noise', () => {
     expect(roundPlace([0.123, -0.04, 2.96], 0.1)).toEqual([0.1, 0, 3]);
