@@ -1,46 +1,45 @@
 /**
- * TeX (KaTeX syntax) for the op table's formulas: numbers to at most 3 decimals (integers
- * exact, −0 as 0, rounding noise dropped), vectors in the notes' angle brackets, points in
- * parentheses, and object ids as math symbols ("P0" → P_{0}). The lab's demos format numbers
- * the same way (src/demos/format.ts, which this room may not import).
+ * TeX (KaTeX syntax) for the op table's formulas: numbers by the lab's one display rule
+ * (src/core/display.ts: at most 3 decimals, integers exact, rounding noise relative to the
+ * inputs' magnitude dropped, never −0), vectors in the notes' angle brackets, points in
+ * parentheses, and object ids as math symbols ("P0" → P_{0}). The demos' formula panels
+ * (src/demos/format.ts) build on the same rule, so a number reads the same in both.
  */
+import { decimalParts, scaleOf } from '../core/display';
 import type { Line, Plane, Sphere, Vec3 } from '../core/types';
 
-const EXACT_INTEGERS = 1e15;
-
-/** `x` as a person writes it: 12 significant digits when that is within a few ulps, −0 → 0. */
-function clean(x: number): number {
-  const round = Number(x.toPrecision(12));
-  return Math.abs(round - x) <= 8 * Number.EPSILON * Math.max(Math.abs(x), 1) ? round + 0 : x + 0;
-}
-
-/** A number: at most 3 decimals, trailing zeros dropped; powers of ten for the very large or small. */
-export function texNum(x: number): string {
+/**
+ * A number by the display rule, in TeX: `1.414`, `-2`, `3.5\times10^{-7}`, `\infty`. `scale` is
+ * the magnitude of the quantities `x` came from (default 1): noise below it reads 0.
+ */
+export function texNum(x: number, scale = 1): string {
   if (!Number.isFinite(x)) return x > 0 ? '\\infty' : x < 0 ? '-\\infty' : '\\text{NaN}';
-  x = clean(x);
-  if (Number.isInteger(x) && Math.abs(x) < EXACT_INTEGERS) return String(x);
-  if (Math.abs(x) >= 1e6 || Math.abs(x) < 1e-3) {
-    const [m, e] = x.toExponential(3).split('e');
-    return `${String(Number(m))}\\times10^{${Number(e)}}`;
-  }
-  const s = x.toFixed(3).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s;
+  const { digits, exponent } = decimalParts(x, scale);
+  return exponent === null ? digits : `${digits}\\times10^{${exponent}}`;
 }
 
 /** A number inside a formula: negatives and powers of ten in parentheses. */
-export function texTerm(x: number): string {
-  const s = texNum(x);
+export function texTerm(x: number, scale = 1): string {
+  const s = texNum(x, scale);
   return (s.startsWith('-') || s.includes('\\times')) ? `(${s})` : s;
 }
 
-/** A vector: `\langle 2, -1, 2 \rangle`. */
+/** A vector: `\langle 2, -1, 2 \rangle` (noise read relative to its largest component). */
 export function texVec(v: Vec3): string {
-  return `\\langle ${v.map(texNum).join(', ')} \\rangle`;
+  const s = scaleOf(v);
+  return `\\langle ${v.map((x) => texNum(x, s)).join(', ')} \\rangle`;
 }
 
-/** A point: `(2, -1, 2)`. */
+/** A point: `(2, -1, 2)` (noise read relative to its largest coordinate). */
 export function texPoint(p: Vec3): string {
-  return `(${p.map(texNum).join(', ')})`;
+  const s = scaleOf(p);
+  return `(${p.map((x) => texNum(x, s)).join(', ')})`;
+}
+
+/** Rows as a bmatrix (noise read relative to the largest entry). */
+export function texMatrix(rows: readonly (readonly number[])[]): string {
+  const s = Math.max(1, ...rows.map((row) => scaleOf(row)));
+  return `\\begin{bmatrix} ${rows.map((row) => row.map((x) => texNum(x, s)).join(' & ')).join(' \\\\ ')} \\end{bmatrix}`;
 }
 
 /** A line, ray or segment: `(1, 0, 0) + t\,\langle 0, 1, 0 \rangle`. */
@@ -60,7 +59,7 @@ export function texSphere(s: Sphere): string {
 
 /** A polygon: its vertices in order. */
 export function texPolygon(vs: readonly Vec3[]): string {
-  return vs.map(texPoint).join(' \\to ');
+  return vs.map((v) => texPoint(v)).join(' \\to ');
 }
 
 const GREEK: Readonly<Record<string, string>> = {

@@ -3,7 +3,7 @@
  * scale, dot, cross, length, normalize, angle, the triple product — and the ratio of two numbers.
  */
 import { add, angleBetween, cross, det3, dot, length, normalize, ratio, scale, sub, vectorBetween } from '../../core';
-import { texNum, texPoint, texTerm, texVec } from '../tex';
+import { texMatrix, texNum, texPoint, texTerm, texVec } from '../tex';
 import { built, defineOp, ok } from './define';
 
 const ZERO_ANGLE = 'a zero vector ({a} or {b}) makes no angle';
@@ -95,6 +95,6 @@ export const ARITHMETIC_OPS = [
     args: [{ name: 'u', type: 'vec' }, { name: 'v', type: 'vec' }, { name: 'w', type: 'vec' }],
     compute: ([u, v, w]) => ok(det3(u, v, w)),
     symbol: ([u, v, w]) => `${u} \\bullet (${v} \\times ${w})`,
-    tex: ([u, v, w]) => `\\det \\begin{bmatrix} ${u.map(texNum).join(' & ')} \\\\ ${v.map(texNum).join(' & ')} \\\\ ${w.map(texNum).join(' & ')} \\end{bmatrix}`,
+    tex: ([u, v, w]) => `\\det ${texMatrix([u, v, w])}`,
   }),
 ];
