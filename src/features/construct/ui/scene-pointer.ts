@@ -47,9 +47,8 @@ export class ScenePointer {
   hitsAt(x: number, y: number): PickHit[] {
     const view = this.lab.stage.view;
     const s = this.lab.snapshot;
-    if (!view || !s) return [];
-    const r = view.rayFromClient(x, y);
-    const ray: PointerRay = { origin: [r.origin.x, r.origin.y, r.origin.z], direction: [r.direction.x, r.direction.y, r.direction.z] };
+    const ray = this.rayAt(x, y);
+    if (!view || !s || !ray) return [];
     // A scratch vector of the view's own kind (no three.js import here: this chunk stays apart from the lab's).
     const p = view.camera.position.clone();
     const projector = { toClient: (q: Vec3) => view.toClient(p.set(q[0], q[1], q[2])) };
@@ -59,14 +58,22 @@ export class ScenePointer {
   /** The place on the ground under a client position (rounded), or null. */
   groundAt(x: number, y: number): Vec3 | null {
     const view = this.lab.stage.view;
-    if (!view) return null;
-    const r = view.rayFromClient(x, y);
-    const at = groundPlace({ origin: [r.origin.x, r.origin.y, r.origin.z], direction: [r.direction.x, r.direction.y, r.direction.z] }, view.mode.upAxis);
+    const ray = this.rayAt(x, y);
+    if (!view || !ray) return null;
+    const at = groundPlace(ray, view.mode.upAxis);
     return at && this.round(at);
   }
 
   dispose(): void {
     this.abort.abort();
+  }
+
+  /** The pointer's ray through a client position, in math coordinates (null without a view). */
+  private rayAt(x: number, y: number): PointerRay | null {
+    const view = this.lab.stage.view;
+    if (!view) return null;
+    const r = view.rayFromClient(x, y);
+    return { origin: [r.origin.x, r.origin.y, r.origin.z], direction: [r.direction.x, r.direction.y, r.direction.z] };
   }
 
   private round(p: Vec3): Vec3 {
