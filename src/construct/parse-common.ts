@@ -4,7 +4,7 @@
  */
 import { COLOR_PATTERN, FORBIDDEN_KEYS, MAX_LABEL, MAX_PROBLEMS } from './limits';
 import type { Camera } from './types';
-import { kindOf, readTuple } from './values';
+import { isPlainObject, kindOf, readTuple } from './values';
 
 /** One problem of a construction: where (`objects[3]`, its id when it has one) and what. */
 export interface ConstructionError {
@@ -16,13 +16,6 @@ export interface ConstructionError {
   readonly message: string;
   /** Place and problem in one line: "objects[3] “n”: unknown op “crosss”". */
   readonly text: string;
-}
-
-/** True for a plain object (JSON's `{}`), not an array, null or a class instance. */
-export function isPlainObject(v: unknown): v is Record<string, unknown> {
-  if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
-  const proto = Object.getPrototypeOf(v);
-  return proto === Object.prototype || proto === null;
 }
 
 /** An own property (never one from the prototype). */

@@ -9,9 +9,9 @@
 import { graphOf, topologicalOrder } from './graph';
 import { ID_PATTERN, MAX_OBJECTS, MAX_TEXT } from './limits';
 import { accepts, arity, opRow, slotOf, slotWords } from './ops/table';
-import { checkKeys, isPlainObject, own, Problems, quote, readCamera, readDisplay, type ConstructionError } from './parse-common';
+import { checkKeys, own, Problems, quote, readCamera, readDisplay, type ConstructionError } from './parse-common';
 import { OBJECT_TYPES, type ConstructObject, type Construction, type ObjectType } from './types';
-import { kindOf, readFreeValue, readNumber } from './values';
+import { isPlainObject, kindOf, readFreeValue, readNumber } from './values';
 
 export type { ConstructionError } from './parse-common';
 

@@ -17,7 +17,8 @@ export type ValueRead<T = Value> = { readonly ok: true; readonly value: T } | { 
 const bad = (message: string): ValueRead<never> => ({ ok: false, message });
 const good = <T>(value: T): ValueRead<T> => ({ ok: true, value });
 
-function isPlainObject(v: unknown): v is Record<string, unknown> {
+/** True for a plain object (JSON's `{}`), not an array, null or a class instance. */
+export function isPlainObject(v: unknown): v is Record<string, unknown> {
   if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
   const proto = Object.getPrototypeOf(v);
   return proto === Object.prototype || proto === null;
