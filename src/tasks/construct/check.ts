@@ -1,10 +1,11 @@
 /**
  * `checkConstructionTask(spec, submitted)`: the check of a construction task, pure and
  * Node-friendly — the lab's Check button and a server re-checking a submission agree. The
- * submission is read like any construction file; locked given objects are put back; the tools
- * are checked; then the answer is compared with the hidden reference at the submitted position
- * and at the task's seeded positions (construct-trials.ts). A failure carries the position
- * where they differ, for the UI to load into the scene.
+ * submission is read like any construction file; its given objects take the task's ranges
+ * again, the locked ones their values too; the tools are checked; then the answer is compared
+ * with the hidden reference at the submitted position and at the task's seeded positions
+ * (construct-trials.ts). A failure carries the position where they differ, for the UI to load
+ * into the scene.
  */
 import { isDerived, opRow, parseConstruction, serialize, setValue, type Construction, type ObjectResult, type Value } from '../../construct';
 import { numText, vecText } from '../../demos/format';
@@ -69,25 +70,56 @@ interface Verdict {
 
 const goal = (readout: string, passed: boolean, message: string, value: number | readonly number[] | null = null): GoalResult => ({ readout, passed, value, message });
 
-/** The submission with the locked given objects put back, or why it cannot be checked. */
+type Json = Record<string, unknown>;
+
+/** The range fields a free given scalar takes from the task, never from the submission. */
+const RANGE_KEYS = ['min', 'max', 'step'] as const;
+
+/**
+ * The submission with its free given objects rebuilt from the task's start — a scalar's range
+ * (min, max, step) always, the value too when locked — or why it cannot be checked. The
+ * trials move the given objects within the task's ranges, so a range the student narrowed
+ * would refuse them; the student's display fields (label, colour, hidden, tail) stay.
+ */
 export function asGiven(task: CompiledConstructTask, c: Construction, problems: string[]): { construction: Construction } | { refusal: string } {
   if (c.dimension !== task.start.dimension) return { refusal: `the construction is ${c.dimension}D, the task ${task.start.dimension}D` };
-  let cur = c;
-  for (const given of task.start.objects) {
-    const mine = cur.objects.find((o) => o.id === given.id);
-    if (!mine) return { refusal: `the given object ${given.id} is missing` };
+  const json = serialize(c);
+  const objects = json.objects as Json[];
+  const startObjects = serialize(task.start).objects as Json[];
+  let changed = false;
+  for (let g = 0; g < task.start.objects.length; g++) {
+    const given = task.start.objects[g];
+    const i = c.objects.findIndex((o) => o.id === given.id);
+    if (i < 0) return { refusal: `the given object ${given.id} is missing` };
+    const mine = c.objects[i];
     if (isDerived(given)) {
       if (!isDerived(mine) || mine.op !== given.op || mine.args.join() !== given.args.join()) return { refusal: `the given object ${given.id} was changed: it must stay ${given.op}(${given.args.join(', ')})` };
       continue;
     }
     if (isDerived(mine) || mine.type !== given.type) return { refusal: `the given object ${given.id} must stay a free ${given.type}` };
-    if (task.locked.has(given.id) && JSON.stringify(mine.value) !== JSON.stringify(given.value)) {
-      const r = setValue(cur, given.id, given.value);
-      if (r.kind === 'ok') cur = r.construction;
-      problems.push(`${given.id}: locked, kept at its task value`);
+    const theirs = startObjects[g], out = objects[i];
+    if (RANGE_KEYS.some((k) => out[k] !== theirs[k])) {
+      for (const k of RANGE_KEYS) {
+        if (theirs[k] === undefined) delete out[k];
+        else out[k] = theirs[k];
+      }
+      changed = true;
+      problems.push(`${given.id}: its slider range was changed, kept at the task's [${theirs.min ?? '−∞'}, ${theirs.max ?? '∞'}]${theirs.step === undefined ? '' : `, step ${theirs.step}`}`);
+    }
+    if (task.locked.has(given.id)) {
+      if (JSON.stringify(out.value) !== JSON.stringify(theirs.value)) {
+        out.value = theirs.value;
+        changed = true;
+        problems.push(`${given.id}: locked, kept at its task value`);
+      }
+    } else if (given.type === 'scalar') {
+      const x = out.value as number, { min, max } = theirs as { min?: number; max?: number };
+      if ((min !== undefined && x < min) || (max !== undefined && x > max)) return { refusal: `the given object ${given.id} = ${numText(x)} is outside its range [${min ?? '−∞'}, ${max ?? '∞'}]` };
     }
   }
-  return { construction: cur };
+  if (!changed) return { construction: c };
+  const r = parseConstruction(json);
+  return r.kind === 'ok' ? { construction: r.construction } : { refusal: `the given objects cannot be put back: ${r.errors[0].text}` };
 }
 
 function verdict(task: CompiledConstructTask, submitted: unknown): Verdict {
@@ -118,6 +150,10 @@ function verdict(task: CompiledConstructTask, submitted: unknown): Verdict {
   }
   const answerGoal = goal('answer', true, `${answer} is a ${task.answerType}, as asked`);
   const trials = runTrials(task, c, answer);
+  if (trials.kind === 'refused') {
+    const where = trials.position === 0 ? 'as you submitted it' : `to position ${trials.position}`;
+    return { goals: [tools, answerGoal, goal(answer, false, `the given objects cannot be moved ${where}: ${trials.message}`)], problems, state: c, positions: trials.positions, counterexample: null };
+  }
   const first = trials.counterexample;
   const total = task.trials + 1;
   const valueGoal = first === null

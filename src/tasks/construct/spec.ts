@@ -212,7 +212,8 @@ export function parseConstructTaskSpec(input: unknown): ParsedConstructTaskSpec 
     else if (!solution.objects.some((o) => o.id === spec.answer)) errors.push(`solution: has no object ${quote(spec.answer)} (the answer)`);
     else {
       const t = runTrials(task, solution, spec.answer);
-      if (t.counterexample) errors.push(`solution: does not solve the task: at position ${t.counterexample.position} its answer differs from the reference`);
+      if (t.kind === 'refused') errors.push(`solution: cannot be checked: at position ${t.position}, ${t.message}`);
+      else if (t.counterexample) errors.push(`solution: does not solve the task: at position ${t.counterexample.position} its answer differs from the reference`);
     }
     if (errors.length > 0) return { kind: 'invalid', errors };
   }

@@ -10,16 +10,23 @@ import {
 import type { CompiledConstructTask, ConstructCounterexample, MovingObject } from './task';
 import { seededRandom } from './seeded';
 
-/** The outcome of the trials: how many positions were compared, and the first that differs. */
-export interface TrialsOutcome {
-  readonly positions: number;
-  readonly counterexample: ConstructCounterexample | null;
-}
+/**
+ * The outcome of the trials: how many positions were compared, and the first that differs — or
+ * the position a given object could not be moved to (a value its construction refuses), with why.
+ */
+export type TrialsOutcome =
+  | { readonly kind: 'compared'; readonly positions: number; readonly counterexample: ConstructCounterexample | null }
+  | { readonly kind: 'refused'; readonly positions: number; readonly position: number; readonly message: string };
 
-function moved(c: Construction, id: string, value: Value): Construction {
-  const r = setValue(c, id, value);
-  if (r.kind !== 'ok') throw new Error(`construction task: cannot move ${id}: ${r.errors[0]?.text}`);
-  return r.construction;
+/** Moves the free objects of `c` to `values`; the first refused move, in words, instead. */
+function moved(c: Construction, values: readonly (readonly [string, Value])[]): Construction | string {
+  let cur = c;
+  for (const [id, value] of values) {
+    const r = setValue(cur, id, value);
+    if (r.kind !== 'ok') return `${id} cannot be moved: ${r.errors[0]?.message ?? 'refused'}`;
+    cur = r.construction;
+  }
+  return cur;
 }
 
 function draw(o: MovingObject, random: () => number): Value {
@@ -39,11 +46,14 @@ function agree(task: CompiledConstructTask, a: ObjectResult | undefined, b: Obje
  * position), then both take the same seeded positions.
  */
 export function runTrials(task: CompiledConstructTask, student: Construction, answer: string): TrialsOutcome {
-  let ref = task.reference;
+  const submitted: [string, Value][] = [];
   for (const o of task.start.objects) {
     const mine = student.objects.find((s) => s.id === o.id);
-    if (mine && !('op' in o) && 'value' in mine) ref = moved(ref, o.id, mine.value);
+    if (mine && !('op' in o) && 'value' in mine) submitted.push([o.id, mine.value]);
   }
+  const first = moved(task.reference, submitted);
+  if (typeof first === 'string') return { kind: 'refused', positions: 0, position: 0, message: first };
+  let ref = first;
   let cur = student;
   let es: Evaluation = evaluate(cur);
   let er: Evaluation = evaluate(ref);
@@ -51,11 +61,13 @@ export function runTrials(task: CompiledConstructTask, student: Construction, an
   const ids = task.moving.map((m) => m.id);
   for (let position = 0; position <= task.trials; position++) {
     if (position > 0) {
-      for (const m of task.moving) {
-        const v = draw(m, random);
-        cur = moved(cur, m.id, v);
-        ref = moved(ref, m.id, v);
+      const values = task.moving.map((m) => [m.id, draw(m, random)] as const);
+      const mine = moved(cur, values), theirs = moved(ref, values);
+      if (typeof mine === 'string' || typeof theirs === 'string') {
+        return { kind: 'refused', positions: position, position, message: typeof mine === 'string' ? mine : theirs as string };
       }
+      cur = mine;
+      ref = theirs;
       es = reevaluate(es, cur, ids);
       er = reevaluate(er, ref, ids);
     }
@@ -63,8 +75,8 @@ export function runTrials(task: CompiledConstructTask, student: Construction, an
     if (!agree(task, mine, theirs)) {
       const given: Record<string, Value> = {};
       for (const m of task.moving) given[m.id] = (es.get(m.id) as { value: Value }).value;
-      return { positions: position + 1, counterexample: { position, given, student: mine!, reference: theirs, construction: serialize(cur) } };
+      return { kind: 'compared', positions: position + 1, counterexample: { position, given, student: mine!, reference: theirs, construction: serialize(cur) } };
     }
   }
-  return { positions: task.trials + 1, counterexample: null };
+  return { kind: 'compared', positions: task.trials + 1, counterexample: null };
 }
