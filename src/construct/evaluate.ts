@@ -7,7 +7,7 @@
  */
 import { graphOf, type Graph } from './graph';
 import type { OpRow } from './ops/define';
-import { isDerived, type Construction, type ObjectResult, type ObjectType, type UndefinedResult, type Value } from './types';
+import type { Construction, ObjectResult, ObjectType, UndefinedResult, Value } from './types';
 import { isFiniteValue } from './values';
 
 /** Words for the reasons the evaluator itself gives (any op). */
@@ -141,10 +141,4 @@ export function reevaluate(prev: Evaluation, next: Construction, changed: Iterab
   }
   for (const pos of affected) results[pos] = computeAt(next, g, results, pos);
   return new Evaluation(next, g, Object.freeze(results), affected.length);
-}
-
-/** True when `o` is in `c` and is free (has its own value). */
-export function isFreeId(c: Construction, id: string): boolean {
-  const i = graphOf(c).index.get(id);
-  return i !== undefined && !isDerived(c.objects[i]);
 }

@@ -85,7 +85,7 @@ export function planeRoot(
 }
 
 /** After {@link planeRoot} gave PLANE_COLD: the final code (cold). */
-export function planeCold(
+function planeCold(
   nx: number, ny: number, nz: number, d: number, ox: number, oy: number, oz: number, vx: number, vy: number, vz: number, out: Float64Array,
 ): number {
   const nn = nx * nx + ny * ny + nz * nz, vv = vx * vx + vy * vy + vz * vz;

@@ -44,7 +44,7 @@ export const POLYGON_OK = 0;
 /** Fewer than 3 vertices. */
 export const POLYGON_TOO_FEW = 1;
 /** No area: the vertices lie on one line (relative to the fan sum's terms, as polygonNormal). */
-export const POLYGON_COLLINEAR = 2;
+const POLYGON_COLLINEAR = 2;
 
 const HEADER = 10;
 const EDGE = 4;
