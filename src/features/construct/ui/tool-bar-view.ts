@@ -77,9 +77,10 @@ export class ToolBarView {
       .filter((g) => g.tools.length > 0);
     this.groups.replaceChildren(...groups.map((g) => {
       const row = el('div', { class: 'vgl-construct-row', role: 'group', 'aria-label': `${g.label} tools` }, g.tools.map((t) => this.button(t)));
-      // A task's few ops are in sight at once.
-      if (ops && g.id !== 'create') return el('div', { class: 'vgl-construct-create', 'data-group': g.id }, [el('h3', { text: g.label }), row]);
-      if (g.id === 'create') return el('div', { class: 'vgl-construct-create' }, [el('h3', { text: g.label }), row]);
+      // The new objects, and a task's few ops, are in sight at once (not folded).
+      if (g.id === 'create' || ops) {
+        return el('div', { class: 'vgl-construct-create', 'data-group': g.id === 'create' ? undefined : g.id }, [el('h3', { text: g.label }), row]);
+      }
       return el('details', { class: 'vgl-construct-group', 'data-group': g.id }, [el('summary', { text: `${g.label} (${g.tools.length})` }), row]);
     }));
   }
@@ -101,7 +102,8 @@ export class ToolBarView {
     if (active) this.lastTool = active.tool.id;
     // The field the keyboard was in went away (the tool ended): the keyboard goes back to the tool's button.
     if (wasTyping && !typing && this.lastTool) this.buttons.get(this.lastTool)?.focus();
-    this.fieldLabel.textContent = this.tools.takesPlace ? (this.dimension === 2 ? 'Place (x, y)' : 'Place (x, y, z)') : 'Number';
+    const fieldLabel = this.tools.takesPlace ? (this.dimension === 2 ? 'Place (x, y)' : 'Place (x, y, z)') : 'Number';
+    if (this.fieldLabel.textContent !== fieldLabel) this.fieldLabel.textContent = fieldLabel;
     this.finishButton.hidden = !this.tools.canFinish;
     this.cancelButton.hidden = !active;
     if (active) {
