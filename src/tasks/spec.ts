@@ -15,6 +15,7 @@ import {
   FORBIDDEN_KEYS, MAX_ATTEMPTS, MAX_ERRORS, MAX_GOALS, MAX_HINTS, MAX_NAME, MAX_PROMPT, MAX_TEXT, MAX_TUPLE, NUMBER_LIMIT,
 } from './limits';
 import { computeReadouts, overDefaults, readoutShapes, type ReadoutShape } from './readouts';
+import { deepFreeze, describeValue, ID_PATTERN, isPlainObject, quote } from './spec-common';
 
 /** The outcome of {@link parseTaskSpec}: a clean copy of the spec (deeply frozen), or every problem found. */
 export type ParsedTaskSpec =
@@ -25,7 +26,6 @@ const TASK_KEYS = ['id', 'prompt', 'goals', 'lock', 'hints', 'solution', 'start'
 const GOAL_KEYS = ['readout', 'equals', 'tol', 'relTol', 'min', 'max', 'exists', 'of', 'feedback'];
 const FEEDBACK_KEYS = ['low', 'high', 'off', 'missing', 'ok'];
 const OF_VALUES: readonly GoalOf[] = ['length', 'x', 'y', 'z'];
-const ID_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._-]*$/;
 
 /** Specs this module produced (deeply frozen, so they stay valid): checkTask trusts them without a second pass. */
 const validated = new WeakSet<object>();
@@ -35,19 +35,7 @@ export function isValidatedSpec(spec: unknown): spec is TaskSpec {
   return typeof spec === 'object' && spec !== null && validated.has(spec);
 }
 
-/** Shortens outside text quoted in a message. */
-function quote(text: string, max = 40): string {
-  return `“${text.length > max ? `${text.slice(0, max)}…` : text}”`;
-}
-
-function describe(v: unknown): string {
-  if (v === undefined) return 'nothing';
-  if (v === null) return 'null';
-  if (Array.isArray(v)) return 'a list';
-  if (typeof v === 'string') return `the text ${quote(v, 20)}`;
-  if (typeof v === 'number') return String(v);
-  return typeof v === 'object' ? 'an object' : `a ${typeof v}`;
-}
+const describe = (v: unknown): string => describeValue(v, 20);
 
 /** Collects errors, each prefixed with the path of the value it is about. */
 class Problems {
@@ -55,12 +43,6 @@ class Problems {
   add(path: string, message: string): void {
     this.list.push(path ? `${path}: ${message}` : message);
   }
-}
-
-function isPlainObject(v: unknown): v is Record<string, unknown> {
-  if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
-  const proto = Object.getPrototypeOf(v);
-  return proto === Object.prototype || proto === null;
 }
 
 function own(obj: Record<string, unknown>, key: string): unknown {
@@ -272,14 +254,6 @@ function checkReadouts(goals: readonly TaskGoal[], shapes: ReadonlyMap<string, R
       p.add(`goals[${i}].equals`, `${g.readout} has ${[...shape.lengths].join(' or ')} entries, not ${equals.length}`);
     }
   });
-}
-
-function deepFreeze<T>(v: T): T {
-  if (v && typeof v === 'object') {
-    for (const x of Object.values(v)) deepFreeze(x);
-    Object.freeze(v);
-  }
-  return v;
 }
 
 function parseWith(input: unknown, demo: DemoDefinition<any>, p: Problems): TaskSpec | undefined {

@@ -4,6 +4,7 @@
  * point's distance to a plane, a vector perpendicular to two others, and which side of a plane
  * a point is on. Each has a prompt, hints and a solution; each is checked like any spec.
  */
+import { deepFreeze } from '../spec-common';
 import type { ConstructTaskSpec } from './task';
 
 type Obj = Readonly<Record<string, unknown>>;
@@ -15,14 +16,6 @@ const start = (...objects: Obj[]): Obj => ({ version: 1, dimension: 3, objects }
 const PLANE_AND_POINT = start(
   free('a', 'point', [1, 0, 1]), free('N', 'vector', [1, 2, 2], { tail: 'a' }), op('π', 'plane', 'a', 'N'), free('p', 'point', [2, 3, 3], { color: 'input2' }),
 );
-
-function deepFreeze<T>(v: T): T {
-  if (v && typeof v === 'object') {
-    for (const x of Object.values(v)) deepFreeze(x);
-    Object.freeze(v);
-  }
-  return v;
-}
 
 /** The eight built-in construction tasks (deeply frozen). */
 export const CONSTRUCT_TASKS: readonly ConstructTaskSpec[] = deepFreeze([

@@ -11,6 +11,7 @@ import {
 } from '../../construct';
 import type { CompiledConstructTask, ConstructRange, ConstructTaskSpec, MovingObject } from './task';
 import { runTrials } from './trials';
+import { deepFreeze, describeValue, ID_PATTERN, isPlainObject, quote } from '../spec-common';
 import { FORBIDDEN_KEYS, MAX_ATTEMPTS, MAX_HINTS, MAX_NAME, MAX_PROMPT, MAX_TEXT, NUMBER_LIMIT } from '../limits';
 
 /** The outcome of {@link parseConstructTaskSpec}. */
@@ -28,40 +29,28 @@ export const DEFAULT_CONSTRUCT_TOL = 1e-6;
 export const DEFAULT_SPREAD = 3;
 
 const KEYS = ['kind', 'id', 'prompt', 'start', 'locked', 'reference', 'answer', 'tools', 'forbid', 'ranges', 'trials', 'seed', 'tol', 'match', 'hints', 'solution', 'attempts'];
-const ID_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._-]*$/;
 const compiled = new WeakMap<object, CompiledConstructTask>();
 
 type Obj = Record<string, unknown>;
-const isObj = (v: unknown): v is Obj => v !== null && typeof v === 'object' && !Array.isArray(v) && [Object.prototype, null].includes(Object.getPrototypeOf(v));
-const quote = (s: string) => `“${s.length > 40 ? `${s.slice(0, 40)}…` : s}”`;
-const what = (v: unknown) => (v === undefined ? 'nothing' : v === null ? 'null' : Array.isArray(v) ? 'a list' : typeof v === 'string' ? `the text ${quote(v)}` : typeof v === 'number' ? String(v) : typeof v);
 
 /** The compiled form of a spec this module validated (or undefined). */
 export function compiledConstructTask(spec: unknown): CompiledConstructTask | undefined {
   return typeof spec === 'object' && spec !== null ? compiled.get(spec) : undefined;
 }
 
-function deepFreeze<T>(v: T): T {
-  if (v && typeof v === 'object') {
-    for (const x of Object.values(v)) deepFreeze(x);
-    Object.freeze(v);
-  }
-  return v;
-}
-
 function text(v: unknown, path: string, max: number, errors: string[]): void {
-  if (typeof v !== 'string' || v.length === 0 || v.length > max) errors.push(`${path}: expected text of 1 to ${max} characters, got ${what(v)}`);
+  if (typeof v !== 'string' || v.length === 0 || v.length > max) errors.push(`${path}: expected text of 1 to ${max} characters, got ${describeValue(v)}`);
 }
 
 function opNames(v: unknown, path: string, errors: string[]): string[] {
   if (!Array.isArray(v)) {
-    errors.push(`${path}: expected a list of op names, got ${what(v)}`);
+    errors.push(`${path}: expected a list of op names, got ${describeValue(v)}`);
     return [];
   }
   const out: string[] = [];
   v.forEach((t, i) => {
     if (typeof t === 'string' && opRow(t)) out.push(t);
-    else errors.push(`${path}[${i}]: ${typeof t === 'string' ? `${quote(t)} is not a tool (an op of the construction model)` : `expected an op name, got ${what(t)}`}`);
+    else errors.push(`${path}[${i}]: ${typeof t === 'string' ? `${quote(t)} is not a tool (an op of the construction model)` : `expected an op name, got ${describeValue(t)}`}`);
   });
   return out;
 }
@@ -69,7 +58,7 @@ function opNames(v: unknown, path: string, errors: string[]): string[] {
 /** Start + extra objects as a construction, or the parse errors prefixed with `path`. */
 function extended(start: Obj, extra: unknown, path: string, errors: string[]): Construction | null {
   if (!Array.isArray(extra)) {
-    errors.push(`${path}: expected a list of objects (added to the start), got ${what(extra)}`);
+    errors.push(`${path}: expected a list of objects (added to the start), got ${describeValue(extra)}`);
     return null;
   }
   const objects = Array.isArray(start.objects) ? [...start.objects, ...extra] : extra;
@@ -83,7 +72,7 @@ function extended(start: Obj, extra: unknown, path: string, errors: string[]): C
 function bound(v: unknown, n: number, path: string, errors: string[]): number[] | null {
   const xs = typeof v === 'number' ? Array(n).fill(v) : Array.isArray(v) && (v.length === n || (n === 3 && v.length === 2)) ? [...v] : null;
   if (!xs) {
-    errors.push(`${path}: expected a number${n > 1 ? ` or ${n} numbers` : ''}, got ${what(v)}`);
+    errors.push(`${path}: expected a number${n > 1 ? ` or ${n} numbers` : ''}, got ${describeValue(v)}`);
     return null;
   }
   if (xs.length === 2) xs.push(0);
@@ -115,8 +104,8 @@ function movingObjects(start: Construction, ranges: unknown, errors: string[]): 
       return box(o, v.map((x) => x - DEFAULT_SPREAD), v.map((x) => x + DEFAULT_SPREAD));
     });
   }
-  if (!isObj(ranges)) {
-    errors.push(`ranges: expected an object (id → { min, max }), got ${what(ranges)}`);
+  if (!isPlainObject(ranges)) {
+    errors.push(`ranges: expected an object (id → { min, max }), got ${describeValue(ranges)}`);
     return [];
   }
   const out: MovingObject[] = [];
@@ -131,8 +120,8 @@ function movingObjects(start: Construction, ranges: unknown, errors: string[]): 
       errors.push(`${path}: ${quote(id)} is a ${o.type}; only points, vectors and numbers move (build it from points to move it)`);
       continue;
     }
-    if (!isObj(r) || Object.keys(r).some((k) => k !== 'min' && k !== 'max')) {
-      errors.push(`${path}: expected { min, max }, got ${what(r)}`);
+    if (!isPlainObject(r) || Object.keys(r).some((k) => k !== 'min' && k !== 'max')) {
+      errors.push(`${path}: expected { min, max }, got ${describeValue(r)}`);
       continue;
     }
     const n = o.type === 'scalar' ? 1 : 3;
@@ -147,19 +136,19 @@ function movingObjects(start: Construction, ranges: unknown, errors: string[]): 
 }
 
 function numberIn(v: unknown, path: string, ok: (x: number) => boolean, want: string, errors: string[]): void {
-  if (v !== undefined && (typeof v !== 'number' || !Number.isFinite(v) || !ok(v))) errors.push(`${path}: expected ${want}, got ${what(v)}`);
+  if (v !== undefined && (typeof v !== 'number' || !Number.isFinite(v) || !ok(v))) errors.push(`${path}: expected ${want}, got ${describeValue(v)}`);
 }
 
 /** Reads a construction task spec; never throws. */
 export function parseConstructTaskSpec(input: unknown): ParsedConstructTaskSpec {
   const errors: string[] = [];
-  if (!isObj(input)) return { kind: 'invalid', errors: [`expected a task object, got ${what(input)}`] };
+  if (!isPlainObject(input)) return { kind: 'invalid', errors: [`expected a task object, got ${describeValue(input)}`] };
   for (const k of Object.keys(input)) if (FORBIDDEN_KEYS.has(k) || !KEYS.includes(k)) errors.push(`${quote(k)}: unknown key (expected one of ${KEYS.join(', ')})`);
-  if (input.kind !== 'construct') errors.push(`kind: expected "construct", got ${what(input.kind)}`);
-  if (typeof input.id !== 'string' || input.id.length > MAX_NAME || !ID_PATTERN.test(input.id)) errors.push(`id: expected letters, digits, -, _ or . (at most ${MAX_NAME}), got ${what(input.id)}`);
+  if (input.kind !== 'construct') errors.push(`kind: expected "construct", got ${describeValue(input.kind)}`);
+  if (typeof input.id !== 'string' || input.id.length > MAX_NAME || !ID_PATTERN.test(input.id)) errors.push(`id: expected letters, digits, -, _ or . (at most ${MAX_NAME}), got ${describeValue(input.id)}`);
   text(input.prompt, 'prompt', MAX_PROMPT, errors);
   if (input.hints !== undefined) {
-    if (!Array.isArray(input.hints) || input.hints.length > MAX_HINTS) errors.push(`hints: expected a list of at most ${MAX_HINTS} texts, got ${what(input.hints)}`);
+    if (!Array.isArray(input.hints) || input.hints.length > MAX_HINTS) errors.push(`hints: expected a list of at most ${MAX_HINTS} texts, got ${describeValue(input.hints)}`);
     else input.hints.forEach((h, i) => text(h, `hints[${i}]`, MAX_TEXT, errors));
   }
   numberIn(input.trials, 'trials', (x) => Number.isInteger(x) && x >= 1 && x <= MAX_TRIALS, `a whole number from 1 to ${MAX_TRIALS}`, errors);
@@ -168,16 +157,16 @@ export function parseConstructTaskSpec(input: unknown): ParsedConstructTaskSpec 
   numberIn(input.attempts, 'attempts', (x) => Number.isInteger(x) && x >= 1 && x <= MAX_ATTEMPTS, `a whole number from 1 to ${MAX_ATTEMPTS}`, errors);
   const tools = input.tools === undefined ? OPS.map((r) => r.name) : opNames(input.tools, 'tools', errors);
   const forbid = input.forbid === undefined ? [] : opNames(input.forbid, 'forbid', errors);
-  const startParsed = isObj(input.start) ? parseConstruction(input.start) : null;
-  if (!startParsed) errors.push(`start: expected a construction, got ${what(input.start)}`);
+  const startParsed = isPlainObject(input.start) ? parseConstruction(input.start) : null;
+  if (!startParsed) errors.push(`start: expected a construction, got ${describeValue(input.start)}`);
   else if (startParsed.kind === 'invalid') for (const e of startParsed.errors) errors.push(`start: ${e.text}`);
   const start = startParsed?.kind === 'ok' ? startParsed.construction : null;
   const locked = new Set<string>();
   if (input.locked !== undefined) {
-    if (!Array.isArray(input.locked)) errors.push(`locked: expected a list of ids, got ${what(input.locked)}`);
+    if (!Array.isArray(input.locked)) errors.push(`locked: expected a list of ids, got ${describeValue(input.locked)}`);
     else for (const id of input.locked) {
       if (typeof id === 'string' && start?.objects.some((o) => o.id === id)) locked.add(id);
-      else if (start) errors.push(`locked: ${typeof id === 'string' ? quote(id) : what(id)} is not an object of the start`);
+      else if (start) errors.push(`locked: ${typeof id === 'string' ? quote(id) : describeValue(id)} is not an object of the start`);
     }
   }
   if (!start) return { kind: 'invalid', errors };
@@ -186,7 +175,7 @@ export function parseConstructTaskSpec(input: unknown): ParsedConstructTaskSpec 
   let answerType = null;
   if (reference) {
     const i = typeof input.answer === 'string' ? reference.objects.findIndex((o) => o.id === input.answer) : -1;
-    if (i < 0) errors.push(`answer: ${typeof input.answer === 'string' ? `${quote(input.answer)} is not an object of the reference` : `expected an id of the reference, got ${what(input.answer)}`}`);
+    if (i < 0) errors.push(`answer: ${typeof input.answer === 'string' ? `${quote(input.answer)} is not an object of the reference` : `expected an id of the reference, got ${describeValue(input.answer)}`}`);
     else {
       const r = evaluate(reference).get(input.answer as string)!;
       if (r.kind !== 'ok') errors.push(`reference: its answer ${quote(input.answer as string)} does not evaluate at the start: ${r.message}`);
@@ -194,7 +183,7 @@ export function parseConstructTaskSpec(input: unknown): ParsedConstructTaskSpec 
     }
   }
   const match = (input.match ?? 'value') as MatchMode;
-  if (answerType && !matchModesFor(answerType).includes(match)) errors.push(`match: ${what(input.match)} does not compare a ${answerType} (use ${matchModesFor(answerType).join(' or ')})`);
+  if (answerType && !matchModesFor(answerType).includes(match)) errors.push(`match: ${describeValue(input.match)} does not compare a ${answerType} (use ${matchModesFor(answerType).join(' or ')})`);
   const solution = input.solution === undefined ? null : extended(input.start as Obj, input.solution, 'solution', errors);
   if (errors.length > 0 || !reference || !answerType) return { kind: 'invalid', errors };
   // Every part was checked to be plain JSON data above, so the copy through JSON is exact.
