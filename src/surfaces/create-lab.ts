@@ -172,14 +172,16 @@ export function createLab(element: HTMLElement, options: unknown, extras: Create
   if (extras.complete) lab.parts.track(lab.catalogue.complete(extras.complete, () => !lab.isDisposed));
   lab.view.setWorld(n.world);
   const notice = notes.join(' ') || undefined;
-  if (n.task !== undefined && (n.construction !== undefined || !n.demo)) {
-    // A task without a demo is a construction task (its construction, when given, the student's).
-    lab.tasks.openConstruct(n.task, { construction: n.construction, persist: n.persist, camera: n.camera, notice });
+  if (n.task !== undefined) {
+    // With the student's construction, the task is a construction task whatever the demo.
+    const demo = n.construction !== undefined ? null : n.demo;
+    const opts = { state: n.state, construction: n.construction, persist: n.persist, camera: n.camera, notice };
+    if (!lab.tasks.request(demo, n.task, opts) && n.demo) lab.show(n.demo, { notice });
   } else if (n.construction !== undefined) {
     const given = n.construction;
     withConstruct(construct, lab, (m) => void m.openConstruction(lab, given, { camera: n.camera, notice, home: true }));
-  } else if (n.demo && (n.task !== undefined || n.persist)) {
-    if (!lab.tasks.open(n.demo, n.task, { state: n.state, camera: n.camera, notice, persist: n.persist })) lab.show(n.demo, { notice });
+  } else if (n.demo && n.persist) {
+    if (!lab.tasks.open(n.demo, undefined, { state: n.state, camera: n.camera, notice, persist: n.persist })) lab.show(n.demo, { notice });
   }
   else if (n.demo) lab.show(n.demo, { state: n.state, camera: n.camera, notice });
   else lab.home({ notice: notice ?? 'No demo was named (mount needs { demo: "<id>" }). Pick one below.' });

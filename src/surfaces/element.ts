@@ -23,8 +23,8 @@ import type {
   ChangeDetail, CameraView as PublicCamera, ConstructionJSON, DemoStateJSON, SetStateResult, StateFileJSON, TaskResultJSON, VectorLabInstance,
 } from './types';
 import type { Lab } from '../shell/lab/lab';
-import { clip, parseCamera, parseLayout, parsePersistKey } from '../shell/links/parse-link';
-import { createLab } from './create-lab';
+import { clip, parseLayout } from '../shell/links/parse-link';
+import { createLab, normalizeOptions } from './create-lab';
 import { LIBRARY_EXTRAS } from './mount';
 import { readConstructionFile } from './construction-file';
 import { taskMachine } from './lab-queries';
@@ -193,47 +193,28 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       }
       const lab = this.#lab!;
       const { options, notes } = this.#options();
+      // The same checks, and the same notices, as a mount's options.
+      const n = normalizeOptions(options);
+      const notice = [...notes, ...n.notes].join(' ') || undefined;
       if (pending.includes('world') || pending.includes('up')) {
-        const w = options.world;
-        const u = options.up;
-        const bad: string[] = [];
-        if (w !== undefined && w !== 'left' && w !== 'right') bad.push(`world=“${clip(String(w), 40)}” (expected left or right)`);
-        if (u !== undefined && u !== 'y' && u !== 'z') bad.push(`up=“${clip(String(u), 40)}” (expected y or z)`);
-        lab.view.setWorld({ handedness: (w as 'left' | 'right' | undefined) ?? 'right', up: (u as 'y' | 'z' | undefined) ?? 'y' });
-        if (bad.length) lab.notice.show(`Ignored ${bad.join(', ')}.`);
+        lab.view.setWorld({ handedness: n.world.handedness ?? 'right', up: n.world.up ?? 'y' });
+        if (notice && !pending.some((k) => k === 'demo' || k === 'state' || k === 'camera' || k === 'task' || k === 'persist')) lab.notice.show(notice);
       }
       if (pending.some((k) => k === 'demo' || k === 'state' || k === 'camera' || k === 'task' || k === 'persist')) {
-        let camera: PublicCamera | undefined;
-        const camText = options.camera;
-        const extra = [...notes];
-        if (typeof camText === 'string') {
-          const c = parseCamera(camText);
-          if (c.ok) camera = c.value;
-          else extra.push(`Ignored the camera (${c.reason}).`);
-        } else if (!pending.includes('demo')) {
-          camera = lab.view.getCamera() ?? undefined;
-        }
-        let state: unknown;
-        if (typeof options.state === 'string' && options.state.trim() !== '') {
-          try {
-            state = JSON.parse(options.state);
-          } catch {
-            extra.push('The state attribute could not be read (it is not valid JSON); showing the default values.');
-          }
-        }
-        const demo = String(options.demo);
-        const notice = extra.join(' ') || undefined;
-        const persist = typeof options.persist === 'string' ? options.persist : undefined;
+        // A camera attribute, or the view as the reader left it (a new demo frames itself).
+        const camera = n.camera ?? (options.camera === undefined && !pending.includes('demo') ? lab.view.getCamera() ?? undefined : undefined);
         const taskChanged = pending.some((k) => TASK_ATTRIBUTES.includes(k));
-        if (demo && taskMachine(lab)?.spec && !taskChanged) {
+        if (n.demo && taskMachine(lab)?.spec && !taskChanged) {
           // The same task: the new state within it (locked inputs keep their task values).
+          const state = n.state;
           lab.setState({ ...lab.tasks.startState(), ...(state && typeof state === 'object' ? state : {}) });
           if (camera) lab.view.setCamera(camera);
           if (notice) lab.notice.show(notice);
-        } else if (demo && taskChanged && (options.task !== undefined || persist)) {
-          if (!lab.tasks.open(demo, options.task, { state, camera, notice, persist: this.#persistKey(persist) })) lab.show(demo, { notice });
-        } else if (demo) lab.show(demo, { state, camera, notice });
-        else if (options.task !== undefined) lab.tasks.openConstruct(options.task, { persist: this.#persistKey(persist), camera, notice });
+        } else if (n.task !== undefined) {
+          if (!lab.tasks.request(n.demo, n.task, { state: n.state, camera, notice, persist: n.persist }) && n.demo) lab.show(n.demo, { notice });
+        } else if (n.demo && taskChanged && n.persist) {
+          if (!lab.tasks.open(n.demo, undefined, { state: n.state, camera, notice, persist: n.persist })) lab.show(n.demo, { notice });
+        } else if (n.demo) lab.show(n.demo, { state: n.state, camera, notice });
         else lab.home({ notice });
       }
     }
@@ -277,12 +258,6 @@ export function defineVectorLabElement(name = 'vector-lab', hooks: ElementHooks 
       this.#offTask = instance.on('task', (detail: TaskResultJSON) => {
         this.dispatchEvent(new CustomEvent<TaskResultJSON>('task', { detail, bubbles: true }));
       });
-    }
-
-    /** A valid persist key, or undefined (a bad one was already reported by the mount options). */
-    #persistKey(text: string | undefined): string | undefined {
-      const p = text === undefined ? null : parsePersistKey(text);
-      return p?.ok ? p.value : undefined;
     }
 
     #unmount(): void {

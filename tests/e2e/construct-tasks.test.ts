@@ -304,8 +304,9 @@ describe('the same task embedded: a 640×400 iframe (vector-lab:task with xAPI, 
       <iframe id="f" title="Exercise: the projection" src="./embed.html#task=${TASK}&amp;persist=ct-q1" style="width: 640px; height: 400px; border: 1px solid #ccc"></iframe>
       <vector-lab id="el" task="plane-normal" style="width: 560px; height: 420px"></vector-lab>
       <div id="m" style="width: 560px; height: 420px"></div>
+      <div id="m2" style="width: 560px; height: 420px"></div>
       <script>window.msgs = []; window.addEventListener('message', (e) => window.msgs.push(e.data));</script>
-      <script type="module">import { mount } from './lib/index.js'; window.mounted = mount(document.getElementById('m'), { task: 'which-side' }); window.mountedTask = window.mounted.getTask();</script>
+      <script type="module">import { mount } from './lib/index.js'; window.mounted = mount(document.getElementById('m'), { task: 'which-side' }); window.mountedTask = window.mounted.getTask(); window.namedTask = mount(document.getElementById('m2'), { demo: 'construct', task: 'plane-normal' }).getTask();</script>
       <script type="module" src="./lib/element.js"></script>`));
     o = suite.track(await openPage(env, url, { viewport: { width: 1000, height: 760 } }));
     page = o.page;
@@ -360,6 +361,8 @@ describe('the same task embedded: a 640×400 iframe (vector-lab:task with xAPI, 
   it('<vector-lab task> and mount({ task }) without a demo pose a construction task (at once in the library); the task event after a check', async () => {
     await page.waitForFunction(() => (document.getElementById('el') as any).getTask?.()?.id === 'plane-normal');
     expect(await page.evaluate(() => (window as any).mountedTask)).toMatchObject({ demo: 'construct', id: 'which-side', status: 'open', locked: ['π'] });
+    // Construct mode's own id as the demo is a construction task too.
+    expect(await page.evaluate(() => (window as any).namedTask)).toMatchObject({ demo: 'construct', id: 'plane-normal', status: 'open' });
     const detail = await page.evaluate(() => new Promise<any>((done) => {
       const el = document.getElementById('el') as any;
       el.addEventListener('task', (e: CustomEvent) => done(e.detail), { once: true });

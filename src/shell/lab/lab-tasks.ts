@@ -172,6 +172,19 @@ export class LabTasks {
   }
 
   /**
+   * Poses `task` where it belongs — the one place that decides: a construction task when no demo
+   * is named or the demo is Construct mode's own; else demo `demo`'s task (false for an unknown
+   * demo).
+   */
+  request(demo: string | null | undefined, task: unknown, opts: { state?: unknown; construction?: unknown; persist?: string; notice?: string; camera?: CameraView; push?: boolean } = {}): boolean {
+    if (!demo || demo === CONSTRUCT_TASK_DEMO) {
+      this.openConstruct(task, opts);
+      return true;
+    }
+    return this.open(demo, task, opts);
+  }
+
+  /**
    * The lab page's task picker: opens `task` for the demo shown (null: none); the problems when
    * it is refused (known at once when the machinery is in; else the task bar says them).
    */
@@ -184,13 +197,9 @@ export class LabTasks {
       return [];
     }
     // In Construct mode the tasks are construction tasks: they start from their own construction (their problems show in the bar).
-    if (demo.id === CONSTRUCT_TASK_DEMO) {
-      this.openConstruct(task, { push: true });
-      return [];
-    }
-    const problems = isDemoCodeLoaded(demo) ? this.machine?.problems(task, demo) ?? [] : [];
+    const problems = demo.id !== CONSTRUCT_TASK_DEMO && isDemoCodeLoaded(demo) ? this.machine?.problems(task, demo) ?? [] : [];
     if (problems.length) return problems;
-    this.open(demo.id, task, { push: true });
+    this.request(demo.id, task, { push: true });
     return [];
   }
 

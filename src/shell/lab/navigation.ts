@@ -103,10 +103,10 @@ export class Navigation {
     }
     lab.stage.world = target.world;
     if (target.kind === 'construct' && target.task !== undefined) {
-      lab.tasks.openConstruct(target.task, { construction: target.code.trim() || undefined, camera: target.camera, notice: target.notice });
+      lab.tasks.request(null, target.task, { construction: target.code.trim() || undefined, camera: target.camera, notice: target.notice });
     } else if (target.kind === 'construct') this.construct(target.code, { camera: target.camera, notice: target.notice });
     else if (target.kind === 'home') this.home({ notice: target.notice });
-    else if (target.task !== undefined) lab.tasks.open(target.id, target.task, target);
+    else if (target.task !== undefined) lab.tasks.request(target.id, target.task, target);
     else this.show(target.id, target);
   }
 

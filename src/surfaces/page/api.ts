@@ -21,7 +21,6 @@ import { TRACER_PANEL, type ShownPass, type TraceCosts, type TraceTiming } from 
 import type { ChangeEvent, Lab, SetStateResult } from '../../shell/lab/lab';
 import { parsePersistKey } from '../../shell/links/parse-link';
 import { lazyConstruct } from '../lazy-construct';
-import { CONSTRUCT_DEMO_ID } from '../../features/construct/ui/names';
 import { constructionOf, drawables, fieldErrors, formula, handlePositions, labError, readouts, sceneSentence, taskMachine, typesetTimes } from '../lab-queries';
 
 /** One entry of {@link VectorLabApi.demos}. */
@@ -239,15 +238,8 @@ export function createApi(lab: Lab): VectorLabApi {
     idle: () => lab.idle(),
     startTask: async (task, options = {}) => {
       const demo = options.demo ?? lab.demoId;
-      if (!demo || demo === CONSTRUCT_DEMO_ID) {
-        // No demo, or Construct mode: a construction task.
-        const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
-        lab.tasks.openConstruct(task, { persist: persist?.ok ? persist.value : undefined });
-        await lab.tasks.opened();
-        return !!taskMachine(lab)?.spec;
-      }
       const persist = options.persist === undefined ? undefined : parsePersistKey(options.persist);
-      if (!lab.tasks.open(String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined })) {
+      if (!lab.tasks.request(demo === null ? null : String(demo), task, { state: options.state, persist: persist?.ok ? persist.value : undefined })) {
         lab.show(String(demo));
         return false;
       }
