@@ -43,6 +43,8 @@ interface LiveRow {
   readonly annotation: Text | null;
   /** Which nodes are in KaTeX's MathML (read by assistive technology, never seen). */
   readonly hidden: readonly boolean[];
+  /** The TeX `texts` show (the annotation's text once the MathML catches up). */
+  tex: string;
   /** The MathML's numbers (and the annotation) are behind `texts`: see {@link RowTypesetter.flushHidden}. */
   stale: boolean;
 }
@@ -137,7 +139,7 @@ export class RowTypesetter {
     const live = row.live;
     if (!live?.stale) return;
     for (let j = 0; j < live.nodes.length; j++) if (live.hidden[j] && live.nodes[j].data !== live.texts[j]) live.nodes[j].data = live.texts[j];
-    if (live.annotation) live.annotation.data = row.tex;
+    if (live.annotation) live.annotation.data = live.tex;
     live.stale = false;
   }
 
@@ -191,7 +193,8 @@ export class RowTypesetter {
       else live.nodes[j].data = texts[j];
     }
     live.texts = texts;
-    if (live.annotation && live.annotation.data !== tex) live.stale = true;
+    if (live.annotation && tex !== live.tex) live.stale = true;
+    live.tex = tex;
     live.numbers = next.numbers;
     row.tex = tex;
     row.clean &&= live.skeleton.verified;
@@ -273,7 +276,8 @@ export class RowTypesetter {
   private katexHtml(tex: string): string {
     let html = this.cache.get(tex);
     if (html === undefined) {
-      // TeX comes from the demo modules (never from the URL); KaTeX escapes text and trust is off.
+      // TeX comes from the demo modules and from Construct mode, whose object names are short plain
+      // ids (parseConstruction's ID_PATTERN) set in TeX by texName; KaTeX escapes text, trust is off.
       html = breakableText(this.katex!.renderToString(tex, KATEX_OPTIONS));
       this.cache.set(tex, html);
     }
@@ -312,7 +316,7 @@ export class RowTypesetter {
     }
     const texts = nodes.map((n) => n.data);
     if (!bindTemplate(skeleton.template, split.numbers, texts)) return null;
-    return { skeleton, numbers: split.numbers, nodes, texts, annotation, hidden, stale: false };
+    return { skeleton, numbers: split.numbers, nodes, texts, annotation, hidden, tex: row.tex, stale: false };
   }
 
 }
