@@ -22,7 +22,7 @@ const root = import.meta.dirname;
  *    types (tsc, see libTypes()), which the npm package uses too, and a package.json saying
  *    `"type": "module"` (libModulePackage()), so that Node reads lib/*.js as ES modules inside
  *    any project, CommonJS ones included;
- * 3. `--mode npm`: the same five entries in dist/npm/ for the npm package's `exports` (see
+ * 3. `--mode npm`: the same six entries in dist/npm/ for the npm package's `exports` (see
  *    package.json): three.js, lil-gui and KaTeX stay imports, so that a site's bundler keeps one
  *    copy of each; not minified (the site's bundler minifies); no CSS (the package's
  *    `./style.css` is dist/lib/style.css);
@@ -211,8 +211,7 @@ function cliConfig(): UserConfig {
   };
 }
 
-/** The library's entries (the npm package's `.`, `./element`, `./core`, `./exact`). */
-/** The library's entries (the npm package's `.`, `./element`, `./core`, `./tasks`, `./exact`). */
+/** The library's entries (the npm package's `.`, `./element`, `./core`, `./tasks`, `./exact`, `./construct`). */
 const LIB_ENTRIES = {
   index: resolve(root, 'src/lib/index.ts'),
   element: resolve(root, 'src/lib/element.ts'),
@@ -258,7 +257,7 @@ function libConfig(flavour: 'lib' | 'npm'): UserConfig {
           // re-bundled (vite's library mode keeps the whitespace of ES output by default).
           minify: selfContained,
           // The npm build keeps one file per source module, so that a site's bundler drops every
-          // module it does not use (package.json's sideEffects: only element.js and the CSS).
+          // module it does not use (package.json's sideEffects lists the few that have one).
           preserveModules: !selfContained,
           preserveModulesRoot: resolve(root, 'src'),
           // Every JS file of the copied folder sits next to style.css: the library links it
@@ -365,7 +364,7 @@ function libModulePackage(): Plugin {
 
 /**
  * Writes the library's .d.ts after the lib build: `tsc -p src/lib/tsconfig.json` (declarations
- * only) into <outDir>/types, keeps only the files reachable from the five entries (the public
+ * only) into <outDir>/types, keeps only the files reachable from the entries (the public
  * types are self-contained: no three.js), gives every relative import an explicit `.js` path
  * (so that `moduleResolution: "nodenext"` reads them, not only "bundler"), and adds index.d.ts /
  * element.d.ts / core.d.ts / tasks.d.ts / exact.d.ts next to the modules (the npm package's
@@ -384,7 +383,8 @@ function libTypes(): Plugin {
       rmSync(typesDir, { recursive: true, force: true });
       const tsc = resolve(root, 'node_modules/typescript/bin/tsc');
       execFileSync(process.execPath, [tsc, '-p', resolve(root, 'src/lib/tsconfig.json'), '--outDir', typesDir], { stdio: 'inherit' });
-      const entries = { index: 'lib/index', element: 'lib/element', core: 'lib/core', tasks: 'lib/tasks', exact: 'core/exact/index', construct: 'lib/construct' };
+      // Each entry's declaration file, by the entry's path under src/.
+      const entries = Object.fromEntries(Object.entries(LIB_ENTRIES).map(([name, path]) => [name, relative(resolve(root, 'src'), path).replace(/\.ts$/, '').split('\\').join('/')]));
       const keep = reachable(Object.values(entries).map((e) => join(typesDir, `${e}.d.ts`)));
       for (const file of listFiles(typesDir)) if (!keep.has(file)) rmSync(file);
       removeEmptyDirs(typesDir);

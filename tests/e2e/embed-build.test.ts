@@ -135,7 +135,7 @@ describe('the library build (dist/lib)', () => {
 
   it('the .d.ts are self-contained (no three.js types) and type-check a consumer', () => {
     const dts = allFiles(lib).filter((f) => f.endsWith('.d.ts'));
-    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'element.d.ts', 'core.d.ts', 'tasks.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts', 'types/lib/tasks.d.ts']));
+    expect(dts.map((f) => relative(lib, f))).toEqual(expect.arrayContaining(['index.d.ts', 'element.d.ts', 'core.d.ts', 'tasks.d.ts', 'types/lib/index.d.ts', 'types/lib/types.d.ts', 'types/core/index.d.ts', 'types/lib/tasks.d.ts', 'types/surfaces/define-element.d.ts']));
     for (const f of dts) {
       const text = readFileSync(f, 'utf8').replace(/\/\*\*[\s\S]*?\*\//g, ''); // not the TSDoc's examples
       expect(text, relative(lib, f)).not.toMatch(/from\s+['"](three|lil-gui|katex)/);
