@@ -45,7 +45,7 @@ interface PolygonResult {
 const lift = (v: Vec2): Vec3 => [v[0], v[1], 0];
 
 /** Orientation, reflex corners and winding of the vertex order, from core signed areas and angles. */
-export function polygonShape(P: readonly Vec2[], Nz: number): PolygonShape {
+function polygonShape(P: readonly Vec2[], Nz: number): PolygonShape {
   const k = P.length;
   const zeroEdges = P.flatMap((q, i) => (length(vectorBetween(q, P[(i + 1) % k])) === 0 ? [i] : []));
   // Drop repeated vertices (zero edges), keeping each survivor's original index.

@@ -53,7 +53,7 @@ export interface LineLineLensInput extends Rays {
  * `s = (n0 • P0 − n0 • P1) / (n0 • v1)`; `n1 • v0 = 0` is parallel. It has no skew test (the notes
  * assume the lines share a plane): for skew lines it gives the closest points.
  */
-export function textbookLines(ar: Arith, first: Line<Vec3>, second: Line<Vec3>, rays: Rays): LinesOutcome {
+function textbookLines(ar: Arith, first: Line<Vec3>, second: Line<Vec3>, rays: Rays): LinesOutcome {
   const r = ar.round;
   const p0 = load(ar, first.origin), v0 = load(ar, first.direction), p1 = load(ar, second.origin), v1 = load(ar, second.direction);
   if (v0.every((x) => x === 0) || v1.every((x) => x === 0)) return { kind: 'degenerate', why: 'a direction is 0' };

@@ -41,7 +41,7 @@ function coreTest({ p, polygon, normal }: PointInPolygonLensInput): { n: Built<V
 }
 
 /** The edge whose line p is nearest on the inner side, or farthest outside: max of `side / |n(i)|` (exact, rounded for the choice). */
-export function decisiveEdge(tests: readonly ExactHalfSpaceTest[]): number {
+function decisiveEdge(tests: readonly ExactHalfSpaceTest[]): number {
   let best = 0, bestD = -Infinity;
   tests.forEach((t, i) => {
     const n = t.normal.map(qToDouble);

@@ -76,7 +76,7 @@ export function tracePixel(scene: TraceScene | CompiledScene, x: number, y: numb
 }
 
 /** The scene compiled, or an error saying why its camera has no frame. */
-export function compiledOrThrow(scene: TraceScene): CompiledScene {
+function compiledOrThrow(scene: TraceScene): CompiledScene {
   const c = compileScene(scene);
   if (c.kind !== 'ok') throw new RangeError(`trace: ${c.message}`);
   return c.value;

@@ -11,7 +11,7 @@ export interface StorageLike {
 }
 
 /** The localStorage key of a course's progress. */
-export function progressKey(courseId: string): string {
+function progressKey(courseId: string): string {
   return `vector-geometry-lab:course:${courseId}`;
 }
 

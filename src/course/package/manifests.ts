@@ -94,7 +94,7 @@ ${fileList(files)}
 }
 
 /** The publisher's IRI of a course (cmi5's course id; its AU is this + "/au"). */
-export function courseIri(course: Course): string {
+function courseIri(course: Course): string {
   return `urn:x-vector-geometry-lab:course:${course.id}`;
 }
 

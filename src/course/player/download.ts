@@ -10,7 +10,7 @@ import { zipCourse } from '../package/zip';
 import { el } from '../../util/el';
 
 /** Fetches the site's player files relative to `base` and zips them with the course. */
-export async function packInBrowser(course: Course, courseJson: string, format: PackFormat, base: string, fetchFn: typeof fetch): Promise<Uint8Array> {
+async function packInBrowser(course: Course, courseJson: string, format: PackFormat, base: string, fetchFn: typeof fetch): Promise<Uint8Array> {
   const listRes = await fetchFn(new URL(SITE_LIST_FILE, base).href);
   const list = listRes.ok ? readSiteList(await listRes.json()) : null;
   if (!list) throw new Error(`the site has no readable ${SITE_LIST_FILE} (is this the built site?)`);

@@ -19,7 +19,7 @@ export interface PageUrl {
 }
 
 /** The course file's URL for `?src=` (or the default), or an error message. */
-export function courseFileUrl(page: PageUrl): { url: string } | { error: string } {
+function courseFileUrl(page: PageUrl): { url: string } | { error: string } {
   const src = new URLSearchParams(page.search).get('src');
   let url: URL;
   try {

@@ -43,7 +43,7 @@ export function candidatesOf(compiled: CompiledScene, node: RayNode): Candidate[
  * The primary ray's image-plane offsets of pixel (x, y): `s_x`, `s_y` such that
  * `v = Vz + s_x Vx + s_y Vy` (as src/trace primaryDirection makes it).
  */
-export function pixelOffsets(frame: CameraFrame, x: number, y: number): { sx: number; sy: number } {
+function pixelOffsets(frame: CameraFrame, x: number, y: number): { sx: number; sy: number } {
   const sy = (1 - (2 * (y + 0.5)) / IMAGE_HEIGHT) * frame.tanHalf;
   const sx = ((2 * (x + 0.5)) / IMAGE_WIDTH - 1) * frame.tanHalf * (IMAGE_WIDTH / IMAGE_HEIGHT);
   return { sx, sy };
@@ -55,7 +55,7 @@ export function isAcne(node: RayNode, s: ShadowRay): boolean {
 }
 
 /** Words for what a shadow ray found: "light L1 is seen", "light L2 is blocked by the blue cube"… */
-export function shadowWords(node: RayNode, s: ShadowRay): string {
+function shadowWords(node: RayNode, s: ShadowRay): string {
   const L = `light L${s.light + 1}`;
   if (!s.facing) return `${L} is behind the surface`;
   if (!s.blockedBy) return `${L} is seen`;
@@ -63,7 +63,7 @@ export function shadowWords(node: RayNode, s: ShadowRay): string {
 }
 
 /** N • L̂ at the hit of `node` toward light `l` (L = light − P), or null without a hit. */
-export function facingCosine(scene: TraceScene, node: RayNode, l: number): number | null {
+function facingCosine(scene: TraceScene, node: RayNode, l: number): number | null {
   if (!node.hit) return null;
   const u = normalize(sub(scene.lights[l].position, node.hit.point));
   return u.kind === 'ok' ? dot(node.hit.normal, u.value) : null;

@@ -25,7 +25,7 @@ export function breakableTex(tex: string): string {
 }
 
 /** The scale that makes a row `natural` px wide fit `available` px (1 when it fits). */
-export function fitScale(natural: number, available: number): number {
+function fitScale(natural: number, available: number): number {
   if (!(natural > available + 1) || !(available > 0)) return 1;
   return Math.max(MIN_FIT, Math.floor((available / natural) * 100) / 100);
 }

@@ -150,7 +150,7 @@ export class Stage {
 }
 
 /** The length unit of a demo's picture: 1 for the usual few-units scenes, scaled otherwise. */
-export function unitFor(drawables: readonly Drawable[], points: readonly Vector3[]): number {
+function unitFor(drawables: readonly Drawable[], points: readonly Vector3[]): number {
   const box = drawableBounds(drawables);
   for (const p of points) box.expandByPoint(p);
   if (box.isEmpty()) return 1;

@@ -15,7 +15,7 @@ export {
 } from '../../demos/state';
 
 /** Where a vector input starts: its `from` point input's value, a fixed point, or the origin. */
-export function vectorBase(demo: DemoDefinition<any>, input: InputSpec, state: DemoState): Vec {
+function vectorBase(demo: DemoDefinition<any>, input: InputSpec, state: DemoState): Vec {
   const zero = new Array(demo.dim).fill(0);
   if (input.kind !== 'vector' || input.from === undefined) return zero;
   if (typeof input.from === 'string') {
