@@ -14,7 +14,7 @@ import type { DemoState } from '../demos/state-value';
 import type { DemoDefinition } from '../demos/types';
 import { builtInTasks, findBuiltInTask, parseTaskSpec } from '../tasks/api';
 import { COURSE_FORMAT, COURSE_LIMITS, COURSE_VERSION, type Course, type CourseStep, type CourseTask, type StepContent } from './format';
-import { readConstructionStep } from './parse-construction';
+import { isConstructTask, readConstructionStep } from './parse-construction';
 import { checkKeys, FORBIDDEN, isPlainObject, Problems, quote, readCamera, readId, readText } from './parse-common';
 import { formulas, splitText } from './text';
 
@@ -122,7 +122,8 @@ function readStep(raw: unknown, index: number, opts: CourseParseOptions, ids: Se
   if (raw.demo === undefined) shown = readConstructionStep(raw, where, p);
   else {
     const demo = readDemoContent(raw, where, opts, p);
-    if (demo && isPlainObject(raw.task) && raw.task.kind === 'construct') {
+    // A construction task's id or spec on a demo step (a demo's own task of that id comes first).
+    if (demo && isConstructTask(raw.task) && !(typeof raw.task === 'string' && findBuiltInTask(demo.def, raw.task))) {
       p.add(`${where}: task`, 'a construction task goes on a step without a demo (its start is the construction shown)');
     } else if (demo) {
       const task = readTask(raw.task, demo.def, `${where}: task`, p);

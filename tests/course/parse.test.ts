@@ -83,6 +83,9 @@ describe('parseCourse', () => {
     expect(errors(course({}, [{ text: 'x', demo: 'dot-product', task: { kind: 'construct', id: 'x' } }]))).toEqual([
       'step 1: task: a construction task goes on a step without a demo (its start is the construction shown)',
     ]);
+    expect(errors(course({}, [{ text: 'x', demo: 'dot-product', task: 'plane-normal' }]))).toEqual([
+      'step 1: task: a construction task goes on a step without a demo (its start is the construction shown)',
+    ]);
     expect(errors(course({}, [{ text: 'x', task: 'perpendicular' }]))[0]).toMatch(/^step 1: task: “perpendicular” is not a construction task of the lab \(its construction tasks: projection-dot-scale, /);
     expect(errors(course({}, [{ text: 'x', task: { kind: 'construct', id: 'x', prompt: 'p', start: {}, reference: [], answer: 'r' } }]))[0]).toMatch(/^step 1: task: /);
     expect(errors(course({}, [{ text: 'Nothing to show.' }]))).toEqual([

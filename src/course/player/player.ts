@@ -67,8 +67,9 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
     if (r.refused) return;
     const step = course.steps[index];
     const finished = r.passed || r.attemptsLeft === 0 || r.solutionShown;
+    // A construction task's result (it has positions) is kept as the construction; a demo task's as its state.
     const construction = step.content.kind === 'construction' ? lab?.getConstruction() ?? null : null;
-    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: construction || 'positions' in r ? null : r.state, construction });
+    progress = recordCheck(progress, index, { passed: r.passed, score: r.score, finished, state: 'positions' in r ? null : r.state, construction });
     const response = JSON.stringify(construction ?? r.state);
     const check: LmsCheck = { stepId: step.id, stepIndex: index, title: step.title, passed: r.passed, score: r.score, response, at: new Date() };
     if (session.judges) session.save(report(), check);
