@@ -41,19 +41,8 @@ export interface ElementHooks {
   readonly beforeMount?: (element: HTMLElement) => void;
 }
 
-/** The interface of a `<vector-lab>` element (besides HTMLElement's); the task methods are the instance's. */
-export interface VectorLabElementApi
-  extends Pick<VectorLabInstance, 'handles' | 'check' | 'getScore' | 'getMaxScore' | 'resetTask' | 'showSolution' | 'getTask' | 'taskError' | 'getConstruction' | 'setConstruction'> {
-  getState(): DemoStateJSON | null;
-  setState(partial: Record<string, unknown>): SetStateResult;
-  readouts(): Record<string, number | number[] | null> | null;
-  notice(): string | null;
-  getCamera(): PublicCamera | null;
-  setCamera(camera: PublicCamera | string): boolean;
-  toPNG(): Promise<Blob | null>;
-  exportState(): StateFileJSON | null;
-  importState(file: string | object): boolean;
-  idle(): Promise<void>;
+/** The interface of a `<vector-lab>` element (besides HTMLElement's): the mounted instance's methods, and the instance. */
+export interface VectorLabElementApi extends Omit<VectorLabInstance, 'element' | 'demo' | 'on' | 'destroy'> {
   /** The mounted instance (null while not connected). */
   readonly instance: VectorLabInstance | null;
 }
