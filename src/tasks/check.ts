@@ -50,6 +50,27 @@ export interface CheckOptions {
   readonly solutionShown?: boolean;
 }
 
+/** The score and the session's counts a result carries: TaskResult's fields past the verdict. */
+export type CheckBookkeeping = Pick<TaskResult, 'passed' | 'score' | 'maxScore' | 'attempts' | 'attemptsLeft' | 'hintsShown' | 'solutionShown'>;
+
+/**
+ * The bookkeeping fields of a check — of a demo task and of a construction task alike: the
+ * score of the verdict `passed`, this check's number (at least 1), the checks left of a task
+ * allowing `maxAttempts` (undefined: unlimited), and the hints and solution shown before it.
+ */
+export function checkBookkeeping(passed: boolean, maxAttempts: number | undefined, options: CheckOptions = {}): CheckBookkeeping {
+  const attempts = Math.max(1, Math.floor(options.attempt ?? 1));
+  return {
+    passed,
+    score: passed ? 1 : 0,
+    maxScore: 1,
+    attempts,
+    attemptsLeft: maxAttempts === undefined ? null : Math.max(0, maxAttempts - attempts),
+    hintsShown: options.hintsShown ?? 0,
+    solutionShown: options.solutionShown ?? false,
+  };
+}
+
 /** The demo with this id; throws naming `fn` when there is none (for the task API's callers). */
 export function requireDemo(fn: string, demoId: string): DemoDefinition<any> {
   const demo = typeof demoId === 'string' ? findDemo(demoId) : undefined;
@@ -121,18 +142,10 @@ export function evaluateTask(spec: TaskSpec, demo: DemoDefinition<any>, submitte
   const goals = readouts
     ? evaluateGoals(spec, readouts).goals
     : spec.goals.map((g) => ({ readout: g.readout, passed: false, value: null, message: `${demo.id} could not compute this state` }));
-  const passed = goals.every((g) => g.passed);
-  const attempts = Math.max(1, Math.floor(options.attempt ?? 1));
   return {
     demo: demo.id,
     taskId: spec.id,
-    passed,
-    score: passed ? 1 : 0,
-    maxScore: 1,
-    attempts,
-    attemptsLeft: spec.attempts === undefined ? null : Math.max(0, spec.attempts - attempts),
-    hintsShown: options.hintsShown ?? 0,
-    solutionShown: options.solutionShown ?? false,
+    ...checkBookkeeping(goals.every((g) => g.passed), spec.attempts, options),
     goals,
     message: summary(goals),
     state,

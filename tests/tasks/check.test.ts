@@ -3,7 +3,11 @@
 import { describe, expect, it } from 'vitest';
 import raySphere from '../../src/demos/ray-sphere';
 import { defaultState } from '../../src/demos/state';
-import { checkTask, parseTaskSpec, taskSolutionState, taskStartState, taskState, type TaskSpec } from '../../src/tasks';
+import {
+  builtInConstructTask, checkConstructionTask, checkTask, CONSTRUCT_TASK_DEMO, constructTaskStart, parseTaskSpec, taskSolutionState, taskStartState, taskState,
+  type TaskSpec,
+} from '../../src/tasks';
+import { checkBookkeeping } from '../../src/tasks/check';
 
 const graze: TaskSpec = {
   id: 'graze', prompt: 'Drag v until the ray just grazes the sphere.',
@@ -80,5 +84,25 @@ describe('checkTask', () => {
     expect(() => checkTask(graze, 'no-such-demo', {})).toThrow(/^checkTask: demoId "no-such-demo" is not a demo of the lab/);
     expect(() => checkTask('nope', 'ray-sphere', {})).toThrow(/^checkTask: "nope" is not a task of ray-sphere \(its tasks: graze, miss, inside\)/);
     expect(() => checkTask({ ...graze, goals: [{ readout: 'delta', min: 0 }] }, 'ray-sphere', {})).toThrow(/^checkTask: invalid task spec for ray-sphere: goals\[0\]\.readout: “delta” is not a readout/);
+  });
+});
+
+describe('checkBookkeeping', () => {
+  it('the score, the attempt (at least 1, whole), the checks left, hints and solution shown', () => {
+    expect(checkBookkeeping(true, 3, { attempt: 2, hintsShown: 1, solutionShown: true })).toEqual({
+      passed: true, score: 1, maxScore: 1, attempts: 2, attemptsLeft: 1, hintsShown: 1, solutionShown: true,
+    });
+    expect(checkBookkeeping(false, undefined)).toEqual({
+      passed: false, score: 0, maxScore: 1, attempts: 1, attemptsLeft: null, hintsShown: 0, solutionShown: false,
+    });
+    expect(checkBookkeeping(false, 2, { attempt: 5.7 })).toMatchObject({ attempts: 5, attemptsLeft: 0 });
+  });
+
+  it('a demo task and a construction task fill the fields alike', () => {
+    const options = { attempt: 2, hintsShown: 1 };
+    const fields = (r: object) => Object.fromEntries(Object.entries(r).filter(([k]) => ['score', 'maxScore', 'attempts', 'attemptsLeft', 'hintsShown', 'solutionShown'].includes(k)));
+    const construct = checkConstructionTask({ ...builtInConstructTask('projection-dot-scale')!, attempts: 3 }, constructTaskStart('projection-dot-scale'), options);
+    expect(fields(construct)).toEqual(fields(checkTask(graze, 'ray-sphere', {}, options)));
+    expect(construct.demo).toBe(CONSTRUCT_TASK_DEMO);
   });
 });

@@ -9,10 +9,10 @@
  */
 import { isDerived, opRow, parseConstruction, serialize, setValue, type Construction, type ObjectResult, type Value } from '../../construct';
 import { numText, vecText } from '../../demos/format';
-import type { CheckOptions } from '../check';
+import { checkBookkeeping, type CheckOptions } from '../check';
 import { builtInConstructTask } from './builtins';
 import { compiledConstructTask, parseConstructTaskSpec } from './spec';
-import type { CompiledConstructTask, ConstructCounterexample, ConstructTaskResult, ConstructTaskSpec } from './task';
+import { CONSTRUCT_TASK_DEMO, type CompiledConstructTask, type ConstructCounterexample, type ConstructTaskResult, type ConstructTaskSpec } from './task';
 import { runTrials } from './trials';
 import type { GoalResult } from '../goals';
 
@@ -61,6 +61,8 @@ function differs(answer: string, c: ConstructCounterexample): string {
 }
 
 interface Verdict {
+  /** Every goal was checked and holds: the tools, the answer's type, its value at every position. */
+  readonly passed: boolean;
   readonly goals: GoalResult[];
   readonly problems: string[];
   readonly state: Construction | null;
@@ -126,7 +128,7 @@ function verdict(task: CompiledConstructTask, submitted: unknown): Verdict {
   const problems: string[] = [];
   const parsed = parseConstruction(submitted);
   const none = (readout: string, message: string, state: Construction | null = null): Verdict => ({
-    goals: [goal(readout, false, message)], problems, state, positions: 0, counterexample: null,
+    passed: false, goals: [goal(readout, false, message)], problems, state, positions: 0, counterexample: null,
   });
   if (parsed.kind === 'invalid') {
     problems.push(...parsed.errors.map((e) => e.text));
@@ -140,26 +142,26 @@ function verdict(task: CompiledConstructTask, submitted: unknown): Verdict {
   const tools = banned.length === 0
     ? goal('tools', true, 'every step uses a tool the task allows')
     : goal('tools', false, `${banned.join(', ')}: not allowed in this task (its tools: ${[...task.allowed].join(', ')})`);
-  if (!tools.passed) return { goals: [tools], problems, state: c, positions: 0, counterexample: null };
+  if (!tools.passed) return { passed: false, goals: [tools], problems, state: c, positions: 0, counterexample: null };
   const answer = c.answer ?? (c.objects.some((o) => o.id === task.spec.answer) ? task.spec.answer : null);
-  if (answer === null) return { goals: [tools, goal('answer', false, 'no object is marked as the answer')], problems, state: c, positions: 0, counterexample: null };
+  if (answer === null) return { passed: false, goals: [tools, goal('answer', false, 'no object is marked as the answer')], problems, state: c, positions: 0, counterexample: null };
   const obj = c.objects.find((o) => o.id === answer)!;
   const answerType = isDerived(obj) ? opRow(obj.op)!.result : obj.type;
   if (answerType !== task.answerType) {
-    return { goals: [tools, goal('answer', false, `${answer} is a ${answerType}, but the task asks for a ${task.answerType}`)], problems, state: c, positions: 0, counterexample: null };
+    return { passed: false, goals: [tools, goal('answer', false, `${answer} is a ${answerType}, but the task asks for a ${task.answerType}`)], problems, state: c, positions: 0, counterexample: null };
   }
   const answerGoal = goal('answer', true, `${answer} is a ${task.answerType}, as asked`);
   const trials = runTrials(task, c, answer);
   if (trials.kind === 'refused') {
     const where = trials.position === 0 ? 'as you submitted it' : `to position ${trials.position}`;
-    return { goals: [tools, answerGoal, goal(answer, false, `the given objects cannot be moved ${where}: ${trials.message}`)], problems, state: c, positions: trials.positions, counterexample: null };
+    return { passed: false, goals: [tools, answerGoal, goal(answer, false, `the given objects cannot be moved ${where}: ${trials.message}`)], problems, state: c, positions: trials.positions, counterexample: null };
   }
   const first = trials.counterexample;
   const total = task.trials + 1;
   const valueGoal = first === null
     ? goal(answer, true, `right at all ${total} positions: as submitted, and with the given objects moved ${task.trials} times`)
     : goal(answer, false, differs(answer, first), readoutValue(first.student));
-  return { goals: [tools, answerGoal, valueGoal], problems, state: c, positions: trials.positions, counterexample: first };
+  return { passed: first === null, goals: [tools, answerGoal, valueGoal], problems, state: c, positions: trials.positions, counterexample: first };
 }
 
 /**
@@ -172,21 +174,13 @@ function verdict(task: CompiledConstructTask, submitted: unknown): Verdict {
 export function checkConstructionTask(spec: ConstructTaskSpec | string, submitted: unknown, options: CheckOptions = {}): ConstructTaskResult {
   const task = resolveConstructTask('checkConstructionTask', spec);
   const v = verdict(task, submitted);
-  const passed = v.goals.length === 3 && v.goals.every((g) => g.passed);
-  const attempts = Math.max(1, Math.floor(options.attempt ?? 1));
   const failing = v.goals.find((g) => !g.passed);
   return {
-    demo: 'construct',
+    demo: CONSTRUCT_TASK_DEMO,
     taskId: task.spec.id,
-    passed,
-    score: passed ? 1 : 0,
-    maxScore: 1,
-    attempts,
-    attemptsLeft: task.spec.attempts === undefined ? null : Math.max(0, task.spec.attempts - attempts),
-    hintsShown: options.hintsShown ?? 0,
-    solutionShown: options.solutionShown ?? false,
+    ...checkBookkeeping(v.passed, task.spec.attempts, options),
     goals: v.goals,
-    message: passed ? `Solved: ${v.goals[2].message}.` : `Not yet: ${failing?.message ?? 'the answer is not checked'}.`,
+    message: v.passed ? `Solved: ${v.goals[v.goals.length - 1].message}.` : `Not yet: ${failing?.message ?? 'the answer is not checked'}.`,
     state: v.state ? serialize(v.state) : null,
     problems: v.problems,
     positions: v.positions,

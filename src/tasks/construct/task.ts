@@ -20,7 +20,7 @@
  * ```
  */
 import type { Construction, MatchMode, ObjectResult, ObjectType, Value } from '../../construct';
-import type { GoalResult } from '../goals';
+import type { TaskResult } from '../check';
 
 /** The demo id a construction task reports (`result.demo`), and the lab shows its construction under. */
 export const CONSTRUCT_TASK_DEMO = 'construct';
@@ -109,26 +109,12 @@ export interface ConstructCounterexample {
   readonly construction: Readonly<Record<string, unknown>>;
 }
 
-/** The result of checking a construction task: TaskResult's fields, and the counterexample. */
-export interface ConstructTaskResult {
+/** The result of checking a construction task: TaskResult's fields (its own demo and state), and the counterexample. */
+export interface ConstructTaskResult extends Omit<TaskResult, 'demo' | 'state'> {
   /** Always "construct" (where a demo task has its demo's id). */
   readonly demo: typeof CONSTRUCT_TASK_DEMO;
-  readonly taskId: string;
-  readonly passed: boolean;
-  readonly score: number;
-  readonly maxScore: number;
-  readonly attempts: number;
-  readonly attemptsLeft: number | null;
-  readonly hintsShown: number;
-  readonly solutionShown: boolean;
-  /** The verdicts, in words: the tools, the answer, its value at every position. */
-  readonly goals: readonly GoalResult[];
-  /** Plain-text summary. */
-  readonly message: string;
-  /** The construction that was checked (locked objects put back), as JSON; null when it could not be read. */
+  /** The construction that was checked (given objects put back as the task has them), as JSON; null when it could not be read. */
   readonly state: Readonly<Record<string, unknown>> | null;
-  /** What of the submission was refused or changed, as plain text. */
-  readonly problems: readonly string[];
   /** The positions compared (the submitted one and the trials; fewer when one differed, 0 when none could be). */
   readonly positions: number;
   readonly counterexample: ConstructCounterexample | null;
