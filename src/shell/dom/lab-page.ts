@@ -5,7 +5,11 @@
  */
 import { el } from './dom';
 
-export interface LabPageParts {
+/**
+ * One lab's page: its structure, and which view it shows (the home page's cards, or a demo with
+ * its breadcrumb, the document's title and, in an embed, the region's name).
+ */
+export class LabPage {
   readonly crumb: HTMLElement;
   /** Below the header: the home or the demo view (on a phone it scrolls, scene and panel together). */
   readonly main: HTMLElement;
@@ -16,53 +20,26 @@ export interface LabPageParts {
   readonly sceneArea: HTMLElement;
   /** Where the SceneView puts its canvas. */
   readonly canvasHost: HTMLElement;
-}
-
-/** Fills `root` with the page's structure; `onHome` runs on a plain click on the brand link. */
-function buildParts(root: HTMLElement, embedded: boolean, onHome: () => void): LabPageParts {
-  root.replaceChildren();
-  const brand = el('a', { class: 'vgl-brand', href: '#', text: 'Vector Geometry Lab' });
-  brand.addEventListener('click', (e) => {
-    if (e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey) return;
-    e.preventDefault();
-    onHome();
-  });
-  const crumb = el('span', { class: 'vgl-crumb' });
-  const header = el('header', { class: 'vgl-header' }, [brand, crumb]);
-  const noticeHost = el('div', { class: 'vgl-notice-host' });
-  const homeView = el('section', { class: 'vgl-home', 'aria-label': 'Demos' });
-  const canvasHost = el('div', { class: 'vgl-canvas-host' });
-  const sceneArea = el('div', { class: 'vgl-stage' }, [canvasHost]);
-  const demoView = el('section', { class: 'vgl-demo', hidden: true }, [sceneArea]);
-  const main = el('div', { class: 'vgl-main' }, [noticeHost, homeView, demoView]);
-  if (embedded) root.append(main);
-  else root.append(header, main);
-  return { crumb, main, noticeHost, homeView, demoView, sceneArea, canvasHost };
-}
-
-/**
- * One lab's page: its structure, and which view it shows (the home page's cards, or a demo with
- * its breadcrumb, the document's title and, in an embed, the region's name).
- */
-export class LabPage implements LabPageParts {
-  readonly crumb: HTMLElement;
-  readonly main: HTMLElement;
-  readonly noticeHost: HTMLElement;
-  readonly homeView: HTMLElement;
-  readonly demoView: HTMLElement;
-  readonly sceneArea: HTMLElement;
-  readonly canvasHost: HTMLElement;
 
   /** `setTitle`: the lab owns the document's title (the lab page). */
   constructor(private readonly root: HTMLElement, private readonly embedded: boolean, private readonly setTitle: boolean, onHome: () => void) {
-    const p = buildParts(root, embedded, onHome);
-    this.crumb = p.crumb;
-    this.main = p.main;
-    this.noticeHost = p.noticeHost;
-    this.homeView = p.homeView;
-    this.demoView = p.demoView;
-    this.sceneArea = p.sceneArea;
-    this.canvasHost = p.canvasHost;
+    root.replaceChildren();
+    // `onHome` runs on a plain click on the brand link.
+    const brand = el('a', { class: 'vgl-brand', href: '#', text: 'Vector Geometry Lab' });
+    brand.addEventListener('click', (e) => {
+      if (e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey) return;
+      e.preventDefault();
+      onHome();
+    });
+    this.crumb = el('span', { class: 'vgl-crumb' });
+    this.noticeHost = el('div', { class: 'vgl-notice-host' });
+    this.homeView = el('section', { class: 'vgl-home', 'aria-label': 'Demos' });
+    this.canvasHost = el('div', { class: 'vgl-canvas-host' });
+    this.sceneArea = el('div', { class: 'vgl-stage' }, [this.canvasHost]);
+    this.demoView = el('section', { class: 'vgl-demo', hidden: true }, [this.sceneArea]);
+    this.main = el('div', { class: 'vgl-main' }, [this.noticeHost, this.homeView, this.demoView]);
+    if (embedded) root.append(this.main);
+    else root.append(el('header', { class: 'vgl-header' }, [brand, this.crumb]), this.main);
   }
 
   /** Shows the demo view for `demo` (`part`: its part of the notes, '' while unknown); `switching` to another demo starts at the top. */
