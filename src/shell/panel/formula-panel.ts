@@ -28,18 +28,16 @@ import { afterNextFrame, el } from '../dom/dom';
 import { cancelIdle, onIdle } from '../dom/idle';
 import { fitRows } from './formula-fit';
 import { ROWS, RowTypesetter, type Katex, type Row } from './formula-rows';
+import { lazyModule } from '../lab/module-source';
 
 /**
- * Loads KaTeX once per page (shared by every mounted lab; it is a pure typesetter) — only after
- * a frame has been drawn, so a deep link shows its scene before it downloads the typesetter.
+ * KaTeX, loaded once per page (shared by every mounted lab; it is a pure typesetter) — only after
+ * a frame has been drawn, so a deep link shows its scene before it downloads the typesetter; a
+ * failed load is tried again by the next panel.
  */
-let katexPromise: Promise<Katex> | null = null;
-function loadKatex(): Promise<Katex> {
-  katexPromise ??= new Promise<void>((resolve) => afterNextFrame(resolve))
-    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
-    .then(([m]) => m.default);
-  return katexPromise;
-}
+const KATEX = lazyModule<Katex>(() => new Promise<void>((resolve) => afterNextFrame(resolve))
+  .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+  .then(([m]) => m.default));
 
 /** Milliseconds without a new view before the overflowing rows are marked and the rewritten rows checked (in idle time). */
 export const QUIET_MS = 150;
@@ -87,7 +85,8 @@ export class FormulaPanel {
     this.resizeObserver = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.markScrollable());
     this.resizeObserver?.observe(this.list);
     document.fonts?.ready.then(() => this.markScrollable(), () => undefined);
-    loadKatex().then((k) => {
+    KATEX.load().then((k) => {
+      if (this.disposed) return;
       this.rows.katex = k;
       if (!this.pending && this.lines.length) this.typesetSources();
     }, () => {
@@ -107,7 +106,7 @@ export class FormulaPanel {
    * rewritten rows checked against KaTeX and the overflowing rows marked.
    */
   async idle(): Promise<void> {
-    await loadKatex().catch(() => undefined);
+    await KATEX.load().catch(() => undefined);
     if (this.frame || this.pending) await new Promise<void>((resolve) => this.waiters.push(resolve));
     if (this.disposed) return;
     if (this.quiet) {
