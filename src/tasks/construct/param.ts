@@ -5,6 +5,7 @@
  * never throws.
  */
 import { MAX_ERRORS } from '../limits';
+import { readSpecText } from '../param';
 import { builtInConstructTask, CONSTRUCT_TASKS } from './builtins';
 import { parseConstructTaskSpec } from './spec';
 import type { ConstructTaskSpec } from './task';
@@ -42,24 +43,10 @@ function fromObject(json: unknown): ParsedConstructTaskParam {
 export function parseConstructTaskParam(input: unknown): ParsedConstructTaskParam {
   if (input !== null && typeof input === 'object' && !Array.isArray(input)) return fromObject(input);
   if (typeof input !== 'string') return invalid('expected a construction task’s id, a JSON spec or a spec object');
-  let t = input.trim();
-  if (t.length > MAX_CONSTRUCT_SPEC_TEXT) return invalid(`too long (${t.length} characters, at most ${MAX_CONSTRUCT_SPEC_TEXT})`);
-  if (/^%7b/i.test(t)) {
-    try {
-      t = decodeURIComponent(t);
-    } catch {
-      return invalid('not correctly URI-encoded');
-    }
-  }
-  if (t.startsWith('{')) {
-    let json: unknown;
-    try {
-      json = JSON.parse(t);
-    } catch (e) {
-      return invalid(`not valid JSON (${e instanceof Error ? e.message.slice(0, 80) : 'syntax error'})`);
-    }
-    return fromObject(json);
-  }
+  const read = readSpecText(input, MAX_CONSTRUCT_SPEC_TEXT);
+  if (read.kind === 'invalid') return invalid(read.message);
+  if (read.kind === 'json') return fromObject(read.json);
+  const t = read.id;
   const spec = t ? builtInConstructTask(t) : undefined;
   if (spec) return { kind: 'ok', spec, builtIn: true };
   return invalid(`“${t.slice(0, 40)}” is not a construction task (the built-in ones: ${CONSTRUCT_TASKS.map((x) => x.id).join(', ')}; or give a JSON spec)`);
