@@ -5,6 +5,7 @@
  * registry follows once the first frame is drawn.
  */
 import type { DemoDefinition, Part } from '../../demos/types';
+import { lazyModule } from './module-source';
 
 /** The demos a lab offers, and the titles of the notes' parts (for the picker and the breadcrumb). */
 export interface Catalogue {
@@ -17,12 +18,11 @@ const demoModules = import.meta.glob<{ default?: DemoDefinition<any> }>([
   '../../demos/*.ts', '!../../demos/registry.ts', '!../../demos/types.ts', '!../../demos/format.ts', '!../../demos/index.ts',
 ]);
 
-let registry: Promise<Catalogue> | null = null;
+const registry = lazyModule<Catalogue>(() => import('../../demos/registry').then((m) => ({ demos: m.demos, partTitles: m.partTitles })));
 
-/** Every demo (loaded once per page). */
+/** Every demo (loaded once per page; a failed load is tried again). */
 export function loadCatalogue(): Promise<Catalogue> {
-  registry ??= import('../../demos/registry').then((m) => ({ demos: m.demos, partTitles: m.partTitles }));
-  return registry;
+  return registry.load();
 }
 
 /**
