@@ -33,8 +33,6 @@ class ConstructPanel implements PanelSection {
   private last: Snapshot | null = null;
   /** The Tools and Objects folds of an embed (none in the full page, where nothing is folded). */
   private readonly folds: readonly HTMLDetailsElement[];
-  /** The task rules the folds were last opened for. */
-  private unfoldedFor: unknown = null;
   private readonly offSession: () => void;
 
   constructor(private readonly lab: LabCore) {
@@ -84,8 +82,15 @@ class ConstructPanel implements PanelSection {
       // The new points of a tool in use are drawn: a new round of the picture.
       lab.refresh();
     });
-    // A task's rules or a counterexample shown: the tools and the list follow.
-    this.offSession = this.session.onChange(() => this.render());
+    // A task's rules or a counterexample shown: the tools and the list follow. A task asks the
+    // student to build: the tools and the list unfold when it begins — here, not in render (every
+    // frame of a drag), so that the student can fold them again.
+    this.offSession = this.session.onChange((change) => {
+      if (change.rulesBegan) this.unfold();
+      this.render();
+    });
+    // A task that began before the panel was made.
+    if (this.session.rules) this.unfold();
   }
 
   private get construction(): Construction {
@@ -124,17 +129,17 @@ class ConstructPanel implements PanelSection {
     if (r.top < 0 || r.bottom > window.innerHeight) canvas.scrollIntoView({ block: 'nearest' });
   }
 
+  /** Opens the Tools and Objects folds (an embed's). */
+  private unfold(): void {
+    for (const f of this.folds) f.open = true;
+  }
+
   private render(): void {
     const s = this.last;
     const run = s?.result as ConstructionRun | undefined;
     const e = run?.evaluation ?? this.session.evaluation;
     const rules = this.session.rules;
     const previewing = this.session.previewing;
-    // A task asks the student to build: the tools and the list unfold when it begins (folded again only by the student).
-    if (rules && rules !== this.unfoldedFor) {
-      for (const f of this.folds) f.open = true;
-      this.unfoldedFor = rules;
-    }
     this.bar.build(e.construction.dimension, rules?.tools ?? null);
     this.bar.refresh();
     // A counterexample shown is no construction to edit: no tools, values only.

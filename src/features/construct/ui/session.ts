@@ -39,6 +39,12 @@ export interface LoadOptions {
   readonly keepTask?: boolean;
 }
 
+/** What a {@link ConstructSession.onChange} call says changed. */
+export interface SessionChange {
+  /** True when rules were set that were not in force before: a task began (the panel unfolds its tools). */
+  readonly rulesBegan: boolean;
+}
+
 /** What a construction task asks of Construct mode (see the file's header); ids of objects. */
 export interface ConstructRules {
   /** Objects that cannot be deleted or renamed. */
@@ -100,7 +106,7 @@ export class ConstructSession implements Part {
   private previewed: Construction | null = null;
   /** The camera before the preview (it may frame the previewed figure anew), put back when the preview ends. */
   private cameraBefore: CameraView | null = null;
-  private readonly listeners = new Set<() => void>();
+  private readonly listeners = new Set<(change: SessionChange) => void>();
 
   constructor(private readonly lab: LabCore, first?: Construction) {
     this.history = createHistory(first ?? emptyConstruction());
@@ -135,17 +141,18 @@ export class ConstructSession implements Part {
   }
 
   /** Calls `fn` when the rules or the preview change (the panel rebuilds its tools); returns the unsubscribe function. */
-  onChange(fn: () => void): () => void {
+  onChange(fn: (change: SessionChange) => void): () => void {
     this.listeners.add(fn);
     return () => void this.listeners.delete(fn);
   }
 
   /** A construction task's rules (null: none): shown at once when the construction is. */
   setRules(rules: ConstructRules | null): void {
+    const began = rules !== null && rules !== this.taskRules;
     this.taskRules = rules;
     this.previewed = null;
     if (this.shown) this.redefine(this.construction);
-    this.changed();
+    this.changed(began);
   }
 
   /** Shows `c` instead of the construction (a counterexample): nothing of it can be edited, the history stays as it is. */
@@ -253,8 +260,9 @@ export class ConstructSession implements Part {
     this.release();
   }
 
-  private changed(): void {
-    for (const fn of [...this.listeners]) fn();
+  private changed(rulesBegan = false): void {
+    const change: SessionChange = { rulesBegan };
+    for (const fn of [...this.listeners]) fn(change);
   }
 
   /** The demo of `c`, registered in the lab's catalogue (off the home page). */
