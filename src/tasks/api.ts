@@ -2,7 +2,7 @@
  * Tasks a course page can pose with any demo, and check: the spec (plain JSON), its
  * validation, the pure check (also for servers: dist/lib/tasks.js exports it), the session state
  * machine the Task panel renders, and the xAPI statement a host forwards to an LRS.
- * Construction tasks (kind `construct`, construct-*.ts) grade a construction of the student's own
+ * Construction tasks (kind `construct`, construct/*.ts) grade a construction of the student's own
  * (src/construct) against a hidden reference at seeded positions.
  * Pure: imports src/core, src/demos and src/construct only; no DOM. Demos are found by id among those
  * registered (demo-lookup.ts); the lab imports this module, Node and servers index.ts, which

@@ -4,10 +4,10 @@
  * submission is read like any construction file; its given objects take the task's ranges
  * again, the locked ones their values too; the tools are checked; then the answer is compared
  * with the hidden reference at the submitted position and at the task's seeded positions
- * (construct-trials.ts). A failure carries the position where they differ, for the UI to load
+ * (trials.ts). A failure carries the position where they differ, for the UI to load
  * into the scene.
  */
-import { isDerived, opRow, parseConstruction, serialize, setValue, type Construction, type ObjectResult, type Value } from '../../construct';
+import { isDerived, opRow, parseConstruction, serialize, type Construction, type ObjectResult, type Value } from '../../construct';
 import { numText, vecText } from '../../demos/format';
 import { checkBookkeeping, type CheckOptions } from '../check';
 import { builtInConstructTask } from './builtins';
