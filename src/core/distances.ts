@@ -3,18 +3,8 @@
  * planes: the signed distance is positive on the side the normal points to.
  */
 import type { Line, Plane, Vec, Vec3, Built } from './types';
-import { assertVec, assertVec3, assertFinite } from './validate';
+import { assertLine, assertPlane, assertVec, assertVec3 } from './validate';
 import { crossUnchecked, degenerate, dotUnchecked, lengthUnchecked, inSafeRange } from './vectors';
-
-function assertLine(fn: string, line: Line<Vec>, dim: number): void {
-  assertVec(fn, 'line.origin', line?.origin, dim);
-  assertVec(fn, 'line.direction', line.direction, dim);
-}
-
-function assertPlane(fn: string, plane: Plane): void {
-  assertVec3(fn, 'plane.normal', plane?.normal);
-  assertFinite(fn, 'plane.d', plane.d);
-}
 
 /** The point of a line nearest p, and its parameter t. */
 export interface ClosestPoint<V extends Vec = Vec> {
@@ -28,7 +18,7 @@ export interface ClosestPoint<V extends Vec = Vec> {
  */
 export function closestPointOnLine<V extends Vec>(p: V, line: Line<V>): Built<ClosestPoint<V>, 'zero-vector'> {
   assertVec('closestPointOnLine', 'p', p);
-  assertLine('closestPointOnLine', line, p.length);
+  assertLine('closestPointOnLine', 'line', line, p.length);
   const v = line.direction;
   const lv = lengthUnchecked(v);
   if (lv === 0) return degenerate('zero-vector', 'the line direction v is the zero vector');
@@ -58,7 +48,7 @@ export function closestPointOnLine<V extends Vec>(p: V, line: Line<V>): Built<Cl
  */
 export function distancePointLine(p: Vec, line: Line<Vec>): Built<number, 'zero-vector'> {
   assertVec('distancePointLine', 'p', p);
-  assertLine('distancePointLine', line, p.length);
+  assertLine('distancePointLine', 'line', line, p.length);
   const v = line.direction;
   const lv = lengthUnchecked(v);
   if (lv === 0) return degenerate('zero-vector', 'the line direction v is the zero vector, so there is no line');
@@ -88,7 +78,7 @@ export function distancePointLine(p: Vec, line: Line<Vec>): Built<number, 'zero-
  */
 export function signedDistancePointPlane(p: Vec3, plane: Plane): Built<number, 'zero-vector'> {
   assertVec3('signedDistancePointPlane', 'p', p);
-  assertPlane('signedDistancePointPlane', plane);
+  assertPlane('signedDistancePointPlane', 'plane', plane);
   const ln = lengthUnchecked(plane.normal);
   if (ln === 0) return degenerate('zero-vector', 'the plane normal N is the zero vector, so there is no plane');
   // The notes' formula, exact for small integers; through the unit normal if it overflows.
@@ -104,7 +94,7 @@ export function signedDistancePointPlane(p: Vec3, plane: Plane): Built<number, '
  */
 export function distancePointPlane(p: Vec3, plane: Plane): Built<number, 'zero-vector'> {
   assertVec3('distancePointPlane', 'p', p);
-  assertPlane('distancePointPlane', plane);
+  assertPlane('distancePointPlane', 'plane', plane);
   const s = signedDistancePointPlane(p, plane);
   return s.kind === 'ok' ? { kind: 'ok', value: Math.abs(s.value) } : s;
 }
@@ -113,7 +103,7 @@ export function distancePointPlane(p: Vec3, plane: Plane): Built<number, 'zero-v
 export function closestPointOnPlane(p: Vec3, plane: Plane): Built<Vec3, 'zero-vector'> {
   // Validated here, not only inside signedDistancePointPlane, so misuse names this function.
   assertVec3('closestPointOnPlane', 'p', p);
-  assertPlane('closestPointOnPlane', plane);
+  assertPlane('closestPointOnPlane', 'plane', plane);
   const s = signedDistancePointPlane(p, plane);
   if (s.kind !== 'ok') return s;
   const ln = lengthUnchecked(plane.normal);

@@ -7,7 +7,7 @@
  * for long or short direction vectors; parallel is judged by `|û0 × û1|` (tolerance module).
  */
 import type { Built, Line, Vec3 } from './types';
-import { assertVec3 } from './validate';
+import { assertLine } from './validate';
 import { isNegligible } from './tolerance';
 import { crossUnchecked, degenerate, dotUnchecked, lengthUnchecked } from './vectors';
 import { distancePointLine } from './distances';
@@ -22,12 +22,6 @@ export interface ClosestPointsOfLines {
   readonly distance: number;
 }
 
-function assertLine3(fn: string, name: string, line: Line<Vec3>): void {
-  if (!line || typeof line !== 'object') throw new TypeError(`${fn}: ${name} must be { origin, direction }`);
-  assertVec3(fn, `${name}.origin`, line.origin);
-  assertVec3(fn, `${name}.direction`, line.direction);
-}
-
 function unit(v: Vec3, l: number): Vec3 {
   return [v[0] / l, v[1] / l, v[2] / l];
 }
@@ -40,8 +34,13 @@ function unit(v: Vec3, l: number): Vec3 {
  */
 export function closestPointsOfLines(first: Line<Vec3>, second: Line<Vec3>): Built<ClosestPointsOfLines, 'zero-vector' | 'parallel'> {
   const fn = 'closestPointsOfLines';
-  assertLine3(fn, 'first', first);
-  assertLine3(fn, 'second', second);
+  assertLine(fn, 'first', first);
+  assertLine(fn, 'second', second);
+  return closestPoints(first, second);
+}
+
+/** {@link closestPointsOfLines} on lines already checked (so misuse names the public function called). */
+function closestPoints(first: Line<Vec3>, second: Line<Vec3>): Built<ClosestPointsOfLines, 'zero-vector' | 'parallel'> {
   const v0 = first.direction, v1 = second.direction;
   const l0 = lengthUnchecked(v0), l1 = lengthUnchecked(v1);
   if (l0 === 0 || l1 === 0) return degenerate('zero-vector', `the direction ${l0 === 0 ? 'v0' : 'v1'} is the zero vector, so it is no line`);
@@ -66,9 +65,9 @@ export function closestPointsOfLines(first: Line<Vec3>, second: Line<Vec3>): Bui
  */
 export function distanceLineLine(first: Line<Vec3>, second: Line<Vec3>): Built<number, 'zero-vector'> {
   const fn = 'distanceLineLine';
-  assertLine3(fn, 'first', first);
-  assertLine3(fn, 'second', second);
-  const c = closestPointsOfLines(first, second);
+  assertLine(fn, 'first', first);
+  assertLine(fn, 'second', second);
+  const c = closestPoints(first, second);
   if (c.kind === 'ok') return { kind: 'ok', value: c.value.distance };
   if (c.reason === 'zero-vector') return degenerate('zero-vector', c.message);
   return distancePointLine(second.origin, first);

@@ -49,7 +49,7 @@ export function isFiniteVec3(v: unknown): v is Vec3 {
 
 /**
  * @internal True when `ray` is `{ origin, direction }` with two finite 3-tuples: the per-call
- * functions' fast check (small, so V8 inlines it); assertRay explains a failure.
+ * functions' fast check (small, so V8 inlines it); assertLine explains a failure.
  */
 export function isFiniteRay(ray: unknown): boolean {
   if (typeof ray !== 'object' || ray === null) return false;
@@ -60,6 +60,34 @@ export function isFiniteRay(ray: unknown): boolean {
 /** Throws unless `v` is a 3-tuple of finite numbers. */
 export function assertVec3(fn: string, name: string, v: unknown): asserts v is Vec3 {
   if (!isFiniteVec3(v)) assertVec(fn, name, v, 3); // performance: assertVec only to reject, with its message
+}
+
+/**
+ * Throws unless `line` (a line, ray or segment, the argument `name`) is `{ origin, direction }`
+ * with finite tuples of `dim` components (3 unless given): "fn: ray must be { origin, direction }",
+ * "fn: first.direction must have 3 components …".
+ */
+export function assertLine(fn: string, name: string, line: unknown, dim = 3): void {
+  if (!line || typeof line !== 'object') throw new TypeError(`${fn}: ${name} must be { origin, direction }`);
+  const l = line as { origin?: unknown; direction?: unknown };
+  if (dim === 3) {
+    assertVec3(fn, `${name}.origin`, l.origin);
+    assertVec3(fn, `${name}.direction`, l.direction);
+  } else {
+    assertVec(fn, `${name}.origin`, l.origin, dim);
+    assertVec(fn, `${name}.direction`, l.direction, dim);
+  }
+}
+
+/**
+ * Throws unless `plane` (the argument `name`) is `{ normal, d }` with a finite 3-tuple and a
+ * finite number: "fn: plane must be { normal, d }", "fn: second.d must be a finite number …".
+ */
+export function assertPlane(fn: string, name: string, plane: unknown): void {
+  if (!plane || typeof plane !== 'object') throw new TypeError(`${fn}: ${name} must be { normal, d }`);
+  const p = plane as { normal?: unknown; d?: unknown };
+  assertVec3(fn, `${name}.normal`, p.normal);
+  assertFinite(fn, `${name}.d`, p.d);
 }
 
 /** True when `row` is a non-empty array of finite numbers (the fast check of assertMatrix). */

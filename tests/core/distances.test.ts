@@ -104,7 +104,8 @@ describe('misuse throws, naming the function and the argument', () => {
   const cases: [string, string, () => unknown][] = [];
   for (const [fn, f] of Object.entries({ closestPointOnLine, distancePointLine }) as [string, (p: Vec, l: Line<Vec>) => unknown][]) {
     cases.push([fn, 'p', () => f([], L([0], [1]))]);
-    cases.push([fn, 'line.origin', () => f([1, 2], undefined as unknown as Line<Vec>)]);
+    // No line at all is named as a whole, as every core function taking a line, ray or plane does.
+    cases.push([fn, 'line', () => f([1, 2], undefined as unknown as Line<Vec>)]);
     cases.push([fn, 'line.origin', () => f([1, 2], L([0, 0, 0], [1, 0, 0]))]);
     cases.push([fn, 'line.direction', () => f([1, 2, 3], L([0, 0, 0], [1, 0]))]);
     for (const bad of NON_FINITE) {
@@ -116,7 +117,7 @@ describe('misuse throws, naming the function and the argument', () => {
   const planeFns = { signedDistancePointPlane, distancePointPlane, closestPointOnPlane } as Record<string, (p: Vec3, pl: Plane) => unknown>;
   for (const [fn, f] of Object.entries(planeFns)) {
     cases.push([fn, 'p', () => f([1, 2] as unknown as Vec3, { normal: [0, 0, 1], d: 0 })]);
-    cases.push([fn, 'plane.normal', () => f([1, 2, 3], undefined as unknown as Plane)]);
+    cases.push([fn, 'plane', () => f([1, 2, 3], undefined as unknown as Plane)]);
     cases.push([fn, 'plane.normal', () => f([1, 2, 3], { normal: [0, 1] as unknown as Vec3, d: 0 })]);
     cases.push([fn, 'plane.d', () => f([1, 2, 3], { normal: [0, 0, 1] } as unknown as Plane)]);
     for (const bad of NON_FINITE) {

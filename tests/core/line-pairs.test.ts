@@ -29,6 +29,10 @@ describe('closestPointsOfLines', () => {
     expectMisuse(() => closestPointsOfLines(L([0, 0, NaN], [1, 0, 0]), L([0, 0, 0], [0, 1, 0])), 'closestPointsOfLines', 'first.origin');
     expectMisuse(() => closestPointsOfLines(L([0, 0, 0], [1, 0, 0]), { origin: [0, 0, 0] } as unknown as Line<Vec3>), 'closestPointsOfLines', 'second.direction');
   });
+  it('misuse of distanceLineLine names distanceLineLine (not the closestPointsOfLines it is computed with)', () => {
+    expectMisuse(() => distanceLineLine(L([0, 0, 0], [1, 0] as unknown as Vec3), L([0, 0, 0], [0, 1, 0])), 'distanceLineLine', 'first.direction');
+    expectMisuse(() => distanceLineLine(L([0, 0, 0], [1, 0, 0]), null as unknown as Line<Vec3>), 'distanceLineLine', 'second');
+  });
   it('property: the segment pq is perpendicular to both directions, and |q − p| = |w • N| / |N|', () => {
     fc.assert(fc.property(vec3, nonZeroVec3(0.1), vec3, nonZeroVec3(0.1), (P0, v0, P1, v1) => {
       const N = crossOf(v0, v1);

@@ -2,7 +2,7 @@
 // showing the offending value.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { assertFinite, assertVec, assertVec3, assertSameDim, assertMatrix, assertSquare } from '../../src/core/validate';
+import { assertFinite, assertLine, assertPlane, assertVec, assertVec3, assertSameDim, assertMatrix, assertSquare } from '../../src/core/validate';
 import { seeded, extreme, NON_FINITE } from './helpers';
 
 const thrown = (f: () => unknown): Error => {
@@ -65,6 +65,28 @@ describe('assertSameDim', () => {
   });
   it('names the first argument when it is bad', () => {
     expect(thrown(() => assertSameDim('f', 'a', [NaN], 'b', [3])).message).toMatch(/^f: a\[0\]/);
+  });
+});
+
+describe('assertLine, assertPlane', () => {
+  it('pass well-formed lines (3D by default, or the given dimension) and planes', () => {
+    expect(() => assertLine('f', 'ray', { origin: [0, 0, 0], direction: [1, 0, 0] })).not.toThrow();
+    expect(() => assertLine('f', 'line', { origin: [0, 0], direction: [1, 0] }, 2)).not.toThrow();
+    expect(() => assertPlane('f', 'plane', { normal: [0, 0, 1], d: -2 })).not.toThrow();
+  });
+
+  it('name the function and the argument, whole or by field', () => {
+    expect(thrown(() => assertLine('f', 'ray', null)).message).toBe('f: ray must be { origin, direction }');
+    expect(thrown(() => assertLine('f', 'first', 7)).message).toBe('f: first must be { origin, direction }');
+    expect(thrown(() => assertLine('f', 'second', { origin: [0, 0, 0] })).message).toBe('f: second.direction must be a tuple of numbers, got undefined');
+    expect(thrown(() => assertLine('f', 'ray', { origin: [0, 0], direction: [1, 0, 0] })).message).toBe('f: ray.origin must have 3 components, got 2 ([0, 0])');
+    expect(thrown(() => assertLine('f', 'line', { origin: [0, 0], direction: [1, 0, 0] }, 2)).message).toBe('f: line.direction must have 2 components, got 3 ([1, 0, 0])');
+    expect(thrown(() => assertLine('f', 'line', { origin: [0, NaN, 0, 0], direction: [1, 0, 0, 0] }, 4)).message).toBe('f: line.origin[1] must be a finite number, got NaN in [0, NaN, 0, 0]');
+    expect(thrown(() => assertPlane('f', 'plane', undefined)).message).toBe('f: plane must be { normal, d }');
+    expect(thrown(() => assertPlane('f', 'first', { normal: [0, 1], d: 0 })).message).toBe('f: first.normal must have 3 components, got 2 ([0, 1])');
+    expect(thrown(() => assertPlane('f', 'second', { normal: [0, 0, 1], d: Infinity })).message).toBe('f: second.d must be a finite number, got Infinity');
+    expect(thrown(() => assertLine('f', 'ray', null))).toBeInstanceOf(TypeError);
+    expect(thrown(() => assertPlane('f', 'plane', null))).toBeInstanceOf(TypeError);
   });
 });
 

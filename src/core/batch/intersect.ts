@@ -13,7 +13,6 @@ import type { Ellipsoid, Plane, Polygon, Polyhedron, Sphere, Vec3 } from '../typ
 import { assertPolyhedron } from '../polyhedra';
 import { assertSphere } from '../intersections/ray-sphere';
 import { assertEllipsoid } from '../intersections/ray-ellipsoid';
-import { assertPlane } from '../intersections/ray-plane';
 import { polygonPoints } from '../intersections/ray-polygon';
 import { HIT } from '../kernels/scalar';
 import { QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, prepareEllipsoid, prepareSphere } from '../kernels/sphere';
@@ -22,6 +21,7 @@ import { PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, preparePlane } from '../kern
 import { POLYGON_OK, POLYGON_OUT_LENGTH, polygonRays, preparePolygon, preparedPolygonLength } from '../kernels/polygon';
 import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
 import { assertBatch, type RayBatch } from './rays';
+import { assertPlane } from '../validate';
 
 /** Ray–sphere for every ray (SPEC topic 18, the stable form of intersectRaySphere). */
 export function intersectRaysSphere(rays: RayBatch, sphere: Sphere, tOut: Float64Array): number {
@@ -51,7 +51,7 @@ function quadricLoop(rays: RayBatch, q: Float64Array, tOut: Float64Array): numbe
 /** Ray–plane for every ray (SPEC topic 21, as intersectRayPlane): parallel and in-plane rays miss. */
 export function intersectRaysPlane(rays: RayBatch, plane: Plane, tOut: Float64Array): number {
   assertBatch('intersectRaysPlane', rays, tOut);
-  assertPlane('intersectRaysPlane', plane);
+  assertPlane('intersectRaysPlane', 'plane', plane);
   const p = preparePlane(plane, new Float64Array(PLANE_LENGTH));
   return planeRays(p, rays.origins, rays.directions, 0, rays.count, tOut, new Float64Array(PLANE_OUT_LENGTH));
 }

@@ -8,7 +8,7 @@
  * an edge count as inside. 2D polygons lie in z = 0.
  */
 import type { Degenerate, Miss, Polygon, Ray, Vec, Vec3 } from '../types';
-import { assertVec, assertVec3 } from '../validate';
+import { assertLine, assertVec } from '../validate';
 import { qCompare, qDiv, qNeg, qSign, Q_ONE, Q_ZERO, type Rational } from './rational';
 import { exactRayPlane, type ExactRayPlaneResult } from './ray-plane';
 import { qCross, qDot, qPointAt, qVAdd, qVec3, qVIsZero, qVSub, type QVec3 } from './vec';
@@ -103,9 +103,7 @@ export type ExactRayPolygonResult =
  */
 export function exactRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options: { readonly reportInPlane?: boolean } = {}): ExactRayPolygonResult {
   const fn = 'exactRayPolygon';
-  if (!ray || typeof ray !== 'object') throw new TypeError(`${fn}: ray must be { origin, direction }`);
-  assertVec3(fn, 'ray.origin', ray.origin);
-  assertVec3(fn, 'ray.direction', ray.direction);
+  assertLine(fn, 'ray', ray);
   assertPolygon(fn, polygon);
   const pts = polygon.map((v) => qVec3(v));
   if (pts.length < 3) return { kind: 'miss', reason: 'degenerate', message: 'a polygon needs at least 3 vertices', plane: null, tests: null };

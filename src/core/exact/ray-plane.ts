@@ -5,7 +5,7 @@
  * there is no tolerance (the core's intersectRayPlane has one: 1e-12 relative).
  */
 import type { Miss, Plane, Ray, Vec3 } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
+import { assertLine, assertPlane, assertVec3 } from '../validate';
 import { qDiv, qFromDouble, qSign, qSub, type Rational } from './rational';
 import { surdSqrt, surdScale, type Surd } from './surd';
 import { qDot, qPointAt, qVec3, qVIsZero, type QVec3 } from './vec';
@@ -35,9 +35,7 @@ export type ExactRayPlaneResult =
 
 /** The exact plane of a double {@link Plane} `N • P = d`. */
 export function exactPlane(plane: Plane): ExactPlane {
-  if (!plane || typeof plane !== 'object') throw new TypeError('exactPlane: plane must be { normal, d }');
-  assertVec3('exactPlane', 'plane.normal', plane.normal);
-  assertFinite('exactPlane', 'plane.d', plane.d);
+  assertPlane('exactPlane', 'plane', plane);
   return { normal: qVec3(plane.normal), d: qFromDouble(plane.d) };
 }
 
@@ -56,9 +54,7 @@ export function exactPlaneThrough(q: Vec3, n: Vec3): ExactPlane {
  * A P0 on the plane hits at t = 0.
  */
 export function exactRayPlane(ray: Ray, plane: Plane | ExactPlane): ExactRayPlaneResult {
-  if (!ray || typeof ray !== 'object') throw new TypeError('exactRayPlane: ray must be { origin, direction }');
-  assertVec3('exactRayPlane', 'ray.origin', ray.origin);
-  assertVec3('exactRayPlane', 'ray.direction', ray.direction);
+  assertLine('exactRayPlane', 'ray', ray);
   const pl = typeof (plane as Plane).d === 'number' ? exactPlane(plane as Plane) : (plane as ExactPlane);
   const o = qVec3(ray.origin);
   const v = qVec3(ray.direction);

@@ -10,7 +10,7 @@
  * correctly to a double ({@link surdToDouble}).
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
+import { assertFinite, assertLine, assertVec3 } from '../validate';
 import { qDiv, qFromDouble, qMul, qNeg, qSign, qSub, Q_ONE, type Rational } from './rational';
 import { surdSign, type Surd } from './surd';
 import { qDot, qVec3, qVIsZero, qVSub, type QVec3 } from './vec';
@@ -84,9 +84,7 @@ export function sphereQuadratic(ray: Ray, sphere: Sphere): SphereQuadratic {
  */
 export function exactRaySphere(ray: Ray, sphere: Sphere): ExactRaySphereResult {
   const fn = 'exactRaySphere';
-  if (!ray || typeof ray !== 'object') throw new TypeError(`${fn}: ray must be { origin, direction }`);
-  assertVec3(fn, 'ray.origin', ray.origin);
-  assertVec3(fn, 'ray.direction', ray.direction);
+  assertLine(fn, 'ray', ray);
   assertSphere(fn, sphere);
   if (qVIsZero(qVec3(ray.direction))) {
     return { kind: 'miss', reason: 'degenerate', message: 'the ray direction v is the zero vector', quadratic: null, roots: null };

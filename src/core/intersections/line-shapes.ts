@@ -8,7 +8,8 @@ import type { Line, Miss, Plane, Polygon, Sphere, Vec3 } from '../types';
 import { intersectRayPlane } from './ray-plane';
 import { intersectRaySphere, type RaySphereMiss } from './ray-sphere';
 import { intersectRayPolygon } from './ray-polygon';
-import { assertRay, isFinitePoint, miss, POINT_OVERFLOW_MESSAGE, rayPoint, type Hit, type RayPoint } from './results';
+import { isFinitePoint, miss, POINT_OVERFLOW_MESSAGE, rayPoint, type Hit, type RayPoint } from './results';
+import { assertLine } from '../validate';
 
 /** Where a line meets a sphere: the smaller root t (any sign) and the larger one, `other`. */
 export interface LineSphereHit extends Hit {
@@ -26,7 +27,7 @@ function reversed(line: Line<Vec3>): Line<Vec3> {
  * or direction, overflow).
  */
 export function intersectLinePlane(line: Line<Vec3>, plane: Plane): Hit | Miss<'parallel' | 'in-plane' | 'degenerate'> {
-  assertRay('intersectLinePlane', line);
+  assertLine('intersectLinePlane', 'ray', line);
   const r = intersectRayPlane(line, plane);
   if (r.kind === 'hit' || r.reason !== 'behind-origin') return r;
   const point = rayPoint(line, r.t);
@@ -39,7 +40,7 @@ export function intersectLinePlane(line: Line<Vec3>, plane: Plane): Hit | Miss<'
  * outside), `'degenerate'` (v = 0, overflow).
  */
 export function intersectLineSphere(line: Line<Vec3>, sphere: Sphere): LineSphereHit | Exclude<RaySphereMiss, Miss<'behind-origin'>> {
-  assertRay('intersectLineSphere', line);
+  assertLine('intersectLineSphere', 'ray', line);
   const r = intersectRaySphere(line, sphere);
   if (r.kind === 'hit') {
     // From inside, the ray's hit is the far root and `other` the negative one.
@@ -58,7 +59,7 @@ export function intersectLineSphere(line: Line<Vec3>, sphere: Sphere): LineSpher
  * Misses: `'outside'`, `'parallel'`, `'in-plane'`, `'degenerate'` (as intersectRayPolygon).
  */
 export function intersectLinePolygon(line: Line<Vec3>, polygon: Polygon<Vec3>): Hit | Miss<'parallel' | 'in-plane' | 'outside' | 'degenerate'> {
-  assertRay('intersectLinePolygon', line);
+  assertLine('intersectLinePolygon', 'ray', line);
   const r = intersectRayPolygon(line, polygon, { reportInPlane: true });
   if (r.kind === 'hit') return { kind: 'hit', t: r.t, point: r.point };
   if (r.reason !== 'behind-origin') return r as Miss<'parallel' | 'in-plane' | 'outside' | 'degenerate'>;

@@ -5,15 +5,9 @@
  * d / |N|, so that long or short normals neither overflow nor underflow.
  */
 import type { Built, Line, Plane, Vec3 } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
+import { assertPlane } from '../validate';
 import { isNegligible } from '../tolerance';
 import { crossSafe, crossUnchecked, degenerate, lengthUnchecked } from '../vectors';
-
-function assertPlaneArg(fn: string, name: string, plane: Plane): void {
-  if (!plane || typeof plane !== 'object') throw new TypeError(`${fn}: ${name} must be { normal, d }`);
-  assertVec3(fn, `${name}.normal`, plane.normal);
-  assertFinite(fn, `${name}.d`, plane.d);
-}
 
 /**
  * The line where two planes meet: direction `N1 × N2`, origin its point nearest the origin.
@@ -22,8 +16,8 @@ function assertPlaneArg(fn: string, name: string, plane: Plane): void {
  */
 export function intersectPlanes(first: Plane, second: Plane): Built<Line<Vec3>, 'zero-vector' | 'parallel' | 'coincident'> {
   const fn = 'intersectPlanes';
-  assertPlaneArg(fn, 'first', first);
-  assertPlaneArg(fn, 'second', second);
+  assertPlane(fn, 'first', first);
+  assertPlane(fn, 'second', second);
   const l1 = lengthUnchecked(first.normal), l2 = lengthUnchecked(second.normal);
   if (l1 === 0 || l2 === 0) return degenerate('zero-vector', `the normal ${l1 === 0 ? 'N1' : 'N2'} is the zero vector, so it is no plane`);
   const n1: Vec3 = [first.normal[0] / l1, first.normal[1] / l1, first.normal[2] / l1];

@@ -4,10 +4,10 @@
  * `P0 + t v` to `P0 M + t (v M)`, so the same t works unscaled.
  */
 import type { Ellipsoid, Miss, Ray } from '../types';
-import { assertVec3 } from '../validate';
+import { assertLine, assertVec3 } from '../validate';
 import { HIT, stageRay } from '../kernels/scalar';
 import { prepareEllipsoid } from '../kernels/sphere';
-import { miss, assertRay } from './results';
+import { miss } from './results';
 import { QUADRIC, quadraticHit, quadraticMisses, quadricCode, type RaySphereHit } from './ray-sphere';
 
 export type RayEllipsoidResult = RaySphereHit | Miss<'no-real-roots' | 'behind-origin' | 'degenerate'>;
@@ -36,7 +36,7 @@ export const FLAT_ELLIPSOID_MESSAGE = 'a half-axis of the ellipsoid is zero, so 
  * ellipsoid) or v = 0 is `'degenerate'`.
  */
 export function intersectRayEllipsoid(ray: Ray, ellipsoid: Ellipsoid): RayEllipsoidResult {
-  assertRay('intersectRayEllipsoid', ray);
+  assertLine('intersectRayEllipsoid', 'ray', ray);
   assertEllipsoid('intersectRayEllipsoid', ellipsoid);
   const r = ellipsoid.radii;
   if (r[0] === 0 || r[1] === 0 || r[2] === 0) return miss('degenerate', FLAT_ELLIPSOID_MESSAGE);

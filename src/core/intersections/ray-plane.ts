@@ -3,12 +3,12 @@
  * `t = (D − N • P0) / (N • v)`.
  */
 import type { Miss, Plane, Ray } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
+import { assertLine, assertPlane } from '../validate';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, MISS_ZERO_NORMAL, RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
 import { PLANE_COLD, PLANE_LENGTH, PLANE_OUT_LENGTH, planeRays, planeRoot, preparePlane } from '../kernels/plane';
-import { assertRay, isRayShape, isVec3Shape, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
+import { isRayShape, isVec3Shape, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** Why a ray misses a plane. `behind-origin` carries the (negative) t at which the line meets it. */
 export type RayPlaneMiss =
@@ -16,13 +16,6 @@ export type RayPlaneMiss =
   | (Miss<'behind-origin'> & { readonly t: number });
 
 export type RayPlaneResult = Hit | RayPlaneMiss;
-
-/** @internal Throws unless `plane` is `{ normal: finite 3-tuple, d: finite }`. */
-export function assertPlane(fn: string, plane: Plane): void {
-  if (!plane || typeof plane !== 'object') throw new TypeError(`${fn}: plane must be { normal, d }`);
-  assertVec3(fn, 'plane.normal', plane.normal);
-  assertFinite(fn, 'plane.d', plane.d);
-}
 
 /**
  * Ray–plane intersection (SPEC topic 21): `t = (D − N • P0) / (N • v)`.
@@ -46,8 +39,8 @@ export function intersectRayPlane(ray: Ray, plane: Plane): RayPlaneResult {
 
 /** {@link intersectRayPlane} with the naming checks, through the batch kernel (cold). */
 function intersectRayPlaneChecked(ray: Ray, plane: Plane): RayPlaneResult {
-  assertRay('intersectRayPlane', ray);
-  assertPlane('intersectRayPlane', plane);
+  assertLine('intersectRayPlane', 'ray', ray);
+  assertPlane('intersectRayPlane', 'plane', plane);
   stageRay(ray.origin, ray.direction);
   planeRays(preparePlane(plane, PLANE), RAY_ORIGIN, RAY_DIRECTION, 0, 1, T_OUT, OUT);
   return planeResult(ray, OUT[1]);

@@ -8,14 +8,14 @@
  */
 import type { Miss, Polygon, Ray, Vec3 } from '../types';
 import { assertPolygon, lift } from '../polygons';
-import { isFiniteRay, isFiniteVec3 } from '../validate';
+import { assertLine, isFiniteRay, isFiniteVec3 } from '../validate';
 import {
   POLYGON_COLD, POLYGON_OUT_LENGTH, POLYGON_TOO_FEW, POLYGON_OK, polygonRay, polygonRayCold, preparePolygon, preparedPolygonLength,
 } from '../kernels/polygon';
 import {
   HIT, MISS_BEHIND, MISS_IN_PLANE, MISS_IN_PLANE_OUTSIDE, MISS_OUTSIDE, MISS_PARALLEL, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION,
 } from '../kernels/scalar';
-import { assertRay, miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
+import { miss, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit } from './results';
 
 /** A ray–polygon hit; `inPlane` when the ray runs in the polygon's plane. */
 export interface RayPolygonHit extends Hit {
@@ -41,7 +41,7 @@ export interface RayPolygonOptions {
  * `RELATIVE_TOLERANCE` times the polygon's extent, wherever the polygon sits.
  */
 export function intersectRayPolygon(ray: Ray, polygon: Polygon<Vec3>, options?: RayPolygonOptions): RayPolygonResult {
-  if (!isFiniteRay(ray)) assertRay('intersectRayPolygon', ray);
+  if (!isFiniteRay(ray)) assertLine('intersectRayPolygon', 'ray', ray);
   const pts = polygonPoints('intersectRayPolygon', polygon);
   const prep = scratchFor(pts.length);
   const status = preparePolygon(pts, prep);

@@ -10,7 +10,8 @@ import type { Miss, Polyhedron, Ray } from '../types';
 import { assertPolyhedron } from '../polyhedra';
 import { HIT, MISS_BEHIND, MISS_OUTSIDE, MISS_ZERO_DIRECTION, RAY_DIRECTION, RAY_ORIGIN, stageRay } from '../kernels/scalar';
 import { POLYHEDRON_OUT_LENGTH, preparePolyhedron, preparedPolyhedronLength, rayPolyhedron } from '../kernels/polyhedron';
-import { assertRay, miss, rayPoint, OVERFLOW_MESSAGE, type Hit } from './results';
+import { miss, rayPoint, OVERFLOW_MESSAGE, type Hit } from './results';
+import { assertLine } from '../validate';
 
 /** What one face contributes: where the ray crosses its plane and whether it faces the ray. */
 export interface FaceCrossing {
@@ -43,7 +44,7 @@ export type RayPolyhedronResult =
  * (v = 0, fewer than 4 faces, or a face with no area).
  */
 export function intersectRayPolyhedron(ray: Ray, polyhedron: Polyhedron): RayPolyhedronResult {
-  assertRay('intersectRayPolyhedron', ray);
+  assertLine('intersectRayPolyhedron', 'ray', ray);
   assertPolyhedron('intersectRayPolyhedron', 'polyhedron', polyhedron);
   const v = ray.direction;
   const o = ray.origin;

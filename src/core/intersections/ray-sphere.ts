@@ -9,13 +9,13 @@
  * overflow. A unit sphere 1e7 away is hit to within a few ulps.
  */
 import type { Miss, Ray, Sphere, Vec3 } from '../types';
-import { assertFinite, assertVec3 } from '../validate';
+import { assertFinite, assertLine, assertVec3 } from '../validate';
 import {
   HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, RAY_DIRECTION, RAY_ORIGIN, stageRay,
 } from '../kernels/scalar';
 import { CHECK_ROOTS, QUADRIC_LENGTH, QUADRIC_RAYS_OUT_LENGTH, pickRoot, prepareSphere, sphereRoots } from '../kernels/sphere';
 import { quadricRays } from '../kernels/quadric-rays';
-import { assertRay, isRayShape, isVec3Shape, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
+import { isRayShape, isVec3Shape, length3, miss, missTable, rangeScale, OVERFLOW_MESSAGE, POINT_OVERFLOW_MESSAGE, type Hit, type RayPoint } from './results';
 
 /** A ray–sphere hit: the smallest `t ≥ 0`, the other root, and whether P0 is inside the sphere. */
 export interface RaySphereHit extends Hit {
@@ -105,7 +105,7 @@ export function intersectRaySphere(ray: Ray, sphere: Sphere): RaySphereResult {
 
 /** {@link intersectRaySphere} with the naming checks, through the batch kernel (cold). */
 function intersectRaySphereChecked(ray: Ray, sphere: Sphere): RaySphereResult {
-  assertRay('intersectRaySphere', ray);
+  assertLine('intersectRaySphere', 'ray', ray);
   assertSphere('intersectRaySphere', sphere);
   stageRay(ray.origin, ray.direction);
   const code = quadricCode(prepareSphere(sphere, QUADRIC));
@@ -156,7 +156,7 @@ export interface GeometricOptions {
  * rounding, and returns its intermediate values in `steps`.
  */
 export function intersectRaySphereGeometric(ray: Ray, sphere: Sphere, options: GeometricOptions = {}): RaySphereGeometricResult {
-  assertRay('intersectRaySphereGeometric', ray);
+  assertLine('intersectRaySphereGeometric', 'ray', ray);
   assertSphere('intersectRaySphereGeometric', sphere);
   const v = ray.direction;
   const lv = length3(v);

@@ -3,7 +3,6 @@
  * `t ≥ 0`; a hit reports the smallest such t and its point `P0 + t v`.
  */
 import type { Miss, MissReason, Ray, Vec3 } from '../types';
-import { assertVec3 } from '../validate';
 import { lengthUnchecked } from '../vectors';
 
 export { powerOfTwoBelow, rangeScale } from '../scale';
@@ -55,13 +54,6 @@ export function isRayShape(ray: unknown): boolean {
   if (typeof ray !== 'object' || ray === null) return false;
   const r = ray as { origin?: unknown; direction?: unknown };
   return isVec3Shape(r.origin) && isVec3Shape(r.direction);
-}
-
-/** @internal Validates a 3D ray. */
-export function assertRay(fn: string, ray: Ray): void {
-  if (!ray || typeof ray !== 'object') throw new TypeError(`${fn}: ray must be { origin, direction }`);
-  assertVec3(fn, 'ray.origin', ray.origin);
-  assertVec3(fn, 'ray.direction', ray.direction);
 }
 
 /**
