@@ -49,7 +49,7 @@ describe('intersectLineSphere', () => {
       }
       expect(res.t).toBeLessThanOrEqual(res.other.t);
       for (const p of [res.point, res.other.point]) expect(Math.abs(Math.hypot(p[0] - C[0], p[1] - C[1], p[2] - C[2]) - r)).toBeLessThan(1e-7 * (1 + r + Math.hypot(...P0)));
-      if (res.t >= 0 && ray.kind === 'hit') expect(ray.t).toBe(res.t);
+      if (res.t >= 0) expect(ray).toMatchObject({ kind: 'hit', t: res.t });
     }), seeded(8103));
   });
 });
