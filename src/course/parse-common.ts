@@ -2,6 +2,7 @@
  * What the course parser's readers share: the problem list, quoting, the plain-object test,
  * unknown-key checks and the text and id fields' rules. Pure; nothing here throws.
  */
+import { parseCamera } from '../util/camera';
 import { COURSE_LIMITS } from './format';
 
 /** Keys never read from outside: they would reach an object's prototype. */
@@ -12,8 +13,6 @@ export const ID_PATTERN = /^[A-Za-z0-9][A-Za-z0-9._-]*$/;
 export const CONTROL = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F-\u009F\uFFFE\uFFFF]/;
 /** Line breaks have no place in a title or an id. */
 export const LINE_BREAK = /[\r\n\u2028\u2029]/;
-/** A saved camera as the lab's links write it: six numbers "px,py,pz,tx,ty,tz". */
-const CAMERA_PATTERN = /^-?\d+(\.\d+)?(,-?\d+(\.\d+)?){5}$/;
 
 /** Shortens outside text quoted in a message. */
 export function quote(text: string, max = 40): string {
@@ -67,10 +66,11 @@ export function readId(v: unknown, where: string, p: Problems): string | null {
   return v;
 }
 
-/** A step's camera field: absent (null), or six numbers "px,py,pz,tx,ty,tz" as the lab's links write it. */
+/** A step's camera field: absent (null), or six numbers "px,py,pz,tx,ty,tz" the lab accepts as its links' camera. */
 export function readCamera(v: unknown, where: string, p: Problems): string | null {
   if (v === undefined) return null;
-  if (typeof v === 'string' && CAMERA_PATTERN.test(v)) return v;
-  p.add(where, 'expected six numbers "px,py,pz,tx,ty,tz" (as in the lab\'s links)');
+  const c = typeof v === 'string' ? parseCamera(v) : null;
+  if (c?.ok) return v as string;
+  p.add(where, `expected six numbers "px,py,pz,tx,ty,tz" (as in the lab's links)${c ? `: ${c.reason}` : ''}`);
   return null;
 }

@@ -98,14 +98,14 @@ export const ROOMS: Readonly<Record<string, readonly string[]>> = {
   scene: ['util', 'core'],
   demos: ['core', 'scene', 'trace'],
   tasks: ['core', 'demos', 'construct'],
-  course: ['core', 'demos', 'tasks', 'construct'],
+  course: ['util', 'core', 'demos', 'tasks', 'construct'],
   shell: ['util', 'core', 'scene', 'demos', 'tasks'],
   features: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell'],
   surfaces: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'shell', 'features'],
   lib: ['util', 'core', 'scene', 'demos', 'trace', 'lens', 'tasks', 'construct', 'course', 'shell', 'features', 'surfaces'],
   // The course player and its command line are surfaces of the course room: a page, a CLI.
   'course/player': ['util', 'core', 'demos', 'tasks', 'construct', 'course', 'lib'],
-  'course/cli': ['core', 'demos', 'tasks', 'construct', 'course'],
+  'course/cli': ['util', 'core', 'demos', 'tasks', 'construct', 'course'],
 };
 
 /** The room of a path relative to src/ (forward slashes), or null outside every room. */

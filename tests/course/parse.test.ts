@@ -93,6 +93,13 @@ describe('parseCourse', () => {
     ]);
   });
 
+  it('reads a step\'s camera as the lab reads its links\' (one parser): exponents accepted, a position at the target refused with the reason', () => {
+    const r = parseCourseData(course({}, [step({ camera: '1e1,4,.5,0,0,0' })]), opts);
+    expect(r.kind === 'ok' && r.course.steps[0].content).toMatchObject({ camera: '1e1,4,.5,0,0,0' });
+    expect(errors(course({}, [step({ camera: '1,1,1,1,1,1' })]))).toEqual(['step 1: camera: expected six numbers "px,py,pz,tx,ty,tz" (as in the lab\'s links): the position equals the target']);
+    expect(errors(course({}, [step({ camera: [1, 2, 3] })]))).toEqual(['step 1: camera: expected six numbers "px,py,pz,tx,ty,tz" (as in the lab\'s links)']);
+  });
+
   it('refuses the wrong format or version, and says when a file is newer than the lab', () => {
     expect(errors(course({ format: 'scorm' }))).toEqual(['format: expected "vector-geometry-lab-course"']);
     expect(errors(course({ version: 2 }))).toEqual(['version: version 2 is newer than this lab reads (1): update the lab']);

@@ -8,11 +8,8 @@
 import type { WorldOptions } from '../../scene/world';
 import { el } from '../dom/dom';
 
-/** A saved view: the camera position and its orbit target, in the scene's display coordinates. */
-export interface CameraView {
-  readonly position: readonly [number, number, number];
-  readonly target: readonly [number, number, number];
-}
+export type { CameraView } from '../../util/camera';
+import type { CameraView } from '../../util/camera';
 
 /** The `format` field of a state file. */
 export const STATE_FILE_FORMAT = 'vector-geometry-lab-state';
