@@ -13,6 +13,7 @@ import { validatePartial } from '../demos/state';
 import type { DemoState } from '../demos/state-value';
 import type { DemoDefinition } from '../demos/types';
 import { builtInTasks, findBuiltInTask, parseTaskSpec } from '../tasks/api';
+import { deepFreeze } from '../tasks/spec-common';
 import { COURSE_FORMAT, COURSE_LIMITS, COURSE_VERSION, type Course, type CourseStep, type CourseTask, type StepContent } from './format';
 import { isConstructTask, readConstructionStep } from './parse-construction';
 import { checkKeys, FORBIDDEN, isPlainObject, Problems, quote, readCamera, readId, readText } from './parse-common';
@@ -212,12 +213,4 @@ function readCourse(input: unknown, opts: CourseParseOptions, p: Problems): Cour
 function slug(title: string): string {
   const s = title.normalize('NFKD').toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-+|-+$/g, '').slice(0, COURSE_LIMITS.id);
   return s || 'course';
-}
-
-function deepFreeze<T>(v: T): T {
-  if (typeof v === 'object' && v !== null && !Object.isFrozen(v)) {
-    Object.freeze(v);
-    for (const x of Object.values(v)) deepFreeze(x);
-  }
-  return v;
 }
