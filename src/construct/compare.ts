@@ -6,7 +6,7 @@
  * the direction (`direction`: a positive multiple) or the line of it (`parallel`: any non-zero
  * multiple); for numbers only the sign (`sign`).
  */
-import { closestPointOnPlane, distancePointLine, normalize, signedDistancePointPlane } from '../core';
+import { closestPointOnPlane, distancePointLine, normalize, pointAt, scale as scaleVec, signedDistancePointPlane } from '../core';
 import type { Line, Plane, Sphere, Vec3 } from '../core';
 import type { ObjectType, Value } from './types';
 
@@ -38,13 +38,11 @@ function unit(v: Vec3, tol: number, scale: number): Vec3 | null {
   return n.kind === 'ok' ? n.value : null;
 }
 
-const negated = (v: Vec3): Vec3 => [-v[0], -v[1], -v[2]];
-
 function sameDirection(a: Vec3, b: Vec3, tol: number, either: boolean): boolean {
   const scale = Math.max(maxAbs(a), maxAbs(b));
   const ua = unit(a, tol, scale), ub = unit(b, tol, scale);
   if (ua === null || ub === null) return ua === ub;
-  return nearVec(ua, ub, tol, 1) || (either && nearVec(ua, negated(ub), tol, 1));
+  return nearVec(ua, ub, tol, 1) || (either && nearVec(ua, scaleVec(ub, -1), tol, 1));
 }
 
 const signOf = (x: number, tol: number) => (Math.abs(x) <= tol ? 0 : Math.sign(x));
@@ -54,8 +52,6 @@ function sameLine(a: Line<Vec3>, b: Line<Vec3>, tol: number): boolean {
   const d = distancePointLine(a.origin, b);
   return d.kind === 'ok' && d.value <= tol * Math.max(1, maxAbs(a.origin), maxAbs(b.origin));
 }
-
-const end = (l: Line<Vec3>): Vec3 => [l.origin[0] + l.direction[0], l.origin[1] + l.direction[1], l.origin[2] + l.direction[2]];
 
 function samePlane(a: Plane, b: Plane, tol: number): boolean {
   if (!sameDirection(a.normal, b.normal, tol, true)) return false;
@@ -101,7 +97,8 @@ export function sameValue(type: ObjectType, a: Value, b: Value, tol: number, mat
     }
     case 'segment': {
       const x = a as Line<Vec3>, y = b as Line<Vec3>;
-      return (nearVec(x.origin, y.origin, tol) && nearVec(end(x), end(y), tol)) || (nearVec(x.origin, end(y), tol) && nearVec(end(x), y.origin, tol));
+      const xEnd = pointAt(x, 1), yEnd = pointAt(y, 1);
+      return (nearVec(x.origin, y.origin, tol) && nearVec(xEnd, yEnd, tol)) || (nearVec(x.origin, yEnd, tol) && nearVec(xEnd, y.origin, tol));
     }
     case 'plane': return samePlane(a as Plane, b as Plane, tol);
     case 'sphere': {

@@ -32,6 +32,9 @@ describe('sameValue', () => {
     expect(sameValue('ray', { origin: [1, 0, 0], direction: [0, 2, 0] }, { origin: [1, 0, 0], direction: [0, -5, 0] }, T)).toBe(false);
     expect(sameValue('segment', { origin: [0, 0, 0], direction: [2, 0, 0] }, { origin: [2, 0, 0], direction: [-2, 0, 0] }, T)).toBe(true);
     expect(sameValue('segment', { origin: [0, 0, 0], direction: [2, 0, 0] }, { origin: [0, 0, 0], direction: [4, 0, 0] }, T)).toBe(false);
+    // Ends are origin + direction: off the origin, and one end apart by more than the tolerance.
+    expect(sameValue('segment', { origin: [1, 2, 3], direction: [1, 0, -1] }, { origin: [2, 2, 2], direction: [-1, 0, 1] }, T)).toBe(true);
+    expect(sameValue('segment', { origin: [1, 2, 3], direction: [1, 0, -1] }, { origin: [2, 2, 2.001], direction: [-1, 0, 1] }, T)).toBe(false);
   });
   it('planes: the same plane for −2N and −2d; spheres; polygons up to where they start and which way they run', () => {
     expect(sameValue('plane', { normal: [0, 0, 1], d: 3 }, { normal: [0, 0, -2], d: -6 }, T)).toBe(true);
