@@ -5,7 +5,7 @@
 import {
   closestPointsOfLines, distanceLineLine, distancePointLine, distancePointPlane, sideOfPlane, signedDistancePointPlane, turnSign,
 } from '../../core';
-import { texLine, texPlane, texPoint, texTerm, texVec } from '../tex';
+import { texLine, texPoint, texTerm, texVec } from '../tex';
 import { built, defineOp, fail, ok } from './define';
 
 const ZERO_NORMAL = { 'zero-vector': '{π} has a zero normal: it is no plane' };

@@ -18,7 +18,7 @@ import type { Ellipsoid, Sphere } from '../types';
 import { ROUNDING_TOLERANCE } from '../tolerance';
 import { rangeScale } from '../scale';
 import {
-  HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_TOO_FLAT, MISS_ZERO_DIRECTION, isFiniteRayPoint,
+  HIT, MISS_BEHIND, MISS_NO_ROOTS, MISS_POINT_OVERFLOW, MISS_T_OVERFLOW, MISS_ZERO_DIRECTION, isFiniteRayPoint,
 } from './scalar';
 
 /** The length of a prepared quadric `[cx, cy, cz, r, a, b, c, kind]`. */
