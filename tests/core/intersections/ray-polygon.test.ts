@@ -355,7 +355,6 @@ describe('differential: three.js Ray.intersectTriangle (backfaceCulling false) o
     fc.assert(
       fc.property(triangleCase, ({ poly: tri, ray: r }) => {
         fc.pre(cosine(r, tri) > 1e-6);
-        const scale = scaleOf(r, tri);
         // Skip rays that pass within 1e-9 of an edge: there either answer is right.
         const { n } = frame(tri);
         const tPlane = dotV(n, subV(tri[0], r.origin)) / dotV(n, r.direction);
