@@ -112,9 +112,9 @@ export function taskSolutionState(spec: TaskSpec, demo: DemoDefinition<any>): Mu
 /**
  * A submitted state as the task sees it: validated (refused values dropped, scalars clamped),
  * merged over the start state, locked inputs reset to their start values; with a line of text
- * for each thing that was ignored or changed.
+ * for each thing that was ignored or changed, and the names of the locked inputs it put back.
  */
-export function taskState(spec: TaskSpec, demo: DemoDefinition<any>, submitted: unknown): { state: MutableState; problems: string[] } {
+export function taskState(spec: TaskSpec, demo: DemoDefinition<any>, submitted: unknown): { state: MutableState; problems: string[]; lockedKept: string[] } {
   const start = taskStartState(spec, demo);
   const { values, rejected, clamped } = validatePartial(demo, submitted);
   const problems = [
@@ -122,11 +122,15 @@ export function taskState(spec: TaskSpec, demo: DemoDefinition<any>, submitted: 
     ...clamped.map((r) => `${r.name}: ${r.reason}`),
   ];
   const state: MutableState = { ...start, ...values };
+  const lockedKept: string[] = [];
   for (const name of spec.lock ?? []) {
-    if (Object.prototype.hasOwnProperty.call(values, name) && !sameValue(values[name], start[name])) problems.push(`${name}: locked, kept at its task value`);
+    if (Object.prototype.hasOwnProperty.call(values, name) && !sameValue(values[name], start[name])) {
+      problems.push(`${name}: locked, kept at its task value`);
+      lockedKept.push(name);
+    }
     state[name] = start[name];
   }
-  return { state, problems };
+  return { state, problems, lockedKept };
 }
 
 function summary(goals: readonly GoalResult[]): string {

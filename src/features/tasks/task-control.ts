@@ -20,6 +20,7 @@ import type { KindResult, TaskKind } from './task-kind';
 import type { TaskInfoJSON, TaskResultJSON } from './task-json';
 import { TaskPanel, type TaskFeedback } from './task-panel';
 import { readAttempt, writeAttempt, type PersistedAttempt } from './task-persist';
+import { lockedNotice } from './locked-notice';
 
 export { resolveTaskParam, type ResolvedTask } from './demo-kind';
 
@@ -109,8 +110,8 @@ export class TaskControl implements TaskMachine, KindMachine {
     if (spec) {
       const t = taskState(spec, demo, state ?? {});
       state = t.state;
-      const locked = t.problems.filter((p) => p.endsWith('locked, kept at its task value'));
-      if (locked.length) notes.push(`Ignored ${locked.length === 1 ? 'a value' : `${locked.length} values`} for what the task locks: ${locked.map((p) => p.split(':')[0]).join(', ')}.`);
+      const locked = lockedNotice(t.lockedKept);
+      if (locked) notes.push(locked);
     }
     this.opening = { resolved, demo, saved };
     return { state, notice: notes.join(' ') || undefined };

@@ -81,9 +81,11 @@ const RANGE_KEYS = ['min', 'max', 'step'] as const;
  * The submission with its free given objects rebuilt from the task's start — a scalar's range
  * (min, max, step) always, the value too when locked — or why it cannot be checked. The
  * trials move the given objects within the task's ranges, so a range the student narrowed
- * would refuse them; the student's display fields (label, colour, hidden, tail) stay.
+ * would refuse them; the student's display fields (label, colour, hidden, tail) stay. Each change
+ * is a line of `problems`, except the locked objects put back when `lockedKept` is given: their
+ * ids go there (the lab says them in one notice).
  */
-export function asGiven(task: CompiledConstructTask, c: Construction, problems: string[]): { construction: Construction } | { refusal: string } {
+export function asGiven(task: CompiledConstructTask, c: Construction, problems: string[], lockedKept?: string[]): { construction: Construction } | { refusal: string } {
   if (c.dimension !== task.start.dimension) return { refusal: `the construction is ${c.dimension}D, the task ${task.start.dimension}D` };
   const json = serialize(c);
   const objects = json.objects as Json[];
@@ -112,7 +114,8 @@ export function asGiven(task: CompiledConstructTask, c: Construction, problems: 
       if (JSON.stringify(out.value) !== JSON.stringify(theirs.value)) {
         out.value = theirs.value;
         changed = true;
-        problems.push(`${given.id}: locked, kept at its task value`);
+        if (lockedKept) lockedKept.push(given.id);
+        else problems.push(`${given.id}: locked, kept at its task value`);
       }
     } else if (given.type === 'scalar') {
       const x = out.value as number, { min, max } = theirs as { min?: number; max?: number };

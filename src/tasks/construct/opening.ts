@@ -32,18 +32,20 @@ export function constructTaskRules(spec: ConstructTaskSpec | string): ConstructT
 
 /**
  * The construction a task opens with: `submitted` (a construction's JSON, e.g. a kept attempt or
- * a link's) with the locked given objects put back, when it keeps every given object; otherwise
- * the task's start, with the reason in `problems`. Nothing submitted: the start.
+ * a link's) with the locked given objects put back (their ids in `lockedKept`), when it keeps
+ * every given object; otherwise the task's start, with the reason in `problems`. Nothing
+ * submitted: the start.
  */
-export function constructTaskOpening(spec: ConstructTaskSpec | string, submitted?: unknown): { construction: Construction; problems: string[] } {
+export function constructTaskOpening(spec: ConstructTaskSpec | string, submitted?: unknown): { construction: Construction; problems: string[]; lockedKept: string[] } {
   const task = resolveConstructTask('constructTaskOpening', spec);
-  if (submitted === undefined || submitted === null) return { construction: task.start, problems: [] };
+  if (submitted === undefined || submitted === null) return { construction: task.start, problems: [], lockedKept: [] };
   const parsed = parseConstruction(submitted);
-  if (parsed.kind === 'invalid') return { construction: task.start, problems: [`the construction could not be read (${parsed.errors[0].text}): the task starts afresh`] };
+  if (parsed.kind === 'invalid') return { construction: task.start, problems: [`the construction could not be read (${parsed.errors[0].text}): the task starts afresh`], lockedKept: [] };
   const problems: string[] = [];
-  const given = asGiven(task, parsed.construction, problems);
-  if ('refusal' in given) return { construction: task.start, problems: [`${given.refusal}: the task starts afresh`] };
-  return { construction: given.construction, problems };
+  const lockedKept: string[] = [];
+  const given = asGiven(task, parsed.construction, problems, lockedKept);
+  if ('refusal' in given) return { construction: task.start, problems: [`${given.refusal}: the task starts afresh`], lockedKept: [] };
+  return { construction: given.construction, problems, lockedKept };
 }
 
 /** A counterexample as a scene: the construction to show, the expected object's id, and what differs in words. */

@@ -95,7 +95,7 @@ describe('what Construct mode keeps to, and what a task opens with', () => {
     const moved = built(RIGHT, 'w');
     (moved.objects as Obj[])[0] = { ...(moved.objects as Obj[])[0], value: [9, 9, 9] };
     const kept = constructTaskOpening(TASK, moved);
-    expect(kept.problems).toEqual(['u: locked, kept at its task value']);
+    expect([kept.problems, kept.lockedKept]).toEqual([[], ['u']]);
     expect(serialize(kept.construction)).toMatchObject({ answer: 'w', objects: [{ id: 'u', value: [3, 1, 0] }, { id: 'v' }, { id: 'uv' }, {}, {}, {}] });
     const lost = constructTaskOpening(TASK, { version: 1, dimension: 3, objects: [] });
     expect(lost.construction).toBe(constructTaskStart(TASK));

@@ -22,6 +22,7 @@ import type { TaskExtras } from '../../tasks/task-panel';
 import { problemsText, readConstructionInput } from '../read-input';
 import { sessionOf } from './open';
 import { answerOf, type ConstructRules, type ConstructSession } from './session';
+import { lockedNotice } from '../../tasks/locked-notice';
 
 /** A construction task over the lab's Construct session. */
 export class ConstructTaskKind implements TaskKind {
@@ -156,12 +157,11 @@ export class ConstructTaskKind implements TaskKind {
   }
 }
 
-/** Lines of the opening's notice, from what of a kept or linked construction was changed. */
-function openingNotes(problems: readonly string[]): string[] {
-  const locked = problems.filter((p) => p.endsWith('locked, kept at its task value')).map((p) => p.split(':')[0]);
-  const rest = problems.filter((p) => !p.endsWith('locked, kept at its task value'));
-  const notes = rest.map((p) => `${p.charAt(0).toUpperCase()}${p.slice(1)}.`);
-  if (locked.length) notes.push(`Ignored ${locked.length === 1 ? 'a value' : `${locked.length} values`} for what the task locks: ${locked.join(', ')}.`);
+/** Lines of the opening's notice: what of a kept or linked construction was changed, and the locked objects put back. */
+function openingNotes(opening: { readonly problems: readonly string[]; readonly lockedKept: readonly string[] }): string[] {
+  const notes = opening.problems.map((p) => `${p.charAt(0).toUpperCase()}${p.slice(1)}.`);
+  const locked = lockedNotice(opening.lockedKept);
+  if (locked) notes.push(locked);
   return notes;
 }
 
@@ -189,7 +189,7 @@ export const openConstructTask: ConstructTaskModule['openConstructTask'] = (host
   const spec = parsed.spec;
   const saved = control.restoreAttempt(opts.persist, CONSTRUCT_TASK_DEMO, spec.id);
   const opening = constructTaskOpening(spec, saved?.state ?? (linked?.kind === 'ok' ? serialize(linked.construction) : undefined));
-  notes.push(...openingNotes(opening.problems));
+  notes.push(...openingNotes(opening));
   show(opening.construction);
   control.beginKind(new ConstructTaskKind(lab, session, spec, parsed.builtIn ? spec.id : JSON.stringify(spec)), saved?.session);
 };
