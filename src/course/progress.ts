@@ -56,16 +56,10 @@ export function goTo(progress: CourseProgress, index: number): CourseProgress {
   return { current, steps };
 }
 
-/** Keeps the demo's state of step `index` (when the student leaves it). */
-export function keepState(progress: CourseProgress, index: number, state: DemoState | null): CourseProgress {
+/** Keeps what the student left on step `index` (when they leave it): a demo's state, or a construction step's construction. */
+export function keepWork(progress: CourseProgress, index: number, work: { readonly state: DemoState | null } | { readonly construction: object | null }): CourseProgress {
   if (!progress.steps[index]) return progress;
-  return { ...progress, steps: progress.steps.map((s, i) => (i === index ? { ...s, state } : s)) };
-}
-
-/** Keeps the construction of step `index` (a construction step, when the student leaves it). */
-export function keepConstruction(progress: CourseProgress, index: number, construction: object | null): CourseProgress {
-  if (!progress.steps[index]) return progress;
-  return { ...progress, steps: progress.steps.map((s, i) => (i === index ? { ...s, construction } : s)) };
+  return { ...progress, steps: progress.steps.map((s, i) => (i === index ? { ...s, ...work } : s)) };
 }
 
 /** Records a check of step `index`'s task: one more check, the best score kept, solved and over once they were. */

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { findDemo } from '../../src/demos/registry';
 import type { Course } from '../../src/course/format';
 import { parseCourseData } from '../../src/course/parse';
-import { goTo, keepConstruction, keepState, recordCheck, standing, startProgress } from '../../src/course/progress';
+import { goTo, keepWork, recordCheck, standing, startProgress } from '../../src/course/progress';
 import { courseFingerprint, decodeProgress, encodeProgress } from '../../src/course/suspend';
 
 function makeCourse(steps: number, withTasks = true): Course {
@@ -46,7 +46,7 @@ describe('the progress text (suspend_data)', () => {
   it('reads back what it wrote: the place, the checks, the scores, the states', () => {
     const course = makeCourse(4);
     let p = recordCheck(goTo(startProgress(course), 0), 0, ok);
-    p = keepState(goTo(p, 2), 1, { v: [1, 2, 3], r: 2 });
+    p = keepWork(goTo(p, 2), 1, { state: { v: [1, 2, 3], r: 2 } });
     const text = encodeProgress(course, p, 4096);
     expect(decodeProgress(course, text)).toEqual(p);
   });
@@ -60,7 +60,7 @@ describe('the progress text (suspend_data)', () => {
     const course = r.course;
     const built = { version: 1, dimension: 3, objects: [{ id: 'A', type: 'point', value: [1, 1, 1] }, { id: 'B', type: 'point', value: [1, 0, 1] }, { id: 'C', type: 'point', value: [2, 1, 2] }, { id: 'e1', op: 'vector-between', args: ['A', 'B'] }, { id: 'e2', op: 'vector-between', args: ['A', 'C'] }, { id: 'N', op: 'cross', args: ['e1', 'e2'] }], answer: 'N' };
     let p = recordCheck(goTo(startProgress(course), 0), 0, { ...ok, state: null, construction: built });
-    p = keepConstruction(goTo(p, 1), 0, built);
+    p = keepWork(goTo(p, 1), 0, { construction: built });
     const text = encodeProgress(course, p, 4096);
     expect(JSON.parse(text).k).toEqual({ 0: built });
     expect(decodeProgress(course, text)).toEqual(p);
@@ -72,7 +72,7 @@ describe('the progress text (suspend_data)', () => {
   it('fits SCORM 1.2\'s 4096 characters by leaving out the states farthest from the current step', () => {
     const course = makeCourse(40);
     let p = startProgress(course);
-    for (let i = 0; i < 40; i++) p = keepState(recordCheck(goTo(p, i), i, wrong), i, { v: [Math.PI * i, Math.E, Math.SQRT2], P0: [-Math.PI, Math.LN2 * i, Math.LN10], C: [1 / 3, 2 / 3, 10 / 7], r: Math.SQRT1_2 });
+    for (let i = 0; i < 40; i++) p = keepWork(recordCheck(goTo(p, i), i, wrong), i, { state: { v: [Math.PI * i, Math.E, Math.SQRT2], P0: [-Math.PI, Math.LN2 * i, Math.LN10], C: [1 / 3, 2 / 3, 10 / 7], r: Math.SQRT1_2 } });
     p = goTo(p, 20);
     const full = encodeProgress(course, p, 1e6);
     expect(full.length).toBeGreaterThan(4096);

@@ -6,7 +6,7 @@
  */
 import type { Course } from '../format';
 import type { LmsCheck, LmsReport, LmsSession } from '../lms/types';
-import { goTo, keepConstruction, keepState, recordCheck, standing, startProgress, type CourseProgress } from '../progress';
+import { goTo, keepWork, recordCheck, standing, startProgress, type CourseProgress } from '../progress';
 import { decodeProgress, encodeProgress } from '../suspend';
 import { el } from '../../util/el';
 import type { TaskResultJSON, VectorLabInstance } from './lab-port';
@@ -52,8 +52,8 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
   /** Keeps what the student left on the step shown: the demo's state, or the construction. */
   const keepWork = (): void => {
     if (!lab || progress.current >= n) return;
-    if (course.steps[progress.current].content.kind === 'construction') progress = keepConstruction(progress, progress.current, lab.getConstruction());
-    else progress = keepState(progress, progress.current, lab.getState());
+    const construction = course.steps[progress.current].content.kind === 'construction';
+    progress = keepWork(progress, progress.current, construction ? { construction: lab.getConstruction() } : { state: lab.getState() });
   };
 
   const leaveStep = (): void => {
