@@ -50,7 +50,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
   });
 
   /** Keeps what the student left on the step shown: the demo's state, or the construction. */
-  const keepWork = (): void => {
+  const keepShown = (): void => {
     if (!lab || progress.current >= n) return;
     const construction = course.steps[progress.current].content.kind === 'construction';
     progress = keepWork(progress, progress.current, construction ? { construction: lab.getConstruction() } : { state: lab.getState() });
@@ -58,7 +58,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
 
   const leaveStep = (): void => {
     if (!lab) return;
-    keepWork();
+    keepShown();
     lab.destroy();
     lab = null;
   };
@@ -128,7 +128,7 @@ export function startPlayer(host: HTMLElement, opts: PlayerOptions): CoursePlaye
   let ended: Promise<string | null> | null = null;
   const finish = (): Promise<string | null> => {
     if (ended) return ended;
-    keepWork();
+    keepShown();
     ended = session.finish(report());
     return ended;
   };
