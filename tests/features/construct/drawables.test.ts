@@ -111,7 +111,8 @@ describe('constructionDrawables', () => {
           expect(ev.get(o.id)!.kind).toBe('ok');
           for (const t of tuplesOf(x)) {
             expect(t.every(Number.isFinite)).toBe(true);
-            if (dim === 2) expect(t[2]).toBe(0);
+            // −0 is z = 0 too (a point scaled by a negative number: fast-check found it about one run in 75).
+            if (dim === 2) expect(t[2] === 0, `${x.key} z = ${t[2]}`).toBe(true);
           }
         }
       }), { numRuns: 60 });
