@@ -763,7 +763,9 @@ describe('in a sandboxed frame (sandbox="allow-scripts", no allow-same-origin): 
     const frame = (await (await o.page.waitForSelector('#box')).contentFrame())!;
     const note = frame.locator('.vgl-boot-failed');
     await note.waitFor({ state: 'attached' });
-    expect(await note.isVisible()).toBe(false); // not at once: a page that loads never shows it
+    // Not at once (a page that loads never shows it): hidden until a CSS delay of seconds — read
+    // from the style, not timed, so that a slow machine cannot make this fail.
+    expect(await note.evaluate((e) => [getComputedStyle(e).animationName, parseFloat(getComputedStyle(e).animationDelay)])).toEqual(['vgl-boot-failed', 4]);
     await frame.waitForFunction(() => getComputedStyle(document.querySelector('.vgl-boot-failed')!).visibility === 'visible', null, { timeout: 15_000 });
     expect(await note.textContent()).toMatch(/scripts did not load.*sandbox.*allow-same-origin.*Access-Control-Allow-Origin/s);
     expect(await frame.evaluate(() => typeof (window as { vectorLab?: unknown }).vectorLab)).toBe('undefined');

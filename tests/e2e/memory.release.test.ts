@@ -79,7 +79,15 @@ describe('memory across demo switches', () => {
     // as often as in the reference, whatever any switch leaks shows up ~CYCLES times.
     await cycle(ids, false, CYCLES - 2);
     const later = await cycle(ids, true);
-    const heapLast = await heapAfterGc();
+    let heapLast = await heapAfterGc();
+    // Work still in flight when the cycle ends (an idle-time typeset check, a deferred save) holds
+    // memory for a moment: one run of seven here measured twice the usual growth. A leak stays, so
+    // a second measure a second later decides.
+    if ((heapLast - heapFirst) / heapFirst >= HEAP_GROWTH) {
+      await page.evaluate(() => window.vectorLab.idle());
+      await page.waitForTimeout(1000);
+      heapLast = Math.min(heapLast, await heapAfterGc());
+    }
     expect(later).toEqual(first);
     const growth = (heapLast - heapFirst) / heapFirst;
     console.log(`memory: ${CYCLES} cycles × ${ids.length} demos; GPU ${JSON.stringify(first)} → ${JSON.stringify(later)}; `
