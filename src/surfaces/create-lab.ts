@@ -140,6 +140,14 @@ export function normalizeOptions(options: unknown): Normalized {
     else ignored.push(`persist=${describe(o.persist)} (${p.reason})`);
   }
 
+  // A construction is shown instead of a demo: a demo and its state beside it are not used (nor,
+  // without a task, a persist key), and the notice says so.
+  if (out.construction !== undefined) {
+    const beside = [out.demo ? `demo=${describe(out.demo)}` : '', out.state !== undefined ? 'the state' : '', out.task === undefined && out.persist ? 'persist' : ''].filter(Boolean);
+    if (beside.length) ignored.push(`${beside.join(', ')} (a construction is shown instead)`);
+    out.demo = null;
+    delete out.state;
+  }
   if (ignored.length) notes.unshift(`Ignored ${ignored.join(', ')}.`);
   return out;
 }

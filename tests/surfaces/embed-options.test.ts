@@ -133,6 +133,15 @@ describe('mount options', () => {
     expect(n.notes[1]).toMatch(/not valid JSON/);
     for (const junk of [null, undefined, 3, 'ray-sphere', []]) expect(normalizeOptions(junk).demo).toBeNull();
   });
+
+  it('says that a demo, its state and (without a task) a persist key beside a construction are not used', () => {
+    const c = { version: 1, dimension: 3, objects: [] };
+    const n = normalizeOptions({ construction: c, demo: 'ray-sphere', state: { r: 2 }, persist: 'k' });
+    expect([n.demo, n.state, n.construction]).toEqual([null, undefined, c]);
+    expect(n.notes).toEqual(['Ignored demo=“ray-sphere”, the state, persist (a construction is shown instead).']);
+    expect(normalizeOptions({ construction: c, task: 'plane-normal', persist: 'k' }).notes).toEqual([]);
+    expect(normalizeOptions({ construction: c }).notes).toEqual([]);
+  });
 });
 
 describe('values from outside', () => {
